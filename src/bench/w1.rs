@@ -1,0 +1,112 @@
+//! Workload W1, exactly as `bench/README.md` defines it: a seed-1 random genotype,
+//! k = 1, 2, 3 clones, 600 fixed steps per trial with the tone at steps 300..334, one
+//! seed-2 stream for trial starts and noise. It steps the same `Trial` as everything
+//! else, so its check sums compare our reading of SPEC §1–5 with the C reference's.
+
+use crate::brain::{CtrnnState, Genome, GENES};
+use crate::model::Model;
+use crate::rng::{raw, u01, uniform};
+use crate::sim::robot::{Body, Pose, BODY_RADIUS_CM};
+use crate::sim::world::{World, MAX_ROBOTS};
+use crate::task::Trial;
+use std::f64::consts::PI;
+use std::time::Instant;
+
+pub const GENE_SEED: u64 = 1;
+pub const NOISE_SEED: u64 = 2;
+pub const STEPS: u32 = 600;
+
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CheckSums {
+    pub sum_x: f64,
+    pub sum_y: f64,
+    pub sum_theta: f64,
+    pub collisions: u64,
+    pub ir_lookups: u64,
+}
+
+/// The W1 genotype: gene[i] = u01 of seed 1, in order.
+pub fn genome() -> Genome {
+    let mut r = raw(GENE_SEED);
+    Genome((0..GENES).map(|_| u01(&mut r)).collect())
+}
+
+/// W1 start positions: k = 1 at the origin; k = 2 at (±3.75, 0); k = 3 on an equilateral
+/// triangle of side 7.5 (0.5 cm gaps), centroid at the origin.
+fn positions(k: usize) -> [(f64, f64); MAX_ROBOTS] {
+    let side = 2.0 * BODY_RADIUS_CM + 0.5;
+    let mut p = [(0.0, 0.0); MAX_ROBOTS];
+    for (i, q) in p.iter_mut().enumerate().take(k) {
+        *q = match k {
+            1 => (0.0, 0.0),
+            2 => ((if i == 0 { -0.5 } else { 0.5 }) * side, 0.0),
+            _ => {
+                let (rho, a) = (side / 3f64.sqrt(), PI / 2.0 + i as f64 * (2.0 * PI / 3.0));
+                (rho * a.cos(), rho * a.sin())
+            }
+        };
+    }
+    p
+}
+
+/// Runs `trials` W1 trials with k robots and returns the check sums.
+pub fn run(model: &Model, k: usize, trials: u64) -> CheckSums {
+    let params = genome().decode(model.cfg.dt);
+    let pos = positions(k);
+    let mut noise = raw(NOISE_SEED);
+    let mut c = CheckSums::default();
+    let reset = CtrnnState::reset(&params);
+    for _ in 0..trials {
+        let psi = uniform(&mut noise, 0.0, 2.0 * PI);
+        let light = (60.0 * psi.cos(), 60.0 * psi.sin());
+        let mut bodies = [Body::default(); MAX_ROBOTS];
+        for i in 0..k {
+            let theta = uniform(&mut noise, 0.0, 2.0 * PI);
+            bodies[i] = Body::new(Pose { x: pos[i].0, y: pos[i].1, theta });
+        }
+        let world = World::new(model.sensors, &bodies[..k], light);
+        let mut t = Trial::new(world, [reset; MAX_ROBOTS], params.clone(), noise, model.cfg.dt);
+        for s in 0..STEPS {
+            t.tone = (300..335).contains(&s);
+            t.step();
+        }
+        for b in &t.world.bodies[..k] {
+            c.sum_x += b.x;
+            c.sum_y += b.y;
+            c.sum_theta += b.theta;
+        }
+        c.collisions += t.world.collisions;
+        c.ir_lookups += t.world.ir_lookups;
+        noise = t.noise;
+    }
+    c
+}
+
+/// The C reference's check sums (strict build, 100 trials per k; bench/README.md).
+pub const REFERENCE: [(f64, f64, f64, u64); 3] = [
+    (295.44579925788821, 525.06674707819877, 2750.8304131105351, 0),
+    (-2662.9984556659783, -2427.1939993102965, 5769.8342913454853, 2749),
+    (3184.8760572971137, -1592.6934407907354, 9017.4231349740312, 7573),
+];
+
+/// ns per robot-step for k robots: median of `reps` runs of about `target_s` seconds.
+pub fn time(model: &Model, k: usize, target_s: f64, reps: usize) -> f64 {
+    let mut n = 20u64;
+    let mut el = 0.0;
+    while el < 0.3 {
+        n *= 2;
+        let t0 = Instant::now();
+        std::hint::black_box(run(model, k, n));
+        el = t0.elapsed().as_secs_f64();
+    }
+    let n = ((n as f64 * target_s / el) as u64).max(1);
+    let mut ns: Vec<f64> = (0..reps.max(1))
+        .map(|_| {
+            let t0 = Instant::now();
+            std::hint::black_box(run(model, k, n));
+            t0.elapsed().as_secs_f64() * 1e9 / (k as f64 * STEPS as f64 * n as f64)
+        })
+        .collect();
+    ns.sort_by(f64::total_cmp);
+    ns[ns.len() / 2]
+}

@@ -1,0 +1,127 @@
+//! The 16-neuron CTRNN of SPEC §4: neurons 0–10 sensory, 11–13 inter, 14–15 motor.
+//! Forward Euler with all neurons updated from the previous step's states.
+
+use serde::{Deserialize, Serialize};
+
+pub const NEURONS: usize = 16;
+pub const SENSORY: usize = 11;
+pub const INTER: usize = 3;
+pub const FIRST_INTER: usize = 11;
+pub const FIRST_MOTOR: usize = 14;
+
+/// Decoded parameters (see `genome.rs` for the mapping from genes).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CtrnnParams {
+    /// dt/τ_i.
+    pub rate: [f64; NEURONS],
+    /// β_i; motors have none (C-4).
+    pub bias: [f64; NEURONS],
+    /// Sensory gain g.
+    pub gain: f64,
+    /// `w_in[j][i]`: neuron j (sensory or inter, 0..14) → inter 11+i.
+    pub w_in: [[f64; INTER]; SENSORY + INTER],
+    /// `w_out[j][i]`: inter 11+j → motor 14+i.
+    pub w_out: [[f64; 2]; INTER],
+}
+
+/// Cell potentials and the firing rates σ(y+β) of the current potentials.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CtrnnState {
+    pub y: [f64; NEURONS],
+    pub rate: [f64; NEURONS],
+}
+
+#[inline(always)]
+pub fn sigma(x: f64) -> f64 {
+    1.0 / (1.0 + (-x).exp())
+}
+
+impl CtrnnState {
+    /// y = 0 (the start of a life).
+    pub fn reset(p: &CtrnnParams) -> CtrnnState {
+        let y = [0.0; NEURONS];
+        let mut rate = [0.0; NEURONS];
+        for i in 0..NEURONS {
+            rate[i] = sigma(y[i] + p.bias[i]);
+        }
+        CtrnnState { y, rate }
+    }
+
+    /// One synchronous Euler step with sensory input `input` (11 values).
+    #[inline(always)]
+    pub fn step(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
+        let s = self.rate;
+        let mut net = [0.0; INTER + 2];
+        for (i, n) in net.iter_mut().take(INTER).enumerate() {
+            let mut acc = 0.0;
+            for j in 0..SENSORY + INTER {
+                acc += p.w_in[j][i] * s[j];
+            }
+            *n = acc;
+        }
+        for i in 0..2 {
+            let mut acc = 0.0;
+            for j in 0..INTER {
+                acc += p.w_out[j][i] * s[FIRST_INTER + j];
+            }
+            net[INTER + i] = acc;
+        }
+        for i in 0..SENSORY {
+            self.y[i] += p.rate[i] * (p.gain * input[i] - self.y[i]);
+        }
+        for k in 0..INTER + 2 {
+            let i = FIRST_INTER + k;
+            self.y[i] += p.rate[i] * (net[k] - self.y[i]);
+        }
+        for i in 0..NEURONS {
+            self.rate[i] = sigma(self.y[i] + p.bias[i]);
+        }
+    }
+
+    /// Motor commands (steps/s): m = 2000·σ(y) − 1000.
+    #[inline(always)]
+    pub fn motors(&self) -> (f64, f64) {
+        (2000.0 * self.rate[FIRST_MOTOR] - 1000.0, 2000.0 * self.rate[FIRST_MOTOR + 1] - 1000.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    /// A hand case: every weight 1, rate 0.5, biases 0, gain 2.
+    fn params() -> CtrnnParams {
+        CtrnnParams {
+            rate: [0.5; NEURONS],
+            bias: [0.0; NEURONS],
+            gain: 2.0,
+            w_in: [[1.0; INTER]; SENSORY + INTER],
+            w_out: [[1.0; 2]; INTER],
+        }
+    }
+    #[test]
+    fn reset_state_fires_at_half() {
+        let s = CtrnnState::reset(&params());
+        assert!(s.y.iter().all(|&y| y == 0.0));
+        assert!(s.rate.iter().all(|&r| r == 0.5));
+        assert_eq!(s.motors(), (0.0, 0.0));
+    }
+    #[test]
+    fn one_euler_step_by_hand() {
+        let p = params();
+        let mut s = CtrnnState::reset(&p);
+        let mut input = [0.0; SENSORY];
+        input[0] = 1.0;
+        s.step(&p, &input);
+        // Sensory 0: y = 0 + 0.5·(2·1 − 0) = 1; other sensory stay 0.
+        assert_eq!(s.y[0], 1.0);
+        assert_eq!(s.y[1], 0.0);
+        // Inter: net = 14 sources × 1 × σ(0) = 7 → y = 0.5·7 = 3.5 (previous rates).
+        assert_eq!(s.y[11], 3.5);
+        // Motor: net = 3 inter × σ(0) = 1.5 → y = 0.75.
+        assert_eq!(s.y[14], 0.75);
+        assert!((s.rate[14] - 1.0 / (1.0 + (-0.75f64).exp())).abs() < 1e-15);
+        let (ml, mr) = s.motors();
+        assert!((ml - (2000.0 * s.rate[14] - 1000.0)).abs() < 1e-12 && ml == mr);
+        assert!(ml > 0.0);
+    }
+}

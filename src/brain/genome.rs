@@ -1,0 +1,124 @@
+//! 69 genes in [0,1] ↔ CTRNN parameters: the SPEC §5 table, in one place.
+//! The gene order is part of every saved file.
+
+use super::ctrnn::{CtrnnParams, INTER, NEURONS, SENSORY};
+use serde::{Deserialize, Serialize};
+
+pub const GENES: usize = 69;
+/// First gene of each block (SPEC §5).
+pub const SENS_TO_INTER: usize = 0;
+pub const INTER_TO_INTER: usize = 33;
+pub const INTER_TO_MOTOR: usize = 42;
+pub const TAU: usize = 48;
+pub const SENSORY_BIAS: usize = 64;
+pub const INTER_BIAS: usize = 65;
+pub const GAIN: usize = 68;
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct Genome(pub Vec<f64>);
+
+impl Genome {
+    /// Checks length and range; the message names what is wrong.
+    pub fn check(genes: &[f64]) -> Result<(), String> {
+        if genes.len() != GENES {
+            return Err(format!("a genome has {GENES} genes, this one has {}", genes.len()));
+        }
+        if let Some((i, g)) = genes.iter().enumerate().find(|(_, g)| !(0.0..=1.0).contains(*g)) {
+            return Err(format!("gene {i} is {g}, outside [0,1]"));
+        }
+        Ok(())
+    }
+
+    pub fn new(genes: Vec<f64>) -> Result<Genome, String> {
+        Genome::check(&genes)?;
+        Ok(Genome(genes))
+    }
+
+    /// SPEC §5 with the controller's dt folded into the rates (dt/τ).
+    pub fn decode(&self, dt: f64) -> CtrnnParams {
+        let x = &self.0;
+        let mut w_in = [[0.0; INTER]; SENSORY + INTER];
+        for (j, row) in w_in.iter_mut().enumerate() {
+            for (i, w) in row.iter_mut().enumerate() {
+                let g = if j < SENSORY {
+                    SENS_TO_INTER + j * 3 + i
+                } else {
+                    INTER_TO_INTER + (j - SENSORY) * 3 + i
+                };
+                *w = -8.0 + 16.0 * x[g];
+            }
+        }
+        let mut w_out = [[0.0; 2]; INTER];
+        for (j, row) in w_out.iter_mut().enumerate() {
+            for (i, w) in row.iter_mut().enumerate() {
+                *w = -10.0 + 20.0 * x[INTER_TO_MOTOR + j * 2 + i];
+            }
+        }
+        let mut rate = [0.0; NEURONS];
+        for (n, r) in rate.iter_mut().enumerate() {
+            *r = dt / tau(x[TAU + n]);
+        }
+        let mut bias = [0.0; NEURONS];
+        for b in bias.iter_mut().take(SENSORY) {
+            *b = -4.0 + 2.0 * x[SENSORY_BIAS];
+        }
+        for i in 0..INTER {
+            bias[SENSORY + i] = -5.0 + 10.0 * x[INTER_BIAS + i];
+        }
+        CtrnnParams { rate, bias, gain: 1.0 + 12.0 * x[GAIN], w_in, w_out }
+    }
+}
+
+/// τ = 10^(−1 + 2.6x) ∈ [0.1, 10^1.6].
+pub fn tau(x: f64) -> f64 {
+    10f64.powf(-1.0 + 2.6 * x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    fn at(v: f64) -> CtrnnParams {
+        Genome::new(vec![v; GENES]).unwrap().decode(0.1)
+    }
+    #[test]
+    fn every_block_at_0_half_1() {
+        for (x, w8, w10, t, sb, ib, g) in [
+            (0.0, -8.0, -10.0, 0.1, -4.0, -5.0, 1.0),
+            (0.5, 0.0, 0.0, 10f64.powf(0.3), -3.0, 0.0, 7.0),
+            (1.0, 8.0, 10.0, 10f64.powf(1.6), -2.0, 5.0, 13.0),
+        ] {
+            let p = at(x);
+            assert!(p.w_in.iter().flatten().all(|&w| w == w8), "x={x}");
+            assert!(p.w_out.iter().flatten().all(|&w| w == w10), "x={x}");
+            assert!(p.rate.iter().all(|&r| (r - 0.1 / t).abs() < 1e-12), "x={x}");
+            assert!(p.bias[..11].iter().all(|&b| b == sb), "x={x}");
+            assert!(p.bias[11..14].iter().all(|&b| b == ib), "x={x}");
+            assert!(p.bias[14..].iter().all(|&b| b == 0.0), "C-4: motors have no bias");
+            assert_eq!(p.gain, g);
+        }
+    }
+    #[test]
+    fn gene_indices_follow_the_table() {
+        let mut genes = vec![0.5; GENES];
+        genes[2 * 3 + 1] = 1.0; // sensory 2 → inter 12
+        genes[33 + 2 * 3 + 0] = 1.0; // inter 13 → inter 11
+        genes[42 + 1 * 2 + 1] = 1.0; // inter 12 → motor 15
+        genes[48 + 15] = 0.0; // τ of neuron 15
+        genes[65 + 2] = 1.0; // bias of inter 13
+        let p = Genome::new(genes).unwrap().decode(0.1);
+        assert_eq!(p.w_in[2][1], 8.0);
+        assert_eq!(p.w_in[13][0], 8.0);
+        assert_eq!(p.w_in[2][0], 0.0);
+        assert_eq!(p.w_out[1][1], 10.0);
+        assert!((p.rate[15] - 1.0).abs() < 1e-12);
+        assert_eq!(p.bias[13], 5.0);
+    }
+    #[test]
+    fn rejects_bad_genomes() {
+        assert!(Genome::new(vec![0.5; 68]).unwrap_err().contains("68"));
+        let mut g = vec![0.5; GENES];
+        g[7] = 1.5;
+        assert!(Genome::new(g).unwrap_err().contains("gene 7"));
+    }
+}

@@ -1,0 +1,6 @@
+//! The controller: a 16-neuron CTRNN and the 69-gene genome that parameterises it.
+pub mod ctrnn;
+pub mod genome;
+
+pub use ctrnn::{CtrnnParams, CtrnnState, NEURONS};
+pub use genome::{Genome, GENES};

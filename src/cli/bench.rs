@@ -1,0 +1,73 @@
+//! `mimic bench`: W1 (ns per robot-step, k = 1, 2, 3) with its check sums, and one
+//! phase-1 generation at 1 and 2 threads.
+
+use mimic::bench::{generation, w1};
+use mimic::{Model, Result};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Print one JSON object instead of the tables.
+    #[arg(long)]
+    json: bool,
+    /// Target seconds per timed W1 run (W1 says 3).
+    #[arg(long, default_value_t = 3.0)]
+    seconds: f64,
+    /// Timed runs per k (the median is reported; W1 says 5).
+    #[arg(long, default_value_t = 5)]
+    reps: usize,
+    /// Timed generations per thread count (median).
+    #[arg(long, default_value_t = 3)]
+    generation_reps: usize,
+}
+
+pub fn main(a: Args) -> Result<()> {
+    let model = Model::default_model();
+    let mut w = [0.0; 3];
+    if !a.json {
+        println!("W1 check sums (100 trials per k) vs the C reference (strict build):");
+    }
+    for k in 1..=3 {
+        let c = w1::run(&model, k, 100);
+        let (rx, ry, rt, rc) = w1::REFERENCE[k - 1];
+        if !a.json {
+            println!(
+                "  k={k}: sum_x {:.17} ({}) sum_y {:.17} ({}) sum_th {:.17} ({}) collisions {} ({}) IR look-ups/robot-step {:.4}",
+                c.sum_x, same(c.sum_x, rx), c.sum_y, same(c.sum_y, ry), c.sum_theta, same(c.sum_theta, rt),
+                c.collisions, if c.collisions == rc { "same" } else { "DIFFERENT" },
+                c.ir_lookups as f64 / (100.0 * 600.0 * k as f64)
+            );
+        }
+    }
+    if !a.json {
+        println!("W1 timing, single thread, median of {} runs of ~{} s:", a.reps, a.seconds);
+        println!("  k  ns/robot-step  robot-steps/s");
+    }
+    for k in 1..=3 {
+        w[k - 1] = w1::time(&model, k, a.seconds, a.reps);
+        if !a.json {
+            println!("  {k}  {:>13.1}  {:>13.3e}", w[k - 1], 1e9 / w[k - 1]);
+        }
+    }
+    let g1 = generation::time(&model, 1, a.generation_reps)?;
+    let g2 = generation::time(&model, 2, a.generation_reps)?;
+    if a.json {
+        println!(
+            "{{\"w1_ns_per_robot_step_1\": {:.2}, \"w1_ns_per_robot_step_2\": {:.2}, \"w1_ns_per_robot_step_3\": {:.2}, \"generation_s_threads_1\": {g1:.4}, \"generation_s_threads_2\": {g2:.4}}}",
+            w[0], w[1], w[2]
+        );
+    } else {
+        println!("phase-1 generation (80 random genomes, seed 1), median of {}:", a.generation_reps);
+        println!("  1 thread  {g1:.3} s\n  2 threads {g2:.3} s  (speed-up {:.2}×)", g1 / g2);
+    }
+    Ok(())
+}
+
+fn same(a: f64, b: f64) -> &'static str {
+    if a == b {
+        "same bits"
+    } else if (a - b).abs() <= 1e-9 * b.abs().max(1.0) {
+        "same to 1e-9"
+    } else {
+        "DIFFERENT"
+    }
+}

@@ -1,0 +1,70 @@
+//! `mimic trial`: record one individual trial to CSV.
+
+use mimic::brain::CtrnnState;
+use mimic::evolve::store::{load_genome, write_atomic};
+use mimic::rng::{stream, Purpose};
+use mimic::task::record::StepRecord;
+use mimic::task::{setup, IndividualTrial, TrialKind};
+use mimic::{Error, Model, Result};
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Genome file (RON).
+    #[arg(long)]
+    genome: PathBuf,
+    /// 1, 2 or 3 clones.
+    #[arg(long, default_value_t = 1)]
+    robots: usize,
+    /// A tone trial (the tone sounds half-way to the light).
+    #[arg(long, conflicts_with = "behaviour")]
+    tone: bool,
+    /// What the trial rewards when there is no tone: photo or anti.
+    #[arg(long, value_parser = ["photo", "anti"])]
+    behaviour: Option<String>,
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Where to write the CSV.
+    #[arg(long)]
+    csv: PathBuf,
+}
+
+pub fn main(a: Args) -> Result<()> {
+    if !(1..=3).contains(&a.robots) {
+        return Err(Error::input(format!("--robots must be 1, 2 or 3, not {}", a.robots)));
+    }
+    let g = load_genome(&a.genome)?;
+    let model = Model::default_model();
+    let params = g.genes.decode(model.cfg.dt);
+    let kind = match (a.tone, a.behaviour.as_deref()) {
+        (true, _) => TrialKind::Tone,
+        (false, Some("anti")) => TrialKind::Antiphototaxis,
+        _ => TrialKind::Phototaxis,
+    };
+    let n = a.robots as u64;
+    let s = setup::individual(&model.cfg, a.robots, &mut stream(a.seed, Purpose::SingleTrial, &[n, 0]));
+    let noise = stream(a.seed, Purpose::SingleTrial, &[n, 1]);
+    let mut t = IndividualTrial::new(&model.cfg, model.sensors, &s, kind, [CtrnnState::reset(&params); 3], &params, noise);
+    let mut out = StepRecord::csv_header();
+    out.push('\n');
+    let mut push = |t: &IndividualTrial| {
+        for row in StepRecord::of(&t.trial, t.d).csv_rows() {
+            out.push_str(&row);
+            out.push('\n');
+        }
+    };
+    push(&t);
+    let end = loop {
+        let e = t.step();
+        push(&t);
+        if let Some(e) = e {
+            break e;
+        }
+    };
+    write_atomic(&a.csv, out.as_bytes())?;
+    eprintln!(
+        "{kind:?} trial, {} robot(s), seed {}: {} steps, ended {end:?}, score {:.4}, d0 {:.2} → {:.2} cm, wrote {}",
+        a.robots, a.seed, t.trial.steps, t.score(), t.d0, t.d, a.csv.display()
+    );
+    Ok(())
+}

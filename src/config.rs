@@ -1,0 +1,271 @@
+//! Every setting of the model in one struct: the paper's constants and the SPEC's
+//! numbered choices (C-n). A run writes this whole struct into its `run.ron`, so any
+//! number can be traced back to the model that produced it.
+
+use serde::{Deserialize, Serialize};
+
+/// How the per-step reward of Eq. 3/4 is read (SPEC §7, Choice C-12).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum RewardRule {
+    /// C-12 (default): pay only for a new best distance, so a trial sums to at most 1.
+    NewBestDistance,
+    /// The paper's literal Eq. 3/4: every step toward (away from) the light pays;
+    /// circling on the spot then out-scores the paper's stated maximum.
+    Literal,
+}
+
+/// The "moved the wrong way" end rule (SPEC §7, Choice C-8).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum WrongWayRule {
+    /// C-8 (default): `d_t > d_{t-1}` (phototaxis) / `d_t < d_{t-1}` (antiphototaxis)
+    /// for more than `wrong_way_steps` consecutive steps; an equal step breaks the streak.
+    DistanceStreak,
+    /// Harsher reading: no new best distance for more than `wrong_way_steps` steps.
+    NoNewBest,
+}
+
+/// The phase-2 gate on the first 32 individual trials (SPEC §8).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Gate {
+    /// The paper's formula (default): stop with fitness 0 unless the mean F' > threshold.
+    MeanScore(f64),
+    /// The paper's gloss: at least this many of the 32 trials successful.
+    Successes(u32),
+}
+
+/// How long a phase-2 demo-trial lasts (SPEC §8, Choices C-14 and C-16).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum DemoLength {
+    /// C-14 (default): always the full trial length, so its length carries no cue.
+    Full,
+    /// C-16: a length drawn from U{min..=max} steps per demo-trial.
+    Random { min: u32, max: u32 },
+    /// The paper's literal rules: ends on the goal rules and on `ddl > 100 cm`
+    /// (lets a learner read the behaviour from the demo's length).
+    PaperEarlyEnd,
+}
+
+/// How the copy-trial part of the phase-2 fitness is aggregated (SPEC §8, C-15).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum CopyScore {
+    /// The paper's form (default): plain sum of the 32 F''' scores.
+    Sum,
+    /// C-15: 16 × min(phototaxis mean, antiphototaxis mean) per behaviour half, removing
+    /// the floor a learner that always does one behaviour earns.
+    MinOfBehaviours,
+}
+
+/// All model settings. Field docs cite the SPEC (and the paper's section in brackets).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Config {
+    /// §1: world and controller time step, s.
+    pub dt: f64,
+    /// §1: maximum trial length, steps (60 s).
+    pub max_steps: u32,
+    /// §3 (C-2): IR look-up table: `None` = generated from Enki's response; `Some(path)`
+    /// = a sampled table in evorobotpy2's `.sample` format.
+    pub ir_table_file: Option<String>,
+    /// §3: IR noise half-width, added uniformly then clamped to [0,1] [§4: 20%].
+    pub ir_noise: f64,
+    /// §3: IR range used by the dispersal penalty, cm surface to surface.
+    pub ir_range_cm: f64,
+    /// §3: ambient-light range, cm.
+    pub al_range_cm: f64,
+    /// §3: half-width of the ambient-light receptive field, degrees (60° field).
+    pub al_half_field_deg: f64,
+    /// §3: relative noise on the light distance.
+    pub al_distance_noise: f64,
+    /// §3 (C-3): noise on the light bearing, as a fraction of a half turn.
+    pub al_bearing_noise: f64,
+    /// §7: initial light distance range, cm.
+    pub d0_min_cm: f64,
+    pub d0_max_cm: f64,
+    /// §7 [Eq. 3 d_min]: phototaxis goal distance, cm.
+    pub goal_cm: f64,
+    /// §7 [Eq. 4 d_max]: antiphototaxis goal as a multiple of d0.
+    pub anti_goal_factor: f64,
+    /// §7: every pair of a group starts with a body gap below this, cm.
+    pub group_gap_max_cm: f64,
+    /// §7: tone onset when d_t ≤ this fraction of d0.
+    pub tone_onset_fraction: f64,
+    /// §7 (C-7): the tone starts at this step at the latest.
+    pub tone_latest_onset: u32,
+    /// §7: tone length U{min..=max} steps (3–4 s).
+    pub tone_len_min: u32,
+    pub tone_len_max: u32,
+    /// §7 (C-12).
+    pub reward: RewardRule,
+    /// §7 (C-8).
+    pub wrong_way: WrongWayRule,
+    /// §7: more consecutive wrong-way steps than this end a trial.
+    pub wrong_way_steps: u32,
+    /// §7 [c_max]: collisions allowed per robot.
+    pub c_max: f64,
+    /// §6: population size.
+    pub population: usize,
+    /// §6: genomes copied unchanged.
+    pub elite: usize,
+    /// §6 (C-6): probability of one-point crossover.
+    pub crossover_prob: f64,
+    /// §6: per-gene mutation probability.
+    pub mutation_prob: f64,
+    /// §6: standard deviation of the Gaussian mutation.
+    pub mutation_sigma: f64,
+    /// §7 (C-13): the trial set-ups of a generation are shared by all genomes.
+    pub shared_setups: bool,
+    /// §8: the gate on the first 32 individual trials.
+    pub gate: Gate,
+    /// §8 (C-14, C-16).
+    pub demo_length: DemoLength,
+    /// §8 (C-15).
+    pub copy_score: CopyScore,
+    /// §8 (C-9): demonstrator training tries.
+    pub train_tries: u32,
+    /// §8 (C-10): demo-trial attempts after demonstrator failures.
+    pub demo_attempts: u32,
+    /// §8: demo-trial body gap U[min, max], cm.
+    pub demo_gap_min_cm: f64,
+    pub demo_gap_max_cm: f64,
+    /// §8 [Eq. 5]: ddl cap, cm.
+    pub ddl_cap_cm: f64,
+    /// §9 (C-11): the learner "followed" if its distance to the demonstrator at the end
+    /// of the demo-trial is at most this, cm.
+    pub follow_cm: f64,
+    /// §9: initial heading noise in post-evaluation, ± degrees.
+    pub post_heading_noise_deg: f64,
+}
+
+impl Default for Config {
+    fn default() -> Self {
+        Config {
+            dt: 0.1,
+            max_steps: 600,
+            ir_table_file: None,
+            ir_noise: 0.2,
+            ir_range_cm: 5.0,
+            al_range_cm: 150.0,
+            al_half_field_deg: 30.0,
+            al_distance_noise: 0.05,
+            al_bearing_noise: 0.05,
+            d0_min_cm: 55.0,
+            d0_max_cm: 65.0,
+            goal_cm: 5.0,
+            anti_goal_factor: 1.5,
+            group_gap_max_cm: 1.0,
+            tone_onset_fraction: 0.5,
+            tone_latest_onset: 560,
+            tone_len_min: 30,
+            tone_len_max: 40,
+            reward: RewardRule::NewBestDistance,
+            wrong_way: WrongWayRule::DistanceStreak,
+            wrong_way_steps: 25,
+            c_max: 20.0,
+            population: 80,
+            elite: 3,
+            crossover_prob: 0.03,
+            mutation_prob: 0.08,
+            mutation_sigma: 0.1,
+            shared_setups: true,
+            gate: Gate::MeanScore(0.87),
+            demo_length: DemoLength::Full,
+            copy_score: CopyScore::Sum,
+            train_tries: 5,
+            demo_attempts: 3,
+            demo_gap_min_cm: 0.5,
+            demo_gap_max_cm: 1.0,
+            ddl_cap_cm: 100.0,
+            follow_cm: 20.0,
+            post_heading_noise_deg: 10.0,
+        }
+    }
+}
+
+impl Config {
+    /// Checks ranges a user could break in a hand-edited `run.ron`.
+    pub fn validate(&self) -> Result<(), String> {
+        let bad = |w: &str| Err(format!("config: {w}"));
+        if !(self.dt > 0.0) {
+            return bad("dt must be > 0");
+        }
+        if self.max_steps == 0 || self.max_steps > 100_000 {
+            return bad("max_steps must be in 1..=100000");
+        }
+        if self.population < 2 || self.elite >= self.population {
+            return bad("population must be ≥ 2 and elite < population");
+        }
+        if !(0.0..=1.0).contains(&self.mutation_prob) || !(0.0..=1.0).contains(&self.crossover_prob) {
+            return bad("probabilities must lie in [0,1]");
+        }
+        if self.tone_len_min > self.tone_len_max || self.d0_min_cm > self.d0_max_cm {
+            return bad("a min exceeds its max");
+        }
+        if self.goal_cm >= self.d0_min_cm {
+            return bad("goal_cm must be below d0_min_cm");
+        }
+        if let DemoLength::Random { min, max } = self.demo_length {
+            if min == 0 || min > max || max > self.max_steps {
+                return bad("demo_length Random needs 1 ≤ min ≤ max ≤ max_steps");
+            }
+        }
+        Ok(())
+    }
+
+    /// The settings that differ from the SPEC defaults, as `name=value` strings, for
+    /// reports that quote numbers.
+    pub fn differences_from_default(&self) -> Vec<String> {
+        let me = ron::to_string(self).unwrap_or_default();
+        let def = ron::to_string(&Config::default()).unwrap_or_default();
+        if me == def {
+            return vec![];
+        }
+        let split = |s: &str| -> Vec<String> {
+            let inner = s.trim().trim_start_matches('(').trim_end_matches(')');
+            split_top_level(inner)
+        };
+        let (a, b) = (split(&me), split(&def));
+        a.into_iter().filter(|x| !b.contains(x)).collect()
+    }
+}
+
+fn split_top_level(s: &str) -> Vec<String> {
+    let (mut out, mut depth, mut cur) = (vec![], 0i32, String::new());
+    for ch in s.chars() {
+        match ch {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth -= 1,
+            ',' if depth == 0 => {
+                out.push(cur.trim().replace(':', "="));
+                cur.clear();
+                continue;
+            }
+            _ => {}
+        }
+        cur.push(ch);
+    }
+    if !cur.trim().is_empty() {
+        out.push(cur.trim().replace(':', "="));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[test]
+    fn default_is_valid_and_roundtrips() {
+        let c = Config::default();
+        c.validate().unwrap();
+        let s = ron::to_string(&c).unwrap();
+        let back: Config = ron::from_str(&s).unwrap();
+        assert_eq!(back, c);
+        assert!(c.differences_from_default().is_empty());
+    }
+    #[test]
+    fn differences_name_the_changed_setting() {
+        let c = Config { demo_length: DemoLength::Random { min: 300, max: 600 }, ..Config::default() };
+        let d = c.differences_from_default();
+        assert_eq!(d.len(), 1, "{d:?}");
+        assert!(d[0].starts_with("demo_length"), "{d:?}");
+    }
+}

@@ -1,0 +1,4 @@
+//! Evolution: the GA operators, the generation loop of a run, and run directories.
+pub mod ga;
+pub mod run;
+pub mod store;

@@ -1,0 +1,210 @@
+//! A run: start or resume a run directory, evaluate generations in parallel, breed,
+//! checkpoint after every generation, report progress. The CLI and the TUI's
+//! background runs both call this.
+
+use super::ga;
+use super::store::{Checkpoint, GenomeFile, HistoryRow, RunDir, RunInfo, BEST_FILE, CHECKPOINT_FILE, FORMAT_VERSION, RUN_FILE};
+use crate::brain::Genome;
+use crate::config::Config;
+use crate::error::{Error, Result};
+use crate::model::Model;
+use crate::rng::{stream, Purpose};
+use crate::task::{phase1, phase2};
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+/// What a new run is.
+#[derive(Clone, Debug)]
+pub struct RunSpec {
+    pub phase: u8,
+    pub seed: u64,
+    pub generations: u32,
+    pub config: Config,
+    pub seed_genome: Option<GenomeFile>,
+}
+
+/// One generation's report.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Progress {
+    pub generation: u32,
+    pub generations: u32,
+    pub best: f64,
+    pub mean: f64,
+    pub worst: f64,
+    pub seconds: f64,
+    pub eta_seconds: f64,
+}
+
+impl Progress {
+    pub fn line(&self) -> String {
+        format!(
+            "gen {:>5}/{:<5} best {:.4} mean {:.4} worst {:.4}  {:.2}s  ETA {}",
+            self.generation, self.generations, self.best, self.mean, self.worst, self.seconds, human_duration(self.eta_seconds)
+        )
+    }
+}
+
+pub fn human_duration(s: f64) -> String {
+    let s = s.max(0.0).round() as u64;
+    if s >= 3600 {
+        format!("{}h{:02}m", s / 3600, (s % 3600) / 60)
+    } else {
+        format!("{}m{:02}s", s / 60, s % 60)
+    }
+}
+
+/// Creates a run directory: `run.ron` and a checkpoint holding generation 0.
+/// Refuses a directory that already holds a run.
+pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
+    if dir.exists() {
+        return Err(Error::input(format!(
+            "{}: already holds a run; continue it with `mimic evolve --resume {}` or choose another --out",
+            dir.path.display(),
+            dir.path.display()
+        )));
+    }
+    if spec.phase == 2 && spec.seed_genome.is_none() {
+        return Err(Error::input("phase 2 needs --seed-genome FILE"));
+    }
+    if spec.phase == 1 && spec.seed_genome.is_some() {
+        return Err(Error::input("--seed-genome is for phase 2; phase 1 starts from random genomes"));
+    }
+    if spec.phase == 2 && !phase2::IMPLEMENTED {
+        return Err(Error::input("phase 2 is not implemented yet in this build"));
+    }
+    if !(1..=2).contains(&spec.phase) {
+        return Err(Error::input(format!("--phase must be 1 or 2, not {}", spec.phase)));
+    }
+    let model = Model::new(spec.config.clone()).map_err(Error::input)?;
+    let info = RunInfo {
+        format: FORMAT_VERSION,
+        mimic_version: env!("CARGO_PKG_VERSION").to_string(),
+        phase: spec.phase,
+        seed: spec.seed,
+        generations: spec.generations,
+        seed_genome: spec.seed_genome.clone(),
+        config: spec.config.clone(),
+    };
+    let n = model.cfg.population;
+    let population: Vec<Genome> = match &spec.seed_genome {
+        None => (0..n).map(|k| ga::random_genome(&mut stream(spec.seed, Purpose::InitialPopulation, &[k as u64]))).collect(),
+        Some(g) => ga::mutants(&model.cfg, &g.genes, n, &mut stream(spec.seed, Purpose::SeedMutants, &[])),
+    };
+    let cp = Checkpoint { format: FORMAT_VERSION, phase: spec.phase, seed: spec.seed, generations_done: 0, population, last_fitness: vec![], best: None };
+    super::store::save_ron(&dir.file(RUN_FILE), &info)?;
+    super::store::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
+    dir.save_history(&[])
+}
+
+/// Fitness of every genome of one generation, in population order. Streams are keyed
+/// by (seed, generation, genome index, trial), so the result is the same for any pool.
+pub fn evaluate_generation(model: &Model, info: &RunInfo, pop: &[Genome], generation: u32, pool: &rayon::ThreadPool) -> Vec<f64> {
+    let (seed, g) = (info.seed, generation as u64);
+    let shared = model.cfg.shared_setups;
+    pool.install(|| match info.phase {
+        1 => {
+            let common = shared.then(|| phase1::setups(model, seed, g, 0));
+            pop.par_iter()
+                .enumerate()
+                .map(|(i, genome)| {
+                    let own;
+                    let s = match &common {
+                        Some(s) => s,
+                        None => {
+                            own = phase1::setups(model, seed, g, i as u64 + 1);
+                            &own
+                        }
+                    };
+                    phase1::evaluate(model, genome, s, seed, g, i as u64)
+                })
+                .collect()
+        }
+        _ => {
+            let common = shared.then(|| phase2::Setups::new(model, seed, g, 0));
+            pop.par_iter()
+                .enumerate()
+                .map(|(i, genome)| {
+                    let own;
+                    let s = match &common {
+                        Some(s) => s,
+                        None => {
+                            own = phase2::Setups::new(model, seed, g, i as u64 + 1);
+                            &own
+                        }
+                    };
+                    phase2::evaluate(model, genome, s, seed, g, i as u64).fitness
+                })
+                .collect()
+        }
+    })
+}
+
+pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .thread_name(|i| format!("mimic-eval-{i}"))
+        .build()
+        .map_err(|e| Error::input(format!("cannot start {threads} threads: {e}")))
+}
+
+/// Runs generations until `info.generations` (or `until`, if given, is reached) or
+/// `stop` is set. Checkpoints after every generation; calls `report` after each.
+pub fn run(dir: &RunDir, threads: usize, until: Option<u32>, stop: &AtomicBool, mut report: impl FnMut(&Progress)) -> Result<Checkpoint> {
+    let mut info = dir.load_info()?;
+    if let Some(u) = until {
+        if u != info.generations {
+            info.generations = u;
+            super::store::save_ron(&dir.file(RUN_FILE), &info)?;
+        }
+    }
+    let model = Model::new(info.config.clone()).map_err(|e| Error::input(format!("{}: {e}", dir.file(RUN_FILE).display())))?;
+    let mut cp = dir.load_checkpoint(&info)?;
+    let mut history = dir.load_history(cp.generations_done)?;
+    let pool = pool(threads)?;
+    let mut recent: Vec<f64> = history.iter().rev().take(10).map(|r| r.seconds).collect();
+    while cp.generations_done < info.generations {
+        if stop.load(Ordering::Relaxed) {
+            return Err(Error::Stopped);
+        }
+        let t0 = Instant::now();
+        let g = cp.generations_done;
+        let fitness = evaluate_generation(&model, &info, &cp.population, g, &pool);
+        let order = ga::ranking(&fitness);
+        let (best, worst) = (fitness[order[0]], fitness[*order.last().unwrap()]);
+        let mean = fitness.iter().sum::<f64>() / fitness.len() as f64;
+        if cp.best.as_ref().is_none_or(|b| b.fitness.unwrap_or(f64::MIN) < best) {
+            cp.best = Some(GenomeFile {
+                genes: cp.population[order[0]].clone(),
+                fitness: Some(best),
+                generation: Some(g),
+                phase: Some(info.phase),
+                note: format!("best of run seed {} phase {} at generation {g}", info.seed, info.phase),
+            });
+        }
+        let next = ga::next_generation(&model.cfg, &cp.population, &fitness, &mut stream(info.seed, Purpose::Breeding, &[g as u64]));
+        cp.population = next;
+        cp.last_fitness = fitness;
+        cp.generations_done = g + 1;
+        let seconds = t0.elapsed().as_secs_f64();
+        history.push(HistoryRow { generation: g, best, mean, worst, seconds });
+        dir.save_history(&history)?;
+        if let Some(b) = &cp.best {
+            super::store::save_ron(&dir.file(BEST_FILE), b)?;
+        }
+        super::store::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
+        recent.insert(0, seconds);
+        recent.truncate(10);
+        let per = recent.iter().sum::<f64>() / recent.len() as f64;
+        report(&Progress {
+            generation: g,
+            generations: info.generations,
+            best,
+            mean,
+            worst,
+            seconds,
+            eta_seconds: per * (info.generations - cp.generations_done) as f64,
+        });
+    }
+    Ok(cp)
+}

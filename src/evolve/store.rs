@@ -1,0 +1,241 @@
+//! Run directories and saved files: `run.ron` (all settings), `history.csv`,
+//! `checkpoint.ron` (everything a bit-identical resume needs), `best.ron`, and genome
+//! files. Every file is written to a temp file and renamed, so a kill never leaves a
+//! half-written file.
+
+use crate::brain::Genome;
+use crate::config::Config;
+use crate::error::{Error, Result};
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Bumped whenever saved files or the model change meaning.
+pub const FORMAT_VERSION: u32 = 1;
+pub const RUN_FILE: &str = "run.ron";
+pub const CHECKPOINT_FILE: &str = "checkpoint.ron";
+pub const HISTORY_FILE: &str = "history.csv";
+pub const BEST_FILE: &str = "best.ron";
+pub const HISTORY_HEADER: &str = "generation,best,mean,worst,seconds";
+
+/// A saved genome (a champion, a run's best, a seeding genome).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GenomeFile {
+    pub genes: Genome,
+    #[serde(default)]
+    pub fitness: Option<f64>,
+    #[serde(default)]
+    pub generation: Option<u32>,
+    #[serde(default)]
+    pub phase: Option<u8>,
+    #[serde(default)]
+    pub note: String,
+}
+
+/// `run.ron`: what the run is, written once at its start.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunInfo {
+    pub format: u32,
+    pub mimic_version: String,
+    pub phase: u8,
+    pub seed: u64,
+    /// Generations to evaluate in total.
+    pub generations: u32,
+    /// Phase 2: the genome whose mutants form generation 0.
+    pub seed_genome: Option<GenomeFile>,
+    pub config: Config,
+}
+
+/// `checkpoint.ron`: the state after a completed generation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Checkpoint {
+    pub format: u32,
+    pub phase: u8,
+    pub seed: u64,
+    /// Generations evaluated so far; `population` is the one to evaluate next.
+    pub generations_done: u32,
+    pub population: Vec<Genome>,
+    /// Fitness of the last evaluated generation, in population order.
+    pub last_fitness: Vec<f64>,
+    pub best: Option<GenomeFile>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HistoryRow {
+    pub generation: u32,
+    pub best: f64,
+    pub mean: f64,
+    pub worst: f64,
+    pub seconds: f64,
+}
+
+/// Writes `bytes` to `path` through a temp file in the same directory and a rename.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("file");
+    let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
+    let mut f = std::fs::File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
+    f.write_all(bytes).map_err(|e| Error::io(&tmp, e))?;
+    f.sync_all().map_err(|e| Error::io(&tmp, e))?;
+    drop(f);
+    std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e))
+}
+
+pub fn to_ron<T: Serialize>(v: &T) -> String {
+    let pretty = ron::ser::PrettyConfig::new().depth_limit(3).indentor("  ".to_string());
+    let mut s = ron::ser::to_string_pretty(v, pretty).expect("mimic types serialise");
+    s.push('\n');
+    s
+}
+
+pub fn save_ron<T: Serialize>(path: &Path, v: &T) -> Result<()> {
+    write_atomic(path, to_ron(v).as_bytes())
+}
+
+/// Reads a RON file; a missing, unreadable or corrupt file gets one line naming it.
+pub fn load_ron<T: DeserializeOwned>(path: &Path, what: &str) -> Result<T> {
+    let text = std::fs::read_to_string(path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => Error::input(format!("{}: no such {what} file", path.display())),
+        _ => Error::input(format!("{}: cannot read {what}: {e}", path.display())),
+    })?;
+    ron::from_str(&text).map_err(|e| {
+        Error::input(format!("{}: not a valid {what} (line {}, column {}: {})", path.display(), e.span.start.line, e.span.start.col, e.code))
+    })
+}
+
+/// Loads and checks a genome file: RON `GenomeFile`, or a bare list of 69 genes.
+pub fn load_genome(path: &Path) -> Result<GenomeFile> {
+    let text = std::fs::read_to_string(path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => Error::input(format!("{}: no such genome file", path.display())),
+        _ => Error::input(format!("{}: cannot read genome: {e}", path.display())),
+    })?;
+    parse_genome(&text).map_err(|e| Error::input(format!("{}: {e}", path.display())))
+}
+
+/// Parses a genome file's text (also used for genomes embedded in the binary).
+pub fn parse_genome(text: &str) -> std::result::Result<GenomeFile, String> {
+    let gf = match ron::from_str::<GenomeFile>(text) {
+        Ok(g) => g,
+        Err(e) => match ron::from_str::<Vec<f64>>(text) {
+            Ok(v) => GenomeFile { genes: Genome(v), fitness: None, generation: None, phase: None, note: String::new() },
+            Err(_) => {
+                return Err(format!(
+                    "not a valid genome file (line {}, column {}: {})",
+                    e.span.start.line, e.span.start.col, e.code
+                ))
+            }
+        },
+    };
+    Genome::check(&gf.genes.0)?;
+    Ok(gf)
+}
+
+pub struct RunDir {
+    pub path: PathBuf,
+}
+
+impl RunDir {
+    pub fn new(path: impl Into<PathBuf>) -> RunDir {
+        RunDir { path: path.into() }
+    }
+    pub fn file(&self, name: &str) -> PathBuf {
+        self.path.join(name)
+    }
+    pub fn exists(&self) -> bool {
+        self.file(RUN_FILE).exists()
+    }
+
+    /// Loads `run.ron` and checks it was written by this format of mimic.
+    pub fn load_info(&self) -> Result<RunInfo> {
+        let p = self.file(RUN_FILE);
+        if !p.exists() {
+            return Err(Error::input(format!("{}: not a run directory (no {RUN_FILE})", self.path.display())));
+        }
+        let text = std::fs::read_to_string(&p).map_err(|e| Error::io(&p, e))?;
+        // Check the version first, so an older layout gets a version message, not a parse error.
+        if let Ok(h) = ron::from_str::<HeadOnly>(&text) {
+            if h.format != FORMAT_VERSION {
+                return Err(Error::input(format!(
+                    "{}: written by mimic {} (format {}); this mimic {} reads format {FORMAT_VERSION} — rerun it with the version that wrote it",
+                    p.display(), h.mimic_version, h.format, env!("CARGO_PKG_VERSION")
+                )));
+            }
+        }
+        let info: RunInfo = load_ron(&p, "run description")?;
+        info.config.validate().map_err(|e| Error::input(format!("{}: {e}", p.display())))?;
+        Ok(info)
+    }
+
+    pub fn load_checkpoint(&self, info: &RunInfo) -> Result<Checkpoint> {
+        let p = self.file(CHECKPOINT_FILE);
+        let c: Checkpoint = load_ron(&p, "checkpoint")?;
+        if c.format != FORMAT_VERSION || c.phase != info.phase || c.seed != info.seed {
+            return Err(Error::input(format!(
+                "{}: belongs to another run (format {}, phase {}, seed {}) than {RUN_FILE} (phase {}, seed {})",
+                p.display(), c.format, c.phase, c.seed, info.phase, info.seed
+            )));
+        }
+        if c.population.len() != info.config.population {
+            return Err(Error::input(format!("{}: population of {} genomes, run.ron says {}", p.display(), c.population.len(), info.config.population)));
+        }
+        for (i, g) in c.population.iter().enumerate() {
+            Genome::check(&g.0).map_err(|e| Error::input(format!("{}: genome {i}: {e}", p.display())))?;
+        }
+        Ok(c)
+    }
+
+    /// History rows up to (excluding) generation `upto`; missing file = none.
+    pub fn load_history(&self, upto: u32) -> Result<Vec<HistoryRow>> {
+        let p = self.file(HISTORY_FILE);
+        let Ok(text) = std::fs::read_to_string(&p) else { return Ok(vec![]) };
+        let mut rows = vec![];
+        for (n, line) in text.lines().enumerate().skip(1) {
+            let v: Vec<&str> = line.split(',').collect();
+            let parse = |s: &str| s.trim().parse::<f64>().map_err(|_| Error::input(format!("{}: line {}: not a number: {s:?}", p.display(), n + 1)));
+            if v.len() != 5 {
+                return Err(Error::input(format!("{}: line {}: expected 5 columns", p.display(), n + 1)));
+            }
+            let row = HistoryRow { generation: parse(v[0])? as u32, best: parse(v[1])?, mean: parse(v[2])?, worst: parse(v[3])?, seconds: parse(v[4])? };
+            if row.generation < upto {
+                rows.push(row);
+            }
+        }
+        Ok(rows)
+    }
+
+    pub fn save_history(&self, rows: &[HistoryRow]) -> Result<()> {
+        let mut s = String::from(HISTORY_HEADER);
+        s.push('\n');
+        for r in rows {
+            s.push_str(&format!("{},{},{},{},{:.3}\n", r.generation, r.best, r.mean, r.worst, r.seconds));
+        }
+        write_atomic(&self.file(HISTORY_FILE), s.as_bytes())
+    }
+}
+
+#[derive(Deserialize)]
+struct HeadOnly {
+    format: u32,
+    #[serde(default)]
+    mimic_version: String,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[test]
+    fn genome_file_roundtrips_bit_exact() {
+        let genes: Vec<f64> = (0..69).map(|i| (i as f64 * 0.1234567891234).fract()).collect();
+        let g = GenomeFile { genes: Genome(genes), fitness: Some(0.123456789012345), generation: Some(3), phase: Some(1), note: "x".into() };
+        let back = parse_genome(&to_ron(&g)).unwrap();
+        assert_eq!(back, g);
+    }
+    #[test]
+    fn bad_genomes_are_named() {
+        assert!(parse_genome("(genes: [0.5])").unwrap_err().contains("69"));
+        assert!(parse_genome("garbage(").unwrap_err().contains("not a valid genome"));
+        let list = format!("[{}]", vec!["0.5"; 69].join(","));
+        assert!(parse_genome(&list).is_ok());
+    }
+}

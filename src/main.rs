@@ -1,0 +1,44 @@
+//! The `mimic` binary: CLI parsing (clap derive) and dispatch; nothing else.
+//! With no arguments it opens the lab (the TUI).
+
+mod cli;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "mimic", version, about = "A terminal lab for evolutionary robotics: individual and social learning in simulated e-pucks")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Evolve controllers (phase 1: individual learning; phase 2: social learning).
+    Evolve(cli::evolve::Args),
+    /// Record one trial, one CSV row per step per robot.
+    Trial(cli::trial::Args),
+    /// Run the speed workloads (W1 and one phase-1 generation).
+    Bench(cli::bench::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        None => {
+            eprintln!("mimic: the interactive lab is not in this build yet; see `mimic --help`");
+            Ok(())
+        }
+        Some(Command::Evolve(a)) => cli::evolve::main(a),
+        Some(Command::Trial(a)) => cli::trial::main(a),
+        Some(Command::Bench(a)) => cli::bench::main(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("mimic: error: {e}");
+            ExitCode::from(if e.is_input() { 2 } else { 1 })
+        }
+    }
+}

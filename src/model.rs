@@ -1,0 +1,34 @@
+//! The configured model: a `Config` plus the IR table it names, ready to build trials.
+
+use crate::config::Config;
+use crate::sim::ir::IrTable;
+use crate::sim::sensors::SensorModel;
+
+#[derive(Clone, Debug)]
+pub struct Model {
+    pub cfg: Config,
+    pub sensors: SensorModel,
+}
+
+impl Model {
+    /// Validates the config and loads (or builds) its IR table.
+    pub fn new(cfg: Config) -> Result<Model, String> {
+        cfg.validate()?;
+        let table: &'static IrTable = match &cfg.ir_table_file {
+            None => IrTable::generated(),
+            Some(path) => {
+                let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+                let t = IrTable::parse_sample(&text).map_err(|e| format!("{path}: {e}"))?;
+                // One table per process and run: leaking it keeps trials free of lifetimes.
+                Box::leak(Box::new(t))
+            }
+        };
+        let sensors = SensorModel::new(&cfg, table);
+        Ok(Model { cfg, sensors })
+    }
+
+    /// The SPEC defaults.
+    pub fn default_model() -> Model {
+        Model::new(Config::default()).expect("default config is valid")
+    }
+}

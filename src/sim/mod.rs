@@ -1,0 +1,9 @@
+//! The physical world: e-puck bodies, the IR table, sensor readings, collisions.
+//! No controller and no fitness live here.
+pub mod ir;
+pub mod robot;
+pub mod sensors;
+pub mod world;
+
+pub use robot::{Body, Pose};
+pub use world::World;

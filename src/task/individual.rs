@@ -1,0 +1,237 @@
+//! An individual trial with the §7 rules: per-step reward (Eq. 2–4, C-12), the tone
+//! schedule of tone trials (C-7), and the early-end rules (goals, collisions, C-8).
+//! Phase 1, the first 32 trials of phase 2, demonstrator training, Table 1 and the TUI
+//! all run this.
+
+use super::score::{self, antiphototaxis_reward, phototaxis_reward};
+use super::setup::TrialSetup;
+use super::trial::Trial;
+use crate::brain::{CtrnnParams, CtrnnState};
+use crate::config::{Config, WrongWayRule};
+use crate::rng::Rng;
+use crate::sim::robot::Body;
+use crate::sim::sensors::SensorModel;
+use crate::sim::world::{World, MAX_ROBOTS};
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Behaviour {
+    Phototaxis,
+    Antiphototaxis,
+}
+
+/// What a trial asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum TrialKind {
+    Phototaxis,
+    Antiphototaxis,
+    /// The tone sounds once the robots are half-way to the light; scores 0.
+    Tone,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum EndReason {
+    /// All `max_steps` steps ran.
+    Time,
+    /// d_t < goal.
+    ReachedLight,
+    /// d_t > 1.5·d0.
+    LeftLight,
+    /// More than c_max collisions per robot.
+    Collisions,
+    /// Wrong way for more than `wrong_way_steps` steps (C-8).
+    WrongWay,
+    /// The tone of a tone trial ended.
+    ToneEnded,
+}
+
+#[derive(Clone, Debug)]
+pub struct IndividualTrial {
+    pub trial: Trial,
+    pub kind: TrialKind,
+    pub d0: f64,
+    /// Light distance of the robot / centroid after the last step.
+    pub d: f64,
+    best: f64,
+    streak: u32,
+    /// Σ f_t (1 − tanh s_t).
+    sum: f64,
+    pub tone_onset: Option<u32>,
+    tone_len: u32,
+    pub end: Option<EndReason>,
+    cfg: Rules,
+}
+
+/// The §7 settings the step loop needs, copied out of `Config`.
+#[derive(Clone, Copy, Debug)]
+struct Rules {
+    reward: crate::config::RewardRule,
+    wrong_way: WrongWayRule,
+    wrong_way_steps: u32,
+    goal: f64,
+    anti_factor: f64,
+    c_max: f64,
+    ir_range: f64,
+    max_steps: u32,
+    onset_fraction: f64,
+    latest_onset: u32,
+}
+
+/// Builds the world of a set-up.
+pub fn world_of(setup: &TrialSetup, sensors: SensorModel) -> World {
+    let bodies: Vec<Body> = setup.poses().iter().map(|p| Body::new(*p)).collect();
+    World::new(sensors, &bodies, setup.light)
+}
+
+impl IndividualTrial {
+    pub fn new(
+        cfg: &Config,
+        sensors: SensorModel,
+        setup: &TrialSetup,
+        kind: TrialKind,
+        brains: [CtrnnState; MAX_ROBOTS],
+        params: &CtrnnParams,
+        noise: Rng,
+    ) -> IndividualTrial {
+        let world = world_of(setup, sensors);
+        let d = world.light_distance(world.centroid());
+        IndividualTrial {
+            trial: Trial::new(world, brains, params.clone(), noise, cfg.dt),
+            kind,
+            d0: d,
+            d,
+            best: d,
+            streak: 0,
+            sum: 0.0,
+            tone_onset: None,
+            tone_len: setup.tone_len,
+            end: None,
+            cfg: Rules {
+                reward: cfg.reward,
+                wrong_way: cfg.wrong_way,
+                wrong_way_steps: cfg.wrong_way_steps,
+                goal: cfg.goal_cm,
+                anti_factor: cfg.anti_goal_factor,
+                c_max: cfg.c_max,
+                ir_range: cfg.ir_range_cm,
+                max_steps: cfg.max_steps,
+                onset_fraction: cfg.tone_onset_fraction,
+                latest_onset: cfg.tone_latest_onset,
+            },
+        }
+    }
+
+    /// Mean collisions per robot so far.
+    pub fn collisions_per_robot(&self) -> f64 {
+        score::collisions_per_robot(self.trial.world.collisions, self.trial.world.n)
+    }
+
+    /// One step under the rules; returns the end reason once the trial is over.
+    pub fn step(&mut self) -> Option<EndReason> {
+        if self.end.is_some() {
+            return self.end;
+        }
+        let s = self.trial.steps;
+        self.trial.tone = match self.tone_onset {
+            Some(o) => s >= o && s < o + self.tone_len,
+            None => false,
+        };
+        self.trial.step();
+        let w = &self.trial.world;
+        let prev = self.d;
+        let d = w.light_distance(w.centroid());
+        self.d = d;
+        let r = self.cfg;
+        let done = self.trial.steps;
+        if self.kind == TrialKind::Tone {
+            if self.tone_onset.is_none() && d <= r.onset_fraction * self.d0 {
+                self.tone_onset = Some(done);
+            }
+            if self.tone_onset.is_none() && done >= r.latest_onset {
+                self.tone_onset = Some(r.latest_onset);
+            }
+            if let Some(o) = self.tone_onset {
+                if done >= o + self.tone_len {
+                    self.end = Some(EndReason::ToneEnded);
+                }
+            }
+            if self.end.is_none() && done >= r.max_steps {
+                self.end = Some(EndReason::Time);
+            }
+            return self.end;
+        }
+        let photo = self.kind == TrialKind::Phototaxis;
+        let f = if photo {
+            phototaxis_reward(r.reward, self.best, prev, d, self.d0, r.goal)
+        } else {
+            antiphototaxis_reward(r.reward, self.best, prev, d, self.d0, r.anti_factor)
+        };
+        let st = match w.n {
+            1 => 0.0,
+            2 => score::dispersal(&[w.gap(0, 1)], r.ir_range),
+            _ => score::dispersal(&[w.gap(0, 1), w.gap(0, 2), w.gap(1, 2)], r.ir_range),
+        };
+        self.sum += if st == 0.0 { f } else { f * (1.0 - st.tanh()) };
+        let improved = if photo { d < self.best } else { d > self.best };
+        if improved {
+            self.best = d;
+        }
+        let wrong = match r.wrong_way {
+            WrongWayRule::DistanceStreak => {
+                if photo {
+                    d > prev
+                } else {
+                    d < prev
+                }
+            }
+            WrongWayRule::NoNewBest => !improved,
+        };
+        self.streak = if wrong { self.streak + 1 } else { 0 };
+        self.end = if d < r.goal {
+            Some(EndReason::ReachedLight)
+        } else if d > r.anti_factor * self.d0 {
+            Some(EndReason::LeftLight)
+        } else if self.collisions_per_robot() > r.c_max {
+            Some(EndReason::Collisions)
+        } else if self.streak > r.wrong_way_steps {
+            Some(EndReason::WrongWay)
+        } else if done >= r.max_steps {
+            Some(EndReason::Time)
+        } else {
+            None
+        };
+        self.end
+    }
+
+    /// Runs to the end.
+    pub fn run(&mut self) -> EndReason {
+        loop {
+            if let Some(e) = self.step() {
+                return e;
+            }
+        }
+    }
+
+    /// Eq. 2: the trial's score F' (0 for tone trials).
+    pub fn score(&self) -> f64 {
+        if self.kind == TrialKind::Tone {
+            return 0.0;
+        }
+        let cp = score::collision_factor(self.collisions_per_robot(), self.cfg.c_max);
+        score::trial_score(cp, self.sum)
+    }
+
+    /// §9 binary success: the trial ended at its own goal.
+    pub fn success(&self) -> bool {
+        match self.kind {
+            TrialKind::Phototaxis => self.end == Some(EndReason::ReachedLight),
+            TrialKind::Antiphototaxis => self.end == Some(EndReason::LeftLight),
+            TrialKind::Tone => false,
+        }
+    }
+
+    /// The controller states, to carry into the next trial of the life.
+    pub fn brains(&self) -> [CtrnnState; MAX_ROBOTS] {
+        self.trial.brains
+    }
+}
