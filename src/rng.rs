@@ -59,6 +59,11 @@ pub fn stream(seed: u64, purpose: Purpose, keys: &[u64]) -> Rng {
     Rng::seed_from_u64(key(seed, purpose, keys))
 }
 
+/// The seed of run `index` of an array of runs with base seed `base`.
+pub fn run_seed(base: u64, index: u64) -> u64 {
+    key(base, Purpose::RunIndex, &[index])
+}
+
 /// A stream seeded directly (W1 uses seeds 1 and 2 as they are).
 pub fn raw(seed: u64) -> Rng {
     Rng::seed_from_u64(seed)

@@ -14,6 +14,9 @@ pub struct Args {
     /// Base seed of the run.
     #[arg(long, conflicts_with = "resume")]
     seed: Option<u64>,
+    /// Derive this run's seed from --seed and this index (for arrays of runs).
+    #[arg(long, conflicts_with = "resume")]
+    run_index: Option<u64>,
     /// Generations to evaluate in total (with --resume: the new total).
     #[arg(long)]
     generations: Option<u32>,
@@ -48,7 +51,11 @@ pub fn main(a: Args) -> Result<()> {
         None => {
             let out = a.out.clone().ok_or_else(|| Error::input("evolve needs --out DIR (or --resume DIR)"))?;
             let phase = a.phase.ok_or_else(|| Error::input("evolve needs --phase 1|2"))?;
-            let seed = a.seed.ok_or_else(|| Error::input("evolve needs --seed S"))?;
+            let base = a.seed.ok_or_else(|| Error::input("evolve needs --seed S"))?;
+            let seed = match a.run_index {
+                Some(k) => mimic::rng::run_seed(base, k),
+                None => base,
+            };
             let generations = a.generations.ok_or_else(|| Error::input("evolve needs --generations G"))?;
             let config: Config = match &a.config {
                 Some(p) => load_ron(p, "config")?,
