@@ -7,7 +7,11 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "mimic", version, about = "A terminal lab for evolutionary robotics: individual and social learning in simulated e-pucks")]
+#[command(
+    name = "mimic",
+    version,
+    about = "A terminal lab for evolutionary robotics: individual and social learning in simulated e-pucks"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,

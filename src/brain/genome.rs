@@ -41,11 +41,7 @@ impl Genome {
         let mut w_in = [[0.0; INTER]; SENSORY + INTER];
         for (j, row) in w_in.iter_mut().enumerate() {
             for (i, w) in row.iter_mut().enumerate() {
-                let g = if j < SENSORY {
-                    SENS_TO_INTER + j * 3 + i
-                } else {
-                    INTER_TO_INTER + (j - SENSORY) * 3 + i
-                };
+                let g = if j < SENSORY { SENS_TO_INTER + j * 3 + i } else { INTER_TO_INTER + (j - SENSORY) * 3 + i };
                 *w = -8.0 + 16.0 * x[g];
             }
         }

@@ -44,7 +44,8 @@ pub fn main(a: Args) -> Result<()> {
     let n = a.robots as u64;
     let s = setup::individual(&model.cfg, a.robots, &mut stream(a.seed, Purpose::SingleTrial, &[n, 0]));
     let noise = stream(a.seed, Purpose::SingleTrial, &[n, 1]);
-    let mut t = IndividualTrial::new(&model.cfg, model.sensors, &s, kind, [CtrnnState::reset(&params); 3], &params, noise);
+    let mut t =
+        IndividualTrial::new(&model.cfg, model.sensors, &s, kind, [CtrnnState::reset(&params); 3], &params, noise);
     let mut out = StepRecord::csv_header();
     out.push('\n');
     let mut push = |t: &IndividualTrial| {
@@ -64,7 +65,13 @@ pub fn main(a: Args) -> Result<()> {
     write_atomic(&a.csv, out.as_bytes())?;
     eprintln!(
         "{kind:?} trial, {} robot(s), seed {}: {} steps, ended {end:?}, score {:.4}, d0 {:.2} → {:.2} cm, wrote {}",
-        a.robots, a.seed, t.trial.steps, t.score(), t.d0, t.d, a.csv.display()
+        a.robots,
+        a.seed,
+        t.trial.steps,
+        t.score(),
+        t.d0,
+        t.d,
+        a.csv.display()
     );
     Ok(())
 }

@@ -3,7 +3,9 @@
 //! background runs both call this.
 
 use super::ga;
-use super::store::{Checkpoint, GenomeFile, HistoryRow, RunDir, RunInfo, BEST_FILE, CHECKPOINT_FILE, FORMAT_VERSION, RUN_FILE};
+use super::store::{
+    Checkpoint, GenomeFile, HistoryRow, RunDir, RunInfo, BEST_FILE, CHECKPOINT_FILE, FORMAT_VERSION, RUN_FILE,
+};
 use crate::brain::Genome;
 use crate::config::Config;
 use crate::error::{Error, Result};
@@ -40,7 +42,13 @@ impl Progress {
     pub fn line(&self) -> String {
         format!(
             "gen {:>5}/{:<5} best {:.4} mean {:.4} worst {:.4}  {:.2}s  ETA {}",
-            self.generation, self.generations, self.best, self.mean, self.worst, self.seconds, human_duration(self.eta_seconds)
+            self.generation,
+            self.generations,
+            self.best,
+            self.mean,
+            self.worst,
+            self.seconds,
+            human_duration(self.eta_seconds)
         )
     }
 }
@@ -88,10 +96,20 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
     };
     let n = model.cfg.population;
     let population: Vec<Genome> = match &spec.seed_genome {
-        None => (0..n).map(|k| ga::random_genome(&mut stream(spec.seed, Purpose::InitialPopulation, &[k as u64]))).collect(),
+        None => {
+            (0..n).map(|k| ga::random_genome(&mut stream(spec.seed, Purpose::InitialPopulation, &[k as u64]))).collect()
+        }
         Some(g) => ga::mutants(&model.cfg, &g.genes, n, &mut stream(spec.seed, Purpose::SeedMutants, &[])),
     };
-    let cp = Checkpoint { format: FORMAT_VERSION, phase: spec.phase, seed: spec.seed, generations_done: 0, population, last_fitness: vec![], best: None };
+    let cp = Checkpoint {
+        format: FORMAT_VERSION,
+        phase: spec.phase,
+        seed: spec.seed,
+        generations_done: 0,
+        population,
+        last_fitness: vec![],
+        best: None,
+    };
     super::store::save_ron(&dir.file(RUN_FILE), &info)?;
     super::store::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
     dir.save_history(&[])
@@ -99,7 +117,13 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
 
 /// Fitness of every genome of one generation, in population order. Streams are keyed
 /// by (seed, generation, genome index, trial), so the result is the same for any pool.
-pub fn evaluate_generation(model: &Model, info: &RunInfo, pop: &[Genome], generation: u32, pool: &rayon::ThreadPool) -> Vec<f64> {
+pub fn evaluate_generation(
+    model: &Model,
+    info: &RunInfo,
+    pop: &[Genome],
+    generation: u32,
+    pool: &rayon::ThreadPool,
+) -> Vec<f64> {
     let (seed, g) = (info.seed, generation as u64);
     let shared = model.cfg.shared_setups;
     pool.install(|| match info.phase {
@@ -150,7 +174,13 @@ pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
 
 /// Runs generations until `info.generations` (or `until`, if given, is reached) or
 /// `stop` is set. Checkpoints after every generation; calls `report` after each.
-pub fn run(dir: &RunDir, threads: usize, until: Option<u32>, stop: &AtomicBool, mut report: impl FnMut(&Progress)) -> Result<Checkpoint> {
+pub fn run(
+    dir: &RunDir,
+    threads: usize,
+    until: Option<u32>,
+    stop: &AtomicBool,
+    mut report: impl FnMut(&Progress),
+) -> Result<Checkpoint> {
     let mut info = dir.load_info()?;
     if let Some(u) = until {
         if u != info.generations {
@@ -158,7 +188,8 @@ pub fn run(dir: &RunDir, threads: usize, until: Option<u32>, stop: &AtomicBool, 
             super::store::save_ron(&dir.file(RUN_FILE), &info)?;
         }
     }
-    let model = Model::new(info.config.clone()).map_err(|e| Error::input(format!("{}: {e}", dir.file(RUN_FILE).display())))?;
+    let model =
+        Model::new(info.config.clone()).map_err(|e| Error::input(format!("{}: {e}", dir.file(RUN_FILE).display())))?;
     let mut cp = dir.load_checkpoint(&info)?;
     let mut history = dir.load_history(cp.generations_done)?;
     let pool = pool(threads)?;
@@ -182,7 +213,12 @@ pub fn run(dir: &RunDir, threads: usize, until: Option<u32>, stop: &AtomicBool, 
                 note: format!("best of run seed {} phase {} at generation {g}", info.seed, info.phase),
             });
         }
-        let next = ga::next_generation(&model.cfg, &cp.population, &fitness, &mut stream(info.seed, Purpose::Breeding, &[g as u64]));
+        let next = ga::next_generation(
+            &model.cfg,
+            &cp.population,
+            &fitness,
+            &mut stream(info.seed, Purpose::Breeding, &[g as u64]),
+        );
         cp.population = next;
         cp.last_fitness = fitness;
         cp.generations_done = g + 1;

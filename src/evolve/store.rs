@@ -100,7 +100,13 @@ pub fn load_ron<T: DeserializeOwned>(path: &Path, what: &str) -> Result<T> {
         _ => Error::input(format!("{}: cannot read {what}: {e}", path.display())),
     })?;
     ron::from_str(&text).map_err(|e| {
-        Error::input(format!("{}: not a valid {what} (line {}, column {}: {})", path.display(), e.span.start.line, e.span.start.col, e.code))
+        Error::input(format!(
+            "{}: not a valid {what} (line {}, column {}: {})",
+            path.display(),
+            e.span.start.line,
+            e.span.start.col,
+            e.code
+        ))
     })
 }
 
@@ -173,11 +179,21 @@ impl RunDir {
         if c.format != FORMAT_VERSION || c.phase != info.phase || c.seed != info.seed {
             return Err(Error::input(format!(
                 "{}: belongs to another run (format {}, phase {}, seed {}) than {RUN_FILE} (phase {}, seed {})",
-                p.display(), c.format, c.phase, c.seed, info.phase, info.seed
+                p.display(),
+                c.format,
+                c.phase,
+                c.seed,
+                info.phase,
+                info.seed
             )));
         }
         if c.population.len() != info.config.population {
-            return Err(Error::input(format!("{}: population of {} genomes, run.ron says {}", p.display(), c.population.len(), info.config.population)));
+            return Err(Error::input(format!(
+                "{}: population of {} genomes, run.ron says {}",
+                p.display(),
+                c.population.len(),
+                info.config.population
+            )));
         }
         for (i, g) in c.population.iter().enumerate() {
             Genome::check(&g.0).map_err(|e| Error::input(format!("{}: genome {i}: {e}", p.display())))?;
@@ -192,11 +208,21 @@ impl RunDir {
         let mut rows = vec![];
         for (n, line) in text.lines().enumerate().skip(1) {
             let v: Vec<&str> = line.split(',').collect();
-            let parse = |s: &str| s.trim().parse::<f64>().map_err(|_| Error::input(format!("{}: line {}: not a number: {s:?}", p.display(), n + 1)));
+            let parse = |s: &str| {
+                s.trim()
+                    .parse::<f64>()
+                    .map_err(|_| Error::input(format!("{}: line {}: not a number: {s:?}", p.display(), n + 1)))
+            };
             if v.len() != 5 {
                 return Err(Error::input(format!("{}: line {}: expected 5 columns", p.display(), n + 1)));
             }
-            let row = HistoryRow { generation: parse(v[0])? as u32, best: parse(v[1])?, mean: parse(v[2])?, worst: parse(v[3])?, seconds: parse(v[4])? };
+            let row = HistoryRow {
+                generation: parse(v[0])? as u32,
+                best: parse(v[1])?,
+                mean: parse(v[2])?,
+                worst: parse(v[3])?,
+                seconds: parse(v[4])?,
+            };
             if row.generation < upto {
                 rows.push(row);
             }
@@ -227,7 +253,13 @@ mod tests {
     #[test]
     fn genome_file_roundtrips_bit_exact() {
         let genes: Vec<f64> = (0..69).map(|i| (i as f64 * 0.1234567891234).fract()).collect();
-        let g = GenomeFile { genes: Genome(genes), fitness: Some(0.123456789012345), generation: Some(3), phase: Some(1), note: "x".into() };
+        let g = GenomeFile {
+            genes: Genome(genes),
+            fitness: Some(0.123456789012345),
+            generation: Some(3),
+            phase: Some(1),
+            note: "x".into(),
+        };
         let back = parse_genome(&to_ron(&g)).unwrap();
         assert_eq!(back, g);
     }

@@ -18,6 +18,13 @@ pub struct Evaluation {
     pub fitness: f64,
 }
 
-pub fn evaluate(_model: &Model, _genome: &Genome, _setups: &Setups, _seed: u64, _generation: u64, _index: u64) -> Evaluation {
+pub fn evaluate(
+    _model: &Model,
+    _genome: &Genome,
+    _setups: &Setups,
+    _seed: u64,
+    _generation: u64,
+    _index: u64,
+) -> Evaluation {
     Evaluation { fitness: 0.0 }
 }

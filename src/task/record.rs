@@ -69,10 +69,8 @@ impl StepRecord {
             .iter()
             .enumerate()
             .map(|(i, r)| {
-                let mut s = format!(
-                    "{},{},{},{},{},{},{}",
-                    self.step, i, r.x, r.y, r.theta, self.distance, self.tone as u8
-                );
+                let mut s =
+                    format!("{},{},{},{},{},{},{}", self.step, i, r.x, r.y, r.theta, self.distance, self.tone as u8);
                 for v in r.inputs.iter().chain(r.y_state.iter()) {
                     s.push_str(&format!(",{v}"));
                 }
