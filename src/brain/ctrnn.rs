@@ -9,6 +9,10 @@ pub const INTER: usize = 3;
 pub const FIRST_INTER: usize = 11;
 pub const FIRST_MOTOR: usize = 14;
 
+/// Lanes of the weight rows: 0..3 inter 11..13, 3..5 motor 14..15, 5 padding.
+pub const LANES: usize = 6;
+pub const MOTOR_LANE: usize = INTER;
+
 /// Decoded parameters (see `genome.rs` for the mapping from genes).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CtrnnParams {
@@ -18,10 +22,21 @@ pub struct CtrnnParams {
     pub bias: [f64; NEURONS],
     /// Sensory gain g.
     pub gain: f64,
-    /// `w_in[j][i]`: neuron j (sensory or inter, 0..14) → inter 11+i.
-    pub w_in: [[f64; INTER]; SENSORY + INTER],
-    /// `w_out[j][i]`: inter 11+j → motor 14+i.
-    pub w_out: [[f64; 2]; INTER],
+    /// `w[j][lane]`: neuron j (0..14, sensory or inter) → the lane's neuron. Rows of
+    /// sensory sources hold 0 in the motor lanes (SPEC §4 has no sensory→motor synapse);
+    /// adding those exact zeros rounds like the plain sum over inter sources.
+    pub w: [[f64; LANES]; SENSORY + INTER],
+}
+
+impl CtrnnParams {
+    /// Weight from neuron j (0..14) to inter-neuron 11+i.
+    pub fn w_in(&self, j: usize, i: usize) -> f64 {
+        self.w[j][i]
+    }
+    /// Weight from inter-neuron 11+j to motor 14+i.
+    pub fn w_out(&self, j: usize, i: usize) -> f64 {
+        self.w[SENSORY + j][MOTOR_LANE + i]
+    }
 }
 
 /// Cell potentials and the firing rates σ(y+β) of the current potentials.
@@ -51,20 +66,13 @@ impl CtrnnState {
     #[inline(always)]
     pub fn step(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
         let s = self.rate;
-        let mut net = [0.0; INTER + 2];
-        for (i, n) in net.iter_mut().take(INTER).enumerate() {
-            let mut acc = 0.0;
-            for j in 0..SENSORY + INTER {
-                acc += p.w_in[j][i] * s[j];
+        // Net inputs of inter and motor neurons from the previous rates, summed in source
+        // order j = 0..13 for every lane at once.
+        let mut net = [0.0; LANES];
+        for (row, &sj) in p.w.iter().zip(s.iter()) {
+            for (n, &w) in net.iter_mut().zip(row.iter()) {
+                *n += w * sj;
             }
-            *n = acc;
-        }
-        for i in 0..2 {
-            let mut acc = 0.0;
-            for j in 0..INTER {
-                acc += p.w_out[j][i] * s[FIRST_INTER + j];
-            }
-            net[INTER + i] = acc;
         }
         for i in 0..SENSORY {
             self.y[i] += p.rate[i] * (p.gain * input[i] - self.y[i]);
@@ -94,8 +102,16 @@ mod tests {
             rate: [0.5; NEURONS],
             bias: [0.0; NEURONS],
             gain: 2.0,
-            w_in: [[1.0; INTER]; SENSORY + INTER],
-            w_out: [[1.0; 2]; INTER],
+            w: {
+                let mut w = [[0.0; LANES]; SENSORY + INTER];
+                for (j, row) in w.iter_mut().enumerate() {
+                    row[..INTER].fill(1.0);
+                    if j >= SENSORY {
+                        row[MOTOR_LANE..MOTOR_LANE + 2].fill(1.0);
+                    }
+                }
+                w
+            },
         }
     }
     #[test]

@@ -1,7 +1,7 @@
 //! 69 genes in [0,1] ↔ CTRNN parameters: the SPEC §5 table, in one place.
 //! The gene order is part of every saved file.
 
-use super::ctrnn::{CtrnnParams, INTER, NEURONS, SENSORY};
+use super::ctrnn::{CtrnnParams, INTER, LANES, MOTOR_LANE, NEURONS, SENSORY};
 use serde::{Deserialize, Serialize};
 
 pub const GENES: usize = 69;
@@ -38,17 +38,16 @@ impl Genome {
     /// SPEC §5 with the controller's dt folded into the rates (dt/τ).
     pub fn decode(&self, dt: f64) -> CtrnnParams {
         let x = &self.0;
-        let mut w_in = [[0.0; INTER]; SENSORY + INTER];
-        for (j, row) in w_in.iter_mut().enumerate() {
-            for (i, w) in row.iter_mut().enumerate() {
+        let mut w = [[0.0; LANES]; SENSORY + INTER];
+        for (j, row) in w.iter_mut().enumerate() {
+            for i in 0..INTER {
                 let g = if j < SENSORY { SENS_TO_INTER + j * 3 + i } else { INTER_TO_INTER + (j - SENSORY) * 3 + i };
-                *w = -8.0 + 16.0 * x[g];
+                row[i] = -8.0 + 16.0 * x[g];
             }
         }
-        let mut w_out = [[0.0; 2]; INTER];
-        for (j, row) in w_out.iter_mut().enumerate() {
-            for (i, w) in row.iter_mut().enumerate() {
-                *w = -10.0 + 20.0 * x[INTER_TO_MOTOR + j * 2 + i];
+        for j in 0..INTER {
+            for i in 0..2 {
+                w[SENSORY + j][MOTOR_LANE + i] = -10.0 + 20.0 * x[INTER_TO_MOTOR + j * 2 + i];
             }
         }
         let mut rate = [0.0; NEURONS];
@@ -62,7 +61,7 @@ impl Genome {
         for i in 0..INTER {
             bias[SENSORY + i] = -5.0 + 10.0 * x[INTER_BIAS + i];
         }
-        CtrnnParams { rate, bias, gain: 1.0 + 12.0 * x[GAIN], w_in, w_out }
+        CtrnnParams { rate, bias, gain: 1.0 + 12.0 * x[GAIN], w }
     }
 }
 
@@ -85,8 +84,9 @@ mod tests {
             (1.0, 8.0, 10.0, 10f64.powf(1.6), -2.0, 5.0, 13.0),
         ] {
             let p = at(x);
-            assert!(p.w_in.iter().flatten().all(|&w| w == w8), "x={x}");
-            assert!(p.w_out.iter().flatten().all(|&w| w == w10), "x={x}");
+            assert!((0..14).all(|j| (0..3).all(|i| p.w_in(j, i) == w8)), "x={x}");
+            assert!((0..3).all(|j| (0..2).all(|i| p.w_out(j, i) == w10)), "x={x}");
+            assert!((0..11).all(|j| p.w[j][MOTOR_LANE..].iter().all(|&w| w == 0.0)), "no sensory→motor");
             assert!(p.rate.iter().all(|&r| (r - 0.1 / t).abs() < 1e-12), "x={x}");
             assert!(p.bias[..11].iter().all(|&b| b == sb), "x={x}");
             assert!(p.bias[11..14].iter().all(|&b| b == ib), "x={x}");
@@ -103,10 +103,10 @@ mod tests {
         genes[48 + 15] = 0.0; // τ of neuron 15
         genes[65 + 2] = 1.0; // bias of inter 13
         let p = Genome::new(genes).unwrap().decode(0.1);
-        assert_eq!(p.w_in[2][1], 8.0);
-        assert_eq!(p.w_in[13][0], 8.0);
-        assert_eq!(p.w_in[2][0], 0.0);
-        assert_eq!(p.w_out[1][1], 10.0);
+        assert_eq!(p.w_in(2, 1), 8.0);
+        assert_eq!(p.w_in(13, 0), 8.0);
+        assert_eq!(p.w_in(2, 0), 0.0);
+        assert_eq!(p.w_out(1, 1), 10.0);
         assert!((p.rate[15] - 1.0).abs() < 1e-12);
         assert_eq!(p.bias[13], 5.0);
     }

@@ -179,6 +179,19 @@ pub fn run(
     threads: usize,
     until: Option<u32>,
     stop: &AtomicBool,
+    report: impl FnMut(&Progress),
+) -> Result<Checkpoint> {
+    run_partial(dir, threads, until, None, stop, report)
+}
+
+/// As `run`, but also pauses (returns Ok) once `pause_at` generations are done, without
+/// changing the run's target: pipelines use it to advance many runs in turn.
+pub fn run_partial(
+    dir: &RunDir,
+    threads: usize,
+    until: Option<u32>,
+    pause_at: Option<u32>,
+    stop: &AtomicBool,
     mut report: impl FnMut(&Progress),
 ) -> Result<Checkpoint> {
     let mut info = dir.load_info()?;
@@ -194,7 +207,8 @@ pub fn run(
     let mut history = dir.load_history(cp.generations_done)?;
     let pool = pool(threads)?;
     let mut recent: Vec<f64> = history.iter().rev().take(10).map(|r| r.seconds).collect();
-    while cp.generations_done < info.generations {
+    let end = pause_at.map_or(info.generations, |p| p.min(info.generations));
+    while cp.generations_done < end {
         if stop.load(Ordering::Relaxed) {
             return Err(Error::Stopped);
         }

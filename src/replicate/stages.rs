@@ -1,0 +1,88 @@
+//! The pipeline's stages. Each stage's result is a file written atomically; a stage
+//! whose file exists is skipped, and evolution runs resume from their checkpoints, so a
+//! killed `replicate` continues where it stopped and ends with the same result.
+
+use super::plan::Plan;
+use crate::error::{Error, Result};
+use crate::evolve::run::{self, Progress, RunSpec};
+use crate::evolve::store::{load_genome, GenomeFile, RunDir};
+use std::path::Path;
+use std::sync::atomic::AtomicBool;
+
+/// What the pipeline reports while it works.
+#[derive(Clone, Debug)]
+pub enum Event {
+    /// A stage started (its name and a one-line description).
+    Stage(String),
+    /// A generation of run `run` of phase `phase` finished.
+    Generation { phase: u8, run: u32, progress: Progress },
+    /// A line worth showing the user.
+    Note(String),
+}
+
+/// Creates the runs of one phase that do not exist yet, then advances all of them in turns
+/// of `plan.chunk` generations until each has `generations` generations.
+pub fn evolve_all(
+    out: &Path,
+    plan: &Plan,
+    phase: u8,
+    seeding: &[GenomeFile],
+    threads: usize,
+    stop: &AtomicBool,
+    report: &mut dyn FnMut(Event),
+) -> Result<()> {
+    let (runs, target) = if phase == 1 { (plan.runs_1, plan.generations_1) } else { (plan.runs_2, plan.generations_2) };
+    let per_seed = if phase == 2 { plan.runs_2 / plan.seeding } else { 0 };
+    let mut dirs = vec![];
+    for k in 0..runs {
+        let (path, seed) =
+            if phase == 1 { (Plan::dir_1(out, k), plan.seed_1(k)) } else { (Plan::dir_2(out, k), plan.seed_2(k)) };
+        let dir = RunDir::new(path);
+        if !dir.exists() {
+            let seed_genome = (phase == 2).then(|| seeding[(k / per_seed) as usize].clone());
+            let spec = RunSpec { phase, seed, generations: target, config: plan.config.clone(), seed_genome };
+            run::create(&dir, &spec)?;
+        } else {
+            let info = dir.load_info()?;
+            if info.seed != seed || info.phase != phase || info.config != plan.config {
+                return Err(Error::input(format!(
+                    "{}: holds a run that does not belong to this replication (seed {}, phase {})",
+                    dir.path.display(),
+                    info.seed,
+                    info.phase
+                )));
+            }
+        }
+        dirs.push(dir);
+    }
+    report(Event::Stage(format!("phase {phase}: {runs} runs × {target} generations, in turns of {}", plan.chunk)));
+    loop {
+        let mut all_done = true;
+        for (k, dir) in dirs.iter().enumerate() {
+            let info = dir.load_info()?;
+            let done = dir.load_checkpoint(&info)?.generations_done;
+            if done >= target {
+                continue;
+            }
+            all_done = false;
+            let pause = (done + plan.chunk).min(target);
+            run::run_partial(dir, threads, Some(target), Some(pause), stop, |p| {
+                report(Event::Generation { phase, run: k as u32, progress: *p })
+            })?;
+        }
+        if all_done {
+            return Ok(());
+        }
+    }
+}
+
+/// The best genome file of each run of a phase, in run order.
+pub fn bests(out: &Path, plan: &Plan, phase: u8) -> Result<Vec<GenomeFile>> {
+    let runs = if phase == 1 { plan.runs_1 } else { plan.runs_2 };
+    (0..runs)
+        .map(|k| {
+            let d = if phase == 1 { Plan::dir_1(out, k) } else { Plan::dir_2(out, k) };
+            load_genome(&d.join(crate::evolve::store::BEST_FILE))
+        })
+        .collect()
+}
