@@ -9,9 +9,9 @@ pub const INTER: usize = 3;
 pub const FIRST_INTER: usize = 11;
 pub const FIRST_MOTOR: usize = 14;
 
-/// Lanes of the weight rows: 0..3 inter 11..13, 3..5 motor 14..15, 5 padding.
-pub const LANES: usize = 6;
-pub const MOTOR_LANE: usize = INTER;
+/// Lane of the first motor in an inter-neuron's weight row (lanes 0..3 feed the
+/// inter-neurons, 3 is padding, 4..6 feed the motors, 6..8 padding).
+pub const MOTOR_LANE: usize = 4;
 
 /// Decoded parameters (see `genome.rs` for the mapping from genes).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -22,20 +22,26 @@ pub struct CtrnnParams {
     pub bias: [f64; NEURONS],
     /// Sensory gain g.
     pub gain: f64,
-    /// `w[j][lane]`: neuron j (0..14, sensory or inter) → the lane's neuron. Rows of
-    /// sensory sources hold 0 in the motor lanes (SPEC §4 has no sensory→motor synapse);
-    /// adding those exact zeros rounds like the plain sum over inter sources.
-    pub w: [[f64; LANES]; SENSORY + INTER],
+    /// `w_sens[j][i]`: sensory j → inter 11+i (lane 3 is padding).
+    pub w_sens: [[f64; 4]; SENSORY],
+    /// `w_inter[j][lane]`: inter 11+j → inter 11+lane (lanes 0..3) and → motor
+    /// 14+(lane−4) (lanes 4..6). Fixed-width rows let the compiler use SIMD; every
+    /// lane's sum still runs over its sources in order, so results are bit-identical.
+    pub w_inter: [[f64; 8]; INTER],
 }
 
 impl CtrnnParams {
     /// Weight from neuron j (0..14) to inter-neuron 11+i.
     pub fn w_in(&self, j: usize, i: usize) -> f64 {
-        self.w[j][i]
+        if j < SENSORY {
+            self.w_sens[j][i]
+        } else {
+            self.w_inter[j - SENSORY][i]
+        }
     }
     /// Weight from inter-neuron 11+j to motor 14+i.
     pub fn w_out(&self, j: usize, i: usize) -> f64 {
-        self.w[SENSORY + j][MOTOR_LANE + i]
+        self.w_inter[j][MOTOR_LANE + i]
     }
 }
 
@@ -66,14 +72,21 @@ impl CtrnnState {
     #[inline(always)]
     pub fn step(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
         let s = self.rate;
-        // Net inputs of inter and motor neurons from the previous rates, summed in source
-        // order j = 0..13 for every lane at once.
-        let mut net = [0.0; LANES];
-        for (row, &sj) in p.w.iter().zip(s.iter()) {
-            for (n, &w) in net.iter_mut().zip(row.iter()) {
-                *n += w * sj;
+        // Net inputs from the previous rates, summed in source order j = 0..13.
+        let mut inter = [0.0; 4];
+        let mut motor = [0.0; 4];
+        for (row, &sj) in p.w_sens.iter().zip(s.iter()) {
+            for k in 0..4 {
+                inter[k] += row[k] * sj;
             }
         }
+        for (row, &sj) in p.w_inter.iter().zip(s[FIRST_INTER..].iter()) {
+            for k in 0..4 {
+                inter[k] += row[k] * sj;
+                motor[k] += row[MOTOR_LANE + k] * sj;
+            }
+        }
+        let net = [inter[0], inter[1], inter[2], motor[0], motor[1]];
         for i in 0..SENSORY {
             self.y[i] += p.rate[i] * (p.gain * input[i] - self.y[i]);
         }
@@ -102,16 +115,8 @@ mod tests {
             rate: [0.5; NEURONS],
             bias: [0.0; NEURONS],
             gain: 2.0,
-            w: {
-                let mut w = [[0.0; LANES]; SENSORY + INTER];
-                for (j, row) in w.iter_mut().enumerate() {
-                    row[..INTER].fill(1.0);
-                    if j >= SENSORY {
-                        row[MOTOR_LANE..MOTOR_LANE + 2].fill(1.0);
-                    }
-                }
-                w
-            },
+            w_sens: [[1.0, 1.0, 1.0, 0.0]; SENSORY],
+            w_inter: [[1.0, 1.0, 1.0, 0.0, 1.0, 1.0, 0.0, 0.0]; INTER],
         }
     }
     #[test]

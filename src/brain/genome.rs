@@ -1,7 +1,7 @@
 //! 69 genes in [0,1] ↔ CTRNN parameters: the SPEC §5 table, in one place.
 //! The gene order is part of every saved file.
 
-use super::ctrnn::{CtrnnParams, INTER, LANES, MOTOR_LANE, NEURONS, SENSORY};
+use super::ctrnn::{CtrnnParams, INTER, MOTOR_LANE, NEURONS, SENSORY};
 use serde::{Deserialize, Serialize};
 
 pub const GENES: usize = 69;
@@ -38,16 +38,19 @@ impl Genome {
     /// SPEC §5 with the controller's dt folded into the rates (dt/τ).
     pub fn decode(&self, dt: f64) -> CtrnnParams {
         let x = &self.0;
-        let mut w = [[0.0; LANES]; SENSORY + INTER];
-        for (j, row) in w.iter_mut().enumerate() {
-            for i in 0..INTER {
-                let g = if j < SENSORY { SENS_TO_INTER + j * 3 + i } else { INTER_TO_INTER + (j - SENSORY) * 3 + i };
-                row[i] = -8.0 + 16.0 * x[g];
+        let mut w_sens = [[0.0; 4]; SENSORY];
+        for (j, row) in w_sens.iter_mut().enumerate() {
+            for (i, w) in row.iter_mut().take(INTER).enumerate() {
+                *w = -8.0 + 16.0 * x[SENS_TO_INTER + j * 3 + i];
             }
         }
-        for j in 0..INTER {
+        let mut w_inter = [[0.0; 8]; INTER];
+        for (j, row) in w_inter.iter_mut().enumerate() {
+            for i in 0..INTER {
+                row[i] = -8.0 + 16.0 * x[INTER_TO_INTER + j * 3 + i];
+            }
             for i in 0..2 {
-                w[SENSORY + j][MOTOR_LANE + i] = -10.0 + 20.0 * x[INTER_TO_MOTOR + j * 2 + i];
+                row[MOTOR_LANE + i] = -10.0 + 20.0 * x[INTER_TO_MOTOR + j * 2 + i];
             }
         }
         let mut rate = [0.0; NEURONS];
@@ -61,7 +64,7 @@ impl Genome {
         for i in 0..INTER {
             bias[SENSORY + i] = -5.0 + 10.0 * x[INTER_BIAS + i];
         }
-        CtrnnParams { rate, bias, gain: 1.0 + 12.0 * x[GAIN], w }
+        CtrnnParams { rate, bias, gain: 1.0 + 12.0 * x[GAIN], w_sens, w_inter }
     }
 }
 
@@ -86,7 +89,6 @@ mod tests {
             let p = at(x);
             assert!((0..14).all(|j| (0..3).all(|i| p.w_in(j, i) == w8)), "x={x}");
             assert!((0..3).all(|j| (0..2).all(|i| p.w_out(j, i) == w10)), "x={x}");
-            assert!((0..11).all(|j| p.w[j][MOTOR_LANE..].iter().all(|&w| w == 0.0)), "no sensory→motor");
             assert!(p.rate.iter().all(|&r| (r - 0.1 / t).abs() < 1e-12), "x={x}");
             assert!(p.bias[..11].iter().all(|&b| b == sb), "x={x}");
             assert!(p.bias[11..14].iter().all(|&b| b == ib), "x={x}");
