@@ -23,6 +23,8 @@ enum Command {
     Evolve(cli::evolve::Args),
     /// Record one trial, one CSV row per step per robot.
     Trial(cli::trial::Args),
+    /// Run the paper's whole experiment: both phases, selection, batteries, report.
+    Replicate(cli::replicate::Args),
     /// Run the speed workloads (W1 and one phase-1 generation).
     Bench(cli::bench::Args),
 }
@@ -37,10 +39,15 @@ fn main() -> ExitCode {
         Some(Command::Evolve(a)) => cli::evolve::main(a),
         Some(Command::Trial(a)) => cli::trial::main(a),
         Some(Command::Bench(a)) => cli::bench::main(a),
+        Some(Command::Replicate(a)) => cli::replicate::main(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
+            if matches!(e, mimic::Error::Stopped) {
+                eprintln!("mimic: stopped by a signal after a checkpoint; run the same command again to continue");
+                return ExitCode::from(75);
+            }
             eprintln!("mimic: error: {e}");
             ExitCode::from(if e.is_input() { 2 } else { 1 })
         }

@@ -4,7 +4,6 @@ use mimic::evolve::run::{self, RunSpec};
 use mimic::evolve::store::{load_genome, load_ron, RunDir};
 use mimic::{Config, Error, Result};
 use std::path::PathBuf;
-use std::sync::atomic::AtomicBool;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -75,7 +74,7 @@ pub fn main(a: Args) -> Result<()> {
             dir
         }
     };
-    let stop = AtomicBool::new(false);
+    let stop = super::stop_flag();
     let quiet = a.quiet;
     let cp = run::run(&dir, threads, a.generations, &stop, |p| {
         if !quiet {

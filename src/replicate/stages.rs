@@ -27,14 +27,20 @@ pub fn evolve_all(
     plan: &Plan,
     phase: u8,
     seeding: &[GenomeFile],
+    only: Option<u32>,
     threads: usize,
     stop: &AtomicBool,
     report: &mut dyn FnMut(Event),
 ) -> Result<()> {
     let (runs, target) = if phase == 1 { (plan.runs_1, plan.generations_1) } else { (plan.runs_2, plan.generations_2) };
     let per_seed = if phase == 2 { plan.runs_2 / plan.seeding } else { 0 };
+    if let Some(k) = only {
+        if k >= runs {
+            return Err(Error::input(format!("--task {k}: phase {phase} has runs 0..{}", runs - 1)));
+        }
+    }
     let mut dirs = vec![];
-    for k in 0..runs {
+    for k in (0..runs).filter(|k| only.is_none_or(|o| o == *k)) {
         let (path, seed) =
             if phase == 1 { (Plan::dir_1(out, k), plan.seed_1(k)) } else { (Plan::dir_2(out, k), plan.seed_2(k)) };
         let dir = RunDir::new(path);
@@ -53,12 +59,12 @@ pub fn evolve_all(
                 )));
             }
         }
-        dirs.push(dir);
+        dirs.push((k, dir));
     }
     report(Event::Stage(format!("phase {phase}: {runs} runs × {target} generations, in turns of {}", plan.chunk)));
     loop {
         let mut all_done = true;
-        for (k, dir) in dirs.iter().enumerate() {
+        for (k, dir) in &dirs {
             let info = dir.load_info()?;
             let done = dir.load_checkpoint(&info)?.generations_done;
             if done >= target {
@@ -67,7 +73,7 @@ pub fn evolve_all(
             all_done = false;
             let pause = (done + plan.chunk).min(target);
             run::run_partial(dir, threads, Some(target), Some(pause), stop, |p| {
-                report(Event::Generation { phase, run: k as u32, progress: *p })
+                report(Event::Generation { phase, run: *k, progress: *p })
             })?;
         }
         if all_done {
