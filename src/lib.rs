@@ -10,6 +10,7 @@ pub mod config;
 pub mod error;
 pub mod evolve;
 pub mod model;
+pub mod posteval;
 pub mod rng;
 pub mod sim;
 pub mod task;

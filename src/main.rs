@@ -25,6 +25,8 @@ enum Command {
     Trial(cli::trial::Args),
     /// Run the speed workloads (W1 and one phase-1 generation).
     Bench(cli::bench::Args),
+    /// Post-evaluation batteries of one genome: Table 1, Table 2, demo-length sweep.
+    PostEval(cli::posteval::Args),
 }
 
 fn main() -> ExitCode {
@@ -37,6 +39,7 @@ fn main() -> ExitCode {
         Some(Command::Evolve(a)) => cli::evolve::main(a),
         Some(Command::Trial(a)) => cli::trial::main(a),
         Some(Command::Bench(a)) => cli::bench::main(a),
+        Some(Command::PostEval(a)) => cli::posteval::main(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,6 +1,7 @@
 //! Handlers of the headless commands: each turns parsed flags into core calls.
 pub mod bench;
 pub mod evolve;
+pub mod posteval;
 pub mod trial;
 
 use mimic::{Error, Result};

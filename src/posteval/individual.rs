@@ -1,0 +1,145 @@
+//! Table 1 (SPEC §9): 8 evaluation groups of 8 one-robot trials; in group n the tone
+//! sounds in trial n; phototaxis before it, antiphototaxis after; the controller is
+//! reset before each group. Done with the robot facing the light (F) and away (B),
+//! heading ± U[−10°, 10°]. Tone trials are not scored. E1: an antiphototaxis trial
+//! failed; E2: a phototaxis trial failed.
+//!
+//! Streams: set-up `PostSetup [1, F/B, group, rep, trial]`, noise `PostNoise [1, F/B,
+//! group, rep, trial]`.
+
+use super::{noise_rng, par_collect, rate, setup_rng, Options};
+use crate::brain::{CtrnnParams, CtrnnState};
+use crate::error::Result;
+use crate::model::Model;
+use crate::task::setup::facing;
+use crate::task::{IndividualTrial, TrialKind};
+use serde::Serialize;
+use std::sync::atomic::AtomicBool;
+
+pub const GROUPS: usize = 8;
+pub const GROUP_TRIALS: usize = 8;
+const BATTERY: u64 = 1;
+
+/// Counts over scored trials.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Counts {
+    pub scored: u64,
+    pub successes: u64,
+    /// Failed antiphototaxis trials (did phototaxis instead).
+    pub e1: u64,
+    /// Failed phototaxis trials.
+    pub e2: u64,
+}
+
+impl Counts {
+    fn add(&mut self, o: &Counts) {
+        self.scored += o.scored;
+        self.successes += o.successes;
+        self.e1 += o.e1;
+        self.e2 += o.e2;
+    }
+}
+
+/// One row of Table 1.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Row {
+    /// "F" or "B".
+    pub condition: String,
+    pub s: f64,
+    pub e1: f64,
+    pub e2: f64,
+    pub counts: Counts,
+    /// The same counts per evaluation group (tone in trial 1…8).
+    pub groups: Vec<Counts>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Table1 {
+    pub reps: u32,
+    pub seed: u64,
+    /// F then B.
+    pub rows: Vec<Row>,
+}
+
+/// What trial `t` of group `g` asks for.
+pub fn kind_of(group: usize, t: usize) -> TrialKind {
+    use std::cmp::Ordering::*;
+    match t.cmp(&group) {
+        Less => TrialKind::Phototaxis,
+        Equal => TrialKind::Tone,
+        Greater => TrialKind::Antiphototaxis,
+    }
+}
+
+/// One repetition of one group: 8 trials from a reset controller.
+pub fn group_run(model: &Model, params: &CtrnnParams, seed: u64, front: bool, group: usize, rep: u32) -> Counts {
+    let mut brains = [CtrnnState::reset(params); 3];
+    let mut c = Counts::default();
+    for t in 0..GROUP_TRIALS {
+        let keys = [BATTERY, front as u64, group as u64, rep as u64, t as u64];
+        let s = facing(&model.cfg, front, &mut setup_rng(seed, &keys));
+        let kind = kind_of(group, t);
+        let mut tr = IndividualTrial::new(&model.cfg, model.sensors, &s, kind, brains, params, noise_rng(seed, &keys));
+        tr.run();
+        brains = tr.brains();
+        if kind == TrialKind::Tone {
+            continue;
+        }
+        c.scored += 1;
+        if tr.success() {
+            c.successes += 1;
+        } else if kind == TrialKind::Antiphototaxis {
+            c.e1 += 1;
+        } else {
+            c.e2 += 1;
+        }
+    }
+    c
+}
+
+/// Runs Table 1: 2 conditions × 8 groups × `reps` repetitions.
+pub fn run(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<Table1> {
+    opt.check()?;
+    let reps = opt.reps as usize;
+    let per_cond = GROUPS * reps;
+    let counts = par_collect(opt.threads, 2 * per_cond, cancel, progress, |i| {
+        let (front, rest) = (i / per_cond == 0, i % per_cond);
+        group_run(model, params, opt.seed, front, rest / reps, (rest % reps) as u32)
+    })?;
+    let rows = ["F", "B"]
+        .iter()
+        .enumerate()
+        .map(|(ci, name)| {
+            let mut groups = vec![Counts::default(); GROUPS];
+            for (k, c) in counts[ci * per_cond..(ci + 1) * per_cond].iter().enumerate() {
+                groups[k / reps].add(c);
+            }
+            let mut all = Counts::default();
+            groups.iter().for_each(|g| all.add(g));
+            Row {
+                condition: name.to_string(),
+                s: rate(all.successes, all.scored),
+                e1: rate(all.e1, all.scored),
+                e2: rate(all.e2, all.scored),
+                counts: all,
+                groups,
+            }
+        })
+        .collect();
+    Ok(Table1 { reps: opt.reps, seed: opt.seed, rows })
+}
+
+/// CSV: `condition,S,E1,E2`.
+pub fn csv(t: &Table1) -> String {
+    let mut s = String::from("condition,S,E1,E2\n");
+    for r in &t.rows {
+        s.push_str(&format!("{},{},{},{}\n", r.condition, r.s, r.e1, r.e2));
+    }
+    s
+}

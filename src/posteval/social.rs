@@ -1,0 +1,293 @@
+//! Table 2 and its phototaxis twin (SPEC §9): per evaluation group FL, FR, BL, BR and
+//! repetition — demonstrator training (C-9), one demo-trial (its set-up length: 600
+//! steps under C-14), then 8 copy-trials (light re-placed before each; the learner's
+//! pose and state carried through all 8). Each failed copy-trial is E4 (the demonstrator
+//! never reached its own goal in the demo), else E3 (the learner ended the demo more
+//! than `follow_cm` from it, C-11), else E5. With `control`, the same repetitions are
+//! run again with a ghost demonstrator (§9 no-contact control) and reported as S_control.
+//!
+//! Choices: the batteries' demo-trial does not stop on demonstrator failure (it runs
+//! its length and the failure shows as E4); if training fails in `train_tries` tries,
+//! the demonstrator enters the demo with the state its last try left.
+//! Streams: set-up `PostSetup [2, behaviour, group, rep, part, k]`, noise `PostNoise`
+//! with the same keys; part 0 = training trial k, 1 = demo-trial, 2 = copy-trial k.
+//! They do not depend on the demo's length, so the sweep's demo of L steps is the first
+//! L steps of this battery's demo.
+
+use super::{noise_rng, par_collect, rate, setup_rng, Options};
+use crate::brain::{CtrnnParams, CtrnnState};
+use crate::error::Result;
+use crate::model::Model;
+use crate::sim::robot::Pose;
+use crate::task::copy::copy_setup;
+use crate::task::demo::demo_setup;
+use crate::task::setup;
+use crate::task::training::{train, Training};
+use crate::task::{Behaviour, Condition, CopyTrial, DemoTrial};
+use serde::Serialize;
+use std::sync::atomic::AtomicBool;
+
+/// Copy-trials after each demo-trial.
+pub const COPIES: usize = 8;
+const BATTERY: u64 = 2;
+
+fn keys(b: Behaviour, c: Condition, rep: u32, part: u64, k: u64) -> [u64; 6] {
+    [BATTERY, (b == Behaviour::Antiphototaxis) as u64, c.index() as u64, rep as u64, part, k]
+}
+
+/// The demonstrator of one repetition, taught with the battery's streams.
+pub fn training(model: &Model, params: &CtrnnParams, seed: u64, b: Behaviour, c: Condition, rep: u32) -> Training {
+    train(
+        model,
+        params,
+        b,
+        |k| setup::individual(&model.cfg, 1, &mut setup_rng(seed, &keys(b, c, rep, 0, k as u64))),
+        |k| noise_rng(seed, &keys(b, c, rep, 0, k as u64)),
+    )
+}
+
+/// The demo-trial of one repetition, cut after `length` steps if given; steppable.
+#[allow(clippy::too_many_arguments)]
+pub fn demo_trial(
+    model: &Model,
+    params: &CtrnnParams,
+    seed: u64,
+    b: Behaviour,
+    c: Condition,
+    rep: u32,
+    demonstrator: CtrnnState,
+    ghost: bool,
+    length: Option<u32>,
+) -> DemoTrial {
+    let cfg = &model.cfg;
+    let k = keys(b, c, rep, 1, 0);
+    let s = demo_setup(cfg, c, cfg.post_heading_noise_deg, &mut setup_rng(seed, &k));
+    let learner = CtrnnState::reset(params);
+    let mut d = DemoTrial::new(cfg, model.sensors, params, b, &s, demonstrator, learner, noise_rng(seed, &k), ghost);
+    d.stop_on_failure = false;
+    if let Some(l) = length {
+        d.length = l;
+    }
+    d
+}
+
+/// Copy-trial `k` (0-based) of one repetition for a learner at `pose` in `state`.
+#[allow(clippy::too_many_arguments)]
+pub fn copy_trial(
+    model: &Model,
+    params: &CtrnnParams,
+    seed: u64,
+    b: Behaviour,
+    c: Condition,
+    rep: u32,
+    k: usize,
+    pose: Pose,
+    state: CtrnnState,
+) -> CopyTrial {
+    let key = keys(b, c, rep, 2, k as u64);
+    let s = copy_setup(&model.cfg, &mut setup_rng(seed, &key));
+    CopyTrial::new(&model.cfg, model.sensors, params, b, pose, state, &s, noise_rng(seed, &key))
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct DemoOutcome {
+    pub trained: bool,
+    pub demonstrator_reached_goal: bool,
+    /// Demonstrator–learner centre distance at the end of the demo-trial, cm.
+    pub end_distance: f64,
+    pub steps: u32,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct CopyOutcome {
+    pub success: bool,
+    pub steps: u32,
+    pub forward: u32,
+    pub backward: u32,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct RepOutcome {
+    pub demo: DemoOutcome,
+    pub copies: [CopyOutcome; COPIES],
+}
+
+/// A copy-trial's class in Table 2.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum Class {
+    Success,
+    /// The learner did not follow (ended the demo more than `follow_cm` away).
+    E3,
+    /// The demonstrator did not reach its own goal in the demo-trial.
+    E4,
+    /// Followed a good demonstration but did not do it alone.
+    E5,
+}
+
+/// SPEC §9: E4 first, then E3, else E5.
+pub fn classify(success: bool, demo: &DemoOutcome, follow_cm: f64) -> Class {
+    if success {
+        Class::Success
+    } else if !demo.demonstrator_reached_goal {
+        Class::E4
+    } else if demo.end_distance > follow_cm {
+        Class::E3
+    } else {
+        Class::E5
+    }
+}
+
+/// A demo-trial from `demonstrator`, then 8 copy-trials.
+#[allow(clippy::too_many_arguments)]
+pub fn demo_and_copies(
+    model: &Model,
+    params: &CtrnnParams,
+    seed: u64,
+    b: Behaviour,
+    c: Condition,
+    rep: u32,
+    demonstrator: &Training,
+    ghost: bool,
+    length: Option<u32>,
+) -> RepOutcome {
+    let mut d = demo_trial(model, params, seed, b, c, rep, demonstrator.state, ghost, length);
+    d.run();
+    let demo = DemoOutcome {
+        trained: demonstrator.outcome == Some(true),
+        demonstrator_reached_goal: d.demonstrator_reached_goal,
+        end_distance: d.ddl,
+        steps: d.trial.steps,
+    };
+    let (mut pose, mut state) = d.learner();
+    let mut copies = [CopyOutcome::default(); COPIES];
+    for (k, out) in copies.iter_mut().enumerate() {
+        let mut t = copy_trial(model, params, seed, b, c, rep, k, pose, state);
+        t.run();
+        *out = CopyOutcome {
+            success: t.success(),
+            steps: t.steps(),
+            forward: t.forward_steps,
+            backward: t.backward_steps,
+        };
+        (pose, state) = t.learner();
+    }
+    RepOutcome { demo, copies }
+}
+
+/// Copy-trial counts of one condition.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Counts {
+    pub copy_trials: u64,
+    pub successes: u64,
+    pub e3: u64,
+    pub e4: u64,
+    pub e5: u64,
+}
+
+impl Counts {
+    pub fn add(&mut self, r: &RepOutcome, follow_cm: f64) {
+        for c in &r.copies {
+            self.copy_trials += 1;
+            match classify(c.success, &r.demo, follow_cm) {
+                Class::Success => self.successes += 1,
+                Class::E3 => self.e3 += 1,
+                Class::E4 => self.e4 += 1,
+                Class::E5 => self.e5 += 1,
+            }
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Row {
+    pub behaviour: Behaviour,
+    /// FL, FR, BL or BR.
+    pub condition: String,
+    pub s: f64,
+    pub e3: f64,
+    pub e4: f64,
+    pub e5: f64,
+    pub counts: Counts,
+    /// With the no-contact control: its success rate and counts.
+    pub s_control: Option<f64>,
+    pub control: Option<Counts>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Table2 {
+    pub reps: u32,
+    pub seed: u64,
+    pub control: bool,
+    /// Per behaviour asked, FL FR BL BR.
+    pub rows: Vec<Row>,
+}
+
+/// Runs the battery for each behaviour in `behaviours` (and the control if asked).
+pub fn run(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    behaviours: &[Behaviour],
+    control: bool,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<Table2> {
+    opt.check()?;
+    let reps = opt.reps as usize;
+    let per_b = 4 * reps;
+    let out = par_collect(opt.threads, behaviours.len() * per_b, cancel, progress, |i| {
+        let (b, c, rep) = (behaviours[i / per_b], Condition::ALL[(i % per_b) / reps], (i % reps) as u32);
+        let tr = training(model, params, opt.seed, b, c, rep);
+        let real = demo_and_copies(model, params, opt.seed, b, c, rep, &tr, false, None);
+        let ghost = control.then(|| demo_and_copies(model, params, opt.seed, b, c, rep, &tr, true, None));
+        (real, ghost)
+    })?;
+    let follow = model.cfg.follow_cm;
+    let mut rows = vec![];
+    for (bi, &b) in behaviours.iter().enumerate() {
+        for (ci, c) in Condition::ALL.iter().enumerate() {
+            let (mut n, mut g) = (Counts::default(), Counts::default());
+            let base = bi * per_b + ci * reps;
+            for (real, ghost) in &out[base..base + reps] {
+                n.add(real, follow);
+                if let Some(gh) = ghost {
+                    g.add(gh, follow);
+                }
+            }
+            let t = n.copy_trials;
+            rows.push(Row {
+                behaviour: b,
+                condition: c.name().to_string(),
+                s: rate(n.successes, t),
+                e3: rate(n.e3, t),
+                e4: rate(n.e4, t),
+                e5: rate(n.e5, t),
+                counts: n,
+                s_control: control.then(|| rate(g.successes, g.copy_trials)),
+                control: control.then_some(g),
+            });
+        }
+    }
+    Ok(Table2 { reps: opt.reps, seed: opt.seed, control, rows })
+}
+
+pub fn behaviour_name(b: Behaviour) -> &'static str {
+    match b {
+        Behaviour::Phototaxis => "photo",
+        Behaviour::Antiphototaxis => "anti",
+    }
+}
+
+/// CSV: `behaviour,condition,S,E3,E4,E5` (+ `,S_control`).
+pub fn csv(t: &Table2) -> String {
+    let mut s = String::from("behaviour,condition,S,E3,E4,E5");
+    s.push_str(if t.control { ",S_control\n" } else { "\n" });
+    for r in &t.rows {
+        s.push_str(&format!("{},{},{},{},{},{}", behaviour_name(r.behaviour), r.condition, r.s, r.e3, r.e4, r.e5));
+        if let Some(sc) = r.s_control {
+            s.push_str(&format!(",{sc}"));
+        }
+        s.push('\n');
+    }
+    s
+}

@@ -1,0 +1,127 @@
+//! The demo-length sweep (SPEC §9, Figs. 6/7): the Social battery with the demo-trial
+//! cut after L = 1…max_len steps. Per L and evaluation group: the copy-trial success
+//! rate, and the fractions of copy-trial steps the learner moved forward (vl + vr > 0)
+//! and backward (< 0). Every L of a repetition uses the same demonstrator and the same
+//! streams as the Social battery, so the demo of L steps is the first L steps of
+//! Table 2's demo and the curves differ only by the cut.
+
+use super::social::{behaviour_name, demo_and_copies, training};
+use super::{par_collect, rate, Options};
+use crate::brain::CtrnnParams;
+use crate::error::{Error, Result};
+use crate::model::Model;
+use crate::task::{Behaviour, Condition};
+use serde::Serialize;
+use std::sync::atomic::AtomicBool;
+
+/// Sums over the copy-trials of one (behaviour, group, L).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Counts {
+    pub copy_trials: u64,
+    pub successes: u64,
+    pub steps: u64,
+    pub forward: u64,
+    pub backward: u64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Row {
+    pub behaviour: Behaviour,
+    pub condition: String,
+    /// Demo length, steps.
+    pub length: u32,
+    pub success: f64,
+    pub forward: f64,
+    pub backward: f64,
+    pub counts: Counts,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Sweep {
+    pub reps: u32,
+    pub seed: u64,
+    pub max_len: u32,
+    /// Per behaviour, per group FL FR BL BR, per L = 1..=max_len.
+    pub rows: Vec<Row>,
+}
+
+/// Runs the sweep for L = 1..=max_len.
+#[allow(clippy::too_many_arguments)]
+pub fn run(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    behaviours: &[Behaviour],
+    max_len: u32,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<Sweep> {
+    opt.check()?;
+    if max_len == 0 || max_len > model.cfg.max_steps {
+        return Err(Error::input(format!("--max-len must be in 1..={}, not {max_len}", model.cfg.max_steps)));
+    }
+    let reps = opt.reps as usize;
+    let per_b = 4 * reps;
+    let out = par_collect(opt.threads, behaviours.len() * per_b, cancel, progress, |i| {
+        let (b, c, rep) = (behaviours[i / per_b], Condition::ALL[(i % per_b) / reps], (i % reps) as u32);
+        let tr = training(model, params, opt.seed, b, c, rep);
+        (1..=max_len)
+            .map(|l| {
+                let r = demo_and_copies(model, params, opt.seed, b, c, rep, &tr, false, Some(l));
+                let mut n = Counts::default();
+                for k in &r.copies {
+                    n.copy_trials += 1;
+                    n.successes += k.success as u64;
+                    n.steps += k.steps as u64;
+                    n.forward += k.forward as u64;
+                    n.backward += k.backward as u64;
+                }
+                n
+            })
+            .collect::<Vec<Counts>>()
+    })?;
+    let mut rows = vec![];
+    for (bi, &b) in behaviours.iter().enumerate() {
+        for (ci, c) in Condition::ALL.iter().enumerate() {
+            let base = bi * per_b + ci * reps;
+            for l in 0..max_len as usize {
+                let mut n = Counts::default();
+                for rep in &out[base..base + reps] {
+                    let k = &rep[l];
+                    n.copy_trials += k.copy_trials;
+                    n.successes += k.successes;
+                    n.steps += k.steps;
+                    n.forward += k.forward;
+                    n.backward += k.backward;
+                }
+                rows.push(Row {
+                    behaviour: b,
+                    condition: c.name().to_string(),
+                    length: l as u32 + 1,
+                    success: rate(n.successes, n.copy_trials),
+                    forward: rate(n.forward, n.steps),
+                    backward: rate(n.backward, n.steps),
+                    counts: n,
+                });
+            }
+        }
+    }
+    Ok(Sweep { reps: opt.reps, seed: opt.seed, max_len, rows })
+}
+
+/// CSV: `behaviour,condition,L,S,forward,backward`.
+pub fn csv(s: &Sweep) -> String {
+    let mut out = String::from("behaviour,condition,L,S,forward,backward\n");
+    for r in &s.rows {
+        out.push_str(&format!(
+            "{},{},{},{},{},{}\n",
+            behaviour_name(r.behaviour),
+            r.condition,
+            r.length,
+            r.success,
+            r.forward,
+            r.backward
+        ));
+    }
+    out
+}

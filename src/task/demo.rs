@@ -1,0 +1,315 @@
+//! The demo-trial (SPEC §8): a trained demonstrator and a reset learner — two clones —
+//! side by side; the learner scores by staying close (Eq. 5). Phase 2, the social
+//! batteries, the demo-length sweep and the TUI all step this one type.
+//!
+//! Robot 0 of the world is the demonstrator, robot 1 the learner ([`DEMONSTRATOR`],
+//! [`LEARNER`]); robot 0 senses (and draws its noise) first.
+
+use super::individual::Behaviour;
+use super::score;
+use super::trial::Trial;
+use crate::brain::{CtrnnParams, CtrnnState};
+use crate::config::{Config, DemoLength, WrongWayRule};
+use crate::rng::{int_incl, uniform, Rng};
+use crate::sim::robot::{Body, Pose, BODY_RADIUS_CM};
+use crate::sim::sensors::SensorModel;
+use crate::sim::world::World;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+/// World index of the demonstrator.
+pub const DEMONSTRATOR: usize = 0;
+/// World index of the learner.
+pub const LEARNER: usize = 1;
+
+/// Where the light and the demonstrator start relative to the learner (the paper's
+/// evaluation groups FL, FR, BL, BR).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Condition {
+    /// F: the light lies ahead of the learner on its heading axis; B: behind it.
+    pub front: bool,
+    /// L: the demonstrator is on the learner's left (+90° from its heading, counter-
+    /// clockwise), i.e. the learner is right of the demonstrator; R: on its right.
+    pub demonstrator_left: bool,
+}
+
+impl Condition {
+    /// FL, FR, BL, BR in the paper's table order.
+    pub const ALL: [Condition; 4] = [
+        Condition { front: true, demonstrator_left: true },
+        Condition { front: true, demonstrator_left: false },
+        Condition { front: false, demonstrator_left: true },
+        Condition { front: false, demonstrator_left: false },
+    ];
+
+    pub fn name(&self) -> &'static str {
+        match (self.front, self.demonstrator_left) {
+            (true, true) => "FL",
+            (true, false) => "FR",
+            (false, true) => "BL",
+            (false, false) => "BR",
+        }
+    }
+
+    /// Index in [`Condition::ALL`].
+    pub fn index(&self) -> usize {
+        (!self.front as usize) * 2 + (!self.demonstrator_left as usize)
+    }
+}
+
+/// The start of one demo-trial.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DemoSetup {
+    pub condition: Condition,
+    pub demonstrator: Pose,
+    pub learner: Pose,
+    pub light: (f64, f64),
+    /// Initial learner–light distance, cm.
+    pub dl0: f64,
+    /// Steps the demo-trial lasts (C-14: `max_steps`; C-16: drawn).
+    pub length: u32,
+}
+
+/// Draws a demo-trial set-up. Geometry (a documented choice; SPEC §8 leaves it open):
+/// the learner at the origin with a uniformly random heading θ; the demonstrator beside
+/// it, centres `2r + gap` apart (gap U[demo_gap_min, demo_gap_max]) on the line through
+/// the learner at θ + 90° (L) or θ − 90° (R); both headings θ, each then ± its own
+/// U[−heading_noise_deg, +heading_noise_deg] (0 in evolution, §9's 10° in the
+/// batteries); the light at dl0 ∈ U[d0_min, d0_max] from the learner on its heading axis
+/// before noise, ahead (F) or behind (B). Draw order: θ, gap, dl0, learner noise,
+/// demonstrator noise, then the length under C-16.
+pub fn demo_setup(cfg: &Config, condition: Condition, heading_noise_deg: f64, rng: &mut Rng) -> DemoSetup {
+    let theta = uniform(rng, 0.0, TAU);
+    let gap = uniform(rng, cfg.demo_gap_min_cm, cfg.demo_gap_max_cm);
+    let dl0 = uniform(rng, cfg.d0_min_cm, cfg.d0_max_cm);
+    let nl = uniform(rng, -heading_noise_deg, heading_noise_deg).to_radians();
+    let nd = uniform(rng, -heading_noise_deg, heading_noise_deg).to_radians();
+    let side = theta + if condition.demonstrator_left { FRAC_PI_2 } else { -FRAC_PI_2 };
+    let c = 2.0 * BODY_RADIUS_CM + gap;
+    let to_light = theta + if condition.front { 0.0 } else { PI };
+    let length = match cfg.demo_length {
+        DemoLength::Full | DemoLength::PaperEarlyEnd => cfg.max_steps,
+        DemoLength::Random { min, max } => int_incl(rng, min, max),
+    };
+    DemoSetup {
+        condition,
+        learner: Pose { x: 0.0, y: 0.0, theta: theta + nl },
+        demonstrator: Pose { x: c * side.cos(), y: c * side.sin(), theta: theta + nd },
+        light: (dl0 * to_light.cos(), dl0 * to_light.sin()),
+        dl0,
+        length,
+    }
+}
+
+/// Why a demo-trial ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum DemoEnd {
+    /// It ran its full length (C-14: always, unless the demonstrator failed).
+    Length,
+    /// Before reaching its goal the demonstrator moved the wrong way for more than
+    /// `wrong_way_steps` steps (C-10): F'' = 0, the demonstrator is taught again.
+    DemonstratorFailed,
+    /// `DemoLength::PaperEarlyEnd` only: the pair's centroid reached the light.
+    ReachedLight,
+    /// `PaperEarlyEnd` only: the centroid passed 1.5× its initial light distance.
+    LeftLight,
+    /// `PaperEarlyEnd` only: more than c_max collisions per robot.
+    Collisions,
+    /// `PaperEarlyEnd` only: demonstrator and learner more than `ddl_cap_cm` apart.
+    Apart,
+}
+
+#[derive(Clone, Debug)]
+pub struct DemoTrial {
+    pub trial: Trial,
+    /// What the demonstrator was taught.
+    pub behaviour: Behaviour,
+    pub setup: DemoSetup,
+    /// Steps after which the trial ends (the set-up's length, or a sweep's cut).
+    pub length: u32,
+    /// Stop on demonstrator failure (evolution, C-10). The batteries run the demo to
+    /// its length whatever the demonstrator does and report E4 instead.
+    pub stop_on_failure: bool,
+    /// Initial demonstrator–light distance, cm.
+    pub dd0: f64,
+    /// Current demonstrator–light, learner–light, demonstrator–learner (centre) distances.
+    pub dd: f64,
+    pub dl: f64,
+    pub ddl: f64,
+    /// Largest demonstrator–learner centre distance so far (Eq. 5's ddl).
+    pub ddl_max: f64,
+    /// The demonstrator reached its own goal at some step (light < goal, or > 1.5·dd0).
+    pub demonstrator_reached_goal: bool,
+    /// The learner reached its goal at some step (Eq. 5's k).
+    pub learner_reached_goal: bool,
+    pub end: Option<DemoEnd>,
+    best_dd: f64,
+    streak: u32,
+    centroid_d0: f64,
+    rules: Rules,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Rules {
+    wrong_way: WrongWayRule,
+    wrong_way_steps: u32,
+    goal: f64,
+    anti_factor: f64,
+    c_max: f64,
+    ddl_cap: f64,
+    paper_early_end: bool,
+}
+
+impl DemoTrial {
+    /// A demo-trial from `setup`: `demonstrator` is the trained state, the learner starts
+    /// from `learner` (y = 0 in the model). `ghost` is the §9 no-contact control.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        cfg: &Config,
+        sensors: SensorModel,
+        params: &CtrnnParams,
+        behaviour: Behaviour,
+        setup: &DemoSetup,
+        demonstrator: CtrnnState,
+        learner: CtrnnState,
+        noise: Rng,
+        ghost: bool,
+    ) -> DemoTrial {
+        let bodies = [Body::new(setup.demonstrator), Body::new(setup.learner)];
+        let mut world = World::new(sensors, &bodies, setup.light);
+        world.ghost = ghost;
+        let brains = [demonstrator, learner, learner];
+        let dd = world.light_distance((bodies[0].x, bodies[0].y));
+        let dl = world.light_distance((bodies[1].x, bodies[1].y));
+        let ddl = world.gap(0, 1) + 2.0 * BODY_RADIUS_CM;
+        let centroid_d0 = world.light_distance(world.centroid());
+        DemoTrial {
+            trial: Trial::new(world, brains, params.clone(), noise, cfg.dt),
+            behaviour,
+            setup: *setup,
+            length: setup.length,
+            stop_on_failure: true,
+            dd0: dd,
+            dd,
+            dl,
+            ddl,
+            ddl_max: ddl,
+            demonstrator_reached_goal: false,
+            learner_reached_goal: false,
+            end: None,
+            best_dd: dd,
+            streak: 0,
+            centroid_d0,
+            rules: Rules {
+                wrong_way: cfg.wrong_way,
+                wrong_way_steps: cfg.wrong_way_steps,
+                goal: cfg.goal_cm,
+                anti_factor: cfg.anti_goal_factor,
+                c_max: cfg.c_max,
+                ddl_cap: cfg.ddl_cap_cm,
+                paper_early_end: cfg.demo_length == DemoLength::PaperEarlyEnd,
+            },
+        }
+    }
+
+    /// Mean collisions per robot so far.
+    pub fn collisions_per_robot(&self) -> f64 {
+        score::collisions_per_robot(self.trial.world.collisions, 2)
+    }
+
+    fn at_goal(&self, d: f64, d0: f64) -> bool {
+        match self.behaviour {
+            Behaviour::Phototaxis => d < self.rules.goal,
+            Behaviour::Antiphototaxis => d > self.rules.anti_factor * d0,
+        }
+    }
+
+    /// One world step; returns the end once the demo-trial is over.
+    pub fn step(&mut self) -> Option<DemoEnd> {
+        if self.end.is_some() {
+            return self.end;
+        }
+        self.trial.tone = false;
+        self.trial.step();
+        let w = &self.trial.world;
+        let (d, l) = (&w.bodies[DEMONSTRATOR], &w.bodies[LEARNER]);
+        let prev = self.dd;
+        self.dd = w.light_distance((d.x, d.y));
+        self.dl = w.light_distance((l.x, l.y));
+        self.ddl = ((d.x - l.x).powi(2) + (d.y - l.y).powi(2)).sqrt();
+        self.ddl_max = self.ddl_max.max(self.ddl);
+        if self.at_goal(self.dl, self.setup.dl0) {
+            self.learner_reached_goal = true;
+        }
+        let r = self.rules;
+        let failed = if self.demonstrator_reached_goal {
+            false
+        } else if self.at_goal(self.dd, self.dd0) {
+            self.demonstrator_reached_goal = true;
+            false
+        } else {
+            let photo = self.behaviour == Behaviour::Phototaxis;
+            let improved = if photo { self.dd < self.best_dd } else { self.dd > self.best_dd };
+            if improved {
+                self.best_dd = self.dd;
+            }
+            let wrong = match r.wrong_way {
+                WrongWayRule::DistanceStreak => {
+                    if photo {
+                        self.dd > prev
+                    } else {
+                        self.dd < prev
+                    }
+                }
+                WrongWayRule::NoNewBest => !improved,
+            };
+            self.streak = if wrong { self.streak + 1 } else { 0 };
+            self.streak > r.wrong_way_steps
+        };
+        self.end = if failed && self.stop_on_failure {
+            Some(DemoEnd::DemonstratorFailed)
+        } else if r.paper_early_end {
+            let dc = self.trial.world.light_distance(self.trial.world.centroid());
+            if dc < r.goal {
+                Some(DemoEnd::ReachedLight)
+            } else if dc > r.anti_factor * self.centroid_d0 {
+                Some(DemoEnd::LeftLight)
+            } else if self.collisions_per_robot() > r.c_max {
+                Some(DemoEnd::Collisions)
+            } else if self.ddl > r.ddl_cap {
+                Some(DemoEnd::Apart)
+            } else {
+                None
+            }
+        } else {
+            None
+        };
+        if self.end.is_none() && self.trial.steps >= self.length {
+            self.end = Some(DemoEnd::Length);
+        }
+        self.end
+    }
+
+    /// Runs to the end.
+    pub fn run(&mut self) -> DemoEnd {
+        loop {
+            if let Some(e) = self.step() {
+                return e;
+            }
+        }
+    }
+
+    /// Eq. 5: F'' (0 after a demonstrator failure).
+    pub fn score(&self) -> f64 {
+        if self.end == Some(DemoEnd::DemonstratorFailed) {
+            return 0.0;
+        }
+        let cp = score::collision_factor(self.collisions_per_robot(), self.rules.c_max);
+        score::demo_score(cp, self.ddl_max, self.rules.ddl_cap, self.learner_reached_goal)
+    }
+
+    /// The learner's pose and neuron state, for the copy-trial.
+    pub fn learner(&self) -> (Pose, CtrnnState) {
+        (self.trial.world.bodies[LEARNER].pose(), self.trial.brains[LEARNER])
+    }
+}
