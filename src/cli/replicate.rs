@@ -33,6 +33,9 @@ pub struct Args {
     /// Table 1 repetitions of the tone-switch check on seeding candidates.
     #[arg(long, default_value_t = 100)]
     check_reps: u32,
+    /// Table 1 S a seeding candidate must reach in both F and B.
+    #[arg(long, default_value_t = 0.9)]
+    check_min_s: f64,
     /// Battery repetitions used to choose each phase-2 run's best agent.
     #[arg(long, default_value_t = 100)]
     choose_reps: u32,
@@ -80,6 +83,7 @@ pub fn main(a: Args) -> Result<()> {
         seeding: a.seeding,
         select_threshold: a.select_threshold,
         check_reps: a.check_reps,
+        check_min_s: a.check_min_s,
         runs_2: a.runs_2,
         generations_2: a.generations_2,
         choose_reps: a.choose_reps,

@@ -13,7 +13,7 @@ use crate::error::Result;
 use crate::model::Model;
 use crate::task::setup::facing;
 use crate::task::{IndividualTrial, TrialKind};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::sync::atomic::AtomicBool;
 
 pub const GROUPS: usize = 8;
@@ -21,7 +21,7 @@ pub const GROUP_TRIALS: usize = 8;
 const BATTERY: u64 = 1;
 
 /// Counts over scored trials.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
     pub scored: u64,
     pub successes: u64,
@@ -41,7 +41,7 @@ impl Counts {
 }
 
 /// One row of Table 1.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
     /// "F" or "B".
     pub condition: String,
@@ -53,7 +53,7 @@ pub struct Row {
     pub groups: Vec<Counts>,
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Table1 {
     pub reps: u32,
     pub seed: u64,

@@ -24,7 +24,7 @@ use crate::task::demo::demo_setup;
 use crate::task::setup;
 use crate::task::training::{train, Training};
 use crate::task::{Behaviour, Condition, CopyTrial, DemoTrial};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::sync::atomic::AtomicBool;
 
 /// Copy-trials after each demo-trial.
@@ -175,7 +175,7 @@ pub fn demo_and_copies(
 }
 
 /// Copy-trial counts of one condition.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
     pub copy_trials: u64,
     pub successes: u64,
@@ -198,7 +198,7 @@ impl Counts {
     }
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
     pub behaviour: Behaviour,
     /// FL, FR, BL or BR.
@@ -213,7 +213,7 @@ pub struct Row {
     pub control: Option<Counts>,
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Table2 {
     pub reps: u32,
     pub seed: u64,

@@ -11,11 +11,11 @@ use crate::brain::CtrnnParams;
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::task::{Behaviour, Condition};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::sync::atomic::AtomicBool;
 
 /// Sums over the copy-trials of one (behaviour, group, L).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
     pub copy_trials: u64,
     pub successes: u64,
@@ -24,7 +24,7 @@ pub struct Counts {
     pub backward: u64,
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
     pub behaviour: Behaviour,
     pub condition: String,
@@ -36,7 +36,7 @@ pub struct Row {
     pub counts: Counts,
 }
 
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Sweep {
     pub reps: u32,
     pub seed: u64,

@@ -3,6 +3,7 @@
 
 use super::plan::Plan;
 use super::stages::{self, Event};
+use super::{batteries, select};
 use crate::error::{Error, Result};
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
@@ -58,8 +59,35 @@ pub fn run_stage(
     stop: &AtomicBool,
     report: &mut dyn FnMut(Event),
 ) -> Result<()> {
+    let each = |n: u32| -> Vec<u32> { task.map_or((0..n).collect(), |t| vec![t]) };
+    let check = |n: u32| -> Result<()> {
+        match task {
+            Some(t) if t >= n => {
+                Err(Error::input(format!("--task {t}: stage {} has tasks 0..{}", stage.name(), n - 1)))
+            }
+            _ => Ok(()),
+        }
+    };
     match stage {
         Stage::Phase1 => stages::evolve_all(out, plan, 1, &[], task, threads, stop, report),
-        _ => Err(Error::input(format!("stage {} is not available in this build yet", stage.name()))),
+        Stage::Select => select::seeding(out, plan, threads, stop, report),
+        Stage::Phase2 => {
+            let seeding = select::load_seeding(out, plan)
+                .map_err(|e| Error::input(format!("phase2: run stage select first ({e})")))?;
+            stages::evolve_all(out, plan, 2, &seeding, task, threads, stop, report)
+        }
+        Stage::Choose => {
+            check(plan.runs_2)?;
+            report(Event::Stage(format!(
+                "choose: each phase-2 run's best agent by post-evaluation ({} reps)",
+                plan.choose_reps
+            )));
+            each(plan.runs_2).into_iter().try_for_each(|k| select::choose(out, plan, k, threads, stop, report))
+        }
+        Stage::Batteries => {
+            check(plan.best_agents)?;
+            each(plan.best_agents).into_iter().try_for_each(|k| batteries::run(out, plan, k, threads, stop, report))
+        }
+        Stage::Report => super::report::write(out, plan, report),
     }
 }

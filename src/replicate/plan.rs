@@ -24,6 +24,8 @@ pub struct Plan {
     pub select_threshold: f64,
     /// Table 1 repetitions of the tone-switch check on seeding candidates.
     pub check_reps: u32,
+    /// A seeding candidate must reach this Table 1 S in both F and B (it switches on the tone).
+    pub check_min_s: f64,
     pub runs_2: u32,
     pub generations_2: u32,
     /// Social-battery repetitions used to choose each phase-2 run's best agent.

@@ -35,6 +35,9 @@ pub fn lines(
     let err = |e: String| Error::input(format!("{}: cannot draw: {e}", path.display()));
     let x_max = series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).fold(1.0, f64::max);
     let x_min = series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).fold(x_max, f64::min).min(0.0);
+    if let Some(d) = path.parent() {
+        std::fs::create_dir_all(d).map_err(|e| Error::io(d, e))?;
+    }
     let tmp = path.with_extension("svg.tmp");
     {
         let root = SVGBackend::new(&tmp, (800, 500)).into_drawing_area();

@@ -1,0 +1,93 @@
+//! Stage "batteries": the best agents (ranked by their choice score) get the paper's full
+//! batteries — Table 1, Table 2 for both behaviours with the no-contact control, and the
+//! demo-length sweep.
+
+use super::plan::Plan;
+use super::select::{load_agent, Candidate};
+use super::stages::Event;
+use crate::error::{Error, Result};
+use crate::evolve::store::{load_ron, save_ron, write_atomic};
+use crate::model::Model;
+use crate::posteval::{individual, social, sweep, Options};
+use crate::task::Behaviour;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AgentResults {
+    /// 0 = the best agent.
+    pub rank: u32,
+    pub agent: Candidate,
+    pub table1: individual::Table1,
+    pub table2: social::Table2,
+    pub sweep: sweep::Sweep,
+}
+
+pub fn results_path(out: &Path, rank: u32) -> PathBuf {
+    out.join("batteries").join(format!("agent-{rank}.ron"))
+}
+
+/// Phase-2 runs ordered by their agent's choice score, best first.
+pub fn ranking(out: &Path, plan: &Plan) -> Result<Vec<Candidate>> {
+    let mut agents = vec![];
+    for k in 0..plan.runs_2 {
+        agents.push(
+            load_agent(out, k)
+                .map_err(|e| Error::input(format!("batteries: run stage choose first ({e})")))?
+                .best()
+                .clone(),
+        );
+    }
+    agents.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.run.cmp(&b.run)));
+    Ok(agents)
+}
+
+pub fn load_results(out: &Path, rank: u32) -> Result<AgentResults> {
+    load_ron(&results_path(out, rank), "battery results")
+}
+
+/// Runs the batteries of agent `rank` unless its results file exists.
+pub fn run(
+    out: &Path,
+    plan: &Plan,
+    rank: u32,
+    threads: usize,
+    stop: &AtomicBool,
+    report: &mut dyn FnMut(Event),
+) -> Result<()> {
+    if rank >= plan.best_agents {
+        return Err(Error::input(format!(
+            "--task {rank}: there are {} best agents (0..{})",
+            plan.best_agents,
+            plan.best_agents - 1
+        )));
+    }
+    let file = results_path(out, rank);
+    if file.exists() {
+        return Ok(());
+    }
+    let agent = ranking(out, plan)?[rank as usize].clone();
+    report(Event::Stage(format!(
+        "batteries: agent {rank} (phase-2 run {}, {}), {} reps, sweep {} reps × L 1..{}",
+        agent.run, agent.label, plan.final_reps, plan.sweep_reps, plan.sweep_max_len
+    )));
+    let model = Model::new(plan.config.clone()).map_err(Error::input)?;
+    let params = agent.genome.genes.decode(model.cfg.dt);
+    let opt = Options { reps: plan.final_reps, seed: plan.seed, threads };
+    let both = [Behaviour::Phototaxis, Behaviour::Antiphototaxis];
+    let mut progress = |what: &str, d: u64, t: u64| {
+        if d == t {
+            report(Event::Note(format!("agent {rank}: {what} done ({t} work items)")));
+        }
+    };
+    let table1 = individual::run(&model, &params, &opt, stop, |d, t| progress("Table 1", d, t))?;
+    let table2 = social::run(&model, &params, &opt, &both, true, stop, |d, t| progress("Table 2 + control", d, t))?;
+    let sopt = Options { reps: plan.sweep_reps, ..opt };
+    let sweep = sweep::run(&model, &params, &sopt, &both, plan.sweep_max_len, stop, |d, t| progress("sweep", d, t))?;
+    let dir = out.join("batteries");
+    write_atomic(&dir.join(format!("table1-agent-{rank}.csv")), individual::csv(&table1).as_bytes())?;
+    write_atomic(&dir.join(format!("table2-agent-{rank}.csv")), social::csv(&table2).as_bytes())?;
+    write_atomic(&dir.join(format!("sweep-agent-{rank}.csv")), sweep::csv(&sweep).as_bytes())?;
+    save_ron(&file, &AgentResults { rank, agent, table1, table2, sweep })
+}

@@ -1,0 +1,211 @@
+//! Stage "report": `report/report.md` with our tables beside the paper's, the fitness
+//! curves (Figs. 5a/5b), the sweep figures (Figs. 6/7) as SVG, the selection and agent
+//! choices, the settings, and the wall time — every number from the stage files.
+
+use super::batteries::load_results;
+use super::plan::Plan;
+use super::plots::{lines, Series};
+use super::select::{load_agent, Selection, SELECTION_FILE};
+use super::stages::Event;
+use crate::error::Result;
+use crate::evolve::store::{load_ron, write_atomic, HistoryRow, RunDir};
+use crate::posteval::{report, social::behaviour_name, sweep::Sweep};
+use crate::task::Behaviour;
+use std::fmt::Write;
+use std::path::Path;
+
+fn histories(out: &Path, plan: &Plan, phase: u8) -> Result<Vec<Vec<HistoryRow>>> {
+    let n = if phase == 1 { plan.runs_1 } else { plan.runs_2 };
+    (0..n)
+        .map(|k| {
+            let d = RunDir::new(if phase == 1 { Plan::dir_1(out, k) } else { Plan::dir_2(out, k) });
+            d.load_history(u32::MAX)
+        })
+        .collect()
+}
+
+fn first_at(h: &[HistoryRow], level: f64) -> String {
+    h.iter().find(|r| r.best > level).map(|r| r.generation.to_string()).unwrap_or_else(|| "—".into())
+}
+
+fn sweep_figures(dir: &Path, s: &Sweep, rank: u32) -> Result<()> {
+    for (b, tag) in [(Behaviour::Phototaxis, "a"), (Behaviour::Antiphototaxis, "b")] {
+        let rows = |c: &'static str| s.rows.iter().filter(move |r| r.behaviour == b && r.condition == c);
+        let conds = ["FL", "FR", "BL", "BR"];
+        let success: Vec<Series> = conds
+            .iter()
+            .map(|c| Series { name: c.to_string(), points: rows(c).map(|r| (r.length as f64, r.success)).collect() })
+            .collect();
+        let title = format!("Fig. 6{tag}: copy success vs demo length ({}, agent {rank})", behaviour_name(b));
+        lines(
+            &dir.join(format!("fig6{tag}.svg")),
+            &title,
+            "demo length (steps)",
+            "success rate",
+            &success,
+            (0.0, 1.0),
+            None,
+        )?;
+        let mut moves = vec![];
+        for c in conds {
+            moves.push(Series {
+                name: format!("{c} forward"),
+                points: rows(c).map(|r| (r.length as f64, r.forward)).collect(),
+            });
+            moves.push(Series {
+                name: format!("{c} backward"),
+                points: rows(c).map(|r| (r.length as f64, r.backward)).collect(),
+            });
+        }
+        let title = format!("Fig. 7{tag}: learner's forward/backward steps ({}, agent {rank})", behaviour_name(b));
+        lines(
+            &dir.join(format!("fig7{tag}.svg")),
+            &title,
+            "demo length (steps)",
+            "fraction of copy-trial steps",
+            &moves,
+            (0.0, 1.0),
+            None,
+        )?;
+    }
+    Ok(())
+}
+
+pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> Result<()> {
+    report_events(Event::Stage("report: tables, figures and histories in report/".into()));
+    let dir = out.join("report");
+    let h1 = histories(out, plan, 1)?;
+    let h2 = histories(out, plan, 2)?;
+    let curves = |h: &[Vec<HistoryRow>]| -> Vec<Series> {
+        h.iter()
+            .enumerate()
+            .map(|(k, rows)| Series {
+                name: format!("run {k}"),
+                points: rows.iter().map(|r| (r.generation as f64, r.best)).collect(),
+            })
+            .collect()
+    };
+    lines(
+        &dir.join("fig5a.svg"),
+        "Fig. 5a: phase 1, best fitness per generation",
+        "generation",
+        "fitness",
+        &curves(&h1),
+        (0.0, 1.0),
+        Some((0.9, "maximum 0.9")),
+    )?;
+    lines(
+        &dir.join("fig5b.svg"),
+        "Fig. 5b: phase 2, best fitness per generation",
+        "generation",
+        "fitness",
+        &curves(&h2),
+        (0.0, 1.0),
+        Some((0.97, "maximum 0.97")),
+    )?;
+    for (phase, h) in [(1, &h1), (2, &h2)] {
+        for (k, rows) in h.iter().enumerate() {
+            let mut s = String::from(crate::evolve::store::HISTORY_HEADER);
+            s.push('\n');
+            for r in rows {
+                let _ = writeln!(s, "{},{},{},{},{:.3}", r.generation, r.best, r.mean, r.worst, r.seconds);
+            }
+            write_atomic(&dir.join("histories").join(format!("phase{phase}-run-{k:02}.csv")), s.as_bytes())?;
+        }
+    }
+    let hours = |h: &[Vec<HistoryRow>]| h.iter().flatten().map(|r| r.seconds).sum::<f64>() / 3600.0;
+    let mut md = String::new();
+    let _ = writeln!(md, "# Replication report\n");
+    let _ = writeln!(
+        md,
+        "mimic {} · seed {} · phase 1: {} runs × {} generations · phase 2: {} runs × {} generations · {} seeding genomes · batteries at {} reps, sweep {} reps × L 1..{}\n",
+        env!("CARGO_PKG_VERSION"), plan.seed, plan.runs_1, plan.generations_1, plan.runs_2, plan.generations_2, plan.seeding, plan.final_reps, plan.sweep_reps, plan.sweep_max_len
+    );
+    let diffs = plan.config.differences_from_default();
+    let _ = writeln!(
+        md,
+        "Model settings: {}\n",
+        if diffs.is_empty() {
+            "the SPEC defaults (all choices C-1…C-16 at their defaults)".to_string()
+        } else {
+            diffs.join(", ")
+        }
+    );
+    let _ = writeln!(
+        md,
+        "Evaluation time (sum of generation times, core-parallel): phase 1 {:.2} h, phase 2 {:.2} h.\n",
+        hours(&h1),
+        hours(&h2)
+    );
+    let _ = writeln!(md, "## Phase 1\n\n![Fig. 5a](fig5a.svg)\n\n| run | best fitness | generation of best | first > 0.5 | first > 0.8 |\n|---|---|---|---|---|");
+    for (k, rows) in h1.iter().enumerate() {
+        let best =
+            rows.iter().fold(None::<&HistoryRow>, |b, r| if b.is_none_or(|b| r.best > b.best) { Some(r) } else { b });
+        if let Some(b) = best {
+            let _ = writeln!(
+                md,
+                "| {k} | {:.4} | {} | {} | {} |",
+                b.best,
+                b.generation,
+                first_at(rows, 0.5),
+                first_at(rows, 0.8)
+            );
+        }
+    }
+    if let Ok(sel) = load_ron::<Selection>(&out.join(SELECTION_FILE), "selection") {
+        let _ = writeln!(
+            md,
+            "\nSeeding genomes (fitness ≥ {}, Table 1 S ≥ {} in F and B at {} reps):",
+            sel.threshold, sel.check_min_s, plan.check_reps
+        );
+        for (k, &i) in sel.chosen.iter().enumerate() {
+            let c = &sel.candidates[i];
+            let _ = writeln!(
+                md,
+                "- seed {k}: phase-1 run {} (fitness {:.4}, Table 1 S F {:.3} B {:.3})",
+                c.run,
+                c.fitness.unwrap_or(0.0),
+                c.table1_s[0],
+                c.table1_s[1]
+            );
+        }
+    }
+    let _ = writeln!(md, "\n## Phase 2\n\n![Fig. 5b](fig5b.svg)\n\n| run | seeding genome | best fitness | chosen agent | T1 S F/B | mean T2 S | score |\n|---|---|---|---|---|---|---|");
+    for (k, rows) in h2.iter().enumerate() {
+        let best = rows.iter().map(|r| r.best).fold(0.0, f64::max);
+        if let Ok(a) = load_agent(out, k as u32) {
+            let c = a.best();
+            let t2 = c.table2_s.iter().sum::<f64>() / c.table2_s.len().max(1) as f64;
+            let _ = writeln!(
+                md,
+                "| {k} | {} | {best:.4} | {} | {:.3}/{:.3} | {t2:.3} | {:.3} |",
+                k as u32 / (plan.runs_2 / plan.seeding),
+                c.label,
+                c.table1_s[0],
+                c.table1_s[1],
+                c.score
+            );
+        }
+    }
+    let _ = writeln!(md, "\n## Batteries of the best {} agents\n", plan.best_agents);
+    for rank in 0..plan.best_agents {
+        let Ok(r) = load_results(out, rank) else { continue };
+        let _ = writeln!(md, "### Agent {rank}: phase-2 run {}, {}\n", r.agent.run, r.agent.label);
+        let _ = writeln!(md, "```\n{}\n{}```\n", report::table1(&r.table1), report::table2(&r.table2));
+        let gaps: Vec<String> = r
+            .table2
+            .rows
+            .iter()
+            .filter(|x| x.behaviour == Behaviour::Antiphototaxis)
+            .map(|x| format!("{} {:.3}", x.condition, x.s - x.s_control.unwrap_or(0.0)))
+            .collect();
+        let _ = writeln!(md, "Antiphototaxis S − S_control: {}\n", gaps.join(", "));
+        if rank == 0 {
+            sweep_figures(&dir, &r.sweep, rank)?;
+            let _ = writeln!(md, "```\n{}```\n\n![Fig. 6a](fig6a.svg) ![Fig. 6b](fig6b.svg)\n\n![Fig. 7a](fig7a.svg) ![Fig. 7b](fig7b.svg)\n", report::sweep(&r.sweep));
+        }
+    }
+    write_atomic(&dir.join("report.md"), md.as_bytes())?;
+    report_events(Event::Note(format!("wrote {}", dir.join("report.md").display())));
+    Ok(())
+}

@@ -1,0 +1,232 @@
+//! Choosing genomes by post-evaluation, not by one noisy fitness: the seeding genomes of
+//! phase 2 (fitness above the threshold and a Table 1 check that they switch on the
+//! tone, from different runs), and the best agent of each phase-2 run.
+
+use super::plan::Plan;
+use super::stages::Event;
+use crate::error::{Error, Result};
+use crate::evolve::store::{load_genome, load_ron, save_ron, GenomeFile, RunDir, BEST_FILE};
+use crate::model::Model;
+use crate::posteval::{individual, social, Options};
+use crate::task::Behaviour;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+pub const SELECTION_FILE: &str = "selection.ron";
+pub const AGENT_FILE: &str = "agent.ron";
+
+/// A genome and how it did in the check batteries.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Candidate {
+    pub run: u32,
+    /// Where it came from: "best.ron" or "final elite k".
+    pub label: String,
+    pub fitness: Option<f64>,
+    pub table1_s: [f64; 2],
+    /// Table 2 S, photo FL FR BL BR then anti FL FR BL BR (empty for seeding candidates).
+    pub table2_s: Vec<f64>,
+    pub score: f64,
+    pub genome: GenomeFile,
+}
+
+/// `selection.ron`: every phase-1 run's best genome, checked, and the seeding genomes chosen.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Selection {
+    pub threshold: f64,
+    pub check_min_s: f64,
+    pub candidates: Vec<Candidate>,
+    /// Indices into `candidates`, best first.
+    pub chosen: Vec<usize>,
+}
+
+pub fn seeding_path(out: &Path, k: u32) -> PathBuf {
+    out.join("seeding").join(format!("seed-{k}.ron"))
+}
+
+fn options(plan: &Plan, reps: u32, threads: usize) -> Options {
+    Options { reps, seed: plan.seed, threads }
+}
+
+fn table1_s(model: &Model, g: &GenomeFile, opt: &Options, stop: &AtomicBool) -> Result<[f64; 2]> {
+    let t = individual::run(model, &g.genes.decode(model.cfg.dt), opt, stop, |_, _| {})?;
+    Ok([t.rows[0].s, t.rows[1].s])
+}
+
+/// Stage "select": writes `selection.ron` and `seeding/seed-K.ron`, or stops with a clear
+/// message when too few phase-1 runs qualify.
+pub fn seeding(
+    out: &Path,
+    plan: &Plan,
+    threads: usize,
+    stop: &AtomicBool,
+    report: &mut dyn FnMut(Event),
+) -> Result<()> {
+    let file = out.join(SELECTION_FILE);
+    if file.exists() {
+        return Ok(());
+    }
+    report(Event::Stage(format!(
+        "select: seeding genomes (fitness ≥ {}, Table 1 S ≥ {} in F and B at {} reps)",
+        plan.select_threshold, plan.check_min_s, plan.check_reps
+    )));
+    let model = Model::new(plan.config.clone()).map_err(Error::input)?;
+    let opt = options(plan, plan.check_reps, threads);
+    let mut candidates = vec![];
+    for k in 0..plan.runs_1 {
+        let dir = RunDir::new(Plan::dir_1(out, k));
+        let info = dir.load_info()?;
+        let done = dir.load_checkpoint(&info)?.generations_done;
+        if done < plan.generations_1 {
+            return Err(Error::input(format!(
+                "select: phase-1 run {k} has {done} of {} generations; run stage phase1 first",
+                plan.generations_1
+            )));
+        }
+        let g = load_genome(&dir.file(BEST_FILE))?;
+        let fitness = g.fitness;
+        let t1 =
+            if fitness.unwrap_or(0.0) >= plan.select_threshold { table1_s(&model, &g, &opt, stop)? } else { [0.0; 2] };
+        let score = t1[0].min(t1[1]);
+        report(Event::Note(format!(
+            "phase-1 run {k:02}: best fitness {:.4}, Table 1 S F {:.3} B {:.3}",
+            fitness.unwrap_or(0.0),
+            t1[0],
+            t1[1]
+        )));
+        candidates.push(Candidate {
+            run: k,
+            label: BEST_FILE.into(),
+            fitness,
+            table1_s: t1,
+            table2_s: vec![],
+            score,
+            genome: g,
+        });
+    }
+    let mut ok: Vec<usize> = (0..candidates.len())
+        .filter(|&i| {
+            let c = &candidates[i];
+            c.fitness.unwrap_or(0.0) >= plan.select_threshold && c.score >= plan.check_min_s
+        })
+        .collect();
+    ok.sort_by(|&a, &b| {
+        let (x, y) = (&candidates[a], &candidates[b]);
+        y.score.total_cmp(&x.score).then(y.fitness.unwrap_or(0.0).total_cmp(&x.fitness.unwrap_or(0.0))).then(a.cmp(&b))
+    });
+    if ok.len() < plan.seeding as usize {
+        return Err(Error::input(format!(
+            "select: only {} of {} phase-1 runs reached fitness ≥ {} and switch on the tone (Table 1 S ≥ {}); \
+             {} are needed — evolve longer (--generations-1) or lower --select-threshold/--check-min-s in a new replication",
+            ok.len(),
+            plan.runs_1,
+            plan.select_threshold,
+            plan.check_min_s,
+            plan.seeding
+        )));
+    }
+    ok.truncate(plan.seeding as usize);
+    for (k, &i) in ok.iter().enumerate() {
+        let c = &candidates[i];
+        let mut g = c.genome.clone();
+        g.note = format!("seeding genome {k}: phase-1 run {} (replication seed {})", c.run, plan.seed);
+        save_ron(&seeding_path(out, k as u32), &g)?;
+    }
+    save_ron(
+        &file,
+        &Selection { threshold: plan.select_threshold, check_min_s: plan.check_min_s, candidates, chosen: ok },
+    )
+}
+
+pub fn load_seeding(out: &Path, plan: &Plan) -> Result<Vec<GenomeFile>> {
+    (0..plan.seeding).map(|k| load_genome(&seeding_path(out, k))).collect()
+}
+
+/// `agent.ron` of a phase-2 run: its candidates and the chosen best agent.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AgentChoice {
+    pub run: u32,
+    pub reps: u32,
+    pub candidates: Vec<Candidate>,
+    pub chosen: usize,
+}
+
+impl AgentChoice {
+    pub fn best(&self) -> &Candidate {
+        &self.candidates[self.chosen]
+    }
+}
+
+pub fn agent_path(out: &Path, run: u32) -> PathBuf {
+    Plan::dir_2(out, run).join(AGENT_FILE)
+}
+
+pub fn load_agent(out: &Path, run: u32) -> Result<AgentChoice> {
+    load_ron(&agent_path(out, run), "agent choice")
+}
+
+/// Stage "choose" for one phase-2 run: the run's best-fitness genome and the elite of its
+/// final population, each scored by the mean S of Table 1 (F, B) and Table 2 (both
+/// behaviours, 4 conditions) at `choose_reps`; the highest score is the run's agent.
+pub fn choose(
+    out: &Path,
+    plan: &Plan,
+    run: u32,
+    threads: usize,
+    stop: &AtomicBool,
+    report: &mut dyn FnMut(Event),
+) -> Result<()> {
+    let file = agent_path(out, run);
+    if file.exists() {
+        return Ok(());
+    }
+    let model = Model::new(plan.config.clone()).map_err(Error::input)?;
+    let dir = RunDir::new(Plan::dir_2(out, run));
+    let info = dir.load_info()?;
+    let cp = dir.load_checkpoint(&info)?;
+    if cp.generations_done < plan.generations_2 {
+        return Err(Error::input(format!(
+            "choose: phase-2 run {run} has {} of {} generations; run stage phase2 first",
+            cp.generations_done, plan.generations_2
+        )));
+    }
+    let mut pool: Vec<(String, GenomeFile)> = vec![(BEST_FILE.into(), load_genome(&dir.file(BEST_FILE))?)];
+    for (k, g) in cp.population.iter().take(model.cfg.elite).enumerate() {
+        let gf = GenomeFile {
+            genes: g.clone(),
+            fitness: None,
+            generation: Some(cp.generations_done - 1),
+            phase: Some(2),
+            note: format!("phase-2 run {run}: elite {k} of the last generation"),
+        };
+        if !pool.iter().any(|(_, p)| p.genes == gf.genes) {
+            pool.push((format!("final elite {k}"), gf));
+        }
+    }
+    let opt = options(plan, plan.choose_reps, threads);
+    let mut candidates = vec![];
+    for (label, g) in pool {
+        let params = g.genes.decode(model.cfg.dt);
+        let t1 = table1_s(&model, &g, &opt, stop)?;
+        let t2 = social::run(
+            &model,
+            &params,
+            &opt,
+            &[Behaviour::Phototaxis, Behaviour::Antiphototaxis],
+            false,
+            stop,
+            |_, _| {},
+        )?;
+        let s2: Vec<f64> = t2.rows.iter().map(|r| r.s).collect();
+        let score = (t1.iter().sum::<f64>() + s2.iter().sum::<f64>()) / (2 + s2.len()) as f64;
+        report(Event::Note(format!(
+            "phase-2 run {run:02} {label}: T1 S {:.3}/{:.3}, mean T2 S {:.3}, score {score:.3}",
+            t1[0],
+            t1[1],
+            s2.iter().sum::<f64>() / s2.len() as f64
+        )));
+        candidates.push(Candidate { run, label, fitness: g.fitness, table1_s: t1, table2_s: s2, score, genome: g });
+    }
+    let chosen = (0..candidates.len()).fold(0, |b, i| if candidates[i].score > candidates[b].score { i } else { b });
+    save_ron(&file, &AgentChoice { run, reps: plan.choose_reps, candidates, chosen })
+}
