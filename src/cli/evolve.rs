@@ -9,7 +9,7 @@ use std::sync::atomic::AtomicBool;
 #[derive(clap::Args)]
 pub struct Args {
     /// 1 (individual learning) or 2 (social learning).
-    #[arg(long, conflicts_with = "resume")]
+    #[arg(long)]
     phase: Option<u8>,
     /// Base seed of the run.
     #[arg(long, conflicts_with = "resume")]
@@ -23,8 +23,9 @@ pub struct Args {
     /// Run directory to create.
     #[arg(long, conflicts_with = "resume")]
     out: Option<PathBuf>,
-    /// Phase 2: the phase-1 genome whose mutants form generation 0.
-    #[arg(long, conflicts_with = "resume")]
+    /// Phase 2: the phase-1 genome whose mutants form generation 0 (a genome file, or
+    /// a phase-1 run directory: its best.ron).
+    #[arg(long)]
     seed_genome: Option<PathBuf>,
     /// Model settings (RON `Config`); unnamed settings keep the SPEC defaults.
     #[arg(long, conflicts_with = "resume")]
@@ -40,12 +41,46 @@ pub struct Args {
     quiet: bool,
 }
 
+/// A seeding genome: a genome file, or a phase-1 run directory's best.ron.
+fn seed_genome_file(p: &std::path::Path) -> Result<mimic::evolve::store::GenomeFile> {
+    if !p.is_dir() {
+        return load_genome(p);
+    }
+    let dir = RunDir::new(p);
+    let info = dir.load_info()?;
+    if info.phase != 1 {
+        return Err(Error::input(format!(
+            "--seed-genome: {} is a phase-{} run; phase 2 is seeded with a phase-1 genome",
+            p.display(),
+            info.phase
+        )));
+    }
+    let best = dir.file(mimic::evolve::store::BEST_FILE);
+    if !best.exists() {
+        return Err(Error::input(format!("--seed-genome: {} has no best.ron yet", p.display())));
+    }
+    load_genome(&best)
+}
+
 pub fn main(a: Args) -> Result<()> {
     let threads = super::check_threads(a.threads.unwrap_or_else(super::default_threads))?;
     let dir = match &a.resume {
         Some(d) => {
             let dir = RunDir::new(d);
-            dir.load_info()?;
+            let info = dir.load_info()?;
+            if let Some(p) = a.phase.filter(|&p| p != info.phase) {
+                return Err(Error::input(format!(
+                    "--phase {p}: {} holds a phase-{} run; resume it without --phase, or start a phase-{p} run with --out",
+                    d.display(),
+                    info.phase
+                )));
+            }
+            if a.seed_genome.is_some() {
+                return Err(Error::input(format!(
+                    "--seed-genome: {} is resumed with the seed genome it started from; start a new run with --out",
+                    d.display()
+                )));
+            }
             dir
         }
         None => {
@@ -61,7 +96,7 @@ pub fn main(a: Args) -> Result<()> {
                 Some(p) => load_ron(p, "config")?,
                 None => Config::default(),
             };
-            let seed_genome = a.seed_genome.as_deref().map(load_genome).transpose()?;
+            let seed_genome = a.seed_genome.as_deref().map(seed_genome_file).transpose()?;
             if let Some(g) = &seed_genome {
                 if g.phase == Some(2) {
                     return Err(Error::input(format!(
