@@ -1,0 +1,117 @@
+//! The §9 batteries: hand-checkable rates with hand-built controllers, the rates add
+//! up, cancel/progress, and the same numbers with 1 and 2 threads.
+mod social_common;
+
+use mimic::evolve::ga::random_genome;
+use mimic::posteval::social::{demo_and_copies, training};
+use mimic::posteval::{individual, social, sweep, Options};
+use mimic::rng::raw;
+use mimic::task::{Behaviour, Condition};
+use mimic::{Config, Error, Model};
+use social_common::*;
+use std::sync::atomic::AtomicBool;
+
+const BOTH: [Behaviour; 2] = [Behaviour::Phototaxis, Behaviour::Antiphototaxis];
+
+fn opt(reps: u32, threads: usize) -> Options {
+    Options { reps, seed: 11, threads }
+}
+
+fn no() -> AtomicBool {
+    AtomicBool::new(false)
+}
+
+#[test]
+fn table1_of_hand_built_controllers() {
+    let m = Model::default_model();
+    // Never moves: fails all 28 phototaxis and all 28 antiphototaxis trials of the 8 groups.
+    let t = individual::run(&m, &still(), &opt(3, 2), &no(), |_, _| {}).unwrap();
+    for r in &t.rows {
+        assert_eq!(r.counts.scored, 8 * 3 * 7);
+        assert_eq!((r.s, r.e1, r.e2), (0.0, 0.5, 0.5), "{}", r.condition);
+    }
+    // The latch stands until the tone, then backs straight away: antiphototaxis works
+    // facing the light (F) and fails facing away (B); phototaxis always fails.
+    let t = individual::run(&m, &latch(), &opt(3, 2), &no(), |_, _| {}).unwrap();
+    let (f, b) = (&t.rows[0], &t.rows[1]);
+    assert_eq!((f.condition.as_str(), f.s, f.e1, f.e2), ("F", 0.5, 0.0, 0.5));
+    assert_eq!((b.condition.as_str(), b.s, b.e1, b.e2), ("B", 0.0, 0.5, 0.5));
+    // Group n has n phototaxis trials before its tone.
+    for (n, g) in f.groups.iter().enumerate() {
+        assert_eq!((g.e2, g.successes), (3 * n as u64, 3 * (7 - n as u64)));
+    }
+    assert!(individual::csv(&t).starts_with("condition,S,E1,E2\nF,0.5,0,0.5\n"));
+}
+
+#[test]
+fn batteries_give_the_same_numbers_with_1_and_2_threads() {
+    let m = Model::default_model();
+    let p = random_genome(&mut raw(8)).decode(m.cfg.dt);
+    let a = individual::run(&m, &p, &opt(6, 1), &no(), |_, _| {}).unwrap();
+    let b = individual::run(&m, &p, &opt(6, 2), &no(), |_, _| {}).unwrap();
+    assert_eq!(a, b);
+    for r in &a.rows {
+        assert!((r.s + r.e1 + r.e2 - 1.0).abs() < 1e-12);
+    }
+    let a = social::run(&m, &p, &opt(3, 1), &BOTH, true, &no(), |_, _| {}).unwrap();
+    let b = social::run(&m, &p, &opt(3, 2), &BOTH, true, &no(), |_, _| {}).unwrap();
+    assert_eq!(a, b);
+    assert_eq!(a.rows.len(), 8);
+    for r in &a.rows {
+        assert_eq!(r.counts.copy_trials, 3 * 8);
+        assert!((r.s + r.e3 + r.e4 + r.e5 - 1.0).abs() < 1e-12);
+        assert!(r.s_control.is_some());
+    }
+    let a = sweep::run(&m, &p, &opt(2, 1), &BOTH, 4, &no(), |_, _| {}).unwrap();
+    let b = sweep::run(&m, &p, &opt(2, 2), &BOTH, 4, &no(), |_, _| {}).unwrap();
+    assert_eq!(a, b);
+    assert_eq!(a.rows.len(), 2 * 4 * 4);
+    for r in &a.rows {
+        assert!(r.forward + r.backward <= 1.0 + 1e-12);
+    }
+}
+
+#[test]
+fn the_control_separates_a_follower_from_a_loner() {
+    // No heading noise so that the follower pair stays side by side.
+    let m = Model::new(Config { post_heading_noise_deg: 0.0, ..Config::default() }).unwrap();
+    let t = social::run(&m, &follower(), &opt(2, 2), &[Behaviour::Antiphototaxis], true, &no(), |_, _| {}).unwrap();
+    for r in &t.rows {
+        // It follows (no E3) but forgets alone (E5); with a ghost nobody moves.
+        assert_eq!((r.s, r.e3), (0.0, 0.0), "{}", r.condition);
+        let c = r.control.unwrap();
+        assert_eq!(c.e4, c.copy_trials, "ghost demonstrator never moves: all E4");
+    }
+    assert!(social::csv(&t).starts_with("behaviour,condition,S,E3,E4,E5,S_control\nanti,FL,"));
+}
+
+#[test]
+fn sweep_cuts_the_social_batterys_demo() {
+    let m = Model::default_model();
+    let p = random_genome(&mut raw(9)).decode(m.cfg.dt);
+    let (b, c) = (Behaviour::Antiphototaxis, Condition::ALL[2]);
+    let tr = training(&m, &p, 11, b, c, 0);
+    let full = demo_and_copies(&m, &p, 11, b, c, 0, &tr, false, None);
+    assert_eq!(full.demo.steps, 600);
+    assert_eq!(full, demo_and_copies(&m, &p, 11, b, c, 0, &tr, false, Some(600)));
+    let cut = demo_and_copies(&m, &p, 11, b, c, 0, &tr, false, Some(7));
+    assert_eq!(cut.demo.steps, 7);
+    assert!(sweep::run(&m, &p, &opt(1, 1), &[b], 0, &no(), |_, _| {}).is_err());
+}
+
+#[test]
+fn progress_and_cancel() {
+    let m = Model::default_model();
+    let p = still();
+    let mut seen = vec![];
+    individual::run(&m, &p, &opt(5, 2), &no(), |d, t| seen.push((d, t))).unwrap();
+    assert_eq!(seen.first(), Some(&(0, 80)));
+    assert_eq!(seen.last(), Some(&(80, 80)));
+    assert!(seen.windows(2).all(|w| w[0].0 <= w[1].0));
+    let stop = AtomicBool::new(true);
+    assert!(matches!(individual::run(&m, &p, &opt(5, 2), &stop, |_, _| {}), Err(Error::Stopped)));
+    for reps in [0, 2_000_000] {
+        let e = individual::run(&m, &p, &opt(reps, 1), &no(), |_, _| {}).unwrap_err();
+        assert!(e.is_input() && e.to_string().contains("--reps"), "{e}");
+    }
+}
