@@ -1,0 +1,105 @@
+//! `mimic post-eval …` and phase-2 `mimic evolve` from the outside: CSV headers,
+//! thread-independent output, and one clear line with exit code 2 for bad input.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn mimic(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mimic")).args(args).output().unwrap()
+}
+
+fn genome_file(dir: &Path, name: &str, genes: &[f64]) -> String {
+    let p = dir.join(name);
+    let list: Vec<String> = genes.iter().map(|g| g.to_string()).collect();
+    std::fs::write(&p, format!("[{}]", list.join(","))).unwrap();
+    p.display().to_string()
+}
+
+/// Exit code 2 and exactly one stderr line containing every `needle`.
+fn bad(out: Output, needles: &[&str]) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "stderr: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{n:?} not in {err}");
+    }
+}
+
+#[test]
+fn bad_input_gets_one_line_and_exit_2() {
+    let t = tempfile::tempdir().unwrap();
+    let good = genome_file(t.path(), "good.ron", &[0.5; 69]);
+    let short = genome_file(t.path(), "short.ron", &[0.5; 68]);
+    let mut over = vec![0.5; 69];
+    over[7] = 1.5;
+    let over = genome_file(t.path(), "over.ron", &over);
+    bad(mimic(&["post-eval", "individual", "--genome", &short]), &["short.ron", "69"]);
+    bad(mimic(&["post-eval", "social", "--genome", &over]), &["over.ron", "gene 7"]);
+    bad(mimic(&["post-eval", "individual", "--genome", "/nonexistent/g.ron"]), &["/nonexistent/g.ron"]);
+    for reps in ["0", "-5", "99999999999", "many"] {
+        bad(mimic(&["post-eval", "individual", "--genome", &good, "--reps", reps]), &["--reps", reps]);
+    }
+    bad(mimic(&["post-eval", "social", "--genome", &good, "--reps", "0"]), &["--reps"]);
+    bad(mimic(&["post-eval", "sweep", "--genome", &good, "--max-len", "0"]), &["--max-len"]);
+    bad(mimic(&["post-eval", "sweep", "--genome", &good, "--max-len", "601"]), &["--max-len"]);
+    bad(mimic(&["post-eval", "individual", "--genome", &good, "--threads", "0"]), &["--threads"]);
+    // A phase-1 run directory is not a phase-2 run, and a phase-2 run seeds nothing.
+    let p1 = t.path().join("p1").display().to_string();
+    let out = mimic(&["evolve", "--phase", "1", "--seed", "1", "--generations", "0", "--out", &p1, "--quiet"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    bad(mimic(&["evolve", "--resume", &p1, "--phase", "2"]), &["--phase 2", "phase-1"]);
+    bad(mimic(&["evolve", "--resume", &p1, "--seed-genome", &good]), &["--seed-genome"]);
+    bad(
+        mimic(&["evolve", "--phase", "2", "--seed-genome", &p1, "--seed", "1", "--generations", "1", "--out", "x"]),
+        &["--seed-genome", "best.ron"],
+    );
+    let p2 = t.path().join("p2").display().to_string();
+    let out = mimic(&[
+        "evolve",
+        "--phase",
+        "2",
+        "--seed-genome",
+        &good,
+        "--seed",
+        "1",
+        "--generations",
+        "0",
+        "--out",
+        &p2,
+        "--quiet",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let p3 = t.path().join("p3").display().to_string();
+    bad(
+        mimic(&["evolve", "--phase", "2", "--seed-genome", &p2, "--seed", "1", "--generations", "1", "--out", &p3]),
+        &["phase-2 run"],
+    );
+}
+
+#[test]
+fn csv_headers_and_thread_independent_output() {
+    let t = tempfile::tempdir().unwrap();
+    let genes: Vec<f64> = (0..69).map(|i| ((i * 37 % 69) as f64) / 69.0).collect();
+    let g = genome_file(t.path(), "g.ron", &genes);
+    let csv = t.path().join("out.csv").display().to_string();
+    let run = |args: &[&str], threads: &str| {
+        let mut a = args.to_vec();
+        a.extend_from_slice(&["--genome", &g, "--reps", "2", "--threads", threads, "--csv", &csv, "--quiet"]);
+        let out = mimic(&a);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        (String::from_utf8(out.stdout).unwrap(), std::fs::read_to_string(&csv).unwrap())
+    };
+    let cases: [(&[&str], &str); 3] = [
+        (&["post-eval", "individual"], "condition,S,E1,E2\n"),
+        (&["post-eval", "social", "--behaviour", "anti", "--control"], "behaviour,condition,S,E3,E4,E5,S_control\n"),
+        (
+            &["post-eval", "sweep", "--max-len", "3", "--behaviour", "photo"],
+            "behaviour,condition,L,S,forward,backward\n",
+        ),
+    ];
+    for (args, header) in cases {
+        let one = run(args, "1");
+        assert!(one.1.starts_with(header), "{}", one.1);
+        assert_eq!(one, run(args, "2"), "{args:?}");
+    }
+}
