@@ -11,6 +11,7 @@ pub mod error;
 pub mod evolve;
 pub mod model;
 pub mod posteval;
+pub mod replicate;
 pub mod rng;
 pub mod sim;
 pub mod task;
