@@ -28,7 +28,10 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => return usage_error(e),
+    };
     let result = match cli.command {
         None => {
             eprintln!("mimic: the interactive lab is not in this build yet; see `mimic --help`");
@@ -45,4 +48,33 @@ fn main() -> ExitCode {
             ExitCode::from(if e.is_input() { 2 } else { 1 })
         }
     }
+}
+
+/// clap's errors, in one line: its message, its tips, and where the help is. Help and
+/// version requests print as clap prints them.
+fn usage_error(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+        let _ = e.print();
+        return ExitCode::SUCCESS;
+    }
+    let text = e.render().to_string();
+    let mut parts: Vec<String> = vec![];
+    for line in text.lines().map(str::trim) {
+        if let Some(m) = line.strip_prefix("error: ") {
+            parts.push(m.to_string());
+        } else if let Some(t) = line.strip_prefix("tip: ") {
+            parts.push(t.to_string());
+        }
+    }
+    if parts.is_empty() {
+        parts.push(text.lines().next().unwrap_or("bad arguments").to_string());
+    }
+    let sub = std::env::args().nth(1).filter(|a| ["evolve", "trial", "bench"].contains(&a.as_str()));
+    let help = match sub {
+        Some(s) => format!("mimic {s} --help"),
+        None => "mimic --help".to_string(),
+    };
+    eprintln!("mimic: error: {}; see `{help}`", parts.join("; "));
+    ExitCode::from(2)
 }

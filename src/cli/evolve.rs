@@ -1,7 +1,7 @@
 //! `mimic evolve`: start or resume a run directory.
 
 use mimic::evolve::run::{self, RunSpec};
-use mimic::evolve::store::{load_genome, load_ron, RunDir};
+use mimic::evolve::store::{load_config, load_genome, RunDir};
 use mimic::{Config, Error, Result};
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
@@ -44,8 +44,21 @@ pub fn main(a: Args) -> Result<()> {
     let threads = super::check_threads(a.threads.unwrap_or_else(super::default_threads))?;
     let dir = match &a.resume {
         Some(d) => {
+            // Check everything the run will read before anything is rewritten (`run`
+            // saves a new total into run.ron before it loads the checkpoint).
             let dir = RunDir::new(d);
-            dir.load_info()?;
+            let info = dir.load_info()?;
+            let cp = dir.load_checkpoint(&info)?;
+            dir.load_history(cp.generations_done)?;
+            if let Some(g) = a.generations {
+                if g < cp.generations_done {
+                    return Err(Error::input(format!(
+                        "--generations {g} is below the {} generations {} has already done",
+                        cp.generations_done,
+                        d.display()
+                    )));
+                }
+            }
             dir
         }
         None => {
@@ -57,8 +70,11 @@ pub fn main(a: Args) -> Result<()> {
                 None => base,
             };
             let generations = a.generations.ok_or_else(|| Error::input("evolve needs --generations G"))?;
+            if generations == 0 {
+                return Err(Error::input("--generations must be at least 1"));
+            }
             let config: Config = match &a.config {
-                Some(p) => load_ron(p, "config")?,
+                Some(p) => load_config(p)?,
                 None => Config::default(),
             };
             let seed_genome = a.seed_genome.as_deref().map(load_genome).transpose()?;

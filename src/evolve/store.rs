@@ -110,6 +110,48 @@ pub fn load_ron<T: DeserializeOwned>(path: &Path, what: &str) -> Result<T> {
     })
 }
 
+/// Loads a model config (RON `Config`; unnamed settings keep the SPEC defaults) and checks
+/// it: an unknown setting (a typo would otherwise be ignored silently) or a value out of
+/// range gets one line naming the file.
+pub fn load_config(path: &Path) -> Result<Config> {
+    let cfg: Config = load_ron(path, "config")?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::input(format!("{}: cannot read config: {e}", path.display())))?;
+    if let Ok(v) = ron::from_str::<ron::Value>(&text) {
+        check_config_fields(&v).map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
+    }
+    cfg.validate().map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
+    Ok(cfg)
+}
+
+/// The setting names of `Config`, in order.
+pub fn config_fields() -> Vec<String> {
+    match ron::to_string(&Config::default()).ok().and_then(|s| ron::from_str::<ron::Value>(&s).ok()) {
+        Some(ron::Value::Map(m)) => m
+            .keys()
+            .filter_map(|k| match k {
+                ron::Value::String(s) => Some(s.clone()),
+                _ => None,
+            })
+            .collect(),
+        _ => vec![],
+    }
+}
+
+/// Err names the first setting of a parsed config that `Config` does not have.
+fn check_config_fields(v: &ron::Value) -> std::result::Result<(), String> {
+    let ron::Value::Map(m) = v else { return Ok(()) };
+    let known = config_fields();
+    for k in m.keys() {
+        if let ron::Value::String(name) = k {
+            if !known.contains(name) {
+                return Err(format!("config: unknown setting `{name}` (settings are named as in `mimic`'s run.ron files, e.g. population, max_steps)"));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Loads and checks a genome file: RON `GenomeFile`, or a bare list of 69 genes.
 pub fn load_genome(path: &Path) -> Result<GenomeFile> {
     let text = std::fs::read_to_string(path).map_err(|e| match e.kind() {
@@ -158,7 +200,8 @@ impl RunDir {
         if !p.exists() {
             return Err(Error::input(format!("{}: not a run directory (no {RUN_FILE})", self.path.display())));
         }
-        let text = std::fs::read_to_string(&p).map_err(|e| Error::io(&p, e))?;
+        let text = std::fs::read_to_string(&p)
+            .map_err(|e| Error::input(format!("{}: cannot read run description: {e}", p.display())))?;
         // Check the version first, so an older layout gets a version message, not a parse error.
         if let Ok(h) = ron::from_str::<HeadOnly>(&text) {
             if h.format != FORMAT_VERSION {
@@ -169,6 +212,11 @@ impl RunDir {
             }
         }
         let info: RunInfo = load_ron(&p, "run description")?;
+        if let Ok(ron::Value::Map(m)) = ron::from_str::<ron::Value>(&text) {
+            if let Some(c) = m.get(&ron::Value::String("config".into())) {
+                check_config_fields(c).map_err(|e| Error::input(format!("{}: {e}", p.display())))?;
+            }
+        }
         info.config.validate().map_err(|e| Error::input(format!("{}: {e}", p.display())))?;
         Ok(info)
     }
@@ -269,5 +317,16 @@ mod tests {
         assert!(parse_genome("garbage(").unwrap_err().contains("not a valid genome"));
         let list = format!("[{}]", vec!["0.5"; 69].join(","));
         assert!(parse_genome(&list).is_ok());
+    }
+    #[test]
+    fn config_fields_are_known_and_typos_are_named() {
+        let f = config_fields();
+        assert!(f.contains(&"population".to_string()) && f.contains(&"max_steps".to_string()), "{f:?}");
+        let v: ron::Value = ron::from_str("(population: 10, max_steps: 5)").unwrap();
+        assert!(check_config_fields(&v).is_ok());
+        let v: ron::Value = ron::from_str("(populaton: 10)").unwrap();
+        assert!(check_config_fields(&v).unwrap_err().contains("`populaton`"));
+        let v: ron::Value = ron::from_str("Config(populaton: 10)").unwrap();
+        assert!(check_config_fields(&v).unwrap_err().contains("`populaton`"));
     }
 }
