@@ -59,12 +59,24 @@ fn usage_error(e: clap::Error) -> ExitCode {
         return ExitCode::SUCCESS;
     }
     let text = e.render().to_string();
+    // The first paragraph is the message (a list of missing arguments continues it on
+    // indented lines); tips stand in paragraphs of their own.
     let mut parts: Vec<String> = vec![];
+    let mut in_message = false;
     for line in text.lines().map(str::trim) {
         if let Some(m) = line.strip_prefix("error: ") {
             parts.push(m.to_string());
+            in_message = true;
         } else if let Some(t) = line.strip_prefix("tip: ") {
             parts.push(t.to_string());
+            in_message = false;
+        } else if line.is_empty() {
+            in_message = false;
+        } else if in_message {
+            if let Some(last) = parts.last_mut() {
+                last.push(' ');
+                last.push_str(line);
+            }
         }
     }
     if parts.is_empty() {
