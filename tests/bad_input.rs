@@ -1,0 +1,265 @@
+//! Bad input through the real binary (issue #2): a missing, unreadable or corrupt
+//! genome/checkpoint/config, a run directory written by another version or with other
+//! settings, wrong or contradictory flags → exit code 2, ONE line on stderr naming the
+//! file or flag and what is wrong, and nothing overwritten.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+fn mimic() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_mimic"))
+}
+
+/// Every file under `dir` (hidden ones too) with its bytes.
+fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
+    let mut out = BTreeMap::new();
+    let mut todo = vec![dir.to_path_buf()];
+    while let Some(d) = todo.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                todo.push(p);
+            } else {
+                out.insert(p.clone(), std::fs::read(&p).unwrap_or_default());
+            }
+        }
+    }
+    out
+}
+
+/// Runs mimic in `cwd` and checks: exit code 2, one stderr line starting `mimic: error: `
+/// that contains every string of `names`, nothing written to stdout, and no file under
+/// `cwd` created, changed or removed.
+fn refused(cwd: &Path, args: &[&str], names: &[&str]) -> String {
+    let before = snapshot(cwd);
+    let out = mimic().args(args).current_dir(cwd).stdin(Stdio::null()).output().unwrap();
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(2), "mimic {args:?}: {err}");
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 1, "mimic {args:?}: one line wanted, got {err:?}");
+    assert!(lines[0].starts_with("mimic: error: "), "{err}");
+    for n in names {
+        assert!(lines[0].contains(n), "mimic {args:?}: {err:?} does not name {n:?}");
+    }
+    assert!(out.stdout.is_empty(), "mimic {args:?} printed {:?}", String::from_utf8_lossy(&out.stdout));
+    let after = snapshot(cwd);
+    let changed: Vec<_> = before.keys().chain(after.keys()).filter(|k| before.get(*k) != after.get(*k)).collect();
+    assert!(changed.is_empty(), "mimic {args:?} touched {changed:?}");
+    lines[0].to_string()
+}
+
+fn genes(n: usize, v: f64) -> String {
+    let g: Vec<String> = (0..n).map(|_| format!("{v}")).collect();
+    format!("(genes: [{}])\n", g.join(", "))
+}
+
+/// A temp dir holding a good genome `good.ron`, a CSV that must survive (`keep.csv`), and
+/// a finished 1-generation run `run/` (population 4, so it takes milliseconds).
+fn fixture() -> tempfile::TempDir {
+    let tmp = tempfile::tempdir().unwrap();
+    let p = tmp.path();
+    std::fs::write(p.join("good.ron"), genes(69, 0.5)).unwrap();
+    std::fs::write(p.join("keep.csv"), "keep me\n").unwrap();
+    std::fs::write(p.join("small.ron"), "(population: 4, elite: 1)\n").unwrap();
+    let out = mimic()
+        .args(["evolve", "--phase", "1", "--seed", "5", "--generations", "1", "--out", "run", "--config", "small.ron"])
+        .args(["--threads", "1", "--quiet"])
+        .current_dir(p)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    tmp
+}
+
+fn edit(path: &Path, from: &str, to: &str) {
+    let t = std::fs::read_to_string(path).unwrap();
+    assert!(t.contains(from), "{} has no {from:?}", path.display());
+    std::fs::write(path, t.replacen(from, to, 1)).unwrap();
+}
+
+// ---- genome files -------------------------------------------------------------------
+
+#[test]
+fn missing_genome() {
+    let t = fixture();
+    refused(t.path(), &["trial", "--genome", "nope.ron", "--csv", "keep.csv"], &["nope.ron", "no such"]);
+}
+
+#[test]
+fn genome_with_68_genes() {
+    let t = fixture();
+    std::fs::write(t.path().join("g68.ron"), genes(68, 0.5)).unwrap();
+    refused(t.path(), &["trial", "--genome", "g68.ron", "--csv", "keep.csv"], &["g68.ron", "69", "68"]);
+    // A bare list is a genome file too, and checked the same way.
+    std::fs::write(t.path().join("list.ron"), format!("[{}]", vec!["0.5"; 70].join(","))).unwrap();
+    refused(t.path(), &["trial", "--genome", "list.ron", "--csv", "keep.csv"], &["list.ron", "70"]);
+}
+
+#[test]
+fn gene_outside_0_1() {
+    let t = fixture();
+    let mut g: Vec<String> = vec!["0.5".into(); 69];
+    g[7] = "1.5".into();
+    std::fs::write(t.path().join("g15.ron"), format!("(genes: [{}])", g.join(", "))).unwrap();
+    refused(t.path(), &["trial", "--genome", "g15.ron", "--csv", "keep.csv"], &["g15.ron", "gene 7", "1.5"]);
+    g[7] = "-0.1".into();
+    std::fs::write(t.path().join("gneg.ron"), format!("(genes: [{}])", g.join(", "))).unwrap();
+    refused(t.path(), &["trial", "--genome", "gneg.ron", "--csv", "keep.csv"], &["gneg.ron", "gene 7"]);
+}
+
+#[test]
+fn corrupt_genome() {
+    let t = fixture();
+    std::fs::write(t.path().join("bad.ron"), "(genes: [0.5, 0.5,").unwrap();
+    refused(t.path(), &["trial", "--genome", "bad.ron", "--csv", "keep.csv"], &["bad.ron", "not a valid genome"]);
+    std::fs::write(t.path().join("empty.ron"), "").unwrap();
+    refused(t.path(), &["trial", "--genome", "empty.ron", "--csv", "keep.csv"], &["empty.ron"]);
+}
+
+#[test]
+fn unreadable_genome() {
+    use std::os::unix::fs::PermissionsExt;
+    let t = fixture();
+    let p = t.path().join("locked.ron");
+    std::fs::write(&p, genes(69, 0.5)).unwrap();
+    std::fs::set_permissions(&p, std::fs::Permissions::from_mode(0o000)).unwrap();
+    if std::fs::read(&p).is_ok() {
+        eprintln!("skipped unreadable_genome: this user (root?) can read a mode-000 file");
+        return;
+    }
+    refused(t.path(), &["trial", "--genome", "locked.ron", "--csv", "keep.csv"], &["locked.ron", "cannot read"]);
+    std::fs::set_permissions(&p, std::fs::Permissions::from_mode(0o600)).unwrap();
+}
+
+// ---- run directories ----------------------------------------------------------------
+
+#[test]
+fn resume_without_run_ron() {
+    let t = fixture();
+    std::fs::create_dir(t.path().join("empty")).unwrap();
+    refused(t.path(), &["evolve", "--resume", "empty"], &["empty", "run.ron"]);
+    refused(t.path(), &["evolve", "--resume", "nowhere"], &["nowhere", "run.ron"]);
+}
+
+#[test]
+fn corrupt_checkpoint() {
+    let t = fixture();
+    std::fs::write(t.path().join("run/checkpoint.ron"), "(format: 1, phase: 1, seed:").unwrap();
+    refused(t.path(), &["evolve", "--resume", "run"], &["checkpoint.ron", "not a valid checkpoint"]);
+    // With a new total, run.ron must not be rewritten either.
+    refused(t.path(), &["evolve", "--resume", "run", "--generations", "4"], &["checkpoint.ron"]);
+    std::fs::remove_file(t.path().join("run/checkpoint.ron")).unwrap();
+    refused(t.path(), &["evolve", "--resume", "run", "--generations", "4"], &["checkpoint.ron", "no such"]);
+}
+
+#[test]
+fn corrupt_history() {
+    let t = fixture();
+    std::fs::write(t.path().join("run/history.csv"), "generation,best,mean,worst,seconds\n0,0.1,zz,0,1\n").unwrap();
+    refused(t.path(), &["evolve", "--resume", "run", "--generations", "3"], &["history.csv", "line 2"]);
+}
+
+#[test]
+fn run_written_by_an_older_version() {
+    let t = fixture();
+    edit(&t.path().join("run/run.ron"), "format: 1", "format: 0");
+    edit(&t.path().join("run/run.ron"), "mimic_version: \"0.1.0\"", "mimic_version: \"0.0.7\"");
+    let msg =
+        refused(t.path(), &["evolve", "--resume", "run", "--generations", "3"], &["run.ron", "format 0", "0.0.7"]);
+    assert!(msg.contains(env!("CARGO_PKG_VERSION")), "{msg}");
+}
+
+#[test]
+fn run_ron_corrupt_or_with_an_unknown_setting() {
+    let t = fixture();
+    edit(&t.path().join("run/run.ron"), "population: 4", "populaton: 4");
+    refused(t.path(), &["evolve", "--resume", "run"], &["run.ron", "populaton"]);
+    std::fs::write(t.path().join("run/run.ron"), "(format: 1, phase: ").unwrap();
+    refused(t.path(), &["evolve", "--resume", "run"], &["run.ron"]);
+}
+
+#[test]
+fn checkpoint_population_disagrees_with_run_ron() {
+    let t = fixture();
+    edit(&t.path().join("run/run.ron"), "population: 4", "population: 6");
+    refused(t.path(), &["evolve", "--resume", "run", "--generations", "2"], &["checkpoint.ron", "4", "6"]);
+}
+
+#[test]
+fn checkpoint_of_another_run() {
+    let t = fixture();
+    edit(&t.path().join("run/run.ron"), "seed: 5", "seed: 6");
+    refused(t.path(), &["evolve", "--resume", "run", "--generations", "2"], &["checkpoint.ron", "another run"]);
+}
+
+#[test]
+fn out_on_a_directory_that_holds_a_run() {
+    let t = fixture();
+    refused(
+        t.path(),
+        &["evolve", "--phase", "1", "--seed", "9", "--generations", "2", "--out", "run"],
+        &["run", "already holds a run", "--resume"],
+    );
+}
+
+#[test]
+fn resume_generations_below_those_done() {
+    let t = fixture();
+    refused(t.path(), &["evolve", "--resume", "run", "--generations", "0"], &["--generations 0", "1 generations"]);
+}
+
+// ---- flags --------------------------------------------------------------------------
+
+#[test]
+fn contradictory_flags() {
+    let t = fixture();
+    refused(t.path(), &["evolve", "--resume", "run", "--seed", "3"], &["--resume", "--seed"]);
+    refused(t.path(), &["evolve", "--resume", "run", "--phase", "1"], &["--resume", "--phase"]);
+    refused(t.path(), &["evolve", "--resume", "run", "--config", "small.ron"], &["--resume", "--config"]);
+    refused(
+        t.path(),
+        &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--tone", "--behaviour", "anti"],
+        &["--tone", "--behaviour"],
+    );
+}
+
+#[test]
+fn wrong_flag_values() {
+    let t = fixture();
+    let new = ["evolve", "--phase", "1", "--seed", "1", "--generations", "1", "--out", "new"];
+    refused(t.path(), &[&new[..], &["--threads", "0"]].concat(), &["--threads", "0"]);
+    refused(t.path(), &["evolve", "--resume", "run", "--generations", "3", "--threads", "0"], &["--threads"]);
+    refused(t.path(), &["evolve", "--phase", "3", "--seed", "1", "--generations", "1", "--out", "new"], &["--phase"]);
+    refused(t.path(), &["evolve", "--phase", "1", "--seed", "x", "--generations", "1", "--out", "new"], &["--seed"]);
+    refused(t.path(), &["evolve", "--phase", "1", "--seed", "1", "--out", "new"], &["--generations"]);
+    refused(
+        t.path(),
+        &["evolve", "--phase", "1", "--seed", "1", "--generations", "0", "--out", "new"],
+        &["--generations"],
+    );
+    refused(t.path(), &["evolve", "--sed", "1"], &["--sed", "--seed"]);
+    refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--robots", "4"], &["--robots", "4"]);
+    refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--robots", "0"], &["--robots"]);
+    refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--behaviour", "up"], &["--behaviour"]);
+    refused(t.path(), &["trial", "--genome", "good.ron"], &["--csv"]);
+    refused(t.path(), &["nonsense"], &["nonsense"]);
+}
+
+#[test]
+fn bad_config_files() {
+    let t = fixture();
+    let p = t.path();
+    fn new(cfg: &str) -> Vec<&str> {
+        vec!["evolve", "--phase", "1", "--seed", "1", "--generations", "1", "--out", "new", "--config", cfg]
+    }
+    std::fs::write(p.join("pop1.ron"), "(population: 1)").unwrap();
+    refused(p, &new("pop1.ron"), &["pop1.ron", "population"]);
+    std::fs::write(p.join("typo.ron"), "(populaton: 10)").unwrap();
+    refused(p, &new("typo.ron"), &["typo.ron", "populaton"]);
+    std::fs::write(p.join("type.ron"), "(population: \"many\")").unwrap();
+    refused(p, &new("type.ron"), &["type.ron"]);
+    std::fs::write(p.join("prob.ron"), "(mutation_prob: 1.5)").unwrap();
+    refused(p, &new("prob.ron"), &["prob.ron", "[0,1]"]);
+    refused(p, &new("absent.ron"), &["absent.ron", "no such"]);
+}
