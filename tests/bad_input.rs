@@ -244,6 +244,13 @@ fn wrong_flag_values() {
     refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--behaviour", "up"], &["--behaviour"]);
     refused(t.path(), &["trial", "--genome", "good.ron"], &["--csv"]);
     refused(t.path(), &["nonsense"], &["nonsense"]);
+    // An --out that is a file, a --csv that is a directory (no temp file may be left).
+    refused(
+        t.path(),
+        &["evolve", "--phase", "1", "--seed", "1", "--generations", "1", "--out", "good.ron"],
+        &["--out good.ron", "is a file"],
+    );
+    refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "run"], &["--csv run", "directory"]);
 }
 
 #[test]

@@ -86,6 +86,9 @@ pub fn main(a: Args) -> Result<()> {
                     )));
                 }
             }
+            if out.exists() && !out.is_dir() {
+                return Err(Error::input(format!("--out {}: is a file, not a run directory", out.display())));
+            }
             let dir = RunDir::new(&out);
             run::create(&dir, &RunSpec { phase, seed, generations, config, seed_genome })?;
             dir

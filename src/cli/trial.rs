@@ -33,6 +33,9 @@ pub fn main(a: Args) -> Result<()> {
     if !(1..=3).contains(&a.robots) {
         return Err(Error::input(format!("--robots must be 1, 2 or 3, not {}", a.robots)));
     }
+    if a.csv.is_dir() {
+        return Err(Error::input(format!("--csv {}: is a directory; name the CSV file to write", a.csv.display())));
+    }
     let g = load_genome(&a.genome)?;
     let model = Model::default_model();
     let params = g.genes.decode(model.cfg.dt);

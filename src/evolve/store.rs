@@ -75,11 +75,18 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, e))?;
     let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("file");
     let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
-    let mut f = std::fs::File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
-    f.write_all(bytes).map_err(|e| Error::io(&tmp, e))?;
-    f.sync_all().map_err(|e| Error::io(&tmp, e))?;
-    drop(f);
-    std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e))
+    let written = (|| {
+        let mut f = std::fs::File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
+        f.write_all(bytes).map_err(|e| Error::io(&tmp, e))?;
+        f.sync_all().map_err(|e| Error::io(&tmp, e))?;
+        drop(f);
+        std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e))
+    })();
+    if written.is_err() {
+        // Leave no temp file behind (e.g. when `path` is a directory).
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written
 }
 
 pub fn to_ron<T: Serialize>(v: &T) -> String {
@@ -317,6 +324,17 @@ mod tests {
         assert!(parse_genome("garbage(").unwrap_err().contains("not a valid genome"));
         let list = format!("[{}]", vec!["0.5"; 69].join(","));
         assert!(parse_genome(&list).is_ok());
+    }
+    #[test]
+    fn a_failed_atomic_write_leaves_no_temp_file() {
+        let tmp = tempfile::tempdir().unwrap();
+        let target = tmp.path().join("adir");
+        std::fs::create_dir(&target).unwrap();
+        assert!(write_atomic(&target, b"x").is_err());
+        let left: Vec<_> = std::fs::read_dir(tmp.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+        assert_eq!(left, vec![std::ffi::OsString::from("adir")]);
+        write_atomic(&tmp.path().join("f.txt"), b"y").unwrap();
+        assert_eq!(std::fs::read(tmp.path().join("f.txt")).unwrap(), b"y");
     }
     #[test]
     fn config_fields_are_known_and_typos_are_named() {
