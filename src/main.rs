@@ -23,8 +23,12 @@ enum Command {
     Evolve(cli::evolve::Args),
     /// Record one trial, one CSV row per step per robot.
     Trial(cli::trial::Args),
+    /// Run the paper's whole experiment: both phases, selection, batteries, report.
+    Replicate(cli::replicate::Args),
     /// Run the speed workloads (W1 and one phase-1 generation).
     Bench(cli::bench::Args),
+    /// Post-evaluation batteries of one genome: Table 1, Table 2, demo-length sweep.
+    PostEval(cli::posteval::Args),
 }
 
 fn main() -> ExitCode {
@@ -40,10 +44,16 @@ fn main() -> ExitCode {
         Some(Command::Evolve(a)) => cli::evolve::main(a),
         Some(Command::Trial(a)) => cli::trial::main(a),
         Some(Command::Bench(a)) => cli::bench::main(a),
+        Some(Command::Replicate(a)) => cli::replicate::main(a),
+        Some(Command::PostEval(a)) => cli::posteval::main(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
+            if matches!(e, mimic::Error::Stopped) {
+                eprintln!("mimic: stopped by a signal after a checkpoint; run the same command again to continue");
+                return ExitCode::from(75);
+            }
             eprintln!("mimic: error: {e}");
             ExitCode::from(if e.is_input() { 2 } else { 1 })
         }

@@ -9,6 +9,10 @@ pub const INTER: usize = 3;
 pub const FIRST_INTER: usize = 11;
 pub const FIRST_MOTOR: usize = 14;
 
+/// Lane of the first motor in an inter-neuron's weight row (lanes 0..3 feed the
+/// inter-neurons, 3 is padding, 4..6 feed the motors, 6..8 padding).
+pub const MOTOR_LANE: usize = 4;
+
 /// Decoded parameters (see `genome.rs` for the mapping from genes).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CtrnnParams {
@@ -18,10 +22,27 @@ pub struct CtrnnParams {
     pub bias: [f64; NEURONS],
     /// Sensory gain g.
     pub gain: f64,
-    /// `w_in[j][i]`: neuron j (sensory or inter, 0..14) → inter 11+i.
-    pub w_in: [[f64; INTER]; SENSORY + INTER],
-    /// `w_out[j][i]`: inter 11+j → motor 14+i.
-    pub w_out: [[f64; 2]; INTER],
+    /// `w_sens[j][i]`: sensory j → inter 11+i (lane 3 is padding).
+    pub w_sens: [[f64; 4]; SENSORY],
+    /// `w_inter[j][lane]`: inter 11+j → inter 11+lane (lanes 0..3) and → motor
+    /// 14+(lane−4) (lanes 4..6). Fixed-width rows let the compiler use SIMD; every
+    /// lane's sum still runs over its sources in order, so results are bit-identical.
+    pub w_inter: [[f64; 8]; INTER],
+}
+
+impl CtrnnParams {
+    /// Weight from neuron j (0..14) to inter-neuron 11+i.
+    pub fn w_in(&self, j: usize, i: usize) -> f64 {
+        if j < SENSORY {
+            self.w_sens[j][i]
+        } else {
+            self.w_inter[j - SENSORY][i]
+        }
+    }
+    /// Weight from inter-neuron 11+j to motor 14+i.
+    pub fn w_out(&self, j: usize, i: usize) -> f64 {
+        self.w_inter[j][MOTOR_LANE + i]
+    }
 }
 
 /// Cell potentials and the firing rates σ(y+β) of the current potentials.
@@ -51,21 +72,21 @@ impl CtrnnState {
     #[inline(always)]
     pub fn step(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
         let s = self.rate;
-        let mut net = [0.0; INTER + 2];
-        for (i, n) in net.iter_mut().take(INTER).enumerate() {
-            let mut acc = 0.0;
-            for j in 0..SENSORY + INTER {
-                acc += p.w_in[j][i] * s[j];
+        // Net inputs from the previous rates, summed in source order j = 0..13.
+        let mut inter = [0.0; 4];
+        let mut motor = [0.0; 4];
+        for (row, &sj) in p.w_sens.iter().zip(s.iter()) {
+            for k in 0..4 {
+                inter[k] += row[k] * sj;
             }
-            *n = acc;
         }
-        for i in 0..2 {
-            let mut acc = 0.0;
-            for j in 0..INTER {
-                acc += p.w_out[j][i] * s[FIRST_INTER + j];
+        for (row, &sj) in p.w_inter.iter().zip(s[FIRST_INTER..].iter()) {
+            for k in 0..4 {
+                inter[k] += row[k] * sj;
+                motor[k] += row[MOTOR_LANE + k] * sj;
             }
-            net[INTER + i] = acc;
         }
+        let net = [inter[0], inter[1], inter[2], motor[0], motor[1]];
         for i in 0..SENSORY {
             self.y[i] += p.rate[i] * (p.gain * input[i] - self.y[i]);
         }
@@ -94,8 +115,8 @@ mod tests {
             rate: [0.5; NEURONS],
             bias: [0.0; NEURONS],
             gain: 2.0,
-            w_in: [[1.0; INTER]; SENSORY + INTER],
-            w_out: [[1.0; 2]; INTER],
+            w_sens: [[1.0, 1.0, 1.0, 0.0]; SENSORY],
+            w_inter: [[1.0, 1.0, 1.0, 0.0, 1.0, 1.0, 0.0, 0.0]; INTER],
         }
     }
     #[test]
