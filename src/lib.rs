@@ -2,7 +2,7 @@
 //! simulated e-puck robots controlled by 16-neuron CTRNNs.
 //!
 //! Data flows one way: `sim` ← `brain` ← `task` ← `evolve` ← faces (CLI, TUI, tests).
-//! Nothing lower imports anything higher; the core never imports the TUI.
+//! Nothing lower imports anything higher; the core never imports the TUI (`tui`).
 
 pub mod bench;
 pub mod brain;
@@ -13,6 +13,7 @@ pub mod model;
 pub mod rng;
 pub mod sim;
 pub mod task;
+pub mod tui;
 
 pub use config::Config;
 pub use error::{Error, Result};

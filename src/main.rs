@@ -25,18 +25,18 @@ enum Command {
     Trial(cli::trial::Args),
     /// Run the speed workloads (W1 and one phase-1 generation).
     Bench(cli::bench::Args),
+    /// Open the lab (the default with no subcommand).
+    Tui(cli::tui::Args),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        None => {
-            eprintln!("mimic: the interactive lab is not in this build yet; see `mimic --help`");
-            Ok(())
-        }
+        None => mimic::tui::run(Default::default()),
         Some(Command::Evolve(a)) => cli::evolve::main(a),
         Some(Command::Trial(a)) => cli::trial::main(a),
         Some(Command::Bench(a)) => cli::bench::main(a),
+        Some(Command::Tui(a)) => cli::tui::main(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

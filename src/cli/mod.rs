@@ -2,6 +2,7 @@
 pub mod bench;
 pub mod evolve;
 pub mod trial;
+pub mod tui;
 
 use mimic::{Error, Result};
 

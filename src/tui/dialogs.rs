@@ -1,0 +1,176 @@
+//! The lab's forms: what each asks, and what the app does with the answers.
+
+use super::app::{App, Request};
+use super::forms::{Action, Dialog, Field, Form, FormKind};
+use super::shipped::NamedGenome;
+use super::stepper::{LightPlace, TrialSpec};
+use crate::evolve::store::{load_genome, BEST_FILE};
+use crate::task::TrialKind;
+use std::path::PathBuf;
+
+const KINDS: &[&str] = &[
+    "phototaxis",
+    "antiphototaxis",
+    "tone",
+    "social demo+copy FL",
+    "social demo+copy FR",
+    "social demo+copy BL",
+    "social demo+copy BR",
+];
+const LIGHTS: &[&str] = &["random bearing", "in front (1 robot)", "behind (1 robot)"];
+pub const BATTERIES: &[&str] = &[
+    "Table 1: individual (F/B)",
+    "Table 2: social, antiphototaxis",
+    "Table 2': social, phototaxis",
+    "No-contact control",
+    "Demo-length sweep (Figs. 6, 7)",
+];
+
+impl App {
+    pub fn act(&mut self, a: Action) {
+        match a {
+            Action::ChooseTrial => {
+                self.refresh_genomes();
+                let s = &self.stepper.spec;
+                let names = self.genome_names();
+                let kind = match s.kind {
+                    TrialKind::Phototaxis => 0,
+                    TrialKind::Antiphototaxis => 1,
+                    TrialKind::Tone => 2,
+                };
+                let light = match s.light {
+                    LightPlace::Random => 0,
+                    LightPlace::Front => 1,
+                    LightPlace::Behind => 2,
+                };
+                let fields = vec![
+                    Field::choice("genome", &names, s.genome),
+                    Field::choice("robots", &["1", "2", "3"], s.robots - 1),
+                    Field::choice("trial", KINDS, kind),
+                    Field::choice("light", LIGHTS, light),
+                    Field::number("seed", s.seed, 0, u64::MAX / 16),
+                ];
+                self.dialog = Some(Dialog::Form(Form::new(FormKind::Trial, "Step a trial", fields)));
+            }
+            Action::NewRun => {
+                self.refresh_genomes();
+                let names = self.genome_names();
+                let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
+                let fields = vec![
+                    Field::choice("phase", &["1 individual", "2 social"], 0),
+                    Field::number("seed", 1, 0, u64::MAX / 16),
+                    Field::number("generations", 100, 1, 1_000_000),
+                    Field::number("threads", 1, 1, cores.max(1)),
+                    Field::choice("phase-2 seed genome", &names, 0),
+                ];
+                self.dialog = Some(Dialog::Form(Form::new(FormKind::Evolve, "New evolution run", fields)));
+            }
+            Action::Attach => {
+                let fields = vec![Field::text("run dir or replicate dir", "")];
+                self.dialog = Some(Dialog::Form(Form::new(FormKind::Attach, "Attach to a run", fields)));
+            }
+            Action::Battery => {
+                self.refresh_genomes();
+                let names = self.genome_names();
+                let fields = vec![
+                    Field::choice("battery", BATTERIES, 0),
+                    Field::choice("genome", &names, self.stepper.spec.genome),
+                    Field::number("repetitions", 1000, 1, 100_000),
+                ];
+                self.dialog = Some(Dialog::Form(Form::new(FormKind::Battery, "Post-evaluation battery", fields)));
+            }
+            Action::NextLayout => {
+                self.layout = (self.layout + 1) % self.layouts.len();
+                self.focus = 0;
+                self.notice = Some(format!("layout: {}", self.current_layout().name));
+            }
+            Action::Help => self.help = true,
+            Action::Quit => self.quit = true,
+        }
+    }
+
+    fn genome_names(&self) -> Vec<&str> {
+        self.genomes.iter().map(|g| g.name.as_str()).collect()
+    }
+
+    /// Adds the best genome of every watched run that has one.
+    pub fn refresh_genomes(&mut self) {
+        for r in &self.runs {
+            let Some(dir) = &r.dir else { continue };
+            let name = format!("run/{}", r.label);
+            let Ok(file) = load_genome(&dir.join(BEST_FILE)) else { continue };
+            match self.genomes.iter_mut().find(|g| g.name == name) {
+                Some(g) => g.file = file,
+                None => self.genomes.push(NamedGenome { name, file }),
+            }
+        }
+    }
+
+    pub(super) fn submit(&mut self, f: Form) {
+        let refuse = |app: &mut App, msg: &str| {
+            if let Some(Dialog::Form(g)) = app.dialog.as_mut() {
+                g.error = Some(msg.to_string());
+            }
+        };
+        match f.kind {
+            FormKind::Trial => {
+                let kind = match f.choice(2) {
+                    0 => TrialKind::Phototaxis,
+                    1 => TrialKind::Antiphototaxis,
+                    2 => TrialKind::Tone,
+                    _ => return refuse(self, "social trials arrive with the phase-2 API (branch social)"),
+                };
+                let robots = f.choice(1) + 1;
+                let light = match f.choice(3) {
+                    1 => LightPlace::Front,
+                    2 => LightPlace::Behind,
+                    _ => LightPlace::Random,
+                };
+                if robots > 1 && light != LightPlace::Random {
+                    return refuse(self, "light in front / behind is for one robot (§9)");
+                }
+                self.dialog = None;
+                self.stepper.auto_next = false;
+                self.stepper.playing = true;
+                self.start_trial(TrialSpec { genome: f.choice(0), robots, kind, light, seed: f.number(4) });
+            }
+            FormKind::Evolve => {
+                let phase = f.choice(0) as u8 + 1;
+                if phase == 2 && !self.social_ready {
+                    return refuse(self, "phase 2 arrives with the phase-2 API (branch social)");
+                }
+                self.dialog = None;
+                self.requests.push(Request::StartRun {
+                    phase,
+                    seed: f.number(1),
+                    generations: f.number(2) as u32,
+                    threads: f.number(3) as usize,
+                    seed_genome: (phase == 2).then(|| f.choice(4)),
+                });
+            }
+            FormKind::Attach => {
+                let p = f.text(0).trim();
+                if p.is_empty() {
+                    return refuse(self, "type a directory");
+                }
+                let p = PathBuf::from(shellexpand_home(p));
+                if super::watch::expand(&p).is_empty() {
+                    return refuse(self, &format!("{}: no run.ron here or in its subdirectories", p.display()));
+                }
+                self.dialog = None;
+                self.requests.push(Request::Attach(p));
+            }
+            FormKind::Battery => {
+                self.dialog = None;
+                self.requests.push(Request::Battery { kind: f.choice(0), genome: f.choice(1), reps: f.number(2) });
+            }
+        }
+    }
+}
+
+fn shellexpand_home(p: &str) -> String {
+    match (p.strip_prefix("~/"), std::env::var("HOME")) {
+        (Some(rest), Ok(h)) => format!("{h}/{rest}"),
+        _ => p.to_string(),
+    }
+}

@@ -1,0 +1,166 @@
+//! Dialogs: menus (pick one action), forms (choices and numbers, edited with ←→ and
+//! digits; text for paths) and messages. They only collect answers; `app.rs` acts.
+
+use crossterm::event::{KeyCode, KeyEvent};
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    /// One of the options, by index.
+    Choice(Vec<String>, usize),
+    Number { value: u64, min: u64, max: u64 },
+    Text(String),
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Field {
+    pub label: String,
+    pub value: Value,
+}
+
+impl Field {
+    pub fn choice(label: &str, options: &[&str], sel: usize) -> Field {
+        Field { label: label.into(), value: Value::Choice(options.iter().map(|s| s.to_string()).collect(), sel) }
+    }
+    pub fn number(label: &str, value: u64, min: u64, max: u64) -> Field {
+        Field { label: label.into(), value: Value::Number { value, min, max } }
+    }
+    pub fn text(label: &str, value: &str) -> Field {
+        Field { label: label.into(), value: Value::Text(value.into()) }
+    }
+    pub fn shown(&self) -> String {
+        match &self.value {
+            Value::Choice(o, i) => format!("< {} >", o[*i]),
+            Value::Number { value, .. } => format!("{value}"),
+            Value::Text(s) => format!("{s}_"),
+        }
+    }
+}
+
+/// What a form is for (the app reads the answers by field order).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FormKind {
+    Trial,
+    Evolve,
+    Attach,
+    Battery,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Form {
+    pub kind: FormKind,
+    pub title: String,
+    pub fields: Vec<Field>,
+    pub sel: usize,
+    /// Why the last Enter was refused.
+    pub error: Option<String>,
+}
+
+#[derive(Debug, PartialEq, Eq)]
+pub enum Outcome {
+    Stay,
+    Submit,
+    Cancel,
+}
+
+impl Form {
+    pub fn new(kind: FormKind, title: &str, fields: Vec<Field>) -> Form {
+        Form { kind, title: title.into(), fields, sel: 0, error: None }
+    }
+
+    pub fn choice(&self, i: usize) -> usize {
+        match &self.fields[i].value {
+            Value::Choice(_, s) => *s,
+            _ => 0,
+        }
+    }
+    pub fn number(&self, i: usize) -> u64 {
+        match &self.fields[i].value {
+            Value::Number { value, .. } => *value,
+            _ => 0,
+        }
+    }
+    pub fn text(&self, i: usize) -> &str {
+        match &self.fields[i].value {
+            Value::Text(s) => s,
+            _ => "",
+        }
+    }
+    /// Whether the selected field takes typed text (then `q` types instead of quitting).
+    pub fn typing(&self) -> bool {
+        matches!(self.fields[self.sel].value, Value::Text(_))
+    }
+
+    pub fn key(&mut self, k: KeyEvent) -> Outcome {
+        let n = self.fields.len();
+        match k.code {
+            KeyCode::Esc => return Outcome::Cancel,
+            KeyCode::Enter => return Outcome::Submit,
+            KeyCode::Down | KeyCode::Tab => self.sel = (self.sel + 1) % n,
+            KeyCode::Up | KeyCode::BackTab => self.sel = (self.sel + n - 1) % n,
+            code => match &mut self.fields[self.sel].value {
+                Value::Choice(o, i) => match code {
+                    KeyCode::Left => *i = (*i + o.len() - 1) % o.len(),
+                    KeyCode::Right | KeyCode::Char(' ') => *i = (*i + 1) % o.len(),
+                    _ => {}
+                },
+                Value::Number { value, min, max } => match code {
+                    KeyCode::Left | KeyCode::Char('-') => *value = value.saturating_sub(1).max(*min),
+                    KeyCode::Right | KeyCode::Char('+') => *value = (*value + 1).min(*max),
+                    KeyCode::Backspace => *value /= 10,
+                    KeyCode::Char(c) if c.is_ascii_digit() => {
+                        *value = (value.saturating_mul(10) + c as u64 - '0' as u64).min(*max)
+                    }
+                    _ => {}
+                },
+                Value::Text(s) => match code {
+                    KeyCode::Backspace => {
+                        s.pop();
+                    }
+                    KeyCode::Char(c) => s.push(c),
+                    _ => {}
+                },
+            },
+        }
+        Outcome::Stay
+    }
+}
+
+/// Everything the menu offers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    ChooseTrial,
+    NewRun,
+    Attach,
+    Battery,
+    NextLayout,
+    Help,
+    Quit,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Menu {
+    pub items: Vec<(String, Action)>,
+    pub sel: usize,
+}
+
+impl Menu {
+    pub fn main() -> Menu {
+        let items = [
+            ("Step a trial…            t", Action::ChooseTrial),
+            ("New evolution run…       e", Action::NewRun),
+            ("Attach to run dirs…      a", Action::Attach),
+            ("Post-evaluation battery… b", Action::Battery),
+            ("Next layout              l", Action::NextLayout),
+            ("Help                     ?", Action::Help),
+            ("Quit                     q", Action::Quit),
+        ];
+        Menu { items: items.iter().map(|(s, a)| (s.to_string(), *a)).collect(), sel: 0 }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Dialog {
+    Menu(Menu),
+    Form(Form),
+    Message(String),
+}

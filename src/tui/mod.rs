@@ -1,0 +1,235 @@
+//! The lab: `mimic` with no arguments. The core computes; this module asks and draws.
+//!
+//! Threads (after bottom): input, tick, the history watcher, evolution runs and one
+//! battery job all send one `Event` enum down one channel; the loop below blocks on it,
+//! updates the `App` and redraws only when something changed, at most ~10 frames a
+//! second, each inside a synchronized update.
+//!
+//! ```text
+//! ┌ Arena ───────────────────┬ Neurons ─────────┐
+//! │   ☼  (goal, 1.5·d0)      │ IR0 ▁▂▃…         │
+//! │        o→ trail          ├ Fitness ─────────┤
+//! │                          │ ⣀⣠⠤⠒ best/mean   │
+//! └──────────────────────────┴──────────────────┘
+//!  ▶ shipped/demo seed 1 step 42/600 ×1 │ ?:help q:quit …      (status line)
+//! ```
+
+pub mod app;
+pub mod batteries;
+pub mod dialogs;
+pub mod event;
+pub mod evolution;
+pub mod forms;
+pub mod job;
+pub mod keys;
+pub mod layout;
+pub mod panes;
+pub mod render;
+pub mod results;
+pub mod shipped;
+pub mod stepper;
+pub mod terminal;
+pub mod theme;
+pub mod watch;
+
+use crate::evolve::run::RunSpec;
+use crate::evolve::store::save_ron;
+use crate::{Config, Error, Result};
+use app::{App, Request, RunCurve, RunState};
+use event::Event;
+use evolution::OwnRun;
+use forms::Dialog;
+use std::io::Write;
+use std::path::PathBuf;
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// Run directories (or directories of run directories) to watch.
+    pub attach: Vec<PathBuf>,
+    /// ASCII markers for terminals without braille.
+    pub ascii: bool,
+    /// Layout to open on.
+    pub layout: Option<String>,
+    /// Where runs started from the lab go (default: the data dir).
+    pub out: Option<PathBuf>,
+}
+
+fn project_dirs() -> Option<directories::ProjectDirs> {
+    directories::ProjectDirs::from("org", "mimic", "mimic")
+}
+
+/// Builds the app the way the binary opens it (also used by tests, without a terminal).
+pub fn build_app(opts: &Options) -> Result<App> {
+    let user_layouts = project_dirs().map(|d| d.config_dir().join("layouts"));
+    let (layouts, errors) = layout::load_all(user_layouts.as_deref());
+    let mut app = App::new(shipped::genomes(), layouts, theme::Theme::from_env(), opts.ascii);
+    if let Some(l) = &opts.layout {
+        if !app.set_layout(l) {
+            let names: Vec<_> = app.layouts.iter().map(|l| l.name.as_str()).collect();
+            return Err(Error::input(format!("no layout named {l:?}; there are: {}", names.join(", "))));
+        }
+    }
+    if !errors.is_empty() {
+        app.dialog = Some(Dialog::Message(errors.join("\n")));
+    }
+    for d in &opts.attach {
+        if watch::expand(d).is_empty() {
+            return Err(Error::input(format!(
+                "{}: not a run directory (no run.ron in it or in its subdirectories)",
+                d.display()
+            )));
+        }
+    }
+    Ok(app)
+}
+
+pub fn run(opts: Options) -> Result<()> {
+    let app = build_app(&opts)?;
+    terminal::install_panic_hook();
+    let (mut term, bytes) = terminal::setup().map_err(|e| Error::input(format!("cannot set up the terminal: {e}")))?;
+    let r = event_loop(&mut term, app, &opts, bytes);
+    terminal::restore();
+    r
+}
+
+fn event_loop(
+    term: &mut terminal::Term,
+    mut app: App,
+    opts: &Options,
+    bytes: std::sync::Arc<std::sync::atomic::AtomicU64>,
+) -> Result<()> {
+    let (tx, rx) = mpsc::channel::<Event>();
+    event::spawn_input(tx.clone());
+    event::spawn_tick(tx.clone());
+    let (watch_tx, watch_rx) = mpsc::channel::<PathBuf>();
+    let txw = tx.clone();
+    watch::spawn(watch_rx, move |u| txw.send(Event::History(u)).is_ok());
+    for d in &opts.attach {
+        let _ = watch_tx.send(d.clone());
+    }
+    let txj = tx.clone();
+    let jobs = job::SingleJob::new(Box::new(move |n, r| {
+        let _ = txj.send(Event::JobDone(n, r));
+    }));
+    let mut own: Vec<OwnRun> = vec![];
+    let mut stats = std::env::var_os("MIMIC_TTY_STATS").and_then(|p| std::fs::File::create(p).ok());
+    let t0 = Instant::now();
+    let mut ticks = 0u64;
+    let mut dirty = true;
+    let mut last_draw: Option<Instant> = None;
+    let io = |e: std::io::Error| Error::input(format!("terminal: {e}"));
+    loop {
+        if dirty && last_draw.is_none_or(|t| t.elapsed() >= event::TICK.mul_f64(0.9)) {
+            terminal::frame(term, |f| render::draw(&app, f.area(), f.buffer_mut())).map_err(io)?;
+            dirty = false;
+            last_draw = Some(Instant::now());
+        }
+        let Ok(ev) = rx.recv() else { break };
+        dirty |= match ev {
+            Event::Key(k) => app.key(k),
+            Event::Resize => true,
+            Event::Tick => {
+                ticks += 1;
+                if let (Some(f), true) = (stats.as_mut(), ticks % 10 == 0) {
+                    let b = bytes.load(std::sync::atomic::Ordering::Relaxed);
+                    let _ = writeln!(f, "{:.1} {b}", t0.elapsed().as_secs_f64());
+                }
+                let p = jobs.is_running().then(|| jobs.progress.lock().unwrap().clone());
+                app.tick() | app.set_job(p)
+            }
+            Event::Evolution(id, m) => app.on_evolution(id, m),
+            Event::History(u) => app.on_history(u),
+            Event::JobDone(n, r) => {
+                if let Ok(t) = &r {
+                    save_result(opts, t, &mut app);
+                }
+                app.on_job_done(n, r)
+            }
+        };
+        let reqs: Vec<Request> = app.requests.drain(..).collect();
+        for req in reqs {
+            dirty = true;
+            match req {
+                Request::StartRun { phase, seed, generations, threads, seed_genome } => {
+                    let spec = RunSpec {
+                        phase,
+                        seed,
+                        generations,
+                        config: Config::default(),
+                        seed_genome: seed_genome.map(|i| app.genomes[i].file.clone()),
+                    };
+                    let base = opts.out.clone().unwrap_or_else(evolution::default_runs_dir);
+                    let dir = evolution::fresh_dir(&base, &spec);
+                    let id = own.len();
+                    let txe = tx.clone();
+                    match OwnRun::start(dir.clone(), &spec, threads, move |m| {
+                        let _ = txe.send(Event::Evolution(id, m));
+                    }) {
+                        Ok(r) => {
+                            own.push(r);
+                            let label = dir.file_name().map_or("run".into(), |n| n.to_string_lossy().into_owned());
+                            app.runs.push(RunCurve {
+                                label,
+                                dir: Some(dir.clone()),
+                                phase,
+                                generations,
+                                rows: vec![],
+                                state: RunState::Running,
+                                eta_seconds: None,
+                                own: Some(id),
+                            });
+                            app.run_sel = app.runs.len() - 1;
+                            app.notice = Some(format!("evolving in {}", dir.display()));
+                        }
+                        Err(e) => app.dialog = Some(Dialog::Message(e.to_string())),
+                    }
+                }
+                Request::Attach(p) => {
+                    app.notice = Some(format!("watching {}", p.display()));
+                    let _ = watch_tx.send(p);
+                }
+                Request::StopRun(id) => {
+                    if let Some(r) = own.get(id) {
+                        r.stop();
+                    }
+                }
+                Request::Battery { kind, genome, reps } => {
+                    match batteries::make(kind, &app.genomes[genome.min(app.genomes.len() - 1)], reps) {
+                        Ok(j) => jobs.spawn(j),
+                        Err(e) => app.dialog = Some(Dialog::Message(e)),
+                    }
+                }
+                Request::CancelJob => jobs.cancel(),
+            }
+        }
+        if app.quit {
+            break;
+        }
+    }
+    // Quitting loses nothing: each run stops at its next generation boundary (or is
+    // left mid-generation, its last checkpoint intact) and resumes with `mimic evolve --resume`.
+    let deadline = Instant::now() + Duration::from_secs(3);
+    for r in &own {
+        r.stop();
+    }
+    for r in &mut own {
+        r.stop_and_wait(deadline.saturating_duration_since(Instant::now()));
+    }
+    jobs.cancel();
+    Ok(())
+}
+
+fn save_result(opts: &Options, t: &results::TableView, app: &mut App) {
+    let base = opts
+        .out
+        .clone()
+        .or_else(|| project_dirs().map(|d| d.data_dir().to_path_buf()))
+        .unwrap_or_else(|| PathBuf::from("."));
+    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    let p = base.join("results").join(format!("{:?}-{secs}.ron", t.kind).to_lowercase());
+    if let Err(e) = save_ron(&p, t) {
+        app.notice = Some(format!("could not save the result: {e}"));
+    }
+}

@@ -1,0 +1,57 @@
+//! Dialogs drawn over the panes: the menu, forms (selected field REVERSED) and messages.
+
+use crate::tui::app::App;
+use crate::tui::forms::Dialog;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Clear, Paragraph, Widget, Wrap};
+
+/// A `w`×`h` rectangle in the middle of `area`.
+pub fn centred(area: Rect, w: u16, h: u16) -> Rect {
+    let (w, h) = (w.min(area.width), h.min(area.height));
+    Rect { x: area.x + (area.width - w) / 2, y: area.y + (area.height - h) / 2, width: w, height: h }
+}
+
+pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
+    let t = app.theme;
+    let (title, lines, foot): (String, Vec<Line>, &str) = match d {
+        Dialog::Menu(m) => (
+            "Menu".into(),
+            m.items
+                .iter()
+                .enumerate()
+                .map(|(i, (s, _))| {
+                    let st = if i == m.sel { t.selected() } else { Default::default() };
+                    Line::from(Span::styled(format!(" {s} "), st))
+                })
+                .collect(),
+            "↑↓ choose · Enter · Esc",
+        ),
+        Dialog::Form(f) => {
+            let mut v: Vec<Line> = f
+                .fields
+                .iter()
+                .enumerate()
+                .map(|(i, fl)| {
+                    let st = if i == f.sel { t.selected() } else { Default::default() };
+                    Line::from(vec![Span::raw(format!(" {:<22}", fl.label)), Span::styled(fl.shown(), st)])
+                })
+                .collect();
+            if let Some(e) = &f.error {
+                v.push(Line::from(""));
+                v.push(Line::from(Span::styled(format!(" {e}"), t.warn())));
+            }
+            (f.title.clone(), v, "↑↓ field · ←→ change · digits · Enter go · Esc")
+        }
+        Dialog::Message(m) => ("Note".into(), vec![Line::from(m.as_str())], "any key closes"),
+    };
+    let w = 64.min(area.width);
+    let h = (lines.len() as u16 + 4).min(area.height);
+    let r = centred(area, w, h);
+    Clear.render(r, buf);
+    let block = Block::bordered()
+        .title(Line::from(format!(" {title} ")).style(t.title(true)))
+        .title_bottom(Line::from(Span::styled(format!(" {foot} "), t.dim())));
+    Paragraph::new(lines).wrap(Wrap { trim: false }).block(block).render(r, buf);
+}

@@ -1,0 +1,48 @@
+//! One file per pane; each draws from the app's `View` (live or frozen) into a rect.
+
+pub mod arena;
+pub mod fitness;
+pub mod help;
+pub mod menu;
+pub mod neurons;
+pub mod status;
+pub mod table;
+
+use super::app::{App, View};
+use super::layout::PaneKind;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Block;
+
+pub fn draw(kind: PaneKind, app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool) {
+    match kind {
+        PaneKind::Fitness => fitness::draw(app, view, area, buf, focused),
+        PaneKind::Arena => arena::draw(app, view, area, buf, focused),
+        PaneKind::Neurons => neurons::draw(app, view, area, buf, focused),
+        PaneKind::Tables => table::draw(app, view, area, buf, focused),
+    }
+}
+
+/// A pane's frame: the title shows focus with REVERSED (not colour alone); `extra` is
+/// appended when it fits.
+pub fn frame<'a>(app: &App, title: &str, extra: String, area: Rect, focused: bool) -> Block<'a> {
+    let t = app.theme;
+    let mut spans = vec![Span::styled(format!(" {title} "), t.title(focused))];
+    let room = area.width.saturating_sub(title.len() as u16 + 6) as usize;
+    if !extra.is_empty() && room > 4 {
+        spans.push(Span::raw(format!(" {}", truncate(&extra, room))));
+    }
+    Block::bordered().border_style(t.border(focused)).title(Line::from(spans))
+}
+
+/// Cuts `s` to `n` characters, marking the cut with `…` (`~` in ASCII-safe text).
+pub fn truncate(s: &str, n: usize) -> String {
+    if s.chars().count() <= n {
+        s.to_string()
+    } else {
+        let mut o: String = s.chars().take(n.saturating_sub(1)).collect();
+        o.push('…');
+        o
+    }
+}

@@ -1,0 +1,59 @@
+//! The status line: the trial shown, the evolution running (generation, ETA), a
+//! battery's progress, FROZEN, and key hints — dropped from the right when narrow.
+
+use crate::evolve::run::human_duration;
+use crate::tui::app::{App, RunState};
+use crate::tui::keys::HINTS;
+use crate::tui::stepper::SPEEDS;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Widget;
+
+pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
+    let t = app.theme;
+    let s = &app.stepper;
+    let mut parts: Vec<Span> = vec![];
+    if app.frozen.is_some() {
+        parts.push(Span::styled(" FROZEN (f) ", t.tone()));
+    }
+    let play = if s.playing { "▶" } else { "⏸" };
+    let play = if app.ascii { if s.playing { ">" } else { "||" } } else { play };
+    let g = app.genomes.get(s.spec.genome).map_or("?", |g| g.name.as_str());
+    parts.push(Span::raw(format!(
+        " {play} {g} seed {} step {}/{} ×{} ",
+        s.spec.seed,
+        s.shown().step,
+        s.info.max_steps,
+        SPEEDS[s.speed]
+    )));
+    let running: Vec<_> = app.runs.iter().filter(|r| r.state == RunState::Running).collect();
+    if let Some(r) = running.first() {
+        let g = r.rows.last().map_or(0, |l| l.generation + 1);
+        let eta = r.eta_seconds.map_or(String::new(), |e| format!(" ETA {}", human_duration(e)));
+        let more = if running.len() > 1 { format!(" +{}", running.len() - 1) } else { String::new() };
+        parts.push(Span::styled(format!("│ evolving {} gen {g}/{}{eta}{more} ", r.label, r.generations), t.warn()));
+    } else if !app.runs.is_empty() {
+        parts.push(Span::raw(format!("│ {} run(s) ", app.runs.len())));
+    }
+    if let Some(j) = &app.job {
+        parts.push(Span::styled(format!("│ {} {:.0}% ", j.name, 100.0 * j.ratio()), t.warn()));
+    }
+    let used: usize = parts.iter().map(|p| p.width()).sum();
+    let room = (area.width as usize).saturating_sub(used);
+    match &app.notice {
+        Some(n) => parts.push(Span::styled(format!("│ {}", super::truncate(n, room.saturating_sub(2))), t.warn())),
+        None => {
+            let mut hints = String::from("│");
+            for (k, what) in HINTS {
+                let h = format!(" {k}:{what}");
+                if hints.chars().count() + h.chars().count() > room {
+                    break;
+                }
+                hints.push_str(&h);
+            }
+            parts.push(Span::styled(hints, t.dim()));
+        }
+    }
+    Line::from(parts).render(area, buf);
+}

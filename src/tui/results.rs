@@ -1,0 +1,82 @@
+//! Post-evaluation results in the paper's layout, with the paper's own numbers (§8,
+//! Tables 1 and 2) kept beside ours. The batteries compute; this only holds rows.
+
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum TableKind {
+    /// Table 1: individual learning, light in front (F) / behind (B): S E1 E2.
+    Individual,
+    /// Table 2: social learning, antiphototaxis demonstrated: S E3 E4 E5 per FL FR BL BR.
+    SocialAnti,
+    /// Table 2's phototaxis twin (the paper gives no numbers, only "≈ 0.9 L, ≈ 0.6 R").
+    SocialPhoto,
+}
+
+impl TableKind {
+    pub fn title(self) -> &'static str {
+        match self {
+            TableKind::Individual => "Table 1 · individual learning",
+            TableKind::SocialAnti => "Table 2 · social learning, antiphototaxis",
+            TableKind::SocialPhoto => "Table 2' · social learning, phototaxis",
+        }
+    }
+    /// Column groups (F, B) and the columns inside each.
+    pub fn columns(self) -> &'static [&'static str] {
+        match self {
+            TableKind::Individual => &["S", "E1", "E2"],
+            _ => &["S", "E3", "E4", "E5"],
+        }
+    }
+}
+
+/// One row: a label ("I1", "demo L") and, per group F then B, the columns' values.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Row {
+    pub label: String,
+    pub values: Vec<Option<f64>>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TableView {
+    pub kind: TableKind,
+    /// What was evaluated: genome name and repetitions.
+    pub about: String,
+    pub ours: Vec<Row>,
+}
+
+impl TableView {
+    pub fn empty(kind: TableKind) -> TableView {
+        TableView { kind, about: String::new(), ours: vec![] }
+    }
+}
+
+fn row(label: &str, v: &[f64]) -> Row {
+    Row { label: label.into(), values: v.iter().map(|x| Some(*x)).collect() }
+}
+
+/// The paper's rows of a table.
+pub fn paper(kind: TableKind) -> Vec<Row> {
+    match kind {
+        TableKind::Individual => vec![
+            row("I1", &[1.00, 0.00, 0.00, 1.00, 0.00, 0.00]),
+            row("I2", &[0.965, 0.00, 0.035, 0.965, 0.00, 0.035]),
+            row("I3", &[1.00, 0.00, 0.00, 1.00, 0.00, 0.00]),
+            row("I4", &[1.00, 0.00, 0.00, 1.00, 0.00, 0.00]),
+        ],
+        TableKind::SocialAnti => vec![
+            row("I1 L", &[0.99, 0.01, 0.00, 0.00, 0.70, 0.30, 0.00, 0.00]),
+            row("I1 R", &[0.88, 0.12, 0.00, 0.00, 0.89, 0.11, 0.00, 0.00]),
+            row("I2 L", &[1.00, 0.00, 0.00, 0.00, 0.99, 0.01, 0.00, 0.00]),
+            row("I2 R", &[0.95, 0.05, 0.00, 0.00, 0.98, 0.02, 0.00, 0.00]),
+            row("I3 L", &[0.65, 0.35, 0.00, 0.00, 0.70, 0.30, 0.00, 0.00]),
+            row("I3 R", &[0.83, 0.17, 0.00, 0.00, 0.48, 0.52, 0.00, 0.00]),
+            row("I4 L", &[1.00, 0.00, 0.00, 0.00, 0.769, 0.215, 0.016, 0.00]),
+            row("I4 R", &[0.46, 0.54, 0.00, 0.00, 0.90, 0.10, 0.00, 0.00]),
+        ],
+        TableKind::SocialPhoto => vec![
+            Row { label: "L".into(), values: vec![Some(0.9), None, None, None, Some(0.9), None, None, None] },
+            Row { label: "R".into(), values: vec![Some(0.6), None, None, None, Some(0.6), None, None, None] },
+        ],
+    }
+}

@@ -1,0 +1,32 @@
+//! What ships inside the binary: champion genomes and pane layouts, embedded with
+//! `include_str!` so the lab opens on something alive with no files around it.
+
+use crate::evolve::store::{parse_genome, GenomeFile};
+
+/// Shipped genomes, (name, RON text). The first is the one the lab opens on.
+pub const GENOMES: &[(&str, &str)] = &[("demo", include_str!("../../saved/champions/demo.ron"))];
+
+/// Shipped layouts, (name, RON text). "default" must exist.
+pub const LAYOUTS: &[(&str, &str)] = &[
+    ("default", include_str!("../../layouts/default.ron")),
+    ("monitor", include_str!("../../layouts/monitor.ron")),
+    ("trial", include_str!("../../layouts/trial.ron")),
+    ("lab", include_str!("../../layouts/lab.ron")),
+];
+
+/// A genome the lab can step: where it came from and the file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NamedGenome {
+    pub name: String,
+    pub file: GenomeFile,
+}
+
+/// The shipped genomes, parsed (a broken shipped file is a build bug: tests parse them all).
+pub fn genomes() -> Vec<NamedGenome> {
+    GENOMES
+        .iter()
+        .filter_map(|(name, text)| {
+            parse_genome(text).ok().map(|file| NamedGenome { name: format!("shipped/{name}"), file })
+        })
+        .collect()
+}

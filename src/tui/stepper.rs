@@ -1,0 +1,218 @@
+//! Stepping one trial for the Arena and Neurons panes. The trial is the core's own type
+//! (`IndividualTrial` today; the phase-2 demo/copy trials plug in through `TrialRun`),
+//! stepped one world step at a time; every step's `StepRecord` is kept, so stepping
+//! back is instant and both panes read the same step.
+
+use crate::brain::CtrnnState;
+use crate::evolve::store::GenomeFile;
+use crate::model::Model;
+use crate::rng::{stream, Purpose};
+use crate::task::record::StepRecord;
+use crate::task::{setup, IndividualTrial, TrialKind};
+
+/// What a robot is in the trial (drawn differently).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Role {
+    /// One of 1–3 clones of an individual trial.
+    Clone,
+    Demonstrator,
+    Learner,
+}
+
+/// The facts the panes need besides the per-step records.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrialInfo {
+    /// e.g. "phototaxis, 2 robots".
+    pub label: String,
+    pub roles: Vec<Role>,
+    /// Initial light distance (for the 1.5·d0 circle), cm.
+    pub d0: f64,
+    pub goal_cm: f64,
+    pub far_factor: f64,
+    pub max_steps: u32,
+    /// How it ended and its score, once over.
+    pub end: Option<String>,
+    pub score: Option<f64>,
+}
+
+/// A trial the lab can step. Phase-2 demo and copy trials implement this over the
+/// same types the phase-2 evaluation runs.
+pub trait TrialRun: Send {
+    /// One world step; true once the trial is over.
+    fn step(&mut self) -> bool;
+    fn record(&self) -> StepRecord;
+    fn info(&self) -> TrialInfo;
+}
+
+impl TrialRun for IndividualTrial {
+    fn step(&mut self) -> bool {
+        IndividualTrial::step(self).is_some()
+    }
+    fn record(&self) -> StepRecord {
+        StepRecord::of(&self.trial, self.d)
+    }
+    fn info(&self) -> TrialInfo {
+        let n = self.trial.world.n;
+        let what = match self.kind {
+            TrialKind::Phototaxis => "phototaxis",
+            TrialKind::Antiphototaxis => "antiphototaxis",
+            TrialKind::Tone => "tone",
+        };
+        TrialInfo {
+            label: format!("{what}, {n} robot{}", if n == 1 { "" } else { "s" }),
+            roles: vec![Role::Clone; n],
+            d0: self.d0,
+            goal_cm: 5.0,
+            far_factor: 1.5,
+            max_steps: 600,
+            end: self.end.map(|e| format!("{e:?}")),
+            score: self.end.map(|_| self.score()),
+        }
+    }
+}
+
+/// Where the light starts relative to a single robot's heading.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightPlace {
+    /// The §7 set-up: a random bearing.
+    Random,
+    /// §9: the robot faces the light (± 10°).
+    Front,
+    /// §9: the robot faces away from it.
+    Behind,
+}
+
+/// Which trial to step.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrialSpec {
+    /// Index into the lab's genome list.
+    pub genome: usize,
+    pub robots: usize,
+    pub kind: TrialKind,
+    pub light: LightPlace,
+    pub seed: u64,
+}
+
+impl Default for TrialSpec {
+    fn default() -> Self {
+        TrialSpec { genome: 0, robots: 1, kind: TrialKind::Phototaxis, light: LightPlace::Random, seed: 1 }
+    }
+}
+
+/// Builds the trial of a spec with the streams `mimic trial` uses, so
+/// `mimic trial --seed S` records the same trial the lab shows.
+pub fn build(model: &Model, genome: &GenomeFile, spec: &TrialSpec) -> Box<dyn TrialRun> {
+    let params = genome.genes.decode(model.cfg.dt);
+    let n = spec.robots.clamp(1, 3);
+    let mut rng = stream(spec.seed, Purpose::SingleTrial, &[n as u64, 0]);
+    let s = match (n, spec.light) {
+        (1, LightPlace::Front) => setup::facing(&model.cfg, true, &mut rng),
+        (1, LightPlace::Behind) => setup::facing(&model.cfg, false, &mut rng),
+        _ => setup::individual(&model.cfg, n, &mut rng),
+    };
+    let noise = stream(spec.seed, Purpose::SingleTrial, &[n as u64, 1]);
+    let brains = [CtrnnState::reset(&params); 3];
+    Box::new(IndividualTrial::new(&model.cfg, model.sensors, &s, spec.kind, brains, &params, noise))
+}
+
+/// Steps per tick (a tick is 0.1 s, one world step is 0.1 s: speed 1 is real time).
+pub const SPEEDS: &[u32] = &[1, 2, 5, 10, 25];
+
+pub struct Stepper {
+    pub spec: TrialSpec,
+    run: Box<dyn TrialRun>,
+    pub records: Vec<StepRecord>,
+    pub info: TrialInfo,
+    /// The record shown.
+    pub cursor: usize,
+    pub playing: bool,
+    pub speed: usize,
+    /// Start the next seed by itself when a played trial ends (the opening screen).
+    pub auto_next: bool,
+    /// Ticks left to show a finished trial before `auto_next` moves on.
+    hold: u32,
+}
+
+impl Stepper {
+    pub fn new(spec: TrialSpec, run: Box<dyn TrialRun>) -> Stepper {
+        let records = vec![run.record()];
+        let info = run.info();
+        Stepper { spec, run, records, info, cursor: 0, playing: false, speed: 0, auto_next: false, hold: 10 }
+    }
+
+    pub fn shown(&self) -> &StepRecord {
+        &self.records[self.cursor]
+    }
+
+    pub fn over(&self) -> bool {
+        self.info.end.is_some()
+    }
+
+    /// One step forward: replays a kept record, or computes the next step.
+    pub fn forward(&mut self) -> bool {
+        if self.cursor + 1 < self.records.len() {
+            self.cursor += 1;
+            return true;
+        }
+        if self.over() {
+            return false;
+        }
+        let ended = self.run.step();
+        self.records.push(self.run.record());
+        if ended {
+            self.info = self.run.info();
+        }
+        self.cursor += 1;
+        true
+    }
+
+    pub fn back(&mut self) -> bool {
+        if self.cursor == 0 {
+            return false;
+        }
+        self.cursor -= 1;
+        true
+    }
+
+    pub fn at_end(&self) -> bool {
+        self.over() && self.cursor + 1 == self.records.len()
+    }
+
+    /// Called every tick; returns whether the shown step changed. `next` builds the
+    /// trial of a new seed when `auto_next` moves on.
+    pub fn tick(&mut self, next: impl FnOnce(&TrialSpec) -> Box<dyn TrialRun>) -> bool {
+        if !self.playing {
+            return false;
+        }
+        if self.at_end() {
+            if !self.auto_next {
+                self.playing = false;
+                return true;
+            }
+            if self.hold > 0 {
+                self.hold -= 1;
+                return false;
+            }
+            let mut spec = self.spec.clone();
+            spec.seed += 1;
+            let run = next(&spec);
+            self.replace(spec, run);
+            self.playing = true;
+            return true;
+        }
+        let mut changed = false;
+        for _ in 0..SPEEDS[self.speed] {
+            changed |= self.forward();
+        }
+        changed
+    }
+
+    /// Swaps in a new trial, keeping play state and speed.
+    pub fn replace(&mut self, spec: TrialSpec, run: Box<dyn TrialRun>) {
+        let (playing, speed, auto) = (self.playing, self.speed, self.auto_next);
+        *self = Stepper::new(spec, run);
+        self.playing = playing;
+        self.speed = speed;
+        self.auto_next = auto;
+    }
+}
