@@ -7,7 +7,11 @@ use crossterm::event::{KeyCode, KeyEvent};
 pub enum Value {
     /// One of the options, by index.
     Choice(Vec<String>, usize),
-    Number { value: u64, min: u64, max: u64 },
+    Number {
+        value: u64,
+        min: u64,
+        max: u64,
+    },
     Text(String),
 }
 

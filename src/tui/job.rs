@@ -70,13 +70,8 @@ impl SingleJob {
         if self.running.swap(true, Ordering::SeqCst) {
             return;
         }
-        let (pending, running, progress, cancel, done) = (
-            self.pending.clone(),
-            self.running.clone(),
-            self.progress.clone(),
-            self.cancel.clone(),
-            self.done.clone(),
-        );
+        let (pending, running, progress, cancel, done) =
+            (self.pending.clone(), self.running.clone(), self.progress.clone(), self.cancel.clone(), self.done.clone());
         std::thread::Builder::new()
             .name("mimic-job".into())
             .spawn(move || loop {

@@ -26,7 +26,8 @@ pub fn expand(root: &Path) -> Vec<PathBuf> {
         return vec![root.to_path_buf()];
     }
     let Ok(rd) = std::fs::read_dir(root) else { return vec![] };
-    let mut v: Vec<PathBuf> = rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.join(RUN_FILE).exists()).collect();
+    let mut v: Vec<PathBuf> =
+        rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.join(RUN_FILE).exists()).collect();
     v.sort();
     v
 }

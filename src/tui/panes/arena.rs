@@ -26,16 +26,18 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let t = app.theme;
     let rec = &view.records[view.cursor];
     let info = view.info;
-    let mut extra = format!("{} · step {} · d {:.1} cm", info.label, rec.step, rec.distance);
+    let mut facts = format!(" step {} · d {:.1} cm", rec.step, rec.distance);
     if let Some(e) = &info.end {
         if view.cursor + 1 == view.records.len() {
-            extra.push_str(&format!(" · {e}"));
+            facts.push_str(&format!(" · {e}"));
             if let Some(s) = info.score {
-                extra.push_str(&format!(" F' {s:.3}"));
+                facts.push_str(&format!(" F' {s:.3}"));
             }
         }
     }
-    let mut block = frame(app, "Arena", extra, area, focused);
+    facts.push(' ');
+    let mut block = frame(app, "Arena", info.label.clone(), area, focused)
+        .title_bottom(Line::from(super::truncate(&facts, area.width.saturating_sub(16) as usize)));
     if rec.tone {
         block = block.title_top(Line::from(Span::styled(" ♪ TONE ", t.tone())).right_aligned());
     }
@@ -95,7 +97,13 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
                 let c = colour(i);
                 ctx.draw(&Circle { x: r.x, y: r.y, radius: BODY_RADIUS_CM, color: c });
                 let reach = 1.8 * BODY_RADIUS_CM;
-                ctx.draw(&Seg { x1: r.x, y1: r.y, x2: r.x + reach * r.theta.cos(), y2: r.y + reach * r.theta.sin(), color: c });
+                ctx.draw(&Seg {
+                    x1: r.x,
+                    y1: r.y,
+                    x2: r.x + reach * r.theta.cos(),
+                    y2: r.y + reach * r.theta.sin(),
+                    color: c,
+                });
             }
             for (i, r) in rec.robots.iter().enumerate() {
                 let s = Style::default().fg(colour(i));

@@ -108,7 +108,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         ds.push(
             Dataset::default()
                 .name(format!("{short} mean"))
-                .marker(marker(app, true))
+                .marker(marker(app, false))
                 .graph_type(GraphType::Line)
                 .style(Style::default().fg(cm))
                 .data(mean),
@@ -118,7 +118,11 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let mut x = Axis::default().bounds([0.0, gens]).style(t.dim());
     let mut y = Axis::default().bounds([0.0, 1.0]).style(t.dim());
     if labelled {
-        x = x.labels(vec![Span::raw("0"), Span::raw(format!("{}", gens as u64 / 2)), Span::raw(format!("{}", gens as u64))]);
+        x = x.labels(vec![
+            Span::raw("0"),
+            Span::raw(format!("{}", gens as u64 / 2)),
+            Span::raw(format!("{}", gens as u64)),
+        ]);
         y = y.labels(vec![Span::raw("0"), Span::raw("0.5"), Span::raw("1")]);
     }
     let legend = (inner.height >= 10 && inner.width >= 50).then_some(LegendPosition::BottomRight);

@@ -1,4 +1,5 @@
-//! The `?` overlay: every key, from the one table in `keys.rs`.
+//! The `?` overlay: every key, from the one table in `keys.rs`; in two columns (and
+//! without the "where" column) when one does not fit.
 
 use super::menu::centred;
 use crate::tui::app::App;
@@ -6,25 +7,36 @@ use crate::tui::keys::KEYS;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Clear, Paragraph, Widget, Wrap};
+use ratatui::widgets::{Block, Clear, Paragraph, Widget};
 
 pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     let t = app.theme;
-    let h = (KEYS.len() as u16 + 3).min(area.height);
-    let w = 76.min(area.width);
-    let r = centred(area, w, h);
+    let one = KEYS.len() as u16 + 2 <= area.height;
+    let rows = if one { KEYS.len() } else { KEYS.len().div_ceil(2) };
+    let w = if one { 70 } else { 78 }.min(area.width);
+    let r = centred(area, w, rows as u16 + 2);
     Clear.render(r, buf);
-    let wide = w >= 70;
-    let lines: Vec<Line> = KEYS
-        .iter()
-        .map(|(k, what, wher)| {
-            let mut v = vec![Span::styled(format!("{k:<15}"), t.title(false)), Span::raw(what.to_string())];
-            if wide {
-                v.push(Span::styled(format!("  [{wher}]"), t.dim()));
+    let entry = |k: &str, what: &str, col: usize| -> Vec<Span<'static>> {
+        let what = super::truncate(what, col.saturating_sub(12));
+        vec![Span::styled(format!("{k:<10} "), t.title(false)), Span::raw(format!("{what:<w$} ", w = col - 12))]
+    };
+    let lines: Vec<Line> = (0..rows)
+        .map(|i| {
+            if one {
+                let (k, what, wher) = KEYS[i];
+                let mut v = entry(k, what, 40);
+                v.push(Span::styled(format!(" {wher}"), t.dim()));
+                Line::from(v)
+            } else {
+                let col = (w as usize - 2) / 2;
+                let mut v = entry(KEYS[i].0, KEYS[i].1, col);
+                if let Some((k, what, _)) = KEYS.get(i + rows) {
+                    v.extend(entry(k, what, col));
+                }
+                Line::from(v)
             }
-            Line::from(v)
         })
         .collect();
     let block = Block::bordered().title(Line::from(" Keys · Esc or ? closes ").style(t.title(true)));
-    Paragraph::new(lines).wrap(Wrap { trim: true }).block(block).render(r, buf);
+    Paragraph::new(lines).block(block).render(r, buf);
 }

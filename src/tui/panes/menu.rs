@@ -47,7 +47,7 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
         Dialog::Message(m) => ("Note".into(), vec![Line::from(m.as_str())], "any key closes"),
     };
     let w = 64.min(area.width);
-    let h = (lines.len() as u16 + 4).min(area.height);
+    let h = (lines.len() as u16 + 2).min(area.height);
     let r = centred(area, w, h);
     Clear.render(r, buf);
     let block = Block::bordered()

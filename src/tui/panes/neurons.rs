@@ -108,7 +108,8 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         let ls = if n == nv.sel { app.theme.selected() } else { t.group(n) };
         buf.set_string(inner.x, y, &lab, ls);
         let (lo, hi) = if app.neurons.rates { (0.0, 1.0) } else { range(vals.iter().copied()) };
-        let data: Vec<u64> = vals[start..].iter().map(|v| 1 + ((v - lo) / (hi - lo) * 99.0).clamp(0.0, 99.0) as u64).collect();
+        let data: Vec<u64> =
+            vals[start..].iter().map(|v| 1 + ((v - lo) / (hi - lo) * 99.0).clamp(0.0, 99.0) as u64).collect();
         let mut sp = Sparkline::default().data(data).max(100).style(t.group(n));
         if app.ascii {
             sp = sp.bar_set(ASCII_BARS);

@@ -18,7 +18,15 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         parts.push(Span::styled(" FROZEN (f) ", t.tone()));
     }
     let play = if s.playing { "▶" } else { "⏸" };
-    let play = if app.ascii { if s.playing { ">" } else { "||" } } else { play };
+    let play = if app.ascii {
+        if s.playing {
+            ">"
+        } else {
+            "||"
+        }
+    } else {
+        play
+    };
     let g = app.genomes.get(s.spec.genome).map_or("?", |g| g.name.as_str());
     parts.push(Span::raw(format!(
         " {play} {g} seed {} step {}/{} ×{} ",

@@ -1,0 +1,235 @@
+//! Key handling on the App state, without a terminal.
+
+mod tui_support;
+
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use mimic::tui::app::{Request, RunState};
+use mimic::tui::forms::Dialog;
+use mimic::tui::layout::PaneKind;
+use tui_support::{curve, lab};
+
+fn k(c: char) -> KeyEvent {
+    KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE)
+}
+fn code(c: KeyCode) -> KeyEvent {
+    KeyEvent::new(c, KeyModifiers::NONE)
+}
+
+#[test]
+fn q_and_ctrl_c_quit_from_anywhere() {
+    let mut a = lab(false);
+    a.key(k('q'));
+    assert!(a.quit);
+    let mut a = lab(false);
+    a.key(k('m'));
+    a.key(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL));
+    assert!(a.quit);
+    let mut a = lab(false);
+    a.key(k('?'));
+    a.key(k('q'));
+    assert!(a.quit);
+}
+
+#[test]
+fn help_opens_and_esc_closes_dialogs() {
+    let mut a = lab(false);
+    a.key(k('?'));
+    assert!(a.help);
+    a.key(code(KeyCode::Esc));
+    assert!(!a.help);
+    a.key(k('t'));
+    assert!(matches!(a.dialog, Some(Dialog::Form(_))));
+    a.key(code(KeyCode::Esc));
+    assert!(a.dialog.is_none());
+}
+
+#[test]
+fn tab_cycles_focus_and_l_cycles_layouts() {
+    let mut a = lab(false);
+    assert_eq!(a.current_layout().name, "default");
+    assert_eq!(a.focused(), PaneKind::Arena);
+    a.key(code(KeyCode::Tab));
+    assert_eq!(a.focused(), PaneKind::Neurons);
+    a.key(code(KeyCode::BackTab));
+    a.key(code(KeyCode::BackTab));
+    assert_eq!(a.focused(), PaneKind::Fitness);
+    let n = a.layouts.len();
+    for _ in 0..n {
+        a.key(k('l'));
+    }
+    assert_eq!(a.current_layout().name, "default");
+}
+
+#[test]
+fn stepping_back_is_instant_and_replays_the_same_records() {
+    let mut a = lab(false);
+    assert_eq!(a.stepper.cursor, 80);
+    let kept = a.stepper.records.len();
+    let at80 = a.stepper.shown().clone();
+    for _ in 0..30 {
+        a.key(code(KeyCode::Left));
+    }
+    assert_eq!(a.stepper.cursor, 50);
+    assert_eq!(a.stepper.records.len(), kept, "no recomputation going back");
+    for _ in 0..30 {
+        a.key(k('.'));
+    }
+    assert_eq!(a.stepper.shown(), &at80);
+    a.key(code(KeyCode::Right));
+    assert_eq!(a.stepper.records.len(), kept + 1);
+    a.key(code(KeyCode::Home));
+    assert_eq!(a.stepper.shown().step, 0);
+}
+
+#[test]
+fn space_plays_ticks_step_and_speed_changes() {
+    let mut a = lab(false);
+    a.key(k(' '));
+    assert!(a.stepper.playing);
+    assert!(a.tick());
+    assert_eq!(a.stepper.cursor, 81);
+    a.key(k('+'));
+    a.key(k('+'));
+    a.tick();
+    assert_eq!(a.stepper.cursor, 86);
+    a.key(k('-'));
+    a.key(k('-'));
+    a.key(k('-'));
+    assert_eq!(a.stepper.speed, 0);
+    a.key(k(' '));
+    assert!(!a.tick(), "paused: nothing changes, nothing is redrawn");
+}
+
+#[test]
+fn n_restarts_with_a_new_seed_and_r_with_the_same() {
+    let mut a = lab(false);
+    a.key(k('n'));
+    assert_eq!(a.stepper.spec.seed, 2);
+    assert_eq!(a.stepper.cursor, 0);
+    let first = a.stepper.records[0].clone();
+    a.key(k('.'));
+    a.key(k('r'));
+    assert_eq!(a.stepper.records[0], first);
+}
+
+#[test]
+fn freeze_keeps_the_display_while_work_goes_on() {
+    let mut a = lab(false);
+    a.key(k('f'));
+    a.stepper.playing = true;
+    assert!(!a.tick(), "frozen display does not redraw");
+    assert_eq!(a.stepper.cursor, 81, "the trial still steps");
+    assert_eq!(a.view().cursor, 80);
+    a.runs[0].rows.clear();
+    assert_eq!(a.view().runs[0].rows.len(), 60);
+    a.key(k('f'));
+    assert_eq!(a.view().cursor, 81);
+}
+
+#[test]
+fn trial_form_picks_kind_robots_and_seed() {
+    let mut a = lab(false);
+    a.key(k('t'));
+    a.key(code(KeyCode::Down));
+    a.key(code(KeyCode::Right)); // 2 robots
+    a.key(code(KeyCode::Down));
+    a.key(code(KeyCode::Right));
+    a.key(code(KeyCode::Right)); // tone
+    a.key(code(KeyCode::Down));
+    a.key(code(KeyCode::Down));
+    a.key(code(KeyCode::Backspace));
+    a.key(k('4'));
+    a.key(k('2'));
+    a.key(code(KeyCode::Enter));
+    assert!(a.dialog.is_none());
+    assert_eq!(a.stepper.spec.robots, 2);
+    assert_eq!(a.stepper.spec.kind, mimic::task::TrialKind::Tone);
+    assert_eq!(a.stepper.spec.seed, 42);
+    assert_eq!(a.stepper.shown().robots.len(), 2);
+}
+
+#[test]
+fn social_and_bad_answers_are_refused_in_the_form() {
+    let mut a = lab(false);
+    a.key(k('t'));
+    a.key(code(KeyCode::Down));
+    a.key(code(KeyCode::Right)); // 2 robots
+    a.key(code(KeyCode::Down));
+    a.key(code(KeyCode::Down));
+    a.key(code(KeyCode::Right)); // light in front
+    a.key(code(KeyCode::Enter));
+    match &a.dialog {
+        Some(Dialog::Form(f)) => assert!(f.error.as_deref().unwrap().contains("one robot")),
+        _ => panic!("form should stay open"),
+    }
+    a.key(code(KeyCode::Esc));
+    a.key(k('a'));
+    for c in "/nonexistent/q".chars() {
+        a.key(k(c));
+    }
+    assert!(!a.quit, "q types into a text field");
+    a.key(code(KeyCode::Enter));
+    match &a.dialog {
+        Some(Dialog::Form(f)) => assert!(f.error.as_deref().unwrap().contains("no run.ron")),
+        _ => panic!("attach form should stay open"),
+    }
+}
+
+#[test]
+fn evolve_and_battery_forms_queue_requests() {
+    let mut a = lab(false);
+    a.key(k('e'));
+    a.key(code(KeyCode::Down));
+    a.key(code(KeyCode::Backspace));
+    a.key(k('9'));
+    a.key(code(KeyCode::Down));
+    for _ in 0..3 {
+        a.key(code(KeyCode::Backspace));
+    }
+    a.key(k('5'));
+    a.key(code(KeyCode::Enter));
+    assert_eq!(
+        a.requests.pop(),
+        Some(Request::StartRun { phase: 1, seed: 9, generations: 5, threads: 1, seed_genome: None })
+    );
+    a.key(k('b'));
+    a.key(code(KeyCode::Enter));
+    assert_eq!(a.requests.pop(), Some(Request::Battery { kind: 0, genome: 0, reps: 1000 }));
+    a.job = Some(Default::default());
+    a.key(code(KeyCode::Esc));
+    assert_eq!(a.requests.pop(), Some(Request::CancelJob));
+}
+
+#[test]
+fn x_stops_only_own_running_runs() {
+    let mut a = lab(false);
+    while a.focused() != PaneKind::Fitness {
+        a.key(code(KeyCode::Tab));
+    }
+    a.key(k('x'));
+    assert!(a.requests.is_empty());
+    let mut own = curve("mine", 1, 3, 10, RunState::Running);
+    own.own = Some(0);
+    a.runs.push(own);
+    a.key(k('j'));
+    a.key(k('j'));
+    assert_eq!(a.run_sel, 2);
+    a.key(k('x'));
+    assert_eq!(a.requests, vec![Request::StopRun(0)]);
+}
+
+#[test]
+fn neuron_and_arena_keys() {
+    let mut a = lab(false);
+    a.key(k('z'));
+    assert!(a.arena.zoom > 1.0);
+    a.key(k('c'));
+    assert!(a.arena.follow);
+    a.key(code(KeyCode::Tab));
+    a.key(k('s'));
+    assert!(a.neurons.rates);
+    a.key(k('k'));
+    assert_eq!(a.neurons.sel, 13);
+    a.key(code(KeyCode::Enter));
+    assert!(a.neurons.enlarged);
+}

@@ -1,0 +1,80 @@
+//! Screen snapshots of every pane and every shipped layout at 80×24 and 160×48.
+
+mod tui_support;
+
+use mimic::tui::forms::{Action, Dialog, Menu};
+use mimic::tui::layout::PaneKind;
+use mimic::tui::panes;
+use ratatui::backend::TestBackend;
+use ratatui::Terminal;
+use tui_support::{lab, screen, text};
+
+const SIZES: [(u16, u16); 2] = [(80, 24), (160, 48)];
+
+fn pane(kind: PaneKind, app: &mimic::tui::app::App, w: u16, h: u16) -> String {
+    let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
+    t.draw(|f| panes::draw(kind, app, &app.view(), f.area(), f.buffer_mut(), true)).unwrap();
+    text(t.backend().buffer())
+}
+
+#[test]
+fn every_pane_at_both_sizes() {
+    let app = lab(false);
+    for kind in [PaneKind::Fitness, PaneKind::Arena, PaneKind::Neurons, PaneKind::Tables] {
+        for (w, h) in SIZES {
+            insta::assert_snapshot!(format!("pane_{kind:?}_{w}x{h}"), pane(kind, &app, w, h));
+        }
+    }
+}
+
+#[test]
+fn every_shipped_layout_at_both_sizes() {
+    let mut app = lab(false);
+    let names: Vec<String> = app.layouts.iter().map(|l| l.name.clone()).collect();
+    for n in names {
+        assert!(app.set_layout(&n));
+        for (w, h) in SIZES {
+            insta::assert_snapshot!(format!("layout_{n}_{w}x{h}"), screen(&app, w, h));
+        }
+    }
+}
+
+#[test]
+fn ascii_mode_has_no_braille_or_block_glyphs() {
+    let app = lab(true);
+    let s = screen(&app, 80, 24);
+    insta::assert_snapshot!("ascii_default_80x24", s);
+    assert!(!s.chars().any(|c| ('\u{2800}'..='\u{28ff}').contains(&c) || ('\u{2581}'..='\u{2588}').contains(&c)));
+}
+
+#[test]
+fn overlays_and_small_screens() {
+    let mut app = lab(false);
+    app.help = true;
+    insta::assert_snapshot!("help_80x24", screen(&app, 80, 24));
+    insta::assert_snapshot!("help_160x48", screen(&app, 160, 48));
+    app.help = false;
+    app.dialog = Some(Dialog::Menu(Menu::main()));
+    insta::assert_snapshot!("menu_80x24", screen(&app, 80, 24));
+    app.dialog = None;
+    app.act(Action::ChooseTrial);
+    insta::assert_snapshot!("trial_form_80x24", screen(&app, 80, 24));
+    app.dialog = None;
+    app.act(Action::NewRun);
+    insta::assert_snapshot!("evolve_form_80x24", screen(&app, 80, 24));
+    app.dialog = None;
+    let s = screen(&app, 50, 12);
+    assert!(s.contains("enlarge the terminal to at least 60×16"), "{s}");
+    insta::assert_snapshot!("too_small_50x12", s);
+}
+
+#[test]
+fn neurons_enlarged_rates_and_a_running_job() {
+    let mut app = lab(false);
+    app.neurons.enlarged = true;
+    app.neurons.rates = true;
+    app.neurons.sel = 15;
+    insta::assert_snapshot!("neurons_enlarged_rates_80x24", pane(PaneKind::Neurons, &app, 80, 24));
+    app.job = Some(mimic::tui::job::JobProgress { name: "Table 1".into(), done: 250, total: 1000 });
+    insta::assert_snapshot!("tables_with_progress_80x24", pane(PaneKind::Tables, &app, 80, 24));
+}
