@@ -1,0 +1,90 @@
+//! End to end: the real binary in a tmux pane at 80×24 — start, keys, capture, quit —
+//! then check the exit code and that the terminal was restored (cooked mode, main
+//! screen). Skipped, with a message, where tmux is not installed.
+
+use std::path::Path;
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+struct Tmux {
+    sock: String,
+}
+
+impl Tmux {
+    fn run(&self, args: &[&str]) -> String {
+        let o = Command::new("tmux").arg("-L").arg(&self.sock).args(args).output().expect("tmux runs");
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    }
+    fn capture(&self) -> String {
+        self.run(&["capture-pane", "-p", "-t", "lab"])
+    }
+    fn wait_for(&self, what: &str) -> String {
+        let t0 = Instant::now();
+        loop {
+            let s = self.capture();
+            if s.contains(what) {
+                return s;
+            }
+            assert!(t0.elapsed() < Duration::from_secs(15), "never saw {what:?} on screen:\n{s}");
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+    fn keys(&self, k: &str) {
+        self.run(&["send-keys", "-t", "lab", k]);
+    }
+}
+
+impl Drop for Tmux {
+    fn drop(&mut self) {
+        self.run(&["kill-server"]);
+    }
+}
+
+fn wait_file(p: &Path) -> String {
+    let t0 = Instant::now();
+    while t0.elapsed() < Duration::from_secs(15) {
+        if let Ok(s) = std::fs::read_to_string(p) {
+            if s.ends_with('\n') {
+                return s;
+            }
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    panic!("{} never appeared", p.display());
+}
+
+#[test]
+fn lab_starts_takes_keys_quits_and_restores_the_terminal() {
+    if Command::new("tmux").arg("-V").output().is_err() {
+        eprintln!("SKIPPED: tmux is not installed; the end-to-end lab test needs it (apt-get install tmux)");
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    let p = |n: &str| d.path().join(n).display().to_string();
+    let script = format!(
+        "XDG_CONFIG_HOME={cfg} XDG_DATA_HOME={data} {bin} tui --out {out}; echo EXIT=$? > {done}; stty -a > {stty}; sleep 60",
+        cfg = p("cfg"),
+        data = p("data"),
+        bin = env!("CARGO_BIN_EXE_mimic"),
+        out = p("runs"),
+        done = p("done"),
+        stty = p("stty"),
+    );
+    let t = Tmux { sock: format!("mimic-e2e-{}", std::process::id()) };
+    t.run(&["new-session", "-d", "-s", "lab", "-x", "80", "-y", "24", "sh", "-c", &script]);
+    let first = t.wait_for("Arena");
+    assert!(first.contains("Neurons") && first.contains("Fitness"), "{first}");
+    assert!(t.run(&["display", "-p", "-t", "lab", "#{alternate_on}"]).trim() == "1", "lab uses the alternate screen");
+    t.keys("?");
+    t.wait_for("Esc or ? closes");
+    t.keys("Escape");
+    t.keys("l");
+    let mon = t.wait_for("Tables");
+    assert!(mon.contains("paper:"), "{mon}");
+    t.keys("q");
+    let done = wait_file(&d.path().join("done"));
+    assert_eq!(done.trim(), "EXIT=0");
+    let stty = wait_file(&d.path().join("stty"));
+    assert!(stty.contains(" icanon") && stty.contains(" echo"), "terminal left in raw mode: {stty}");
+    assert_eq!(t.run(&["display", "-p", "-t", "lab", "#{alternate_on}"]).trim(), "0", "main screen restored");
+}
