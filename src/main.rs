@@ -29,6 +29,8 @@ enum Command {
     Bench(cli::bench::Args),
     /// Post-evaluation batteries of one genome: Table 1, Table 2, demo-length sweep.
     PostEval(cli::posteval::Args),
+    /// Open the lab (the default with no subcommand).
+    Tui(cli::tui::Args),
 }
 
 fn main() -> ExitCode {
@@ -37,15 +39,13 @@ fn main() -> ExitCode {
         Err(e) => return usage_error(e),
     };
     let result = match cli.command {
-        None => {
-            eprintln!("mimic: the interactive lab is not in this build yet; see `mimic --help`");
-            Ok(())
-        }
+        None => mimic::tui::run(Default::default()),
         Some(Command::Evolve(a)) => cli::evolve::main(a),
         Some(Command::Trial(a)) => cli::trial::main(a),
         Some(Command::Bench(a)) => cli::bench::main(a),
         Some(Command::Replicate(a)) => cli::replicate::main(a),
         Some(Command::PostEval(a)) => cli::posteval::main(a),
+        Some(Command::Tui(a)) => cli::tui::main(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
