@@ -215,7 +215,7 @@ fn resume_generations_below_those_done() {
 fn contradictory_flags() {
     let t = fixture();
     refused(t.path(), &["evolve", "--resume", "run", "--seed", "3"], &["--resume", "--seed"]);
-    refused(t.path(), &["evolve", "--resume", "run", "--phase", "1"], &["--resume", "--phase"]);
+    refused(t.path(), &["evolve", "--resume", "run", "--phase", "2"], &["--phase 2", "phase-1 run"]);
     refused(t.path(), &["evolve", "--resume", "run", "--config", "small.ron"], &["--resume", "--config"]);
     refused(
         t.path(),

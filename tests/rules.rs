@@ -27,8 +27,8 @@ fn stopped() -> CtrnnParams {
         rate: [1.0; NEURONS],
         bias: [0.0; NEURONS],
         gain: 1.0,
-        w_in: [[0.0; INTER]; SENSORY + INTER],
-        w_out: [[0.0; 2]; INTER],
+        w_sens: [[0.0; 4]; SENSORY],
+        w_inter: [[0.0; 8]; INTER],
     }
 }
 
@@ -38,7 +38,11 @@ fn driver(forward: bool) -> CtrnnParams {
     for i in 0..INTER {
         p.bias[SENSORY + i] = 50.0;
     }
-    p.w_out = [[if forward { 100.0 } else { -100.0 }; 2]; INTER];
+    for j in 0..INTER {
+        for i in 0..2 {
+            p.set_w_out(j, i, if forward { 100.0 } else { -100.0 });
+        }
+    }
     p
 }
 

@@ -45,10 +45,12 @@ fn bad_input_gets_one_line_and_exit_2() {
     bad(mimic(&["post-eval", "individual", "--genome", &good, "--threads", "0"]), &["--threads"]);
     // A phase-1 run directory is not a phase-2 run, and a phase-2 run seeds nothing.
     let p1 = t.path().join("p1").display().to_string();
-    let out = mimic(&["evolve", "--phase", "1", "--seed", "1", "--generations", "0", "--out", &p1, "--quiet"]);
+    let out = mimic(&["evolve", "--phase", "1", "--seed", "1", "--generations", "1", "--out", &p1, "--quiet"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     bad(mimic(&["evolve", "--resume", &p1, "--phase", "2"]), &["--phase 2", "phase-1"]);
     bad(mimic(&["evolve", "--resume", &p1, "--seed-genome", &good]), &["--seed-genome"]);
+    // A phase-1 run directory seeds with its best.ron; one without a best.ron is refused.
+    std::fs::remove_file(t.path().join("p1").join("best.ron")).unwrap();
     bad(
         mimic(&["evolve", "--phase", "2", "--seed-genome", &p1, "--seed", "1", "--generations", "1", "--out", "x"]),
         &["--seed-genome", "best.ron"],
@@ -63,7 +65,7 @@ fn bad_input_gets_one_line_and_exit_2() {
         "--seed",
         "1",
         "--generations",
-        "0",
+        "1",
         "--out",
         &p2,
         "--quiet",

@@ -124,17 +124,26 @@ mod tests {
         let (tx, rx) = mpsc::channel();
         let tx = Mutex::new(tx);
         let j = SingleJob::new(Box::new(move |n, r| tx.lock().unwrap().send((n, r.is_ok())).unwrap()));
+        let wait = std::time::Duration::from_secs(60);
+        let started = |name: &str| {
+            let t0 = std::time::Instant::now();
+            while j.progress.lock().unwrap().name != name && t0.elapsed() < wait {
+                std::thread::sleep(std::time::Duration::from_millis(1));
+            }
+        };
         j.spawn(Box::new(Count(20, 5)));
+        started("count 20");
         j.spawn(Box::new(Count(1, 0)));
         j.spawn(Box::new(Count(2, 0)));
-        let a = rx.recv().unwrap();
-        let b = rx.recv().unwrap();
+        let a = rx.recv_timeout(wait).unwrap();
+        let b = rx.recv_timeout(wait).unwrap();
         assert_eq!(a, ("count 20".into(), true));
         assert_eq!(b, ("count 2".into(), true), "count 1 was replaced while pending");
         assert_eq!(j.progress.lock().unwrap().done, 2);
         j.spawn(Box::new(Count(1000, 2)));
-        std::thread::sleep(std::time::Duration::from_millis(30));
+        // Cancel once it runs (a pending job is dropped by cancel without a report).
+        started("count 1000");
         j.cancel();
-        assert_eq!(rx.recv().unwrap(), ("count 1000".into(), false));
+        assert_eq!(rx.recv_timeout(wait).unwrap(), ("count 1000".into(), false));
     }
 }

@@ -18,8 +18,8 @@ pub fn still() -> CtrnnParams {
         rate: [1.0; 16],
         bias: [-4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -5.0, -5.0, -5.0, 0.0, 0.0],
         gain: 1.0,
-        w_in: [[0.0; 3]; 14],
-        w_out: [[0.0; 2]; 3],
+        w_sens: [[0.0; 4]; 11],
+        w_inter: [[0.0; 8]; 3],
     }
 }
 
@@ -28,7 +28,8 @@ pub fn still() -> CtrnnParams {
 fn backward_on_11() -> CtrnnParams {
     let mut p = still();
     p.gain = 13.0;
-    p.w_out[0] = [-10.0, -10.0];
+    p.set_w_out(0, 0, -10.0);
+    p.set_w_out(0, 1, -10.0);
     p
 }
 
@@ -44,8 +45,8 @@ fn constant_12(p: &mut CtrnnParams) {
 /// y = 0 never follows anyone.
 pub fn latch() -> CtrnnParams {
     let mut p = backward_on_11();
-    p.w_in[11][0] = 8.0;
-    p.w_in[SOUND][0] = 8.0;
+    p.set_w_in(11, 0, 8.0);
+    p.set_w_in(SOUND, 0, 8.0);
     constant_12(&mut p);
     // Resting point of neuron 11 with the tone off (sound neuron at σ(−4)).
     let tone_off = 8.0 * sigma(p.bias[SOUND]);
@@ -54,7 +55,8 @@ pub fn latch() -> CtrnnParams {
         y = tone_off + 8.0 * sigma(y + p.bias[11]);
     }
     let c = 10.0 * sigma(y + p.bias[11]) / sigma(5.0);
-    p.w_out[1] = [c, c];
+    p.set_w_out(1, 0, c);
+    p.set_w_out(1, 1, c);
     p
 }
 
@@ -75,9 +77,9 @@ pub fn follower() -> CtrnnParams {
     let mut p = backward_on_11();
     constant_12(&mut p);
     for ir in [1, IR_RIGHT, 3, 4, IR_LEFT, 6] {
-        p.w_in[ir][0] = 8.0;
+        p.set_w_in(ir, 0, 8.0);
     }
     // Inhibition from the constant neuron: IR noise alone (≤ 0.2) does not fire 11.
-    p.w_in[12][0] = -4.0;
+    p.set_w_in(12, 0, -4.0);
     p
 }
