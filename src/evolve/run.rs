@@ -195,6 +195,7 @@ pub fn run_partial(
     mut report: impl FnMut(&Progress),
 ) -> Result<Checkpoint> {
     let mut info = dir.load_info()?;
+    let _lock = dir.lock()?;
     if let Some(u) = until {
         if u != info.generations {
             info.generations = u;

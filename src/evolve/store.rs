@@ -201,6 +201,27 @@ impl RunDir {
         self.file(RUN_FILE).exists()
     }
 
+    /// An exclusive advisory lock on the run (`DIR/lock`), held while it evolves; the OS
+    /// releases it when the process dies, so a killed run never leaves a stale lock.
+    pub fn lock(&self) -> Result<std::fs::File> {
+        let p = self.file("lock");
+        let f = std::fs::OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&p)
+            .map_err(|e| Error::io(&p, e))?;
+        match f.try_lock() {
+            Ok(()) => Ok(f),
+            Err(std::fs::TryLockError::WouldBlock) => Err(Error::input(format!(
+                "{}: another mimic process is evolving this run (it holds {})",
+                self.path.display(),
+                p.display()
+            ))),
+            Err(std::fs::TryLockError::Error(e)) => Err(Error::io(&p, e)),
+        }
+    }
+
     /// Loads `run.ron` and checks it was written by this format of mimic.
     pub fn load_info(&self) -> Result<RunInfo> {
         let p = self.file(RUN_FILE);
