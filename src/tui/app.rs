@@ -71,6 +71,7 @@ pub struct View<'a> {
     pub runs: &'a [RunCurve],
     pub tables: &'a [TableView],
     pub records: &'a [StepRecord],
+    pub segs: &'a [usize],
     pub cursor: usize,
     pub info: &'a TrialInfo,
 }
@@ -79,6 +80,7 @@ pub struct Frozen {
     runs: Vec<RunCurve>,
     tables: Vec<TableView>,
     records: Vec<StepRecord>,
+    segs: Vec<usize>,
     info: TrialInfo,
 }
 
@@ -107,8 +109,6 @@ pub struct App {
     pub fitness_dots: bool,
     pub quit: bool,
     pub requests: Vec<Request>,
-    /// Whether the phase-2 / posteval APIs are in this build (forms say so if not).
-    pub social_ready: bool,
 }
 
 impl App {
@@ -147,7 +147,6 @@ impl App {
             fitness_dots: false,
             quit: false,
             requests: vec![],
-            social_ready: crate::task::phase2::IMPLEMENTED,
         }
     }
 
@@ -157,6 +156,7 @@ impl App {
                 runs: &f.runs,
                 tables: &f.tables,
                 records: &f.records,
+                segs: &f.segs,
                 cursor: f.records.len() - 1,
                 info: &f.info,
             },
@@ -164,6 +164,7 @@ impl App {
                 runs: &self.runs,
                 tables: &self.tables,
                 records: &self.stepper.records,
+                segs: &self.stepper.segs,
                 cursor: self.stepper.cursor,
                 info: &self.stepper.info,
             },
@@ -299,6 +300,7 @@ impl App {
                 runs: self.runs.clone(),
                 tables: self.tables.clone(),
                 records: self.stepper.records[..=self.stepper.cursor].to_vec(),
+                segs: self.stepper.segs[..=self.stepper.cursor].to_vec(),
                 info: self.stepper.info.clone(),
             }),
         };
@@ -418,7 +420,8 @@ impl App {
                 KeyCode::Char('s') => self.neurons.rates = !self.neurons.rates,
                 KeyCode::Enter => self.neurons.enlarged = !self.neurons.enlarged,
                 KeyCode::Char('o') => {
-                    self.neurons.robot = (self.neurons.robot + 1) % self.stepper.shown().robots.len().max(1)
+                    let n = self.stepper.records.iter().map(|r| r.robots.len()).max().unwrap_or(1);
+                    self.neurons.robot = (self.neurons.robot + 1) % n
                 }
                 _ if down => self.neurons.sel = (self.neurons.sel + 1) % crate::brain::NEURONS,
                 _ if up => self.neurons.sel = (self.neurons.sel + crate::brain::NEURONS - 1) % crate::brain::NEURONS,

@@ -1,12 +1,102 @@
-//! The plug between the Battery menu and the posteval module: a menu choice becomes a
-//! `Job` that runs the battery and returns its table. Until posteval is in this build,
-//! `make` returns None and the lab says so.
+//! The plug between the Battery menu and `posteval`: a menu choice becomes a `Job`
+//! that runs the battery's own `run` (the same as `mimic post-eval`) on a worker, with
+//! progress through the job's lock and Esc as the cancel flag, and returns its table
+//! in the paper's layout.
 
-use super::job::Job;
+use super::job::{Job, JobProgress};
+use super::results::{Row, TableKind, TableView};
 use super::shipped::NamedGenome;
+use crate::model::Model;
+use crate::posteval::{individual, social, Options};
+use crate::task::Behaviour;
+use crate::Error;
+use std::sync::atomic::AtomicBool;
+use std::sync::Mutex;
 
-/// The job for battery `kind` (index into `dialogs::BATTERIES`), or why there is none.
+/// The batteries the menu offers, in `dialogs::BATTERIES` order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Battery {
+    Individual,
+    SocialAnti,
+    SocialPhoto,
+    /// Table 2 (antiphototaxis) with the §9 no-contact control beside it.
+    Control,
+}
+
+pub const ALL: [Battery; 4] = [Battery::Individual, Battery::SocialAnti, Battery::SocialPhoto, Battery::Control];
+
+/// The battery seed: the same as `mimic post-eval`'s default.
+pub const SEED: u64 = 1;
+
+struct BatteryJob {
+    battery: Battery,
+    genome: NamedGenome,
+    reps: u32,
+    model: Model,
+}
+
+/// The job for battery `kind` (index into `ALL`).
 pub fn make(kind: usize, genome: &NamedGenome, reps: u64) -> Result<Box<dyn Job>, String> {
-    let _ = (kind, genome, reps);
-    Err("batteries need the posteval module (branch social); the menu and job plumbing are ready for it".into())
+    let battery = *ALL.get(kind).ok_or("no such battery")?;
+    let reps = u32::try_from(reps).map_err(|_| "too many repetitions".to_string())?;
+    Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps, model: Model::default_model() }))
+}
+
+fn vals(v: &[f64]) -> Vec<Option<f64>> {
+    v.iter().map(|x| Some(*x)).collect()
+}
+
+impl Job for BatteryJob {
+    fn name(&self) -> String {
+        format!("{:?} · {}", self.battery, self.genome.name)
+    }
+
+    fn run(&mut self, progress: &Mutex<JobProgress>, cancel: &AtomicBool) -> Result<TableView, String> {
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let opt = Options { reps: self.reps, seed: SEED, threads };
+        let params = self.genome.file.genes.decode(self.model.cfg.dt);
+        let report = |d: u64, t: u64| {
+            let mut p = progress.lock().unwrap();
+            p.done = d;
+            p.total = t;
+        };
+        let err = |e: Error| match e {
+            Error::Stopped => "cancelled".to_string(),
+            e => e.to_string(),
+        };
+        let name = self.genome.name.clone();
+        let about = format!("{name} · {} repetitions · seed {SEED}", self.reps);
+        match self.battery {
+            Battery::Individual => {
+                let t = individual::run(&self.model, &params, &opt, cancel, report).map_err(err)?;
+                let (f, b) = (&t.rows[0], &t.rows[1]);
+                let row = Row { label: name, values: vals(&[f.s, f.e1, f.e2, b.s, b.e1, b.e2]) };
+                Ok(TableView { kind: TableKind::Individual, about, ours: vec![row] })
+            }
+            bat => {
+                let (b, kind, control) = match bat {
+                    Battery::SocialPhoto => (Behaviour::Phototaxis, TableKind::SocialPhoto, false),
+                    Battery::Control => (Behaviour::Antiphototaxis, TableKind::SocialAnti, true),
+                    _ => (Behaviour::Antiphototaxis, TableKind::SocialAnti, false),
+                };
+                let t = social::run(&self.model, &params, &opt, &[b], control, cancel, report).map_err(err)?;
+                let by = |c: &str| t.rows.iter().find(|r| r.condition == c).expect("four conditions");
+                let mut ours = vec![];
+                for side in ["L", "R"] {
+                    let (f, bk) = (by(&format!("F{side}")), by(&format!("B{side}")));
+                    ours.push(Row {
+                        label: format!("{name} {side}"),
+                        values: vals(&[f.s, f.e3, f.e4, f.e5, bk.s, bk.e3, bk.e4, bk.e5]),
+                    });
+                    if control {
+                        let mut v = vec![None; 8];
+                        v[0] = f.s_control;
+                        v[4] = bk.s_control;
+                        ours.push(Row { label: format!("{side} S_control"), values: v });
+                    }
+                }
+                Ok(TableView { kind, about, ours })
+            }
+        }
+    }
 }

@@ -5,25 +5,26 @@ use super::forms::{Action, Dialog, Field, Form, FormKind};
 use super::shipped::NamedGenome;
 use super::stepper::{LightPlace, TrialSpec};
 use crate::evolve::store::{load_genome, BEST_FILE};
-use crate::task::TrialKind;
+use crate::task::{Behaviour, Condition, TrialKind};
 use std::path::PathBuf;
 
-const KINDS: &[&str] = &[
-    "phototaxis",
-    "antiphototaxis",
-    "tone",
-    "social demo+copy FL",
-    "social demo+copy FR",
-    "social demo+copy BL",
-    "social demo+copy BR",
+const KINDS: &[&str] =
+    &["phototaxis", "antiphototaxis", "tone", "social: demo phototaxis + 8 copies", "social: demo anti + 8 copies"];
+const LIGHTS: &[&str] = &[
+    "random bearing",
+    "in front (F, 1 robot)",
+    "behind (B, 1 robot)",
+    "social FL",
+    "social FR",
+    "social BL",
+    "social BR",
 ];
-const LIGHTS: &[&str] = &["random bearing", "in front (1 robot)", "behind (1 robot)"];
+/// In `batteries::ALL` order.
 pub const BATTERIES: &[&str] = &[
     "Table 1: individual (F/B)",
     "Table 2: social, antiphototaxis",
     "Table 2': social, phototaxis",
-    "No-contact control",
-    "Demo-length sweep (Figs. 6, 7)",
+    "Table 2 + no-contact control",
 ];
 
 impl App {
@@ -33,15 +34,20 @@ impl App {
                 self.refresh_genomes();
                 let s = &self.stepper.spec;
                 let names = self.genome_names();
-                let kind = match s.kind {
-                    TrialKind::Phototaxis => 0,
-                    TrialKind::Antiphototaxis => 1,
-                    TrialKind::Tone => 2,
-                };
-                let light = match s.light {
-                    LightPlace::Random => 0,
-                    LightPlace::Front => 1,
-                    LightPlace::Behind => 2,
+                let (kind, light) = match s.social {
+                    Some((b, c)) => (3 + (b == Behaviour::Antiphototaxis) as usize, 3 + c.index()),
+                    None => (
+                        match s.kind {
+                            TrialKind::Phototaxis => 0,
+                            TrialKind::Antiphototaxis => 1,
+                            TrialKind::Tone => 2,
+                        },
+                        match s.light {
+                            LightPlace::Random => 0,
+                            LightPlace::Front => 1,
+                            LightPlace::Behind => 2,
+                        },
+                    ),
                 };
                 let fields = vec![
                     Field::choice("genome", &names, s.genome),
@@ -114,31 +120,36 @@ impl App {
         };
         match f.kind {
             FormKind::Trial => {
-                let kind = match f.choice(2) {
-                    0 => TrialKind::Phototaxis,
-                    1 => TrialKind::Antiphototaxis,
-                    2 => TrialKind::Tone,
-                    _ => return refuse(self, "social trials arrive with the phase-2 API (branch social)"),
-                };
+                let (k, l) = (f.choice(2), f.choice(3));
                 let robots = f.choice(1) + 1;
-                let light = match f.choice(3) {
-                    1 => LightPlace::Front,
-                    2 => LightPlace::Behind,
-                    _ => LightPlace::Random,
-                };
-                if robots > 1 && light != LightPlace::Random {
-                    return refuse(self, "light in front / behind is for one robot (§9)");
+                let mut spec = TrialSpec { genome: f.choice(0), robots, seed: f.number(4), ..TrialSpec::default() };
+                if k >= 3 {
+                    if l < 3 {
+                        return refuse(self, "a social run needs a condition: FL, FR, BL or BR");
+                    }
+                    let b = if k == 3 { Behaviour::Phototaxis } else { Behaviour::Antiphototaxis };
+                    spec.social = Some((b, Condition::ALL[l - 3]));
+                    spec.robots = 2;
+                    self.neurons.robot = 1;
+                } else {
+                    spec.kind = [TrialKind::Phototaxis, TrialKind::Antiphototaxis, TrialKind::Tone][k];
+                    spec.light = match l {
+                        0 => LightPlace::Random,
+                        1 => LightPlace::Front,
+                        2 => LightPlace::Behind,
+                        _ => return refuse(self, "FL/FR/BL/BR are for social runs"),
+                    };
+                    if robots > 1 && spec.light != LightPlace::Random {
+                        return refuse(self, "light in front / behind is for one robot (§9)");
+                    }
                 }
                 self.dialog = None;
                 self.stepper.auto_next = false;
                 self.stepper.playing = true;
-                self.start_trial(TrialSpec { genome: f.choice(0), robots, kind, light, seed: f.number(4) });
+                self.start_trial(spec);
             }
             FormKind::Evolve => {
                 let phase = f.choice(0) as u8 + 1;
-                if phase == 2 && !self.social_ready {
-                    return refuse(self, "phase 2 arrives with the phase-2 API (branch social)");
-                }
                 self.dialog = None;
                 self.requests.push(Request::StartRun {
                     phase,

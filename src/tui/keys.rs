@@ -4,13 +4,13 @@
 /// (keys, what they do, where they apply). Descriptions fit 26 columns, so the help
 /// overlay fits two columns at 80×24.
 pub const KEYS: &[(&str, &str, &str)] = &[
-    ("q Ctrl-c", "quit (runs keep checkpoint)", "anywhere"),
+    ("q Ctrl-c", "quit (runs checkpointed)", "anywhere"),
     ("?", "this help", "anywhere"),
     ("Tab S-Tab", "focus next / previous pane", "anywhere"),
     ("Esc", "close dialog; stop battery", "anywhere"),
     ("m Enter", "menu of everything", "anywhere"),
     ("l", "next pane layout", "anywhere"),
-    ("f", "freeze the view, work goes on", "anywhere"),
+    ("f", "freeze view, work goes on", "anywhere"),
     ("space", "play / pause the trial", "trial"),
     ("→ .", "step forward", "trial"),
     ("← ,", "step back (instant)", "trial"),
@@ -25,7 +25,7 @@ pub const KEYS: &[(&str, &str, &str)] = &[
     ("z Z", "zoom in / out", "arena"),
     ("c", "follow the robots", "arena"),
     ("s", "neuron states / rates", "neurons"),
-    ("j k ↓ ↑", "select neuron / run / table", "neurons, fitness, tables"),
+    ("j k ↓ ↑", "select neuron/run/table", "neurons, fitness, tables"),
     ("Enter", "enlarge selected neuron", "neurons"),
     ("o", "next robot's neurons", "neurons"),
     ("d", "dots instead of braille", "fitness"),

@@ -27,6 +27,7 @@ pub mod panes;
 pub mod render;
 pub mod results;
 pub mod shipped;
+pub mod social;
 pub mod stepper;
 pub mod terminal;
 pub mod theme;

@@ -8,7 +8,7 @@ use crate::evolve::store::GenomeFile;
 use crate::model::Model;
 use crate::rng::{stream, Purpose};
 use crate::task::record::StepRecord;
-use crate::task::{setup, IndividualTrial, TrialKind};
+use crate::task::{setup, Behaviour, Condition, IndividualTrial, TrialKind};
 
 /// What a robot is in the trial (drawn differently).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -19,14 +19,24 @@ pub enum Role {
     Learner,
 }
 
+/// One stretch of a run with the same robots and light: a trial, or the demo-trial
+/// and each copy-trial of a social run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Segment {
+    pub name: String,
+    /// What each robot of the segment's records is.
+    pub roles: Vec<Role>,
+    /// Initial light distance (for the 1.5·d0 circle), cm.
+    pub d0: f64,
+}
+
 /// The facts the panes need besides the per-step records.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TrialInfo {
     /// e.g. "phototaxis, 2 robots".
     pub label: String,
-    pub roles: Vec<Role>,
-    /// Initial light distance (for the 1.5·d0 circle), cm.
-    pub d0: f64,
+    /// Every segment so far; `Stepper::segs` says which one each record belongs to.
+    pub segments: Vec<Segment>,
     pub goal_cm: f64,
     pub far_factor: f64,
     pub max_steps: u32,
@@ -42,6 +52,10 @@ pub trait TrialRun: Send {
     fn step(&mut self) -> bool;
     fn record(&self) -> StepRecord;
     fn info(&self) -> TrialInfo;
+    /// The segment the last record belongs to.
+    fn segment(&self) -> usize {
+        0
+    }
 }
 
 impl TrialRun for IndividualTrial {
@@ -60,8 +74,7 @@ impl TrialRun for IndividualTrial {
         };
         TrialInfo {
             label: format!("{what}, {n} robot{}", if n == 1 { "" } else { "s" }),
-            roles: vec![Role::Clone; n],
-            d0: self.d0,
+            segments: vec![Segment { name: what.into(), roles: vec![Role::Clone; n], d0: self.d0 }],
             goal_cm: 5.0,
             far_factor: 1.5,
             max_steps: 600,
@@ -91,11 +104,20 @@ pub struct TrialSpec {
     pub kind: TrialKind,
     pub light: LightPlace,
     pub seed: u64,
+    /// A social run (demonstrator training, demo-trial, 8 copy-trials) instead.
+    pub social: Option<(Behaviour, Condition)>,
 }
 
 impl Default for TrialSpec {
     fn default() -> Self {
-        TrialSpec { genome: 0, robots: 1, kind: TrialKind::Phototaxis, light: LightPlace::Random, seed: 1 }
+        TrialSpec {
+            genome: 0,
+            robots: 1,
+            kind: TrialKind::Phototaxis,
+            light: LightPlace::Random,
+            seed: 1,
+            social: None,
+        }
     }
 }
 
@@ -103,6 +125,9 @@ impl Default for TrialSpec {
 /// `mimic trial --seed S` records the same trial the lab shows.
 pub fn build(model: &Model, genome: &GenomeFile, spec: &TrialSpec) -> Box<dyn TrialRun> {
     let params = genome.genes.decode(model.cfg.dt);
+    if let Some((b, c)) = spec.social {
+        return Box::new(super::social::SocialRun::new(model, &params, spec.seed, b, c));
+    }
     let n = spec.robots.clamp(1, 3);
     let mut rng = stream(spec.seed, Purpose::SingleTrial, &[n as u64, 0]);
     let s = match (n, spec.light) {
@@ -122,6 +147,8 @@ pub struct Stepper {
     pub spec: TrialSpec,
     run: Box<dyn TrialRun>,
     pub records: Vec<StepRecord>,
+    /// The segment of each record.
+    pub segs: Vec<usize>,
     pub info: TrialInfo,
     /// The record shown.
     pub cursor: usize,
@@ -136,8 +163,9 @@ pub struct Stepper {
 impl Stepper {
     pub fn new(spec: TrialSpec, run: Box<dyn TrialRun>) -> Stepper {
         let records = vec![run.record()];
+        let segs = vec![run.segment()];
         let info = run.info();
-        Stepper { spec, run, records, info, cursor: 0, playing: false, speed: 0, auto_next: false, hold: 10 }
+        Stepper { spec, run, records, segs, info, cursor: 0, playing: false, speed: 0, auto_next: false, hold: 10 }
     }
 
     pub fn shown(&self) -> &StepRecord {
@@ -159,7 +187,8 @@ impl Stepper {
         }
         let ended = self.run.step();
         self.records.push(self.run.record());
-        if ended {
+        self.segs.push(self.run.segment());
+        if ended || self.run.segment() != self.segs[self.segs.len() - 2] {
             self.info = self.run.info();
         }
         self.cursor += 1;

@@ -48,7 +48,11 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     bottom.push(' ');
     block = block.title_bottom(Line::from(Span::styled(bottom, t.dim())).right_aligned());
     let inner = block.inner(area);
-    let start = &view.records[0];
+    let seg_id = view.segs[view.cursor];
+    let seg = &info.segments[seg_id.min(info.segments.len() - 1)];
+    // The segment's records: trails and the view window do not jump across segments.
+    let first = view.segs[..=view.cursor].iter().rposition(|s| *s != seg_id).map_or(0, |i| i + 1);
+    let start = &view.records[first];
     let n = rec.robots.len() as f64;
     let centroid = |r: &crate::task::record::StepRecord| {
         let (sx, sy) = r.robots.iter().fold((0.0, 0.0), |a, b| (a.0 + b.x, a.1 + b.y));
@@ -61,21 +65,23 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         let c0 = centroid(start);
         ((c0.0 + light.0) / 2.0, (c0.1 + light.1) / 2.0)
     };
-    let radius = 0.75 * info.d0.max(10.0) / app.arena.zoom;
+    let radius = 0.75 * seg.d0.max(10.0) / app.arena.zoom;
     let (xb, yb) = window(centre, radius, inner.width, inner.height);
     let ascii = app.ascii;
     let mk = |c: char| if ascii { Marker::Custom(c) } else { Marker::Braille };
     // Trails: at most ~300 points per robot, so a long trial stays cheap to draw.
-    let every = (view.cursor / 300).max(1);
+    let every = ((view.cursor - first) / 300).max(1);
     let trails: Vec<Vec<(f64, f64)>> = (0..rec.robots.len())
-        .map(|i| view.records[..=view.cursor].iter().step_by(every).map(|r| (r.robots[i].x, r.robots[i].y)).collect())
+        .map(|i| {
+            view.records[first..=view.cursor].iter().step_by(every).map(|r| (r.robots[i].x, r.robots[i].y)).collect()
+        })
         .collect();
-    let colour = |i: usize| match info.roles.get(i).copied().unwrap_or(Role::Clone) {
+    let colour = |i: usize| match seg.roles.get(i).copied().unwrap_or(Role::Clone) {
         Role::Demonstrator => t.demonstrator(),
         Role::Learner => t.learner(),
         Role::Clone => t.clone_robot(i),
     };
-    let label = |i: usize| match info.roles.get(i).copied().unwrap_or(Role::Clone) {
+    let label = |i: usize| match seg.roles.get(i).copied().unwrap_or(Role::Clone) {
         Role::Demonstrator => "D".to_string(),
         Role::Learner => "L".to_string(),
         Role::Clone => format!("{}", i + 1),
@@ -86,7 +92,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         .y_bounds(yb)
         .marker(mk('.'))
         .paint(|ctx| {
-            ctx.draw(&Circle { x: light.0, y: light.1, radius: info.far_factor * info.d0, color: t.far_circle() });
+            ctx.draw(&Circle { x: light.0, y: light.1, radius: info.far_factor * seg.d0, color: t.far_circle() });
             ctx.draw(&Circle { x: light.0, y: light.1, radius: info.goal_cm, color: t.light() });
             for tr in &trails {
                 ctx.draw(&Points { coords: tr, color: t.trail() });

@@ -39,10 +39,17 @@ fn value(app: &App, r: &crate::task::record::StepRecord, robot: usize, n: usize)
 pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool) {
     let t = app.theme;
     let nv = &app.neurons;
-    let robots = view.records[0].robots.len();
+    let robots = view.records.iter().map(|r| r.robots.len()).max().unwrap_or(1);
     let robot = nv.robot.min(robots - 1);
     let what = if nv.rates { "rates σ(y+β)" } else { "states y" };
-    let extra = if robots > 1 { format!("robot {} · {what}", robot + 1) } else { what.to_string() };
+    let seg = &view.info.segments[view.segs[view.cursor].min(view.info.segments.len() - 1)];
+    // In a social run robot 2 is the learner throughout (alone in the copy-trials).
+    let who = match seg.roles.get(robot.min(seg.roles.len() - 1)) {
+        Some(crate::tui::stepper::Role::Demonstrator) => "demonstrator".to_string(),
+        Some(crate::tui::stepper::Role::Learner) => "learner".to_string(),
+        _ => format!("robot {}", robot + 1),
+    };
+    let extra = if robots > 1 { format!("{who} · {what}") } else { what.to_string() };
     let block = frame(app, "Neurons", extra, area, focused);
     let mut inner = block.inner(area);
     block.render(area, buf);

@@ -28,8 +28,10 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         play
     };
     let g = app.genomes.get(s.spec.genome).map_or("?", |g| g.name.as_str());
+    let g = g.strip_prefix("shipped/").unwrap_or(g);
     parts.push(Span::raw(format!(
-        " {play} {g} seed {} step {}/{} ×{} ",
+        " {play} {} s{} {}/{} ×{} ",
+        super::truncate(g, 14),
         s.spec.seed,
         s.shown().step,
         s.info.max_steps,
@@ -40,7 +42,8 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         let g = r.rows.last().map_or(0, |l| l.generation + 1);
         let eta = r.eta_seconds.map_or(String::new(), |e| format!(" ETA {}", human_duration(e)));
         let more = if running.len() > 1 { format!(" +{}", running.len() - 1) } else { String::new() };
-        parts.push(Span::styled(format!("│ evolving {} gen {g}/{}{eta}{more} ", r.label, r.generations), t.warn()));
+        let label = super::truncate(&r.label, 16);
+        parts.push(Span::styled(format!("│ evo {label} {g}/{}{eta}{more} ", r.generations), t.warn()));
     } else if !app.runs.is_empty() {
         parts.push(Span::raw(format!("│ {} run(s) ", app.runs.len())));
     }
