@@ -59,13 +59,15 @@ fn a_battery_job_returns_its_table_in_the_papers_layout() {
         let t = job.run(&p, &AtomicBool::new(false)).unwrap();
         assert_eq!(t.kind, kind);
         assert!(!t.ours.is_empty());
-        assert_eq!(p.lock().unwrap().done, p.lock().unwrap().total);
+        let g = p.lock().unwrap().clone();
+        assert!(g.total > 0 && g.done == g.total, "{g:?}");
     }
     let mut job = batteries::make(1, &app.genomes[0], 50).unwrap();
     let r = job.run(&Mutex::new(JobProgress::default()), &AtomicBool::new(true));
     assert_eq!(r.unwrap_err(), "cancelled");
     let mut app = app;
-    let t = batteries::make(0, &app.genomes[0], 2).unwrap().run(&Mutex::new(Default::default()), &AtomicBool::new(false));
+    let t =
+        batteries::make(0, &app.genomes[0], 2).unwrap().run(&Mutex::new(Default::default()), &AtomicBool::new(false));
     app.on_job_done("Individual".into(), t);
     assert!(app.notice.as_deref().unwrap().contains("Tables pane"), "default layout has no Tables pane");
     app.set_layout("monitor");
