@@ -133,7 +133,7 @@ fn event_loop(
             Event::Resize => true,
             Event::Tick => {
                 ticks += 1;
-                if let (Some(f), true) = (stats.as_mut(), ticks % 10 == 0) {
+                if let (Some(f), true) = (stats.as_mut(), ticks.is_multiple_of(10)) {
                     let b = bytes.load(std::sync::atomic::Ordering::Relaxed);
                     let _ = writeln!(f, "{:.1} {b}", t0.elapsed().as_secs_f64());
                 }

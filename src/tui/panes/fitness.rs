@@ -54,7 +54,8 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         return;
     }
     let gens = view.runs.iter().map(|r| r.generations.max(r.rows.len() as u32)).max().unwrap_or(0).max(10) as f64;
-    let curves: Vec<(Vec<(f64, f64)>, Vec<(f64, f64)>)> = view
+    type Curve = Vec<(f64, f64)>;
+    let curves: Vec<(Curve, Curve)> = view
         .runs
         .iter()
         .map(|r| {
