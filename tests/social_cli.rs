@@ -52,7 +52,7 @@ fn bad_input_gets_one_line_and_exit_2() {
     // A phase-1 run directory seeds with its best.ron; one without a best.ron is refused.
     std::fs::remove_file(t.path().join("p1").join("best.ron")).unwrap();
     bad(
-        mimic(&["evolve", "--phase", "2", "--seed-genome", &p1, "--seed", "1", "--generations", "1", "--out", "x"]),
+        mimic(&["evolve", "--phase", "2", "--seed-genome", &p1, "--seed", "1", "--generations", "1", "--out", &t.path().join("x").display().to_string()]),
         &["--seed-genome", "best.ron"],
     );
     let p2 = t.path().join("p2").display().to_string();
