@@ -51,7 +51,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             if matches!(e, mimic::Error::Stopped) {
-                eprintln!("mimic: stopped by a signal after a checkpoint; run the same command again to continue");
+                eprintln!("mimic: stopped by a signal; all finished work is checkpointed (continue with `mimic evolve --resume DIR`, or rerun the same replicate command)");
                 return ExitCode::from(75);
             }
             eprintln!("mimic: error: {e}");
