@@ -173,3 +173,46 @@ fn phase2_run_is_the_same_with_1_and_2_threads() {
     assert_eq!(a.1.len(), 2);
     assert!(a.1.iter().any(|r| r.0 > 0.0), "the open gate lets genomes score: {:?}", a.1);
 }
+
+#[test]
+fn a_pair_stepped_one_world_step_at_a_time_is_the_scored_pair() {
+    use mimic::task::episode::Stage;
+    let m = model(Config::default());
+    let s = Setups::new(&m, 6, 0, 0);
+    let p = latch();
+    let mut checked = 0;
+    for i in 0..32 {
+        let want = run_pair(&m, &p, &s, 6, 0, 4, i);
+        let mut e = phase2::pair_episode(&m, &p, &s, 4, i);
+        let mut seen = [false; 3];
+        let mut steps = 0u64;
+        loop {
+            match &e.stage {
+                Stage::Training(t) => {
+                    seen[0] = true;
+                    assert_eq!(t.trial.world.n, 1);
+                }
+                Stage::Demo(d) => {
+                    seen[1] = true;
+                    assert_eq!(d.trial.world.n, 2);
+                    let l = d.trial.world.bodies[mimic::task::LEARNER];
+                    assert!((d.dl - d.trial.world.light_distance((l.x, l.y))).abs() < 1e-12);
+                }
+                Stage::Copy(_) => seen[2] = true,
+                Stage::Done => break,
+            }
+            e.step();
+            steps += 1;
+        }
+        assert!(steps > 0 && seen[0]);
+        assert_eq!(e.outcome, Some(want.outcome));
+        assert_eq!(e.attempts, want.attempts);
+        if want.outcome == PairOutcome::Scored {
+            assert!(seen[1] && seen[2]);
+            assert_eq!(e.demo.unwrap().score, want.demo);
+            assert_eq!(e.copy_scores, vec![want.copy]);
+            checked += 1;
+        }
+    }
+    assert!(checked > 0);
+}

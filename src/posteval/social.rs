@@ -15,15 +15,17 @@
 //! L steps of this battery's demo.
 
 use super::{noise_rng, par_collect, rate, setup_rng, Options};
-use crate::brain::{CtrnnParams, CtrnnState};
+use crate::brain::CtrnnParams;
+use crate::config::Config;
 use crate::error::Result;
 use crate::model::Model;
-use crate::sim::robot::Pose;
-use crate::task::copy::copy_setup;
-use crate::task::demo::demo_setup;
-use crate::task::setup;
+use crate::rng::Rng;
+use crate::task::copy::{copy_setup, CopySetup};
+use crate::task::demo::{demo_setup, DemoSetup};
+use crate::task::episode::{Episode, Rules, Source};
+use crate::task::setup::{self, TrialSetup};
 use crate::task::training::{train, Training};
-use crate::task::{Behaviour, Condition, CopyTrial, DemoTrial};
+use crate::task::{Behaviour, Condition};
 use serde::Serialize;
 use std::sync::atomic::AtomicBool;
 
@@ -35,58 +37,47 @@ fn keys(b: Behaviour, c: Condition, rep: u32, part: u64, k: u64) -> [u64; 6] {
     [BATTERY, (b == Behaviour::Antiphototaxis) as u64, c.index() as u64, rep as u64, part, k]
 }
 
-/// The demonstrator of one repetition, taught with the battery's streams.
-pub fn training(model: &Model, params: &CtrnnParams, seed: u64, b: Behaviour, c: Condition, rep: u32) -> Training {
-    train(
-        model,
-        params,
-        b,
-        |k| setup::individual(&model.cfg, 1, &mut setup_rng(seed, &keys(b, c, rep, 0, k as u64))),
-        |k| noise_rng(seed, &keys(b, c, rep, 0, k as u64)),
-    )
+/// Set-ups and noise of one repetition of one evaluation group.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RepSource {
+    pub seed: u64,
+    pub behaviour: Behaviour,
+    pub condition: Condition,
+    pub rep: u32,
 }
 
-/// The demo-trial of one repetition, cut after `length` steps if given; steppable.
-#[allow(clippy::too_many_arguments)]
-pub fn demo_trial(
+impl Source for RepSource {
+    fn training(&self, cfg: &Config, _attempt: u32, k: u32) -> (TrialSetup, Rng) {
+        let key = keys(self.behaviour, self.condition, self.rep, 0, k as u64);
+        (setup::individual(cfg, 1, &mut setup_rng(self.seed, &key)), noise_rng(self.seed, &key))
+    }
+    fn demo(&self, cfg: &Config, _attempt: u32) -> (DemoSetup, Rng) {
+        let key = keys(self.behaviour, self.condition, self.rep, 1, 0);
+        let s = demo_setup(cfg, self.condition, cfg.post_heading_noise_deg, &mut setup_rng(self.seed, &key));
+        (s, noise_rng(self.seed, &key))
+    }
+    fn copy(&self, cfg: &Config, k: usize) -> (CopySetup, Rng) {
+        let key = keys(self.behaviour, self.condition, self.rep, 2, k as u64);
+        (copy_setup(cfg, &mut setup_rng(self.seed, &key)), noise_rng(self.seed, &key))
+    }
+}
+
+/// The steppable episode of one repetition: training, a demo-trial (ghost for the
+/// control, cut after `length` steps for the sweep), 8 copy-trials.
+pub fn episode(
     model: &Model,
     params: &CtrnnParams,
-    seed: u64,
-    b: Behaviour,
-    c: Condition,
-    rep: u32,
-    demonstrator: CtrnnState,
+    src: RepSource,
     ghost: bool,
     length: Option<u32>,
-) -> DemoTrial {
-    let cfg = &model.cfg;
-    let k = keys(b, c, rep, 1, 0);
-    let s = demo_setup(cfg, c, cfg.post_heading_noise_deg, &mut setup_rng(seed, &k));
-    let learner = CtrnnState::reset(params);
-    let mut d = DemoTrial::new(cfg, model.sensors, params, b, &s, demonstrator, learner, noise_rng(seed, &k), ghost);
-    d.stop_on_failure = false;
-    if let Some(l) = length {
-        d.length = l;
-    }
-    d
+) -> Episode<RepSource> {
+    Episode::new(model, params, src.behaviour, Rules::battery(ghost, length), src)
 }
 
-/// Copy-trial `k` (0-based) of one repetition for a learner at `pose` in `state`.
-#[allow(clippy::too_many_arguments)]
-pub fn copy_trial(
-    model: &Model,
-    params: &CtrnnParams,
-    seed: u64,
-    b: Behaviour,
-    c: Condition,
-    rep: u32,
-    k: usize,
-    pose: Pose,
-    state: CtrnnState,
-) -> CopyTrial {
-    let key = keys(b, c, rep, 2, k as u64);
-    let s = copy_setup(&model.cfg, &mut setup_rng(seed, &key));
-    CopyTrial::new(&model.cfg, model.sensors, params, b, pose, state, &s, noise_rng(seed, &key))
+/// The demonstrator of one repetition, taught with the battery's streams.
+pub fn training(model: &Model, params: &CtrnnParams, seed: u64, b: Behaviour, c: Condition, rep: u32) -> Training {
+    let src = RepSource { seed, behaviour: b, condition: c, rep };
+    train(model, params, b, |k| src.training(&model.cfg, 0, k).0, |k| src.training(&model.cfg, 0, k).1)
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -137,7 +128,8 @@ pub fn classify(success: bool, demo: &DemoOutcome, follow_cm: f64) -> Class {
     }
 }
 
-/// A demo-trial from `demonstrator`, then 8 copy-trials.
+/// A demo-trial from the taught `demonstrator`, then 8 copy-trials (an [`Episode`]
+/// that skips the training).
 #[allow(clippy::too_many_arguments)]
 pub fn demo_and_copies(
     model: &Model,
@@ -150,26 +142,24 @@ pub fn demo_and_copies(
     ghost: bool,
     length: Option<u32>,
 ) -> RepOutcome {
-    let mut d = demo_trial(model, params, seed, b, c, rep, demonstrator.state, ghost, length);
-    d.run();
+    let src = RepSource { seed, behaviour: b, condition: c, rep };
+    let mut e = Episode::taught(model, params, Rules::battery(ghost, length), src, demonstrator.clone());
+    e.run();
+    outcome_of(&e)
+}
+
+/// A finished battery episode's outcome.
+pub fn outcome_of(e: &Episode<RepSource>) -> RepOutcome {
+    let d = e.demo.unwrap_or_default();
     let demo = DemoOutcome {
-        trained: demonstrator.outcome == Some(true),
+        trained: d.trained,
         demonstrator_reached_goal: d.demonstrator_reached_goal,
-        end_distance: d.ddl,
-        steps: d.trial.steps,
+        end_distance: d.end_distance,
+        steps: d.steps,
     };
-    let (mut pose, mut state) = d.learner();
     let mut copies = [CopyOutcome::default(); COPIES];
-    for (k, out) in copies.iter_mut().enumerate() {
-        let mut t = copy_trial(model, params, seed, b, c, rep, k, pose, state);
-        t.run();
-        *out = CopyOutcome {
-            success: t.success(),
-            steps: t.steps(),
-            forward: t.forward_steps,
-            backward: t.backward_steps,
-        };
-        (pose, state) = t.learner();
+    for (o, c) in copies.iter_mut().zip(&e.copies) {
+        *o = CopyOutcome { success: c.success, steps: c.steps, forward: c.forward, backward: c.backward };
     }
     RepOutcome { demo, copies }
 }

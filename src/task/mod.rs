@@ -3,6 +3,7 @@
 //! of Eq. 2–6, and the phase evaluations.
 pub mod copy;
 pub mod demo;
+pub mod episode;
 pub mod individual;
 pub mod phase1;
 pub mod phase2;

@@ -9,14 +9,14 @@
 //! reset before training, the learner before every demo-trial), so the shuffled order
 //! only decides which set-up streams a combination meets.
 
-use super::copy::{copy_setup, CopySetup, CopyTrial};
-use super::demo::{demo_setup, Condition, DemoEnd, DemoSetup, DemoTrial};
+use super::copy::{copy_setup, CopySetup};
+use super::demo::{demo_setup, Condition, DemoSetup};
+use super::episode::{Episode, Rules, Source};
 use super::individual::Behaviour;
 use super::phase1;
 use super::setup::{self, TrialSetup};
-use super::training::train;
-use crate::brain::{CtrnnParams, CtrnnState, Genome};
-use crate::config::{CopyScore, Gate};
+use crate::brain::{CtrnnParams, Genome};
+use crate::config::{Config, CopyScore, Gate};
 use crate::model::Model;
 use crate::rng::{int_incl, stream, Purpose, Rng};
 use serde::{Deserialize, Serialize};
@@ -80,25 +80,63 @@ impl Setups {
         Setups { individual, pairs, seed, generation, salt }
     }
 
+    /// The set-up and noise source of pair `p` for genome `index`.
+    pub fn pair_source(&self, p: usize, index: u64) -> PairSource {
+        PairSource { seed: self.seed, generation: self.generation, salt: self.salt, index, p, pair: self.pairs[p] }
+    }
+
+    /// Training trial `k` (0-based, the tone trial included) of pair `p`, attempt `a`.
+    pub fn training(&self, model: &Model, p: usize, a: u32, k: u32) -> TrialSetup {
+        self.pair_source(p, 0).training(&model.cfg, a, k).0
+    }
+
+    /// The demo-trial of pair `p`, attempt `a` (no heading noise in evolution).
+    pub fn demo(&self, model: &Model, p: usize, a: u32) -> DemoSetup {
+        self.pair_source(p, 0).demo(&model.cfg, a).0
+    }
+
+    /// The copy-trial of pair `p`.
+    pub fn copy(&self, model: &Model, p: usize) -> CopySetup {
+        self.pair_source(p, 0).copy(&model.cfg, 0).0
+    }
+}
+
+/// Set-ups (shared, keyed by seed, generation, salt, pair) and noise (keyed by genome
+/// index) of one demo/copy pair. Phase 2 has one copy-trial per pair, so its key is
+/// the pair alone.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PairSource {
+    pub seed: u64,
+    pub generation: u64,
+    pub salt: u64,
+    pub index: u64,
+    pub p: usize,
+    pub pair: Pair,
+}
+
+impl PairSource {
     fn rng(&self, part: Part, keys: &[u64]) -> Rng {
         let mut k = vec![2, self.generation, self.salt, part as u64];
         k.extend_from_slice(keys);
         stream(self.seed, Purpose::Setups, &k)
     }
+}
 
-    /// Training trial `k` (0-based, the tone trial included) of pair `p`, attempt `a`.
-    pub fn training(&self, model: &Model, p: usize, a: u32, k: u32) -> TrialSetup {
-        setup::individual(&model.cfg, 1, &mut self.rng(Part::Training, &[p as u64, a as u64, k as u64]))
+impl Source for PairSource {
+    fn training(&self, cfg: &Config, a: u32, k: u32) -> (TrialSetup, Rng) {
+        let keys = [self.p as u64, a as u64, k as u64];
+        let s = setup::individual(cfg, 1, &mut self.rng(Part::Training, &keys));
+        (s, noise(self.seed, self.generation, self.index, Part::Training, &keys))
     }
-
-    /// The demo-trial of pair `p`, attempt `a` (no heading noise in evolution).
-    pub fn demo(&self, model: &Model, p: usize, a: u32) -> DemoSetup {
-        demo_setup(&model.cfg, self.pairs[p].condition, 0.0, &mut self.rng(Part::Demo, &[p as u64, a as u64]))
+    fn demo(&self, cfg: &Config, a: u32) -> (DemoSetup, Rng) {
+        let keys = [self.p as u64, a as u64];
+        let s = demo_setup(cfg, self.pair.condition, 0.0, &mut self.rng(Part::Demo, &keys));
+        (s, noise(self.seed, self.generation, self.index, Part::Demo, &keys))
     }
-
-    /// The copy-trial of pair `p`.
-    pub fn copy(&self, model: &Model, p: usize) -> CopySetup {
-        copy_setup(&model.cfg, &mut self.rng(Part::Copy, &[p as u64]))
+    fn copy(&self, cfg: &Config, _k: usize) -> (CopySetup, Rng) {
+        let keys = [self.p as u64];
+        let s = copy_setup(cfg, &mut self.rng(Part::Copy, &keys));
+        (s, noise(self.seed, self.generation, self.index, Part::Copy, &keys))
     }
 }
 
@@ -109,15 +147,8 @@ pub fn noise(seed: u64, generation: u64, index: u64, part: Part, keys: &[u64]) -
     stream(seed, Purpose::SensorNoise, &k)
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum PairOutcome {
-    /// Both trials ran and scored.
-    Scored,
-    /// The demonstrator could not be taught in `train_tries` tries: both trials score 0.
-    TrainingFailed,
-    /// The demonstrator failed in all `demo_attempts` demo-trials: both score 0.
-    DemonstratorFailed,
-}
+/// Scored, TrainingFailed (both trials 0) or DemonstratorFailed (both 0).
+pub use super::episode::Outcome as PairOutcome;
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PairResult {
@@ -149,6 +180,12 @@ pub fn gate_passes(gate: Gate, mean: f64, successes: u32) -> bool {
     }
 }
 
+/// The steppable episode of pair `p` for genome `index` (what [`run_pair`] runs).
+pub fn pair_episode(model: &Model, params: &CtrnnParams, setups: &Setups, index: u64, p: usize) -> Episode<PairSource> {
+    let source = setups.pair_source(p, index);
+    Episode::new(model, params, source.pair.behaviour, Rules::phase2(&model.cfg), source)
+}
+
 /// One demo/copy pair: teach (C-9), demo (C-10 attempts), copy.
 pub fn run_pair(
     model: &Model,
@@ -159,41 +196,17 @@ pub fn run_pair(
     index: u64,
     p: usize,
 ) -> PairResult {
-    let pair = setups.pairs[p];
-    let cfg = &model.cfg;
-    let (pk, g) = (p as u64, generation);
-    let mut result = PairResult { pair, outcome: PairOutcome::DemonstratorFailed, attempts: 0, demo: 0.0, copy: 0.0 };
-    for a in 0..cfg.demo_attempts {
-        result.attempts = a + 1;
-        let tr = train(
-            model,
-            params,
-            pair.behaviour,
-            |k| setups.training(model, p, a, k),
-            |k| noise(seed, g, index, Part::Training, &[pk, a as u64, k as u64]),
-        );
-        let Some(trained) = tr.trained() else {
-            result.outcome = PairOutcome::TrainingFailed;
-            return result;
-        };
-        let ds = setups.demo(model, p, a);
-        let dn = noise(seed, g, index, Part::Demo, &[pk, a as u64]);
-        let learner = CtrnnState::reset(params);
-        let mut demo = DemoTrial::new(cfg, model.sensors, params, pair.behaviour, &ds, trained, learner, dn, false);
-        if demo.run() == DemoEnd::DemonstratorFailed {
-            continue;
-        }
-        let (pose, state) = demo.learner();
-        let cn = noise(seed, g, index, Part::Copy, &[pk]);
-        let mut copy =
-            CopyTrial::new(cfg, model.sensors, params, pair.behaviour, pose, state, &setups.copy(model, p), cn);
-        copy.run();
-        result.outcome = PairOutcome::Scored;
-        result.demo = demo.score();
-        result.copy = copy.score();
-        return result;
+    debug_assert!(setups.seed == seed && setups.generation == generation);
+    let mut e = pair_episode(model, params, setups, index, p);
+    let outcome = e.run();
+    let scored = outcome == PairOutcome::Scored;
+    PairResult {
+        pair: setups.pairs[p],
+        outcome,
+        attempts: e.attempts,
+        demo: if scored { e.demo.map(|d| d.score).unwrap_or(0.0) } else { 0.0 },
+        copy: if scored { e.copy_scores.first().copied().unwrap_or(0.0) } else { 0.0 },
     }
-    result
 }
 
 /// Phase-2 fitness of genome `index` (maximum (29 + 32 + 32)/96 ≈ 0.97).

@@ -1,0 +1,274 @@
+//! A social-learning episode, steppable one world step at a time: teach the
+//! demonstrator (C-9), run the demo-trial (retrying after demonstrator failure, C-10),
+//! then the copy-trial(s). Phase 2's demo/copy pairs, the Social battery, the sweep and
+//! the TUI all run this one type, so what the TUI shows is what was scored.
+//!
+//! Where the set-ups and noise come from is a [`Source`]: phase 2's
+//! [`super::phase2::PairSource`] or the batteries' `posteval::social::RepSource`.
+
+use super::copy::{CopySetup, CopyTrial};
+use super::demo::{DemoEnd, DemoSetup, DemoTrial};
+use super::individual::{Behaviour, IndividualTrial};
+use super::setup::TrialSetup;
+use super::training::Training;
+use crate::brain::{CtrnnParams, CtrnnState};
+use crate::config::Config;
+use crate::model::Model;
+use crate::rng::Rng;
+use serde::{Deserialize, Serialize};
+
+/// The set-ups and noise streams of one episode.
+pub trait Source {
+    /// Training trial `k` (0-based, a tone trial included) of demo attempt `attempt`.
+    fn training(&self, cfg: &Config, attempt: u32, k: u32) -> (TrialSetup, Rng);
+    /// The demo-trial of attempt `attempt`.
+    fn demo(&self, cfg: &Config, attempt: u32) -> (DemoSetup, Rng);
+    /// Copy-trial `k`.
+    fn copy(&self, cfg: &Config, k: usize) -> (CopySetup, Rng);
+}
+
+/// How an episode runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rules {
+    /// Demo-trial attempts (C-10; 1 in the batteries).
+    pub attempts: u32,
+    /// Copy-trials after the demo (1 in phase 2, 8 in the batteries).
+    pub copies: usize,
+    /// Evolution: the demo stops on demonstrator failure, and a demonstrator that
+    /// cannot be taught ends the episode with both scores 0. The batteries instead run
+    /// the demo whatever the demonstrator does (the failure shows as E4).
+    pub evolution: bool,
+    /// §9 no-contact control: a ghost demonstrator.
+    pub ghost: bool,
+    /// Cut the demo-trial after this many steps (the sweep).
+    pub demo_length: Option<u32>,
+}
+
+impl Rules {
+    /// Phase 2's pair.
+    pub fn phase2(cfg: &Config) -> Rules {
+        Rules { attempts: cfg.demo_attempts, copies: 1, evolution: true, ghost: false, demo_length: None }
+    }
+    /// The batteries' repetition: 1 demo-trial, 8 copy-trials.
+    pub fn battery(ghost: bool, demo_length: Option<u32>) -> Rules {
+        Rules { attempts: 1, copies: 8, evolution: false, ghost, demo_length }
+    }
+}
+
+/// What is running now.
+#[derive(Clone, Debug)]
+pub enum Stage {
+    Training(IndividualTrial),
+    Demo(DemoTrial),
+    Copy(CopyTrial),
+    Done,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Outcome {
+    /// The demo and copy-trials ran.
+    Scored,
+    /// Evolution: the demonstrator could not be taught in `train_tries` tries.
+    TrainingFailed,
+    /// Evolution: the demonstrator failed in all `attempts` demo-trials.
+    DemonstratorFailed,
+}
+
+/// The demo-trial that counted.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct DemoSummary {
+    /// The demonstrator's training succeeded.
+    pub trained: bool,
+    /// Eq. 5.
+    pub score: f64,
+    pub demonstrator_reached_goal: bool,
+    pub learner_reached_goal: bool,
+    /// Demonstrator–learner centre distance at the end, cm.
+    pub end_distance: f64,
+    pub steps: u32,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct CopySummary {
+    pub success: bool,
+    pub steps: u32,
+    pub forward: u32,
+    pub backward: u32,
+}
+
+#[derive(Clone, Debug)]
+pub struct Episode<S: Source> {
+    pub model: Model,
+    pub params: CtrnnParams,
+    pub behaviour: Behaviour,
+    pub rules: Rules,
+    pub source: S,
+    pub stage: Stage,
+    pub training: Training,
+    /// Attempts begun (each: teach, then demo); the current attempt's index is
+    /// `attempts − 1`.
+    pub attempts: u32,
+    pub demo: Option<DemoSummary>,
+    pub copies: Vec<CopySummary>,
+    /// Eq. 6 scores of the copy-trials.
+    pub copy_scores: Vec<f64>,
+    pub outcome: Option<Outcome>,
+}
+
+impl<S: Source> Episode<S> {
+    /// An episode that starts by teaching the demonstrator.
+    pub fn new(model: &Model, params: &CtrnnParams, behaviour: Behaviour, rules: Rules, source: S) -> Episode<S> {
+        let training = Training::new(params, behaviour, model.cfg.train_tries);
+        let mut e = Episode::bare(model, params, rules, source, training);
+        e.next_training_trial();
+        e
+    }
+
+    /// An episode whose demonstrator was already taught (`training` is over): it
+    /// starts with the demo-trial. The sweep reuses one training for every L.
+    pub fn taught(model: &Model, params: &CtrnnParams, rules: Rules, source: S, training: Training) -> Episode<S> {
+        let mut e = Episode::bare(model, params, rules, source, training);
+        e.training_over();
+        e
+    }
+
+    fn bare(model: &Model, params: &CtrnnParams, rules: Rules, source: S, training: Training) -> Episode<S> {
+        Episode {
+            model: model.clone(),
+            params: params.clone(),
+            behaviour: training.behaviour,
+            rules,
+            source,
+            stage: Stage::Done,
+            training,
+            attempts: 1,
+            demo: None,
+            copies: Vec::with_capacity(rules.copies),
+            copy_scores: Vec::with_capacity(rules.copies),
+            outcome: None,
+        }
+    }
+
+    fn next_training_trial(&mut self) {
+        if self.training.outcome.is_some() {
+            return self.training_over();
+        }
+        let (setup, noise) = self.source.training(&self.model.cfg, self.attempts - 1, self.training.trials);
+        match self.training.next(&self.model, &self.params, &setup, noise) {
+            Some(t) => self.stage = Stage::Training(t),
+            None => self.training_over(),
+        }
+    }
+
+    fn training_over(&mut self) {
+        let trained = self.training.outcome == Some(true);
+        if !trained && self.rules.evolution {
+            self.outcome = Some(Outcome::TrainingFailed);
+            self.stage = Stage::Done;
+            return;
+        }
+        let cfg = &self.model.cfg;
+        let (setup, noise) = self.source.demo(cfg, self.attempts - 1);
+        let learner = CtrnnState::reset(&self.params);
+        let mut d = DemoTrial::new(
+            cfg,
+            self.model.sensors,
+            &self.params,
+            self.behaviour,
+            &setup,
+            self.training.state,
+            learner,
+            noise,
+            self.rules.ghost,
+        );
+        d.stop_on_failure = self.rules.evolution;
+        if let Some(l) = self.rules.demo_length {
+            d.length = l;
+        }
+        self.stage = Stage::Demo(d);
+    }
+
+    fn demo_over(&mut self, d: &DemoTrial, end: DemoEnd) {
+        if end == DemoEnd::DemonstratorFailed {
+            if self.attempts >= self.rules.attempts {
+                self.outcome = Some(Outcome::DemonstratorFailed);
+                self.stage = Stage::Done;
+            } else {
+                self.attempts += 1;
+                self.training = Training::new(&self.params, self.behaviour, self.model.cfg.train_tries);
+                self.next_training_trial();
+            }
+            return;
+        }
+        self.demo = Some(DemoSummary {
+            trained: self.training.outcome == Some(true),
+            score: d.score(),
+            demonstrator_reached_goal: d.demonstrator_reached_goal,
+            learner_reached_goal: d.learner_reached_goal,
+            end_distance: d.ddl,
+            steps: d.trial.steps,
+        });
+        let (pose, state) = d.learner();
+        self.start_copy(pose, state);
+    }
+
+    fn start_copy(&mut self, pose: crate::sim::robot::Pose, state: CtrnnState) {
+        if self.copies.len() >= self.rules.copies {
+            self.outcome = Some(Outcome::Scored);
+            self.stage = Stage::Done;
+            return;
+        }
+        let cfg = &self.model.cfg;
+        let (setup, noise) = self.source.copy(cfg, self.copies.len());
+        let t = CopyTrial::new(cfg, self.model.sensors, &self.params, self.behaviour, pose, state, &setup, noise);
+        self.stage = Stage::Copy(t);
+    }
+
+    /// One world step of whatever runs now (moving on to the next trial when it ends).
+    /// Returns false once the episode is over.
+    #[inline]
+    pub fn step(&mut self) -> bool {
+        let ended = match &mut self.stage {
+            Stage::Training(t) => t.step().is_some(),
+            Stage::Demo(d) => d.step().is_some(),
+            Stage::Copy(c) => c.step().is_some(),
+            Stage::Done => return false,
+        };
+        if ended {
+            self.trial_over();
+        }
+        self.outcome.is_none()
+    }
+
+    /// The running trial ended: record it and start the next one.
+    fn trial_over(&mut self) {
+        match std::mem::replace(&mut self.stage, Stage::Done) {
+            Stage::Training(t) => {
+                self.training.finish(&t);
+                self.next_training_trial();
+            }
+            Stage::Demo(d) => {
+                let end = d.end.expect("demo over");
+                self.demo_over(&d, end);
+            }
+            Stage::Copy(c) => {
+                self.copies.push(CopySummary {
+                    success: c.success(),
+                    steps: c.steps(),
+                    forward: c.forward_steps,
+                    backward: c.backward_steps,
+                });
+                self.copy_scores.push(c.score());
+                let (pose, state) = c.learner();
+                self.start_copy(pose, state);
+            }
+            Stage::Done => {}
+        }
+    }
+
+    /// Runs to the end.
+    pub fn run(&mut self) -> Outcome {
+        while self.step() {}
+        self.outcome.expect("episode over")
+    }
+}
