@@ -134,6 +134,11 @@ pub struct Config {
     pub follow_cm: f64,
     /// §9: initial heading noise in post-evaluation, ± degrees.
     pub post_heading_noise_deg: f64,
+    /// §9 (a choice; SPEC is silent): in the Social battery and the sweep, stop a
+    /// demo-trial on demonstrator failure and teach again, up to `demo_attempts`
+    /// times, as in evolution (C-10). Off (default): the one demo-trial runs its length
+    /// whatever the demonstrator does, and a failing demonstrator shows up as E4.
+    pub post_demo_retries: bool,
 }
 
 impl Default for Config {
@@ -177,6 +182,7 @@ impl Default for Config {
             ddl_cap_cm: 100.0,
             follow_cm: 20.0,
             post_heading_noise_deg: 10.0,
+            post_demo_retries: false,
         }
     }
 }

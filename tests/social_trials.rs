@@ -252,3 +252,20 @@ fn copy_trial_starts_where_the_demo_left_the_learner() {
     assert!((t.dll0 - cs.dll0).abs() < 1e-9 && t.inner.trial.world.n == 1);
     let _ = Genome::check(&[0.5; 69]);
 }
+
+#[test]
+fn battery_demo_runs_its_length_unless_post_demo_retries() {
+    // A latched demonstrator with the light behind backs toward it: wrong way.
+    let b_cond = Condition::ALL[2];
+    let anti = Behaviour::Antiphototaxis;
+    let p = latch();
+    let m = model(Config::default());
+    let r = demo_and_copies(&m, &p, 3, anti, b_cond, 0, &taught(&p, latched(&p)), false, None);
+    assert_eq!(r.demo.steps, 600, "the battery's demo runs on");
+    let m = model(Config { post_demo_retries: true, ..Config::default() });
+    let r = demo_and_copies(&m, &p, 3, anti, b_cond, 0, &taught(&p, latched(&p)), false, None);
+    assert!(r.demo.steps < 600 && !r.demo.demonstrator_reached_goal, "{:?}", r.demo);
+    for c in &r.copies {
+        assert_eq!(classify(c.success, &r.demo, m.cfg.follow_cm), Class::E4);
+    }
+}

@@ -7,8 +7,9 @@
 //! run again with a ghost demonstrator (§9 no-contact control) and reported as S_control.
 //!
 //! Choices: the batteries' demo-trial does not stop on demonstrator failure (it runs
-//! its length and the failure shows as E4); if training fails in `train_tries` tries,
-//! the demonstrator enters the demo with the state its last try left.
+//! its length and the failure shows as E4; `Config::post_demo_retries` retries it as in
+//! evolution instead); if training fails in `train_tries` tries, the demonstrator
+//! enters the demo with the state its last try left.
 //! Streams: set-up `PostSetup [2, behaviour, group, rep, part, k]`, noise `PostNoise`
 //! with the same keys; part 0 = training trial k, 1 = demo-trial, 2 = copy-trial k.
 //! They do not depend on the demo's length, so the sweep's demo of L steps is the first
@@ -46,13 +47,22 @@ pub struct RepSource {
     pub rep: u32,
 }
 
+/// A retry (`post_demo_retries`, attempt > 0) appends its attempt to the keys.
+fn with_attempt(k: [u64; 6], attempt: u32) -> Vec<u64> {
+    let mut v = k.to_vec();
+    if attempt > 0 {
+        v.push(attempt as u64);
+    }
+    v
+}
+
 impl Source for RepSource {
-    fn training(&self, cfg: &Config, _attempt: u32, k: u32) -> (TrialSetup, Rng) {
-        let key = keys(self.behaviour, self.condition, self.rep, 0, k as u64);
+    fn training(&self, cfg: &Config, attempt: u32, k: u32) -> (TrialSetup, Rng) {
+        let key = with_attempt(keys(self.behaviour, self.condition, self.rep, 0, k as u64), attempt);
         (setup::individual(cfg, 1, &mut setup_rng(self.seed, &key)), noise_rng(self.seed, &key))
     }
-    fn demo(&self, cfg: &Config, _attempt: u32) -> (DemoSetup, Rng) {
-        let key = keys(self.behaviour, self.condition, self.rep, 1, 0);
+    fn demo(&self, cfg: &Config, attempt: u32) -> (DemoSetup, Rng) {
+        let key = with_attempt(keys(self.behaviour, self.condition, self.rep, 1, 0), attempt);
         let s = demo_setup(cfg, self.condition, cfg.post_heading_noise_deg, &mut setup_rng(self.seed, &key));
         (s, noise_rng(self.seed, &key))
     }
@@ -71,7 +81,7 @@ pub fn episode(
     ghost: bool,
     length: Option<u32>,
 ) -> Episode<RepSource> {
-    Episode::new(model, params, src.behaviour, Rules::battery(ghost, length), src)
+    Episode::new(model, params, src.behaviour, Rules::battery(&model.cfg, ghost, length), src)
 }
 
 /// The demonstrator of one repetition, taught with the battery's streams.
@@ -143,7 +153,7 @@ pub fn demo_and_copies(
     length: Option<u32>,
 ) -> RepOutcome {
     let src = RepSource { seed, behaviour: b, condition: c, rep };
-    let mut e = Episode::taught(model, params, Rules::battery(ghost, length), src, demonstrator.clone());
+    let mut e = Episode::taught(model, params, Rules::battery(&model.cfg, ghost, length), src, demonstrator.clone());
     e.run();
     outcome_of(&e)
 }

@@ -34,10 +34,14 @@ pub struct Rules {
     pub attempts: u32,
     /// Copy-trials after the demo (1 in phase 2, 8 in the batteries).
     pub copies: usize,
-    /// Evolution: the demo stops on demonstrator failure, and a demonstrator that
-    /// cannot be taught ends the episode with both scores 0. The batteries instead run
-    /// the demo whatever the demonstrator does (the failure shows as E4).
-    pub evolution: bool,
+    /// The demo-trial stops on demonstrator failure (then, if attempts remain, the
+    /// demonstrator is taught again and the demo rerun with the learner reset).
+    pub stop_on_failure: bool,
+    /// Evolution: a demonstrator that cannot be taught, or that failed every attempt,
+    /// ends the episode with both scores 0. The batteries run the copy-trials anyway
+    /// (after the last attempt, with whatever state training left), so the failure
+    /// shows as E4.
+    pub failures_end: bool,
     /// §9 no-contact control: a ghost demonstrator.
     pub ghost: bool,
     /// Cut the demo-trial after this many steps (the sweep).
@@ -47,11 +51,27 @@ pub struct Rules {
 impl Rules {
     /// Phase 2's pair.
     pub fn phase2(cfg: &Config) -> Rules {
-        Rules { attempts: cfg.demo_attempts, copies: 1, evolution: true, ghost: false, demo_length: None }
+        Rules {
+            attempts: cfg.demo_attempts,
+            copies: 1,
+            stop_on_failure: true,
+            failures_end: true,
+            ghost: false,
+            demo_length: None,
+        }
     }
-    /// The batteries' repetition: 1 demo-trial, 8 copy-trials.
-    pub fn battery(ghost: bool, demo_length: Option<u32>) -> Rules {
-        Rules { attempts: 1, copies: 8, evolution: false, ghost, demo_length }
+    /// The batteries' repetition: a demo-trial (retried only under
+    /// `Config::post_demo_retries`), then 8 copy-trials.
+    pub fn battery(cfg: &Config, ghost: bool, demo_length: Option<u32>) -> Rules {
+        let retry = cfg.post_demo_retries;
+        Rules {
+            attempts: if retry { cfg.demo_attempts } else { 1 },
+            copies: 8,
+            stop_on_failure: retry,
+            failures_end: false,
+            ghost,
+            demo_length,
+        }
     }
 }
 
@@ -162,7 +182,7 @@ impl<S: Source> Episode<S> {
 
     fn training_over(&mut self) {
         let trained = self.training.outcome == Some(true);
-        if !trained && self.rules.evolution {
+        if !trained && self.rules.failures_end {
             self.outcome = Some(Outcome::TrainingFailed);
             self.stage = Stage::Done;
             return;
@@ -181,7 +201,7 @@ impl<S: Source> Episode<S> {
             noise,
             self.rules.ghost,
         );
-        d.stop_on_failure = self.rules.evolution;
+        d.stop_on_failure = self.rules.stop_on_failure;
         if let Some(l) = self.rules.demo_length {
             d.length = l;
         }
@@ -190,15 +210,17 @@ impl<S: Source> Episode<S> {
 
     fn demo_over(&mut self, d: &DemoTrial, end: DemoEnd) {
         if end == DemoEnd::DemonstratorFailed {
-            if self.attempts >= self.rules.attempts {
-                self.outcome = Some(Outcome::DemonstratorFailed);
-                self.stage = Stage::Done;
-            } else {
+            if self.attempts < self.rules.attempts {
                 self.attempts += 1;
                 self.training = Training::new(&self.params, self.behaviour, self.model.cfg.train_tries);
                 self.next_training_trial();
+                return;
             }
-            return;
+            if self.rules.failures_end {
+                self.outcome = Some(Outcome::DemonstratorFailed);
+                self.stage = Stage::Done;
+                return;
+            }
         }
         self.demo = Some(DemoSummary {
             trained: self.training.outcome == Some(true),
