@@ -29,20 +29,23 @@ enum Command {
     Bench(cli::bench::Args),
     /// Post-evaluation batteries of one genome: Table 1, Table 2, demo-length sweep.
     PostEval(cli::posteval::Args),
+    /// Open the lab (the default with no subcommand).
+    Tui(cli::tui::Args),
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => return usage_error(e),
+    };
     let result = match cli.command {
-        None => {
-            eprintln!("mimic: the interactive lab is not in this build yet; see `mimic --help`");
-            Ok(())
-        }
+        None => mimic::tui::run(Default::default()),
         Some(Command::Evolve(a)) => cli::evolve::main(a),
         Some(Command::Trial(a)) => cli::trial::main(a),
         Some(Command::Bench(a)) => cli::bench::main(a),
         Some(Command::Replicate(a)) => cli::replicate::main(a),
         Some(Command::PostEval(a)) => cli::posteval::main(a),
+        Some(Command::Tui(a)) => cli::tui::main(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -55,4 +58,45 @@ fn main() -> ExitCode {
             ExitCode::from(if e.is_input() { 2 } else { 1 })
         }
     }
+}
+
+/// clap's errors, in one line: its message, its tips, and where the help is. Help and
+/// version requests print as clap prints them.
+fn usage_error(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+        let _ = e.print();
+        return ExitCode::SUCCESS;
+    }
+    let text = e.render().to_string();
+    // The first paragraph is the message (a list of missing arguments continues it on
+    // indented lines); tips stand in paragraphs of their own.
+    let mut parts: Vec<String> = vec![];
+    let mut in_message = false;
+    for line in text.lines().map(str::trim) {
+        if let Some(m) = line.strip_prefix("error: ") {
+            parts.push(m.to_string());
+            in_message = true;
+        } else if let Some(t) = line.strip_prefix("tip: ") {
+            parts.push(t.to_string());
+            in_message = false;
+        } else if line.is_empty() {
+            in_message = false;
+        } else if in_message {
+            if let Some(last) = parts.last_mut() {
+                last.push(' ');
+                last.push_str(line);
+            }
+        }
+    }
+    if parts.is_empty() {
+        parts.push(text.lines().next().unwrap_or("bad arguments").to_string());
+    }
+    let sub = std::env::args().nth(1).filter(|a| ["evolve", "trial", "bench"].contains(&a.as_str()));
+    let help = match sub {
+        Some(s) => format!("mimic {s} --help"),
+        None => "mimic --help".to_string(),
+    };
+    eprintln!("mimic: error: {}; see `{help}`", parts.join("; "));
+    ExitCode::from(2)
 }

@@ -1,7 +1,7 @@
 //! `mimic evolve`: start or resume a run directory.
 
 use mimic::evolve::run::{self, RunSpec};
-use mimic::evolve::store::{load_genome, load_ron, RunDir};
+use mimic::evolve::store::{load_config, load_genome, RunDir};
 use mimic::{Config, Error, Result};
 use std::path::PathBuf;
 
@@ -65,20 +65,37 @@ pub fn main(a: Args) -> Result<()> {
     let threads = super::check_threads(a.threads.unwrap_or_else(super::default_threads))?;
     let dir = match &a.resume {
         Some(d) => {
+            // Check everything the run will read before anything is rewritten (`run`
+            // saves a new total into run.ron before it loads the checkpoint).
             let dir = RunDir::new(d);
             let info = dir.load_info()?;
-            if let Some(p) = a.phase.filter(|&p| p != info.phase) {
-                return Err(Error::input(format!(
-                    "--phase {p}: {} holds a phase-{} run; resume it without --phase, or start a phase-{p} run with --out",
-                    d.display(),
-                    info.phase
-                )));
+            if let Some(p) = a.phase {
+                return Err(Error::input(if p == info.phase {
+                    format!("--resume continues {} as it started; drop --phase", d.display())
+                } else {
+                    format!(
+                        "--phase {p} with --resume: {} holds a phase-{} run; resume it without --phase, or start a phase-{p} run with --out",
+                        d.display(),
+                        info.phase
+                    )
+                }));
             }
             if a.seed_genome.is_some() {
                 return Err(Error::input(format!(
-                    "--seed-genome: {} is resumed with the seed genome it started from; start a new run with --out",
+                    "--seed-genome with --resume: {} keeps the seed genome it started from; start a new run with --out",
                     d.display()
                 )));
+            }
+            let cp = dir.load_checkpoint(&info)?;
+            dir.load_history(cp.generations_done)?;
+            if let Some(g) = a.generations {
+                if g < cp.generations_done {
+                    return Err(Error::input(format!(
+                        "--generations {g} is below the {} generations {} has already done",
+                        cp.generations_done,
+                        d.display()
+                    )));
+                }
             }
             dir
         }
@@ -91,8 +108,11 @@ pub fn main(a: Args) -> Result<()> {
                 None => base,
             };
             let generations = a.generations.ok_or_else(|| Error::input("evolve needs --generations G"))?;
+            if generations == 0 {
+                return Err(Error::input("--generations must be at least 1"));
+            }
             let config: Config = match &a.config {
-                Some(p) => load_ron(p, "config")?,
+                Some(p) => load_config(p)?,
                 None => Config::default(),
             };
             let seed_genome = a.seed_genome.as_deref().map(seed_genome_file).transpose()?;
@@ -103,6 +123,9 @@ pub fn main(a: Args) -> Result<()> {
                         a.seed_genome.as_ref().unwrap().display()
                     )));
                 }
+            }
+            if out.exists() && !out.is_dir() {
+                return Err(Error::input(format!("--out {}: is a file, not a run directory", out.display())));
             }
             let dir = RunDir::new(&out);
             run::create(&dir, &RunSpec { phase, seed, generations, config, seed_genome })?;

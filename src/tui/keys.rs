@@ -1,0 +1,38 @@
+//! Every key of the lab, in one table: the help overlay lists it and the status line
+//! takes its hints from it, so the two never disagree with the code in `app.rs`.
+
+/// (keys, what they do, where they apply). Descriptions fit 26 columns, so the help
+/// overlay fits two columns at 80×24.
+pub const KEYS: &[(&str, &str, &str)] = &[
+    ("q Ctrl-c", "quit (runs keep checkpoint)", "anywhere"),
+    ("?", "this help", "anywhere"),
+    ("Tab S-Tab", "focus next / previous pane", "anywhere"),
+    ("Esc", "close dialog; stop battery", "anywhere"),
+    ("m Enter", "menu of everything", "anywhere"),
+    ("l", "next pane layout", "anywhere"),
+    ("f", "freeze the view, work goes on", "anywhere"),
+    ("space", "play / pause the trial", "trial"),
+    ("→ .", "step forward", "trial"),
+    ("← ,", "step back (instant)", "trial"),
+    ("Home", "back to step 0", "trial"),
+    ("n", "restart with a new seed", "trial"),
+    ("r", "restart, same seed", "trial"),
+    ("+ -", "faster / slower", "trial"),
+    ("t", "genome, trial kind, seed…", "trial"),
+    ("e", "new evolution run…", "anywhere"),
+    ("a", "attach to run dirs…", "anywhere"),
+    ("b", "post-evaluation battery…", "anywhere"),
+    ("z Z", "zoom in / out", "arena"),
+    ("c", "follow the robots", "arena"),
+    ("s", "neuron states / rates", "neurons"),
+    ("j k ↓ ↑", "select neuron / run / table", "neurons, fitness, tables"),
+    ("Enter", "enlarge selected neuron", "neurons"),
+    ("o", "next robot's neurons", "neurons"),
+    ("d", "dots instead of braille", "fitness"),
+    ("x", "stop the selected own run", "fitness"),
+];
+
+/// The short hints of the status line, most important first (dropped from the end
+/// when the line is narrow).
+pub const HINTS: &[(&str, &str)] =
+    &[("?", "help"), ("q", "quit"), ("spc", "play"), ("←→", "step"), ("m", "menu"), ("l", "layout"), ("f", "freeze")];
