@@ -1,86 +1,92 @@
-//! A social run to step in the lab, with the very functions the Table 2 battery runs
-//! (`posteval::social::{training, demo_trial, copy_trial}`): the demonstrator is taught
-//! (not shown), then the demo-trial and the 8 copy-trials are stepped as segments. Seed
-//! S shows repetition 0 of `mimic post-eval --seed S`.
+//! A social run to step in the lab: the very `Episode` the Table 2 battery scores
+//! (`posteval::social::episode`). The demonstrator's training runs unseen; the
+//! demo-trial and the 8 copy-trials are stepped as segments. Seed S shows repetition 0
+//! of `mimic post-eval social --seed S`.
 
 use super::stepper::{Role, Segment, TrialInfo, TrialRun};
 use crate::brain::CtrnnParams;
 use crate::model::Model;
-use crate::posteval::social::{behaviour_name, copy_trial, demo_trial, training, COPIES};
+use crate::posteval::social::{behaviour_name, episode, RepSource};
+use crate::task::episode::{Episode, Stage};
 use crate::task::record::StepRecord;
-use crate::task::{Behaviour, Condition, CopyTrial, DemoTrial};
-
-enum Stage {
-    Demo(Box<DemoTrial>),
-    Copy(usize, Box<CopyTrial>),
-}
+use crate::task::{Behaviour, Condition};
 
 pub struct SocialRun {
     model: Model,
-    params: CtrnnParams,
-    seed: u64,
     behaviour: Behaviour,
     condition: Condition,
-    trained: bool,
-    stage: Stage,
+    ep: Episode<RepSource>,
     segments: Vec<Segment>,
-    successes: u32,
-    over: bool,
+    /// The last record of a demo- or copy-trial (shown once the episode is over).
+    last: StepRecord,
 }
 
 impl SocialRun {
     pub fn new(model: &Model, params: &CtrnnParams, seed: u64, b: Behaviour, c: Condition) -> SocialRun {
-        let tr = training(model, params, seed, b, c, 0);
-        let d = demo_trial(model, params, seed, b, c, 0, tr.state, false, None);
-        let seg = Segment { name: "demo".into(), roles: vec![Role::Demonstrator, Role::Learner], d0: d.dd0 };
-        SocialRun {
+        let src = RepSource { seed, behaviour: b, condition: c, rep: 0 };
+        let mut ep = episode(model, params, src, false, None);
+        skip_training(&mut ep);
+        let mut run = SocialRun {
             model: model.clone(),
-            params: params.clone(),
-            seed,
             behaviour: b,
             condition: c,
-            trained: tr.outcome == Some(true),
-            stage: Stage::Demo(Box::new(d)),
-            segments: vec![seg],
-            successes: 0,
-            over: false,
-        }
+            last: record_of(&ep).expect("a demo-trial follows training"),
+            ep,
+            segments: vec![],
+        };
+        run.push_segment();
+        run
+    }
+
+    fn push_segment(&mut self) {
+        let seg = match &self.ep.stage {
+            Stage::Demo(d) => {
+                Segment { name: "demo".into(), roles: vec![Role::Demonstrator, Role::Learner], d0: d.dd0 }
+            }
+            Stage::Copy(t) => {
+                Segment { name: format!("copy {}", self.ep.copies.len() + 1), roles: vec![Role::Learner], d0: t.dll0 }
+            }
+            _ => return,
+        };
+        self.segments.push(seg);
+    }
+}
+
+/// Training (and a retried demo's re-training) is not drawn: step through it.
+fn skip_training(ep: &mut Episode<RepSource>) {
+    while matches!(ep.stage, Stage::Training(_)) {
+        ep.step();
+    }
+}
+
+fn record_of(ep: &Episode<RepSource>) -> Option<StepRecord> {
+    match &ep.stage {
+        Stage::Demo(d) => Some(StepRecord::of(&d.trial, d.dl)),
+        Stage::Copy(t) => Some(StepRecord::of(&t.inner.trial, t.inner.d)),
+        _ => None,
     }
 }
 
 impl TrialRun for SocialRun {
     fn step(&mut self) -> bool {
-        if self.over {
+        if matches!(self.ep.stage, Stage::Done) {
             return true;
         }
-        let next = match &mut self.stage {
-            Stage::Demo(d) => d.step().map(|_| (0, d.learner())),
-            Stage::Copy(k, t) => match t.step() {
-                Some(_) => {
-                    self.successes += t.success() as u32;
-                    if *k + 1 == COPIES {
-                        self.over = true;
-                        return true;
-                    }
-                    Some((*k + 1, t.learner()))
-                }
-                None => None,
-            },
-        };
-        if let Some((k, (pose, state))) = next {
-            let (m, p, s, b, c) = (&self.model, &self.params, self.seed, self.behaviour, self.condition);
-            let t = copy_trial(m, p, s, b, c, 0, k, pose, state);
-            self.segments.push(Segment { name: format!("copy {}", k + 1), roles: vec![Role::Learner], d0: t.dll0 });
-            self.stage = Stage::Copy(k, Box::new(t));
+        let (was_demo, copies) = (matches!(self.ep.stage, Stage::Demo(_)), self.ep.copies.len());
+        self.ep.step();
+        skip_training(&mut self.ep);
+        let moved_on = was_demo != matches!(self.ep.stage, Stage::Demo(_)) || copies != self.ep.copies.len();
+        if let Some(r) = record_of(&self.ep) {
+            self.last = r;
         }
-        false
+        if moved_on {
+            self.push_segment();
+        }
+        matches!(self.ep.stage, Stage::Done)
     }
 
     fn record(&self) -> StepRecord {
-        match &self.stage {
-            Stage::Demo(d) => StepRecord::of(&d.trial, d.dl),
-            Stage::Copy(_, t) => StepRecord::of(&t.inner.trial, t.inner.d),
-        }
+        record_of(&self.ep).unwrap_or_else(|| self.last.clone())
     }
 
     fn segment(&self) -> usize {
@@ -89,14 +95,19 @@ impl TrialRun for SocialRun {
 
     fn info(&self) -> TrialInfo {
         let seg = &self.segments[self.segments.len() - 1].name;
-        let trained = if self.trained { "" } else { " (training failed)" };
+        let trained = match self.ep.demo {
+            Some(d) if !d.trained => " (training failed)",
+            _ => "",
+        };
+        let over = matches!(self.ep.stage, Stage::Done);
+        let successes = self.ep.copies.iter().filter(|c| c.success).count();
         TrialInfo {
             label: format!("social {} {}{trained} · {seg}", behaviour_name(self.behaviour), self.condition.name()),
             segments: self.segments.clone(),
             goal_cm: self.model.cfg.goal_cm,
             far_factor: self.model.cfg.anti_goal_factor,
             max_steps: self.model.cfg.max_steps,
-            end: self.over.then(|| format!("{}/{COPIES} copies succeeded", self.successes)),
+            end: over.then(|| format!("{successes}/{} copies succeeded", self.ep.rules.copies)),
             score: None,
         }
     }
