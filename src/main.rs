@@ -64,9 +64,17 @@ fn main() -> ExitCode {
 /// version requests print as clap prints them.
 fn usage_error(e: clap::Error) -> ExitCode {
     use clap::error::ErrorKind;
-    if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
-        let _ = e.print();
-        return ExitCode::SUCCESS;
+    match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        // `mimic post-eval` without its subcommand: the help is the answer.
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let _ = e.print();
+            return ExitCode::from(2);
+        }
+        _ => {}
     }
     let text = e.render().to_string();
     // The first paragraph is the message (a list of missing arguments continues it on
@@ -92,11 +100,16 @@ fn usage_error(e: clap::Error) -> ExitCode {
     if parts.is_empty() {
         parts.push(text.lines().next().unwrap_or("bad arguments").to_string());
     }
-    let sub = std::env::args().nth(1).filter(|a| ["evolve", "trial", "bench"].contains(&a.as_str()));
-    let help = match sub {
-        Some(s) => format!("mimic {s} --help"),
-        None => "mimic --help".to_string(),
-    };
+    // The help of the deepest subcommand named on the command line.
+    let mut cmd = <Cli as clap::CommandFactory>::command();
+    let mut help = String::from("mimic");
+    for a in std::env::args().skip(1) {
+        let Some(sub) = cmd.find_subcommand(&a).cloned() else { break };
+        help.push(' ');
+        help.push_str(&a);
+        cmd = sub;
+    }
+    help.push_str(" --help");
     eprintln!("mimic: error: {}; see `{help}`", parts.join("; "));
     ExitCode::from(2)
 }

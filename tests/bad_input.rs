@@ -243,7 +243,9 @@ fn wrong_flag_values() {
     refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--robots", "0"], &["--robots"]);
     refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--behaviour", "up"], &["--behaviour"]);
     refused(t.path(), &["trial", "--genome", "good.ron"], &["--csv"]);
-    refused(t.path(), &["nonsense"], &["nonsense"]);
+    refused(t.path(), &["nonsense"], &["nonsense", "mimic --help"]);
+    refused(t.path(), &["evolve", "--bogus"], &["--bogus", "mimic evolve --help"]);
+    refused(t.path(), &["post-eval", "individual"], &["--genome", "mimic post-eval individual --help"]);
     // An --out that is a file, a --csv that is a directory (no temp file may be left).
     refused(
         t.path(),
@@ -269,4 +271,14 @@ fn bad_config_files() {
     std::fs::write(p.join("prob.ron"), "(mutation_prob: 1.5)").unwrap();
     refused(p, &new("prob.ron"), &["prob.ron", "[0,1]"]);
     refused(p, &new("absent.ron"), &["absent.ron", "no such"]);
+}
+
+#[test]
+fn help_and_version_still_print_in_full() {
+    let out = mimic().args(["evolve", "--help"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("--resume"));
+    let out = mimic().arg("--version").output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains(env!("CARGO_PKG_VERSION")));
 }

@@ -7,7 +7,7 @@
 //! *driver* (large inter biases, inter→motor weights ±100) whose wheels turn at exactly
 //! ±1000 steps/s from the first step, to check the same rules on real motion.
 
-use mimic::brain::ctrnn::{INTER, NEURONS, SENSORY};
+use mimic::brain::ctrnn::{INTER, MOTOR_LANE, NEURONS, SENSORY};
 use mimic::brain::{CtrnnParams, CtrnnState};
 use mimic::config::{Config, WrongWayRule};
 use mimic::rng::raw;
@@ -27,8 +27,8 @@ fn stopped() -> CtrnnParams {
         rate: [1.0; NEURONS],
         bias: [0.0; NEURONS],
         gain: 1.0,
-        w_in: [[0.0; INTER]; SENSORY + INTER],
-        w_out: [[0.0; 2]; INTER],
+        w_sens: [[0.0; 4]; SENSORY],
+        w_inter: [[0.0; 8]; INTER],
     }
 }
 
@@ -38,7 +38,10 @@ fn driver(forward: bool) -> CtrnnParams {
     for i in 0..INTER {
         p.bias[SENSORY + i] = 50.0;
     }
-    p.w_out = [[if forward { 100.0 } else { -100.0 }; 2]; INTER];
+    for row in p.w_inter.iter_mut() {
+        row[MOTOR_LANE] = if forward { 100.0 } else { -100.0 };
+        row[MOTOR_LANE + 1] = row[MOTOR_LANE];
+    }
     p
 }
 
