@@ -85,6 +85,20 @@ fn resume_after_sigkill_and_extension_match_an_uninterrupted_run() {
     assert!(done < 5, "killed mid-run, after {done} generations");
     let done2 = kill_after_rows(&["evolve", "--resume", k, "--threads", "2"], &killed, 2);
     assert!(done2 < 5 && done2 >= done, "killed mid-run again, after {done2} generations");
+    // SIGTERM: the generation under way finishes and is checkpointed, then exit 75.
+    let mut child = mimic().args(["evolve", "--resume", k, "--quiet"]).stdin(Stdio::null()).spawn().unwrap();
+    wait_for_rows(&mut child, &killed, 3);
+    let term = Command::new("kill").args(["-TERM", &child.id().to_string()]).status().unwrap();
+    assert!(term.success());
+    let status = child.wait().unwrap();
+    let done3 = generations_done(&killed);
+    if status.code() == Some(75) {
+        assert_eq!(history(&killed).len() - 1, done3 as usize, "a stopped run's history and checkpoint agree");
+        assert!(done3 < 5);
+    } else {
+        assert!(status.success(), "SIGTERM: {status:?}");
+        assert_eq!(done3, 5, "only a finished run may exit 0 after SIGTERM");
+    }
     let out = run_ok(&["evolve", "--resume", k, "--threads", "1"]);
     assert!(String::from_utf8_lossy(&out.stderr).contains("done: 5 generations"));
     assert_same_run(&whole, &killed);
@@ -108,19 +122,24 @@ fn resume_after_sigkill_and_extension_match_an_uninterrupted_run() {
 /// generations its checkpoint holds.
 fn kill_after_rows(args: &[&str], dir: &Path, rows: usize) -> u32 {
     let mut child = mimic().args(args).arg("--quiet").stdin(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+    wait_for_rows(&mut child, dir, rows);
+    child.kill().unwrap(); // SIGKILL on Unix
+    child.wait().unwrap();
+    generations_done(dir)
+}
+
+/// Waits until history.csv holds `rows` rows (the child must still be running).
+fn wait_for_rows(child: &mut std::process::Child, dir: &Path, rows: usize) {
     let t0 = Instant::now();
     loop {
         let n = std::fs::read_to_string(dir.join(HISTORY_FILE)).map(|t| t.lines().count()).unwrap_or(0);
         if n > rows {
-            break;
+            return;
         }
         assert!(child.try_wait().unwrap().is_none(), "the run ended before history.csv had {rows} rows");
         assert!(t0.elapsed() < Duration::from_secs(120), "no progress after 120 s");
         std::thread::sleep(Duration::from_millis(2));
     }
-    child.kill().unwrap(); // SIGKILL on Unix
-    child.wait().unwrap();
-    generations_done(dir)
 }
 
 fn genome_file(dir: &Path) -> std::path::PathBuf {
