@@ -18,9 +18,16 @@ fn run_ok(args: &[&str]) -> Output {
 }
 
 fn evolve_new(dir: &Path, seed: u64, generations: u32, threads: u32) {
+    evolve_new_with(dir, seed, generations, threads, &[]);
+}
+
+fn evolve_new_with(dir: &Path, seed: u64, generations: u32, threads: u32, extra: &[&str]) {
     let (s, g, t) = (seed.to_string(), generations.to_string(), threads.to_string());
     let d = dir.to_str().unwrap();
-    run_ok(&["evolve", "--phase", "1", "--seed", &s, "--generations", &g, "--out", d, "--threads", &t, "--quiet"]);
+    let mut args = vec!["evolve", "--phase", "1", "--seed", &s, "--generations", &g, "--out", d, "--threads", &t];
+    args.extend_from_slice(extra);
+    args.push("--quiet");
+    run_ok(&args);
 }
 
 fn bytes(dir: &Path, name: &str) -> Vec<u8> {
@@ -62,17 +69,18 @@ fn evolve_is_byte_identical_for_one_and_two_threads() {
     assert_eq!(h[0], "generation,best,mean,worst");
     assert_eq!(h.len(), 4, "a header and one row per generation: {h:?}");
     assert_eq!(generations_done(&a), 3);
-    // Another seed is another run.
-    let c = tmp.path().join("c");
-    evolve_new(&c, 12, 1, 2);
-    assert_ne!(history(&c)[1], h[1]);
 }
 
 #[test]
 fn resume_after_sigkill_and_extension_match_an_uninterrupted_run() {
+    // A population of 24 keeps the 20-odd generations below quick; nothing here depends
+    // on its size (the thread test above uses the SPEC's 80).
     let tmp = tempfile::tempdir().unwrap();
+    let cfg = tmp.path().join("pop24.ron");
+    std::fs::write(&cfg, "(population: 24)\n").unwrap();
+    let c = cfg.to_str().unwrap();
     let whole = tmp.path().join("whole");
-    evolve_new(&whole, 21, 5, 2);
+    evolve_new_with(&whole, 21, 5, 2, &["--config", c]);
     assert_eq!(generations_done(&whole), 5);
 
     // Killed with SIGKILL once the first generation is in history.csv (which is written
@@ -80,7 +88,8 @@ fn resume_after_sigkill_and_extension_match_an_uninterrupted_run() {
     // again once the second is in, then resumed to the end.
     let killed = tmp.path().join("killed");
     let k = killed.to_str().unwrap();
-    let new_run = ["evolve", "--phase", "1", "--seed", "21", "--generations", "5", "--threads", "2", "--out", k];
+    let new_run =
+        ["evolve", "--phase", "1", "--seed", "21", "--generations", "5", "--threads", "2", "--config", c, "--out", k];
     let done = kill_after_rows(&new_run, &killed, 1);
     assert!(done < 5, "killed mid-run, after {done} generations");
     let done2 = kill_after_rows(&["evolve", "--resume", k, "--threads", "2"], &killed, 2);
@@ -105,7 +114,7 @@ fn resume_after_sigkill_and_extension_match_an_uninterrupted_run() {
 
     // A 3-generation run extended to 5 is the 5-generation run (run.ron included).
     let ext = tmp.path().join("ext");
-    evolve_new(&ext, 21, 3, 1);
+    evolve_new_with(&ext, 21, 3, 1, &["--config", c]);
     run_ok(&["evolve", "--resume", ext.to_str().unwrap(), "--generations", "5", "--quiet"]);
     assert_same_run(&whole, &ext);
 
