@@ -8,7 +8,7 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 pub struct Args {
     /// 1 (individual learning) or 2 (social learning).
-    #[arg(long, conflicts_with = "resume")]
+    #[arg(long)]
     phase: Option<u8>,
     /// Base seed of the run.
     #[arg(long, conflicts_with = "resume")]
@@ -22,8 +22,9 @@ pub struct Args {
     /// Run directory to create.
     #[arg(long, conflicts_with = "resume")]
     out: Option<PathBuf>,
-    /// Phase 2: the phase-1 genome whose mutants form generation 0.
-    #[arg(long, conflicts_with = "resume")]
+    /// Phase 2: the phase-1 genome whose mutants form generation 0 (a genome file, or
+    /// a phase-1 run directory: its best.ron).
+    #[arg(long)]
     seed_genome: Option<PathBuf>,
     /// Model settings (RON `Config`); unnamed settings keep the SPEC defaults.
     #[arg(long, conflicts_with = "resume")]
@@ -39,6 +40,27 @@ pub struct Args {
     quiet: bool,
 }
 
+/// A seeding genome: a genome file, or a phase-1 run directory's best.ron.
+fn seed_genome_file(p: &std::path::Path) -> Result<mimic::evolve::store::GenomeFile> {
+    if !p.is_dir() {
+        return load_genome(p);
+    }
+    let dir = RunDir::new(p);
+    let info = dir.load_info()?;
+    if info.phase != 1 {
+        return Err(Error::input(format!(
+            "--seed-genome: {} is a phase-{} run; phase 2 is seeded with a phase-1 genome",
+            p.display(),
+            info.phase
+        )));
+    }
+    let best = dir.file(mimic::evolve::store::BEST_FILE);
+    if !best.exists() {
+        return Err(Error::input(format!("--seed-genome: {} has no best.ron yet", p.display())));
+    }
+    load_genome(&best)
+}
+
 pub fn main(a: Args) -> Result<()> {
     let threads = super::check_threads(a.threads.unwrap_or_else(super::default_threads))?;
     let dir = match &a.resume {
@@ -47,6 +69,19 @@ pub fn main(a: Args) -> Result<()> {
             // saves a new total into run.ron before it loads the checkpoint).
             let dir = RunDir::new(d);
             let info = dir.load_info()?;
+            if let Some(p) = a.phase.filter(|&p| p != info.phase) {
+                return Err(Error::input(format!(
+                    "--phase {p}: {} holds a phase-{} run; resume it without --phase, or start a phase-{p} run with --out",
+                    d.display(),
+                    info.phase
+                )));
+            }
+            if a.seed_genome.is_some() {
+                return Err(Error::input(format!(
+                    "--seed-genome: {} is resumed with the seed genome it started from; start a new run with --out",
+                    d.display()
+                )));
+            }
             let cp = dir.load_checkpoint(&info)?;
             dir.load_history(cp.generations_done)?;
             if let Some(g) = a.generations {
@@ -76,7 +111,7 @@ pub fn main(a: Args) -> Result<()> {
                 Some(p) => load_config(p)?,
                 None => Config::default(),
             };
-            let seed_genome = a.seed_genome.as_deref().map(load_genome).transpose()?;
+            let seed_genome = a.seed_genome.as_deref().map(seed_genome_file).transpose()?;
             if let Some(g) = &seed_genome {
                 if g.phase == Some(2) {
                     return Err(Error::input(format!(

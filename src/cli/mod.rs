@@ -4,6 +4,7 @@ pub mod evolve;
 pub mod posteval;
 pub mod replicate;
 pub mod trial;
+pub mod tui;
 
 use mimic::{Error, Result};
 
