@@ -7,7 +7,7 @@
 //! *driver* (large inter biases, inter→motor weights ±100) whose wheels turn at exactly
 //! ±1000 steps/s from the first step, to check the same rules on real motion.
 
-use mimic::brain::ctrnn::{INTER, NEURONS, SENSORY};
+use mimic::brain::ctrnn::{INTER, MOTOR_LANE, NEURONS, SENSORY};
 use mimic::brain::{CtrnnParams, CtrnnState};
 use mimic::config::{Config, WrongWayRule};
 use mimic::rng::raw;
@@ -38,10 +38,9 @@ fn driver(forward: bool) -> CtrnnParams {
     for i in 0..INTER {
         p.bias[SENSORY + i] = 50.0;
     }
-    for j in 0..INTER {
-        for i in 0..2 {
-            p.set_w_out(j, i, if forward { 100.0 } else { -100.0 });
-        }
+    for row in p.w_inter.iter_mut() {
+        row[MOTOR_LANE] = if forward { 100.0 } else { -100.0 };
+        row[MOTOR_LANE + 1] = row[MOTOR_LANE];
     }
     p
 }
