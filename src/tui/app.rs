@@ -278,7 +278,14 @@ impl App {
         self.job = None;
         match r {
             Ok(t) => {
-                let i = self.tables.iter().position(|x| x.kind == t.kind).unwrap_or(0);
+                // A kind not shown yet (the sweeps) gets its own table.
+                let i = match self.tables.iter().position(|x| x.kind == t.kind) {
+                    Some(i) => i,
+                    None => {
+                        self.tables.push(TableView::empty(t.kind));
+                        self.tables.len() - 1
+                    }
+                };
                 self.table_sel = i;
                 self.tables[i] = t;
                 let shown = self.current_layout().panes().contains(&PaneKind::Tables);

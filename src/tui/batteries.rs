@@ -7,7 +7,7 @@ use super::job::{Job, JobProgress};
 use super::results::{Row, TableKind, TableView};
 use super::shipped::NamedGenome;
 use crate::model::Model;
-use crate::posteval::{individual, social, Options};
+use crate::posteval::{individual, social, sweep, Options};
 use crate::task::Behaviour;
 use crate::Error;
 use std::sync::atomic::AtomicBool;
@@ -21,9 +21,22 @@ pub enum Battery {
     SocialPhoto,
     /// Table 2 (antiphototaxis) with the §9 no-contact control beside it.
     Control,
+    /// Figs. 6b/6a: copy success per demo length L = 1..=SWEEP_MAX_LEN.
+    SweepAnti,
+    SweepPhoto,
 }
 
-pub const ALL: [Battery; 4] = [Battery::Individual, Battery::SocialAnti, Battery::SocialPhoto, Battery::Control];
+pub const ALL: [Battery; 6] = [
+    Battery::Individual,
+    Battery::SocialAnti,
+    Battery::SocialPhoto,
+    Battery::Control,
+    Battery::SweepAnti,
+    Battery::SweepPhoto,
+];
+
+/// Demo lengths of the menu's sweep (the paper's 1..30, as `mimic post-eval sweep`).
+pub const SWEEP_MAX_LEN: u32 = 30;
 
 /// The battery seed: the same as `mimic post-eval`'s default.
 pub const SEED: u64 = 1;
@@ -72,6 +85,20 @@ impl Job for BatteryJob {
                 let (f, b) = (&t.rows[0], &t.rows[1]);
                 let row = Row { label: name, values: vals(&[f.s, f.e1, f.e2, b.s, b.e1, b.e2]) };
                 Ok(TableView { kind: TableKind::Individual, about, ours: vec![row] })
+            }
+            Battery::SweepAnti | Battery::SweepPhoto => {
+                let (b, kind) = match self.battery {
+                    Battery::SweepAnti => (Behaviour::Antiphototaxis, TableKind::SweepAnti),
+                    _ => (Behaviour::Phototaxis, TableKind::SweepPhoto),
+                };
+                let t = sweep::run(&self.model, &params, &opt, &[b], SWEEP_MAX_LEN, cancel, report).map_err(err)?;
+                let ours = (1..=SWEEP_MAX_LEN)
+                    .map(|l| {
+                        let s = |c: &str| t.rows.iter().find(|r| r.length == l && r.condition == c).map(|r| r.success);
+                        Row { label: format!("L {l}"), values: vec![s("FL"), s("FR"), s("BL"), s("BR")] }
+                    })
+                    .collect();
+                Ok(TableView { kind, about, ours })
             }
             bat => {
                 let (b, kind, control) = match bat {

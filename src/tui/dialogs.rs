@@ -25,6 +25,8 @@ pub const BATTERIES: &[&str] = &[
     "Table 2: social, antiphototaxis",
     "Table 2': social, phototaxis",
     "Table 2 + no-contact control",
+    "Fig. 6b: demo-length sweep, anti",
+    "Fig. 6a: demo-length sweep, photo",
 ];
 
 impl App {

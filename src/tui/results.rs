@@ -11,6 +11,10 @@ pub enum TableKind {
     SocialAnti,
     /// Table 2's phototaxis twin (the paper gives no numbers, only "≈ 0.9 L, ≈ 0.6 R").
     SocialPhoto,
+    /// Fig. 6b: copy success per demo length L, antiphototaxis demonstrated.
+    SweepAnti,
+    /// Fig. 6a: the same, phototaxis demonstrated.
+    SweepPhoto,
 }
 
 impl TableKind {
@@ -19,12 +23,15 @@ impl TableKind {
             TableKind::Individual => "Table 1 · individual learning",
             TableKind::SocialAnti => "Table 2 · social learning, antiphototaxis",
             TableKind::SocialPhoto => "Table 2' · social learning, phototaxis",
+            TableKind::SweepAnti => "Fig. 6b · copy success per demo length, antiphototaxis",
+            TableKind::SweepPhoto => "Fig. 6a · copy success per demo length, phototaxis",
         }
     }
     /// Column groups (F, B) and the columns inside each.
     pub fn columns(self) -> &'static [&'static str] {
         match self {
             TableKind::Individual => &["S", "E1", "E2"],
+            TableKind::SweepAnti | TableKind::SweepPhoto => &["S L", "S R"],
             _ => &["S", "E3", "E4", "E5"],
         }
     }
@@ -55,6 +62,15 @@ fn row(label: &str, v: &[f64]) -> Row {
     Row { label: label.into(), values: v.iter().map(|x| Some(*x)).collect() }
 }
 
+/// What the paper says where it gives a figure, not numbers.
+pub fn paper_note(kind: TableKind) -> Option<&'static str> {
+    match kind {
+        TableKind::SweepAnti => Some("Fig. 6b (I2): S ≈ 0 for L < 10, rising between 10 and 25, flat after 25"),
+        TableKind::SweepPhoto => Some("Fig. 6a (I2): S high at every L; a slight drop after L = 10 in FR and BR"),
+        _ => None,
+    }
+}
+
 /// The paper's rows of a table.
 pub fn paper(kind: TableKind) -> Vec<Row> {
     match kind {
@@ -74,6 +90,7 @@ pub fn paper(kind: TableKind) -> Vec<Row> {
             row("I4 L", &[1.00, 0.00, 0.00, 0.00, 0.769, 0.215, 0.016, 0.00]),
             row("I4 R", &[0.46, 0.54, 0.00, 0.00, 0.90, 0.10, 0.00, 0.00]),
         ],
+        TableKind::SweepAnti | TableKind::SweepPhoto => vec![],
         TableKind::SocialPhoto => vec![
             Row { label: "L".into(), values: vec![Some(0.9), None, None, None, Some(0.9), None, None, None] },
             Row { label: "R".into(), values: vec![Some(0.6), None, None, None, Some(0.6), None, None, None] },

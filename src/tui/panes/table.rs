@@ -4,7 +4,7 @@
 
 use super::frame;
 use crate::tui::app::{App, View};
-use crate::tui::results::{paper, Row};
+use crate::tui::results::{paper, paper_note, Row};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
@@ -79,6 +79,9 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         }
     }
     lines.push(Line::from(Span::styled("paper:", t.dim())));
+    if let Some(n) = paper_note(tv.kind) {
+        lines.push(Line::from(Span::styled(super::truncate(n, inner.width as usize), t.dim())));
+    }
     for r in paper(tv.kind) {
         lines.push(cells(&r, per, s_only, t.dim()));
     }
