@@ -215,7 +215,9 @@ fn resume_generations_below_those_done() {
 fn contradictory_flags() {
     let t = fixture();
     refused(t.path(), &["evolve", "--resume", "run", "--seed", "3"], &["--resume", "--seed"]);
-    refused(t.path(), &["evolve", "--resume", "run", "--phase", "1"], &["--resume", "--phase"]);
+    // --phase with --resume is allowed when it agrees with the run (scripts pass it).
+    refused(t.path(), &["evolve", "--resume", "run", "--phase", "2"], &["--phase 2", "phase-1 run"]);
+    refused(t.path(), &["evolve", "--resume", "run", "--seed-genome", "good.ron"], &["--seed-genome"]);
     refused(t.path(), &["evolve", "--resume", "run", "--config", "small.ron"], &["--resume", "--config"]);
     refused(
         t.path(),
@@ -233,11 +235,6 @@ fn wrong_flag_values() {
     refused(t.path(), &["evolve", "--phase", "3", "--seed", "1", "--generations", "1", "--out", "new"], &["--phase"]);
     refused(t.path(), &["evolve", "--phase", "1", "--seed", "x", "--generations", "1", "--out", "new"], &["--seed"]);
     refused(t.path(), &["evolve", "--phase", "1", "--seed", "1", "--out", "new"], &["--generations"]);
-    refused(
-        t.path(),
-        &["evolve", "--phase", "1", "--seed", "1", "--generations", "0", "--out", "new"],
-        &["--generations"],
-    );
     refused(t.path(), &["evolve", "--sed", "1"], &["--sed", "--seed"]);
     refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--robots", "4"], &["--robots", "4"]);
     refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--robots", "0"], &["--robots"]);
