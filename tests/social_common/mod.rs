@@ -2,6 +2,7 @@
 //! directly, every rate dt/τ = 1 so a neuron follows its input in one step).
 #![allow(dead_code)]
 
+use mimic::brain::ctrnn::{MOTOR_LANE, SENSORY};
 use mimic::brain::{CtrnnParams, CtrnnState};
 
 const IR_LEFT: usize = 5; // +90°
@@ -12,14 +13,29 @@ pub fn sigma(x: f64) -> f64 {
     1.0 / (1.0 + (-x).exp())
 }
 
+/// Weight from neuron j (0..14) to inter-neuron 11+i.
+fn set_in(p: &mut CtrnnParams, j: usize, i: usize, w: f64) {
+    if j < SENSORY {
+        p.w_sens[j][i] = w;
+    } else {
+        p.w_inter[j - SENSORY][i] = w;
+    }
+}
+
+/// Weights from inter-neuron 11+j to the two motors.
+fn set_out(p: &mut CtrnnParams, j: usize, w: [f64; 2]) {
+    p.w_inter[j][MOTOR_LANE] = w[0];
+    p.w_inter[j][MOTOR_LANE + 1] = w[1];
+}
+
 /// All weights 0: motor potentials stay 0, so m = 2000·σ(0) − 1000 = 0 — never moves.
 pub fn still() -> CtrnnParams {
     CtrnnParams {
         rate: [1.0; 16],
         bias: [-4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -5.0, -5.0, -5.0, 0.0, 0.0],
         gain: 1.0,
-        w_in: [[0.0; 3]; 14],
-        w_out: [[0.0; 2]; 3],
+        w_sens: [[0.0; 4]; SENSORY],
+        w_inter: [[0.0; 8]; 3],
     }
 }
 
@@ -28,7 +44,7 @@ pub fn still() -> CtrnnParams {
 fn backward_on_11() -> CtrnnParams {
     let mut p = still();
     p.gain = 13.0;
-    p.w_out[0] = [-10.0, -10.0];
+    set_out(&mut p, 0, [-10.0, -10.0]);
     p
 }
 
@@ -44,8 +60,8 @@ fn constant_12(p: &mut CtrnnParams) {
 /// y = 0 never follows anyone.
 pub fn latch() -> CtrnnParams {
     let mut p = backward_on_11();
-    p.w_in[11][0] = 8.0;
-    p.w_in[SOUND][0] = 8.0;
+    set_in(&mut p, 11, 0, 8.0);
+    set_in(&mut p, SOUND, 0, 8.0);
     constant_12(&mut p);
     // Resting point of neuron 11 with the tone off (sound neuron at σ(−4)).
     let tone_off = 8.0 * sigma(p.bias[SOUND]);
@@ -54,7 +70,7 @@ pub fn latch() -> CtrnnParams {
         y = tone_off + 8.0 * sigma(y + p.bias[11]);
     }
     let c = 10.0 * sigma(y + p.bias[11]) / sigma(5.0);
-    p.w_out[1] = [c, c];
+    set_out(&mut p, 1, [c, c]);
     p
 }
 
@@ -75,9 +91,9 @@ pub fn follower() -> CtrnnParams {
     let mut p = backward_on_11();
     constant_12(&mut p);
     for ir in [1, IR_RIGHT, 3, 4, IR_LEFT, 6] {
-        p.w_in[ir][0] = 8.0;
+        set_in(&mut p, ir, 0, 8.0);
     }
     // Inhibition from the constant neuron: IR noise alone (≤ 0.2) does not fire 11.
-    p.w_in[12][0] = -4.0;
+    set_in(&mut p, 12, 0, -4.0);
     p
 }
