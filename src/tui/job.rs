@@ -119,22 +119,35 @@ mod tests {
         }
     }
 
+    /// Waits until the worker has started the job called `name` (its progress names it).
+    fn wait_running(j: &SingleJob, name: &str) {
+        let t0 = std::time::Instant::now();
+        while j.progress.lock().unwrap().name != name {
+            assert!(t0.elapsed() < std::time::Duration::from_secs(10), "{name} never started");
+            std::thread::sleep(std::time::Duration::from_millis(1));
+        }
+    }
+
     #[test]
     fn keeps_only_the_newest_pending_job_and_cancels() {
         let (tx, rx) = mpsc::channel();
         let tx = Mutex::new(tx);
         let j = SingleJob::new(Box::new(move |n, r| tx.lock().unwrap().send((n, r.is_ok())).unwrap()));
+        let recv = || rx.recv_timeout(std::time::Duration::from_secs(10)).expect("a job reported");
         j.spawn(Box::new(Count(20, 5)));
+        // Only once count 20 runs are the next two pending (else count 20 itself would be
+        // the pending job count 1 replaces).
+        wait_running(&j, "count 20");
         j.spawn(Box::new(Count(1, 0)));
         j.spawn(Box::new(Count(2, 0)));
-        let a = rx.recv().unwrap();
-        let b = rx.recv().unwrap();
+        let a = recv();
+        let b = recv();
         assert_eq!(a, ("count 20".into(), true));
         assert_eq!(b, ("count 2".into(), true), "count 1 was replaced while pending");
         assert_eq!(j.progress.lock().unwrap().done, 2);
         j.spawn(Box::new(Count(1000, 2)));
-        std::thread::sleep(std::time::Duration::from_millis(30));
+        wait_running(&j, "count 1000");
         j.cancel();
-        assert_eq!(rx.recv().unwrap(), ("count 1000".into(), false));
+        assert_eq!(recv(), ("count 1000".into(), false));
     }
 }
