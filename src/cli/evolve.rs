@@ -69,16 +69,20 @@ pub fn main(a: Args) -> Result<()> {
             // saves a new total into run.ron before it loads the checkpoint).
             let dir = RunDir::new(d);
             let info = dir.load_info()?;
-            if let Some(p) = a.phase.filter(|&p| p != info.phase) {
-                return Err(Error::input(format!(
-                    "--phase {p}: {} holds a phase-{} run; resume it without --phase, or start a phase-{p} run with --out",
-                    d.display(),
-                    info.phase
-                )));
+            if let Some(p) = a.phase {
+                return Err(Error::input(if p == info.phase {
+                    format!("--resume continues {} as it started; drop --phase", d.display())
+                } else {
+                    format!(
+                        "--phase {p} with --resume: {} holds a phase-{} run; resume it without --phase, or start a phase-{p} run with --out",
+                        d.display(),
+                        info.phase
+                    )
+                }));
             }
             if a.seed_genome.is_some() {
                 return Err(Error::input(format!(
-                    "--seed-genome: {} is resumed with the seed genome it started from; start a new run with --out",
+                    "--seed-genome with --resume: {} keeps the seed genome it started from; start a new run with --out",
                     d.display()
                 )));
             }

@@ -2,7 +2,7 @@
 //! directly, every rate dt/τ = 1 so a neuron follows its input in one step).
 #![allow(dead_code)]
 
-use mimic::brain::ctrnn::{MOTOR_LANE, SENSORY};
+use mimic::brain::ctrnn::MOTOR_LANE;
 use mimic::brain::{CtrnnParams, CtrnnState};
 
 const IR_LEFT: usize = 5; // +90°
@@ -13,30 +13,30 @@ pub fn sigma(x: f64) -> f64 {
     1.0 / (1.0 + (-x).exp())
 }
 
-/// Weight from neuron j (0..14) to inter-neuron 11+i.
-fn set_in(p: &mut CtrnnParams, j: usize, i: usize, w: f64) {
-    if j < SENSORY {
-        p.w_sens[j][i] = w;
-    } else {
-        p.w_inter[j - SENSORY][i] = w;
-    }
-}
-
-/// Weights from inter-neuron 11+j to the two motors.
-fn set_out(p: &mut CtrnnParams, j: usize, w: [f64; 2]) {
-    p.w_inter[j][MOTOR_LANE] = w[0];
-    p.w_inter[j][MOTOR_LANE + 1] = w[1];
-}
-
 /// All weights 0: motor potentials stay 0, so m = 2000·σ(0) − 1000 = 0 — never moves.
 pub fn still() -> CtrnnParams {
     CtrnnParams {
         rate: [1.0; 16],
         bias: [-4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -4.0, -5.0, -5.0, -5.0, 0.0, 0.0],
         gain: 1.0,
-        w_sens: [[0.0; 4]; SENSORY],
+        w_sens: [[0.0; 4]; 11],
         w_inter: [[0.0; 8]; 3],
     }
+}
+
+/// Weight from neuron j (sensory or inter) to inter-neuron 11+i.
+fn set_in(p: &mut CtrnnParams, j: usize, i: usize, w: f64) {
+    if j < 11 {
+        p.w_sens[j][i] = w;
+    } else {
+        p.w_inter[j - 11][i] = w;
+    }
+}
+
+/// Weight from inter-neuron 11+j to both motors.
+fn set_out(p: &mut CtrnnParams, j: usize, w: f64) {
+    p.w_inter[j][MOTOR_LANE] = w;
+    p.w_inter[j][MOTOR_LANE + 1] = w;
 }
 
 /// Inter-neuron 11 drives both wheels backward (w = −10) when it fires; otherwise the
@@ -44,7 +44,7 @@ pub fn still() -> CtrnnParams {
 fn backward_on_11() -> CtrnnParams {
     let mut p = still();
     p.gain = 13.0;
-    set_out(&mut p, 0, [-10.0, -10.0]);
+    set_out(&mut p, 0, -10.0);
     p
 }
 
@@ -70,7 +70,7 @@ pub fn latch() -> CtrnnParams {
         y = tone_off + 8.0 * sigma(y + p.bias[11]);
     }
     let c = 10.0 * sigma(y + p.bias[11]) / sigma(5.0);
-    set_out(&mut p, 1, [c, c]);
+    set_out(&mut p, 1, c);
     p
 }
 

@@ -1,0 +1,114 @@
+//! A social run to step in the lab: the very `Episode` the Table 2 battery scores
+//! (`posteval::social::episode`). The demonstrator's training runs unseen; the
+//! demo-trial and the 8 copy-trials are stepped as segments. Seed S shows repetition 0
+//! of `mimic post-eval social --seed S`.
+
+use super::stepper::{Role, Segment, TrialInfo, TrialRun};
+use crate::brain::CtrnnParams;
+use crate::model::Model;
+use crate::posteval::social::{behaviour_name, episode, RepSource};
+use crate::task::episode::{Episode, Stage};
+use crate::task::record::StepRecord;
+use crate::task::{Behaviour, Condition};
+
+pub struct SocialRun {
+    model: Model,
+    behaviour: Behaviour,
+    condition: Condition,
+    ep: Episode<RepSource>,
+    segments: Vec<Segment>,
+    /// The last record of a demo- or copy-trial (shown once the episode is over).
+    last: StepRecord,
+}
+
+impl SocialRun {
+    pub fn new(model: &Model, params: &CtrnnParams, seed: u64, b: Behaviour, c: Condition) -> SocialRun {
+        let src = RepSource { seed, behaviour: b, condition: c, rep: 0 };
+        let mut ep = episode(model, params, src, false, None);
+        skip_training(&mut ep);
+        let mut run = SocialRun {
+            model: model.clone(),
+            behaviour: b,
+            condition: c,
+            last: record_of(&ep).expect("a demo-trial follows training"),
+            ep,
+            segments: vec![],
+        };
+        run.push_segment();
+        run
+    }
+
+    fn push_segment(&mut self) {
+        let seg = match &self.ep.stage {
+            Stage::Demo(d) => {
+                Segment { name: "demo".into(), roles: vec![Role::Demonstrator, Role::Learner], d0: d.dd0 }
+            }
+            Stage::Copy(t) => {
+                Segment { name: format!("copy {}", self.ep.copies.len() + 1), roles: vec![Role::Learner], d0: t.dll0 }
+            }
+            _ => return,
+        };
+        self.segments.push(seg);
+    }
+}
+
+/// Training (and a retried demo's re-training) is not drawn: step through it.
+fn skip_training(ep: &mut Episode<RepSource>) {
+    while matches!(ep.stage, Stage::Training(_)) {
+        ep.step();
+    }
+}
+
+fn record_of(ep: &Episode<RepSource>) -> Option<StepRecord> {
+    match &ep.stage {
+        Stage::Demo(d) => Some(StepRecord::of(&d.trial, d.dl)),
+        Stage::Copy(t) => Some(StepRecord::of(&t.inner.trial, t.inner.d)),
+        _ => None,
+    }
+}
+
+impl TrialRun for SocialRun {
+    fn step(&mut self) -> bool {
+        if matches!(self.ep.stage, Stage::Done) {
+            return true;
+        }
+        let (was_demo, copies) = (matches!(self.ep.stage, Stage::Demo(_)), self.ep.copies.len());
+        self.ep.step();
+        skip_training(&mut self.ep);
+        let moved_on = was_demo != matches!(self.ep.stage, Stage::Demo(_)) || copies != self.ep.copies.len();
+        if let Some(r) = record_of(&self.ep) {
+            self.last = r;
+        }
+        if moved_on {
+            self.push_segment();
+        }
+        matches!(self.ep.stage, Stage::Done)
+    }
+
+    fn record(&self) -> StepRecord {
+        record_of(&self.ep).unwrap_or_else(|| self.last.clone())
+    }
+
+    fn segment(&self) -> usize {
+        self.segments.len() - 1
+    }
+
+    fn info(&self) -> TrialInfo {
+        let seg = &self.segments[self.segments.len() - 1].name;
+        let trained = match self.ep.demo {
+            Some(d) if !d.trained => " (training failed)",
+            _ => "",
+        };
+        let over = matches!(self.ep.stage, Stage::Done);
+        let successes = self.ep.copies.iter().filter(|c| c.success).count();
+        TrialInfo {
+            label: format!("social {} {}{trained} · {seg}", behaviour_name(self.behaviour), self.condition.name()),
+            segments: self.segments.clone(),
+            goal_cm: self.model.cfg.goal_cm,
+            far_factor: self.model.cfg.anti_goal_factor,
+            max_steps: self.model.cfg.max_steps,
+            end: over.then(|| format!("{successes}/{} copies succeeded", self.ep.rules.copies)),
+            score: None,
+        }
+    }
+}
