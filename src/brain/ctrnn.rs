@@ -96,16 +96,19 @@ impl CtrnnState {
                 motor[k] += row[MOTOR_LANE + k] * sj;
             }
         }
-        let net = [inter[0], inter[1], inter[2], motor[0], motor[1]];
-        for i in 0..SENSORY {
-            self.y[i] += p.rate[i] * (p.gain * input[i] - self.y[i]);
+        // What each neuron relaxes toward: g·I for sensory, the net input otherwise;
+        // then one 16-lane Euler update (the same operations per neuron, so the same bits).
+        let mut drive = [0.0; NEURONS];
+        for (d, &x) in drive.iter_mut().zip(input.iter()) {
+            *d = p.gain * x;
         }
-        for k in 0..INTER + 2 {
-            let i = FIRST_INTER + k;
-            self.y[i] += p.rate[i] * (net[k] - self.y[i]);
+        drive[FIRST_INTER..FIRST_MOTOR].copy_from_slice(&inter[..INTER]);
+        drive[FIRST_MOTOR..].copy_from_slice(&motor[..2]);
+        for ((y, &r), &d) in self.y.iter_mut().zip(p.rate.iter()).zip(drive.iter()) {
+            *y += r * (d - *y);
         }
-        for i in 0..NEURONS {
-            self.rate[i] = sigma(self.y[i] + p.bias[i]);
+        for ((f, &y), &b) in self.rate.iter_mut().zip(self.y.iter()).zip(p.bias.iter()) {
+            *f = sigma(y + b);
         }
     }
 

@@ -46,6 +46,14 @@ impl World {
     /// Sensory inputs of robot `i` from the current snapshot; `u` are its 10 draws.
     #[inline(always)]
     pub fn sense(&mut self, i: usize, u: &[f64; DRAWS_PER_STEP], tone: bool) -> [f64; SENSOR_COUNT] {
+        let mut out = [0.0; SENSOR_COUNT];
+        self.sense_into(i, u, tone, &mut out);
+        out
+    }
+
+    /// As `sense`, writing into `out` (the step loop's buffer).
+    #[inline(always)]
+    pub fn sense_into(&mut self, i: usize, u: &[f64; DRAWS_PER_STEP], tone: bool, out: &mut [f64; SENSOR_COUNT]) {
         let me = self.bodies[i];
         let mut ir = [0.0; IR_COUNT];
         if !self.ghost {
@@ -59,13 +67,11 @@ impl World {
                 }
             }
         }
-        let mut out = [0.0; SENSOR_COUNT];
-        self.sensors.finish_ir(&ir, u, &mut out);
+        self.sensors.finish_ir(&ir, u, out);
         let (l, r) = self.sensors.ambient(&me, self.light_xy(), u[8], u[9]);
         out[8] = l;
         out[9] = r;
         out[10] = if tone { 1.0 } else { 0.0 };
-        out
     }
 
     /// Moves every robot, then resolves contacts. Returns this step's pair collisions.

@@ -32,13 +32,32 @@ impl Trial {
     /// contacts resolve. Returns this step's pair collisions.
     #[inline]
     pub fn step(&mut self) -> u32 {
+        // The same code compiled twice: with AVX2 where the CPU has it (4-lane f64 SIMD
+        // in the CTRNN and sensors), portable SSE2 otherwise. No FMA contraction either
+        // way, so both give the same bits.
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            return unsafe { self.step_avx2() };
+        }
+        self.step_portable()
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn step_avx2(&mut self) -> u32 {
+        self.step_portable()
+    }
+
+    #[inline(always)]
+    fn step_portable(&mut self) -> u32 {
         let n = self.world.n;
         for i in 0..n {
             let mut u = [0.0; DRAWS_PER_STEP];
             for v in u.iter_mut() {
                 *v = u01(&mut self.noise);
             }
-            self.inputs[i] = self.world.sense(i, &u, self.tone);
+            self.world.sense_into(i, &u, self.tone, &mut self.inputs[i]);
         }
         for i in 0..n {
             self.brains[i].step(&self.params, &self.inputs[i]);
