@@ -29,6 +29,8 @@ enum Command {
     Bench(cli::bench::Args),
     /// Post-evaluation batteries of one genome: Table 1, Table 2, demo-length sweep.
     PostEval(cli::posteval::Args),
+    /// Write (and with --submit, submit) Slurm job arrays of a replication.
+    Slurm(cli::slurm::Args),
     /// Open the lab (the default with no subcommand).
     Tui(cli::tui::Args),
 }
@@ -46,6 +48,7 @@ fn main() -> ExitCode {
         Some(Command::Replicate(a)) => cli::replicate::main(a),
         Some(Command::PostEval(a)) => cli::posteval::main(a),
         Some(Command::Tui(a)) => cli::tui::main(a),
+        Some(Command::Slurm(a)) => cli::slurm::main(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

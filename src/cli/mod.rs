@@ -3,6 +3,7 @@ pub mod bench;
 pub mod evolve;
 pub mod posteval;
 pub mod replicate;
+pub mod slurm;
 pub mod trial;
 pub mod tui;
 

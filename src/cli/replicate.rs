@@ -1,61 +1,126 @@
 //! `mimic replicate`: the paper's whole experiment, resumable (see `mimic::replicate`).
 
 use mimic::replicate::pipeline::{self, Stage};
-use mimic::replicate::plan::Plan;
+use mimic::replicate::plan::{Plan, PLAN_FILE};
 use mimic::replicate::stages::Event;
 use mimic::{Config, Error, Result};
 use std::path::PathBuf;
 
-#[derive(clap::Args)]
-pub struct Args {
+/// What a replication is. A flag not given keeps the value of the directory's
+/// replicate.ron if there is one (so `--out DIR` alone resumes), else its default.
+#[derive(clap::Args, Clone)]
+pub struct PlanArgs {
     /// The replication's directory (created, or resumed if it holds replicate.ron).
     #[arg(long)]
-    out: PathBuf,
-    /// Base seed; every run's seed derives from it.
-    #[arg(long, default_value_t = 2026)]
-    seed: u64,
-    /// Phase-1 runs (the paper: 12).
-    #[arg(long, default_value_t = 12)]
-    runs: u32,
-    /// Phase-2 runs (the paper: 12, 4 per seeding genome).
-    #[arg(long, default_value_t = 12)]
-    runs_2: u32,
-    #[arg(long, default_value_t = 2000)]
-    generations_1: u32,
-    #[arg(long, default_value_t = 2000)]
-    generations_2: u32,
-    /// Seeding genomes taken from phase 1 (the paper: 3).
-    #[arg(long, default_value_t = 3)]
-    seeding: u32,
-    /// Best fitness a phase-1 run must reach to give a seeding genome (the paper: 0.8).
-    #[arg(long, default_value_t = 0.8)]
-    select_threshold: f64,
-    /// Table 1 repetitions of the tone-switch check on seeding candidates.
-    #[arg(long, default_value_t = 100)]
-    check_reps: u32,
-    /// Table 1 S a seeding candidate must reach in both F and B.
-    #[arg(long, default_value_t = 0.9)]
-    check_min_s: f64,
-    /// Battery repetitions used to choose each phase-2 run's best agent.
-    #[arg(long, default_value_t = 100)]
-    choose_reps: u32,
-    /// Agents that get the full batteries (the paper: 4).
-    #[arg(long, default_value_t = 4)]
-    best_agents: u32,
-    /// Repetitions of the final batteries (the paper: 1000).
-    #[arg(long, default_value_t = 1000)]
-    reps: u32,
-    /// Demo lengths of the sweep: 1..=this.
-    #[arg(long, default_value_t = 30)]
-    sweep_max_len: u32,
-    #[arg(long, default_value_t = 100)]
-    sweep_reps: u32,
-    /// Runs advance in turns of this many generations.
-    #[arg(long, default_value_t = 50)]
-    chunk: u32,
-    /// Model settings (RON `Config`).
+    pub out: PathBuf,
+    /// Base seed; every run's seed derives from it [default: 2026].
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Phase-1 runs (the paper: 12) [default: 12].
+    #[arg(long)]
+    runs: Option<u32>,
+    /// Phase-2 runs (the paper: 12, 4 per seeding genome) [default: 12].
+    #[arg(long)]
+    runs_2: Option<u32>,
+    /// [default: 2000]
+    #[arg(long)]
+    generations_1: Option<u32>,
+    /// [default: 2000]
+    #[arg(long)]
+    generations_2: Option<u32>,
+    /// Seeding genomes taken from phase 1 (the paper: 3) [default: 3].
+    #[arg(long)]
+    seeding: Option<u32>,
+    /// Best fitness a phase-1 run must reach to give a seeding genome (the paper: 0.8) [default: 0.8].
+    #[arg(long)]
+    select_threshold: Option<f64>,
+    /// Table 1 repetitions of the tone-switch check on seeding candidates [default: 100].
+    #[arg(long)]
+    check_reps: Option<u32>,
+    /// Table 1 S a seeding candidate must reach in both F and B [default: 0.9].
+    #[arg(long)]
+    check_min_s: Option<f64>,
+    /// Battery repetitions used to choose each phase-2 run's best agent [default: 100].
+    #[arg(long)]
+    choose_reps: Option<u32>,
+    /// Agents that get the full batteries (the paper: 4) [default: 4].
+    #[arg(long)]
+    best_agents: Option<u32>,
+    /// Repetitions of the final batteries (the paper: 1000) [default: 1000].
+    #[arg(long)]
+    reps: Option<u32>,
+    /// Demo lengths of the sweep: 1..=this [default: 30].
+    #[arg(long)]
+    sweep_max_len: Option<u32>,
+    /// [default: 100]
+    #[arg(long)]
+    sweep_reps: Option<u32>,
+    /// Runs advance in turns of this many generations [default: 50].
+    #[arg(long)]
+    chunk: Option<u32>,
+    /// Model settings (RON `Config`) [default: the SPEC defaults].
     #[arg(long)]
     config: Option<PathBuf>,
+}
+
+impl PlanArgs {
+    /// The plan these flags ask for (not yet checked against the directory: see `Plan::open`).
+    pub fn plan(&self) -> Result<Plan> {
+        let existing = self.out.join(PLAN_FILE);
+        let base: Plan = if existing.exists() {
+            mimic::evolve::store::load_ron(&existing, "replication plan")?
+        } else {
+            Plan {
+                format: mimic::evolve::store::FORMAT_VERSION,
+                mimic_version: env!("CARGO_PKG_VERSION").to_string(),
+                seed: 2026,
+                runs_1: 12,
+                generations_1: 2000,
+                seeding: 3,
+                select_threshold: 0.8,
+                check_reps: 100,
+                check_min_s: 0.9,
+                runs_2: 12,
+                generations_2: 2000,
+                choose_reps: 100,
+                best_agents: 4,
+                final_reps: 1000,
+                sweep_max_len: 30,
+                sweep_reps: 100,
+                chunk: 50,
+                config: Config::default(),
+            }
+        };
+        let config = match &self.config {
+            Some(p) => mimic::evolve::store::load_config(p)?,
+            None => base.config.clone(),
+        };
+        Ok(Plan {
+            seed: self.seed.unwrap_or(base.seed),
+            runs_1: self.runs.unwrap_or(base.runs_1),
+            generations_1: self.generations_1.unwrap_or(base.generations_1),
+            seeding: self.seeding.unwrap_or(base.seeding),
+            select_threshold: self.select_threshold.unwrap_or(base.select_threshold),
+            check_reps: self.check_reps.unwrap_or(base.check_reps),
+            check_min_s: self.check_min_s.unwrap_or(base.check_min_s),
+            runs_2: self.runs_2.unwrap_or(base.runs_2),
+            generations_2: self.generations_2.unwrap_or(base.generations_2),
+            choose_reps: self.choose_reps.unwrap_or(base.choose_reps),
+            best_agents: self.best_agents.unwrap_or(base.best_agents),
+            final_reps: self.reps.unwrap_or(base.final_reps),
+            sweep_max_len: self.sweep_max_len.unwrap_or(base.sweep_max_len),
+            sweep_reps: self.sweep_reps.unwrap_or(base.sweep_reps),
+            chunk: self.chunk.unwrap_or(base.chunk),
+            config,
+            ..base
+        })
+    }
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    plan: PlanArgs,
     /// Run only this stage: phase1, select, phase2, choose, batteries, report.
     #[arg(long)]
     stage: Option<String>,
@@ -70,31 +135,8 @@ pub struct Args {
 
 pub fn main(a: Args) -> Result<()> {
     let threads = super::check_threads(a.threads.unwrap_or_else(super::default_threads))?;
-    let config: Config = match &a.config {
-        Some(p) => mimic::evolve::store::load_ron(p, "config")?,
-        None => Config::default(),
-    };
-    let fresh = Plan {
-        format: mimic::evolve::store::FORMAT_VERSION,
-        mimic_version: env!("CARGO_PKG_VERSION").to_string(),
-        seed: a.seed,
-        runs_1: a.runs,
-        generations_1: a.generations_1,
-        seeding: a.seeding,
-        select_threshold: a.select_threshold,
-        check_reps: a.check_reps,
-        check_min_s: a.check_min_s,
-        runs_2: a.runs_2,
-        generations_2: a.generations_2,
-        choose_reps: a.choose_reps,
-        best_agents: a.best_agents,
-        final_reps: a.reps,
-        sweep_max_len: a.sweep_max_len,
-        sweep_reps: a.sweep_reps,
-        chunk: a.chunk,
-        config,
-    };
-    let plan = Plan::open(&a.out, fresh)?;
+    let out = a.plan.out.clone();
+    let plan = Plan::open(&out, a.plan.plan()?)?;
     let stage = match a.stage.as_deref() {
         None => None,
         Some(s) => Some(Stage::parse(s).ok_or_else(|| {
@@ -117,7 +159,7 @@ pub fn main(a: Args) -> Result<()> {
         }
     };
     match stage {
-        None => pipeline::run_all(&a.out, &plan, threads, &stop, &mut report),
-        Some(s) => pipeline::run_stage(&a.out, &plan, s, a.task, threads, &stop, &mut report),
+        None => pipeline::run_all(&out, &plan, threads, &stop, &mut report),
+        Some(s) => pipeline::run_stage(&out, &plan, s, a.task, threads, &stop, &mut report),
     }
 }

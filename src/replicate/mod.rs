@@ -6,4 +6,5 @@ pub mod plan;
 pub mod plots;
 pub mod report;
 pub mod select;
+pub mod slurm;
 pub mod stages;
