@@ -41,7 +41,7 @@ if ! command -v slurmctld >/dev/null || ! command -v slurmd >/dev/null || ! comm
         slurmctld slurmd slurm-client munge; } >/tmp/slurm-test-apt.log 2>&1 \
         || skip "apt-get could not install Slurm (see /tmp/slurm-test-apt.log)"
 fi
-say "$(sbatch --version)"
+
 
 W="$(mktemp -d /tmp/mimic-slurm-test.XXXXXX)"
 chmod 755 "$W"
@@ -101,6 +101,8 @@ MpiDefault=none
 ReturnToService=2
 SlurmdParameters=config_overrides
 MinJobAge=3600
+# A requeued job may start again after cred_expire seconds (default 120): short, for the test.
+AuthInfo=cred_expire=10
 NodeName=localhost NodeAddr=127.0.0.1 CPUs=$CPUS RealMemory=1000 State=UNKNOWN
 PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 EOF
@@ -113,7 +115,7 @@ for _ in $(seq 30); do
     sleep 1
 done
 sinfo -h -o %t | grep -qE '^(idle|mix|alloc)' || skip "the node does not come up: $(sinfo -h 2>&1) (see $W/log/)"
-say "slurm up: $(sinfo -h -o '%P %D %t %c cpus')"
+say "slurm up ($(sinfo --version)): $(sinfo -h -o '%P %D %t %c cpus')"
 
 # --- the replication, both ways ------------------------------------------------------------
 PLAN=(--runs 2 --generations-1 3 --runs-2 2 --generations-2 2 --seeding 2 --best-agents 2

@@ -31,6 +31,8 @@ enum Command {
     PostEval(cli::posteval::Args),
     /// Write (and with --submit, submit) Slurm job arrays of a replication.
     Slurm(cli::slurm::Args),
+    /// Join the partial results of a battery's chunks into its table (same bytes as one run).
+    Merge(cli::merge::Args),
     /// Open the lab (the default with no subcommand).
     Tui(cli::tui::Args),
 }
@@ -49,6 +51,7 @@ fn main() -> ExitCode {
         Some(Command::PostEval(a)) => cli::posteval::main(a),
         Some(Command::Tui(a)) => cli::tui::main(a),
         Some(Command::Slurm(a)) => cli::slurm::main(a),
+        Some(Command::Merge(a)) => cli::merge::main(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,6 +1,7 @@
 //! Handlers of the headless commands: each turns parsed flags into core calls.
 pub mod bench;
 pub mod evolve;
+pub mod merge;
 pub mod posteval;
 pub mod replicate;
 pub mod slurm;

@@ -1,12 +1,12 @@
 //! `mimic post-eval individual|social|sweep`: the §9 batteries on one genome.
 
 use mimic::evolve::store::{load_genome, load_ron, write_atomic, RunDir, BEST_FILE};
+use mimic::posteval::partial::{self, Partial};
 use mimic::posteval::{individual, report, social, sweep, Options, MAX_REPS};
 use mimic::task::Behaviour;
 use mimic::{Config, Error, Model, Result};
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 #[derive(clap::Args)]
@@ -65,6 +65,14 @@ struct Common {
     /// Also write the table as CSV here.
     #[arg(long)]
     csv: Option<PathBuf>,
+    /// Evaluate only slice K of N of the repetitions (K in 0..N), e.g. 3/8 — one work unit
+    /// of a battery spread over machines; needs --out-partial. `mimic merge` joins the slices.
+    #[arg(long)]
+    chunk: Option<String>,
+    /// Write this slice's counts here (RON) instead of printing the table. A file that
+    /// already holds this slice means the work is done: nothing is evaluated again.
+    #[arg(long)]
+    out_partial: Option<PathBuf>,
     /// No progress on stderr.
     #[arg(long)]
     quiet: bool,
@@ -92,6 +100,7 @@ struct Loaded {
     params: mimic::brain::CtrnnParams,
     opt: Options,
     label: String,
+    genes: Vec<f64>,
 }
 
 fn load(c: &Common) -> Result<Loaded> {
@@ -118,7 +127,13 @@ fn load(c: &Common) -> Result<Loaded> {
     };
     let model = Model::new(cfg).map_err(Error::input)?;
     let params = genome.genes.decode(model.cfg.dt);
-    Ok(Loaded { model, params, opt: Options { reps, seed: c.seed, threads }, label: c.genome.display().to_string() })
+    Ok(Loaded {
+        model,
+        params,
+        opt: Options { reps, seed: c.seed, threads },
+        label: c.genome.display().to_string(),
+        genes: genome.genes.0.clone(),
+    })
 }
 
 /// A progress printer for stderr: at most ~4 updates a second, one line rewritten.
@@ -154,27 +169,121 @@ fn finish(c: &Common, text: String, csv: Option<String>, label: &str, t0: Instan
     Ok(())
 }
 
+/// One slice of a battery to evaluate into a partial file.
+struct Slice {
+    file: PathBuf,
+    header: Partial,
+}
+
+/// The slice asked by --chunk/--out-partial, if any; `Ok(None)` also when it is already done.
+fn slice_of(c: &Common, l: &Loaded, kind: partial::Counts) -> Result<Option<Option<Slice>>> {
+    let (k, n) = match (&c.chunk, &c.out_partial) {
+        (None, None) => return Ok(None),
+        (Some(_), None) => return Err(Error::input("--chunk needs --out-partial FILE (where the slice's counts go)")),
+        (Some(s), Some(_)) => partial::parse_chunk(s)?,
+        (None, Some(_)) => (0, 1),
+    };
+    if c.csv.is_some() {
+        return Err(Error::input("--csv goes with the whole table: give it to `mimic merge`, not to a slice"));
+    }
+    if n > l.opt.reps {
+        return Err(Error::input(format!("--chunk {k}/{n}: more chunks than --reps {}", l.opt.reps)));
+    }
+    let file = c.out_partial.clone().unwrap_or_default();
+    let header =
+        partial::new(l.label.clone(), l.genes.clone(), l.model.cfg.clone(), l.opt.seed, l.opt.reps, k, n, kind);
+    if file.exists() {
+        let old: Partial = load_ron(&file, "partial result")?;
+        if !old.same_unit(&header) {
+            return Err(Error::input(format!(
+                "{}: holds another slice or battery; remove it or choose another --out-partial",
+                file.display()
+            )));
+        }
+        if !c.quiet {
+            eprintln!("{}: chunk {k}/{n} is already done", file.display());
+        }
+        return Ok(Some(None));
+    }
+    Ok(Some(Some(Slice { file, header })))
+}
+
+fn save_slice(c: &Common, s: Slice, counts: partial::Counts, t0: Instant) -> Result<()> {
+    let p = Partial { counts, ..s.header };
+    mimic::evolve::store::save_ron(&s.file, &p)?;
+    if !c.quiet {
+        eprintln!(
+            "{}: chunk {}/{} (repetitions {}..{} of {}) in {:.1}s",
+            s.file.display(),
+            p.chunk,
+            p.chunks,
+            p.first_rep,
+            p.end_rep,
+            p.reps,
+            t0.elapsed().as_secs_f64()
+        );
+    }
+    Ok(())
+}
+
 pub fn main(a: Args) -> Result<()> {
-    let stop = AtomicBool::new(false);
+    // SIGTERM/SIGINT: stop between work chunks with exit code 75; a slice is written only
+    // when whole, so a stopped slice runs again from its start.
+    let stop = super::stop_flag();
     let t0 = Instant::now();
     match a.battery {
         Battery::Individual { common } => {
             let l = load(&common)?;
-            let t = individual::run(&l.model, &l.params, &l.opt, &stop, progress("individual", common.quiet))?;
-            finish(&common, report::table1(&t), Some(individual::csv(&t)), &l.label, t0)
+            let pr = progress("individual", common.quiet);
+            match slice_of(&common, &l, partial::Counts::Individual(vec![]))? {
+                Some(None) => Ok(()),
+                Some(Some(s)) => {
+                    let r = partial::slice(l.opt.reps, s.header.chunk, s.header.chunks);
+                    let c = individual::count(&l.model, &l.params, &l.opt, r, &stop, pr)?;
+                    save_slice(&common, s, partial::Counts::Individual(c), t0)
+                }
+                None => {
+                    let t = individual::run(&l.model, &l.params, &l.opt, &stop, pr)?;
+                    finish(&common, report::table1(&t), Some(individual::csv(&t)), &l.label, t0)
+                }
+            }
         }
         Battery::Social { common, behaviour, control } => {
             let l = load(&common)?;
             let bs = behaviours(&behaviour);
-            let t = social::run(&l.model, &l.params, &l.opt, &bs, control, &stop, progress("social", common.quiet))?;
-            finish(&common, report::table2(&t), Some(social::csv(&t)), &l.label, t0)
+            let pr = progress("social", common.quiet);
+            let kind = |counts| partial::Counts::Social { behaviours: bs.clone(), control, counts };
+            match slice_of(&common, &l, kind(vec![]))? {
+                Some(None) => Ok(()),
+                Some(Some(s)) => {
+                    let r = partial::slice(l.opt.reps, s.header.chunk, s.header.chunks);
+                    let c = social::count(&l.model, &l.params, &l.opt, &bs, control, r, &stop, pr)?;
+                    save_slice(&common, s, kind(c), t0)
+                }
+                None => {
+                    let t = social::run(&l.model, &l.params, &l.opt, &bs, control, &stop, pr)?;
+                    finish(&common, report::table2(&t), Some(social::csv(&t)), &l.label, t0)
+                }
+            }
         }
         Battery::Sweep { common, behaviour, max_len } => {
             let l = load(&common)?;
             let max = count("--max-len", &max_len, l.model.cfg.max_steps as u64)? as u32;
             let bs = behaviours(&behaviour);
-            let t = sweep::run(&l.model, &l.params, &l.opt, &bs, max, &stop, progress("sweep", common.quiet))?;
-            finish(&common, report::sweep(&t), Some(sweep::csv(&t)), &l.label, t0)
+            let pr = progress("sweep", common.quiet);
+            let kind = |counts| partial::Counts::Sweep { behaviours: bs.clone(), max_len: max, counts };
+            match slice_of(&common, &l, kind(vec![]))? {
+                Some(None) => Ok(()),
+                Some(Some(s)) => {
+                    let r = partial::slice(l.opt.reps, s.header.chunk, s.header.chunks);
+                    let c = sweep::count(&l.model, &l.params, &l.opt, &bs, max, r, &stop, pr)?;
+                    save_slice(&common, s, kind(c), t0)
+                }
+                None => {
+                    let t = sweep::run(&l.model, &l.params, &l.opt, &bs, max, &stop, pr)?;
+                    finish(&common, report::sweep(&t), Some(sweep::csv(&t)), &l.label, t0)
+                }
+            }
         }
     }
 }

@@ -14,6 +14,7 @@ use crate::model::Model;
 use crate::task::setup::facing;
 use crate::task::{IndividualTrial, TrialKind};
 use serde::{Deserialize, Serialize};
+use std::ops::Range;
 use std::sync::atomic::AtomicBool;
 
 pub const GROUPS: usize = 8;
@@ -32,7 +33,7 @@ pub struct Counts {
 }
 
 impl Counts {
-    fn add(&mut self, o: &Counts) {
+    pub fn add(&mut self, o: &Counts) {
         self.scored += o.scored;
         self.successes += o.successes;
         self.e1 += o.e1;
@@ -106,20 +107,41 @@ pub fn run(
     progress: impl FnMut(u64, u64),
 ) -> Result<Table1> {
     opt.check()?;
-    let reps = opt.reps as usize;
-    let per_cond = GROUPS * reps;
+    Ok(table(opt.reps, opt.seed, &count(model, params, opt, 0..opt.reps, cancel, progress)?))
+}
+
+/// The counts of repetitions `reps` (a slice of the battery): per condition F, B, per group.
+pub fn count(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    reps: Range<u32>,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<Vec<Vec<Counts>>> {
+    let n = reps.len();
+    let per_cond = GROUPS * n;
     let counts = par_collect(opt.threads, 2 * per_cond, cancel, progress, |i| {
         let (front, rest) = (i / per_cond == 0, i % per_cond);
-        group_run(model, params, opt.seed, front, rest / reps, (rest % reps) as u32)
+        group_run(model, params, opt.seed, front, rest / n, reps.start + (rest % n) as u32)
     })?;
-    let rows = ["F", "B"]
-        .iter()
-        .enumerate()
-        .map(|(ci, name)| {
+    Ok((0..2)
+        .map(|ci| {
             let mut groups = vec![Counts::default(); GROUPS];
             for (k, c) in counts[ci * per_cond..(ci + 1) * per_cond].iter().enumerate() {
-                groups[k / reps].add(c);
+                groups[k / n].add(c);
             }
+            groups
+        })
+        .collect())
+}
+
+/// Table 1 from its counts (per condition F, B, per group) over `reps` repetitions.
+pub fn table(reps: u32, seed: u64, counts: &[Vec<Counts>]) -> Table1 {
+    let rows = ["F", "B"]
+        .iter()
+        .zip(counts)
+        .map(|(name, groups)| {
             let mut all = Counts::default();
             groups.iter().for_each(|g| all.add(g));
             Row {
@@ -128,11 +150,11 @@ pub fn run(
                 e1: rate(all.e1, all.scored),
                 e2: rate(all.e2, all.scored),
                 counts: all,
-                groups,
+                groups: groups.clone(),
             }
         })
         .collect();
-    Ok(Table1 { reps: opt.reps, seed: opt.seed, rows })
+    Table1 { reps, seed, rows }
 }
 
 /// CSV: `condition,S,E1,E2`.

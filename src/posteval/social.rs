@@ -25,6 +25,7 @@ use crate::task::setup;
 use crate::task::training::{train, Training};
 use crate::task::{Behaviour, Condition, CopyTrial, DemoTrial};
 use serde::{Deserialize, Serialize};
+use std::ops::Range;
 use std::sync::atomic::AtomicBool;
 
 /// Copy-trials after each demo-trial.
@@ -233,27 +234,57 @@ pub fn run(
     progress: impl FnMut(u64, u64),
 ) -> Result<Table2> {
     opt.check()?;
-    let reps = opt.reps as usize;
-    let per_b = 4 * reps;
+    let counts = count(model, params, opt, behaviours, control, 0..opt.reps, cancel, progress)?;
+    Ok(table(opt.reps, opt.seed, behaviours, control, &counts))
+}
+
+/// The counts of repetitions `reps` (a slice of the battery): per behaviour, per group FL
+/// FR BL BR, (real demonstrator, ghost demonstrator — zero without `control`).
+#[allow(clippy::too_many_arguments)]
+pub fn count(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    behaviours: &[Behaviour],
+    control: bool,
+    reps: Range<u32>,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<Vec<(Counts, Counts)>> {
+    let n = reps.len();
+    let per_b = 4 * n;
     let out = par_collect(opt.threads, behaviours.len() * per_b, cancel, progress, |i| {
-        let (b, c, rep) = (behaviours[i / per_b], Condition::ALL[(i % per_b) / reps], (i % reps) as u32);
+        let (b, c, rep) = (behaviours[i / per_b], Condition::ALL[(i % per_b) / n], reps.start + (i % n) as u32);
         let tr = training(model, params, opt.seed, b, c, rep);
         let real = demo_and_copies(model, params, opt.seed, b, c, rep, &tr, false, None);
         let ghost = control.then(|| demo_and_copies(model, params, opt.seed, b, c, rep, &tr, true, None));
         (real, ghost)
     })?;
     let follow = model.cfg.follow_cm;
-    let mut rows = vec![];
-    for (bi, &b) in behaviours.iter().enumerate() {
-        for (ci, c) in Condition::ALL.iter().enumerate() {
-            let (mut n, mut g) = (Counts::default(), Counts::default());
-            let base = bi * per_b + ci * reps;
-            for (real, ghost) in &out[base..base + reps] {
-                n.add(real, follow);
+    let mut counts = vec![];
+    for bi in 0..behaviours.len() {
+        for ci in 0..Condition::ALL.len() {
+            let (mut r, mut g) = (Counts::default(), Counts::default());
+            let base = bi * per_b + ci * n;
+            for (real, ghost) in &out[base..base + n] {
+                r.add(real, follow);
                 if let Some(gh) = ghost {
                     g.add(gh, follow);
                 }
             }
+            counts.push((r, g));
+        }
+    }
+    Ok(counts)
+}
+
+/// Table 2 from its counts (as [`count`] gives them) over `reps` repetitions.
+pub fn table(reps: u32, seed: u64, behaviours: &[Behaviour], control: bool, counts: &[(Counts, Counts)]) -> Table2 {
+    let mut rows = vec![];
+    let mut it = counts.iter();
+    for &b in behaviours {
+        for c in Condition::ALL.iter() {
+            let Some(&(n, g)) = it.next() else { break };
             let t = n.copy_trials;
             rows.push(Row {
                 behaviour: b,
@@ -268,7 +299,18 @@ pub fn run(
             });
         }
     }
-    Ok(Table2 { reps: opt.reps, seed: opt.seed, control, rows })
+    Table2 { reps, seed, control, rows }
+}
+
+/// Adds `o` into `self` (merging slices of a battery).
+impl Counts {
+    pub fn merge(&mut self, o: &Counts) {
+        self.copy_trials += o.copy_trials;
+        self.successes += o.successes;
+        self.e3 += o.e3;
+        self.e4 += o.e4;
+        self.e5 += o.e5;
+    }
 }
 
 pub fn behaviour_name(b: Behaviour) -> &'static str {

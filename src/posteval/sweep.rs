@@ -12,6 +12,7 @@ use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::task::{Behaviour, Condition};
 use serde::{Deserialize, Serialize};
+use std::ops::Range;
 use std::sync::atomic::AtomicBool;
 
 /// Sums over the copy-trials of one (behaviour, group, L).
@@ -45,6 +46,16 @@ pub struct Sweep {
     pub rows: Vec<Row>,
 }
 
+impl Counts {
+    pub fn add(&mut self, k: &Counts) {
+        self.copy_trials += k.copy_trials;
+        self.successes += k.successes;
+        self.steps += k.steps;
+        self.forward += k.forward;
+        self.backward += k.backward;
+    }
+}
+
 /// Runs the sweep for L = 1..=max_len.
 #[allow(clippy::too_many_arguments)]
 pub fn run(
@@ -57,13 +68,30 @@ pub fn run(
     progress: impl FnMut(u64, u64),
 ) -> Result<Sweep> {
     opt.check()?;
+    let counts = count(model, params, opt, behaviours, max_len, 0..opt.reps, cancel, progress)?;
+    Ok(table(opt.reps, opt.seed, max_len, behaviours, &counts))
+}
+
+/// The counts of repetitions `reps` (a slice of the sweep): per behaviour, per group FL FR
+/// BL BR, per L = 1..=max_len.
+#[allow(clippy::too_many_arguments)]
+pub fn count(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    behaviours: &[Behaviour],
+    max_len: u32,
+    reps: Range<u32>,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<Vec<Vec<Counts>>> {
     if max_len == 0 || max_len > model.cfg.max_steps {
         return Err(Error::input(format!("--max-len must be in 1..={}, not {max_len}", model.cfg.max_steps)));
     }
-    let reps = opt.reps as usize;
-    let per_b = 4 * reps;
+    let n = reps.len();
+    let per_b = 4 * n;
     let out = par_collect(opt.threads, behaviours.len() * per_b, cancel, progress, |i| {
-        let (b, c, rep) = (behaviours[i / per_b], Condition::ALL[(i % per_b) / reps], (i % reps) as u32);
+        let (b, c, rep) = (behaviours[i / per_b], Condition::ALL[(i % per_b) / n], reps.start + (i % n) as u32);
         let tr = training(model, params, opt.seed, b, c, rep);
         (1..=max_len)
             .map(|l| {
@@ -80,20 +108,32 @@ pub fn run(
             })
             .collect::<Vec<Counts>>()
     })?;
+    let mut counts = vec![];
+    for bi in 0..behaviours.len() {
+        for ci in 0..Condition::ALL.len() {
+            let base = bi * per_b + ci * n;
+            counts.push(
+                (0..max_len as usize)
+                    .map(|l| {
+                        let mut sum = Counts::default();
+                        out[base..base + n].iter().for_each(|rep| sum.add(&rep[l]));
+                        sum
+                    })
+                    .collect(),
+            );
+        }
+    }
+    Ok(counts)
+}
+
+/// The sweep from its counts (as [`count`] gives them) over `reps` repetitions.
+pub fn table(reps: u32, seed: u64, max_len: u32, behaviours: &[Behaviour], counts: &[Vec<Counts>]) -> Sweep {
     let mut rows = vec![];
-    for (bi, &b) in behaviours.iter().enumerate() {
-        for (ci, c) in Condition::ALL.iter().enumerate() {
-            let base = bi * per_b + ci * reps;
-            for l in 0..max_len as usize {
-                let mut n = Counts::default();
-                for rep in &out[base..base + reps] {
-                    let k = &rep[l];
-                    n.copy_trials += k.copy_trials;
-                    n.successes += k.successes;
-                    n.steps += k.steps;
-                    n.forward += k.forward;
-                    n.backward += k.backward;
-                }
+    let mut it = counts.iter();
+    for &b in behaviours {
+        for c in Condition::ALL.iter() {
+            let Some(per_l) = it.next() else { break };
+            for (l, n) in per_l.iter().enumerate() {
                 rows.push(Row {
                     behaviour: b,
                     condition: c.name().to_string(),
@@ -101,12 +141,12 @@ pub fn run(
                     success: rate(n.successes, n.copy_trials),
                     forward: rate(n.forward, n.steps),
                     backward: rate(n.backward, n.steps),
-                    counts: n,
+                    counts: *n,
                 });
             }
         }
     }
-    Ok(Sweep { reps: opt.reps, seed: opt.seed, max_len, rows })
+    Sweep { reps, seed, max_len, rows }
 }
 
 /// CSV: `behaviour,condition,L,S,forward,backward`.

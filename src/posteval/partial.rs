@@ -1,0 +1,184 @@
+//! A battery split over machines: slice K of N of the repetitions is evaluated on its own
+//! (`--chunk K/N`) and saved as a partial result holding only integer counts; merging the N
+//! partials adds the counts and builds the table exactly as one machine does, so the
+//! printed table and CSV are the same bytes. Trials are keyed by repetition index, never by
+//! machine, thread or slice, so a slice evaluates exactly the trials the whole battery would.
+
+use super::{individual, report, social, sweep};
+use crate::config::Config;
+use crate::error::{Error, Result};
+use crate::evolve::store::FORMAT_VERSION;
+use crate::task::Behaviour;
+use serde::{Deserialize, Serialize};
+use std::ops::Range;
+
+/// Which battery, with its settings, and the counts of one slice.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Counts {
+    /// Per condition F, B, per group.
+    Individual(Vec<Vec<individual::Counts>>),
+    /// Per behaviour, per group, (real, ghost).
+    Social { behaviours: Vec<Behaviour>, control: bool, counts: Vec<(social::Counts, social::Counts)> },
+    /// Per behaviour, per group, per L.
+    Sweep { behaviours: Vec<Behaviour>, max_len: u32, counts: Vec<Vec<sweep::Counts>> },
+}
+
+/// One slice of a battery: a `--out-partial` file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Partial {
+    pub format: u32,
+    pub mimic_version: String,
+    /// The genome evaluated (informational: its file).
+    pub genome_file: String,
+    /// Its genes and the model settings: slices of different genomes or settings never merge.
+    pub genes: Vec<f64>,
+    pub config: Config,
+    pub seed: u64,
+    /// Repetitions of the whole battery.
+    pub reps: u32,
+    /// This is slice `chunk` of `chunks`: repetitions `first_rep..end_rep`.
+    pub chunk: u32,
+    pub chunks: u32,
+    pub first_rep: u32,
+    pub end_rep: u32,
+    pub counts: Counts,
+}
+
+/// Parses `K/N` (K in 0..N).
+pub fn parse_chunk(s: &str) -> Result<(u32, u32)> {
+    let bad = || Error::input(format!("--chunk {s:?}: expected K/N with 0 ≤ K < N, e.g. 0/8"));
+    let (k, n) = s.split_once('/').ok_or_else(bad)?;
+    let (k, n): (u32, u32) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+    if n == 0 || k >= n {
+        return Err(bad());
+    }
+    Ok((k, n))
+}
+
+/// The repetitions of slice `k` of `n` (slices differ in size by at most one).
+pub fn slice(reps: u32, k: u32, n: u32) -> Range<u32> {
+    let at = |i: u32| (reps as u64 * i as u64 / n as u64) as u32;
+    at(k)..at(k + 1)
+}
+
+impl Partial {
+    /// Everything but the slice and its counts: what must agree for two slices to merge.
+    fn identity(&self) -> (u32, &[f64], &Config, u64, u32, u32, String) {
+        let kind = match &self.counts {
+            Counts::Individual(_) => "individual".to_string(),
+            Counts::Social { behaviours, control, .. } => format!("social {behaviours:?} control {control}"),
+            Counts::Sweep { behaviours, max_len, .. } => format!("sweep {behaviours:?} L 1..{max_len}"),
+        };
+        (self.format, &self.genes, &self.config, self.seed, self.reps, self.chunks, kind)
+    }
+
+    /// Whether `self` is the same unit of work as `o` (a rerun of it would do nothing).
+    pub fn same_unit(&self, o: &Partial) -> bool {
+        self.identity() == o.identity() && self.chunk == o.chunk
+    }
+}
+
+/// A merged battery, as one machine would have produced it.
+pub enum Merged {
+    Table1(individual::Table1),
+    Table2(social::Table2),
+    Sweep(sweep::Sweep),
+}
+
+impl Merged {
+    /// The printed table (what `mimic post-eval` prints) and its CSV.
+    pub fn text_and_csv(&self) -> (String, String) {
+        match self {
+            Merged::Table1(t) => (report::table1(t), individual::csv(t)),
+            Merged::Table2(t) => (report::table2(t), social::csv(t)),
+            Merged::Sweep(t) => (report::sweep(t), sweep::csv(t)),
+        }
+    }
+}
+
+fn add_all<T>(into: &mut [T], from: &[T], add: impl Fn(&mut T, &T)) {
+    into.iter_mut().zip(from).for_each(|(a, b)| add(a, b));
+}
+
+/// Merges the slices of one battery; `names[i]` names `parts[i]` in errors. All slices
+/// 0..N must be there, each once.
+pub fn merge(parts: &[Partial], names: &[String]) -> Result<Merged> {
+    let first = parts.first().ok_or_else(|| Error::input("merge: no partial result files given"))?;
+    let mut seen = vec![None::<usize>; first.chunks as usize];
+    for (i, p) in parts.iter().enumerate() {
+        if p.identity() != first.identity() {
+            return Err(Error::input(format!(
+                "{}: not a slice of the same battery as {} (genome, settings, seed, reps, battery or number of chunks differ)",
+                names[i], names[0]
+            )));
+        }
+        if p.chunk >= p.chunks || (p.first_rep..p.end_rep) != slice(p.reps, p.chunk, p.chunks) {
+            return Err(Error::input(format!("{}: repetitions do not match chunk {}/{}", names[i], p.chunk, p.chunks)));
+        }
+        if let Some(j) = seen[p.chunk as usize].replace(i) {
+            return Err(Error::input(format!(
+                "{} and {}: both are chunk {}/{}",
+                names[j], names[i], p.chunk, p.chunks
+            )));
+        }
+    }
+    let missing: Vec<String> =
+        seen.iter().enumerate().filter(|(_, s)| s.is_none()).map(|(k, _)| format!("{k}/{}", first.chunks)).collect();
+    if !missing.is_empty() {
+        return Err(Error::input(format!("merge: missing chunk(s) {}", missing.join(", "))));
+    }
+    let mut total = first.counts.clone();
+    for p in &parts[1..] {
+        match (&mut total, &p.counts) {
+            (Counts::Individual(a), Counts::Individual(b)) => {
+                a.iter_mut().zip(b).for_each(|(x, y)| add_all(x, y, individual::Counts::add))
+            }
+            (Counts::Social { counts: a, .. }, Counts::Social { counts: b, .. }) => add_all(a, b, |x, y| {
+                x.0.merge(&y.0);
+                x.1.merge(&y.1);
+            }),
+            (Counts::Sweep { counts: a, .. }, Counts::Sweep { counts: b, .. }) => {
+                a.iter_mut().zip(b).for_each(|(x, y)| add_all(x, y, sweep::Counts::add))
+            }
+            _ => unreachable!("identity() compares the battery"),
+        }
+    }
+    Ok(match total {
+        Counts::Individual(c) => Merged::Table1(individual::table(first.reps, first.seed, &c)),
+        Counts::Social { behaviours, control, counts } => {
+            Merged::Table2(social::table(first.reps, first.seed, &behaviours, control, &counts))
+        }
+        Counts::Sweep { behaviours, max_len, counts } => {
+            Merged::Sweep(sweep::table(first.reps, first.seed, max_len, &behaviours, &counts))
+        }
+    })
+}
+
+/// A fresh partial's header (the caller fills in the counts).
+#[allow(clippy::too_many_arguments)]
+pub fn new(
+    genome_file: String,
+    genes: Vec<f64>,
+    config: Config,
+    seed: u64,
+    reps: u32,
+    chunk: u32,
+    chunks: u32,
+    counts: Counts,
+) -> Partial {
+    let r = slice(reps, chunk, chunks);
+    Partial {
+        format: FORMAT_VERSION,
+        mimic_version: env!("CARGO_PKG_VERSION").to_string(),
+        genome_file,
+        genes,
+        config,
+        seed,
+        reps,
+        chunk,
+        chunks,
+        first_rep: r.start,
+        end_rep: r.end,
+        counts,
+    }
+}
