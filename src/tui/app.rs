@@ -241,7 +241,7 @@ impl App {
             let i = match self.runs.iter().position(|r| r.dir.as_ref() == Some(&u.dir)) {
                 Some(i) => i,
                 None => {
-                    let label = u.dir.file_name().map_or("run".into(), |n| n.to_string_lossy().into_owned());
+                    let label = super::watch::label(&u.dir);
                     self.runs.push(RunCurve {
                         label,
                         dir: Some(u.dir.clone()),

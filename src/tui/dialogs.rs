@@ -165,7 +165,7 @@ impl App {
                     return refuse(self, "type a directory");
                 }
                 let p = PathBuf::from(shellexpand_home(p));
-                if super::watch::expand(&p).is_empty() {
+                if !super::watch::watchable(&p) {
                     return refuse(self, &format!("{}: no run.ron here or in its subdirectories", p.display()));
                 }
                 self.dialog = None;

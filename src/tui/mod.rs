@@ -76,9 +76,9 @@ pub fn build_app(opts: &Options) -> Result<App> {
         app.dialog = Some(Dialog::Message(errors.join("\n")));
     }
     for d in &opts.attach {
-        if watch::expand(d).is_empty() {
+        if !watch::watchable(d) {
             return Err(Error::input(format!(
-                "{}: not a run directory (no run.ron in it or in its subdirectories)",
+                "{}: not a run directory (no run.ron in it or two levels below, no replicate.ron)",
                 d.display()
             )));
         }

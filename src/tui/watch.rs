@@ -1,7 +1,9 @@
 //! Watching run directories written by `mimic evolve` (or another lab): poll each
 //! `history.csv` for a new size or mtime about once a second and read only the new
-//! tail. A directory without `run.ron` whose subdirectories are run directories (a
-//! replicate) is watched as all of them, including ones that appear later.
+//! tail. A directory without `run.ron` is watched as all the run directories up to two
+//! levels below it, including ones that appear later — a `mimic replicate` directory
+//! (`phase1/run-KK`, `phase2/run-KK`, written by many Slurm tasks at once) shows one curve
+//! per run, even before its first run exists.
 
 use crate::evolve::store::{HistoryRow, RunDir, HISTORY_FILE, RUN_FILE};
 use std::io::{Read, Seek, SeekFrom};
@@ -19,17 +21,42 @@ pub struct HistoryUpdate {
     pub meta: Option<(u8, u32)>,
 }
 
-/// The run directories under `root`: itself if it holds a run, else its subdirectories
-/// that do (sorted).
+/// The run directories under `root`: itself if it holds a run, else those among its
+/// subdirectories and theirs (sorted).
 pub fn expand(root: &Path) -> Vec<PathBuf> {
     if root.join(RUN_FILE).exists() {
         return vec![root.to_path_buf()];
     }
-    let Ok(rd) = std::fs::read_dir(root) else { return vec![] };
-    let mut v: Vec<PathBuf> =
-        rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.join(RUN_FILE).exists()).collect();
+    let subdirs = |d: &Path| -> Vec<PathBuf> {
+        let Ok(rd) = std::fs::read_dir(d) else { return vec![] };
+        rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.is_dir()).collect()
+    };
+    let mut v = vec![];
+    for d in subdirs(root) {
+        if d.join(RUN_FILE).exists() {
+            v.push(d);
+        } else {
+            v.extend(subdirs(&d).into_iter().filter(|p| p.join(RUN_FILE).exists()));
+        }
+    }
     v.sort();
     v
+}
+
+/// Whether `root` can be watched: it holds runs, or it is a replicate whose runs have not
+/// started yet (its `replicate.ron` is there).
+pub fn watchable(root: &Path) -> bool {
+    root.join(crate::replicate::plan::PLAN_FILE).exists() || !expand(root).is_empty()
+}
+
+/// A curve's name: the directory's name, with its phase directory in a replicate
+/// (`p1/run-03`), so the runs of both phases stay apart.
+pub fn label(dir: &Path) -> String {
+    let name = dir.file_name().map_or("run".into(), |n| n.to_string_lossy().into_owned());
+    match dir.parent().and_then(|p| p.file_name()).and_then(|n| n.to_str()) {
+        Some(ph @ ("phase1" | "phase2")) => format!("p{}/{name}", &ph[5..]),
+        _ => name,
+    }
 }
 
 struct Tail {
@@ -51,9 +78,9 @@ pub struct Watcher {
 }
 
 impl Watcher {
-    /// Adds a root; returns false (and adds nothing) if it holds no run directory.
+    /// Adds a root; returns false (and adds nothing) if it is not [`watchable`].
     pub fn add(&mut self, root: PathBuf) -> bool {
-        let ok = !expand(&root).is_empty();
+        let ok = watchable(&root);
         if ok && !self.roots.contains(&root) {
             self.roots.push(root);
         }
@@ -151,5 +178,25 @@ mod tests {
         std::fs::write(&h, format!("{HISTORY_HEADER}\n")).unwrap();
         assert!(w.poll()[0].reset);
         assert!(!w.add(d.path().join("nothing")));
+    }
+
+    #[test]
+    fn a_replicate_is_watched_two_levels_down_before_and_after_its_runs_appear() {
+        let d = tempfile::tempdir().unwrap();
+        std::fs::write(d.path().join(crate::replicate::plan::PLAN_FILE), "()").unwrap();
+        let mut w = Watcher::default();
+        assert!(w.add(d.path().to_path_buf()), "a replicate without runs yet");
+        assert!(w.poll().is_empty());
+        for run in ["phase1/run-00", "phase1/run-01", "phase2/run-00"] {
+            let r = d.path().join(run);
+            std::fs::create_dir_all(&r).unwrap();
+            std::fs::write(r.join(RUN_FILE), "").unwrap();
+            std::fs::write(r.join(HISTORY_FILE), format!("{HISTORY_HEADER}\n0,0.5,0.25,0.1,1.000\n")).unwrap();
+        }
+        std::fs::create_dir_all(d.path().join("report/histories")).unwrap();
+        let u = w.poll();
+        let labels: Vec<String> = u.iter().map(|u| label(&u.dir)).collect();
+        assert_eq!(labels, ["p1/run-00", "p1/run-01", "p2/run-00"]);
+        assert_eq!(expand(&d.path().join("phase1")).len(), 2);
     }
 }
