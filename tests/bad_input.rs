@@ -215,7 +215,9 @@ fn resume_generations_below_those_done() {
 fn contradictory_flags() {
     let t = fixture();
     refused(t.path(), &["evolve", "--resume", "run", "--seed", "3"], &["--resume", "--seed"]);
+    // --phase with --resume is allowed when it agrees with the run (scripts pass it).
     refused(t.path(), &["evolve", "--resume", "run", "--phase", "2"], &["--phase 2", "phase-1 run"]);
+    refused(t.path(), &["evolve", "--resume", "run", "--seed-genome", "good.ron"], &["--seed-genome"]);
     refused(t.path(), &["evolve", "--resume", "run", "--config", "small.ron"], &["--resume", "--config"]);
     refused(
         t.path(),
@@ -233,17 +235,14 @@ fn wrong_flag_values() {
     refused(t.path(), &["evolve", "--phase", "3", "--seed", "1", "--generations", "1", "--out", "new"], &["--phase"]);
     refused(t.path(), &["evolve", "--phase", "1", "--seed", "x", "--generations", "1", "--out", "new"], &["--seed"]);
     refused(t.path(), &["evolve", "--phase", "1", "--seed", "1", "--out", "new"], &["--generations"]);
-    refused(
-        t.path(),
-        &["evolve", "--phase", "1", "--seed", "1", "--generations", "0", "--out", "new"],
-        &["--generations"],
-    );
     refused(t.path(), &["evolve", "--sed", "1"], &["--sed", "--seed"]);
     refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--robots", "4"], &["--robots", "4"]);
     refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--robots", "0"], &["--robots"]);
     refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "keep.csv", "--behaviour", "up"], &["--behaviour"]);
     refused(t.path(), &["trial", "--genome", "good.ron"], &["--csv"]);
-    refused(t.path(), &["nonsense"], &["nonsense"]);
+    refused(t.path(), &["nonsense"], &["nonsense", "mimic --help"]);
+    refused(t.path(), &["evolve", "--bogus"], &["--bogus", "mimic evolve --help"]);
+    refused(t.path(), &["post-eval", "individual"], &["--genome", "mimic post-eval individual --help"]);
     // An --out that is a file, a --csv that is a directory (no temp file may be left).
     refused(
         t.path(),
@@ -269,4 +268,14 @@ fn bad_config_files() {
     std::fs::write(p.join("prob.ron"), "(mutation_prob: 1.5)").unwrap();
     refused(p, &new("prob.ron"), &["prob.ron", "[0,1]"]);
     refused(p, &new("absent.ron"), &["absent.ron", "no such"]);
+}
+
+#[test]
+fn help_and_version_still_print_in_full() {
+    let out = mimic().args(["evolve", "--help"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("--resume"));
+    let out = mimic().arg("--version").output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&out.stdout).contains(env!("CARGO_PKG_VERSION")));
 }

@@ -47,12 +47,26 @@ fn bad_input_gets_one_line_and_exit_2() {
     let p1 = t.path().join("p1").display().to_string();
     let out = mimic(&["evolve", "--phase", "1", "--seed", "1", "--generations", "1", "--out", &p1, "--quiet"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    bad(mimic(&["evolve", "--resume", &p1, "--phase", "2"]), &["--phase 2", "phase-1"]);
-    bad(mimic(&["evolve", "--resume", &p1, "--seed-genome", &good]), &["--seed-genome"]);
-    // A phase-1 run directory seeds with its best.ron; one without a best.ron is refused.
-    std::fs::remove_file(t.path().join("p1").join("best.ron")).unwrap();
+    bad(mimic(&["evolve", "--resume", &p1, "--phase", "2"]), &["--phase 2", "--resume", "phase-1"]);
+    bad(mimic(&["evolve", "--resume", &p1, "--seed-genome", &good]), &["--seed-genome", "--resume"]);
+    let p1_empty = t.path().join("p1e");
+    std::fs::create_dir(&p1_empty).unwrap();
+    std::fs::copy(t.path().join("p1/run.ron"), p1_empty.join("run.ron")).unwrap();
+    let p1e = p1_empty.display().to_string();
     bad(
-        mimic(&["evolve", "--phase", "2", "--seed-genome", &p1, "--seed", "1", "--generations", "1", "--out", "x"]),
+        mimic(&[
+            "evolve",
+            "--phase",
+            "2",
+            "--seed-genome",
+            &p1e,
+            "--seed",
+            "1",
+            "--generations",
+            "1",
+            "--out",
+            &t.path().join("x").display().to_string(),
+        ]),
         &["--seed-genome", "best.ron"],
     );
     let p2 = t.path().join("p2").display().to_string();
