@@ -4,7 +4,10 @@
 use crate::evolve::store::{parse_genome, GenomeFile};
 
 /// Shipped genomes, (name, RON text). The first is the one the lab opens on.
-pub const GENOMES: &[(&str, &str)] = &[("demo", include_str!("../../saved/champions/demo.ron"))];
+pub const GENOMES: &[(&str, &str)] = &[
+    ("demo", include_str!("../../saved/champions/demo.ron")),
+    ("switcher", include_str!("../../saved/champions/switcher.ron")),
+];
 
 /// Shipped layouts, (name, RON text). "default" must exist.
 pub const LAYOUTS: &[(&str, &str)] = &[
