@@ -167,7 +167,6 @@ mod tests {
     fn three_robots_one_pass_in_pair_order() {
         let mut w = world(&[(0.0, 0.0), (6.0, 0.0), (12.0, 0.0)]);
         assert_eq!(w.collide(), 2, "(0,1) and (1,2) overlap, (0,2) not");
-        w.ghost = true;
         let mut g = world(&[(0.0, 0.0), (1.0, 0.0)]);
         g.ghost = true;
         g.bodies[0].ml = 0.0;
