@@ -206,6 +206,11 @@ impl Config {
         if self.tone_len_min > self.tone_len_max || self.d0_min_cm > self.d0_max_cm {
             return bad("a min exceeds its max");
         }
+        if self.tone_latest_onset + self.tone_len_max > self.max_steps {
+            return bad(
+                "tone_latest_onset + tone_len_max must not exceed max_steps (every tone trial must hear its tone)",
+            );
+        }
         if self.goal_cm >= self.d0_min_cm {
             return bad("goal_cm must be below d0_min_cm");
         }
@@ -266,6 +271,13 @@ mod tests {
         let back: Config = ron::from_str(&s).unwrap();
         assert_eq!(back, c);
         assert!(c.differences_from_default().is_empty());
+    }
+    #[test]
+    fn a_tone_that_cannot_sound_is_refused() {
+        let c = Config { max_steps: 500, ..Config::default() };
+        assert!(c.validate().unwrap_err().contains("tone_latest_onset"));
+        let ok = Config { max_steps: 500, tone_latest_onset: 460, ..Config::default() };
+        ok.validate().unwrap();
     }
     #[test]
     fn differences_name_the_changed_setting() {

@@ -121,7 +121,7 @@ fn load(c: &Common) -> Result<Loaded> {
         (load_genome(&c.genome)?, None)
     };
     let cfg: Config = match (&c.config, run_cfg) {
-        (Some(p), _) => load_ron(p, "config")?,
+        (Some(p), _) => mimic::evolve::store::load_config(p)?,
         (None, Some(rc)) => rc,
         (None, None) => Config::default(),
     };
