@@ -1,0 +1,170 @@
+//! Key handling of the lab: global keys, then the focused pane's keys. Only state
+//! changes and queued requests; nothing here draws or starts threads.
+
+use super::*;
+
+impl App {
+    fn toggle_freeze(&mut self) {
+        self.frozen = match self.frozen.take() {
+            Some(_) => None,
+            None => Some(Frozen {
+                runs: self.runs.clone(),
+                tables: self.tables.clone(),
+                records: self.stepper.records[..=self.stepper.cursor].to_vec(),
+                segs: self.stepper.segs[..=self.stepper.cursor].to_vec(),
+                info: self.stepper.info.clone(),
+            }),
+        };
+    }
+
+    /// Handles one key; returns whether the screen may have changed.
+    pub fn key(&mut self, k: KeyEvent) -> bool {
+        let ctrl = k.modifiers.contains(KeyModifiers::CONTROL);
+        if ctrl && k.code == KeyCode::Char('c') {
+            self.quit = true;
+            return true;
+        }
+        self.notice = None;
+        if self.help {
+            match k.code {
+                KeyCode::Char('q') => self.quit = true,
+                KeyCode::Esc | KeyCode::Char('?') | KeyCode::Enter => self.help = false,
+                _ => {}
+            }
+            return true;
+        }
+        if let Some(d) = self.dialog.as_mut() {
+            let typing = matches!(d, Dialog::Form(f) if f.typing());
+            if k.code == KeyCode::Char('q') && !typing {
+                self.quit = true;
+                return true;
+            }
+            match d {
+                Dialog::Message(_) => self.dialog = None,
+                Dialog::Menu(m) => match k.code {
+                    KeyCode::Esc => self.dialog = None,
+                    KeyCode::Down | KeyCode::Char('j') | KeyCode::Tab => m.sel = (m.sel + 1) % m.items.len(),
+                    KeyCode::Up | KeyCode::Char('k') | KeyCode::BackTab => {
+                        m.sel = (m.sel + m.items.len() - 1) % m.items.len()
+                    }
+                    KeyCode::Enter => {
+                        let a = m.items[m.sel].1;
+                        self.dialog = None;
+                        self.act(a);
+                    }
+                    _ => {}
+                },
+                Dialog::Form(f) => match f.key(k) {
+                    Outcome::Stay => {}
+                    Outcome::Cancel => self.dialog = None,
+                    Outcome::Submit => {
+                        let f = f.clone();
+                        self.submit(f);
+                    }
+                },
+            }
+            return true;
+        }
+        if self.global_key(k) {
+            return true;
+        }
+        self.pane_key(k)
+    }
+
+    fn global_key(&mut self, k: KeyEvent) -> bool {
+        use crate::tui::forms::Action;
+        let n = self.current_layout().panes().len();
+        match k.code {
+            KeyCode::Char('q') => self.quit = true,
+            KeyCode::Char('?') => self.help = true,
+            KeyCode::Tab => self.focus = (self.focus + 1) % n,
+            KeyCode::BackTab => self.focus = (self.focus + n - 1) % n,
+            KeyCode::Esc => {
+                if self.job.is_some() {
+                    self.requests.push(Request::CancelJob);
+                    self.notice = Some("cancelling the battery…".into());
+                } else if self.frozen.is_some() {
+                    self.frozen = None;
+                }
+            }
+            KeyCode::Char('m') => self.dialog = Some(Dialog::Menu(Menu::main())),
+            KeyCode::Enter if !matches!(self.focused(), PaneKind::Neurons) => {
+                self.dialog = Some(Dialog::Menu(Menu::main()))
+            }
+            KeyCode::Char('l') => self.act(Action::NextLayout),
+            KeyCode::Char('f') => self.toggle_freeze(),
+            KeyCode::Char('t') => self.act(Action::ChooseTrial),
+            KeyCode::Char('e') => self.act(Action::NewRun),
+            KeyCode::Char('a') => self.act(Action::Attach),
+            KeyCode::Char('b') => self.act(Action::Battery),
+            KeyCode::Char(' ') => {
+                if self.stepper.at_end() {
+                    self.restart(self.stepper.spec.seed + 1);
+                }
+                self.stepper.playing = !self.stepper.playing;
+            }
+            KeyCode::Right | KeyCode::Char('.') => {
+                self.stepper.playing = false;
+                self.stepper.forward();
+            }
+            KeyCode::Left | KeyCode::Char(',') => {
+                self.stepper.playing = false;
+                self.stepper.back();
+            }
+            KeyCode::Home => self.stepper.cursor = 0,
+            KeyCode::Char('n') => self.restart(self.stepper.spec.seed + 1),
+            KeyCode::Char('r') => self.restart(self.stepper.spec.seed),
+            KeyCode::Char('+') | KeyCode::Char('=') => {
+                self.stepper.speed = (self.stepper.speed + 1).min(stepper::SPEEDS.len() - 1)
+            }
+            KeyCode::Char('-') => self.stepper.speed = self.stepper.speed.saturating_sub(1),
+            _ => return false,
+        }
+        true
+    }
+
+    fn pane_key(&mut self, k: KeyEvent) -> bool {
+        let down = matches!(k.code, KeyCode::Down | KeyCode::Char('j'));
+        let up = matches!(k.code, KeyCode::Up | KeyCode::Char('k'));
+        match self.focused() {
+            PaneKind::Neurons => match k.code {
+                KeyCode::Char('s') => self.neurons.rates = !self.neurons.rates,
+                KeyCode::Enter => self.neurons.enlarged = !self.neurons.enlarged,
+                KeyCode::Char('o') => {
+                    let n = self.stepper.records.iter().map(|r| r.robots.len()).max().unwrap_or(1);
+                    self.neurons.robot = (self.neurons.robot + 1) % n
+                }
+                _ if down => self.neurons.sel = (self.neurons.sel + 1) % crate::brain::NEURONS,
+                _ if up => self.neurons.sel = (self.neurons.sel + crate::brain::NEURONS - 1) % crate::brain::NEURONS,
+                _ => return false,
+            },
+            PaneKind::Arena => match k.code {
+                KeyCode::Char('z') => self.arena.zoom = (self.arena.zoom * 1.5).min(8.0),
+                KeyCode::Char('Z') => self.arena.zoom = (self.arena.zoom / 1.5).max(0.25),
+                KeyCode::Char('c') => self.arena.follow = !self.arena.follow,
+                _ => return false,
+            },
+            PaneKind::Fitness => match k.code {
+                KeyCode::Char('d') => self.fitness_dots = !self.fitness_dots,
+                KeyCode::Char('x') => match self.runs.get(self.run_sel) {
+                    Some(RunCurve { own: Some(id), state: RunState::Running, label, .. }) => {
+                        self.notice = Some(format!("{label}: stopping after this generation"));
+                        self.requests.push(Request::StopRun(*id));
+                    }
+                    _ => self.notice = Some("x stops a run this lab started (select it with j/k)".into()),
+                },
+                _ if down && !self.runs.is_empty() => self.run_sel = (self.run_sel + 1) % self.runs.len(),
+                _ if up && !self.runs.is_empty() => {
+                    self.run_sel = (self.run_sel + self.runs.len() - 1) % self.runs.len()
+                }
+                _ => return false,
+            },
+            PaneKind::Tables => match () {
+                _ if down => self.table_sel = (self.table_sel + 1) % self.tables.len(),
+                _ if up => self.table_sel = (self.table_sel + self.tables.len() - 1) % self.tables.len(),
+                _ => return false,
+            },
+        }
+        true
+    }
+}
