@@ -27,6 +27,10 @@ pub struct Args {
     /// Where to write the CSV.
     #[arg(long)]
     csv: PathBuf,
+    /// Model settings (RON `Config`, e.g. the `config` of the run the genome came from);
+    /// default: the SPEC's.
+    #[arg(long)]
+    config: Option<PathBuf>,
 }
 
 pub fn main(a: Args) -> Result<()> {
@@ -37,7 +41,11 @@ pub fn main(a: Args) -> Result<()> {
         return Err(Error::input(format!("--csv {}: is a directory; name the CSV file to write", a.csv.display())));
     }
     let g = load_genome(&a.genome)?;
-    let model = Model::default_model();
+    let model = match &a.config {
+        Some(p) => Model::new(mimic::evolve::store::load_config(p)?)
+            .map_err(|e| mimic::Error::input(format!("{}: {e}", p.display())))?,
+        None => Model::default_model(),
+    };
     let params = g.genes.decode(model.cfg.dt);
     let kind = match (a.tone, a.behaviour.as_deref()) {
         (true, _) => TrialKind::Tone,
