@@ -1,0 +1,113 @@
+//! `mimic replicate` end to end on a tiny plan: every stage's file appears, and a
+//! replication done in pieces (stage by stage, task by task, with a rerun) ends with the
+//! same files, byte for byte, as one done in one go.
+
+use std::path::Path;
+use std::process::Command;
+
+const PLAN: &[&str] = &[
+    "--runs",
+    "2",
+    "--runs-2",
+    "2",
+    "--seeding",
+    "2",
+    "--best-agents",
+    "2",
+    "--generations-1",
+    "3",
+    "--generations-2",
+    "2",
+    "--select-threshold",
+    "0",
+    "--check-min-s",
+    "0",
+    "--check-reps",
+    "3",
+    "--choose-reps",
+    "3",
+    "--reps",
+    "3",
+    "--sweep-reps",
+    "2",
+    "--sweep-max-len",
+    "3",
+    "--chunk",
+    "2",
+    "--threads",
+    "2",
+    "--quiet",
+];
+
+fn replicate(out: &Path, extra: &[&str]) {
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .arg("replicate")
+        .arg("--out")
+        .arg(out)
+        .args(PLAN)
+        .args(extra)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "replicate {extra:?}: {}", String::from_utf8_lossy(&o.stderr));
+}
+
+/// The files whose bytes must agree (timings excluded: history seconds, report wall time).
+fn results(out: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut files = vec![];
+    let mut stack = vec![out.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+                continue;
+            }
+            let name = p.strip_prefix(out).unwrap().display().to_string();
+            if name.ends_with("lock") || name.ends_with(".svg") || name.ends_with("report.md") {
+                continue;
+            }
+            let mut bytes = std::fs::read(&p).unwrap();
+            if name.ends_with(".csv") && bytes.starts_with(b"generation,") {
+                let text = String::from_utf8(bytes).unwrap();
+                bytes =
+                    text.lines().map(|l| l.rsplit_once(',').unwrap().0.to_string() + "\n").collect::<String>().into();
+            }
+            files.push((name, bytes));
+        }
+    }
+    files.sort();
+    files
+}
+
+#[test]
+fn a_replication_in_pieces_equals_one_in_one_go() {
+    let t = tempfile::tempdir().unwrap();
+    let (a, b) = (t.path().join("a"), t.path().join("b"));
+    replicate(&a, &[]);
+    for f in [
+        "selection.ron",
+        "seeding/seed-0.ron",
+        "phase2/run-01/agent.ron",
+        "batteries/agent-1.ron",
+        "report/report.md",
+        "report/fig5a.svg",
+        "report/fig6b.svg",
+    ] {
+        assert!(a.join(f).exists(), "missing {f}");
+    }
+    for (stage, task) in [("phase1", Some("1")), ("phase1", None), ("select", None), ("phase2", Some("0"))] {
+        let mut extra = vec!["--stage", stage];
+        if let Some(k) = task {
+            extra.extend(["--task", k]);
+        }
+        replicate(&b, &extra);
+    }
+    replicate(&b, &[]);
+    replicate(&b, &[]); // a finished replication reruns as a no-op
+    let (ra, rb) = (results(&a), results(&b));
+    assert_eq!(ra.iter().map(|f| &f.0).collect::<Vec<_>>(), rb.iter().map(|f| &f.0).collect::<Vec<_>>());
+    for ((name, x), (_, y)) in ra.iter().zip(&rb) {
+        assert!(x == y, "{name} differs");
+    }
+    assert!(ra.len() > 30, "{} files", ra.len());
+}
