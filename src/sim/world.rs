@@ -43,15 +43,8 @@ impl World {
         (self.light.x, self.light.y)
     }
 
-    /// Sensory inputs of robot `i` from the current snapshot; `u` are its 10 draws.
-    #[inline(always)]
-    pub fn sense(&mut self, i: usize, u: &[f64; DRAWS_PER_STEP], tone: bool) -> [f64; SENSOR_COUNT] {
-        let mut out = [0.0; SENSOR_COUNT];
-        self.sense_into(i, u, tone, &mut out);
-        out
-    }
-
-    /// As `sense`, writing into `out` (the step loop's buffer).
+    /// Sensory inputs of robot `i` from the current snapshot, written into `out`; `u` are
+    /// its 10 draws.
     #[inline(always)]
     pub fn sense_into(&mut self, i: usize, u: &[f64; DRAWS_PER_STEP], tone: bool, out: &mut [f64; SENSOR_COUNT]) {
         let me = self.bodies[i];
