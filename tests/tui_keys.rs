@@ -6,7 +6,7 @@ use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use mimic::tui::app::{Request, RunState};
 use mimic::tui::forms::Dialog;
 use mimic::tui::layout::PaneKind;
-use tui_support::{curve, lab};
+use tui_support::{curve, lab, screen};
 
 fn k(c: char) -> KeyEvent {
     KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE)
@@ -232,4 +232,31 @@ fn neuron_and_arena_keys() {
     assert_eq!(a.neurons.sel, 13);
     a.key(code(KeyCode::Enter));
     assert!(a.neurons.enlarged);
+}
+
+#[test]
+fn a_long_table_scrolls_with_pgdn_and_stops_at_its_end() {
+    use mimic::tui::results::{Row, TableKind, TableView};
+    let mut a = lab(false);
+    let rows = (1..=30).map(|l| Row { label: format!("L {l}"), values: vec![Some(l as f64 / 30.0); 4] }).collect();
+    a.table_sel = a.put_table(TableView { kind: TableKind::SweepAnti, about: "sweep".into(), ours: rows });
+    a.key(k('l')); // the monitor layout: the Tables pane along the bottom
+    while a.focused() != PaneKind::Tables {
+        a.key(code(KeyCode::Tab));
+    }
+    let s = screen(&a, 80, 24);
+    assert!(s.contains("▼PgDn") && s.contains("L 1 ") && !s.contains("L 30"), "{s}");
+    for _ in 0..20 {
+        a.key(code(KeyCode::PageDown));
+        screen(&a, 80, 24);
+    }
+    let max = a.table_scroll_max.get();
+    assert!(max > 0 && a.table_scroll == max, "scroll {} of {max}", a.table_scroll);
+    let s = screen(&a, 80, 24);
+    assert!(s.contains("▲PgUp") && !s.contains("▼") && s.contains("L 30"), "{s}");
+    a.key(code(KeyCode::PageUp));
+    assert_eq!(a.table_scroll, max - 5);
+    // Another table starts at its top.
+    a.key(k('j'));
+    assert_eq!(a.table_scroll, 0);
 }

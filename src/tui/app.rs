@@ -96,6 +96,10 @@ pub struct App {
     pub run_sel: usize,
     pub tables: Vec<TableView>,
     pub table_sel: usize,
+    /// First body line of the selected table shown (long tables: the sweeps' 30 rows).
+    pub table_scroll: usize,
+    /// The largest useful `table_scroll`, as the last frame found it (the keys clamp to it).
+    pub table_scroll_max: std::cell::Cell<usize>,
     pub job: Option<JobProgress>,
     pub layouts: Vec<PaneLayout>,
     pub layout: usize,
@@ -136,6 +140,8 @@ impl App {
                 .map(TableView::empty)
                 .collect(),
             table_sel: 0,
+            table_scroll: 0,
+            table_scroll_max: std::cell::Cell::new(0),
             job: None,
             layouts,
             layout: 0,
@@ -276,20 +282,26 @@ impl App {
         self.frozen.is_none()
     }
 
+    /// Shows `t` in the table of its kind (a kind not shown yet, like the sweeps, gets
+    /// its own); returns that table's index.
+    pub fn put_table(&mut self, t: TableView) -> usize {
+        let i = match self.tables.iter().position(|x| x.kind == t.kind) {
+            Some(i) => i,
+            None => {
+                self.tables.push(TableView::empty(t.kind));
+                self.tables.len() - 1
+            }
+        };
+        self.tables[i] = t;
+        i
+    }
+
     pub fn on_job_done(&mut self, name: String, r: Result<TableView, String>) -> bool {
         self.job = None;
         match r {
             Ok(t) => {
-                // A kind not shown yet (the sweeps) gets its own table.
-                let i = match self.tables.iter().position(|x| x.kind == t.kind) {
-                    Some(i) => i,
-                    None => {
-                        self.tables.push(TableView::empty(t.kind));
-                        self.tables.len() - 1
-                    }
-                };
-                self.table_sel = i;
-                self.tables[i] = t;
+                self.table_sel = self.put_table(t);
+                self.table_scroll = 0;
                 let shown = self.current_layout().panes().contains(&PaneKind::Tables);
                 self.notice = Some(if shown {
                     format!("{name}: done")

@@ -26,6 +26,7 @@ pub const KEYS: &[(&str, &str, &str)] = &[
     ("c", "follow the robots", "arena"),
     ("s", "neuron states / rates", "neurons"),
     ("j k ↓ ↑", "select neuron/run/table", "neurons, fitness, tables"),
+    ("PgDn PgUp", "scroll a long table (J K)", "tables"),
     ("Enter", "enlarge selected neuron", "neurons"),
     ("o", "next robot's neurons", "neurons"),
     ("d", "dots instead of braille", "fitness"),

@@ -26,6 +26,7 @@ pub mod layout;
 pub mod panes;
 pub mod render;
 pub mod results;
+pub mod saved_results;
 pub mod shipped;
 pub mod social;
 pub mod stepper;
@@ -34,7 +35,6 @@ pub mod theme;
 pub mod watch;
 
 use crate::evolve::run::RunSpec;
-use crate::evolve::store::save_ron;
 use crate::{Config, Error, Result};
 use app::{App, Request, RunCurve, RunState};
 use event::Event;
@@ -64,8 +64,13 @@ fn project_dirs() -> Option<directories::ProjectDirs> {
 /// Builds the app the way the binary opens it (also used by tests, without a terminal).
 pub fn build_app(opts: &Options) -> Result<App> {
     let user_layouts = project_dirs().map(|d| d.config_dir().join("layouts"));
-    let (layouts, errors) = layout::load_all(user_layouts.as_deref());
+    let (layouts, mut errors) = layout::load_all(user_layouts.as_deref());
     let mut app = App::new(shipped::genomes(), layouts, theme::Theme::from_env(), opts.ascii);
+    let (saved, bad) = saved_results::load_latest(&data_base(opts));
+    for t in saved {
+        app.put_table(t);
+    }
+    errors.extend(bad);
     if let Some(l) = &opts.layout {
         if !app.set_layout(l) {
             let names: Vec<_> = app.layouts.iter().map(|l| l.name.as_str()).collect();
@@ -222,15 +227,17 @@ fn event_loop(
     Ok(())
 }
 
-fn save_result(opts: &Options, t: &results::TableView, app: &mut App) {
-    let base = opts
-        .out
+/// Where the lab keeps what it makes: `--out`, else the user's data dir.
+fn data_base(opts: &Options) -> PathBuf {
+    opts.out
         .clone()
         .or_else(|| project_dirs().map(|d| d.data_dir().to_path_buf()))
-        .unwrap_or_else(|| PathBuf::from("."));
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+fn save_result(opts: &Options, t: &results::TableView, app: &mut App) {
     let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
-    let p = base.join("results").join(format!("{:?}-{secs}.ron", t.kind).to_lowercase());
-    if let Err(e) = save_ron(&p, t) {
+    if let Err(e) = saved_results::save(&data_base(opts), t, secs) {
         app.notice = Some(format!("could not save the result: {e}"));
     }
 }

@@ -159,9 +159,19 @@ impl App {
                 }
                 _ => return false,
             },
-            PaneKind::Tables => match () {
-                _ if down => self.table_sel = (self.table_sel + 1) % self.tables.len(),
-                _ if up => self.table_sel = (self.table_sel + self.tables.len() - 1) % self.tables.len(),
+            PaneKind::Tables => match k.code {
+                KeyCode::PageDown | KeyCode::Char('J') => {
+                    self.table_scroll = (self.table_scroll + 5).min(self.table_scroll_max.get())
+                }
+                KeyCode::PageUp | KeyCode::Char('K') => self.table_scroll = self.table_scroll.saturating_sub(5),
+                _ if down => {
+                    self.table_sel = (self.table_sel + 1) % self.tables.len();
+                    self.table_scroll = 0;
+                }
+                _ if up => {
+                    self.table_sel = (self.table_sel + self.tables.len() - 1) % self.tables.len();
+                    self.table_scroll = 0;
+                }
                 _ => return false,
             },
         }

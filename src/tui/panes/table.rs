@@ -35,11 +35,10 @@ fn cells(r: &Row, per: usize, s_only: bool, style: Style) -> Line<'static> {
 pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool) {
     let t = app.theme;
     let tv = &view.tables[app.table_sel.min(view.tables.len() - 1)];
-    let extra = format!("{}  ({}/{} j/k)", tv.kind.title(), app.table_sel + 1, view.tables.len());
-    let block = frame(app, "Tables", extra, area, focused);
-    let mut inner = block.inner(area);
-    block.render(area, buf);
+    let title = |more: &str| format!("{more}{}  ({}/{} j/k)", tv.kind.title(), app.table_sel + 1, view.tables.len());
+    let mut inner = frame(app, "Tables", title(""), area, focused).inner(area);
     if inner.height == 0 {
+        frame(app, "Tables", title(""), area, focused).render(area, buf);
         return;
     }
     if let Some(j) = &app.job {
@@ -68,6 +67,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         head.push(Span::raw("  "));
     }
     lines.push(Line::from(head));
+    let fixed = lines.len();
     if tv.ours.is_empty() {
         lines.push(Line::from(Span::styled("ours: not run yet · b: run a battery", t.dim())));
     } else {
@@ -85,5 +85,19 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     for r in paper(tv.kind) {
         lines.push(cells(&r, per, s_only, t.dim()));
     }
+    // The two header lines stay; the body scrolls when it does not fit.
+    let room = (inner.height as usize).saturating_sub(fixed);
+    let max = (lines.len() - fixed).saturating_sub(room);
+    app.table_scroll_max.set(max);
+    let from = app.table_scroll.min(max);
+    let (up, down) = if app.ascii { ("^", "v") } else { ("▲", "▼") };
+    let more = match (from > 0, from < max) {
+        (false, false) => String::new(),
+        (true, false) => format!("{up}PgUp · "),
+        (false, true) => format!("{down}PgDn · "),
+        (true, true) => format!("{up}{down} · "),
+    };
+    frame(app, "Tables", title(&more), area, focused).render(area, buf);
+    lines.drain(fixed..fixed + from);
     Paragraph::new(lines).render(inner, buf);
 }
