@@ -2,6 +2,7 @@
 //! uniform noise, the two ambient-light sensors with noisy distance and bearing, and
 //! the sound sensor.
 
+use super::bearing::{atan2_approx, BEARING_MARGIN};
 use super::ir::{IrTable, IR_COUNT};
 use super::robot::{Body, BODY_RADIUS_CM};
 use crate::config::Config;
@@ -101,8 +102,35 @@ impl SensorModel {
 
     /// AL0 (left, +90°) and AL1 (right, −90°): 1 if the noisy light lies in the 60° field
     /// and within range. One (distance, bearing) draw pair shared by both.
+    ///
+    /// The readings are 0/1, so the exact bearing is needed only near a field's edge:
+    /// the fields are tested at both ends of a bracket around a cheap `atan2`, and libm's
+    /// `atan2` is called only when the two disagree (a few steps in 10⁴). The result is
+    /// always what the exact bearing gives (`ambient_exact`, kept for the tests).
     #[inline(always)]
     pub fn ambient(&self, me: &Body, light: (f64, f64), u8: f64, u9: f64) -> (f64, f64) {
+        let (dx, dy) = (light.0 - me.x, light.1 - me.y);
+        let lx = dx * me.cs + dy * me.sn;
+        let ly = -dx * me.sn + dy * me.cs;
+        let d = (dx * dx + dy * dy).sqrt();
+        let dn = d * (1.0 + (-self.al_dnoise + (2.0 * self.al_dnoise) * u8));
+        if dn > self.al_range || dn.is_nan() {
+            return (0.0, 0.0);
+        }
+        let noise = (-self.al_bnoise + (2.0 * self.al_bnoise) * u9) * PI;
+        let fields = |bear: f64| {
+            let bn = bear + noise;
+            (wrap_pi(bn - 0.5 * PI).abs() <= self.al_half, wrap_pi(bn + 0.5 * PI).abs() <= self.al_half)
+        };
+        let (l, r) = match atan2_approx(ly, lx) {
+            Some(a) if fields(a - BEARING_MARGIN) == fields(a + BEARING_MARGIN) => fields(a),
+            _ => fields(ly.atan2(lx)),
+        };
+        (l as u8 as f64, r as u8 as f64)
+    }
+
+    /// `ambient` as the SPEC words it, with libm's `atan2` every time.
+    pub fn ambient_exact(&self, me: &Body, light: (f64, f64), u8: f64, u9: f64) -> (f64, f64) {
         let (dx, dy) = (light.0 - me.x, light.1 - me.y);
         let lx = dx * me.cs + dy * me.sn;
         let ly = -dx * me.sn + dy * me.cs;
@@ -170,5 +198,38 @@ mod tests {
         let mut left = [0.0; 8];
         m.add_robot(&me, 0.0, 8.0, &mut left); // +90°: IR5 side
         assert!(left[5] > left[2], "{left:?}");
+    }
+    #[test]
+    fn ambient_is_exactly_the_exact_reading() {
+        use crate::rng::{stream, u01, Purpose};
+        let m = model();
+        let mut g = stream(3, Purpose::SingleTrial, &[]);
+        let mut n_on = 0;
+        let edges: Vec<f64> = [90.0 - 30.0, 90.0 + 30.0, -90.0 - 30.0, -90.0 + 30.0, 180.0, 0.0]
+            .iter()
+            .map(|d: &f64| d.to_radians())
+            .collect();
+        for i in 0..400_000 {
+            let theta = 2.0 * PI * u01(&mut g) - PI;
+            let me = Body::new(Pose { x: 100.0 * u01(&mut g) - 50.0, y: 100.0 * u01(&mut g) - 50.0, theta });
+            // Half the lights at random, half within ±1e-3 rad of a field edge (noise
+            // included), where only the exact bearing can decide.
+            let (u8, u9) = (u01(&mut g), u01(&mut g));
+            let dist = 160.0 * u01(&mut g);
+            let b = if i % 2 == 0 {
+                2.0 * PI * u01(&mut g) - PI
+            } else {
+                let noise = (-m.al_bnoise + 2.0 * m.al_bnoise * u9) * PI;
+                edges[i % edges.len()] - noise + 2e-3 * (u01(&mut g) - 0.5) * 10f64.powi(-((i % 12) as i32))
+            };
+            let light = (me.x + dist * (theta + b).cos(), me.y + dist * (theta + b).sin());
+            let fast = m.ambient(&me, light, u8, u9);
+            assert_eq!(fast, m.ambient_exact(&me, light, u8, u9), "light {light:?} robot {me:?}");
+            n_on += (fast.0 + fast.1) as u32;
+        }
+        assert!(n_on > 50_000, "the fields were hit {n_on} times");
+        // The light on the robot: no bearing, the exact path decides.
+        let me = Body::new(Pose::default());
+        assert_eq!(m.ambient(&me, (0.0, 0.0), 0.5, 0.5), m.ambient_exact(&me, (0.0, 0.0), 0.5, 0.5));
     }
 }
