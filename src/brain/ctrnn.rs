@@ -81,6 +81,34 @@ impl CtrnnState {
     /// One synchronous Euler step with sensory input `input` (11 values).
     #[inline(always)]
     pub fn step(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
+        self.integrate(p, input);
+        for ((f, &y), &b) in self.rate.iter_mut().zip(self.y.iter()).zip(p.bias.iter()) {
+            *f = sigma(y + b);
+        }
+    }
+
+    /// `step` with the 16 σ evaluated 4 at a time by `fastexp::exp4`: the same bits.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2 and FMA, and `fastexp::usable()` must have said yes.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub unsafe fn step_avx2_fma(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
+        use std::arch::x86_64::*;
+        self.integrate(p, input);
+        let one = _mm256_set1_pd(1.0);
+        for i in (0..NEURONS).step_by(4) {
+            let x = _mm256_add_pd(_mm256_loadu_pd(self.y[i..].as_ptr()), _mm256_loadu_pd(p.bias[i..].as_ptr()));
+            // σ(x) = 1/(1 + e^(−x)), the negation a sign flip like scalar `-x`.
+            let e = super::fastexp::exp4(_mm256_xor_pd(x, _mm256_set1_pd(-0.0)));
+            _mm256_storeu_pd(self.rate[i..].as_mut_ptr(), _mm256_div_pd(one, _mm256_add_pd(one, e)));
+        }
+    }
+
+    /// The Euler update of the potentials `y` (everything in a step but the rates).
+    #[inline(always)]
+    fn integrate(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
         let s = self.rate;
         // Net inputs from the previous rates, summed in source order j = 0..13.
         let mut inter = [0.0; 4];
@@ -106,9 +134,6 @@ impl CtrnnState {
         drive[FIRST_MOTOR..].copy_from_slice(&motor[..2]);
         for ((y, &r), &d) in self.y.iter_mut().zip(p.rate.iter()).zip(drive.iter()) {
             *y += r * (d - *y);
-        }
-        for ((f, &y), &b) in self.rate.iter_mut().zip(self.y.iter()).zip(p.bias.iter()) {
-            *f = sigma(y + b);
         }
     }
 
@@ -157,5 +182,38 @@ mod tests {
         let (ml, mr) = s.motors();
         assert!((ml - (2000.0 * s.rate[14] - 1000.0)).abs() < 1e-12 && ml == mr);
         assert!(ml > 0.0);
+    }
+
+    /// `step_avx2_fma` gives the bits of `step`, over random genomes, inputs and states
+    /// (potentials up to ±1000, so σ's argument also leaves exp's fast path).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn fast_exp_step_matches_step() {
+        use crate::brain::Genome;
+        use crate::rng::{raw, u01, uniform};
+        if !crate::brain::fastexp::usable() {
+            eprintln!("skipped: no AVX2+FMA (or the vector exp does not match this libm)");
+            return;
+        }
+        let mut r = raw(7);
+        for g in 0..200 {
+            let p = Genome((0..crate::brain::GENES).map(|_| u01(&mut r)).collect()).decode(0.1);
+            let mut a = CtrnnState::reset(&p);
+            let span = [1.0, 30.0, 1000.0][g % 3];
+            for y in a.y.iter_mut() {
+                *y = uniform(&mut r, -span, span);
+            }
+            let mut b = a;
+            for _ in 0..100 {
+                let input: [f64; SENSORY] = std::array::from_fn(|_| uniform(&mut r, -0.5, 1.5));
+                a.step(&p, &input);
+                // SAFETY: usable() checked AVX2 and FMA.
+                unsafe { b.step_avx2_fma(&p, &input) };
+                for i in 0..NEURONS {
+                    assert_eq!(a.y[i].to_bits(), b.y[i].to_bits(), "genome {g} y[{i}]");
+                    assert_eq!(a.rate[i].to_bits(), b.rate[i].to_bits(), "genome {g} rate[{i}] of y {}", a.y[i]);
+                }
+            }
+        }
     }
 }

@@ -1,5 +1,7 @@
 //! The controller: a 16-neuron CTRNN and the 69-gene genome that parameterises it.
 pub mod ctrnn;
+#[cfg(target_arch = "x86_64")]
+pub mod fastexp;
 pub mod genome;
 
 pub use ctrnn::{CtrnnParams, CtrnnState, NEURONS};

@@ -32,15 +32,29 @@ impl Trial {
     /// contacts resolve. Returns this step's pair collisions.
     #[inline]
     pub fn step(&mut self) -> u32 {
-        // The same code compiled twice: with AVX2 where the CPU has it (4-lane f64 SIMD
-        // in the CTRNN and sensors), portable SSE2 otherwise. No FMA contraction either
-        // way, so both give the same bits.
+        // The same code compiled three times: with AVX2 and the 4-lane exp of
+        // `brain::fastexp` where the CPU has AVX2+FMA and that exp matches this libm; with
+        // AVX2 (4-lane f64 SIMD in the CTRNN and sensors) where it has AVX2; portable SSE2
+        // otherwise. FMA is used only inside that exp (mirroring glibc's own); there is no
+        // FMA contraction anywhere else, so all three give the same bits.
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2 (checked just above).
-            return unsafe { self.step_avx2() };
+        {
+            if crate::brain::fastexp::usable() {
+                // SAFETY: `usable()` checked that the CPU supports AVX2 and FMA.
+                return unsafe { self.step_avx2_fma() };
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU supports AVX2 (checked just above).
+                return unsafe { self.step_avx2() };
+            }
         }
         self.step_portable()
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn step_avx2_fma(&mut self) -> u32 {
+        self.step_with(|b, p, input| unsafe { b.step_avx2_fma(p, input) })
     }
 
     #[cfg(target_arch = "x86_64")]
@@ -51,6 +65,12 @@ impl Trial {
 
     #[inline(always)]
     fn step_portable(&mut self) -> u32 {
+        self.step_with(|b, p, input| b.step(p, input))
+    }
+
+    /// The step, with `brain_step` advancing one controller.
+    #[inline(always)]
+    fn step_with(&mut self, brain_step: impl Fn(&mut CtrnnState, &CtrnnParams, &[f64; SENSOR_COUNT])) -> u32 {
         let n = self.world.n;
         for i in 0..n {
             let mut u = [0.0; DRAWS_PER_STEP];
@@ -60,12 +80,63 @@ impl Trial {
             self.world.sense_into(i, &u, self.tone, &mut self.inputs[i]);
         }
         for i in 0..n {
-            self.brains[i].step(&self.params, &self.inputs[i]);
+            brain_step(&mut self.brains[i], &self.params, &self.inputs[i]);
             let (ml, mr) = self.brains[i].motors();
             self.world.bodies[i].ml = ml;
             self.world.bodies[i].mr = mr;
         }
         self.steps += 1;
         self.world.advance(self.dt)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bench::w1;
+    use crate::rng::raw;
+    use crate::sim::robot::{Body, Pose};
+    use crate::Model;
+
+    /// The three compiled variants of `step` end a crowded trial (3 robots, so sensing
+    /// and collisions too) on the same bits.
+    #[test]
+    fn step_variants_agree() {
+        let model = Model::default_model();
+        let params = w1::genome().decode(model.cfg.dt);
+        let bodies =
+            [(-3.75, 0.0, 0.3), (3.75, 0.0, 2.0), (0.0, 6.0, 4.0)].map(|(x, y, theta)| Body::new(Pose { x, y, theta }));
+        let world = World::new(model.sensors, &bodies, (40.0, -30.0));
+        let start = Trial::new(world, [CtrnnState::reset(&params); MAX_ROBOTS], params, raw(3), model.cfg.dt);
+        let run = |step: &dyn Fn(&mut Trial) -> u32| {
+            let mut t = start.clone();
+            let mut coll = Vec::new();
+            for s in 0..600 {
+                t.tone = (300..335).contains(&s);
+                coll.push(step(&mut t));
+            }
+            let bits: Vec<u64> = t.world.bodies[..3]
+                .iter()
+                .flat_map(|b| [b.x, b.y, b.theta])
+                .chain(t.brains[..3].iter().flat_map(|b| b.y.into_iter().chain(b.rate)))
+                .map(f64::to_bits)
+                .collect();
+            (coll, bits)
+        };
+        let portable = run(&|t| t.step_portable());
+        assert_eq!(run(&|t| t.step()), portable);
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: AVX2 is available.
+                assert_eq!(run(&|t| unsafe { t.step_avx2() }), portable);
+            }
+            if crate::brain::fastexp::usable() {
+                // SAFETY: usable() checked AVX2 and FMA.
+                assert_eq!(run(&|t| unsafe { t.step_avx2_fma() }), portable);
+            } else {
+                eprintln!("note: the AVX2+FMA variant is not used on this machine; not compared");
+            }
+        }
     }
 }
