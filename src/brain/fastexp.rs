@@ -190,10 +190,20 @@ pub unsafe fn exp4(x: __m256d) -> __m256d {
     let kd = _mm256_sub_pd(kd, _mm256_set1_pd(SHIFT));
     let r = _mm256_fmadd_pd(kd, _mm256_set1_pd(NEG_LN2_HI_N), x);
     let r = _mm256_fmadd_pd(kd, _mm256_set1_pd(NEG_LN2_LO_N), r);
-    let idx = _mm256_slli_epi64::<1>(_mm256_and_si256(ki, _mm256_set1_epi64x(0x7f)));
-    // SAFETY: idx ≤ 254, so both gathers read inside TAB.
-    let tail = _mm256_i64gather_pd::<8>(TAB.as_ptr() as *const f64, idx);
-    let sbits = _mm256_i64gather_epi64::<8>(TAB.as_ptr().add(1) as *const i64, idx);
+    // The table pair (tail, sbits) of each lane is one 16-byte load; four plain loads and
+    // two shuffles beat two 4-lane gathers here.
+    let idx = _mm256_and_si256(ki, _mm256_set1_epi64x(0x7f));
+    let (lo, hi) = (_mm256_castsi256_si128(idx), _mm256_extracti128_si256::<1>(idx));
+    let pair = |i: i64| {
+        // SAFETY: 0 ≤ i < 128, so the load reads TAB[2i] and TAB[2i+1].
+        unsafe { _mm_loadu_si128((TAB.as_ptr() as *const __m128i).add(i as usize)) }
+    };
+    let (k0, k1) = (_mm_cvtsi128_si64(lo), _mm_extract_epi64::<1>(lo));
+    let (k2, k3) = (_mm_cvtsi128_si64(hi), _mm_extract_epi64::<1>(hi));
+    let t02 = _mm256_set_m128i(pair(k2), pair(k0)); // tail0 sbits0 tail2 sbits2
+    let t13 = _mm256_set_m128i(pair(k3), pair(k1)); // tail1 sbits1 tail3 sbits3
+    let tail = _mm256_castsi256_pd(_mm256_unpacklo_epi64(t02, t13));
+    let sbits = _mm256_unpackhi_epi64(t02, t13);
     let scale = _mm256_castsi256_pd(_mm256_add_epi64(sbits, _mm256_slli_epi64::<45>(ki)));
     let r2 = _mm256_mul_pd(r, r);
     let p23 = _mm256_fmadd_pd(r, _mm256_set1_pd(C3), _mm256_set1_pd(C2));
