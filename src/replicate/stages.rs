@@ -62,23 +62,23 @@ pub fn evolve_all(
         dirs.push((k, dir));
     }
     report(Event::Stage(format!("phase {phase}: {runs} runs × {target} generations, in turns of {}", plan.chunk)));
+    // Turns go to the run with the fewest generations done (the lowest index on a tie), so
+    // the runs stay level however often the replication is stopped and resumed. Each
+    // run's result depends only on its own checkpoint, never on this order.
     loop {
-        let mut all_done = true;
+        let mut behind: Option<(u32, &u32, &RunDir)> = None;
         for (k, dir) in &dirs {
             let info = dir.load_info()?;
             let done = dir.load_checkpoint(&info)?.generations_done;
-            if done >= target {
-                continue;
+            if done < target && behind.is_none_or(|(d, _, _)| done < d) {
+                behind = Some((done, k, dir));
             }
-            all_done = false;
-            let pause = (done + plan.chunk).min(target);
-            run::run_partial(dir, threads, Some(target), Some(pause), stop, |p| {
-                report(Event::Generation { phase, run: *k, progress: *p })
-            })?;
         }
-        if all_done {
-            return Ok(());
-        }
+        let Some((done, k, dir)) = behind else { return Ok(()) };
+        let pause = (done + plan.chunk).min(target);
+        run::run_partial(dir, threads, Some(target), Some(pause), stop, |p| {
+            report(Event::Generation { phase, run: *k, progress: *p })
+        })?;
     }
 }
 
