@@ -1,6 +1,6 @@
 //! The configured model: a `Config` plus the IR table it names, ready to build trials.
 
-use crate::config::Config;
+use crate::config::{Config, DemoLength};
 use crate::sim::ir::IrTable;
 use crate::sim::sensors::SensorModel;
 
@@ -25,6 +25,17 @@ impl Model {
         };
         let sensors = SensorModel::new(&cfg, table);
         Ok(Model { cfg, sensors })
+    }
+
+    /// The model the social batteries run (SPEC §9: "1 demo-trial (600 steps, C-14)"):
+    /// C-16's random demo length is a training setting, so an agent evolved under it is
+    /// tested, like the paper's, with full-length demos. Every other setting is kept.
+    pub fn for_batteries(&self) -> Model {
+        let mut m = self.clone();
+        if let DemoLength::Random { .. } = m.cfg.demo_length {
+            m.cfg.demo_length = DemoLength::Full;
+        }
+        m
     }
 
     /// The SPEC defaults.

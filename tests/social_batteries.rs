@@ -115,3 +115,26 @@ fn progress_and_cancel() {
         assert!(e.is_input() && e.to_string().contains("--reps"), "{e}");
     }
 }
+
+#[test]
+fn batteries_use_full_length_demos_under_c16() {
+    // C-16 draws the demo length in training; the batteries (SPEC §9) always run the
+    // 600-step demo-trial, so an agent's tables are the same under either setting.
+    use mimic::config::DemoLength;
+    let full = Model::default_model();
+    let c16 =
+        Model::new(Config { demo_length: DemoLength::Random { min: 300, max: 600 }, ..Config::default() }).unwrap();
+    assert_eq!(c16.for_batteries().cfg, full.cfg);
+    // Random genomes: whatever they do depends on how long the demo lasted.
+    for g in [8, 9, 10] {
+        let p = random_genome(&mut raw(g)).decode(full.cfg.dt);
+        let a = social::run(&full, &p, &opt(4, 2), &BOTH, true, &no(), |_, _| {}).unwrap();
+        let b = social::run(&c16, &p, &opt(4, 2), &BOTH, true, &no(), |_, _| {}).unwrap();
+        assert_eq!(a, b, "genome {g}");
+    }
+    // The sweep cuts the same full-length demo.
+    let p = random_genome(&mut raw(8)).decode(full.cfg.dt);
+    let a = sweep::run(&full, &p, &opt(2, 2), &BOTH, 3, &no(), |_, _| {}).unwrap();
+    let b = sweep::run(&c16, &p, &opt(2, 2), &BOTH, 3, &no(), |_, _| {}).unwrap();
+    assert_eq!(a, b);
+}

@@ -251,6 +251,7 @@ pub fn count(
     cancel: &AtomicBool,
     progress: impl FnMut(u64, u64),
 ) -> Result<Vec<(Counts, Counts)>> {
+    let model = &model.for_batteries();
     let n = reps.len();
     let per_b = 4 * n;
     let out = par_collect(opt.threads, behaviours.len() * per_b, cancel, progress, |i| {

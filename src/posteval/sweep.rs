@@ -85,6 +85,7 @@ pub fn count(
     cancel: &AtomicBool,
     progress: impl FnMut(u64, u64),
 ) -> Result<Vec<Vec<Counts>>> {
+    let model = &model.for_batteries();
     if max_len == 0 || max_len > model.cfg.max_steps {
         return Err(Error::input(format!("--max-len must be in 1..={}, not {max_len}", model.cfg.max_steps)));
     }
