@@ -61,6 +61,10 @@ pub struct PlanArgs {
     /// Model settings (RON `Config`) [default: the SPEC defaults].
     #[arg(long)]
     config: Option<PathBuf>,
+    /// Phase-2 model settings (RON `Config`), e.g. C-16's random demo length [default: --config].
+    /// Can be set or changed on resume until phase 2 begins.
+    #[arg(long)]
+    config_2: Option<PathBuf>,
 }
 
 impl PlanArgs {
@@ -89,13 +93,19 @@ impl PlanArgs {
                 sweep_reps: 100,
                 chunk: 50,
                 config: Config::default(),
+                config_2: None,
             }
         };
         let config = match &self.config {
             Some(p) => mimic::evolve::store::load_config(p)?,
             None => base.config.clone(),
         };
+        let config_2 = match &self.config_2 {
+            Some(p) => Some(mimic::evolve::store::load_config(p)?),
+            None => base.config_2.clone(),
+        };
         Ok(Plan {
+            config_2,
             seed: self.seed.unwrap_or(base.seed),
             runs_1: self.runs.unwrap_or(base.runs_1),
             generations_1: self.generations_1.unwrap_or(base.generations_1),

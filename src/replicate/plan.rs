@@ -3,7 +3,7 @@
 
 use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::evolve::store::{load_ron, save_ron, FORMAT_VERSION};
+use crate::evolve::store::{load_ron, save_ron, to_ron, FORMAT_VERSION};
 use crate::rng::run_seed;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -41,6 +41,10 @@ pub struct Plan {
     /// Runs advance in turns of this many generations, so all progress evenly.
     pub chunk: u32,
     pub config: Config,
+    /// Phase-2 model settings when they differ from `config` (e.g. C-16 or C-15, which
+    /// only phase 2 reads). May be set or changed on resume until phase 2 has begun.
+    #[serde(default)]
+    pub config_2: Option<Config>,
 }
 
 impl Plan {
@@ -49,6 +53,13 @@ impl Plan {
     }
     pub fn dir_2(out: &Path, k: u32) -> PathBuf {
         out.join("phase2").join(format!("run-{k:02}"))
+    }
+    /// The settings of phase `phase`'s runs (and of the post-evaluation of their agents).
+    pub fn config_of(&self, phase: u8) -> &Config {
+        match (&self.config_2, phase) {
+            (Some(c), 2) => c,
+            _ => &self.config,
+        }
     }
     pub fn seed_1(&self, k: u32) -> u64 {
         run_seed(self.seed, k as u64)
@@ -83,7 +94,11 @@ impl Plan {
         if self.chunk == 0 {
             return bad("--chunk must be ≥ 1");
         }
-        self.config.validate().map_err(Error::input)
+        self.config.validate().map_err(Error::input)?;
+        match &self.config_2 {
+            Some(c) => c.validate().map_err(|e| Error::input(format!("--config-2: {e}"))),
+            None => Ok(()),
+        }
     }
 
     /// Loads the plan of `out`, or writes `fresh` there if none exists. An existing plan
@@ -110,11 +125,20 @@ impl Plan {
         cmp.generations_1 = old.generations_1;
         cmp.generations_2 = old.generations_2;
         cmp.chunk = old.chunk;
+        let phase2_begun = out.join("phase2").exists();
+        if !phase2_begun {
+            cmp.config_2 = old.config_2.clone();
+        }
         if cmp != old {
             return Err(Error::input(format!(
                 "{}: this replication was started with other settings (only --generations-1/-2 may grow); \
-                 resume it without the changed flags, or use another --out",
-                p.display()
+                 resume it without the changed flags, or use another --out{}",
+                p.display(),
+                if phase2_begun && fresh.config_2 != old.config_2 {
+                    " (--config-2 can change only until phase 2 begins)"
+                } else {
+                    ""
+                }
             )));
         }
         if fresh.generations_1 < old.generations_1 || fresh.generations_2 < old.generations_2 {
@@ -128,12 +152,88 @@ impl Plan {
         if fresh.generations_1 != old.generations_1
             || fresh.generations_2 != old.generations_2
             || fresh.chunk != old.chunk
+            || fresh.config_2 != old.config_2
         {
+            fresh.check()?;
             old.generations_1 = fresh.generations_1;
             old.generations_2 = fresh.generations_2;
             old.chunk = fresh.chunk;
+            old.config_2 = fresh.config_2.clone();
             save_ron(&p, &old)?;
         }
         Ok(old)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::DemoLength;
+
+    fn plan() -> Plan {
+        Plan {
+            format: FORMAT_VERSION,
+            mimic_version: "test".into(),
+            seed: 1,
+            runs_1: 2,
+            generations_1: 3,
+            seeding: 1,
+            select_threshold: 0.8,
+            check_reps: 1,
+            check_min_s: 0.9,
+            runs_2: 1,
+            generations_2: 3,
+            choose_reps: 1,
+            best_agents: 1,
+            final_reps: 1,
+            sweep_max_len: 2,
+            sweep_reps: 1,
+            chunk: 1,
+            config: Config::default(),
+            config_2: None,
+        }
+    }
+
+    fn c16() -> Config {
+        Config { demo_length: DemoLength::Random { min: 300, max: 600 }, ..Config::default() }
+    }
+
+    #[test]
+    fn a_plan_without_config_2_reads_as_phase_2_like_phase_1() {
+        // Plans written before `config_2` existed have no such field.
+        let d = tempfile::tempdir().unwrap();
+        let text = to_ron(&plan()).replace("config_2: None,", "");
+        assert!(!text.contains("config_2"));
+        std::fs::write(d.path().join(PLAN_FILE), text).unwrap();
+        let p = Plan::open(d.path(), plan()).unwrap();
+        assert_eq!(p.config_2, None);
+        assert_eq!(p.config_of(2), &Config::default());
+    }
+
+    #[test]
+    fn config_2_can_change_until_phase_2_begins() {
+        let d = tempfile::tempdir().unwrap();
+        Plan::open(d.path(), plan()).unwrap();
+        let with = Plan { config_2: Some(c16()), ..plan() };
+        let p = Plan::open(d.path(), with.clone()).unwrap();
+        assert_eq!(p.config_of(2), &c16());
+        assert_eq!(p.config_of(1), &Config::default());
+        // Recorded: a resume without the flag keeps it.
+        let again: Plan = load_ron(&d.path().join(PLAN_FILE), "plan").unwrap();
+        assert_eq!(again.config_2, Some(c16()));
+        // Once phase 2 has begun it is fixed.
+        std::fs::create_dir_all(d.path().join("phase2").join("run-00")).unwrap();
+        let e = Plan::open(d.path(), plan()).unwrap_err().to_string();
+        assert!(e.contains("--config-2 can change only until phase 2 begins"), "{e}");
+        assert_eq!(Plan::open(d.path(), with).unwrap().config_of(2), &c16());
+    }
+
+    #[test]
+    fn a_bad_config_2_is_refused() {
+        let d = tempfile::tempdir().unwrap();
+        let bad = Config { demo_length: DemoLength::Random { min: 700, max: 600 }, ..Config::default() };
+        let e = Plan::open(d.path(), Plan { config_2: Some(bad), ..plan() }).unwrap_err().to_string();
+        assert!(e.contains("--config-2"), "{e}");
+        assert!(!d.path().join(PLAN_FILE).exists());
     }
 }

@@ -121,16 +121,32 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
         "mimic {} · seed {} · phase 1: {} runs × {} generations · phase 2: {} runs × {} generations · {} seeding genomes · batteries at {} reps, sweep {} reps × L 1..{}\n",
         env!("CARGO_PKG_VERSION"), plan.seed, plan.runs_1, plan.generations_1, plan.runs_2, plan.generations_2, plan.seeding, plan.final_reps, plan.sweep_reps, plan.sweep_max_len
     );
-    let diffs = plan.config.differences_from_default();
-    let _ = writeln!(
-        md,
-        "Model settings: {}\n",
-        if diffs.is_empty() {
+    let settings = |c: &crate::config::Config| {
+        let d = c.differences_from_default();
+        if d.is_empty() {
             "the SPEC defaults (all choices C-1…C-16 at their defaults)".to_string()
         } else {
-            diffs.join(", ")
+            d.join(", ")
         }
-    );
+    };
+    match &plan.config_2 {
+        None => {
+            let _ = writeln!(
+                md,
+                "Model settings: {}
+",
+                settings(&plan.config)
+            );
+        }
+        Some(c2) => {
+            let _ = writeln!(
+                md,
+                "Model settings: phase 1: {}; phase 2 and the batteries: {} (the batteries always run the SPEC §9 600-step demo-trial)\n",
+                settings(&plan.config),
+                settings(c2)
+            );
+        }
+    }
     let _ = writeln!(
         md,
         "Evaluation time (sum of generation times, core-parallel): phase 1 {:.2} h, phase 2 {:.2} h.\n",

@@ -241,6 +241,7 @@ mod tests {
             sweep_reps: 1,
             chunk: 5,
             config: Default::default(),
+            config_2: None,
         }
     }
 }

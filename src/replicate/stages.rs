@@ -46,11 +46,11 @@ pub fn evolve_all(
         let dir = RunDir::new(path);
         if !dir.exists() {
             let seed_genome = (phase == 2).then(|| seeding[(k / per_seed) as usize].clone());
-            let spec = RunSpec { phase, seed, generations: target, config: plan.config.clone(), seed_genome };
+            let spec = RunSpec { phase, seed, generations: target, config: plan.config_of(phase).clone(), seed_genome };
             run::create(&dir, &spec)?;
         } else {
             let info = dir.load_info()?;
-            if info.seed != seed || info.phase != phase || info.config != plan.config {
+            if info.seed != seed || info.phase != phase || info.config != *plan.config_of(phase) {
                 return Err(Error::input(format!(
                     "{}: holds a run that does not belong to this replication (seed {}, phase {})",
                     dir.path.display(),
