@@ -110,4 +110,13 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
         assert!(x == y, "{name} differs");
     }
     assert!(ra.len() > 30, "{} files", ra.len());
+    // The default choice is imitation-aware: each antiphototaxis S counts as S − S_control.
+    let choice: mimic::replicate::select::AgentChoice =
+        mimic::evolve::store::load_ron(&a.join("phase2/run-01/agent.ron"), "agent").unwrap();
+    for c in &choice.candidates {
+        assert_eq!((c.table2_s.len(), c.table2_s_control.len()), (8, 8));
+        let anti: f64 = (4..8).map(|i| c.table2_s[i] - c.table2_s_control[i]).sum();
+        let want = (c.table1_s.iter().sum::<f64>() + c.table2_s[..4].iter().sum::<f64>() + anti) / 10.0;
+        assert!((c.score - want).abs() < 1e-12, "{} vs {want}", c.score);
+    }
 }

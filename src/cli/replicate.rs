@@ -1,7 +1,7 @@
 //! `mimic replicate`: the paper's whole experiment, resumable (see `mimic::replicate`).
 
 use mimic::replicate::pipeline::{self, Stage};
-use mimic::replicate::plan::{Plan, PLAN_FILE};
+use mimic::replicate::plan::{ChooseBy, Plan, PLAN_FILE};
 use mimic::replicate::stages::Event;
 use mimic::{Config, Error, Result};
 use std::path::PathBuf;
@@ -43,6 +43,10 @@ pub struct PlanArgs {
     /// Battery repetitions used to choose each phase-2 run's best agent [default: 100].
     #[arg(long)]
     choose_reps: Option<u32>,
+    /// What the choice of each phase-2 run's agent maximises: mean-s (Tables 1 and 2), or
+    /// imitation (the same with antiphototaxis S − S_control) [default: imitation]
+    #[arg(long, value_parser = ["mean-s", "imitation"])]
+    choose_by: Option<String>,
     /// Agents that get the full batteries (the paper: 4) [default: 4].
     #[arg(long)]
     best_agents: Option<u32>,
@@ -87,6 +91,7 @@ impl PlanArgs {
                 runs_2: 12,
                 generations_2: 2000,
                 choose_reps: 100,
+                choose_by: Default::default(),
                 best_agents: 4,
                 final_reps: 1000,
                 sweep_max_len: 30,
@@ -116,6 +121,11 @@ impl PlanArgs {
             runs_2: self.runs_2.unwrap_or(base.runs_2),
             generations_2: self.generations_2.unwrap_or(base.generations_2),
             choose_reps: self.choose_reps.unwrap_or(base.choose_reps),
+            choose_by: match self.choose_by.as_deref() {
+                Some("mean-s") => ChooseBy::MeanS,
+                Some(_) => ChooseBy::Imitation,
+                None => base.choose_by,
+            },
             best_agents: self.best_agents.unwrap_or(base.best_agents),
             final_reps: self.reps.unwrap_or(base.final_reps),
             sweep_max_len: self.sweep_max_len.unwrap_or(base.sweep_max_len),

@@ -3,12 +3,24 @@
 
 use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::evolve::store::{load_ron, save_ron, to_ron, FORMAT_VERSION};
+use crate::evolve::store::{load_ron, save_ron, FORMAT_VERSION};
 use crate::rng::run_seed;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 pub const PLAN_FILE: &str = "replicate.ron";
+
+/// How a phase-2 run's agent is chosen among its best-fitness genome and final elite.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ChooseBy {
+    /// The mean of Table 1 S (F, B) and Table 2 S (both behaviours, 4 conditions).
+    MeanS,
+    /// The same, with each antiphototaxis S replaced by S − S_control (the §9 no-contact
+    /// control): a learner that turns to antiphototaxis on its own (a clock, SPEC C-14)
+    /// gains nothing there. The default: it is what the targets ask of an agent.
+    #[default]
+    Imitation,
+}
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Plan {
@@ -30,6 +42,9 @@ pub struct Plan {
     pub generations_2: u32,
     /// Social-battery repetitions used to choose each phase-2 run's best agent.
     pub choose_reps: u32,
+    /// What the choice of each phase-2 run's agent maximises.
+    #[serde(default)]
+    pub choose_by: ChooseBy,
     /// The best agents that get the full batteries (the paper: 4).
     pub best_agents: u32,
     /// Repetitions of the final batteries (the paper: 1000).
@@ -169,6 +184,7 @@ impl Plan {
 mod tests {
     use super::*;
     use crate::config::DemoLength;
+    use crate::evolve::store::to_ron;
 
     fn plan() -> Plan {
         Plan {
@@ -184,6 +200,7 @@ mod tests {
             runs_2: 1,
             generations_2: 3,
             choose_reps: 1,
+            choose_by: ChooseBy::Imitation,
             best_agents: 1,
             final_reps: 1,
             sweep_max_len: 2,

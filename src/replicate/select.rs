@@ -2,7 +2,7 @@
 //! phase 2 (fitness above the threshold and a Table 1 check that they switch on the
 //! tone, from different runs), and the best agent of each phase-2 run.
 
-use super::plan::Plan;
+use super::plan::{ChooseBy, Plan};
 use super::stages::Event;
 use crate::error::{Error, Result};
 use crate::evolve::store::{load_genome, load_ron, save_ron, GenomeFile, RunDir, BEST_FILE};
@@ -26,6 +26,9 @@ pub struct Candidate {
     pub table1_s: [f64; 2],
     /// Table 2 S, photo FL FR BL BR then anti FL FR BL BR (empty for seeding candidates).
     pub table2_s: Vec<f64>,
+    /// S_control of the same rows (the §9 no-contact control), when the choice used it.
+    #[serde(default)]
+    pub table2_s_control: Vec<f64>,
     pub score: f64,
     pub genome: GenomeFile,
 }
@@ -100,6 +103,7 @@ pub fn seeding(
             fitness,
             table1_s: t1,
             table2_s: vec![],
+            table2_s_control: vec![],
             score,
             genome: g,
         });
@@ -167,7 +171,8 @@ pub fn load_agent(out: &Path, run: u32) -> Result<AgentChoice> {
 
 /// Stage "choose" for one phase-2 run: the run's best-fitness genome and the elite of its
 /// final population, each scored by the mean S of Table 1 (F, B) and Table 2 (both
-/// behaviours, 4 conditions) at `choose_reps`; the highest score is the run's agent.
+/// behaviours, 4 conditions) at `choose_reps` — under `ChooseBy::Imitation` with each
+/// antiphototaxis S replaced by S − S_control; the highest score is the run's agent.
 pub fn choose(
     out: &Path,
     plan: &Plan,
@@ -208,24 +213,43 @@ pub fn choose(
     for (label, g) in pool {
         let params = g.genes.decode(model.cfg.dt);
         let t1 = table1_s(&model, &g, &opt, stop)?;
+        let control = plan.choose_by == ChooseBy::Imitation;
         let t2 = social::run(
             &model,
             &params,
             &opt,
             &[Behaviour::Phototaxis, Behaviour::Antiphototaxis],
-            false,
+            control,
             stop,
             |_, _| {},
         )?;
         let s2: Vec<f64> = t2.rows.iter().map(|r| r.s).collect();
-        let score = (t1.iter().sum::<f64>() + s2.iter().sum::<f64>()) / (2 + s2.len()) as f64;
+        let s2c: Vec<f64> = t2.rows.iter().filter_map(|r| r.s_control).collect();
+        let terms: Vec<f64> = t2
+            .rows
+            .iter()
+            .map(|r| match (r.behaviour, r.s_control) {
+                (Behaviour::Antiphototaxis, Some(c)) => r.s - c,
+                _ => r.s,
+            })
+            .collect();
+        let score = (t1.iter().sum::<f64>() + terms.iter().sum::<f64>()) / (2 + terms.len()) as f64;
         report(Event::Note(format!(
             "phase-2 run {run:02} {label}: T1 S {:.3}/{:.3}, mean T2 S {:.3}, score {score:.3}",
             t1[0],
             t1[1],
             s2.iter().sum::<f64>() / s2.len() as f64
         )));
-        candidates.push(Candidate { run, label, fitness: g.fitness, table1_s: t1, table2_s: s2, score, genome: g });
+        candidates.push(Candidate {
+            run,
+            label,
+            fitness: g.fitness,
+            table1_s: t1,
+            table2_s: s2,
+            table2_s_control: s2c,
+            score,
+            genome: g,
+        });
     }
     let chosen = (0..candidates.len()).fold(0, |b, i| if candidates[i].score > candidates[b].score { i } else { b });
     save_ron(&file, &AgentChoice { run, reps: plan.choose_reps, candidates, chosen })

@@ -235,6 +235,7 @@ mod tests {
             runs_2: 12,
             generations_2: 10,
             choose_reps: 1,
+            choose_by: Default::default(),
             best_agents: 4,
             final_reps: 1,
             sweep_max_len: 3,
