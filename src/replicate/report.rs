@@ -113,7 +113,9 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
             write_atomic(&dir.join("histories").join(format!("phase{phase}-run-{k:02}.csv")), s.as_bytes())?;
         }
     }
-    let hours = |h: &[Vec<HistoryRow>]| h.iter().flatten().map(|r| r.seconds).sum::<f64>() / 3600.0;
+    // (`+ 0.0`: an empty f64 sum is −0.0.)
+    let hours = |h: &[Vec<HistoryRow>]| h.iter().flatten().map(|r| r.seconds).sum::<f64>() / 3600.0 + 0.0;
+    let done = |h: &[Vec<HistoryRow>]| h.iter().map(|r| r.len() as u64).sum::<u64>();
     let mut md = String::new();
     let _ = writeln!(md, "# Replication report\n");
     let _ = writeln!(
@@ -121,6 +123,16 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
         "mimic {} · seed {} · phase 1: {} runs × {} generations · phase 2: {} runs × {} generations · {} seeding genomes · batteries at {} reps, sweep {} reps × L 1..{}\n",
         env!("CARGO_PKG_VERSION"), plan.seed, plan.runs_1, plan.generations_1, plan.runs_2, plan.generations_2, plan.seeding, plan.final_reps, plan.sweep_reps, plan.sweep_max_len
     );
+    let (want1, want2) =
+        (plan.runs_1 as u64 * plan.generations_1 as u64, plan.runs_2 as u64 * plan.generations_2 as u64);
+    if done(&h1) < want1 || done(&h2) < want2 {
+        let _ = writeln!(
+            md,
+            "**In progress** — a snapshot, not the result: phase 1 has {} of {want1} generations, phase 2 {} of {want2}.\n",
+            done(&h1),
+            done(&h2)
+        );
+    }
     let settings = |c: &crate::config::Config| {
         let d = c.differences_from_default();
         if d.is_empty() {
