@@ -212,13 +212,33 @@ impl RunDir {
             .open(&p)
             .map_err(|e| Error::io(&p, e))?;
         match f.try_lock() {
-            Ok(()) => Ok(f),
+            Ok(()) => {
+                self.remove_stale_temps();
+                Ok(f)
+            }
             Err(std::fs::TryLockError::WouldBlock) => Err(Error::input(format!(
                 "{}: another mimic process is evolving this run (it holds {})",
                 self.path.display(),
                 p.display()
             ))),
             Err(std::fs::TryLockError::Error(e)) => Err(Error::io(&p, e)),
+        }
+    }
+
+    /// Temp files of the run's own files (`.checkpoint.ron.tmpPID`, …) left by a process
+    /// killed mid-write. Only the lock holder writes those files, so with the lock held
+    /// none of them can be in use; the renamed originals are intact.
+    fn remove_stale_temps(&self) {
+        let Ok(rd) = std::fs::read_dir(&self.path) else { return };
+        for e in rd.flatten() {
+            let name = e.file_name();
+            let Some(n) = name.to_str() else { continue };
+            let own = [RUN_FILE, CHECKPOINT_FILE, HISTORY_FILE, BEST_FILE]
+                .iter()
+                .any(|f| n.strip_prefix('.').and_then(|r| r.strip_prefix(f)).is_some_and(|r| r.starts_with(".tmp")));
+            if own {
+                let _ = std::fs::remove_file(e.path());
+            }
         }
     }
 
@@ -345,6 +365,21 @@ mod tests {
         assert!(parse_genome("garbage(").unwrap_err().contains("not a valid genome"));
         let list = format!("[{}]", vec!["0.5"; 69].join(","));
         assert!(parse_genome(&list).is_ok());
+    }
+    #[test]
+    fn taking_the_lock_clears_temps_a_killed_writer_left() {
+        let d = tempfile::tempdir().unwrap();
+        let run = RunDir::new(d.path().to_path_buf());
+        for f in [".checkpoint.ron.tmp4242", ".history.csv.tmp7", ".best.ron.tmp1", "other.tmp3", ".notes.md.tmp9"] {
+            std::fs::write(d.path().join(f), "partial").unwrap();
+        }
+        std::fs::write(d.path().join(CHECKPOINT_FILE), "intact").unwrap();
+        let _lock = run.lock().unwrap();
+        let mut left: Vec<String> =
+            std::fs::read_dir(d.path()).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+        left.sort();
+        assert_eq!(left, [".notes.md.tmp9", "checkpoint.ron", "lock", "other.tmp3"]);
+        assert_eq!(std::fs::read_to_string(d.path().join(CHECKPOINT_FILE)).unwrap(), "intact");
     }
     #[test]
     fn a_failed_atomic_write_leaves_no_temp_file() {
