@@ -58,9 +58,11 @@ impl SingleJob {
         self.running.load(Ordering::SeqCst)
     }
 
-    /// Cancels the running job (a pending one is dropped too).
+    /// Cancels the running job (a pending one is dropped too). Under the pending lock, so
+    /// it cannot fall between the worker taking a job and clearing the flag for it.
     pub fn cancel(&self) {
-        self.pending.lock().unwrap().take();
+        let mut p = self.pending.lock().unwrap();
+        p.take();
         self.cancel.store(true, Ordering::SeqCst);
     }
 
@@ -75,7 +77,15 @@ impl SingleJob {
         std::thread::Builder::new()
             .name("mimic-job".into())
             .spawn(move || loop {
-                let next = pending.lock().unwrap().take();
+                // Take the job and clear the cancel flag for it in one step (see `cancel`).
+                let next = {
+                    let mut p = pending.lock().unwrap();
+                    let j = p.take();
+                    if j.is_some() {
+                        cancel.store(false, Ordering::SeqCst);
+                    }
+                    j
+                };
                 let Some(mut job) = next else {
                     running.store(false, Ordering::SeqCst);
                     // A job pushed between the take and the store would be stranded: retry once.
@@ -84,7 +94,6 @@ impl SingleJob {
                     }
                     return;
                 };
-                cancel.store(false, Ordering::SeqCst);
                 let name = job.name();
                 *progress.lock().unwrap() = JobProgress { name: name.clone(), done: 0, total: 0 };
                 let r = job.run(&progress, &cancel);
@@ -145,5 +154,25 @@ mod tests {
         started("count 1000");
         j.cancel();
         assert_eq!(rx.recv_timeout(wait).unwrap(), ("count 1000".into(), false));
+    }
+
+    #[test]
+    fn a_cancel_right_after_spawn_is_never_lost() {
+        // Either the job is dropped while pending (no report) or it runs and sees the
+        // flag (reports cancelled); it never runs to the end.
+        for _ in 0..200 {
+            let (tx, rx) = mpsc::channel();
+            let tx = Mutex::new(tx);
+            let j = SingleJob::new(Box::new(move |n, r| tx.lock().unwrap().send((n, r.is_ok())).unwrap()));
+            j.spawn(Box::new(Count(50, 1)));
+            j.cancel();
+            let t0 = std::time::Instant::now();
+            while j.is_running() && t0.elapsed() < std::time::Duration::from_secs(60) {
+                std::thread::sleep(std::time::Duration::from_millis(1));
+            }
+            if let Ok(r) = rx.try_recv() {
+                assert_eq!(r, ("count 50".into(), false));
+            }
+        }
     }
 }
