@@ -57,7 +57,10 @@ fn table1_s(model: &Model, g: &GenomeFile, opt: &Options, stop: &AtomicBool) -> 
 }
 
 /// Stage "select": writes `selection.ron` and `seeding/seed-K.ron`, or stops with a clear
-/// message when too few phase-1 runs qualify.
+/// message when too few phase-1 runs qualify. Each run offers its best-fitness genome and
+/// its final elite; those with fitness ≥ `select_threshold` get the Table 1 check, and the
+/// run's candidate is the one that switches best. Seeding genomes are the best
+/// qualifying candidates (Table 1 S ≥ `check_min_s` in F and B), one per run.
 pub fn seeding(
     out: &Path,
     plan: &Plan,
@@ -86,27 +89,58 @@ pub fn seeding(
                 plan.generations_1
             )));
         }
-        let g = load_genome(&dir.file(BEST_FILE))?;
-        let fitness = g.fitness;
-        let t1 =
-            if fitness.unwrap_or(0.0) >= plan.select_threshold { table1_s(&model, &g, &opt, stop)? } else { [0.0; 2] };
-        let score = t1[0].min(t1[1]);
-        report(Event::Note(format!(
-            "phase-1 run {k:02}: best fitness {:.4}, Table 1 S F {:.3} B {:.3}",
-            fitness.unwrap_or(0.0),
-            t1[0],
-            t1[1]
-        )));
-        candidates.push(Candidate {
-            run: k,
-            label: BEST_FILE.into(),
-            fitness,
-            table1_s: t1,
-            table2_s: vec![],
-            table2_s_control: vec![],
-            score,
-            genome: g,
-        });
+        // The run's best-fitness genome and the elite of its final population (fitness ≥ the
+        // threshold); a best genome that does not switch (e.g. a slow approach that C-12
+        // still pays) does not hide an elite that does. The run's candidate is the one with
+        // the highest Table 1 check (then fitness).
+        let cp = dir.load_checkpoint(&info)?;
+        let mut pool: Vec<(String, GenomeFile)> = vec![(BEST_FILE.into(), load_genome(&dir.file(BEST_FILE))?)];
+        let order = crate::evolve::ga::ranking(&cp.last_fitness);
+        for (e, g) in cp.population.iter().take(model.cfg.elite).enumerate() {
+            let gf = GenomeFile {
+                genes: g.clone(),
+                fitness: order.get(e).map(|&i| cp.last_fitness[i]),
+                generation: Some(done - 1),
+                phase: Some(1),
+                note: format!("phase-1 run {k}: elite {e} of the last generation"),
+            };
+            if !pool.iter().any(|(_, p)| p.genes == gf.genes) {
+                pool.push((format!("final elite {e}"), gf));
+            }
+        }
+        let mut best: Option<Candidate> = None;
+        for (label, g) in pool {
+            let fitness = g.fitness;
+            let t1 = if fitness.unwrap_or(0.0) >= plan.select_threshold {
+                table1_s(&model, &g, &opt, stop)?
+            } else {
+                [0.0; 2]
+            };
+            let score = t1[0].min(t1[1]);
+            report(Event::Note(format!(
+                "phase-1 run {k:02} {label}: fitness {:.4}, Table 1 S F {:.3} B {:.3}",
+                fitness.unwrap_or(0.0),
+                t1[0],
+                t1[1]
+            )));
+            let c = Candidate {
+                run: k,
+                label,
+                fitness,
+                table1_s: t1,
+                table2_s: vec![],
+                table2_s_control: vec![],
+                score,
+                genome: g,
+            };
+            let better = |b: &Candidate| {
+                c.score.total_cmp(&b.score).then(c.fitness.unwrap_or(0.0).total_cmp(&b.fitness.unwrap_or(0.0))).is_gt()
+            };
+            if best.as_ref().is_none_or(better) {
+                best = Some(c);
+            }
+        }
+        candidates.push(best.expect("the pool holds best.ron"));
     }
     let mut ok: Vec<usize> = (0..candidates.len())
         .filter(|&i| {
