@@ -137,3 +137,14 @@ fn slurm_replicate_writes_the_plan_and_chained_array_scripts() {
     let bad = mimic().args(["replicate", "--out", o, "--runs", "5", "--stage", "select"]).output().unwrap();
     assert_eq!(bad.status.code(), Some(2), "a changed plan is refused");
 }
+
+#[test]
+fn slurm_refuses_a_path_with_spaces_and_writes_nothing() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("my runs");
+    let o = mimic().args(["slurm", "replicate", "--out", out.to_str().unwrap()]).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("path with spaces") && err.lines().count() == 1, "{err}");
+    assert!(!out.exists());
+}

@@ -76,6 +76,14 @@ fn replicate(a: ReplicateArgs) -> Result<()> {
         .and_then(|p| p.canonicalize())
         .map_err(|e| Error::input(format!("cannot find the mimic binary's path: {e}")))?;
     let out = absolute(&a.plan.out)?;
+    // The logs' `#SBATCH --output=PATH` line cannot be quoted portably across Slurm
+    // versions, so a path with white space is refused before anything is written.
+    if out.to_string_lossy().chars().any(char::is_whitespace) {
+        return Err(Error::input(format!(
+            "--out {}: Slurm's #SBATCH --output line cannot hold a path with spaces; use a directory path without them",
+            out.display()
+        )));
+    }
     let fresh = a.plan.plan()?;
     let plan = if a.dry_run {
         fresh.check()?;
