@@ -106,7 +106,7 @@ impl SensorModel {
     /// The readings are 0/1, so the exact bearing is needed only near a field's edge:
     /// the fields are tested at both ends of a bracket around a cheap `atan2`, and libm's
     /// `atan2` is called only when the two disagree (a few steps in 10⁴). The result is
-    /// always what the exact bearing gives (`ambient_exact`, kept for the tests).
+    /// always what the exact bearing gives (`ambient_exact` in the tests).
     #[inline(always)]
     pub fn ambient(&self, me: &Body, light: (f64, f64), u8: f64, u9: f64) -> (f64, f64) {
         let (dx, dy) = (light.0 - me.x, light.1 - me.y);
@@ -129,7 +129,9 @@ impl SensorModel {
         (l as u8 as f64, r as u8 as f64)
     }
 
-    /// `ambient` as the SPEC words it, with libm's `atan2` every time.
+    /// `ambient` as the SPEC words it, with libm's `atan2` every time: the reference the
+    /// tests hold `ambient` to.
+    #[cfg(test)]
     pub fn ambient_exact(&self, me: &Body, light: (f64, f64), u8: f64, u9: f64) -> (f64, f64) {
         let (dx, dy) = (light.0 - me.x, light.1 - me.y);
         let lx = dx * me.cs + dy * me.sn;
