@@ -122,8 +122,11 @@ impl SensorModel {
             let bn = bear + noise;
             (wrap_pi(bn - 0.5 * PI).abs() <= self.al_half, wrap_pi(bn + 0.5 * PI).abs() <= self.al_half)
         };
-        let (l, r) = match atan2_approx(ly, lx) {
-            Some(a) if fields(a - BEARING_MARGIN) == fields(a + BEARING_MARGIN) => fields(a),
+        // Both ends agreeing means every bearing between them, the exact one included, gives
+        // that answer.
+        let bracket = atan2_approx(ly, lx).map(|a| (fields(a - BEARING_MARGIN), fields(a + BEARING_MARGIN)));
+        let (l, r) = match bracket {
+            Some((lo, hi)) if lo == hi => lo,
             _ => fields(ly.atan2(lx)),
         };
         (l as u8 as f64, r as u8 as f64)
