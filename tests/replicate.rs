@@ -101,6 +101,14 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
             extra.extend(["--task", k]);
         }
         replicate(&b, &extra);
+        if stage == "phase1" && task.is_none() {
+            // Publishing a replication half done copies only what is finished.
+            let early = t.path().join("early");
+            replicate(&b, &["--publish", early.to_str().unwrap()]);
+            assert!(early.join("replication/report.md").exists());
+            assert!(early.join("replication/histories/phase1-run-01.csv").exists());
+            assert!(!early.join("champions/phase1").exists(), "no seeding genomes before select");
+        }
     }
     replicate(&b, &[]);
     replicate(&b, &[]); // a finished replication reruns as a no-op
@@ -110,6 +118,7 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
         assert!(x == y, "{name} differs");
     }
     assert!(ra.len() > 30, "{} files", ra.len());
+    published(&a, &t.path().join("pub"));
     // The default choice is imitation-aware: each antiphototaxis S counts as S − S_control.
     let choice: mimic::replicate::select::AgentChoice =
         mimic::evolve::store::load_ron(&a.join("phase2/run-01/agent.ron"), "agent").unwrap();
@@ -119,4 +128,37 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
         let want = (c.table1_s.iter().sum::<f64>() + c.table2_s[..4].iter().sum::<f64>() + anti) / 10.0;
         assert!((c.score - want).abs() < 1e-12, "{} vs {want}", c.score);
     }
+}
+
+/// `--publish TO` lays a finished replication out like the repo's saved/: the seeding
+/// genomes and the best agents are the replication's own genomes, the report is copied.
+fn published(out: &Path, to: &Path) {
+    use mimic::evolve::store::{load_genome, load_ron};
+    replicate(out, &["--publish", to.to_str().unwrap()]);
+    for k in 0..2 {
+        let shipped = load_genome(&to.join(format!("champions/phase1/seed-{k}.ron"))).unwrap();
+        let seed = load_genome(&out.join(format!("seeding/seed-{k}.ron"))).unwrap();
+        assert_eq!(shipped, seed);
+        let agent = load_genome(&to.join(format!("champions/phase2/agent-{k}.ron"))).unwrap();
+        let r: mimic::replicate::batteries::AgentResults =
+            load_ron(&out.join(format!("batteries/agent-{k}.ron")), "results").unwrap();
+        assert_eq!(agent.genes, r.agent.genome.genes);
+        assert!(agent.note.contains(&format!("run {}", r.agent.run)), "{}", agent.note);
+    }
+    for f in [
+        "replication/report.md",
+        "replication/fig5a.svg",
+        "replication/fig5b.svg",
+        "replication/fig6a.svg",
+        "replication/histories/phase2-run-01.csv",
+        "replication/batteries/table2-agent-0.csv",
+        "replication/replicate.ron",
+        "replication/selection.ron",
+    ] {
+        assert!(to.join(f).exists(), "missing published {f}");
+    }
+    assert_eq!(
+        std::fs::read(to.join("replication/report.md")).unwrap(),
+        std::fs::read(out.join("report/report.md")).unwrap()
+    );
 }

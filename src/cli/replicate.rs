@@ -147,6 +147,11 @@ pub struct Args {
     /// With --stage: only this run/agent index (a job-array task).
     #[arg(long)]
     task: Option<u32>,
+    /// Run no stage: write the report and copy what is finished (seeding genomes, best
+    /// phase-2 agents, report, figures, histories) into this directory, laid out like the
+    /// repo's saved/ (champions/phase1/, champions/phase2/, replication/).
+    #[arg(long, conflicts_with = "stage")]
+    publish: Option<PathBuf>,
     #[arg(long)]
     threads: Option<usize>,
     #[arg(long)]
@@ -178,6 +183,9 @@ pub fn main(a: Args) -> Result<()> {
             Event::Generation { phase, run, progress } => eprintln!("p{phase} run {run:02} {}", progress.line()),
         }
     };
+    if let Some(to) = &a.publish {
+        return mimic::replicate::publish::publish(&out, &plan, to, &mut report).map(|_| ());
+    }
     match stage {
         None => pipeline::run_all(&out, &plan, threads, &stop, &mut report),
         Some(s) => pipeline::run_stage(&out, &plan, s, a.task, threads, &stop, &mut report),

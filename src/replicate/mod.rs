@@ -4,6 +4,7 @@ pub mod batteries;
 pub mod pipeline;
 pub mod plan;
 pub mod plots;
+pub mod publish;
 pub mod report;
 pub mod select;
 pub mod slurm;

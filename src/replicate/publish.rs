@@ -1,0 +1,89 @@
+//! `mimic replicate --publish TO`: copy what a replication has finished into a tree
+//! laid out like the repo's `saved/` — the seeding genomes (`champions/phase1/`), the
+//! best phase-2 agents (`champions/phase2/`), and the report with its figures, fitness
+//! histories, plan and selection (`replication/`). Only what is done is copied; the rest
+//! is named as missing. A maintainer's act: no normal run writes `saved/`.
+
+use super::batteries::load_results;
+use super::plan::{Plan, PLAN_FILE};
+use super::select::{load_seeding, SELECTION_FILE};
+use super::stages::Event;
+use crate::error::{Error, Result};
+use crate::evolve::store::{save_ron, write_atomic};
+use std::path::Path;
+
+/// What was copied, for the closing line.
+#[derive(Debug, Default, PartialEq)]
+pub struct Published {
+    pub seeding: usize,
+    pub agents: usize,
+    pub report_files: usize,
+}
+
+fn read(p: &Path) -> Result<Vec<u8>> {
+    std::fs::read(p).map_err(|e| Error::io(p, e))
+}
+
+fn copy_tree(from: &Path, to: &Path, n: &mut usize) -> Result<()> {
+    let Ok(entries) = std::fs::read_dir(from) else { return Ok(()) };
+    let mut entries: Vec<_> = entries.filter_map(|e| e.ok()).map(|e| e.path()).collect();
+    entries.sort();
+    for p in entries {
+        let name = p.file_name().unwrap_or_default();
+        if name.to_string_lossy().starts_with('.') {
+            continue; // temp files of an interrupted write
+        }
+        if p.is_dir() {
+            copy_tree(&p, &to.join(name), n)?;
+        } else {
+            write_atomic(&to.join(name), &read(&p)?)?;
+            *n += 1;
+        }
+    }
+    Ok(())
+}
+
+/// Writes the report (so it is current), then copies into `to`.
+pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)) -> Result<Published> {
+    super::report::write(out, plan, report)?;
+    let mut done = Published::default();
+    match load_seeding(out, plan) {
+        Ok(seeds) => {
+            for (k, g) in seeds.iter().enumerate() {
+                save_ron(&to.join("champions/phase1").join(format!("seed-{k}.ron")), g)?;
+            }
+            done.seeding = seeds.len();
+        }
+        Err(_) => report(Event::Note("no seeding genomes yet (stage select not done)".into())),
+    }
+    for rank in 0..plan.best_agents {
+        let Ok(r) = load_results(out, rank) else {
+            report(Event::Note(format!("agent {rank}: no battery results yet")));
+            continue;
+        };
+        let mut g = r.agent.genome.clone();
+        g.note = format!(
+            "phase-2 agent {rank} of replication seed {}: run {}, {} (choice score {:.4})",
+            plan.seed, r.agent.run, r.agent.label, r.agent.score
+        );
+        save_ron(&to.join("champions/phase2").join(format!("agent-{rank}.ron")), &g)?;
+        done.agents += 1;
+    }
+    let rep = to.join("replication");
+    copy_tree(&out.join("report"), &rep, &mut done.report_files)?;
+    copy_tree(&out.join("batteries"), &rep.join("batteries"), &mut done.report_files)?;
+    for f in [PLAN_FILE, SELECTION_FILE] {
+        if out.join(f).exists() {
+            write_atomic(&rep.join(f), &read(&out.join(f))?)?;
+            done.report_files += 1;
+        }
+    }
+    report(Event::Note(format!(
+        "published to {}: {} seeding genomes, {} phase-2 agents, {} report files",
+        to.display(),
+        done.seeding,
+        done.agents,
+        done.report_files
+    )));
+    Ok(done)
+}
