@@ -40,11 +40,15 @@ const PLAN: &[&str] = &[
 ];
 
 fn replicate(out: &Path, extra: &[&str]) {
+    replicate_with(out, PLAN, extra)
+}
+
+fn replicate_with(out: &Path, plan: &[&str], extra: &[&str]) {
     let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
         .arg("replicate")
         .arg("--out")
         .arg(out)
-        .args(PLAN)
+        .args(plan)
         .args(extra)
         .output()
         .unwrap();
@@ -161,4 +165,29 @@ fn published(out: &Path, to: &Path) {
         std::fs::read(to.join("replication/report.md")).unwrap(),
         std::fs::read(out.join("report/report.md")).unwrap()
     );
+}
+
+/// A finished replication whose phase 2 is then grown evolves on, chooses and runs the
+/// batteries again, and ends with the same files as one planned that long from the start.
+#[test]
+fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
+    let t = tempfile::tempdir().unwrap();
+    let (a, c) = (t.path().join("a"), t.path().join("c"));
+    let mut longer: Vec<&str> = PLAN.to_vec();
+    let at = longer.iter().position(|&x| x == "--generations-2").unwrap();
+    longer[at + 1] = "3";
+    replicate(&a, &[]);
+    let before: mimic::replicate::select::AgentChoice =
+        mimic::evolve::store::load_ron(&a.join("phase2/run-00/agent.ron"), "agent").unwrap();
+    assert_eq!(before.generations, 2);
+    replicate_with(&a, &longer, &[]);
+    replicate_with(&c, &longer, &[]);
+    let after: mimic::replicate::select::AgentChoice =
+        mimic::evolve::store::load_ron(&a.join("phase2/run-00/agent.ron"), "agent").unwrap();
+    assert_eq!(after.generations, 3);
+    let (ra, rc) = (results(&a), results(&c));
+    assert_eq!(ra.iter().map(|f| &f.0).collect::<Vec<_>>(), rc.iter().map(|f| &f.0).collect::<Vec<_>>());
+    for ((name, x), (_, y)) in ra.iter().zip(&rc) {
+        assert!(x == y, "{name} differs");
+    }
 }

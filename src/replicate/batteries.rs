@@ -64,10 +64,11 @@ pub fn run(
         )));
     }
     let file = results_path(out, rank);
-    if file.exists() {
+    let agent = ranking(out, plan)?[rank as usize].clone();
+    // Done unless the agent of this rank has changed (a grown phase 2, chosen again).
+    if file.exists() && load_results(out, rank)?.agent == agent {
         return Ok(());
     }
-    let agent = ranking(out, plan)?[rank as usize].clone();
     report(Event::Stage(format!(
         "batteries: agent {rank} (phase-2 run {}, {}), {} reps, sweep {} reps × L 1..{}",
         agent.run, agent.label, plan.final_reps, plan.sweep_reps, plan.sweep_max_len

@@ -117,7 +117,9 @@ impl Plan {
     }
 
     /// Loads the plan of `out`, or writes `fresh` there if none exists. An existing plan
-    /// may only be extended (more generations); any other difference is an error naming it.
+    /// may only be extended (more generations; phase 2's may also be cut until phase 2
+    /// begins) or given another `config_2` until phase 2 begins; any other difference is an
+    /// error naming it.
     pub fn open(out: &Path, fresh: Plan) -> Result<Plan> {
         let p = out.join(PLAN_FILE);
         if !p.exists() {
@@ -156,12 +158,23 @@ impl Plan {
                 }
             )));
         }
-        if fresh.generations_1 < old.generations_1 || fresh.generations_2 < old.generations_2 {
+        // Generations may grow; phase 2's may also shrink until phase 2 begins (nothing is
+        // evolved under it yet), and phase 1's are fixed once phase 2 has begun (its seeding
+        // genomes were chosen from them).
+        if fresh.generations_1 < old.generations_1 || (phase2_begun && fresh.generations_2 < old.generations_2) {
             return Err(Error::input(format!(
-                "{}: generations can only grow ({} / {} already planned)",
+                "{}: generations can only grow ({} / {} already planned{})",
                 p.display(),
                 old.generations_1,
-                old.generations_2
+                old.generations_2,
+                if phase2_begun { "" } else { "; --generations-2 can also shrink until phase 2 begins" }
+            )));
+        }
+        if phase2_begun && fresh.generations_1 != old.generations_1 {
+            return Err(Error::input(format!(
+                "{}: --generations-1 cannot change once phase 2 has begun (its seeding genomes come from {} generations)",
+                p.display(),
+                old.generations_1
             )));
         }
         if fresh.generations_1 != old.generations_1
@@ -252,5 +265,23 @@ mod tests {
         let e = Plan::open(d.path(), Plan { config_2: Some(bad), ..plan() }).unwrap_err().to_string();
         assert!(e.contains("--config-2"), "{e}");
         assert!(!d.path().join(PLAN_FILE).exists());
+    }
+
+    #[test]
+    fn generations_2_can_shrink_until_phase_2_begins_and_generations_1_is_then_fixed() {
+        let d = tempfile::tempdir().unwrap();
+        Plan::open(d.path(), plan()).unwrap();
+        let cut = Plan { generations_2: 2, ..plan() };
+        assert_eq!(Plan::open(d.path(), cut.clone()).unwrap().generations_2, 2);
+        let again: Plan = load_ron(&d.path().join(PLAN_FILE), "plan").unwrap();
+        assert_eq!(again.generations_2, 2);
+        let e = Plan::open(d.path(), Plan { generations_1: 2, ..cut.clone() }).unwrap_err().to_string();
+        assert!(e.contains("can only grow"), "{e}");
+        std::fs::create_dir_all(d.path().join("phase2").join("run-00")).unwrap();
+        let e = Plan::open(d.path(), Plan { generations_2: 1, ..cut.clone() }).unwrap_err().to_string();
+        assert!(e.contains("can only grow") && !e.contains("shrink"), "{e}");
+        let e = Plan::open(d.path(), Plan { generations_1: 4, ..cut.clone() }).unwrap_err().to_string();
+        assert!(e.contains("--generations-1 cannot change once phase 2 has begun"), "{e}");
+        assert_eq!(Plan::open(d.path(), Plan { generations_2: 5, ..cut }).unwrap().generations_2, 5);
     }
 }

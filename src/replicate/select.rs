@@ -36,6 +36,9 @@ pub struct Candidate {
 /// `selection.ron`: every phase-1 run's best genome, checked, and the seeding genomes chosen.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Selection {
+    /// Phase-1 generations it was made from (a grown phase 1 makes it stale; 0 in old files).
+    #[serde(default)]
+    pub generations_1: u32,
     pub threshold: f64,
     pub check_min_s: f64,
     pub candidates: Vec<Candidate>,
@@ -69,7 +72,7 @@ pub fn seeding(
     report: &mut dyn FnMut(Event),
 ) -> Result<()> {
     let file = out.join(SELECTION_FILE);
-    if file.exists() {
+    if file.exists() && load_ron::<Selection>(&file, "selection")?.generations_1 == plan.generations_1 {
         return Ok(());
     }
     report(Event::Stage(format!(
@@ -172,7 +175,13 @@ pub fn seeding(
     }
     save_ron(
         &file,
-        &Selection { threshold: plan.select_threshold, check_min_s: plan.check_min_s, candidates, chosen: ok },
+        &Selection {
+            generations_1: plan.generations_1,
+            threshold: plan.select_threshold,
+            check_min_s: plan.check_min_s,
+            candidates,
+            chosen: ok,
+        },
     )
 }
 
@@ -184,6 +193,9 @@ pub fn load_seeding(out: &Path, plan: &Plan) -> Result<Vec<GenomeFile>> {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AgentChoice {
     pub run: u32,
+    /// Phase-2 generations the run had (a grown phase 2 makes the choice stale; 0 in old files).
+    #[serde(default)]
+    pub generations: u32,
     pub reps: u32,
     pub candidates: Vec<Candidate>,
     pub chosen: usize,
@@ -216,7 +228,7 @@ pub fn choose(
     report: &mut dyn FnMut(Event),
 ) -> Result<()> {
     let file = agent_path(out, run);
-    if file.exists() {
+    if file.exists() && load_agent(out, run)?.generations == plan.generations_2 {
         return Ok(());
     }
     let model = Model::new(plan.config_of(2).clone()).map_err(Error::input)?;
@@ -286,5 +298,5 @@ pub fn choose(
         });
     }
     let chosen = (0..candidates.len()).fold(0, |b, i| if candidates[i].score > candidates[b].score { i } else { b });
-    save_ron(&file, &AgentChoice { run, reps: plan.choose_reps, candidates, chosen })
+    save_ron(&file, &AgentChoice { run, generations: plan.generations_2, reps: plan.choose_reps, candidates, chosen })
 }

@@ -1,6 +1,7 @@
 //! The pipeline's stages. Each stage's result is a file written atomically; a stage
-//! whose file exists is skipped, and evolution runs resume from their checkpoints, so a
-//! killed `replicate` continues where it stopped and ends with the same result.
+//! whose file exists (and was made from the generations now planned) is skipped, and
+//! evolution runs resume from their checkpoints, so a killed `replicate` continues where
+//! it stopped and ends with the same result.
 
 use super::plan::Plan;
 use crate::error::{Error, Result};
