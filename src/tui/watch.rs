@@ -22,7 +22,8 @@ pub struct HistoryUpdate {
 }
 
 /// The run directories under `root`: itself if it holds a run, else those among its
-/// subdirectories and theirs (sorted).
+/// subdirectories and theirs (sorted) — of a replicate, only its phase1/ and phase2/ runs
+/// (not pilot or scratch runs a researcher keeps beside them).
 pub fn expand(root: &Path) -> Vec<PathBuf> {
     if root.join(RUN_FILE).exists() {
         return vec![root.to_path_buf()];
@@ -31,8 +32,13 @@ pub fn expand(root: &Path) -> Vec<PathBuf> {
         let Ok(rd) = std::fs::read_dir(d) else { return vec![] };
         rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.is_dir()).collect()
     };
+    let top = if root.join(crate::replicate::plan::PLAN_FILE).exists() {
+        vec![root.join("phase1"), root.join("phase2")]
+    } else {
+        subdirs(root)
+    };
     let mut v = vec![];
-    for d in subdirs(root) {
+    for d in top {
         if d.join(RUN_FILE).exists() {
             v.push(d);
         } else {
@@ -187,7 +193,7 @@ mod tests {
         let mut w = Watcher::default();
         assert!(w.add(d.path().to_path_buf()), "a replicate without runs yet");
         assert!(w.poll().is_empty());
-        for run in ["phase1/run-00", "phase1/run-01", "phase2/run-00"] {
+        for run in ["phase1/run-00", "phase1/run-01", "phase2/run-00", "pilots/p2-c14"] {
             let r = d.path().join(run);
             std::fs::create_dir_all(&r).unwrap();
             std::fs::write(r.join(RUN_FILE), "").unwrap();
@@ -196,7 +202,7 @@ mod tests {
         std::fs::create_dir_all(d.path().join("report/histories")).unwrap();
         let u = w.poll();
         let labels: Vec<String> = u.iter().map(|u| label(&u.dir)).collect();
-        assert_eq!(labels, ["p1/run-00", "p1/run-01", "p2/run-00"]);
+        assert_eq!(labels, ["p1/run-00", "p1/run-01", "p2/run-00"], "pilot runs beside a replicate are not its runs");
         assert_eq!(expand(&d.path().join("phase1")).len(), 2);
     }
 }
