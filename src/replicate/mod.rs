@@ -9,3 +9,4 @@ pub mod report;
 pub mod select;
 pub mod slurm;
 pub mod stages;
+pub mod targets;

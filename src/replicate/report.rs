@@ -165,6 +165,22 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
         hours(&h1),
         hours(&h2)
     );
+    let p1_best: Vec<f64> = h1.iter().map(|rows| rows.iter().map(|r| r.best).fold(0.0, f64::max)).collect();
+    let best = load_results(out, 0).ok();
+    let t2: Option<Vec<super::targets::T2Row>> = best
+        .as_ref()
+        .map(|r| r.table2.rows.iter().map(|x| (x.behaviour, x.condition.as_str(), x.s, x.s_control)).collect());
+    let checks = super::targets::checks(
+        &p1_best,
+        best.as_ref().map(|r| [r.table1.rows[0].s, r.table1.rows[1].s]),
+        t2.as_deref(),
+    );
+    let _ = writeln!(
+        md,
+        "## Targets\n\nThe paper's best, and above it (issue #5); \"best agent\" is agent 0 of the batteries, at {} reps.\n\n{}",
+        plan.final_reps,
+        super::targets::markdown(&checks)
+    );
     let _ = writeln!(md, "## Phase 1\n\n![Fig. 5a](fig5a.svg)\n\n| run | best fitness | generation of best | first > 0.5 | first > 0.8 |\n|---|---|---|---|---|");
     for (k, rows) in h1.iter().enumerate() {
         let best =
