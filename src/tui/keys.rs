@@ -15,6 +15,7 @@ pub const KEYS: &[(&str, &str, &str)] = &[
     ("→ .", "step forward", "trial"),
     ("← ,", "step back (instant)", "trial"),
     ("Home", "back to step 0", "trial"),
+    ("[ ]", "previous / next segment", "trial"),
     ("n", "restart with a new seed", "trial"),
     ("r", "restart, same seed", "trial"),
     ("+ -", "faster / slower", "trial"),

@@ -1,7 +1,7 @@
 //! A social run to step in the lab: the very `Episode` the Table 2 battery scores
-//! (`posteval::social::episode`). The demonstrator's training runs unseen; the
-//! demo-trial and the 8 copy-trials are stepped as segments. Seed S shows repetition 0
-//! of `mimic post-eval social --seed S`.
+//! (`posteval::social::episode`). The demonstrator's training trials (C-9), the
+//! demo-trial and the 8 copy-trials are stepped as segments (`[`/`]` jump between them).
+//! Seed S shows repetition 0 of `mimic post-eval social --seed S`.
 
 use super::stepper::{Role, Segment, TrialInfo, TrialRun};
 use crate::brain::CtrnnParams;
@@ -9,7 +9,7 @@ use crate::model::Model;
 use crate::posteval::social::{behaviour_name, episode, RepSource};
 use crate::task::episode::{Episode, Stage};
 use crate::task::record::StepRecord;
-use crate::task::{Behaviour, Condition};
+use crate::task::{Behaviour, Condition, TrialKind};
 
 pub struct SocialRun {
     model: Model,
@@ -24,13 +24,12 @@ pub struct SocialRun {
 impl SocialRun {
     pub fn new(model: &Model, params: &CtrnnParams, seed: u64, b: Behaviour, c: Condition) -> SocialRun {
         let src = RepSource { seed, behaviour: b, condition: c, rep: 0 };
-        let mut ep = episode(model, params, src, false, None);
-        skip_training(&mut ep);
+        let ep = episode(model, params, src, false, None);
         let mut run = SocialRun {
             model: model.clone(),
             behaviour: b,
             condition: c,
-            last: record_of(&ep).expect("a demo-trial follows training"),
+            last: record_of(&ep).expect("an episode starts with training"),
             ep,
             segments: vec![],
         };
@@ -40,6 +39,15 @@ impl SocialRun {
 
     fn push_segment(&mut self) {
         let seg = match &self.ep.stage {
+            Stage::Training(t) => {
+                let k = self.segments.iter().filter(|s| s.name.starts_with("training")).count() + 1;
+                let what = match t.kind {
+                    TrialKind::Tone => "tone",
+                    TrialKind::Phototaxis => "photo",
+                    TrialKind::Antiphototaxis => "anti",
+                };
+                Segment { name: format!("training {k} ({what})"), roles: vec![Role::Demonstrator], d0: t.d0 }
+            }
             Stage::Demo(d) => {
                 Segment { name: "demo".into(), roles: vec![Role::Demonstrator, Role::Learner], d0: d.dd0 }
             }
@@ -52,15 +60,9 @@ impl SocialRun {
     }
 }
 
-/// Training (and a retried demo's re-training) is not drawn: step through it.
-fn skip_training(ep: &mut Episode<RepSource>) {
-    while matches!(ep.stage, Stage::Training(_)) {
-        ep.step();
-    }
-}
-
 fn record_of(ep: &Episode<RepSource>) -> Option<StepRecord> {
     match &ep.stage {
+        Stage::Training(t) => Some(StepRecord::of(&t.trial, t.d)),
         Stage::Demo(d) => Some(StepRecord::of(&d.trial, d.dl)),
         Stage::Copy(t) => Some(StepRecord::of(&t.inner.trial, t.inner.d)),
         _ => None,
@@ -72,15 +74,14 @@ impl TrialRun for SocialRun {
         if matches!(self.ep.stage, Stage::Done) {
             return true;
         }
-        let (was_demo, copies) = (matches!(self.ep.stage, Stage::Demo(_)), self.ep.copies.len());
         self.ep.step();
-        skip_training(&mut self.ep);
-        let moved_on = was_demo != matches!(self.ep.stage, Stage::Demo(_)) || copies != self.ep.copies.len();
+        // A trial that ended has been replaced by the next one, at its set-up (step 0).
         if let Some(r) = record_of(&self.ep) {
+            let moved_on = r.step == 0;
             self.last = r;
-        }
-        if moved_on {
-            self.push_segment();
+            if moved_on {
+                self.push_segment();
+            }
         }
         matches!(self.ep.stage, Stage::Done)
     }

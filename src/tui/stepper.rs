@@ -203,6 +203,26 @@ impl Stepper {
         true
     }
 
+    /// Forward to the first step of the next segment (computing steps as needed), or to
+    /// the end of the last one.
+    pub fn next_segment(&mut self) {
+        self.playing = false;
+        let here = self.segs[self.cursor];
+        while self.forward() {
+            if self.segs[self.cursor] != here {
+                break;
+            }
+        }
+    }
+
+    /// Back to the first step of this segment, or of the previous one when already there.
+    pub fn prev_segment(&mut self) {
+        self.playing = false;
+        let start = |s: &Stepper, seg: usize| s.segs.iter().position(|&x| x == seg).unwrap_or(0);
+        let here = start(self, self.segs[self.cursor]);
+        self.cursor = if here < self.cursor || here == 0 { here } else { start(self, self.segs[here - 1]) };
+    }
+
     pub fn at_end(&self) -> bool {
         self.over() && self.cursor + 1 == self.records.len()
     }

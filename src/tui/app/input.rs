@@ -112,6 +112,8 @@ impl App {
                 self.stepper.back();
             }
             KeyCode::Home => self.stepper.cursor = 0,
+            KeyCode::Char(']') => self.stepper.next_segment(),
+            KeyCode::Char('[') => self.stepper.prev_segment(),
             KeyCode::Char('n') => self.restart(self.stepper.spec.seed + 1),
             KeyCode::Char('r') => self.restart(self.stepper.spec.seed),
             KeyCode::Char('+') | KeyCode::Char('=') => {
