@@ -147,6 +147,8 @@ fn published(out: &Path, to: &Path) {
         let r: mimic::replicate::batteries::AgentResults =
             load_ron(&out.join(format!("batteries/agent-{k}.ron")), "results").unwrap();
         assert_eq!(agent.genes, r.agent.genome.genes);
+        // The final batteries are not scored on the trials the agent was chosen on.
+        assert_eq!((r.table1.seed, r.table2.seed, r.sweep.seed), (2027, 2027, 2027));
         assert!(agent.note.contains(&format!("run {}", r.agent.run)), "{}", agent.note);
     }
     for f in [
@@ -157,6 +159,7 @@ fn published(out: &Path, to: &Path) {
         "replication/histories/phase2-run-01.csv",
         "replication/batteries/table2-agent-0.csv",
         "replication/replicate.ron",
+        "replication/config-2.ron",
         "replication/selection.ron",
     ] {
         assert!(to.join(f).exists(), "missing published {f}");
@@ -190,4 +193,36 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
     for ((name, x), (_, y)) in ra.iter().zip(&rc) {
         assert!(x == y, "{name} differs");
     }
+}
+
+fn replicate_fails(out: &Path, extra: &[&str]) -> String {
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .arg("replicate")
+        .arg("--out")
+        .arg(out)
+        .args(PLAN)
+        .args(extra)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "replicate {extra:?} should fail");
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Phase 2 starts only from a current selection, and a phase-2 run seeded by a genome that
+/// is no longer a seeding genome is named, not evolved on.
+#[test]
+fn phase_2_runs_only_from_the_current_seeding_genomes() {
+    let t = tempfile::tempdir().unwrap();
+    let a = t.path().join("a");
+    replicate(&a, &["--stage", "phase1"]);
+    let e = replicate_fails(&a, &["--stage", "phase2"]);
+    assert!(e.contains("run stage select first"), "{e}");
+    replicate(&a, &["--stage", "select"]);
+    replicate(&a, &["--stage", "phase2", "--task", "0"]);
+    let seed0 = a.join("seeding/seed-0.ron");
+    let mut g = mimic::evolve::store::load_genome(&seed0).unwrap();
+    g.genes.0[0] = 1.0 - g.genes.0[0];
+    mimic::evolve::store::save_ron(&seed0, &g).unwrap();
+    let e = replicate_fails(&a, &["--stage", "phase2"]);
+    assert!(e.contains("phase2/run-00") && e.contains("seeded by another genome"), "{e}");
 }

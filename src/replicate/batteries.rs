@@ -47,6 +47,14 @@ pub fn load_results(out: &Path, rank: u32) -> Result<AgentResults> {
     load_ron(&results_path(out, rank), "battery results")
 }
 
+/// The results of rank `rank` if they are of the agent now at that rank (not left over
+/// from before a grown phase 2 was chosen again), else None.
+pub fn current_results(out: &Path, plan: &Plan, rank: u32) -> Option<AgentResults> {
+    let r = load_results(out, rank).ok()?;
+    let now = ranking(out, plan).ok()?;
+    (now.get(rank as usize) == Some(&r.agent)).then_some(r)
+}
+
 /// Runs the batteries of agent `rank` unless its results file exists.
 pub fn run(
     out: &Path,
@@ -75,7 +83,7 @@ pub fn run(
     )));
     let model = Model::new(plan.config_of(2).clone()).map_err(Error::input)?;
     let params = agent.genome.genes.decode(model.cfg.dt);
-    let opt = Options { reps: plan.final_reps, seed: plan.seed, threads };
+    let opt = Options { reps: plan.final_reps, seed: plan.battery_seed(), threads };
     let both = [Behaviour::Phototaxis, Behaviour::Antiphototaxis];
     let mut progress = |what: &str, d: u64, t: u64| {
         if d == t {
@@ -86,9 +94,15 @@ pub fn run(
     let table2 = social::run(&model, &params, &opt, &both, true, stop, |d, t| progress("Table 2 + control", d, t))?;
     let sopt = Options { reps: plan.sweep_reps, ..opt };
     let sweep = sweep::run(&model, &params, &sopt, &both, plan.sweep_max_len, stop, |d, t| progress("sweep", d, t))?;
-    let dir = out.join("batteries");
-    write_atomic(&dir.join(format!("table1-agent-{rank}.csv")), individual::csv(&table1).as_bytes())?;
-    write_atomic(&dir.join(format!("table2-agent-{rank}.csv")), social::csv(&table2).as_bytes())?;
-    write_atomic(&dir.join(format!("sweep-agent-{rank}.csv")), sweep::csv(&sweep).as_bytes())?;
-    save_ron(&file, &AgentResults { rank, agent, table1, table2, sweep })
+    let r = AgentResults { rank, agent, table1, table2, sweep };
+    write_csvs(&out.join("batteries"), &r)?;
+    save_ron(&file, &r)
+}
+
+/// The three CSV tables of one agent's results, beside its RON.
+pub fn write_csvs(dir: &Path, r: &AgentResults) -> Result<()> {
+    let rank = r.rank;
+    write_atomic(&dir.join(format!("table1-agent-{rank}.csv")), individual::csv(&r.table1).as_bytes())?;
+    write_atomic(&dir.join(format!("table2-agent-{rank}.csv")), social::csv(&r.table2).as_bytes())?;
+    write_atomic(&dir.join(format!("sweep-agent-{rank}.csv")), sweep::csv(&r.sweep).as_bytes())
 }

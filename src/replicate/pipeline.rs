@@ -72,6 +72,13 @@ pub fn run_stage(
         Stage::Phase1 => stages::evolve_all(out, plan, 1, &[], task, threads, stop, report),
         Stage::Select => select::seeding(out, plan, threads, stop, report),
         Stage::Phase2 => {
+            if !select::selection_is_current(out, plan) {
+                return Err(Error::input(format!(
+                    "phase2: run stage select first (no {} made from {} phase-1 generations)",
+                    select::SELECTION_FILE,
+                    plan.generations_1
+                )));
+            }
             let seeding = select::load_seeding(out, plan)
                 .map_err(|e| Error::input(format!("phase2: run stage select first ({e})")))?;
             stages::evolve_all(out, plan, 2, &seeding, task, threads, stop, report)

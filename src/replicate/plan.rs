@@ -82,6 +82,12 @@ impl Plan {
     pub fn seed_2(&self, k: u32) -> u64 {
         run_seed(self.seed, 1000 + k as u64)
     }
+    /// The seed of the final batteries: not `seed`, which the seeding check and the agent
+    /// choice use, so the reported tables are not scored on the trials the agents were
+    /// chosen on (`mimic post-eval … --seed` with this value gives the same tables).
+    pub fn battery_seed(&self) -> u64 {
+        self.seed.wrapping_add(1)
+    }
 
     pub fn check(&self) -> Result<()> {
         let bad = |m: &str| Err(Error::input(m.to_string()));

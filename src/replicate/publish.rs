@@ -4,7 +4,7 @@
 //! histories, plan and selection (`replication/`). Only what is done is copied; the rest
 //! is named as missing. A maintainer's act: no normal run writes `saved/`.
 
-use super::batteries::load_results;
+use super::batteries::{current_results, write_csvs};
 use super::plan::{Plan, PLAN_FILE};
 use super::select::{load_seeding, SELECTION_FILE};
 use super::stages::Event;
@@ -57,10 +57,15 @@ pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)
         Err(_) => report(Event::Note("no seeding genomes yet (stage select not done)".into())),
     }
     for rank in 0..plan.best_agents {
-        let Ok(r) = load_results(out, rank) else {
-            report(Event::Note(format!("agent {rank}: no battery results yet")));
+        let Some(r) = current_results(out, plan, rank) else {
+            report(Event::Note(format!("agent {rank}: no battery results of the agent now at this rank yet")));
             continue;
         };
+        // The tables of exactly these results (not whatever CSVs lie beside them).
+        let bat = to.join("replication/batteries");
+        write_csvs(&bat, &r)?;
+        save_ron(&bat.join(format!("agent-{rank}.ron")), &r)?;
+        done.report_files += 4;
         let mut g = r.agent.genome.clone();
         g.note = format!(
             "phase-2 agent {rank} of replication seed {}: run {}, {} (choice score {:.4})",
@@ -71,7 +76,10 @@ pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)
     }
     let rep = to.join("replication");
     copy_tree(&out.join("report"), &rep, &mut done.report_files)?;
-    copy_tree(&out.join("batteries"), &rep.join("batteries"), &mut done.report_files)?;
+    for phase in [1, 2] {
+        save_ron(&rep.join(format!("config-{phase}.ron")), plan.config_of(phase))?;
+        done.report_files += 1;
+    }
     for f in [PLAN_FILE, SELECTION_FILE] {
         if out.join(f).exists() {
             write_atomic(&rep.join(f), &read(&out.join(f))?)?;

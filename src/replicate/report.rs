@@ -2,7 +2,7 @@
 //! curves (Figs. 5a/5b), the sweep figures (Figs. 6/7) as SVG, the selection and agent
 //! choices, the settings, and the wall time — every number from the stage files.
 
-use super::batteries::load_results;
+use super::batteries::current_results;
 use super::plan::Plan;
 use super::plots::{lines, Series};
 use super::select::{load_agent, Selection, SELECTION_FILE};
@@ -120,8 +120,8 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
     let _ = writeln!(md, "# Replication report\n");
     let _ = writeln!(
         md,
-        "mimic {} · seed {} · phase 1: {} runs × {} generations · phase 2: {} runs × {} generations · {} seeding genomes · batteries at {} reps, sweep {} reps × L 1..{}\n",
-        env!("CARGO_PKG_VERSION"), plan.seed, plan.runs_1, plan.generations_1, plan.runs_2, plan.generations_2, plan.seeding, plan.final_reps, plan.sweep_reps, plan.sweep_max_len
+        "mimic {} · seed {} · phase 1: {} runs × {} generations · phase 2: {} runs × {} generations · {} seeding genomes · batteries at {} reps (seed {}), sweep {} reps × L 1..{}\n",
+        env!("CARGO_PKG_VERSION"), plan.seed, plan.runs_1, plan.generations_1, plan.runs_2, plan.generations_2, plan.seeding, plan.final_reps, plan.battery_seed(), plan.sweep_reps, plan.sweep_max_len
     );
     let (want1, want2) =
         (plan.runs_1 as u64 * plan.generations_1 as u64, plan.runs_2 as u64 * plan.generations_2 as u64);
@@ -166,7 +166,7 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
         hours(&h2)
     );
     let p1_best: Vec<f64> = h1.iter().map(|rows| rows.iter().map(|r| r.best).fold(0.0, f64::max)).collect();
-    let best = load_results(out, 0).ok();
+    let best = current_results(out, plan, 0);
     let t2: Option<Vec<super::targets::T2Row>> = best
         .as_ref()
         .map(|r| r.table2.rows.iter().map(|x| (x.behaviour, x.condition.as_str(), x.s, x.s_control)).collect());
@@ -233,7 +233,7 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
     }
     let _ = writeln!(md, "\n## Batteries of the best {} agents\n", plan.best_agents);
     for rank in 0..plan.best_agents {
-        let Ok(r) = load_results(out, rank) else { continue };
+        let Some(r) = current_results(out, plan, rank) else { continue };
         let _ = writeln!(md, "### Agent {rank}: phase-2 run {}, {}\n", r.agent.run, r.agent.label);
         let _ = writeln!(md, "```\n{}\n{}```\n", report::table1(&r.table1), report::table2(&r.table2));
         let gaps: Vec<String> = r
@@ -244,6 +244,18 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
             .map(|x| format!("{} {:.3}", x.condition, x.s - x.s_control.unwrap_or(0.0)))
             .collect();
         let _ = writeln!(md, "Antiphototaxis S − S_control: {}\n", gaps.join(", "));
+        let _ = writeln!(
+            md,
+            "Reproduce (files as `--publish saved` lays them out):\n\n```\n\
+             G=saved/champions/phase2/agent-{rank}.ron C=saved/replication/config-2.ron\n\
+             mimic post-eval individual --genome $G --config $C --reps {n} --seed {s}\n\
+             mimic post-eval social --genome $G --config $C --reps {n} --seed {s} --behaviour both --control\n\
+             mimic post-eval sweep --genome $G --config $C --reps {sr} --seed {s} --max-len {l}\n```\n",
+            n = plan.final_reps,
+            s = plan.battery_seed(),
+            sr = plan.sweep_reps,
+            l = plan.sweep_max_len
+        );
         if rank == 0 {
             sweep_figures(&dir, &r.sweep, rank)?;
             let _ = writeln!(md, "```\n{}```\n\n![Fig. 6a](fig6a.svg) ![Fig. 6b](fig6b.svg)\n\n![Fig. 7a](fig7a.svg) ![Fig. 7b](fig7b.svg)\n", report::sweep(&r.sweep));

@@ -72,7 +72,7 @@ pub fn seeding(
     report: &mut dyn FnMut(Event),
 ) -> Result<()> {
     let file = out.join(SELECTION_FILE);
-    if file.exists() && load_ron::<Selection>(&file, "selection")?.generations_1 == plan.generations_1 {
+    if file.exists() && selection_is_current(out, plan) {
         return Ok(());
     }
     report(Event::Stage(format!(
@@ -185,6 +185,13 @@ pub fn seeding(
     )
 }
 
+/// `selection.ron` exists, reads, was made from the phase-1 generations now planned, and
+/// its seeding genome files are all there.
+pub fn selection_is_current(out: &Path, plan: &Plan) -> bool {
+    load_ron::<Selection>(&out.join(SELECTION_FILE), "selection").is_ok_and(|s| s.generations_1 == plan.generations_1)
+        && (0..plan.seeding).all(|k| seeding_path(out, k).exists())
+}
+
 pub fn load_seeding(out: &Path, plan: &Plan) -> Result<Vec<GenomeFile>> {
     (0..plan.seeding).map(|k| load_genome(&seeding_path(out, k))).collect()
 }
@@ -242,10 +249,11 @@ pub fn choose(
         )));
     }
     let mut pool: Vec<(String, GenomeFile)> = vec![(BEST_FILE.into(), load_genome(&dir.file(BEST_FILE))?)];
+    let order = crate::evolve::ga::ranking(&cp.last_fitness);
     for (k, g) in cp.population.iter().take(model.cfg.elite).enumerate() {
         let gf = GenomeFile {
             genes: g.clone(),
-            fitness: None,
+            fitness: order.get(k).map(|&i| cp.last_fitness[i]),
             generation: Some(cp.generations_done - 1),
             phase: Some(2),
             note: format!("phase-2 run {run}: elite {k} of the last generation"),
