@@ -170,6 +170,45 @@ fn run_written_by_an_older_version() {
     assert!(msg.contains(env!("CARGO_PKG_VERSION")), "{msg}");
 }
 
+/// A build (or libm) that gives the run's last best genome another fitness than the run
+/// recorded would mix two models in one run: refused, unless the user says go on.
+#[test]
+fn resume_with_a_build_that_evaluates_differently() {
+    let t = fixture();
+    let cp = t.path().join("run/checkpoint.ron");
+    let text = std::fs::read_to_string(&cp).unwrap();
+    let c: mimic::evolve::store::Checkpoint = ron::from_str(&text).unwrap();
+    let best = mimic::evolve::ga::ranking(&c.last_fitness)[0];
+    let recorded = c.last_fitness[best];
+    // The same run as this build would give, recorded one ulp off.
+    let off = f64::from_bits(recorded.to_bits() + 1);
+    let needle = format!("{recorded:?}");
+    let pos = text.find("last_fitness").unwrap();
+    let tail = text[pos..].replacen(&needle, &format!("{off:?}"), 1);
+    std::fs::write(&cp, format!("{}{tail}", &text[..pos])).unwrap();
+    let msg = refused(
+        t.path(),
+        &["evolve", "--resume", "run", "--generations", "2"],
+        &["run", "evaluates", "MIMIC_ALLOW_OTHER_BITS=1"],
+    );
+    assert!(msg.contains(&format!("{recorded:?}")) && msg.contains(&format!("{off:?}")), "{msg}");
+    let out = mimic()
+        .args(["evolve", "--resume", "run", "--generations", "2", "--quiet"])
+        .env("MIMIC_ALLOW_OTHER_BITS", "1")
+        .current_dir(t.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // Untouched, the run resumes as always.
+    let u = fixture();
+    let out = mimic()
+        .args(["evolve", "--resume", "run", "--generations", "2", "--quiet"])
+        .current_dir(u.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}
+
 #[test]
 fn run_ron_corrupt_or_with_an_unknown_setting() {
     let t = fixture();

@@ -115,6 +115,46 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
     dir.save_history(&[])
 }
 
+/// The fitness genome `index` of generation `generation` was given (the same as its entry
+/// in `evaluate_generation`).
+pub fn fitness_of(model: &Model, info: &RunInfo, genome: &Genome, generation: u32, index: usize) -> f64 {
+    let (seed, g, i) = (info.seed, generation as u64, index as u64);
+    let salt = if model.cfg.shared_setups { 0 } else { i + 1 };
+    match info.phase {
+        1 => phase1::evaluate(model, genome, &phase1::setups(model, seed, g, salt), seed, g, i),
+        _ => phase2::evaluate(model, genome, &phase2::Setups::new(model, seed, g, salt), seed, g, i).fitness,
+    }
+}
+
+/// The environment variable that lets a run resume although this build gives its last
+/// elite another fitness than the run recorded (see `check_same_bits`).
+pub const ALLOW_OTHER_BITS: &str = "MIMIC_ALLOW_OTHER_BITS";
+
+/// Before a resume: the best genome of the last generation is carried unchanged into the
+/// checkpoint's population (the elite), so evaluating it again must give the fitness the
+/// run recorded for it, bit for bit. If it does not, this build (or this machine's libm)
+/// evaluates differently from the one that wrote the run, and going on would mix two
+/// models in one run — refused with a message naming the run, unless `ALLOW_OTHER_BITS=1`.
+pub fn check_same_bits(dir: &RunDir, model: &Model, info: &RunInfo, cp: &Checkpoint) -> Result<()> {
+    if cp.generations_done == 0 || model.cfg.elite == 0 || cp.last_fitness.is_empty() || cp.population.is_empty() {
+        return Ok(());
+    }
+    let best = ga::ranking(&cp.last_fitness)[0];
+    let recorded = cp.last_fitness[best];
+    let now = fitness_of(model, info, &cp.population[0], cp.generations_done - 1, best);
+    if now.to_bits() == recorded.to_bits() || std::env::var(ALLOW_OTHER_BITS).is_ok_and(|v| v == "1") {
+        return Ok(());
+    }
+    Err(Error::input(format!(
+        "{}: this build of mimic evaluates the run's last best genome to {now:?}, but the run recorded {recorded:?} \
+         (generation {}); it was written by mimic {} and another build or another libm would mix two models in one \
+         run. Resume it with the build that wrote it, start a new run, or set {ALLOW_OTHER_BITS}=1 to go on anyway",
+        dir.path.display(),
+        cp.generations_done - 1,
+        info.mimic_version
+    )))
+}
+
 /// Fitness of every genome of one generation, in population order. Streams are keyed
 /// by (seed, generation, genome index, trial), so the result is the same for any pool.
 pub fn evaluate_generation(
@@ -196,16 +236,17 @@ pub fn run_partial(
 ) -> Result<Checkpoint> {
     let mut info = dir.load_info()?;
     let _lock = dir.lock()?;
+    let model =
+        Model::new(info.config.clone()).map_err(|e| Error::input(format!("{}: {e}", dir.file(RUN_FILE).display())))?;
+    let mut cp = dir.load_checkpoint(&info)?;
+    check_same_bits(dir, &model, &info, &cp)?;
+    let mut history = dir.load_history(cp.generations_done)?;
     if let Some(u) = until {
         if u != info.generations {
             info.generations = u;
             super::store::save_ron(&dir.file(RUN_FILE), &info)?;
         }
     }
-    let model =
-        Model::new(info.config.clone()).map_err(|e| Error::input(format!("{}: {e}", dir.file(RUN_FILE).display())))?;
-    let mut cp = dir.load_checkpoint(&info)?;
-    let mut history = dir.load_history(cp.generations_done)?;
     let pool = pool(threads)?;
     let mut recent: Vec<f64> = history.iter().rev().take(10).map(|r| r.seconds).collect();
     let end = pause_at.map_or(info.generations, |p| p.min(info.generations));
