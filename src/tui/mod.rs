@@ -11,7 +11,7 @@
 //! │        o→ trail          ├ Fitness ─────────┤
 //! │                          │ ⣀⣠⠤⠒ best/mean   │
 //! └──────────────────────────┴──────────────────┘
-//!  ▶ shipped/demo seed 1 step 42/600 ×1 │ ?:help q:quit …      (status line)
+//!  ▶ shipped/phase1/seed-0 seed 1 step 42/600 ×1 │ ?:help q:quit …      (status line)
 //! ```
 
 pub mod app;

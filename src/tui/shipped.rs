@@ -5,6 +5,10 @@ use crate::evolve::store::{parse_genome, GenomeFile};
 
 /// Shipped genomes, (name, RON text). The first is the one the lab opens on.
 pub const GENOMES: &[(&str, &str)] = &[
+    // The replication's seeding genomes (phase 1, best first): `mimic replicate --publish saved`.
+    ("phase1/seed-0", include_str!("../../saved/champions/phase1/seed-0.ron")),
+    ("phase1/seed-1", include_str!("../../saved/champions/phase1/seed-1.ron")),
+    ("phase1/seed-2", include_str!("../../saved/champions/phase1/seed-2.ron")),
     ("demo", include_str!("../../saved/champions/demo.ron")),
     ("switcher", include_str!("../../saved/champions/switcher.ron")),
 ];
