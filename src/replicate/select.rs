@@ -5,7 +5,7 @@
 use super::plan::{ChooseBy, Plan};
 use super::stages::Event;
 use crate::error::{Error, Result};
-use crate::evolve::store::{load_genome, load_ron, save_ron, GenomeFile, RunDir, BEST_FILE};
+use crate::evolve::store::{load_genome, load_ron, save_ron, Checkpoint, GenomeFile, RunDir, BEST_FILE};
 use crate::model::Model;
 use crate::posteval::{individual, social, Options};
 use crate::task::Behaviour;
@@ -48,6 +48,33 @@ pub struct Selection {
 
 pub fn seeding_path(out: &Path, k: u32) -> PathBuf {
     out.join("seeding").join(format!("seed-{k}.ron"))
+}
+
+/// A run's candidates: its best-fitness genome (`best.ron`) and the elite of its final
+/// population (carried unchanged from the last generation, so its fitness is known),
+/// without repeats, labelled by where they came from.
+fn best_and_final_elite(
+    dir: &RunDir,
+    cp: &Checkpoint,
+    elite: usize,
+    phase: u8,
+    run: u32,
+) -> Result<Vec<(String, GenomeFile)>> {
+    let mut pool: Vec<(String, GenomeFile)> = vec![(BEST_FILE.into(), load_genome(&dir.file(BEST_FILE))?)];
+    let order = crate::evolve::ga::ranking(&cp.last_fitness);
+    for (e, g) in cp.population.iter().take(elite).enumerate() {
+        let gf = GenomeFile {
+            genes: g.clone(),
+            fitness: order.get(e).map(|&i| cp.last_fitness[i]),
+            generation: cp.generations_done.checked_sub(1),
+            phase: Some(phase),
+            note: format!("phase-{phase} run {run}: elite {e} of the last generation"),
+        };
+        if !pool.iter().any(|(_, p)| p.genes == gf.genes) {
+            pool.push((format!("final elite {e}"), gf));
+        }
+    }
+    Ok(pool)
 }
 
 fn options(plan: &Plan, reps: u32, threads: usize) -> Options {
@@ -97,20 +124,7 @@ pub fn seeding(
         // still pays) does not hide an elite that does. The run's candidate is the one with
         // the highest Table 1 check (then fitness).
         let cp = dir.load_checkpoint(&info)?;
-        let mut pool: Vec<(String, GenomeFile)> = vec![(BEST_FILE.into(), load_genome(&dir.file(BEST_FILE))?)];
-        let order = crate::evolve::ga::ranking(&cp.last_fitness);
-        for (e, g) in cp.population.iter().take(model.cfg.elite).enumerate() {
-            let gf = GenomeFile {
-                genes: g.clone(),
-                fitness: order.get(e).map(|&i| cp.last_fitness[i]),
-                generation: Some(done - 1),
-                phase: Some(1),
-                note: format!("phase-1 run {k}: elite {e} of the last generation"),
-            };
-            if !pool.iter().any(|(_, p)| p.genes == gf.genes) {
-                pool.push((format!("final elite {e}"), gf));
-            }
-        }
+        let pool = best_and_final_elite(&dir, &cp, model.cfg.elite, 1, k)?;
         let mut best: Option<Candidate> = None;
         for (label, g) in pool {
             let fitness = g.fitness;
@@ -248,20 +262,7 @@ pub fn choose(
             cp.generations_done, plan.generations_2
         )));
     }
-    let mut pool: Vec<(String, GenomeFile)> = vec![(BEST_FILE.into(), load_genome(&dir.file(BEST_FILE))?)];
-    let order = crate::evolve::ga::ranking(&cp.last_fitness);
-    for (k, g) in cp.population.iter().take(model.cfg.elite).enumerate() {
-        let gf = GenomeFile {
-            genes: g.clone(),
-            fitness: order.get(k).map(|&i| cp.last_fitness[i]),
-            generation: Some(cp.generations_done - 1),
-            phase: Some(2),
-            note: format!("phase-2 run {run}: elite {k} of the last generation"),
-        };
-        if !pool.iter().any(|(_, p)| p.genes == gf.genes) {
-            pool.push((format!("final elite {k}"), gf));
-        }
-    }
+    let pool = best_and_final_elite(&dir, &cp, model.cfg.elite, 2, run)?;
     let opt = options(plan, plan.choose_reps, threads);
     let mut candidates = vec![];
     for (label, g) in pool {
