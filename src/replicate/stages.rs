@@ -51,23 +51,15 @@ pub fn evolve_all(
             run::create(&dir, &spec)?;
         } else {
             let info = dir.load_info()?;
-            let genes = |g: &Option<GenomeFile>| g.as_ref().map(|g| g.genes.clone());
-            let seeded_by = (phase == 2).then(|| seeding[(k / per_seed) as usize].clone());
-            if info.seed != seed
-                || info.phase != phase
-                || info.config != *plan.config_of(phase)
-                || genes(&info.seed_genome) != genes(&seeded_by)
-            {
+            let seeded_by = (phase == 2).then(|| &seeding[(k / per_seed) as usize].genes);
+            let other_seed = info.seed_genome.as_ref().map(|g| &g.genes) != seeded_by;
+            if info.seed != seed || info.phase != phase || info.config != *plan.config_of(phase) || other_seed {
                 return Err(Error::input(format!(
                     "{}: holds a run that does not belong to this replication (seed {}, phase {}{})",
                     dir.path.display(),
                     info.seed,
                     info.phase,
-                    if genes(&info.seed_genome) != genes(&seeded_by) {
-                        ", seeded by another genome than the current seeding genomes"
-                    } else {
-                        ""
-                    }
+                    if other_seed { ", seeded by another genome than the current seeding genomes" } else { "" }
                 )));
             }
         }

@@ -15,19 +15,16 @@ pub struct Check {
 /// A Table 2 row as the checks need it: behaviour, condition, S, S_control.
 pub type T2Row<'a> = (Behaviour, &'a str, f64, Option<f64>);
 
+/// The rows of behaviour `b` as "FL 0.970, …", and their minimum (None if any is missing).
 fn list(rows: &[T2Row], b: Behaviour, f: impl Fn(&T2Row) -> Option<f64>) -> (String, Option<f64>) {
-    let mut min: Option<f64> = None;
+    let mut min = Some(f64::INFINITY);
     let mut parts = vec![];
     for r in rows.iter().filter(|r| r.0 == b) {
-        match f(r) {
-            Some(v) => {
-                parts.push(format!("{} {v:.3}", r.1));
-                min = Some(min.map_or(v, |m: f64| m.min(v)));
-            }
-            None => parts.push(format!("{} —", r.1)),
-        }
+        let v = f(r);
+        parts.push(v.map_or(format!("{} —", r.1), |v| format!("{} {v:.3}", r.1)));
+        min = min.zip(v).map(|(m, v)| m.min(v));
     }
-    (parts.join(", "), min)
+    (parts.join(", "), min.filter(|m| m.is_finite()))
 }
 
 /// `phase1_best`: each phase-1 run's best fitness; `table1_s`: the best agent's S in F and
@@ -51,7 +48,7 @@ pub fn checks(phase1_best: &[f64], table1_s: Option<[f64; 2]>, table2: Option<&[
     let pending = table2.is_none();
     let min_check = |target, (ours, min): (String, Option<f64>), level: f64| Check {
         target,
-        met: if pending { None } else { Some(min.is_some_and(|m| m >= level) && !ours.contains('—')) },
+        met: if pending { None } else { Some(min.is_some_and(|m| m >= level)) },
         ours: if pending { "—".into() } else { ours },
     };
     v.push(min_check(
