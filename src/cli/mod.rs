@@ -6,6 +6,7 @@ pub mod posteval;
 pub mod replicate;
 pub mod slurm;
 pub mod trial;
+pub mod trial_social;
 pub mod tui;
 
 use mimic::{Error, Result};

@@ -1,10 +1,11 @@
-//! `mimic trial`: record one individual trial to CSV.
+//! `mimic trial`: record one individual trial to CSV (or, with `--social`, one
+//! repetition of the Social battery: `trial_social.rs`).
 
 use mimic::brain::CtrnnState;
 use mimic::evolve::store::{load_genome, write_atomic};
 use mimic::rng::{stream, Purpose};
 use mimic::task::record::StepRecord;
-use mimic::task::{setup, IndividualTrial, TrialKind};
+use mimic::task::{setup, Behaviour, IndividualTrial, TrialKind};
 use mimic::{Error, Model, Result};
 use std::path::PathBuf;
 
@@ -14,14 +15,31 @@ pub struct Args {
     #[arg(long)]
     genome: PathBuf,
     /// 1, 2 or 3 clones.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, conflicts_with = "social")]
     robots: usize,
     /// A tone trial (the tone sounds half-way to the light).
-    #[arg(long, conflicts_with = "behaviour")]
+    #[arg(long, conflicts_with_all = ["behaviour", "social"])]
     tone: bool,
     /// What the trial rewards when there is no tone: photo or anti.
-    #[arg(long, value_parser = ["photo", "anti"])]
+    #[arg(long, value_parser = ["photo", "anti"], conflicts_with = "social")]
     behaviour: Option<String>,
+    /// Record one repetition of the Social battery instead: the demonstrator is taught
+    /// photo or anti, then the demo-trial and the 8 copy-trials (the episode `mimic
+    /// post-eval social --seed S` scores as repetition --rep).
+    #[arg(long, value_parser = ["photo", "anti"])]
+    social: Option<String>,
+    /// With --social: FL, FR, BL or BR (light in front/behind; demonstrator left/right).
+    #[arg(long, default_value = "FL", requires = "social")]
+    condition: String,
+    /// With --social: which repetition of the battery.
+    #[arg(long, default_value_t = 0, requires = "social")]
+    rep: u32,
+    /// With --social: the no-contact control's ghost demonstrator.
+    #[arg(long, requires = "social")]
+    ghost: bool,
+    /// With --social: cut the demo-trial after this many steps (as the sweep does).
+    #[arg(long, requires = "social")]
+    demo_length: Option<u32>,
     #[arg(long, default_value_t = 1)]
     seed: u64,
     /// Where to write the CSV.
@@ -47,6 +65,22 @@ pub fn main(a: Args) -> Result<()> {
         None => Model::default_model(),
     };
     let params = g.genes.decode(model.cfg.dt);
+    if let Some(b) = a.social.as_deref() {
+        if a.demo_length == Some(0) {
+            return Err(Error::input("--demo-length must be at least 1 step"));
+        }
+        let behaviour = if b == "anti" { Behaviour::Antiphototaxis } else { Behaviour::Phototaxis };
+        let q = super::trial_social::Request {
+            behaviour,
+            condition: &a.condition,
+            seed: a.seed,
+            rep: a.rep,
+            ghost: a.ghost,
+            demo_length: a.demo_length,
+        };
+        eprintln!("{}", super::trial_social::run(&model, &params, &q, &a.csv)?);
+        return Ok(());
+    }
     let kind = match (a.tone, a.behaviour.as_deref()) {
         (true, _) => TrialKind::Tone,
         (false, Some("anti")) => TrialKind::Antiphototaxis,

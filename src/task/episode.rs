@@ -250,12 +250,21 @@ impl<S: Source> Episode<S> {
     /// Returns false once the episode is over.
     #[inline]
     pub fn step(&mut self) -> bool {
+        self.step_seen(|_| {})
+    }
+
+    /// [`Episode::step`], showing `seen` the running trial after its step and before
+    /// the episode moves on, so a trial's last step can be recorded (`mimic trial
+    /// --social`).
+    #[inline]
+    pub fn step_seen(&mut self, mut seen: impl FnMut(&Stage)) -> bool {
         let ended = match &mut self.stage {
             Stage::Training(t) => t.step().is_some(),
             Stage::Demo(d) => d.step().is_some(),
             Stage::Copy(c) => c.step().is_some(),
             Stage::Done => return false,
         };
+        seen(&self.stage);
         if ended {
             self.trial_over();
         }
