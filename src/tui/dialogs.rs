@@ -69,7 +69,8 @@ impl App {
                     Field::number("seed", 1, 0, u64::MAX / 16),
                     Field::number("generations", 100, 1, 1_000_000),
                     Field::number("threads", 1, 1, cores.max(1)),
-                    Field::choice("phase-2 seed genome", &names, 0),
+                    // Phase 2 starts from a phase-1 champion: the first shipped seeding genome.
+                    Field::choice("phase-2 seed genome", &names, seeding_default(&names)),
                 ];
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Evolve, "New evolution run", fields)));
             }
@@ -186,4 +187,10 @@ fn shellexpand_home(p: &str) -> String {
         (Some(rest), Ok(h)) => format!("{h}/{rest}"),
         _ => p.to_string(),
     }
+}
+
+/// The genome a new phase-2 run is seeded from by default: the first shipped phase-1
+/// seeding genome (the lab itself opens on the best phase-2 agent), else the first.
+fn seeding_default(names: &[&str]) -> usize {
+    names.iter().position(|n| n.starts_with("shipped/phase1/")).unwrap_or(0)
 }

@@ -11,7 +11,7 @@
 //! │        o→ trail          ├ Fitness ─────────┤
 //! │                          │ ⣀⣠⠤⠒ best/mean   │
 //! └──────────────────────────┴──────────────────┘
-//!  ▶ shipped/phase1/seed-0 seed 1 step 42/600 ×1 │ ?:help q:quit …      (status line)
+//!  ▶ shipped/phase2/agent-0 seed 1 step 42/600 ×1 │ ?:help q:quit …      (status line)
 //! ```
 
 pub mod app;
