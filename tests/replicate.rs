@@ -132,6 +132,16 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
         let want = (c.table1_s.iter().sum::<f64>() + c.table2_s[..4].iter().sum::<f64>() + anti) / 10.0;
         assert!((c.score - want).abs() < 1e-12, "{} vs {want}", c.score);
     }
+    // The report's phase-2 table shows each run's agent's S and antiphototaxis S_control,
+    // so a cue (S_control ≈ S) is seen beside imitation.
+    let report = std::fs::read_to_string(a.join("report/report.md")).unwrap();
+    let phase2 = &report[report.find("## Phase 2").unwrap()..];
+    let row = phase2.lines().find(|l| l.starts_with("| 1 | ")).expect("run 1's row");
+    let c = choice.best();
+    let four = |v: &[f64]| v.iter().map(|s| format!("{s:.2}")).collect::<Vec<_>>().join(" ");
+    for cell in [four(&c.table2_s[..4]), four(&c.table2_s[4..]), four(&c.table2_s_control[4..])] {
+        assert!(row.contains(&format!("| {cell} |")), "{cell} not in {row}");
+    }
 }
 
 /// `--publish TO` lays a finished replication out like the repo's saved/: the seeding

@@ -214,19 +214,30 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
             );
         }
     }
-    let _ = writeln!(md, "\n## Phase 2\n\n![Fig. 5b](fig5b.svg)\n\n| run | seeding genome | best fitness | chosen agent | T1 S F/B | mean T2 S | score |\n|---|---|---|---|---|---|---|");
+    let _ = writeln!(
+        md,
+        "\n## Phase 2\n\n![Fig. 5b](fig5b.svg)\n\nEach run's agent at {} reps: Table 2 S per condition FL FR BL BR, and the no-contact control's S_control where the choice ran it (S_control ≈ S: a cue, not imitation).\n\n| run | seeding genome | best fitness | chosen agent | T1 S F/B | photo S | anti S | anti S_control | score |\n|---|---|---|---|---|---|---|---|---|",
+        plan.choose_reps
+    );
     for (k, rows) in h2.iter().enumerate() {
         let best = rows.iter().map(|r| r.best).fold(0.0, f64::max);
         if let Ok(a) = load_agent(out, k as u32) {
             let c = a.best();
-            let t2 = c.table2_s.iter().sum::<f64>() / c.table2_s.len().max(1) as f64;
+            let four = |v: &[f64], from: usize| -> String {
+                v.get(from..from + 4)
+                    .map(|x| x.iter().map(|s| format!("{s:.2}")).collect::<Vec<_>>().join(" "))
+                    .unwrap_or_else(|| "—".into())
+            };
             let _ = writeln!(
                 md,
-                "| {k} | {} | {best:.4} | {} | {:.3}/{:.3} | {t2:.3} | {:.3} |",
+                "| {k} | {} | {best:.4} | {} | {:.3}/{:.3} | {} | {} | {} | {:.3} |",
                 k as u32 / (plan.runs_2 / plan.seeding),
                 c.label,
                 c.table1_s[0],
                 c.table1_s[1],
+                four(&c.table2_s, 0),
+                four(&c.table2_s, 4),
+                four(&c.table2_s_control, 4),
                 c.score
             );
         }
