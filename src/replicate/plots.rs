@@ -11,7 +11,8 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
 }
 
-const COLOURS: [RGBColor; 8] = [
+/// Twelve distinct colours (a replication has 12 runs per phase; none repeats).
+const COLOURS: [RGBColor; 12] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -20,6 +21,10 @@ const COLOURS: [RGBColor; 8] = [
     RGBColor(140, 86, 75),
     RGBColor(227, 119, 194),
     RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+    RGBColor(0, 0, 128),
+    RGBColor(152, 223, 138),
 ];
 
 /// A line chart with an optional dashed reference line at `reference` (e.g. 0.9).
@@ -49,13 +54,25 @@ pub fn lines(
             .y_label_area_size(55)
             .build_cartesian_2d(x_min..x_max, y_range.0..y_range.1)
             .map_err(|e| err(e.to_string()))?;
-        chart.configure_mesh().x_desc(x_label).y_desc(y_label).draw().map_err(|e| err(e.to_string()))?;
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .y_desc(y_label)
+            // Generations and demo lengths are whole numbers.
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .draw()
+            .map_err(|e| err(e.to_string()))?;
         if let Some((y, name)) = reference {
             chart
                 .draw_series(DashedLineSeries::new(vec![(x_min, y), (x_max, y)], 6, 4, BLACK.stroke_width(1)))
                 .map_err(|e| err(e.to_string()))?
                 .label(name)
-                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], BLACK));
+                // Dashed in the legend too: two short strokes.
+                .legend(|(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (7, 0)], BLACK)
+                        + PathElement::new(vec![(11, 0), (18, 0)], BLACK)
+                });
         }
         for (i, s) in series.iter().enumerate() {
             let c = COLOURS[i % COLOURS.len()];
@@ -89,6 +106,18 @@ mod tests {
         lines(&p, "best fitness", "generation", "fitness", &s, (0.0, 1.0), Some((0.9, "max 0.9"))).unwrap();
         let svg = std::fs::read_to_string(&p).unwrap();
         assert!(svg.contains("<svg") && svg.contains("run 0") && svg.contains("generation"));
+        std::fs::remove_file(&p).unwrap();
+        // Twelve runs, twelve colours.
+        let s: Vec<Series> =
+            (0..12).map(|k| Series { name: format!("run {k}"), points: vec![(0.0, 0.1), (1.0, 0.2)] }).collect();
+        lines(&p, "t", "x", "y", &s, (0.0, 1.0), None).unwrap();
+        let svg = std::fs::read_to_string(&p).unwrap();
+        for c in COLOURS {
+            let hex = format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2);
+            assert!(svg.to_uppercase().contains(&hex), "{hex} not drawn");
+        }
+        let distinct: std::collections::HashSet<_> = COLOURS.iter().map(|c| (c.0, c.1, c.2)).collect();
+        assert_eq!(distinct.len(), 12);
         std::fs::remove_dir_all(&dir).ok();
     }
 }
