@@ -139,9 +139,9 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
     let row = phase2.lines().find(|l| l.starts_with("| 1 | ")).expect("run 1's row");
     let c = choice.best();
     let four = |v: &[f64]| v.iter().map(|s| format!("{s:.2}")).collect::<Vec<_>>().join(" ");
-    for cell in [four(&c.table2_s[..4]), four(&c.table2_s[4..]), four(&c.table2_s_control[4..])] {
-        assert!(row.contains(&format!("| {cell} |")), "{cell} not in {row}");
-    }
+    let cells =
+        format!("| {} | {} | {} |", four(&c.table2_s[..4]), four(&c.table2_s[4..]), four(&c.table2_s_control[4..]));
+    assert!(row.contains(&cells), "{cells} not in {row}");
 }
 
 /// `--publish TO` lays a finished replication out like the repo's saved/: the seeding

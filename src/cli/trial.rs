@@ -45,8 +45,8 @@ pub struct Args {
     /// Where to write the CSV.
     #[arg(long)]
     csv: PathBuf,
-    /// Model settings (RON `Config`, e.g. the `config` of the run the genome came from);
-    /// default: the SPEC's.
+    /// Model settings (RON `Config`, e.g. the `config` of the run the genome came from:
+    /// for a shipped phase-2 agent, saved/replication/config-2.ron); default: the SPEC's.
     #[arg(long)]
     config: Option<PathBuf>,
 }
@@ -66,9 +66,6 @@ pub fn main(a: Args) -> Result<()> {
     };
     let params = g.genes.decode(model.cfg.dt);
     if let Some(b) = a.social.as_deref() {
-        if a.demo_length == Some(0) {
-            return Err(Error::input("--demo-length must be at least 1 step"));
-        }
         let behaviour = if b == "anti" { Behaviour::Antiphototaxis } else { Behaviour::Phototaxis };
         let q = super::trial_social::Request {
             behaviour,

@@ -58,8 +58,8 @@ pub fn lines(
             .configure_mesh()
             .x_desc(x_label)
             .y_desc(y_label)
-            // Generations and demo lengths are whole numbers.
-            .x_label_formatter(&|x| format!("{x:.0}"))
+            // Generations and demo lengths are whole numbers (no label between them).
+            .x_label_formatter(&|x| if x.fract() == 0.0 { format!("{x:.0}") } else { String::new() })
             .draw()
             .map_err(|e| err(e.to_string()))?;
         if let Some((y, name)) = reference {

@@ -9,6 +9,7 @@
 use super::copy::{CopySetup, CopyTrial};
 use super::demo::{DemoEnd, DemoSetup, DemoTrial};
 use super::individual::{Behaviour, IndividualTrial};
+use super::record::StepRecord;
 use super::setup::TrialSetup;
 use super::training::Training;
 use crate::brain::{CtrnnParams, CtrnnState};
@@ -82,6 +83,30 @@ pub enum Stage {
     Demo(DemoTrial),
     Copy(CopyTrial),
     Done,
+}
+
+impl Stage {
+    /// The running trial's record (`None` once the episode is over). Its `distance` is
+    /// the trial's own: the demonstrator's to the light in training, the learner's in
+    /// the demo- and copy-trials.
+    pub fn record(&self) -> Option<StepRecord> {
+        match self {
+            Stage::Training(t) => Some(StepRecord::of(&t.trial, t.d)),
+            Stage::Demo(d) => Some(StepRecord::of(&d.trial, d.dl)),
+            Stage::Copy(c) => Some(StepRecord::of(&c.inner.trial, c.inner.d)),
+            Stage::Done => None,
+        }
+    }
+
+    /// The role of each robot of the running trial, in world order.
+    pub fn roles(&self) -> &'static [&'static str] {
+        match self {
+            Stage::Training(_) => &["demonstrator"],
+            Stage::Demo(_) => &["demonstrator", "learner"],
+            Stage::Copy(_) => &["learner"],
+            Stage::Done => &[],
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -244,6 +269,19 @@ impl<S: Source> Episode<S> {
         let (setup, noise) = self.source.copy(cfg, self.copies.len());
         let t = CopyTrial::new(cfg, self.model.sensors, &self.params, self.behaviour, pose, state, &setup, noise);
         self.stage = Stage::Copy(t);
+    }
+
+    /// The running trial's name: "training K (tone|photo|anti)", "demo" or "copy K"; a
+    /// demo attempt after the first (C-10 retries) adds " (attempt N)" to its training
+    /// and demo. `None` once the episode is over.
+    pub fn trial_name(&self) -> Option<String> {
+        let again = if self.attempts > 1 { format!(" (attempt {})", self.attempts) } else { String::new() };
+        Some(match &self.stage {
+            Stage::Training(t) => format!("training {} ({}){again}", self.training.trials + 1, t.kind.short_name()),
+            Stage::Demo(_) => format!("demo{again}"),
+            Stage::Copy(_) => format!("copy {}", self.copies.len() + 1),
+            Stage::Done => return None,
+        })
     }
 
     /// One world step of whatever runs now (moving on to the next trial when it ends).

@@ -29,6 +29,17 @@ pub enum TrialKind {
     Tone,
 }
 
+impl TrialKind {
+    /// "photo", "anti" or "tone" (segment names of a social run).
+    pub fn short_name(self) -> &'static str {
+        match self {
+            TrialKind::Phototaxis => "photo",
+            TrialKind::Antiphototaxis => "anti",
+            TrialKind::Tone => "tone",
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum EndReason {
     /// All `max_steps` steps ran.

@@ -9,7 +9,7 @@ use crate::model::Model;
 use crate::posteval::social::{behaviour_name, episode, RepSource};
 use crate::task::episode::{Episode, Stage};
 use crate::task::record::StepRecord;
-use crate::task::{Behaviour, Condition, TrialKind};
+use crate::task::{Behaviour, Condition};
 
 pub struct SocialRun {
     model: Model,
@@ -38,35 +38,19 @@ impl SocialRun {
     }
 
     fn push_segment(&mut self) {
-        let seg = match &self.ep.stage {
-            Stage::Training(t) => {
-                let k = self.segments.iter().filter(|s| s.name.starts_with("training")).count() + 1;
-                let what = match t.kind {
-                    TrialKind::Tone => "tone",
-                    TrialKind::Phototaxis => "photo",
-                    TrialKind::Antiphototaxis => "anti",
-                };
-                Segment { name: format!("training {k} ({what})"), roles: vec![Role::Demonstrator], d0: t.d0 }
-            }
-            Stage::Demo(d) => {
-                Segment { name: "demo".into(), roles: vec![Role::Demonstrator, Role::Learner], d0: d.dd0 }
-            }
-            Stage::Copy(t) => {
-                Segment { name: format!("copy {}", self.ep.copies.len() + 1), roles: vec![Role::Learner], d0: t.dll0 }
-            }
-            _ => return,
+        let Some(name) = self.ep.trial_name() else { return };
+        let (roles, d0) = match &self.ep.stage {
+            Stage::Training(t) => (vec![Role::Demonstrator], t.d0),
+            Stage::Demo(d) => (vec![Role::Demonstrator, Role::Learner], d.dd0),
+            Stage::Copy(t) => (vec![Role::Learner], t.dll0),
+            Stage::Done => return,
         };
-        self.segments.push(seg);
+        self.segments.push(Segment { name, roles, d0 });
     }
 }
 
 fn record_of(ep: &Episode<RepSource>) -> Option<StepRecord> {
-    match &ep.stage {
-        Stage::Training(t) => Some(StepRecord::of(&t.trial, t.d)),
-        Stage::Demo(d) => Some(StepRecord::of(&d.trial, d.dl)),
-        Stage::Copy(t) => Some(StepRecord::of(&t.inner.trial, t.inner.d)),
-        _ => None,
-    }
+    ep.stage.record()
 }
 
 impl TrialRun for SocialRun {
