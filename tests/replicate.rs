@@ -198,7 +198,33 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
     let after: mimic::replicate::select::AgentChoice =
         mimic::evolve::store::load_ron(&a.join("phase2/run-00/agent.ron"), "agent").unwrap();
     assert_eq!(after.generations, 3);
-    let (ra, rc) = (results(&a), results(&c));
+    // What the 2-generation plan chose and measured is kept, with that plan, not redone over.
+    let earlier = a.join("earlier/generations-3-2");
+    let kept: mimic::replicate::select::AgentChoice =
+        mimic::evolve::store::load_ron(&earlier.join("agents/run-00.ron"), "agent").unwrap();
+    assert_eq!(kept, before);
+    let old_plan: mimic::replicate::plan::Plan =
+        mimic::evolve::store::load_ron(&earlier.join("replicate.ron"), "plan").unwrap();
+    assert_eq!((old_plan.generations_1, old_plan.generations_2), (3, 2));
+    let old_best: mimic::replicate::batteries::AgentResults =
+        mimic::evolve::store::load_ron(&earlier.join("batteries/agent-0.ron"), "results").unwrap();
+    assert!(earlier.join("report.md").exists());
+    // The report shows the earlier setting's best agent beside the current one.
+    let report = std::fs::read_to_string(a.join("report/report.md")).unwrap();
+    let section = &report[report.find("## Earlier settings").expect("earlier section")..];
+    let rows: Vec<&str> = section.lines().filter(|l| l.starts_with("| generations_1 ")).collect();
+    assert_eq!(rows.len(), 2, "{section}");
+    assert!(rows[0].starts_with("| generations_1 3, generations_2 2 (`earlier/generations-3-2/`) |"), "{}", rows[0]);
+    let t1 = format!("| {:.3}/{:.3} |", old_best.table1.rows[0].s, old_best.table1.rows[1].s);
+    assert!(rows[0].contains(&t1), "{t1} not in {}", rows[0]);
+    assert!(rows[1].starts_with("| generations_1 3, generations_2 3 (now) |"), "{}", rows[1]);
+    assert!(!std::fs::read_to_string(c.join("report/report.md")).unwrap().contains("## Earlier settings"));
+    let to = t.path().join("pub");
+    replicate_with(&a, &longer, &["--publish", to.to_str().unwrap()]);
+    assert!(to.join("replication/earlier/generations-3-2/batteries/agent-0.ron").exists());
+    // Everything else equals a replication planned that long from the start.
+    let now = |d: &Path| results(d).into_iter().filter(|f| !f.0.starts_with("earlier/")).collect::<Vec<_>>();
+    let (ra, rc) = (now(&a), now(&c));
     assert_eq!(ra.iter().map(|f| &f.0).collect::<Vec<_>>(), rc.iter().map(|f| &f.0).collect::<Vec<_>>());
     for ((name, x), (_, y)) in ra.iter().zip(&rc) {
         assert!(x == y, "{name} differs");

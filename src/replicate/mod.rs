@@ -1,6 +1,7 @@
 //! `mimic replicate`: the paper's whole experiment as a resumable pipeline —
 //! phase-1 runs → seeding genomes → phase-2 runs → best agents → batteries → report.
 pub mod batteries;
+pub mod earlier;
 pub mod pipeline;
 pub mod plan;
 pub mod plots;

@@ -189,6 +189,10 @@ impl Plan {
             || fresh.config_2 != old.config_2
         {
             fresh.check()?;
+            if phase2_begun && (fresh.generations_1, fresh.generations_2) != (old.generations_1, old.generations_2) {
+                // What the old plan chose and measured is kept, not redone over.
+                super::earlier::archive(out, &old)?;
+            }
             old.generations_1 = fresh.generations_1;
             old.generations_2 = fresh.generations_2;
             old.chunk = fresh.chunk;

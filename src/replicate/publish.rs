@@ -1,7 +1,7 @@
 //! `mimic replicate --publish TO`: copy what a replication has finished into a tree
 //! laid out like the repo's `saved/` — the seeding genomes (`champions/phase1/`), the
 //! best phase-2 agents (`champions/phase2/`), and the report with its figures, fitness
-//! histories, plan and selection (`replication/`). Only what is done is copied; the rest
+//! histories, plan, selection and earlier settings (`replication/`). Only what is done is copied; the rest
 //! is named as missing. A maintainer's act: no normal run writes `saved/`.
 
 use super::batteries::{current_results, write_csvs};
@@ -76,6 +76,7 @@ pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)
     }
     let rep = to.join("replication");
     copy_tree(&out.join("report"), &rep, &mut done.report_files)?;
+    copy_tree(&out.join(super::earlier::EARLIER_DIR), &rep.join(super::earlier::EARLIER_DIR), &mut done.report_files)?;
     for phase in [1, 2] {
         save_ron(&rep.join(format!("config-{phase}.ron")), plan.config_of(phase))?;
         done.report_files += 1;
