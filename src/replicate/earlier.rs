@@ -21,47 +21,43 @@ pub fn dir_of(out: &Path, plan: &Plan) -> PathBuf {
     out.join(EARLIER_DIR).join(format!("generations-{}-{}", plan.generations_1, plan.generations_2))
 }
 
-fn move_file(from: &Path, to: &Path) -> Result<bool> {
-    if !from.is_file() || to.exists() {
-        return Ok(false);
-    }
-    if let Some(d) = to.parent() {
-        std::fs::create_dir_all(d).map_err(|e| Error::io(d, e))?;
-    }
-    std::fs::rename(from, to).map_err(|e| Error::io(from, e))?;
-    Ok(true)
-}
-
 /// Moves what `old` chose and measured (each phase-2 run's agent choice, the batteries)
-/// to `earlier/`, with `old` itself and a copy of the report. Called before a plan with
-/// other generations is saved; safe to repeat (a file already archived is not replaced,
-/// and one left in place is redone by its stage as stale).
+/// to `earlier/`, after writing `old` itself and a copy of the report there (so an
+/// `earlier/` directory always has its plan). Called before a plan with other
+/// generations is saved; safe to repeat after an interruption (a file already archived
+/// is not replaced, and one left in place is redone by its stage as stale).
 pub fn archive(out: &Path, old: &Plan) -> Result<usize> {
     let to = dir_of(out, old);
-    let mut moved = 0;
-    for k in 0..old.runs_2 {
-        let from = Plan::dir_2(out, k).join(AGENT_FILE);
-        moved += move_file(&from, &to.join("agents").join(format!("run-{k:02}.ron")))? as usize;
-    }
+    let mut moves: Vec<(PathBuf, PathBuf)> = (0..old.runs_2)
+        .map(|k| (Plan::dir_2(out, k).join(AGENT_FILE), to.join("agents").join(format!("run-{k:02}.ron"))))
+        .collect();
     if let Ok(entries) = std::fs::read_dir(out.join("batteries")) {
         let mut files: Vec<PathBuf> = entries.filter_map(|e| e.ok()).map(|e| e.path()).collect();
         files.sort();
-        for f in files.iter().filter(|f| !f.file_name().unwrap_or_default().to_string_lossy().starts_with('.')) {
-            moved += move_file(f, &to.join("batteries").join(f.file_name().unwrap_or_default()))? as usize;
+        for f in files.into_iter().filter(|f| !f.file_name().unwrap_or_default().to_string_lossy().starts_with('.')) {
+            let dest = to.join("batteries").join(f.file_name().unwrap_or_default());
+            moves.push((f, dest));
         }
     }
-    if moved > 0 {
-        let report = out.join("report").join("report.md");
-        if let Ok(text) = std::fs::read(&report) {
-            if !to.join("report.md").exists() {
-                write_atomic(&to.join("report.md"), &text)?;
-            }
-        }
-        if !to.join(PLAN_FILE).exists() {
-            save_ron(&to.join(PLAN_FILE), old)?;
+    moves.retain(|(from, to)| from.is_file() && !to.exists());
+    if moves.is_empty() {
+        return Ok(0);
+    }
+    if !to.join(PLAN_FILE).exists() {
+        save_ron(&to.join(PLAN_FILE), old)?;
+    }
+    if let Ok(text) = std::fs::read(out.join("report").join("report.md")) {
+        if !to.join("report.md").exists() {
+            write_atomic(&to.join("report.md"), &text)?;
         }
     }
-    Ok(moved)
+    for (from, dest) in &moves {
+        if let Some(d) = dest.parent() {
+            std::fs::create_dir_all(d).map_err(|e| Error::io(d, e))?;
+        }
+        std::fs::rename(from, dest).map_err(|e| Error::io(from, e))?;
+    }
+    Ok(moves.len())
 }
 
 /// One earlier setting: its plan and its best agent's battery results (if it had them).
@@ -138,4 +134,37 @@ pub fn markdown(out: &Path, earlier: &[Earlier], now: &Plan, now_best: Option<&A
     row(format!("{} (now)", label(now)), now_best);
     s.push('\n');
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn archiving_keeps_the_plan_first_moves_each_result_once_and_skips_a_plan_with_none() {
+        let d = tempfile::tempdir().unwrap();
+        let out = d.path();
+        let old = super::super::plan::test_plan();
+        // Phase 2 begun but nothing chosen yet: nothing to keep, no earlier/ made.
+        std::fs::create_dir_all(Plan::dir_2(out, 0)).unwrap();
+        assert_eq!(archive(out, &old).unwrap(), 0);
+        assert!(!out.join(EARLIER_DIR).exists());
+        assert!(load_all(out).unwrap().is_empty());
+        write_atomic(&Plan::dir_2(out, 0).join(AGENT_FILE), b"choice").unwrap();
+        write_atomic(&out.join("batteries/table1-agent-0.csv"), b"t1").unwrap();
+        write_atomic(&out.join("report/report.md"), b"old report").unwrap();
+        assert_eq!(archive(out, &old).unwrap(), 2);
+        let to = dir_of(out, &old);
+        assert!(to.ends_with("earlier/generations-3-3"));
+        assert_eq!(std::fs::read(to.join("agents/run-00.ron")).unwrap(), b"choice");
+        assert_eq!(std::fs::read(to.join("batteries/table1-agent-0.csv")).unwrap(), b"t1");
+        assert_eq!(std::fs::read(to.join("report.md")).unwrap(), b"old report");
+        assert!(!Plan::dir_2(out, 0).join(AGENT_FILE).exists());
+        // Repeated (an interrupted grow resumed): the kept files are not replaced.
+        write_atomic(&Plan::dir_2(out, 0).join(AGENT_FILE), b"newer").unwrap();
+        assert_eq!(archive(out, &old).unwrap(), 0);
+        assert_eq!(std::fs::read(to.join("agents/run-00.ron")).unwrap(), b"choice");
+        let all = load_all(out).unwrap();
+        assert_eq!((all.len(), all[0].plan.generations_2, all[0].best.is_none()), (1, 3, true));
+    }
 }

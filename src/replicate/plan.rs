@@ -203,13 +203,19 @@ impl Plan {
     }
 }
 
+/// A tiny plan for unit tests.
+#[cfg(test)]
+pub(crate) fn test_plan() -> Plan {
+    tests::plan()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::config::DemoLength;
     use crate::evolve::store::to_ron;
 
-    fn plan() -> Plan {
+    pub(super) fn plan() -> Plan {
         Plan {
             format: FORMAT_VERSION,
             mimic_version: "test".into(),
