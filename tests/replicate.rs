@@ -123,6 +123,28 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
     }
     assert!(ra.len() > 30, "{} files", ra.len());
     published(&a, &t.path().join("pub"));
+    // An agent file of the replication is a genome to post-evaluate or trace: the battery
+    // result's own genome, seed and reps give its Table 1 again, byte for byte.
+    let t1 = t.path().join("t1.csv");
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["post-eval", "individual", "--reps", "3", "--seed", "2027", "--threads", "2", "--genome"])
+        .arg(a.join("batteries/agent-0.ron"))
+        .arg("--csv")
+        .arg(&t1)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read(&t1).unwrap(), std::fs::read(a.join("batteries/table1-agent-0.csv")).unwrap());
+    for f in ["phase2/run-01/agent.ron", "batteries/agent-1.ron"] {
+        let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+            .args(["trial", "--seed", "1", "--genome"])
+            .arg(a.join(f))
+            .arg("--csv")
+            .arg(t.path().join("trial.csv"))
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "trial --genome {f}: {}", String::from_utf8_lossy(&o.stderr));
+    }
     // The default choice is imitation-aware: each antiphototaxis S counts as S − S_control.
     let choice: mimic::replicate::select::AgentChoice =
         mimic::evolve::store::load_ron(&a.join("phase2/run-01/agent.ron"), "agent").unwrap();

@@ -47,7 +47,8 @@ enum Battery {
 
 #[derive(clap::Args)]
 struct Common {
-    /// Genome file (RON), or a run directory (its best.ron and its settings).
+    /// Genome file (RON), a run directory (its best.ron and its settings), or a
+    /// replication's agent file (phase2/run-NN/agent.ron, batteries/agent-K.ron).
     #[arg(long)]
     genome: PathBuf,
     /// Repetitions per evaluation group.
@@ -118,7 +119,7 @@ fn load(c: &Common) -> Result<Loaded> {
         }
         (load_genome(&best)?, Some(info.config))
     } else {
-        (load_genome(&c.genome)?, None)
+        (mimic::replicate::agent_genome::load(&c.genome)?, None)
     };
     let cfg: Config = match (&c.config, run_cfg) {
         (Some(p), _) => mimic::evolve::store::load_config(p)?,

@@ -2,7 +2,7 @@
 //! repetition of the Social battery: `trial_social.rs`).
 
 use mimic::brain::CtrnnState;
-use mimic::evolve::store::{load_genome, write_atomic};
+use mimic::evolve::store::write_atomic;
 use mimic::rng::{stream, Purpose};
 use mimic::task::record::StepRecord;
 use mimic::task::{setup, Behaviour, IndividualTrial, TrialKind};
@@ -11,7 +11,8 @@ use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Genome file (RON).
+    /// Genome file (RON), or a replication's agent file (phase2/run-NN/agent.ron,
+    /// batteries/agent-K.ron).
     #[arg(long)]
     genome: PathBuf,
     /// 1, 2 or 3 clones.
@@ -58,7 +59,7 @@ pub fn main(a: Args) -> Result<()> {
     if a.csv.is_dir() {
         return Err(Error::input(format!("--csv {}: is a directory; name the CSV file to write", a.csv.display())));
     }
-    let g = load_genome(&a.genome)?;
+    let g = mimic::replicate::agent_genome::load(&a.genome)?;
     let model = match &a.config {
         Some(p) => Model::new(mimic::evolve::store::load_config(p)?)
             .map_err(|e| mimic::Error::input(format!("{}: {e}", p.display())))?,

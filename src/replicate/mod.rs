@@ -1,5 +1,6 @@
 //! `mimic replicate`: the paper's whole experiment as a resumable pipeline —
 //! phase-1 runs → seeding genomes → phase-2 runs → best agents → batteries → report.
+pub mod agent_genome;
 pub mod batteries;
 pub mod earlier;
 pub mod pipeline;
