@@ -215,7 +215,21 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
     let before: mimic::replicate::select::AgentChoice =
         mimic::evolve::store::load_ron(&a.join("phase2/run-00/agent.ron"), "agent").unwrap();
     assert_eq!(before.generations, 2);
-    replicate_with(&a, &longer, &[]);
+    let old_table1 = std::fs::read(a.join("batteries/table1-agent-0.csv")).unwrap();
+    // A grow interrupted before it moved anything (the grown plan written aside) is
+    // finished by a plain resume (`--out` alone), not redone under the old plan.
+    let plan: mimic::replicate::plan::Plan =
+        mimic::evolve::store::load_ron(&a.join("replicate.ron"), "plan").unwrap();
+    let grown = mimic::replicate::plan::Plan { generations_2: 3, ..plan };
+    mimic::evolve::store::save_ron(&a.join(mimic::replicate::earlier::GROWING_FILE), &grown).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["replicate", "--quiet", "--threads", "2", "--out"])
+        .arg(&a)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "resume: {}", String::from_utf8_lossy(&o.stderr));
+    assert!(!a.join(mimic::replicate::earlier::GROWING_FILE).exists());
+    replicate_with(&a, &longer, &[]); // the grown plan's flags now agree with the directory
     replicate_with(&c, &longer, &[]);
     let after: mimic::replicate::select::AgentChoice =
         mimic::evolve::store::load_ron(&a.join("phase2/run-00/agent.ron"), "agent").unwrap();
@@ -230,7 +244,24 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
     assert_eq!((old_plan.generations_1, old_plan.generations_2), (3, 2));
     let old_best: mimic::replicate::batteries::AgentResults =
         mimic::evolve::store::load_ron(&earlier.join("batteries/agent-0.ron"), "results").unwrap();
-    assert!(earlier.join("report.md").exists());
+    assert_eq!(std::fs::read(earlier.join("batteries/table1-agent-0.csv")).unwrap(), old_table1);
+    let kept_report = std::fs::read_to_string(earlier.join("report.md")).unwrap();
+    assert!(kept_report.starts_with("> Kept when the plan grew"), "{kept_report}");
+    for f in ["fig5b.svg", "fig6a.svg", "config-2.ron"] {
+        assert!(earlier.join(f).exists(), "earlier/{f}");
+    }
+    // Its agents can be post-evaluated from there: the kept battery result's genome and
+    // config give its Table 1 again.
+    let t1 = t.path().join("t1.csv");
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["post-eval", "individual", "--reps", "3", "--seed", "2027", "--genome"])
+        .arg(earlier.join("batteries/agent-0.ron"))
+        .arg("--csv")
+        .arg(&t1)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read(&t1).unwrap(), old_table1);
     // The report shows the earlier setting's best agent beside the current one.
     let report = std::fs::read_to_string(a.join("report/report.md")).unwrap();
     let section = &report[report.find("## Earlier settings").expect("earlier section")..];

@@ -48,7 +48,8 @@ enum Battery {
 #[derive(clap::Args)]
 struct Common {
     /// Genome file (RON), a run directory (its best.ron and its settings), or a
-    /// replication's agent file (phase2/run-NN/agent.ron, batteries/agent-K.ron).
+    /// replication's agent file (phase2/run-NN/agent.ron, batteries/agent-K.ron; with the
+    /// replication's phase-2 settings).
     #[arg(long)]
     genome: PathBuf,
     /// Repetitions per evaluation group.
@@ -119,7 +120,7 @@ fn load(c: &Common) -> Result<Loaded> {
         }
         (load_genome(&best)?, Some(info.config))
     } else {
-        (mimic::replicate::agent_genome::load(&c.genome)?, None)
+        mimic::replicate::agent_genome::load(&c.genome)?
     };
     let cfg: Config = match (&c.config, run_cfg) {
         (Some(p), _) => mimic::evolve::store::load_config(p)?,

@@ -1,7 +1,7 @@
 //! `mimic replicate`: the paper's whole experiment, resumable (see `mimic::replicate`).
 
 use mimic::replicate::pipeline::{self, Stage};
-use mimic::replicate::plan::{ChooseBy, Plan, PLAN_FILE};
+use mimic::replicate::plan::{ChooseBy, Plan};
 use mimic::replicate::stages::Event;
 use mimic::{Config, Error, Result};
 use std::path::PathBuf;
@@ -74,9 +74,8 @@ pub struct PlanArgs {
 impl PlanArgs {
     /// The plan these flags ask for (not yet checked against the directory: see `Plan::open`).
     pub fn plan(&self) -> Result<Plan> {
-        let existing = self.out.join(PLAN_FILE);
-        let base: Plan = if existing.exists() {
-            mimic::evolve::store::load_ron(&existing, "replication plan")?
+        let base: Plan = if let Some(existing) = Plan::load_current(&self.out)? {
+            existing
         } else {
             Plan {
                 format: mimic::evolve::store::FORMAT_VERSION,
@@ -161,7 +160,6 @@ pub struct Args {
 pub fn main(a: Args) -> Result<()> {
     let threads = super::check_threads(a.threads.unwrap_or_else(super::default_threads))?;
     let out = a.plan.out.clone();
-    let plan = Plan::open(&out, a.plan.plan()?)?;
     let stage = match a.stage.as_deref() {
         None => None,
         Some(s) => Some(Stage::parse(s).ok_or_else(|| {
@@ -171,6 +169,8 @@ pub fn main(a: Args) -> Result<()> {
     if a.task.is_some() && stage.is_none() {
         return Err(Error::input("--task needs --stage"));
     }
+    // (After the flags are checked: opening a grown plan moves the old results.)
+    let plan = Plan::open(&out, a.plan.plan()?)?;
     let stop = super::stop_flag();
     let quiet = a.quiet;
     let mut report = |e: Event| {

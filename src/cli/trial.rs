@@ -12,7 +12,7 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 pub struct Args {
     /// Genome file (RON), or a replication's agent file (phase2/run-NN/agent.ron,
-    /// batteries/agent-K.ron).
+    /// batteries/agent-K.ron; with the replication's phase-2 settings unless --config).
     #[arg(long)]
     genome: PathBuf,
     /// 1, 2 or 3 clones.
@@ -59,11 +59,12 @@ pub fn main(a: Args) -> Result<()> {
     if a.csv.is_dir() {
         return Err(Error::input(format!("--csv {}: is a directory; name the CSV file to write", a.csv.display())));
     }
-    let g = mimic::replicate::agent_genome::load(&a.genome)?;
-    let model = match &a.config {
-        Some(p) => Model::new(mimic::evolve::store::load_config(p)?)
+    let (g, agent_cfg) = mimic::replicate::agent_genome::load(&a.genome)?;
+    let model = match (&a.config, agent_cfg) {
+        (Some(p), _) => Model::new(mimic::evolve::store::load_config(p)?)
             .map_err(|e| mimic::Error::input(format!("{}: {e}", p.display())))?,
-        None => Model::default_model(),
+        (None, Some(c)) => Model::new(c).map_err(|e| mimic::Error::input(format!("{}: {e}", a.genome.display())))?,
+        (None, None) => Model::default_model(),
     };
     let params = g.genes.decode(model.cfg.dt);
     if let Some(b) = a.social.as_deref() {

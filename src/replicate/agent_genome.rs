@@ -1,26 +1,40 @@
 //! A replication's agent files name a genome: a phase-2 run's choice (`agent.ron`, its
 //! chosen candidate) and a battery result (`batteries/agent-K.ron`). `--genome` accepts
 //! them beside plain genome files, so an agent can be traced or post-evaluated straight
-//! from a replication that is not published yet.
+//! from a replication that is not published yet — with the replication's phase-2 model
+//! settings, as its batteries ran it.
 
 use super::batteries::AgentResults;
+use super::plan::{Plan, PLAN_FILE};
 use super::select::AgentChoice;
 use crate::brain::genome::Genome;
+use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::evolve::store::{load_genome, GenomeFile};
+use crate::evolve::store::{load_genome, load_ron, GenomeFile};
 use std::path::Path;
 
-/// A genome file, or the genome of a replication's agent file. A file that is neither
-/// gets the genome file's error.
-pub fn load(path: &Path) -> Result<GenomeFile> {
+/// A genome file (no settings), or the genome of a replication's agent file with the
+/// phase-2 settings of the nearest enclosing replication (None if there is none). A file
+/// that is neither gets the genome file's error.
+pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>)> {
     let plain = match load_genome(path) {
-        Ok(g) => return Ok(g),
+        Ok(g) => return Ok((g, None)),
         Err(e) => e,
     };
     let Ok(text) = std::fs::read_to_string(path) else { return Err(plain) };
-    let g = if let Ok(r) = ron::from_str::<AgentResults>(&text) {
-        r.agent.genome
-    } else if let Ok(c) = ron::from_str::<AgentChoice>(&text) {
+    let bad = |what: &str, e: ron::error::SpannedError| {
+        Error::input(format!(
+            "{}: not a valid {what} (line {}, column {}: {})",
+            path.display(),
+            e.span.start.line,
+            e.span.start.col,
+            e.code
+        ))
+    };
+    let g = if text.contains("table1:") {
+        ron::from_str::<AgentResults>(&text).map_err(|e| bad("battery results file", e))?.agent.genome
+    } else if text.contains("candidates:") {
+        let c = ron::from_str::<AgentChoice>(&text).map_err(|e| bad("agent choice file", e))?;
         let chosen = c.candidates.get(c.chosen).ok_or_else(|| {
             Error::input(format!("{}: agent choice names candidate {} of {}", path.display(), c.chosen, c.candidates.len()))
         })?;
@@ -29,5 +43,10 @@ pub fn load(path: &Path) -> Result<GenomeFile> {
         return Err(plain);
     };
     Genome::check(&g.genes.0).map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
-    Ok(g)
+    let plan = path.ancestors().skip(1).take(4).map(|d| d.join(PLAN_FILE)).find(|p| p.exists());
+    let config = match plan {
+        Some(p) => Some(load_ron::<Plan>(&p, "replication plan")?.config_of(2).clone()),
+        None => None,
+    };
+    Ok((g, config))
 }

@@ -1,12 +1,13 @@
 //! Results of a replication's earlier settings. When a plan's generations grow after
 //! phase 2 has begun, the agents chosen and the batteries run under the old plan would
 //! be redone and lost; instead they are moved to `earlier/generations-G1-G2/` (with the
-//! old plan and a copy of the old report), and the report shows each earlier setting's
-//! best agent beside the current one — the effect of the change, kept with the run.
+//! old plan, its configs, and its report and figures), and the report shows each earlier
+//! setting's best agent beside the current one — the effect of the change, kept with
+//! the run.
 
-use super::batteries::AgentResults;
+use super::batteries::{current_results, AgentResults};
 use super::plan::{Plan, PLAN_FILE};
-use super::select::AGENT_FILE;
+use super::select::{load_agent, AGENT_FILE};
 use super::targets::{self, T2Row};
 use crate::error::{Error, Result};
 use crate::evolve::store::{load_ron, save_ron, write_atomic};
@@ -15,28 +16,59 @@ use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
 pub const EARLIER_DIR: &str = "earlier";
+/// The plan a grow is moving to, written before anything is moved and removed when the
+/// grown plan is saved: an interrupted grow is finished by the next `Plan::open`.
+pub const GROWING_FILE: &str = "replicate.growing.ron";
 
 /// `earlier/generations-G1-G2` of a plan.
 pub fn dir_of(out: &Path, plan: &Plan) -> PathBuf {
     out.join(EARLIER_DIR).join(format!("generations-{}-{}", plan.generations_1, plan.generations_2))
 }
 
-/// Moves what `old` chose and measured (each phase-2 run's agent choice, the batteries)
-/// to `earlier/`, after writing `old` itself and a copy of the report there (so an
-/// `earlier/` directory always has its plan). Called before a plan with other
-/// generations is saved; safe to repeat after an interruption (a file already archived
-/// is not replaced, and one left in place is redone by its stage as stale).
+/// The plan of an interrupted grow, if there is one.
+pub fn pending(out: &Path) -> Result<Option<Plan>> {
+    let p = out.join(GROWING_FILE);
+    if !p.exists() {
+        return Ok(None);
+    }
+    load_ron(&p, "replication plan being grown to").map(Some)
+}
+
+/// Replaces plan `old` of `out` by `next` (other generations), keeping what `old` chose
+/// and measured in `earlier/`. Safe to repeat after an interruption at any point.
+pub fn grow(out: &Path, old: &Plan, next: &Plan) -> Result<()> {
+    let marker = out.join(GROWING_FILE);
+    save_ron(&marker, next)?;
+    archive(out, old)?;
+    save_ron(&out.join(PLAN_FILE), next)?;
+    std::fs::remove_file(&marker).map_err(|e| Error::io(&marker, e))
+}
+
+/// Moves what `old` chose and measured to `earlier/`: each phase-2 run's agent choice
+/// made from `old`'s generations, and the batteries of the agents it ranked (a file
+/// left over from another plan stays, to be redone by its stage). First writes `old`
+/// itself, its configs, and its report (made again, so it is current) with the figures.
+/// Returns how many results were moved; none moved, nothing is written.
 pub fn archive(out: &Path, old: &Plan) -> Result<usize> {
     let to = dir_of(out, old);
-    let mut moves: Vec<(PathBuf, PathBuf)> = (0..old.runs_2)
-        .map(|k| (Plan::dir_2(out, k).join(AGENT_FILE), to.join("agents").join(format!("run-{k:02}.ron"))))
-        .collect();
-    if let Ok(entries) = std::fs::read_dir(out.join("batteries")) {
-        let mut files: Vec<PathBuf> = entries.filter_map(|e| e.ok()).map(|e| e.path()).collect();
-        files.sort();
-        for f in files.into_iter().filter(|f| !f.file_name().unwrap_or_default().to_string_lossy().starts_with('.')) {
-            let dest = to.join("batteries").join(f.file_name().unwrap_or_default());
-            moves.push((f, dest));
+    let mut moves: Vec<(PathBuf, PathBuf)> = vec![];
+    // The batteries first: whether they are `old`'s depends on the agent choices.
+    for rank in 0..old.best_agents {
+        if current_results(out, old, rank).is_none() {
+            continue;
+        }
+        for name in [
+            format!("agent-{rank}.ron"),
+            format!("table1-agent-{rank}.csv"),
+            format!("table2-agent-{rank}.csv"),
+            format!("sweep-agent-{rank}.csv"),
+        ] {
+            moves.push((out.join("batteries").join(&name), to.join("batteries").join(&name)));
+        }
+    }
+    for k in 0..old.runs_2 {
+        if load_agent(out, k).is_ok_and(|a| a.generations == old.generations_2) {
+            moves.push((Plan::dir_2(out, k).join(AGENT_FILE), to.join("agents").join(format!("run-{k:02}.ron"))));
         }
     }
     moves.retain(|(from, to)| from.is_file() && !to.exists());
@@ -45,10 +77,23 @@ pub fn archive(out: &Path, old: &Plan) -> Result<usize> {
     }
     if !to.join(PLAN_FILE).exists() {
         save_ron(&to.join(PLAN_FILE), old)?;
-    }
-    if let Ok(text) = std::fs::read(out.join("report").join("report.md")) {
-        if !to.join("report.md").exists() {
-            write_atomic(&to.join("report.md"), &text)?;
+        for phase in [1, 2] {
+            save_ron(&to.join(format!("config-{phase}.ron")), old.config_of(phase))?;
+        }
+        super::report::write(out, old, &mut |_| {})?;
+        let report = out.join("report");
+        let text = std::fs::read_to_string(report.join("report.md")).map_err(|e| Error::io(&report, e))?;
+        let note = format!(
+            "> Kept when the plan grew: the result of generations_1 {}, generations_2 {}. Its agents are in \
+             `agents/` and `batteries/agent-K.ron`; reproduce a table with `--genome batteries/agent-K.ron \
+             --config config-2.ron` (the `saved/` paths below name the current agents once republished).\n\n",
+            old.generations_1, old.generations_2
+        );
+        write_atomic(&to.join("report.md"), (note + &text).as_bytes())?;
+        for fig in ["fig5a", "fig5b", "fig6a", "fig6b", "fig7a", "fig7b"] {
+            if let Ok(svg) = std::fs::read(report.join(format!("{fig}.svg"))) {
+                write_atomic(&to.join(format!("{fig}.svg")), &svg)?;
+            }
         }
     }
     for (from, dest) in &moves {
@@ -68,18 +113,27 @@ pub struct Earlier {
     pub best: Option<AgentResults>,
 }
 
-/// Every earlier setting of `out`, in order of generations.
-pub fn load_all(out: &Path) -> Result<Vec<Earlier>> {
-    let Ok(entries) = std::fs::read_dir(out.join(EARLIER_DIR)) else { return Ok(vec![]) };
-    let mut v = vec![];
-    for d in entries.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_dir()) {
-        let plan: Plan = load_ron(&d.join(PLAN_FILE), "replication plan")?;
-        let best = d.join("batteries").join("agent-0.ron");
-        let best = if best.exists() { Some(load_ron(&best, "battery results")?) } else { None };
-        v.push(Earlier { dir: d, plan, best });
+/// Every earlier setting of `out`, in order of generations, and a line for each
+/// `earlier/` directory that cannot be read (the report names it and goes on).
+pub fn load_all(out: &Path) -> (Vec<Earlier>, Vec<String>) {
+    let Ok(entries) = std::fs::read_dir(out.join(EARLIER_DIR)) else { return (vec![], vec![]) };
+    let (mut v, mut problems) = (vec![], vec![]);
+    let mut dirs: Vec<PathBuf> = entries.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_dir()).collect();
+    dirs.sort();
+    for d in dirs {
+        let read = || -> Result<Earlier> {
+            let plan: Plan = load_ron(&d.join(PLAN_FILE), "replication plan")?;
+            let best = d.join("batteries").join("agent-0.ron");
+            let best = if best.exists() { Some(load_ron(&best, "battery results")?) } else { None };
+            Ok(Earlier { dir: d.clone(), plan, best })
+        };
+        match read() {
+            Ok(e) => v.push(e),
+            Err(e) => problems.push(e.to_string()),
+        }
     }
     v.sort_by_key(|e| (e.plan.generations_1, e.plan.generations_2));
-    Ok(v)
+    (v, problems)
 }
 
 fn four(r: &AgentResults, b: Behaviour, f: impl Fn(f64, Option<f64>) -> f64) -> String {
@@ -99,8 +153,8 @@ fn agent_targets(r: &AgentResults) -> String {
 
 /// The report's section on earlier settings: one row per setting, the current one last
 /// (`now` is the current plan and its best agent). Empty if there were none.
-pub fn markdown(out: &Path, earlier: &[Earlier], now: &Plan, now_best: Option<&AgentResults>) -> String {
-    if earlier.is_empty() {
+pub fn markdown(out: &Path, (earlier, problems): (&[Earlier], &[String]), now: &Plan, now_best: Option<&AgentResults>) -> String {
+    if earlier.is_empty() && problems.is_empty() {
         return String::new();
     }
     let mut s = String::from(
@@ -133,6 +187,12 @@ pub fn markdown(out: &Path, earlier: &[Earlier], now: &Plan, now_best: Option<&A
     }
     row(format!("{} (now)", label(now)), now_best);
     s.push('\n');
+    for p in problems {
+        let _ = writeln!(s, "- not shown: {p}");
+    }
+    if !problems.is_empty() {
+        s.push('\n');
+    }
     s
 }
 
@@ -141,30 +201,32 @@ mod tests {
     use super::*;
 
     #[test]
-    fn archiving_keeps_the_plan_first_moves_each_result_once_and_skips_a_plan_with_none() {
+    fn only_results_of_the_old_plan_are_archived() {
         let d = tempfile::tempdir().unwrap();
         let out = d.path();
         let old = super::super::plan::test_plan();
+        assert!(pending(out).unwrap().is_none());
         // Phase 2 begun but nothing chosen yet: nothing to keep, no earlier/ made.
         std::fs::create_dir_all(Plan::dir_2(out, 0)).unwrap();
         assert_eq!(archive(out, &old).unwrap(), 0);
-        assert!(!out.join(EARLIER_DIR).exists());
-        assert!(load_all(out).unwrap().is_empty());
+        // Files that are not the old plan's results (a corrupt choice, CSVs without their
+        // battery result) stay where their stage will redo them.
         write_atomic(&Plan::dir_2(out, 0).join(AGENT_FILE), b"choice").unwrap();
         write_atomic(&out.join("batteries/table1-agent-0.csv"), b"t1").unwrap();
-        write_atomic(&out.join("report/report.md"), b"old report").unwrap();
-        assert_eq!(archive(out, &old).unwrap(), 2);
-        let to = dir_of(out, &old);
-        assert!(to.ends_with("earlier/generations-3-3"));
-        assert_eq!(std::fs::read(to.join("agents/run-00.ron")).unwrap(), b"choice");
-        assert_eq!(std::fs::read(to.join("batteries/table1-agent-0.csv")).unwrap(), b"t1");
-        assert_eq!(std::fs::read(to.join("report.md")).unwrap(), b"old report");
-        assert!(!Plan::dir_2(out, 0).join(AGENT_FILE).exists());
-        // Repeated (an interrupted grow resumed): the kept files are not replaced.
-        write_atomic(&Plan::dir_2(out, 0).join(AGENT_FILE), b"newer").unwrap();
         assert_eq!(archive(out, &old).unwrap(), 0);
-        assert_eq!(std::fs::read(to.join("agents/run-00.ron")).unwrap(), b"choice");
-        let all = load_all(out).unwrap();
-        assert_eq!((all.len(), all[0].plan.generations_2, all[0].best.is_none()), (1, 3, true));
+        assert!(!out.join(EARLIER_DIR).exists());
+        assert!(Plan::dir_2(out, 0).join(AGENT_FILE).exists());
+        let (all, problems) = load_all(out);
+        assert!(all.is_empty() && problems.is_empty());
+    }
+
+    #[test]
+    fn an_unreadable_earlier_directory_is_named_not_fatal() {
+        let d = tempfile::tempdir().unwrap();
+        std::fs::create_dir_all(d.path().join("earlier/generations-1-1")).unwrap();
+        let (all, problems) = load_all(d.path());
+        assert!(all.is_empty());
+        assert_eq!(problems.len(), 1);
+        assert!(problems[0].contains("generations-1-1") && problems[0].contains("replicate.ron"), "{}", problems[0]);
     }
 }

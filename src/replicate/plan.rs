@@ -122,10 +122,25 @@ impl Plan {
         }
     }
 
+    /// The plan `out` holds: the one it is being grown to if a grow was interrupted (see
+    /// `earlier::grow`), else `replicate.ron`; None for a new directory.
+    pub fn load_current(out: &Path) -> Result<Option<Plan>> {
+        if let Some(next) = super::earlier::pending(out)? {
+            return Ok(Some(next));
+        }
+        let p = out.join(PLAN_FILE);
+        if !p.exists() {
+            return Ok(None);
+        }
+        load_ron(&p, "replication plan").map(Some)
+    }
+
     /// Loads the plan of `out`, or writes `fresh` there if none exists. An existing plan
     /// may only be extended (more generations; phase 2's may also be cut until phase 2
     /// begins) or given another `config_2` until phase 2 begins; any other difference is an
-    /// error naming it.
+    /// error naming it. Growing the generations once phase 2 has begun first moves what
+    /// the old plan chose and measured to `earlier/` (`earlier::grow`); an interrupted
+    /// grow is finished here.
     pub fn open(out: &Path, fresh: Plan) -> Result<Plan> {
         let p = out.join(PLAN_FILE);
         if !p.exists() {
@@ -141,6 +156,10 @@ impl Plan {
                 old.mimic_version,
                 old.format
             )));
+        }
+        if let Some(next) = super::earlier::pending(out)? {
+            super::earlier::grow(out, &old, &next)?;
+            old = next;
         }
         let mut cmp = fresh.clone();
         cmp.format = old.format;
@@ -189,15 +208,18 @@ impl Plan {
             || fresh.config_2 != old.config_2
         {
             fresh.check()?;
-            if phase2_begun && (fresh.generations_1, fresh.generations_2) != (old.generations_1, old.generations_2) {
+            let mut next = old.clone();
+            next.generations_1 = fresh.generations_1;
+            next.generations_2 = fresh.generations_2;
+            next.chunk = fresh.chunk;
+            next.config_2 = fresh.config_2.clone();
+            if phase2_begun && (next.generations_1, next.generations_2) != (old.generations_1, old.generations_2) {
                 // What the old plan chose and measured is kept, not redone over.
-                super::earlier::archive(out, &old)?;
+                super::earlier::grow(out, &old, &next)?;
+            } else {
+                save_ron(&p, &next)?;
             }
-            old.generations_1 = fresh.generations_1;
-            old.generations_2 = fresh.generations_2;
-            old.chunk = fresh.chunk;
-            old.config_2 = fresh.config_2.clone();
-            save_ron(&p, &old)?;
+            return Ok(next);
         }
         Ok(old)
     }

@@ -181,7 +181,8 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
         plan.final_reps,
         super::targets::markdown(&checks)
     );
-    md.push_str(&super::earlier::markdown(out, &super::earlier::load_all(out)?, plan, best.as_ref()));
+    let (earlier, problems) = super::earlier::load_all(out);
+    md.push_str(&super::earlier::markdown(out, (&earlier, &problems), plan, best.as_ref()));
     let _ = writeln!(md, "## Phase 1\n\n![Fig. 5a](fig5a.svg)\n\n| run | best fitness | generation of best | first > 0.5 | first > 0.8 |\n|---|---|---|---|---|");
     for (k, rows) in h1.iter().enumerate() {
         let best =
