@@ -29,6 +29,8 @@ enum Command {
     Bench(cli::bench::Args),
     /// Post-evaluation batteries of one genome: Table 1, Table 2, demo-length sweep.
     PostEval(cli::posteval::Args),
+    /// Pick a phase-2 run's agent as the replication does (best.ron and final elite, by post-evaluation).
+    Choose(cli::choose::Args),
     /// Write (and with --submit, submit) Slurm job arrays of a replication.
     Slurm(cli::slurm::Args),
     /// Join the partial results of a battery's chunks into its table (same bytes as one run).
@@ -49,6 +51,7 @@ fn main() -> ExitCode {
         Some(Command::Bench(a)) => cli::bench::main(a),
         Some(Command::Replicate(a)) => cli::replicate::main(a),
         Some(Command::PostEval(a)) => cli::posteval::main(a),
+        Some(Command::Choose(a)) => cli::choose::main(a),
         Some(Command::Tui(a)) => cli::tui::main(a),
         Some(Command::Slurm(a)) => cli::slurm::main(a),
         Some(Command::Merge(a)) => cli::merge::main(a),

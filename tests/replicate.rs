@@ -315,3 +315,41 @@ fn phase_2_runs_only_from_the_current_seeding_genomes() {
     let e = replicate_fails(&a, &["--stage", "phase2"]);
     assert!(e.contains("phase2/run-00") && e.contains("seeded by another genome"), "{e}");
 }
+
+/// `mimic choose` on a replication's phase-2 run picks the agent the pipeline picked and
+/// writes the same `agent.ron`, byte for byte; the file is a `--genome`; a phase-1 run or
+/// a missing run gets one clear line.
+#[test]
+fn choose_on_a_run_directory_is_the_pipelines_choice() {
+    let t = tempfile::tempdir().unwrap();
+    let a = t.path().join("a");
+    replicate(&a, &[]);
+    let plan: mimic::replicate::plan::Plan =
+        mimic::evolve::store::load_ron(&a.join("replicate.ron"), "plan").unwrap();
+    let mine = t.path().join("choice.ron");
+    let run = |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_mimic")).arg("choose").args(args).output().unwrap();
+    let seed = plan.seed.to_string();
+    let dir = a.join("phase2/run-00");
+    let o = run(&["--run", dir.to_str().unwrap(), "--reps", "3", "--seed", &seed, "--threads", "1", "--out", mine.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(std::fs::read(&mine).unwrap(), std::fs::read(dir.join("agent.ron")).unwrap());
+    let table = String::from_utf8_lossy(&o.stdout).into_owned();
+    let choice: mimic::replicate::select::AgentChoice = mimic::evolve::store::load_ron(&mine, "choice").unwrap();
+    assert_eq!(table.lines().filter(|l| l.starts_with("* ")).count(), 1, "{table}");
+    assert!(table.contains(&format!("* {:<15}", choice.best().label)), "{table}");
+    assert_eq!(table.lines().count(), 2 + choice.candidates.len(), "{table}");
+    // The written choice is a genome for the batteries.
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["post-eval", "individual", "--reps", "1", "--quiet", "--genome"])
+        .arg(&mine)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // Not a phase-2 run, or not a run at all.
+    for (d, want) in [(a.join("phase1/run-00"), "a phase-1 run"), (t.path().join("none"), "not a run directory")] {
+        let o = run(&["--run", d.to_str().unwrap(), "--reps", "3"]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains(want) && err.lines().count() == 1, "{err}");
+    }
+}

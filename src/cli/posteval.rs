@@ -81,7 +81,7 @@ struct Common {
 }
 
 /// A whole number for `flag` in 1..=max, one clear line otherwise.
-fn count(flag: &str, text: &str, max: u64) -> Result<u64> {
+pub fn count(flag: &str, text: &str, max: u64) -> Result<u64> {
     match text.trim().parse::<i128>() {
         Ok(v) if v >= 1 && v <= max as i128 => Ok(v as u64),
         Ok(v) => Err(Error::input(format!("{flag} must be in 1..={max}, not {v}"))),

@@ -53,7 +53,7 @@ pub fn seeding_path(out: &Path, k: u32) -> PathBuf {
 /// A run's candidates: its best-fitness genome (`best.ron`) and the elite of its final
 /// population (carried unchanged from the last generation, so its fitness is known),
 /// without repeats, labelled by where they came from.
-fn best_and_final_elite(
+pub fn best_and_final_elite(
     dir: &RunDir,
     cp: &Checkpoint,
     elite: usize,
@@ -264,15 +264,32 @@ pub fn choose(
     }
     let pool = best_and_final_elite(&dir, &cp, model.cfg.elite, 2, run)?;
     let opt = options(plan, plan.choose_reps, threads);
+    let (candidates, chosen) = score_agents(&model, run, pool, &opt, plan.choose_by, stop, report)?;
+    save_ron(&file, &AgentChoice { run, generations: plan.generations_2, reps: plan.choose_reps, candidates, chosen })
+}
+
+/// The choice rule of stage "choose" on any pool of phase-2 genomes: each scored by the
+/// mean S of Table 1 (F, B) and Table 2 (both behaviours, 4 conditions) at `opt` — under
+/// `ChooseBy::Imitation` with each antiphototaxis S replaced by S − S_control. Returns
+/// the candidates in pool order and the index of the highest score (the first on a tie).
+pub fn score_agents(
+    model: &Model,
+    run: u32,
+    pool: Vec<(String, GenomeFile)>,
+    opt: &Options,
+    by: ChooseBy,
+    stop: &AtomicBool,
+    report: &mut dyn FnMut(Event),
+) -> Result<(Vec<Candidate>, usize)> {
     let mut candidates = vec![];
     for (label, g) in pool {
         let params = g.genes.decode(model.cfg.dt);
-        let t1 = table1_s(&model, &g, &opt, stop)?;
-        let control = plan.choose_by == ChooseBy::Imitation;
+        let t1 = table1_s(model, &g, opt, stop)?;
+        let control = by == ChooseBy::Imitation;
         let t2 = social::run(
-            &model,
+            model,
             &params,
-            &opt,
+            opt,
             &[Behaviour::Phototaxis, Behaviour::Antiphototaxis],
             control,
             stop,
@@ -307,5 +324,5 @@ pub fn choose(
         });
     }
     let chosen = (0..candidates.len()).fold(0, |b, i| if candidates[i].score > candidates[b].score { i } else { b });
-    save_ron(&file, &AgentChoice { run, generations: plan.generations_2, reps: plan.choose_reps, candidates, chosen })
+    Ok((candidates, chosen))
 }
