@@ -218,8 +218,7 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
     let old_table1 = std::fs::read(a.join("batteries/table1-agent-0.csv")).unwrap();
     // A grow interrupted before it moved anything (the grown plan written aside) is
     // finished by a plain resume (`--out` alone), not redone under the old plan.
-    let plan: mimic::replicate::plan::Plan =
-        mimic::evolve::store::load_ron(&a.join("replicate.ron"), "plan").unwrap();
+    let plan: mimic::replicate::plan::Plan = mimic::evolve::store::load_ron(&a.join("replicate.ron"), "plan").unwrap();
     let grown = mimic::replicate::plan::Plan { generations_2: 3, ..plan };
     mimic::evolve::store::save_ron(&a.join(mimic::replicate::earlier::GROWING_FILE), &grown).unwrap();
     let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
@@ -324,13 +323,23 @@ fn choose_on_a_run_directory_is_the_pipelines_choice() {
     let t = tempfile::tempdir().unwrap();
     let a = t.path().join("a");
     replicate(&a, &[]);
-    let plan: mimic::replicate::plan::Plan =
-        mimic::evolve::store::load_ron(&a.join("replicate.ron"), "plan").unwrap();
+    let plan: mimic::replicate::plan::Plan = mimic::evolve::store::load_ron(&a.join("replicate.ron"), "plan").unwrap();
     let mine = t.path().join("choice.ron");
     let run = |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_mimic")).arg("choose").args(args).output().unwrap();
     let seed = plan.seed.to_string();
     let dir = a.join("phase2/run-00");
-    let o = run(&["--run", dir.to_str().unwrap(), "--reps", "3", "--seed", &seed, "--threads", "1", "--out", mine.to_str().unwrap()]);
+    let o = run(&[
+        "--run",
+        dir.to_str().unwrap(),
+        "--reps",
+        "3",
+        "--seed",
+        &seed,
+        "--threads",
+        "1",
+        "--out",
+        mine.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(std::fs::read(&mine).unwrap(), std::fs::read(dir.join("agent.ron")).unwrap());
     let table = String::from_utf8_lossy(&o.stdout).into_owned();

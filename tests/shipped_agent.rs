@@ -33,8 +33,12 @@ fn the_shipped_agent_needs_a_demonstration_to_switch() {
     .unwrap();
     for r in &t.rows {
         match (r.behaviour, r.length) {
-            (Behaviour::Antiphototaxis, 1 | 2) => assert!(r.success <= 0.05, "anti {} L={}: {}", r.condition, r.length, r.success),
-            (Behaviour::Phototaxis, 1 | 2) => assert!(r.success >= 0.9, "photo {} L={}: {}", r.condition, r.length, r.success),
+            (Behaviour::Antiphototaxis, 1 | 2) => {
+                assert!(r.success <= 0.05, "anti {} L={}: {}", r.condition, r.length, r.success)
+            }
+            (Behaviour::Phototaxis, 1 | 2) => {
+                assert!(r.success >= 0.9, "photo {} L={}: {}", r.condition, r.length, r.success)
+            }
             (Behaviour::Antiphototaxis, l) if l == max_len => {
                 assert!(r.success >= 0.8, "anti {} L={}: {}", r.condition, r.length, r.success)
             }

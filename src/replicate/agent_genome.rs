@@ -36,7 +36,12 @@ pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>)> {
     } else if text.contains("candidates:") {
         let c = ron::from_str::<AgentChoice>(&text).map_err(|e| bad("agent choice file", e))?;
         let chosen = c.candidates.get(c.chosen).ok_or_else(|| {
-            Error::input(format!("{}: agent choice names candidate {} of {}", path.display(), c.chosen, c.candidates.len()))
+            Error::input(format!(
+                "{}: agent choice names candidate {} of {}",
+                path.display(),
+                c.chosen,
+                c.candidates.len()
+            ))
         })?;
         chosen.genome.clone()
     } else {

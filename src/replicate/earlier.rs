@@ -153,7 +153,12 @@ fn agent_targets(r: &AgentResults) -> String {
 
 /// The report's section on earlier settings: one row per setting, the current one last
 /// (`now` is the current plan and its best agent). Empty if there were none.
-pub fn markdown(out: &Path, (earlier, problems): (&[Earlier], &[String]), now: &Plan, now_best: Option<&AgentResults>) -> String {
+pub fn markdown(
+    out: &Path,
+    (earlier, problems): (&[Earlier], &[String]),
+    now: &Plan,
+    now_best: Option<&AgentResults>,
+) -> String {
     if earlier.is_empty() && problems.is_empty() {
         return String::new();
     }
