@@ -4,12 +4,11 @@
 //! array) get their agent picked the way the replication picks one. The choice can be
 //! written in the layout of a replication's `agent.ron`, which `--genome` accepts.
 
-use super::posteval::count;
+use super::count;
 use mimic::evolve::store::{load_config, save_ron, RunDir};
 use mimic::posteval::{Options, MAX_REPS};
 use mimic::replicate::plan::ChooseBy;
-use mimic::replicate::select::{best_and_final_elite, score_agents, AgentChoice};
-use mimic::replicate::stages::Event;
+use mimic::replicate::select::{best_and_final_elite, four_cells, score_agents, AgentChoice};
 use mimic::{Error, Model, Result};
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -57,22 +56,17 @@ pub fn table(c: &AgentChoice, by: ChooseBy) -> String {
         "candidate", "fitness", "T1 S F/B", "photo S", "anti S", "anti S_control"
     );
     for (i, k) in c.candidates.iter().enumerate() {
-        let four = |v: &[f64]| match v.len() {
-            4 => v.iter().map(|x| format!("{x:.2}")).collect::<Vec<_>>().join(" "),
-            _ => "   —".repeat(4).trim_start().to_string(),
-        };
-        let s = &k.table2_s;
         let _ = writeln!(
             t,
-            "{} {:<15} {:>7}  {:.3}/{:.3}  {}  {}  {}  {:.3}",
+            "{} {:<15} {:>7}  {:.3}/{:.3}  {:<19}  {:<19}  {:<19}  {:.3}",
             if i == c.chosen { '*' } else { ' ' },
             k.label,
             k.fitness.map_or("—".to_string(), |f| format!("{f:.4}")),
             k.table1_s[0],
             k.table1_s[1],
-            four(&s[..4.min(s.len())]),
-            four(s.get(4..).unwrap_or(&[])),
-            four(&k.table2_s_control[4.min(k.table2_s_control.len())..]),
+            four_cells(&k.table2_s, 0),
+            four_cells(&k.table2_s, 4),
+            four_cells(&k.table2_s_control, 4),
             k.score
         );
     }
@@ -82,10 +76,7 @@ pub fn table(c: &AgentChoice, by: ChooseBy) -> String {
 pub fn main(a: Args) -> Result<()> {
     let stop = super::stop_flag();
     let reps = count("--reps", &a.reps, MAX_REPS as u64)? as u32;
-    let threads = match &a.threads {
-        Some(t) => count("--threads", t, 1024)? as usize,
-        None => super::default_threads(),
-    };
+    let threads = super::threads_flag(a.threads.as_deref())?;
     let by = if a.by == "mean-s" { ChooseBy::MeanS } else { ChooseBy::Imitation };
     let dir = RunDir::new(&a.run);
     let info = dir.load_info()?;
@@ -104,12 +95,8 @@ pub fn main(a: Args) -> Result<()> {
     let model = Model::new(cfg).map_err(Error::input)?;
     let pool = best_and_final_elite(&dir, &cp, model.cfg.elite, 2, 0)?;
     let opt = Options { reps, seed: a.seed, threads };
-    let mut note = |e: Event| {
-        if let Event::Note(n) = e {
-            eprintln!("{}", n.replacen("phase-2 run 00 ", "", 1));
-        }
-    };
-    let (candidates, chosen) = score_agents(&model, 0, pool, &opt, by, &stop, &mut note)?;
+    eprintln!("{}: scoring {} candidates at {reps} reps…", a.run.display(), pool.len());
+    let (candidates, chosen) = score_agents(&model, 0, pool, &opt, by, &stop, &mut |_| {})?;
     let c = AgentChoice { run: 0, generations: cp.generations_done, reps, candidates, chosen };
     print!("{}", table(&c, by));
     if let Some(out) = &a.out {

@@ -17,6 +17,23 @@ pub fn default_threads() -> usize {
     std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
 }
 
+/// A whole number for `flag` in 1..=max, one clear line otherwise.
+pub fn count(flag: &str, text: &str, max: u64) -> Result<u64> {
+    match text.trim().parse::<i128>() {
+        Ok(v) if v >= 1 && v <= max as i128 => Ok(v as u64),
+        Ok(v) => Err(Error::input(format!("{flag} must be in 1..={max}, not {v}"))),
+        Err(_) => Err(Error::input(format!("{flag} must be a whole number in 1..={max}, not {text:?}"))),
+    }
+}
+
+/// `--threads`: a whole number in 1..=1024, or all cores when not given.
+pub fn threads_flag(t: Option<&str>) -> Result<usize> {
+    match t {
+        Some(t) => Ok(count("--threads", t, 1024)? as usize),
+        None => Ok(default_threads()),
+    }
+}
+
 pub fn check_threads(t: usize) -> Result<usize> {
     if t == 0 || t > 1024 {
         return Err(Error::input(format!("--threads must be in 1..=1024, not {t}")));

@@ -1,5 +1,6 @@
 //! `mimic post-eval individual|social|sweep`: the §9 batteries on one genome.
 
+use super::count;
 use mimic::evolve::store::{load_genome, load_ron, write_atomic, RunDir, BEST_FILE};
 use mimic::posteval::partial::{self, Partial};
 use mimic::posteval::{individual, report, social, sweep, Options, MAX_REPS};
@@ -80,15 +81,6 @@ struct Common {
     quiet: bool,
 }
 
-/// A whole number for `flag` in 1..=max, one clear line otherwise.
-pub fn count(flag: &str, text: &str, max: u64) -> Result<u64> {
-    match text.trim().parse::<i128>() {
-        Ok(v) if v >= 1 && v <= max as i128 => Ok(v as u64),
-        Ok(v) => Err(Error::input(format!("{flag} must be in 1..={max}, not {v}"))),
-        Err(_) => Err(Error::input(format!("{flag} must be a whole number in 1..={max}, not {text:?}"))),
-    }
-}
-
 fn behaviours(s: &str) -> Vec<Behaviour> {
     match s {
         "anti" => vec![Behaviour::Antiphototaxis],
@@ -107,10 +99,7 @@ struct Loaded {
 
 fn load(c: &Common) -> Result<Loaded> {
     let reps = count("--reps", &c.reps, MAX_REPS as u64)? as u32;
-    let threads = match &c.threads {
-        Some(t) => count("--threads", t, 1024)? as usize,
-        None => super::default_threads(),
-    };
+    let threads = super::threads_flag(c.threads.as_deref())?;
     let (genome, run_cfg) = if c.genome.is_dir() {
         let dir = RunDir::new(&c.genome);
         let info = dir.load_info()?;

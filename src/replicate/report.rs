@@ -5,7 +5,7 @@
 use super::batteries::current_results;
 use super::plan::Plan;
 use super::plots::{lines, Series};
-use super::select::{load_agent, Selection, SELECTION_FILE};
+use super::select::{four_cells, load_agent, Selection, SELECTION_FILE};
 use super::stages::Event;
 use crate::error::Result;
 use crate::evolve::store::{load_ron, write_atomic, HistoryRow, RunDir};
@@ -225,11 +225,6 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
         let best = rows.iter().map(|r| r.best).fold(0.0, f64::max);
         if let Ok(a) = load_agent(out, k as u32) {
             let c = a.best();
-            let four = |v: &[f64], from: usize| -> String {
-                v.get(from..from + 4)
-                    .map(|x| x.iter().map(|s| format!("{s:.2}")).collect::<Vec<_>>().join(" "))
-                    .unwrap_or_else(|| "—".into())
-            };
             let _ = writeln!(
                 md,
                 "| {k} | {} | {best:.4} | {} | {:.3}/{:.3} | {} | {} | {} | {:.3} |",
@@ -237,9 +232,9 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
                 c.label,
                 c.table1_s[0],
                 c.table1_s[1],
-                four(&c.table2_s, 0),
-                four(&c.table2_s, 4),
-                four(&c.table2_s_control, 4),
+                four_cells(&c.table2_s, 0),
+                four_cells(&c.table2_s, 4),
+                four_cells(&c.table2_s_control, 4),
                 c.score
             );
         }

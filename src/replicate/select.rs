@@ -33,6 +33,14 @@ pub struct Candidate {
     pub genome: GenomeFile,
 }
 
+/// Four conditions FL FR BL BR of a Table 2 row vector from `from` (0: phototaxis, 4:
+/// antiphototaxis) as a table cell, "—" when the candidate has none.
+pub fn four_cells(v: &[f64], from: usize) -> String {
+    v.get(from..from + 4)
+        .map(|x| x.iter().map(|s| format!("{s:.2}")).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|| "—".into())
+}
+
 /// `selection.ron`: every phase-1 run's best genome, checked, and the seeding genomes chosen.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Selection {
