@@ -114,20 +114,42 @@ impl World {
     /// Body gap (surface to surface) between robots i and j, cm.
     pub fn gap(&self, i: usize, j: usize) -> f64 {
         let (a, b) = (&self.bodies[i], &self.bodies[j]);
-        ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)).sqrt() - 2.0 * BODY_RADIUS_CM
+        gap((a.x, a.y), (b.x, b.y))
     }
 
     /// The group's centroid, cm.
     pub fn centroid(&self) -> (f64, f64) {
-        let n = self.n as f64;
-        let (sx, sy) = self.bodies[..self.n].iter().fold((0.0, 0.0), |(x, y), b| (x + b.x, y + b.y));
-        (sx / n, sy / n)
+        let mut pos = [(0.0, 0.0); MAX_ROBOTS];
+        for (p, b) in pos.iter_mut().zip(&self.bodies[..self.n]) {
+            *p = (b.x, b.y);
+        }
+        centroid(&pos[..self.n])
     }
 
     /// Distance from a point to the light, cm.
     pub fn light_distance(&self, p: (f64, f64)) -> f64 {
-        ((self.light.x - p.0).powi(2) + (self.light.y - p.1).powi(2)).sqrt()
+        distance(self.light_xy(), p)
     }
+}
+
+/// Body gap (surface to surface) of robots centred at `a` and `b`, cm.
+#[inline(always)]
+pub fn gap(a: (f64, f64), b: (f64, f64)) -> f64 {
+    ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt() - 2.0 * BODY_RADIUS_CM
+}
+
+/// The centroid of `pos`, cm (summed in order from 0).
+#[inline(always)]
+pub fn centroid(pos: &[(f64, f64)]) -> (f64, f64) {
+    let n = pos.len() as f64;
+    let (sx, sy) = pos.iter().fold((0.0, 0.0), |(x, y), p| (x + p.0, y + p.1));
+    (sx / n, sy / n)
+}
+
+/// Distance from `light` to `p`, cm.
+#[inline(always)]
+pub fn distance(light: (f64, f64), p: (f64, f64)) -> f64 {
+    ((light.0 - p.0).powi(2) + (light.1 - p.1).powi(2)).sqrt()
 }
 
 #[cfg(test)]

@@ -11,7 +11,7 @@ use crate::config::{Config, WrongWayRule};
 use crate::rng::Rng;
 use crate::sim::robot::Body;
 use crate::sim::sensors::SensorModel;
-use crate::sim::world::{World, MAX_ROBOTS};
+use crate::sim::world::{centroid, distance, gap, World, MAX_ROBOTS};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -56,9 +56,11 @@ pub enum EndReason {
     ToneEnded,
 }
 
+/// The §7 rule state of one individual trial: what the rules remember between steps.
+/// [`IndividualTrial`] pairs it with a [`Trial`]; the batched kernel (`crate::batch`)
+/// keeps one per lane, so both apply the rules with the same code and the same bits.
 #[derive(Clone, Debug)]
-pub struct IndividualTrial {
-    pub trial: Trial,
+pub struct TrialState {
     pub kind: TrialKind,
     pub d0: f64,
     /// Light distance of the robot / centroid after the last step.
@@ -71,6 +73,25 @@ pub struct IndividualTrial {
     tone_len: u32,
     pub end: Option<EndReason>,
     cfg: Rules,
+}
+
+#[derive(Clone, Debug)]
+pub struct IndividualTrial {
+    pub trial: Trial,
+    pub state: TrialState,
+}
+
+impl std::ops::Deref for IndividualTrial {
+    type Target = TrialState;
+    fn deref(&self) -> &TrialState {
+        &self.state
+    }
+}
+
+impl std::ops::DerefMut for IndividualTrial {
+    fn deref_mut(&mut self) -> &mut TrialState {
+        &mut self.state
+    }
 }
 
 /// The §7 settings the step loop needs, copied out of `Config`.
@@ -94,24 +115,15 @@ pub fn world_of(setup: &TrialSetup, sensors: SensorModel) -> World {
     World::new(sensors, &bodies, setup.light)
 }
 
-impl IndividualTrial {
-    pub fn new(
-        cfg: &Config,
-        sensors: SensorModel,
-        setup: &TrialSetup,
-        kind: TrialKind,
-        brains: [CtrnnState; MAX_ROBOTS],
-        params: &CtrnnParams,
-        noise: Rng,
-    ) -> IndividualTrial {
-        let world = world_of(setup, sensors);
-        let d = world.light_distance(world.centroid());
-        IndividualTrial {
-            trial: Trial::new(world, brains, params.clone(), noise, cfg.dt),
+impl TrialState {
+    /// The rule state at the start of a trial whose robots (or centroid) start `d0` from
+    /// the light.
+    pub fn new(cfg: &Config, setup: &TrialSetup, kind: TrialKind, d0: f64) -> TrialState {
+        TrialState {
             kind,
-            d0: d,
-            d,
-            best: d,
+            d0,
+            d: d0,
+            best: d0,
             streak: 0,
             sum: 0.0,
             tone_onset: None,
@@ -132,28 +144,29 @@ impl IndividualTrial {
         }
     }
 
-    /// Mean collisions per robot so far.
-    pub fn collisions_per_robot(&self) -> f64 {
-        score::collisions_per_robot(self.trial.world.collisions, self.trial.world.n)
+    /// Whether the tone sounds during the step that follows `steps` completed steps.
+    #[inline(always)]
+    pub fn tone_at(&self, steps: u32) -> bool {
+        match self.tone_onset {
+            Some(o) => steps >= o && steps < o + self.tone_len,
+            None => false,
+        }
     }
 
-    /// One step under the rules; returns the end reason once the trial is over.
-    pub fn step(&mut self) -> Option<EndReason> {
-        if self.end.is_some() {
-            return self.end;
-        }
-        let s = self.trial.steps;
-        self.trial.tone = match self.tone_onset {
-            Some(o) => s >= o && s < o + self.tone_len,
-            None => false,
-        };
-        self.trial.step();
-        let w = &self.trial.world;
+    /// The rules after a world step: `done` steps are complete, the robots stand at `pos`
+    /// (`pos.len()` robots), the light at `light`, and `collisions` pair collisions have
+    /// happened since the start. Returns the end reason once the trial is over.
+    pub fn after_step(
+        &mut self,
+        done: u32,
+        pos: &[(f64, f64)],
+        light: (f64, f64),
+        collisions: u64,
+    ) -> Option<EndReason> {
         let prev = self.d;
-        let d = w.light_distance(w.centroid());
+        let d = distance(light, centroid(pos));
         self.d = d;
         let r = self.cfg;
-        let done = self.trial.steps;
         if self.kind == TrialKind::Tone {
             if self.tone_onset.is_none() && d <= r.onset_fraction * self.d0 {
                 self.tone_onset = Some(done);
@@ -177,10 +190,10 @@ impl IndividualTrial {
         } else {
             antiphototaxis_reward(r.reward, self.best, prev, d, self.d0, r.anti_factor)
         };
-        let st = match w.n {
+        let st = match pos.len() {
             1 => 0.0,
-            2 => score::dispersal(&[w.gap(0, 1)], r.ir_range),
-            _ => score::dispersal(&[w.gap(0, 1), w.gap(0, 2), w.gap(1, 2)], r.ir_range),
+            2 => score::dispersal(&[gap(pos[0], pos[1])], r.ir_range),
+            _ => score::dispersal(&[gap(pos[0], pos[1]), gap(pos[0], pos[2]), gap(pos[1], pos[2])], r.ir_range),
         };
         self.sum += if st == 0.0 { f } else { f * (1.0 - st.tanh()) };
         let improved = if photo { d < self.best } else { d > self.best };
@@ -202,7 +215,7 @@ impl IndividualTrial {
             Some(EndReason::ReachedLight)
         } else if d > r.anti_factor * self.d0 {
             Some(EndReason::LeftLight)
-        } else if self.collisions_per_robot() > r.c_max {
+        } else if score::collisions_per_robot(collisions, pos.len()) > r.c_max {
             Some(EndReason::Collisions)
         } else if self.streak > r.wrong_way_steps {
             Some(EndReason::WrongWay)
@@ -212,6 +225,64 @@ impl IndividualTrial {
             None
         };
         self.end
+    }
+
+    /// Eq. 2: the trial's score F' (0 for tone trials), given its pair collisions and
+    /// robot count.
+    pub fn score_with(&self, collisions: u64, robots: usize) -> f64 {
+        if self.kind == TrialKind::Tone {
+            return 0.0;
+        }
+        let cp = score::collision_factor(score::collisions_per_robot(collisions, robots), self.cfg.c_max);
+        score::trial_score(cp, self.sum)
+    }
+
+    /// §9 binary success: the trial ended at its own goal.
+    pub fn success(&self) -> bool {
+        match self.kind {
+            TrialKind::Phototaxis => self.end == Some(EndReason::ReachedLight),
+            TrialKind::Antiphototaxis => self.end == Some(EndReason::LeftLight),
+            TrialKind::Tone => false,
+        }
+    }
+}
+
+impl IndividualTrial {
+    pub fn new(
+        cfg: &Config,
+        sensors: SensorModel,
+        setup: &TrialSetup,
+        kind: TrialKind,
+        brains: [CtrnnState; MAX_ROBOTS],
+        params: &CtrnnParams,
+        noise: Rng,
+    ) -> IndividualTrial {
+        let world = world_of(setup, sensors);
+        let d = world.light_distance(world.centroid());
+        IndividualTrial {
+            trial: Trial::new(world, brains, params.clone(), noise, cfg.dt),
+            state: TrialState::new(cfg, setup, kind, d),
+        }
+    }
+
+    /// Mean collisions per robot so far.
+    pub fn collisions_per_robot(&self) -> f64 {
+        score::collisions_per_robot(self.trial.world.collisions, self.trial.world.n)
+    }
+
+    /// One step under the rules; returns the end reason once the trial is over.
+    pub fn step(&mut self) -> Option<EndReason> {
+        if self.state.end.is_some() {
+            return self.state.end;
+        }
+        self.trial.tone = self.state.tone_at(self.trial.steps);
+        self.trial.step();
+        let w = &self.trial.world;
+        let mut pos = [(0.0, 0.0); MAX_ROBOTS];
+        for (p, b) in pos.iter_mut().zip(&w.bodies[..w.n]) {
+            *p = (b.x, b.y);
+        }
+        self.state.after_step(self.trial.steps, &pos[..w.n], w.light_xy(), w.collisions)
     }
 
     /// Runs to the end.
@@ -225,20 +296,7 @@ impl IndividualTrial {
 
     /// Eq. 2: the trial's score F' (0 for tone trials).
     pub fn score(&self) -> f64 {
-        if self.kind == TrialKind::Tone {
-            return 0.0;
-        }
-        let cp = score::collision_factor(self.collisions_per_robot(), self.cfg.c_max);
-        score::trial_score(cp, self.sum)
-    }
-
-    /// §9 binary success: the trial ended at its own goal.
-    pub fn success(&self) -> bool {
-        match self.kind {
-            TrialKind::Phototaxis => self.end == Some(EndReason::ReachedLight),
-            TrialKind::Antiphototaxis => self.end == Some(EndReason::LeftLight),
-            TrialKind::Tone => false,
-        }
+        self.state.score_with(self.trial.world.collisions, self.trial.world.n)
     }
 
     /// The controller states, to carry into the next trial of the life.
