@@ -4,6 +4,7 @@
 //! Data flows one way: `sim` ← `brain` ← `task` ← `evolve` ← faces (CLI, TUI, tests).
 //! Nothing lower imports anything higher; the core never imports the TUI (`tui`).
 
+pub mod batch;
 pub mod bench;
 pub mod brain;
 pub mod config;

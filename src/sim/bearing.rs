@@ -7,7 +7,7 @@
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Abramowitz & Stegun 4.4.49: atan(z) on [0, 1] within 1.15e-5 rad (checked below).
-const A: [f64; 5] = [0.9998660, -0.3302995, 0.1801410, -0.0851330, 0.0208351];
+pub(crate) const A: [f64; 5] = [0.9998660, -0.3302995, 0.1801410, -0.0851330, 0.0208351];
 
 /// Half-width of the bracket around `atan2_approx` that surely holds the exact bearing:
 /// about 9× the approximation's error.

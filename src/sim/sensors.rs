@@ -17,11 +17,11 @@ pub const DRAWS_PER_STEP: usize = 10;
 #[derive(Clone, Copy, Debug)]
 pub struct SensorModel {
     pub table: &'static IrTable,
-    ir_noise: f64,
-    al_range: f64,
-    al_half: f64,
-    al_dnoise: f64,
-    al_bnoise: f64,
+    pub(crate) ir_noise: f64,
+    pub(crate) al_range: f64,
+    pub(crate) al_half: f64,
+    pub(crate) al_dnoise: f64,
+    pub(crate) al_bnoise: f64,
     /// Centre distance beyond which another robot is out of IR range.
     ir_reach: f64,
     inv_gap_step: f64,

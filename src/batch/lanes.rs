@@ -1,0 +1,472 @@
+//! `Lanes<N>`: [`LANES`] worlds of N robots each, stepped together, one world per SIMD
+//! lane (structure of arrays). Each lane is a `Trial` of its own — its own controller
+//! parameters, neuron states, bodies, light, noise stream and tone — and every lane
+//! performs, operation for operation, what `task::Trial::step` performs on one world:
+//! the same IEEE operations in the same order, so a lane ends on the same bits as the
+//! one-trial kernel (tested below and in `tests/batch.rs`).
+//!
+//! What vectorises runs on all lanes at once: noise draws, IR clamping and noise, the
+//! ambient-light fields (through the bracketed `atan2` of `sim::bearing`), the CTRNN
+//! with its 16 σ (the 4-lane glibc-exact `exp` of `brain::fastexp`), the motors, the
+//! straight-line moves and the contacts. What glibc computes — `sincos` of a turning
+//! robot's new heading, the `atan2` of an IR look-up, and the rare ambient bearing
+//! whose bracket straddles a field edge — is called per lane, for the lanes that need it.
+
+use super::rng::LaneRng;
+use super::{F, LANES};
+use crate::brain::ctrnn::{FIRST_INTER, FIRST_MOTOR, INTER, MOTOR_LANE, SENSORY};
+use crate::brain::{CtrnnParams, CtrnnState, NEURONS};
+use crate::sim::bearing::{A, BEARING_MARGIN};
+use crate::sim::ir::IR_COUNT;
+use crate::sim::robot::{sincos, Body, AXLE_CM, BODY_RADIUS_CM, CM_PER_MOTOR_STEP, OMEGA_EPS};
+use crate::sim::sensors::{wrap_pi, SensorModel, DRAWS_PER_STEP, SENSOR_COUNT};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// Controller parameters, one set per lane.
+#[derive(Clone, Debug)]
+pub struct LaneParams {
+    rate: [F; NEURONS],
+    bias: [F; NEURONS],
+    gain: F,
+    w_sens: [[F; INTER]; SENSORY],
+    w_inter: [[F; 5]; INTER],
+}
+
+impl Default for LaneParams {
+    fn default() -> Self {
+        LaneParams {
+            rate: [[0.0; LANES]; NEURONS],
+            bias: [[0.0; LANES]; NEURONS],
+            gain: [0.0; LANES],
+            w_sens: [[[0.0; LANES]; INTER]; SENSORY],
+            w_inter: [[[0.0; LANES]; 5]; INTER],
+        }
+    }
+}
+
+impl LaneParams {
+    /// Lane `l` takes the parameters `p`.
+    pub fn set(&mut self, l: usize, p: &CtrnnParams) {
+        for i in 0..NEURONS {
+            self.rate[i][l] = p.rate[i];
+            self.bias[i][l] = p.bias[i];
+        }
+        self.gain[l] = p.gain;
+        for j in 0..SENSORY {
+            for k in 0..INTER {
+                self.w_sens[j][k][l] = p.w_sens[j][k];
+            }
+        }
+        for j in 0..INTER {
+            for k in 0..INTER {
+                self.w_inter[j][k][l] = p.w_inter[j][k];
+            }
+            for k in 0..2 {
+                self.w_inter[j][INTER + k][l] = p.w_inter[j][MOTOR_LANE + k];
+            }
+        }
+    }
+}
+
+/// [`LANES`] worlds of `N` robots.
+#[derive(Clone, Debug)]
+pub struct Lanes<const N: usize> {
+    pub x: [F; N],
+    pub y: [F; N],
+    pub theta: [F; N],
+    sn: [F; N],
+    cs: [F; N],
+    ml: [F; N],
+    mr: [F; N],
+    /// Potentials and firing rates of every robot's neurons.
+    pub ny: [[F; NEURONS]; N],
+    pub nr: [[F; NEURONS]; N],
+    pub light_x: F,
+    pub light_y: F,
+    pub params: LaneParams,
+    pub noise: LaneRng,
+    /// 1.0 where the tone sounds during the next step.
+    pub tone: F,
+    /// Lanes that hold a trial; the others are computed but never read.
+    pub live: [bool; LANES],
+    /// Pair collisions and IR look-ups since each lane's trial started.
+    pub collisions: [u64; LANES],
+    pub ir_lookups: [u64; LANES],
+    /// §9 no-contact control on every lane.
+    pub ghost: bool,
+    sensors: SensorModel,
+    dt: f64,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Variant {
+    /// AVX-512 code with the 4-lane glibc `exp`.
+    Avx512,
+    /// AVX2 code with the 4-lane glibc `exp`.
+    Avx2Fma,
+    /// Portable code (SSE2 on x86_64) with the scalar libm `exp`.
+    Portable,
+}
+
+fn variant() -> Variant {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if crate::brain::fastexp::usable() {
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                return Variant::Avx512;
+            }
+            return Variant::Avx2Fma;
+        }
+    }
+    Variant::Portable
+}
+
+impl<const N: usize> Lanes<N> {
+    pub fn new(sensors: SensorModel, dt: f64) -> Self {
+        assert!((1..=crate::sim::world::MAX_ROBOTS).contains(&N));
+        let z = [[0.0; LANES]; N];
+        Lanes {
+            x: z,
+            y: z,
+            theta: z,
+            sn: z,
+            cs: z,
+            ml: z,
+            mr: z,
+            ny: [[[0.0; LANES]; NEURONS]; N],
+            nr: [[[0.0; LANES]; NEURONS]; N],
+            light_x: [0.0; LANES],
+            light_y: [0.0; LANES],
+            params: LaneParams::default(),
+            noise: LaneRng::default(),
+            tone: [0.0; LANES],
+            live: [false; LANES],
+            collisions: [0; LANES],
+            ir_lookups: [0; LANES],
+            ghost: false,
+            sensors,
+            dt,
+        }
+    }
+
+    /// Lane `l`'s robot `i` takes the body `b`.
+    pub fn set_body(&mut self, l: usize, i: usize, b: &Body) {
+        self.x[i][l] = b.x;
+        self.y[i][l] = b.y;
+        self.theta[i][l] = b.theta;
+        self.sn[i][l] = b.sn;
+        self.cs[i][l] = b.cs;
+        self.ml[i][l] = b.ml;
+        self.mr[i][l] = b.mr;
+    }
+
+    /// Lane `l`'s robot `i` as a `Body`.
+    pub fn body(&self, l: usize, i: usize) -> Body {
+        Body {
+            x: self.x[i][l],
+            y: self.y[i][l],
+            theta: self.theta[i][l],
+            sn: self.sn[i][l],
+            cs: self.cs[i][l],
+            ml: self.ml[i][l],
+            mr: self.mr[i][l],
+        }
+    }
+
+    pub fn set_brain(&mut self, l: usize, i: usize, s: &CtrnnState) {
+        for k in 0..NEURONS {
+            self.ny[i][k][l] = s.y[k];
+            self.nr[i][k][l] = s.rate[k];
+        }
+    }
+
+    pub fn brain(&self, l: usize, i: usize) -> CtrnnState {
+        CtrnnState { y: std::array::from_fn(|k| self.ny[i][k][l]), rate: std::array::from_fn(|k| self.nr[i][k][l]) }
+    }
+
+    /// One world step on every lane (SPEC §2, as `Trial::step`). Adds each lane's pair
+    /// collisions to `collisions`.
+    #[inline]
+    pub fn step(&mut self) {
+        use std::sync::OnceLock;
+        static V: OnceLock<Variant> = OnceLock::new();
+        match *V.get_or_init(variant) {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `variant` saw AVX-512F, AVX2 and FMA, and a usable glibc-exact exp.
+            Variant::Avx512 => unsafe { self.step_avx512() },
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `variant` saw AVX2 and FMA, and a usable glibc-exact exp.
+            Variant::Avx2Fma => unsafe { self.step_avx2_fma() },
+            _ => self.step_portable(),
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
+    unsafe fn step_avx512(&mut self) {
+        self.step_with(|x| unsafe { sigma_exp4(x) })
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn step_avx2_fma(&mut self) {
+        self.step_with(|x| unsafe { sigma_exp4(x) })
+    }
+
+    fn step_portable(&mut self) {
+        self.step_with(sigma_libm)
+    }
+
+    /// The compiled variants, for tests: 0 portable, 1 AVX2+FMA, 2 AVX-512 (each where
+    /// the CPU and libm allow it; otherwise false).
+    pub fn step_variant(&mut self, v: usize) -> bool {
+        match v {
+            0 => self.step_portable(),
+            #[cfg(target_arch = "x86_64")]
+            1 if variant() != Variant::Portable => unsafe { self.step_avx2_fma() },
+            #[cfg(target_arch = "x86_64")]
+            2 if variant() == Variant::Avx512 => unsafe { self.step_avx512() },
+            _ => return false,
+        }
+        true
+    }
+
+    #[inline(always)]
+    fn step_with(&mut self, sigma: impl Fn(&F) -> F) {
+        let mut inputs = [[[0.0; LANES]; SENSOR_COUNT]; N];
+        for (i, input) in inputs.iter_mut().enumerate() {
+            let mut u = [[0.0; LANES]; DRAWS_PER_STEP];
+            for v in u.iter_mut() {
+                *v = self.noise.u01();
+            }
+            self.sense(i, &u, input);
+        }
+        for (i, input) in inputs.iter().enumerate() {
+            self.brain_step(i, input, &sigma);
+        }
+        for i in 0..N {
+            self.advance(i);
+        }
+        if !self.ghost {
+            self.collide();
+        }
+    }
+
+    /// Robot i's 11 inputs on every lane (`World::sense_into`).
+    #[inline(always)]
+    fn sense(&mut self, i: usize, u: &[F; DRAWS_PER_STEP], out: &mut [F; SENSOR_COUNT]) {
+        let mut ir = [[0.0; IR_COUNT]; LANES];
+        if !self.ghost {
+            for j in 0..N {
+                if j == i {
+                    continue;
+                }
+                for (l, irl) in ir.iter_mut().enumerate() {
+                    if !self.live[l] {
+                        continue;
+                    }
+                    let (dx, dy) = (self.x[j][l] - self.x[i][l], self.y[j][l] - self.y[i][l]);
+                    if self.sensors.add_robot(&self.body(l, i), dx, dy, irl) {
+                        self.ir_lookups[l] += 1;
+                    }
+                }
+            }
+        }
+        // `SensorModel::finish_ir`, lane-wise.
+        let nz = self.sensors.ir_noise;
+        for s in 0..IR_COUNT {
+            for l in 0..LANES {
+                let mut v = if ir[l][s] < 1.0 { ir[l][s] } else { 1.0 };
+                v += -nz + (2.0 * nz) * u[s][l];
+                v = if v > 0.0 { v } else { 0.0 };
+                out[s][l] = if v < 1.0 { v } else { 1.0 };
+            }
+        }
+        self.ambient(i, u, out);
+        out[10] = self.tone;
+    }
+
+    /// AL0, AL1 on every lane (`SensorModel::ambient`): the bracket of the cheap `atan2`
+    /// decides the fields where both of its ends agree; the other live lanes ask the
+    /// one-lane code, which calls libm's `atan2`.
+    #[inline(always)]
+    fn ambient(&self, i: usize, u: &[F; DRAWS_PER_STEP], out: &mut [F; SENSOR_COUNT]) {
+        let m = &self.sensors;
+        let mut settled = [true; LANES];
+        for l in 0..LANES {
+            let (dx, dy) = (self.light_x[l] - self.x[i][l], self.light_y[l] - self.y[i][l]);
+            let (cs, sn) = (self.cs[i][l], self.sn[i][l]);
+            let lx = dx * cs + dy * sn;
+            let ly = -dx * sn + dy * cs;
+            let d = (dx * dx + dy * dy).sqrt();
+            let dn = d * (1.0 + (-m.al_dnoise + (2.0 * m.al_dnoise) * u[8][l]));
+            let dark = dn > m.al_range || dn.is_nan();
+            let noise = (-m.al_bnoise + (2.0 * m.al_bnoise) * u[9][l]) * PI;
+            // `atan2_approx`, branch-free.
+            let (ax, ay) = (lx.abs(), ly.abs());
+            let low = ay <= ax;
+            let (num, den) = if low { (ay, ax) } else { (ax, ay) };
+            let some = den != 0.0 && den.is_finite();
+            let z = num / den;
+            let z2 = z * z;
+            let mut a = z * (A[0] + z2 * (A[1] + z2 * (A[2] + z2 * (A[3] + z2 * A[4]))));
+            a = if ay > ax { FRAC_PI_2 - a } else { a };
+            a = if lx < 0.0 { PI - a } else { a };
+            a = if ly < 0.0 { -a } else { a };
+            let fields = |bear: f64| {
+                let bn = bear + noise;
+                (wrap_pi(bn - 0.5 * PI).abs() <= m.al_half, wrap_pi(bn + 0.5 * PI).abs() <= m.al_half)
+            };
+            let (lo, hi) = (fields(a - BEARING_MARGIN), fields(a + BEARING_MARGIN));
+            settled[l] = dark || (some && lo == hi);
+            let on = !dark && some && lo == hi;
+            out[8][l] = (on && lo.0) as u8 as f64;
+            out[9][l] = (on && lo.1) as u8 as f64;
+        }
+        for l in 0..LANES {
+            if !settled[l] && self.live[l] {
+                let light = (self.light_x[l], self.light_y[l]);
+                let (a, b) = m.ambient(&self.body(l, i), light, u[8][l], u[9][l]);
+                out[8][l] = a;
+                out[9][l] = b;
+            }
+        }
+    }
+
+    /// One Euler step of robot i's CTRNN on every lane (`CtrnnState::step`), then its
+    /// motor commands.
+    #[inline(always)]
+    fn brain_step(&mut self, i: usize, input: &[F; SENSOR_COUNT], sigma: &impl Fn(&F) -> F) {
+        let p = &self.params;
+        let s = &self.nr[i];
+        let mut inter = [[0.0; LANES]; INTER];
+        let mut motor = [[0.0; LANES]; 2];
+        for j in 0..SENSORY {
+            for k in 0..INTER {
+                for l in 0..LANES {
+                    inter[k][l] += p.w_sens[j][k][l] * s[j][l];
+                }
+            }
+        }
+        for j in 0..INTER {
+            for l in 0..LANES {
+                let sj = s[FIRST_INTER + j][l];
+                for k in 0..INTER {
+                    inter[k][l] += p.w_inter[j][k][l] * sj;
+                }
+                for k in 0..2 {
+                    motor[k][l] += p.w_inter[j][INTER + k][l] * sj;
+                }
+            }
+        }
+        let y = &mut self.ny[i];
+        for n in 0..NEURONS {
+            for l in 0..LANES {
+                let d = if n < SENSORY {
+                    p.gain[l] * input[n][l]
+                } else if n < FIRST_MOTOR {
+                    inter[n - FIRST_INTER][l]
+                } else {
+                    motor[n - FIRST_MOTOR][l]
+                };
+                y[n][l] += p.rate[n][l] * (d - y[n][l]);
+            }
+        }
+        for n in 0..NEURONS {
+            let mut x = [0.0; LANES];
+            for l in 0..LANES {
+                x[l] = y[n][l] + p.bias[n][l];
+            }
+            self.nr[i][n] = sigma(&x);
+        }
+        for l in 0..LANES {
+            self.ml[i][l] = 2000.0 * self.nr[i][FIRST_MOTOR][l] - 1000.0;
+            self.mr[i][l] = 2000.0 * self.nr[i][FIRST_MOTOR + 1][l] - 1000.0;
+        }
+    }
+
+    /// Robot i moves on every lane (`Body::advance`): straight lanes in vector code,
+    /// turning lanes through libm's `sincos`.
+    #[inline(always)]
+    fn advance(&mut self, i: usize) {
+        let dt = self.dt;
+        let mut turn = [false; LANES];
+        let mut th2 = [0.0; LANES];
+        let mut v = [0.0; LANES];
+        let mut om = [0.0; LANES];
+        for l in 0..LANES {
+            let (vl, vr) = (self.ml[i][l] * CM_PER_MOTOR_STEP, self.mr[i][l] * CM_PER_MOTOR_STEP);
+            v[l] = 0.5 * (vl + vr);
+            om[l] = (vr - vl) / AXLE_CM;
+            turn[l] = !(om[l].abs() < OMEGA_EPS);
+            th2[l] = self.theta[i][l] + om[l] * dt;
+            if !turn[l] {
+                self.x[i][l] += v[l] * dt * self.cs[i][l];
+                self.y[i][l] += v[l] * dt * self.sn[i][l];
+            }
+        }
+        for l in 0..LANES {
+            if turn[l] && self.live[l] {
+                let (s2, c2) = sincos(th2[l]);
+                let r = v[l] / om[l];
+                self.x[i][l] += r * (s2 - self.sn[i][l]);
+                self.y[i][l] -= r * (c2 - self.cs[i][l]);
+                self.theta[i][l] = th2[l];
+                self.sn[i][l] = s2;
+                self.cs[i][l] = c2;
+            }
+        }
+    }
+
+    /// C-1 on every lane (`World::collide`).
+    #[inline(always)]
+    fn collide(&mut self) {
+        let dmin = 2.0 * BODY_RADIUS_CM;
+        for i in 0..N {
+            for j in i + 1..N {
+                for l in 0..LANES {
+                    let (dx, dy) = (self.x[j][l] - self.x[i][l], self.y[j][l] - self.y[i][l]);
+                    let d2 = dx * dx + dy * dy;
+                    let hit = !(d2 >= dmin * dmin);
+                    let d = d2.sqrt();
+                    let pos = d > 0.0;
+                    let ux = if pos { dx / d } else { 1.0 };
+                    let uy = if pos { dy / d } else { 0.0 };
+                    let h = 0.5 * (dmin - d);
+                    if hit {
+                        self.x[i][l] -= ux * h;
+                        self.y[i][l] -= uy * h;
+                        self.x[j][l] += ux * h;
+                        self.y[j][l] += uy * h;
+                        self.collisions[l] += 1;
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// σ on every lane with libm's `exp` (`ctrnn::sigma`).
+#[inline(always)]
+fn sigma_libm(x: &F) -> F {
+    std::array::from_fn(|l| crate::brain::ctrnn::sigma(x[l]))
+}
+
+/// σ on every lane with the 4-lane glibc-exact `exp` (`CtrnnState::step_avx2_fma`).
+///
+/// # Safety
+/// AVX2 and FMA, and `fastexp::usable()`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn sigma_exp4(x: &F) -> F {
+    use std::arch::x86_64::*;
+    let mut out = [0.0; LANES];
+    let one = _mm256_set1_pd(1.0);
+    for c in (0..LANES).step_by(4) {
+        let v = _mm256_loadu_pd(x[c..].as_ptr());
+        let e = crate::brain::fastexp::exp4(_mm256_xor_pd(v, _mm256_set1_pd(-0.0)));
+        _mm256_storeu_pd(out[c..].as_mut_ptr(), _mm256_div_pd(one, _mm256_add_pd(one, e)));
+    }
+    out
+}

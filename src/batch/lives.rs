@@ -1,0 +1,143 @@
+//! Lives in lanes: a *life* is a sequence of individual trials run by one controller
+//! whose neuron states carry from one trial to the next (a phase-1 life of 10 trials, a
+//! Table 1 group of 8, the 32-trial gate of phase 2). Lives are independent, so
+//! [`LANES`] of them advance together in a [`Lanes`]; when a lane's trial ends (goal,
+//! wrong way, collisions, time, end of tone) the lane loads the life's next trial, or
+//! the next life waiting, or goes idle. Every lane applies the §7 rules with
+//! `TrialState`, the code `IndividualTrial` runs, so each trial's outcome is the same
+//! bits as running it alone — whatever lane it ran in, next to whatever other lives.
+
+use super::lanes::Lanes;
+use super::rng::seed_state;
+use super::LANES;
+use crate::brain::{CtrnnParams, CtrnnState};
+use crate::model::Model;
+use crate::sim::robot::Body;
+use crate::sim::world::{centroid, distance};
+use crate::task::individual::TrialState;
+use crate::task::setup::TrialSetup;
+use crate::task::{EndReason, TrialKind};
+
+/// One trial of a life: its set-up, what it asks for, and the seed of its noise stream
+/// (`rng::key(...)`, as `rng::stream` would seed it).
+#[derive(Clone, Copy, Debug)]
+pub struct TrialSpec {
+    pub setup: TrialSetup,
+    pub kind: TrialKind,
+    pub noise_seed: u64,
+}
+
+/// What the caller's lives are: how many, their controllers, and their trials.
+pub trait Lives: Sync {
+    fn count(&self) -> usize;
+    fn params(&self, life: usize) -> &CtrnnParams;
+    fn trials(&self, life: usize) -> usize;
+    fn trial(&self, life: usize, k: usize) -> TrialSpec;
+}
+
+/// How one trial ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome {
+    pub kind: TrialKind,
+    /// F' (Eq. 2; 0 for tone trials).
+    pub score: f64,
+    pub success: bool,
+    pub end: EndReason,
+    pub steps: u32,
+    pub collisions: u64,
+}
+
+struct Slot {
+    life: usize,
+    k: usize,
+    steps: u32,
+    state: TrialState,
+}
+
+/// Runs every life of `lives` (all with `N` robots) and returns, per life, the outcomes
+/// of its trials in order.
+pub fn run<const N: usize, L: Lives + ?Sized>(model: &Model, lives: &L) -> Vec<Vec<Outcome>> {
+    let mut lanes = Lanes::<N>::new(model.sensors, model.cfg.dt);
+    let mut out: Vec<Vec<Outcome>> = (0..lives.count()).map(|i| Vec::with_capacity(lives.trials(i))).collect();
+    let mut slots: Vec<Option<Slot>> = (0..LANES).map(|_| None).collect();
+    let mut next_life = 0;
+    // Lanes take lives in order; a life with no trials is done at once.
+    let start_life = |lanes: &mut Lanes<N>, l: usize, next_life: &mut usize| -> Option<Slot> {
+        while *next_life < lives.count() {
+            let life = *next_life;
+            *next_life += 1;
+            if lives.trials(life) == 0 {
+                continue;
+            }
+            let p = lives.params(life);
+            lanes.params.set(l, p);
+            let reset = CtrnnState::reset(p);
+            for i in 0..N {
+                lanes.set_brain(l, i, &reset);
+            }
+            return Some(load(model, lanes, l, life, 0, lives));
+        }
+        None
+    };
+    for (l, slot) in slots.iter_mut().enumerate() {
+        *slot = start_life(&mut lanes, l, &mut next_life);
+        lanes.live[l] = slot.is_some();
+    }
+    while lanes.live.iter().any(|&b| b) {
+        for (l, slot) in slots.iter().enumerate() {
+            if let Some(s) = slot {
+                lanes.tone[l] = if s.state.tone_at(s.steps) { 1.0 } else { 0.0 };
+            }
+        }
+        lanes.step();
+        for l in 0..LANES {
+            let Some(s) = slots[l].as_mut() else { continue };
+            s.steps += 1;
+            let pos: [(f64, f64); N] = std::array::from_fn(|i| (lanes.x[i][l], lanes.y[i][l]));
+            let light = (lanes.light_x[l], lanes.light_y[l]);
+            let Some(end) = s.state.after_step(s.steps, &pos, light, lanes.collisions[l]) else { continue };
+            out[s.life].push(Outcome {
+                kind: s.state.kind,
+                score: s.state.score_with(lanes.collisions[l], N),
+                success: s.state.success(),
+                end,
+                steps: s.steps,
+                collisions: lanes.collisions[l],
+            });
+            let (life, k) = (s.life, s.k + 1);
+            slots[l] = if k < lives.trials(life) {
+                Some(load(model, &mut lanes, l, life, k, lives))
+            } else {
+                start_life(&mut lanes, l, &mut next_life)
+            };
+            lanes.live[l] = slots[l].is_some();
+        }
+    }
+    out
+}
+
+/// Lane `l` starts trial `k` of `life` (bodies, light, noise, rules; the brains stay).
+fn load<const N: usize, L: Lives + ?Sized>(
+    model: &Model,
+    lanes: &mut Lanes<N>,
+    l: usize,
+    life: usize,
+    k: usize,
+    lives: &L,
+) -> Slot {
+    let spec = lives.trial(life, k);
+    let s = &spec.setup;
+    assert_eq!(s.n, N, "a life's trials all have {N} robots");
+    let mut pos = [(0.0, 0.0); N];
+    for (i, p) in s.poses().iter().enumerate() {
+        lanes.set_body(l, i, &Body::new(*p));
+        pos[i] = (p.x, p.y);
+    }
+    lanes.light_x[l] = s.light.0;
+    lanes.light_y[l] = s.light.1;
+    lanes.noise.set(l, seed_state(spec.noise_seed));
+    lanes.collisions[l] = 0;
+    lanes.ir_lookups[l] = 0;
+    let d0 = distance(s.light, centroid(&pos));
+    Slot { life, k, steps: 0, state: TrialState::new(&model.cfg, s, spec.kind, d0) }
+}

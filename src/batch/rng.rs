@@ -1,0 +1,103 @@
+//! xoshiro256++ on every lane at once: one independent stream per lane, stored as
+//! structure of arrays so a draw is a few vector instructions. Each lane's stream is the
+//! same sequence as `rng::Rng` (rand_xoshiro) seeded with the same u64, so a lane draws
+//! exactly what the one-trial kernel draws.
+
+use super::{F, LANES};
+
+/// The state of xoshiro256++ seeded from a u64 as `rand_xoshiro` seeds it: four
+/// splitmix64 outputs (an all-zero state cannot come out of splitmix64's first four).
+pub fn seed_state(seed: u64) -> [u64; 4] {
+    let mut x = seed;
+    let s = std::array::from_fn(|_| crate::rng::splitmix64(&mut x));
+    debug_assert!(s != [0; 4]);
+    s
+}
+
+/// One scalar xoshiro256++ step; returns the output and advances `s`.
+#[inline(always)]
+pub fn next(s: &mut [u64; 4]) -> u64 {
+    let out = s[0].wrapping_add(s[3]).rotate_left(23).wrapping_add(s[0]);
+    let t = s[1] << 17;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = s[3].rotate_left(45);
+    out
+}
+
+/// u01 of one scalar stream (top 53 bits), as `rng::u01`.
+#[inline(always)]
+pub fn u01(s: &mut [u64; 4]) -> f64 {
+    (next(s) >> 11) as f64 * (1.0 / 9_007_199_254_740_992.0)
+}
+
+/// One stream per lane.
+#[derive(Clone, Debug, Default)]
+pub struct LaneRng {
+    s: [[u64; LANES]; 4],
+}
+
+impl LaneRng {
+    /// Sets lane `l` to the state `s`.
+    pub fn set(&mut self, l: usize, s: [u64; 4]) {
+        for (k, v) in s.into_iter().enumerate() {
+            self.s[k][l] = v;
+        }
+    }
+
+    /// The state of lane `l`.
+    pub fn get(&self, l: usize) -> [u64; 4] {
+        std::array::from_fn(|k| self.s[k][l])
+    }
+
+    /// One u01 draw on every lane.
+    #[inline(always)]
+    pub fn u01(&mut self) -> F {
+        let s = &mut self.s;
+        let mut out = [0.0; LANES];
+        for l in 0..LANES {
+            let r = s[0][l].wrapping_add(s[3][l]).rotate_left(23).wrapping_add(s[0][l]);
+            let t = s[1][l] << 17;
+            s[2][l] ^= s[0][l];
+            s[3][l] ^= s[1][l];
+            s[1][l] ^= s[2][l];
+            s[0][l] ^= s[3][l];
+            s[2][l] ^= t;
+            s[3][l] = s[3][l].rotate_left(45);
+            // r >> 11 < 2^53 converts exactly, also through the signed conversion.
+            out[l] = ((r >> 11) as i64) as f64 * (1.0 / 9_007_199_254_740_992.0);
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::{raw, stream, Purpose};
+    use rand::RngCore;
+
+    #[test]
+    fn lanes_draw_what_the_scalar_streams_draw() {
+        let keys: Vec<u64> = (0..LANES as u64).map(|l| crate::rng::key(9, Purpose::SensorNoise, &[l, 3])).collect();
+        let mut lanes = LaneRng::default();
+        for (l, &k) in keys.iter().enumerate() {
+            lanes.set(l, seed_state(k));
+        }
+        let mut refs: Vec<_> = (0..LANES as u64).map(|l| stream(9, Purpose::SensorNoise, &[l, 3])).collect();
+        for _ in 0..1000 {
+            let v = lanes.u01();
+            for (l, r) in refs.iter_mut().enumerate() {
+                assert_eq!(v[l].to_bits(), crate::rng::u01(r).to_bits());
+            }
+        }
+        let mut s = seed_state(2);
+        let mut r = raw(2);
+        for _ in 0..100 {
+            assert_eq!(next(&mut s), r.next_u64());
+        }
+    }
+}

@@ -1,0 +1,127 @@
+//! The batched kernel (`mimic::batch`) gives the one-trial kernel's bits: a phase-1
+//! evaluation of random and evolved genomes, and every compiled variant of the lane step.
+
+use mimic::batch::lanes::Lanes;
+use mimic::batch::{phase1 as bphase1, rng::seed_state, LANES};
+use mimic::brain::{CtrnnState, Genome};
+use mimic::evolve::{ga, store};
+use mimic::rng::{key, stream, Purpose};
+use mimic::sim::robot::{Body, Pose};
+use mimic::sim::world::World;
+use mimic::task::{phase1, Trial};
+use mimic::Model;
+use std::path::Path;
+
+fn genomes() -> Vec<Genome> {
+    let mut g: Vec<Genome> =
+        (0..5).map(|k| ga::random_genome(&mut stream(11, Purpose::InitialPopulation, &[k]))).collect();
+    for s in 0..3 {
+        let f = store::load_genome(Path::new(&format!("saved/champions/phase1/seed-{s}.ron"))).unwrap();
+        g.push(f.genes);
+    }
+    g.push(store::load_genome(Path::new("saved/champions/phase2/agent-0.ron")).unwrap().genes);
+    g
+}
+
+#[test]
+fn batched_phase1_fitness_is_the_one_trial_kernels_bits() {
+    let model = Model::default_model();
+    let gs = genomes();
+    for generation in [0u64, 7] {
+        let setups = phase1::setups(&model, 5, generation, 0);
+        let jobs: Vec<bphase1::Job> = gs
+            .iter()
+            .enumerate()
+            .map(|(i, g)| bphase1::Job {
+                params: g.decode(model.cfg.dt),
+                setups: &setups,
+                seed: 5,
+                generation,
+                index: i as u64,
+            })
+            .collect();
+        let batched = bphase1::evaluate(&model, &jobs);
+        for (i, g) in gs.iter().enumerate() {
+            let one = phase1::evaluate(&model, g, &setups, 5, generation, i as u64);
+            assert_eq!(batched[i].to_bits(), one.to_bits(), "genome {i} gen {generation}: {} vs {one}", batched[i]);
+        }
+        // A batch of one gives the same as a batch of many.
+        let alone = bphase1::evaluate(&model, &jobs[6..7]);
+        assert_eq!(alone[0].to_bits(), batched[6].to_bits());
+    }
+}
+
+/// Every compiled variant of the lane step ends 8 crowded 3-robot worlds (different
+/// genomes, poses and noise, the tone on for a while) on the bits of `Trial::step`.
+#[test]
+fn lane_step_variants_agree_with_trial() {
+    let model = Model::default_model();
+    let gs = genomes();
+    let mut lanes = Lanes::<3>::new(model.sensors, model.cfg.dt);
+    let mut trials = Vec::new();
+    for l in 0..LANES {
+        let params = gs[l % gs.len()].decode(model.cfg.dt);
+        let mut r = stream(3, Purpose::SingleTrial, &[l as u64]);
+        let bodies: Vec<Body> = (0..3)
+            .map(|i| {
+                let (x, y) = [(-3.75, 0.0), (3.75, 0.0), (0.0, 6.0)][i];
+                Body::new(Pose { x, y, theta: mimic::rng::uniform(&mut r, 0.0, 6.28) })
+            })
+            .collect();
+        let light = (40.0 - l as f64, -30.0 + 3.0 * l as f64);
+        let seed = key(3, Purpose::SensorNoise, &[l as u64]);
+        let world = World::new(model.sensors, &bodies, light);
+        let reset = CtrnnState::reset(&params);
+        trials.push(Trial::new(world, [reset; 3], params.clone(), mimic::rng::raw(0), model.cfg.dt));
+        // The trial's noise is the stream the lane gets.
+        trials[l].noise = <mimic::rng::Rng as rand::SeedableRng>::seed_from_u64(seed);
+        lanes.params.set(l, &params);
+        for (i, b) in bodies.iter().enumerate() {
+            lanes.set_body(l, i, b);
+            lanes.set_brain(l, i, &reset);
+        }
+        lanes.light_x[l] = light.0;
+        lanes.light_y[l] = light.1;
+        lanes.noise.set(l, seed_state(seed));
+        lanes.live[l] = true;
+    }
+    let mut want = trials.clone();
+    for s in 0..600 {
+        for t in want.iter_mut() {
+            t.tone = (300..335).contains(&s);
+            t.step();
+        }
+    }
+    let mut compared = 0;
+    for v in 0..3 {
+        let mut ln = lanes.clone();
+        let mut ran = true;
+        for s in 0..600 {
+            ln.tone = [if (300..335).contains(&s) { 1.0 } else { 0.0 }; LANES];
+            ran = ln.step_variant(v);
+            if !ran {
+                break;
+            }
+        }
+        if !ran {
+            eprintln!("note: lane-step variant {v} is not available on this machine; not compared");
+            continue;
+        }
+        compared += 1;
+        for (l, t) in want.iter().enumerate() {
+            for i in 0..3 {
+                let (b, w) = (ln.body(l, i), t.world.bodies[i]);
+                assert_eq!(
+                    (b.x.to_bits(), b.y.to_bits(), b.theta.to_bits()),
+                    (w.x.to_bits(), w.y.to_bits(), w.theta.to_bits()),
+                    "variant {v} lane {l} robot {i}"
+                );
+                assert_eq!(ln.brain(l, i), t.brains[i], "variant {v} lane {l} robot {i} neurons");
+            }
+            assert_eq!(ln.collisions[l], t.world.collisions, "variant {v} lane {l}");
+            assert_eq!(ln.ir_lookups[l], t.world.ir_lookups, "variant {v} lane {l}");
+        }
+    }
+    assert!(compared >= 1);
+    assert!(want.iter().map(|t| t.world.collisions).sum::<u64>() > 0, "the worlds are crowded");
+}
