@@ -55,6 +55,47 @@ pub enum CopyScore {
     MinOfBehaviours,
 }
 
+/// Which arithmetic computes the headings and bearings of the world step: the one
+/// setting of the simulation kernel (docs/model.md, "Kernels"). A run records it in
+/// its run.ron and is only ever resumed under it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Kernel {
+    /// libm's `sincos` and `atan2` (glibc): the bits of the C reference (W1) and of every
+    /// run made before this setting existed. Files that do not name a kernel were
+    /// written under it.
+    Scalar,
+    /// The default for new runs: `sincos` and `atan2` of `sim::vmath`, vectorised across
+    /// the batched kernel's lanes (within a few ulp of libm's), so the whole step runs in
+    /// SIMD lanes. The lab and `mimic trial` compute the same bits one trial at a time.
+    Batched,
+}
+
+impl Kernel {
+    /// What a file that does not name the kernel was written under.
+    pub fn unnamed() -> Kernel {
+        Kernel::Scalar
+    }
+
+    /// "scalar" or "batched", as the CLI spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kernel::Scalar => "scalar",
+            Kernel::Batched => "batched",
+        }
+    }
+}
+
+impl std::str::FromStr for Kernel {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Kernel, String> {
+        match s {
+            "scalar" | "Scalar" => Ok(Kernel::Scalar),
+            "batched" | "Batched" => Ok(Kernel::Batched),
+            _ => Err(format!("unknown kernel {s:?} (scalar or batched)")),
+        }
+    }
+}
+
 /// All model settings. Field docs cite the SPEC (and the paper's section in brackets).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -139,6 +180,10 @@ pub struct Config {
     /// times, as in evolution (C-10). Off (default): the one demo-trial runs its length
     /// whatever the demonstrator does, and a failing demonstrator shows up as E4.
     pub post_demo_retries: bool,
+    /// The simulation kernel's arithmetic (see [`Kernel`]); `Batched` for new runs, and
+    /// `Scalar` for any file that does not name it.
+    #[serde(default = "Kernel::unnamed")]
+    pub kernel: Kernel,
 }
 
 impl Default for Config {
@@ -183,6 +228,7 @@ impl Default for Config {
             follow_cm: 20.0,
             post_heading_noise_deg: 10.0,
             post_demo_retries: false,
+            kernel: Kernel::Batched,
         }
     }
 }

@@ -9,6 +9,7 @@ use mimic::rng::{key, stream, Purpose};
 use mimic::sim::robot::{Body, Pose};
 use mimic::sim::world::World;
 use mimic::task::{phase1, Trial};
+use mimic::config::Kernel;
 use mimic::Model;
 use std::path::Path;
 
@@ -23,9 +24,19 @@ fn genomes() -> Vec<Genome> {
     g
 }
 
+fn model(kernel: Kernel) -> Model {
+    Model::new(mimic::Config { kernel, ..Default::default() }).unwrap()
+}
+
 #[test]
 fn batched_phase1_fitness_is_the_one_trial_kernels_bits() {
-    let model = Model::default_model();
+    for kernel in [Kernel::Scalar, Kernel::Batched] {
+        phase1_same_bits(&model(kernel));
+    }
+}
+
+fn phase1_same_bits(model: &Model) {
+    let model = model.clone();
     let gs = genomes();
     for generation in [0u64, 7] {
         let setups = phase1::setups(&model, 5, generation, 0);
@@ -43,7 +54,13 @@ fn batched_phase1_fitness_is_the_one_trial_kernels_bits() {
         let batched = bphase1::evaluate(&model, &jobs);
         for (i, g) in gs.iter().enumerate() {
             let one = phase1::evaluate(&model, g, &setups, 5, generation, i as u64);
-            assert_eq!(batched[i].to_bits(), one.to_bits(), "genome {i} gen {generation}: {} vs {one}", batched[i]);
+            assert_eq!(
+                batched[i].to_bits(),
+                one.to_bits(),
+                "{:?} genome {i} gen {generation}: {} vs {one}",
+                model.cfg.kernel,
+                batched[i]
+            );
         }
         // A batch of one gives the same as a batch of many.
         let alone = bphase1::evaluate(&model, &jobs[6..7]);
@@ -55,7 +72,14 @@ fn batched_phase1_fitness_is_the_one_trial_kernels_bits() {
 /// genomes, poses and noise, the tone on for a while) on the bits of `Trial::step`.
 #[test]
 fn lane_step_variants_agree_with_trial() {
-    let model = Model::default_model();
+    let scalar = lane_steps(&model(Kernel::Scalar));
+    let batched = lane_steps(&model(Kernel::Batched));
+    assert_ne!(scalar, batched, "the two kernels' arithmetic differs in the last bits");
+}
+
+/// The end positions of the lanes (all variants being equal), for comparing kernels.
+fn lane_steps(model: &Model) -> Vec<u64> {
+    let model = model.clone();
     let gs = genomes();
     let mut lanes = Lanes::<3>::new(model.sensors, model.cfg.dt);
     let mut trials = Vec::new();
@@ -124,4 +148,5 @@ fn lane_step_variants_agree_with_trial() {
     }
     assert!(compared >= 1);
     assert!(want.iter().map(|t| t.world.collisions).sum::<u64>() > 0, "the worlds are crowded");
+    want.iter().flat_map(|t| t.world.bodies[..3].iter().map(|b| b.x.to_bits())).collect()
 }

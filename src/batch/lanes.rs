@@ -16,6 +16,7 @@ use super::rng::LaneRng;
 use super::{F, LANES};
 use crate::brain::ctrnn::{FIRST_INTER, FIRST_MOTOR, INTER, MOTOR_LANE, SENSORY};
 use crate::brain::{CtrnnParams, CtrnnState, NEURONS};
+use crate::config::Kernel;
 use crate::sim::bearing::{A, BEARING_MARGIN};
 use crate::sim::ir::IR_COUNT;
 use crate::sim::robot::{sincos, Body, AXLE_CM, BODY_RADIUS_CM, CM_PER_MOTOR_STEP, OMEGA_EPS};
@@ -190,62 +191,79 @@ impl<const N: usize> Lanes<N> {
     pub fn step(&mut self) {
         use std::sync::OnceLock;
         static V: OnceLock<Variant> = OnceLock::new();
-        match *V.get_or_init(variant) {
+        let v = *V.get_or_init(variant);
+        if self.sensors.kernel == Kernel::Batched {
+            self.step_in::<true>(v)
+        } else {
+            self.step_in::<false>(v)
+        }
+    }
+
+    #[inline(always)]
+    fn step_in<const VM: bool>(&mut self, v: Variant) {
+        match v {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: `variant` saw AVX-512F, AVX2 and FMA, and a usable glibc-exact exp.
-            Variant::Avx512 => unsafe { self.step_avx512() },
+            Variant::Avx512 => unsafe { self.step_avx512::<VM>() },
             #[cfg(target_arch = "x86_64")]
             // SAFETY: `variant` saw AVX2 and FMA, and a usable glibc-exact exp.
-            Variant::Avx2Fma => unsafe { self.step_avx2_fma() },
-            _ => self.step_portable(),
+            Variant::Avx2Fma => unsafe { self.step_avx2_fma::<VM>() },
+            _ => self.step_portable::<VM>(),
         }
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
-    unsafe fn step_avx512(&mut self) {
-        self.step_with(|x| unsafe { sigma_exp4(x) })
+    unsafe fn step_avx512<const VM: bool>(&mut self) {
+        self.step_with::<VM>(|x| unsafe { sigma_exp4(x) })
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn step_avx2_fma(&mut self) {
-        self.step_with(|x| unsafe { sigma_exp4(x) })
+    unsafe fn step_avx2_fma<const VM: bool>(&mut self) {
+        self.step_with::<VM>(|x| unsafe { sigma_exp4(x) })
     }
 
-    fn step_portable(&mut self) {
-        self.step_with(sigma_libm)
+    fn step_portable<const VM: bool>(&mut self) {
+        self.step_with::<VM>(sigma_libm)
     }
 
     /// The compiled variants, for tests: 0 portable, 1 AVX2+FMA, 2 AVX-512 (each where
     /// the CPU and libm allow it; otherwise false).
     pub fn step_variant(&mut self, v: usize) -> bool {
-        match v {
-            0 => self.step_portable(),
-            #[cfg(target_arch = "x86_64")]
-            1 if variant() != Variant::Portable => unsafe { self.step_avx2_fma() },
-            #[cfg(target_arch = "x86_64")]
-            2 if variant() == Variant::Avx512 => unsafe { self.step_avx512() },
-            _ => return false,
+        let want = match v {
+            0 => Variant::Portable,
+            1 => Variant::Avx2Fma,
+            _ => Variant::Avx512,
+        };
+        let have = variant();
+        let ok = want == Variant::Portable || want == have || (want == Variant::Avx2Fma && have == Variant::Avx512);
+        if !ok {
+            return false;
+        }
+        if self.sensors.kernel == Kernel::Batched {
+            self.step_in::<true>(want)
+        } else {
+            self.step_in::<false>(want)
         }
         true
     }
 
     #[inline(always)]
-    fn step_with(&mut self, sigma: impl Fn(&F) -> F) {
+    fn step_with<const VM: bool>(&mut self, sigma: impl Fn(&F) -> F) {
         let mut inputs = [[[0.0; LANES]; SENSOR_COUNT]; N];
         for (i, input) in inputs.iter_mut().enumerate() {
             let mut u = [[0.0; LANES]; DRAWS_PER_STEP];
             for v in u.iter_mut() {
                 *v = self.noise.u01();
             }
-            self.sense(i, &u, input);
+            self.sense::<VM>(i, &u, input);
         }
         for (i, input) in inputs.iter().enumerate() {
             self.brain_step(i, input, &sigma);
         }
         for i in 0..N {
-            self.advance(i);
+            self.advance::<VM>(i);
         }
         if !self.ghost {
             self.collide();
@@ -254,9 +272,33 @@ impl<const N: usize> Lanes<N> {
 
     /// Robot i's 11 inputs on every lane (`World::sense_into`).
     #[inline(always)]
-    fn sense(&mut self, i: usize, u: &[F; DRAWS_PER_STEP], out: &mut [F; SENSOR_COUNT]) {
+    fn sense<const VM: bool>(&mut self, i: usize, u: &[F; DRAWS_PER_STEP], out: &mut [F; SENSOR_COUNT]) {
         let mut ir = [[0.0; IR_COUNT]; LANES];
-        if !self.ghost {
+        if !self.ghost && VM {
+            // Batched kernel: range, frame and bearing on every lane, then the table for
+            // the lanes in range.
+            for j in 0..N {
+                if j == i {
+                    continue;
+                }
+                let (mut d2, mut bear, mut near) = ([0.0; LANES], [0.0; LANES], [false; LANES]);
+                for l in 0..LANES {
+                    let (dx, dy) = (self.x[j][l] - self.x[i][l], self.y[j][l] - self.y[i][l]);
+                    let (cs, sn) = (self.cs[i][l], self.sn[i][l]);
+                    d2[l] = dx * dx + dy * dy;
+                    near[l] = self.sensors.in_ir_range(d2[l]) && self.live[l];
+                    let lx = dx * cs + dy * sn;
+                    let ly = -dx * sn + dy * cs;
+                    bear[l] = crate::sim::vmath::atan2(ly, lx);
+                }
+                for (l, irl) in ir.iter_mut().enumerate() {
+                    if near[l] {
+                        self.sensors.add_table(d2[l], bear[l], irl);
+                        self.ir_lookups[l] += 1;
+                    }
+                }
+            }
+        } else if !self.ghost {
             for j in 0..N {
                 if j == i {
                     continue;
@@ -282,7 +324,7 @@ impl<const N: usize> Lanes<N> {
                 out[s][l] = if v < 1.0 { v } else { 1.0 };
             }
         }
-        self.ambient(i, u, out);
+        self.ambient::<VM>(i, u, out);
         out[10] = self.tone;
     }
 
@@ -290,8 +332,27 @@ impl<const N: usize> Lanes<N> {
     /// decides the fields where both of its ends agree; the other live lanes ask the
     /// one-lane code, which calls libm's `atan2`.
     #[inline(always)]
-    fn ambient(&self, i: usize, u: &[F; DRAWS_PER_STEP], out: &mut [F; SENSOR_COUNT]) {
+    fn ambient<const VM: bool>(&self, i: usize, u: &[F; DRAWS_PER_STEP], out: &mut [F; SENSOR_COUNT]) {
         let m = &self.sensors;
+        if VM {
+            // Batched kernel: the bearing of `vmath::atan2` decides (`SensorModel::ambient`).
+            for l in 0..LANES {
+                let (dx, dy) = (self.light_x[l] - self.x[i][l], self.light_y[l] - self.y[i][l]);
+                let (cs, sn) = (self.cs[i][l], self.sn[i][l]);
+                let lx = dx * cs + dy * sn;
+                let ly = -dx * sn + dy * cs;
+                let d = (dx * dx + dy * dy).sqrt();
+                let dn = d * (1.0 + (-m.al_dnoise + (2.0 * m.al_dnoise) * u[8][l]));
+                let dark = dn > m.al_range || dn.is_nan();
+                let noise = (-m.al_bnoise + (2.0 * m.al_bnoise) * u[9][l]) * PI;
+                let bn = crate::sim::vmath::atan2(ly, lx) + noise;
+                let left = wrap_pi(bn - 0.5 * PI).abs() <= m.al_half;
+                let right = wrap_pi(bn + 0.5 * PI).abs() <= m.al_half;
+                out[8][l] = if !dark && left { 1.0 } else { 0.0 };
+                out[9][l] = if !dark && right { 1.0 } else { 0.0 };
+            }
+            return;
+        }
         let mut settled = [true; LANES];
         for l in 0..LANES {
             let (dx, dy) = (self.light_x[l] - self.x[i][l], self.light_y[l] - self.y[i][l]);
@@ -388,7 +449,7 @@ impl<const N: usize> Lanes<N> {
     /// Robot i moves on every lane (`Body::advance`): straight lanes in vector code,
     /// turning lanes through libm's `sincos`.
     #[inline(always)]
-    fn advance(&mut self, i: usize) {
+    fn advance<const VM: bool>(&mut self, i: usize) {
         let dt = self.dt;
         let mut turn = [false; LANES];
         let mut th2 = [0.0; LANES];
@@ -404,6 +465,20 @@ impl<const N: usize> Lanes<N> {
                 self.x[i][l] += v[l] * dt * self.cs[i][l];
                 self.y[i][l] += v[l] * dt * self.sn[i][l];
             }
+        }
+        if VM {
+            // Batched kernel: `vmath::sincos` on every lane, kept where the robot turns.
+            for l in 0..LANES {
+                let (s2, c2) = crate::sim::vmath::sincos(th2[l]);
+                let r = v[l] / om[l];
+                let t = turn[l];
+                self.x[i][l] = if t { self.x[i][l] + r * (s2 - self.sn[i][l]) } else { self.x[i][l] };
+                self.y[i][l] = if t { self.y[i][l] - r * (c2 - self.cs[i][l]) } else { self.y[i][l] };
+                self.theta[i][l] = if t { th2[l] } else { self.theta[i][l] };
+                self.sn[i][l] = if t { s2 } else { self.sn[i][l] };
+                self.cs[i][l] = if t { c2 } else { self.cs[i][l] };
+            }
+            return;
         }
         for l in 0..LANES {
             if turn[l] && self.live[l] {

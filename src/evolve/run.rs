@@ -6,6 +6,7 @@ use super::ga;
 use super::store::{
     Checkpoint, GenomeFile, HistoryRow, RunDir, RunInfo, BEST_FILE, CHECKPOINT_FILE, FORMAT_VERSION, RUN_FILE,
 };
+use crate::batch;
 use crate::brain::Genome;
 use crate::config::Config;
 use crate::error::{Error, Result};
@@ -169,20 +170,29 @@ pub fn evaluate_generation(
     pool.install(|| match info.phase {
         1 => {
             let common = shared.then(|| phase1::setups(model, seed, g, 0));
-            pop.par_iter()
+            let own: Vec<Vec<_>> = match &common {
+                Some(_) => vec![],
+                None => (0..pop.len()).map(|i| phase1::setups(model, seed, g, i as u64 + 1)).collect(),
+            };
+            // Genomes go to the batched kernel in chunks: enough lives per chunk to keep
+            // the lanes full, enough chunks to keep every thread busy. The result does
+            // not depend on the chunking (each genome's fitness is its own bits).
+            let chunk = batch_chunk(pop.len(), rayon::current_num_threads());
+            let jobs: Vec<batch::phase1::Job> = pop
+                .iter()
                 .enumerate()
-                .map(|(i, genome)| {
-                    let own;
-                    let s = match &common {
+                .map(|(i, genome)| batch::phase1::Job {
+                    params: genome.decode(model.cfg.dt),
+                    setups: match &common {
                         Some(s) => s,
-                        None => {
-                            own = phase1::setups(model, seed, g, i as u64 + 1);
-                            &own
-                        }
-                    };
-                    phase1::evaluate(model, genome, s, seed, g, i as u64)
+                        None => &own[i],
+                    },
+                    seed,
+                    generation: g,
+                    index: i as u64,
                 })
-                .collect()
+                .collect();
+            jobs.par_chunks(chunk).flat_map_iter(|c| batch::phase1::evaluate(model, c)).collect()
         }
         _ => {
             let common = shared.then(|| phase2::Setups::new(model, seed, g, 0));
@@ -202,6 +212,12 @@ pub fn evaluate_generation(
                 .collect()
         }
     })
+}
+
+/// Genomes per batched-kernel task: about 4 tasks per thread, at least 2 genomes (8
+/// lives per robot count, one per lane).
+pub fn batch_chunk(genomes: usize, threads: usize) -> usize {
+    genomes.div_ceil(4 * threads.max(1)).max(2)
 }
 
 pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {

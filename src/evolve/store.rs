@@ -124,11 +124,26 @@ pub fn load_config(path: &Path) -> Result<Config> {
     let cfg: Config = load_ron(path, "config")?;
     let text = std::fs::read_to_string(path)
         .map_err(|e| Error::input(format!("{}: cannot read config: {e}", path.display())))?;
+    let mut cfg = cfg;
     if let Ok(v) = ron::from_str::<ron::Value>(&text) {
         check_config_fields(&v).map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
+        // A config file lists the settings it changes: one that does not name the kernel
+        // gets the default for new runs (a run.ron, which lists every setting, gets the
+        // kernel it was written under).
+        if !names_setting(&v, "kernel") {
+            cfg.kernel = Config::default().kernel;
+        }
     }
     cfg.validate().map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
     Ok(cfg)
+}
+
+/// Whether a parsed config names `setting`.
+fn names_setting(v: &ron::Value, setting: &str) -> bool {
+    match v {
+        ron::Value::Map(m) => m.keys().any(|k| matches!(k, ron::Value::String(s) if s == setting)),
+        _ => false,
+    }
 }
 
 /// The setting names of `Config`, in order.

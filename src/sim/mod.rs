@@ -4,6 +4,7 @@ pub mod bearing;
 pub mod ir;
 pub mod robot;
 pub mod sensors;
+pub mod vmath;
 pub mod world;
 
 pub use robot::{Body, Pose};

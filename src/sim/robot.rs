@@ -1,5 +1,6 @@
 //! An e-puck body: pose, differential drive, exact arc integration (SPEC §2).
 
+use crate::config::Kernel;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -71,9 +72,10 @@ impl Body {
         (self.ml * CM_PER_MOTOR_STEP, self.mr * CM_PER_MOTOR_STEP)
     }
 
-    /// Dudek & Jenkin: exact arc over `dt` (straight line when |ω| < OMEGA_EPS).
+    /// Dudek & Jenkin: exact arc over `dt` (straight line when |ω| < OMEGA_EPS), with
+    /// the `sincos` of `kernel`.
     #[inline(always)]
-    pub fn advance(&mut self, dt: f64) {
+    pub fn advance(&mut self, dt: f64, kernel: Kernel) {
         let (vl, vr) = self.wheel_speeds();
         let v = 0.5 * (vl + vr);
         let om = (vr - vl) / AXLE_CM;
@@ -82,7 +84,10 @@ impl Body {
             self.y += v * dt * self.sn;
         } else {
             let th2 = self.theta + om * dt;
-            let (s2, c2) = sincos(th2);
+            let (s2, c2) = match kernel {
+                Kernel::Scalar => sincos(th2),
+                Kernel::Batched => crate::sim::vmath::sincos(th2),
+            };
             let r = v / om;
             self.x += r * (s2 - self.sn);
             self.y -= r * (c2 - self.cs);
@@ -106,7 +111,7 @@ mod tests {
     fn straight_line_at_full_speed() {
         let mut b = body(1000.0, 1000.0);
         for _ in 0..10 {
-            b.advance(0.1);
+            b.advance(0.1, Kernel::Scalar);
         }
         // 1 s at 2π·2.05 cm/s = 12.8805 cm along +x.
         assert!((b.x - 2.0 * PI * 2.05).abs() < 1e-9, "{}", b.x);
@@ -115,7 +120,7 @@ mod tests {
     #[test]
     fn spin_in_place_keeps_position() {
         let mut b = body(-500.0, 500.0);
-        b.advance(0.1);
+        b.advance(0.1, Kernel::Scalar);
         // ω = (vr − vl)/axle = 2·500·k/5.3
         let om = 2.0 * 500.0 * CM_PER_MOTOR_STEP / AXLE_CM;
         assert!((b.theta - om * 0.1).abs() < 1e-12);
@@ -130,7 +135,7 @@ mod tests {
         let r = 0.5 * vr / om; // = axle/2
         let steps = 7;
         for _ in 0..steps {
-            b.advance(0.1);
+            b.advance(0.1, Kernel::Scalar);
         }
         let th = om * 0.1 * steps as f64;
         // Centre of the circle at (0, r); the robot sits at angle th on it.

@@ -5,7 +5,8 @@
 use super::bearing::{atan2_approx, BEARING_MARGIN};
 use super::ir::{IrTable, IR_COUNT};
 use super::robot::{Body, BODY_RADIUS_CM};
-use crate::config::Config;
+use super::vmath;
+use crate::config::{Config, Kernel};
 use std::f64::consts::PI;
 
 /// Number of sensory neurons.
@@ -26,6 +27,8 @@ pub struct SensorModel {
     ir_reach: f64,
     inv_gap_step: f64,
     bearing_scale: f64,
+    /// Which `atan2` (and, in `Body::advance`, which `sincos`) the step uses.
+    pub kernel: Kernel,
 }
 
 #[inline(always)]
@@ -51,6 +54,7 @@ impl SensorModel {
             ir_reach: 2.0 * BODY_RADIUS_CM + table.max_gap_cm(),
             inv_gap_step: 1.0 / table.gap_step_cm,
             bearing_scale: table.bearings as f64 / (2.0 * PI),
+            kernel: cfg.kernel,
         }
     }
 
@@ -62,11 +66,34 @@ impl SensorModel {
         if d2 > self.ir_reach * self.ir_reach {
             return false;
         }
-        let t = self.table;
-        let gap = (d2.sqrt() - 2.0 * BODY_RADIUS_CM).max(0.0);
         let lx = dx * me.cs + dy * me.sn;
         let ly = -dx * me.sn + dy * me.cs;
-        let mut fa = ly.atan2(lx) * self.bearing_scale;
+        self.add_table(d2, self.bearing(ly, lx), ir);
+        true
+    }
+
+    /// Whether a robot at squared centre distance `d2` is within IR range.
+    #[inline(always)]
+    pub fn in_ir_range(&self, d2: f64) -> bool {
+        !(d2 > self.ir_reach * self.ir_reach)
+    }
+
+    /// atan2(y, x) of this model's kernel.
+    #[inline(always)]
+    pub fn bearing(&self, y: f64, x: f64) -> f64 {
+        match self.kernel {
+            Kernel::Scalar => y.atan2(x),
+            Kernel::Batched => vmath::atan2(y, x),
+        }
+    }
+
+    /// Adds the table values for a robot in range at squared centre distance `d2` and
+    /// bearing `bearing` (rad, relative to the heading) into `ir`.
+    #[inline(always)]
+    pub fn add_table(&self, d2: f64, bearing: f64, ir: &mut [f64; IR_COUNT]) {
+        let t = self.table;
+        let gap = (d2.sqrt() - 2.0 * BODY_RADIUS_CM).max(0.0);
+        let mut fa = bearing * self.bearing_scale;
         if fa < 0.0 {
             fa += t.bearings as f64;
         }
@@ -86,7 +113,6 @@ impl SensorModel {
             let hi = t10[s] + wa * (t11[s] - t10[s]);
             ir[s] += lo + wd * (hi - lo);
         }
-        true
     }
 
     /// IR readings after the sum over robots: clamp to 1, add noise, clamp to [0,1].
@@ -122,6 +148,10 @@ impl SensorModel {
             let bn = bear + noise;
             (wrap_pi(bn - 0.5 * PI).abs() <= self.al_half, wrap_pi(bn + 0.5 * PI).abs() <= self.al_half)
         };
+        if self.kernel == Kernel::Batched {
+            let (l, r) = fields(vmath::atan2(ly, lx));
+            return (l as u8 as f64, r as u8 as f64);
+        }
         // Both ends agreeing means every bearing between them, the exact one included, gives
         // that answer.
         let bracket = atan2_approx(ly, lx).map(|a| (fields(a - BEARING_MARGIN), fields(a + BEARING_MARGIN)));
@@ -155,7 +185,7 @@ mod tests {
     use super::*;
     use crate::sim::robot::Pose;
     fn model() -> SensorModel {
-        SensorModel::new(&Config::default(), IrTable::generated())
+        SensorModel::new(&Config { kernel: Kernel::Scalar, ..Config::default() }, IrTable::generated())
     }
     /// No noise: u = 0.5 gives zero offsets.
     fn al_at(bearing_deg: f64, dist: f64) -> (f64, f64) {

@@ -70,8 +70,9 @@ impl World {
     /// Moves every robot, then resolves contacts. Returns this step's pair collisions.
     #[inline(always)]
     pub fn advance(&mut self, dt: f64) -> u32 {
+        let kernel = self.sensors.kernel;
         for b in &mut self.bodies[..self.n] {
-            b.advance(dt);
+            b.advance(dt, kernel);
         }
         if self.ghost {
             0
@@ -158,7 +159,7 @@ mod tests {
     use crate::config::Config;
     use crate::sim::{ir::IrTable, robot::Pose};
     fn world(ps: &[(f64, f64)]) -> World {
-        let m = SensorModel::new(&Config::default(), IrTable::generated());
+        let m = SensorModel::new(&Config { kernel: crate::config::Kernel::Scalar, ..Config::default() }, IrTable::generated());
         let b: Vec<Body> = ps.iter().map(|&(x, y)| Body::new(Pose { x, y, theta: 0.0 })).collect();
         World::new(m, &b, (60.0, 0.0))
     }
