@@ -282,11 +282,19 @@ impl<const N: usize> Lanes<N> {
                     continue;
                 }
                 let (mut d2, mut bear, mut near) = ([0.0; LANES], [0.0; LANES], [false; LANES]);
+                let mut any = false;
+                for l in 0..LANES {
+                    let (dx, dy) = (self.x[j][l] - self.x[i][l], self.y[j][l] - self.y[i][l]);
+                    d2[l] = dx * dx + dy * dy;
+                    near[l] = self.sensors.in_ir_range(d2[l]) && self.live[l];
+                    any |= near[l];
+                }
+                if !any {
+                    continue;
+                }
                 for l in 0..LANES {
                     let (dx, dy) = (self.x[j][l] - self.x[i][l], self.y[j][l] - self.y[i][l]);
                     let (cs, sn) = (self.cs[i][l], self.sn[i][l]);
-                    d2[l] = dx * dx + dy * dy;
-                    near[l] = self.sensors.in_ir_range(d2[l]) && self.live[l];
                     let lx = dx * cs + dy * sn;
                     let ly = -dx * sn + dy * cs;
                     bear[l] = crate::sim::vmath::atan2(ly, lx);
@@ -499,6 +507,15 @@ impl<const N: usize> Lanes<N> {
         let dmin = 2.0 * BODY_RADIUS_CM;
         for i in 0..N {
             for j in i + 1..N {
+                // Most steps no pair touches: test every lane first, push only if one does.
+                let mut any = false;
+                for l in 0..LANES {
+                    let (dx, dy) = (self.x[j][l] - self.x[i][l], self.y[j][l] - self.y[i][l]);
+                    any |= !(dx * dx + dy * dy >= dmin * dmin);
+                }
+                if !any {
+                    continue;
+                }
                 for l in 0..LANES {
                     let (dx, dy) = (self.x[j][l] - self.x[i][l], self.y[j][l] - self.y[i][l]);
                     let d2 = dx * dx + dy * dy;

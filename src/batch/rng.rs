@@ -34,6 +34,65 @@ pub fn u01(s: &mut [u64; 4]) -> f64 {
     (next(s) >> 11) as f64 * (1.0 / 9_007_199_254_740_992.0)
 }
 
+/// The state `d` steps ahead, as a 256×256 matrix over GF(2): the xoshiro256 state
+/// update is linear, so `d` steps are one matrix product (256 column XORs at most)
+/// instead of `d` steps. W1's trials share one stream, so a lane starting trial t jumps
+/// over the draws of trials 0..t.
+#[derive(Clone)]
+pub struct Jump {
+    cols: Vec<[u64; 4]>,
+}
+
+impl Jump {
+    fn identity() -> Jump {
+        Jump { cols: (0..256).map(|c| unit(c)).collect() }
+    }
+
+    /// The matrix of `d` steps.
+    pub fn new(d: u64) -> Jump {
+        let one = Jump { cols: (0..256).map(|c| step_linear(unit(c))).collect() };
+        let (mut acc, mut pow, mut d) = (Jump::identity(), one, d);
+        while d > 0 {
+            if d & 1 == 1 {
+                acc = acc.then(&pow);
+            }
+            pow = pow.then(&pow);
+            d >>= 1;
+        }
+        acc
+    }
+
+    /// `self` after `other` (both are powers of one matrix, so the order is moot).
+    fn then(&self, other: &Jump) -> Jump {
+        Jump { cols: self.cols.iter().map(|c| other.apply(*c)).collect() }
+    }
+
+    /// The state `d` steps after `s`.
+    pub fn apply(&self, s: [u64; 4]) -> [u64; 4] {
+        let mut out = [0u64; 4];
+        for (c, col) in self.cols.iter().enumerate() {
+            if (s[c / 64] >> (c % 64)) & 1 == 1 {
+                for k in 0..4 {
+                    out[k] ^= col[k];
+                }
+            }
+        }
+        out
+    }
+}
+
+fn unit(c: usize) -> [u64; 4] {
+    let mut v = [0u64; 4];
+    v[c / 64] = 1 << (c % 64);
+    v
+}
+
+/// The state update of `next` without its output.
+fn step_linear(mut s: [u64; 4]) -> [u64; 4] {
+    next(&mut s);
+    s
+}
+
 /// One stream per lane.
 #[derive(Clone, Debug, Default)]
 pub struct LaneRng {
@@ -95,6 +154,12 @@ mod tests {
             }
         }
         let mut s = seed_state(2);
+        let mut ahead = s;
+        for _ in 0..12_345 {
+            next(&mut ahead);
+        }
+        assert_eq!(Jump::new(12_345).apply(s), ahead, "a jump is that many steps");
+        assert_eq!(Jump::new(0).apply(s), s);
         let mut r = raw(2);
         for _ in 0..100 {
             assert_eq!(next(&mut s), r.next_u64());

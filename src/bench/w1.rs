@@ -82,6 +82,72 @@ pub fn run(model: &Model, k: usize, trials: u64) -> CheckSums {
     c
 }
 
+/// [`run`] on the batched kernel: 8 trials at a time in SIMD lanes. Trial t's draws
+/// start where trial t − 1's end in the one seed-2 stream, so each lane's stream is
+/// jumped there (`batch::rng::Jump`). Under `Kernel::Scalar` the check sums are the same
+/// bits as [`run`]'s.
+pub fn run_batched(model: &Model, k: usize, trials: u64) -> CheckSums {
+    match k {
+        1 => run_lanes::<1>(model, trials),
+        2 => run_lanes::<2>(model, trials),
+        _ => run_lanes::<3>(model, trials),
+    }
+}
+
+fn run_lanes<const K: usize>(model: &Model, trials: u64) -> CheckSums {
+    use crate::batch::{lanes::Lanes, rng, LANES};
+    let params = genome().decode(model.cfg.dt);
+    let pos = positions(K);
+    let reset = CtrnnState::reset(&params);
+    // Draws per trial: ψ, K headings, 10 per robot-step.
+    let jump = rng::Jump::new(1 + K as u64 + 10 * K as u64 * STEPS as u64);
+    let mut start = rng::seed_state(NOISE_SEED);
+    let mut lanes = Lanes::<K>::new(model.sensors, model.cfg.dt);
+    for l in 0..LANES {
+        lanes.params.set(l, &params);
+    }
+    let mut c = CheckSums::default();
+    let mut done = 0;
+    while done < trials {
+        let batch = (trials - done).min(LANES as u64) as usize;
+        for l in 0..LANES {
+            lanes.live[l] = l < batch;
+            if l >= batch {
+                continue;
+            }
+            let mut s = start;
+            start = jump.apply(start);
+            let psi = 2.0 * PI * rng::u01(&mut s);
+            lanes.light_x[l] = 60.0 * psi.cos();
+            lanes.light_y[l] = 60.0 * psi.sin();
+            for (i, p) in pos.iter().enumerate().take(K) {
+                let theta = 2.0 * PI * rng::u01(&mut s);
+                lanes.set_body(l, i, &Body::new(Pose { x: p.0, y: p.1, theta }));
+                lanes.set_brain(l, i, &reset);
+            }
+            lanes.noise.set(l, s);
+            lanes.collisions[l] = 0;
+            lanes.ir_lookups[l] = 0;
+        }
+        for st in 0..STEPS {
+            lanes.tone = [if (300..335).contains(&st) { 1.0 } else { 0.0 }; LANES];
+            lanes.step();
+        }
+        for l in 0..batch {
+            for i in 0..K {
+                let b = lanes.body(l, i);
+                c.sum_x += b.x;
+                c.sum_y += b.y;
+                c.sum_theta += b.theta;
+            }
+            c.collisions += lanes.collisions[l];
+            c.ir_lookups += lanes.ir_lookups[l];
+        }
+        done += batch as u64;
+    }
+    c
+}
+
 /// The C reference's check sums (strict build, 100 trials per k; bench/README.md).
 pub const REFERENCE: [(f64, f64, f64, u64); 3] = [
     (295.44579925788821, 525.06674707819877, 2750.8304131105351, 0),
@@ -89,8 +155,14 @@ pub const REFERENCE: [(f64, f64, f64, u64); 3] = [
     (3184.8760572971137, -1592.6934407907354, 9017.4231349740312, 7573),
 ];
 
-/// ns per robot-step for k robots: median of `reps` runs of about `target_s` seconds.
+/// ns per robot-step for k robots on the batched kernel: median of `reps` runs of about
+/// `target_s` seconds.
 pub fn time(model: &Model, k: usize, target_s: f64, reps: usize) -> f64 {
+    time_with(model, k, target_s, reps, run_batched)
+}
+
+/// As [`time`], with `run` doing the trials (the one-trial kernel: [`run`]).
+pub fn time_with(model: &Model, k: usize, target_s: f64, reps: usize, run: fn(&Model, usize, u64) -> CheckSums) -> f64 {
     let mut n = 20u64;
     let mut el = 0.0;
     while el < 0.3 {

@@ -1,6 +1,7 @@
 //! Handlers of the headless commands: each turns parsed flags into core calls.
 pub mod bench;
 pub mod choose;
+pub mod eval;
 pub mod evolve;
 pub mod merge;
 pub mod posteval;

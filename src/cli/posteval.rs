@@ -1,7 +1,8 @@
 //! `mimic post-eval individual|social|sweep`: the §9 batteries on one genome.
 
 use super::count;
-use mimic::evolve::store::{load_genome, load_ron, write_atomic, RunDir, BEST_FILE};
+use mimic::config::Kernel;
+use mimic::evolve::store::{load_genome, load_ron, write_atomic, GenomeFile, RunDir, BEST_FILE};
 use mimic::posteval::partial::{self, Partial};
 use mimic::posteval::{individual, report, social, sweep, Options, MAX_REPS};
 use mimic::task::Behaviour;
@@ -65,6 +66,10 @@ struct Common {
     /// Model settings (RON `Config`); default: the run's, or the SPEC defaults.
     #[arg(long)]
     config: Option<PathBuf>,
+    /// The simulation kernel (scalar: libm's sincos/atan2; batched: mimic's vector ones);
+    /// default: the run's or the config's, else batched.
+    #[arg(long)]
+    kernel: Option<Kernel>,
     /// Also write the table as CSV here.
     #[arg(long)]
     csv: Option<PathBuf>,
@@ -100,22 +105,7 @@ struct Loaded {
 fn load(c: &Common) -> Result<Loaded> {
     let reps = count("--reps", &c.reps, MAX_REPS as u64)? as u32;
     let threads = super::threads_flag(c.threads.as_deref())?;
-    let (genome, run_cfg) = if c.genome.is_dir() {
-        let dir = RunDir::new(&c.genome);
-        let info = dir.load_info()?;
-        let best = dir.file(BEST_FILE);
-        if !best.exists() {
-            return Err(Error::input(format!("{}: run has no {BEST_FILE} yet", c.genome.display())));
-        }
-        (load_genome(&best)?, Some(info.config))
-    } else {
-        mimic::replicate::agent_genome::load(&c.genome)?
-    };
-    let cfg: Config = match (&c.config, run_cfg) {
-        (Some(p), _) => mimic::evolve::store::load_config(p)?,
-        (None, Some(rc)) => rc,
-        (None, None) => Config::default(),
-    };
+    let (genome, cfg) = resolve(&c.genome, c.config.as_deref(), c.kernel)?;
     let model = Model::new(cfg).map_err(Error::input)?;
     let params = genome.genes.decode(model.cfg.dt);
     Ok(Loaded {
@@ -125,6 +115,32 @@ fn load(c: &Common) -> Result<Loaded> {
         label: c.genome.display().to_string(),
         genes: genome.genes.0.clone(),
     })
+}
+
+/// What `--genome`, `--config` and `--kernel` name: the genome (a genome file, a run
+/// directory's best.ron, or a replication's agent file) and the settings to run it
+/// under (`--config`, else the run's or agent's own, else the defaults; `--kernel` last).
+pub fn resolve(genome: &Path, config: Option<&Path>, kernel: Option<Kernel>) -> Result<(GenomeFile, Config)> {
+    let (genome_file, run_cfg) = if genome.is_dir() {
+        let dir = RunDir::new(genome);
+        let info = dir.load_info()?;
+        let best = dir.file(BEST_FILE);
+        if !best.exists() {
+            return Err(Error::input(format!("{}: run has no {BEST_FILE} yet", genome.display())));
+        }
+        (load_genome(&best)?, Some(info.config))
+    } else {
+        mimic::replicate::agent_genome::load(genome)?
+    };
+    let mut cfg: Config = match (config, run_cfg) {
+        (Some(p), _) => mimic::evolve::store::load_config(p)?,
+        (None, Some(rc)) => rc,
+        (None, None) => Config::default(),
+    };
+    if let Some(k) = kernel {
+        cfg.kernel = k;
+    }
+    Ok((genome_file, cfg))
 }
 
 /// A progress printer for stderr: at most ~4 updates a second, one line rewritten.

@@ -1,4 +1,5 @@
 //! Evolution: the GA operators, the generation loop of a run, and run directories.
 pub mod ga;
+pub mod reevaluate;
 pub mod run;
 pub mod store;

@@ -1,0 +1,72 @@
+//! `mimic eval`: a genome re-scored over N fresh evaluations (each a whole 120-trial
+//! phase-1 or 96-trial phase-2 evaluation with its own set-ups): mean, sd, standard error.
+
+use super::count;
+use mimic::config::Kernel;
+use mimic::evolve::{reevaluate, run};
+use mimic::{Error, Model, Result};
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// 1 (individual learning, 120 trials) or 2 (social learning, 96 trials).
+    #[arg(long, allow_hyphen_values = true)]
+    phase: String,
+    /// Genome file (RON), a run directory (its best.ron and its settings), or a
+    /// replication's agent file — what `post-eval --genome` takes.
+    #[arg(long)]
+    genome: PathBuf,
+    /// Fresh evaluations.
+    #[arg(long, default_value = "50", allow_hyphen_values = true)]
+    reps: String,
+    /// Seed of the evaluations' set-ups and noise (evaluation r is what a run of this seed
+    /// gives genome 0 at generation r).
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Worker threads (results do not depend on it).
+    #[arg(long, allow_hyphen_values = true)]
+    threads: Option<String>,
+    /// Model settings (RON `Config`); default: the run's, or the defaults.
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// The simulation kernel (scalar or batched); default: the run's or the config's, else batched.
+    #[arg(long)]
+    kernel: Option<Kernel>,
+    /// Print one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn main(a: Args) -> Result<()> {
+    let phase = match a.phase.trim() {
+        "1" => 1u8,
+        "2" => 2u8,
+        p => return Err(Error::input(format!("--phase must be 1 or 2, not {p:?}"))),
+    };
+    let reps = count("--reps", &a.reps, 1_000_000)? as u32;
+    let threads = super::threads_flag(a.threads.as_deref())?;
+    let (genome, cfg) = super::posteval::resolve(&a.genome, a.config.as_deref(), a.kernel)?;
+    let model = Model::new(cfg).map_err(Error::input)?;
+    let pool = run::pool(threads)?;
+    let t0 = Instant::now();
+    let v = reevaluate::fitness_samples(&model, phase, &genome.genes, reps, a.seed, &pool);
+    let seconds = t0.elapsed().as_secs_f64();
+    let (mean, sd, se) = reevaluate::summary(&v);
+    let kernel = model.cfg.kernel.name();
+    if a.json {
+        println!(
+            "{{\"fitness_mean\": {mean}, \"fitness_sd\": {sd}, \"fitness_se\": {se}, \"evaluations\": {reps}, \"seconds\": {seconds:.3}, \"kernel\": \"{kernel}\"}}"
+        );
+    } else {
+        println!(
+            "{}: phase-{phase} fitness over {reps} fresh evaluations (seed {}, kernel {kernel}): mean {mean:.4}, sd {sd:.4}, se {se:.4}  ({seconds:.2} s)",
+            a.genome.display(),
+            a.seed
+        );
+        if let Some(f) = genome.fitness {
+            println!("  recorded fitness {f:.4} ({:+.1} se from the mean)", (f - mean) / se.max(1e-300));
+        }
+    }
+    Ok(())
+}

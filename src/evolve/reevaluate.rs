@@ -1,0 +1,72 @@
+//! Re-scoring one genome over fresh evaluations (`mimic eval`): a recorded best fitness
+//! is one lucky draw of set-ups and noise; its mean over N evaluations, each with its own
+//! set-ups, is what the genome is worth. Evaluation r is the evaluation a run of seed
+//! `seed` would give genome index 0 at generation r (shared set-ups, C-13), so every
+//! number is reproducible and the same at any thread count.
+
+use crate::batch;
+use crate::brain::Genome;
+use crate::model::Model;
+use crate::task::{phase1, phase2};
+use rayon::prelude::*;
+
+/// The fitness of `genome` in `reps` fresh phase-`phase` evaluations, in order.
+pub fn fitness_samples(model: &Model, phase: u8, genome: &Genome, reps: u32, seed: u64, pool: &rayon::ThreadPool) -> Vec<f64> {
+    pool.install(|| match phase {
+        1 => {
+            let setups: Vec<Vec<_>> = (0..reps).into_par_iter().map(|r| phase1::setups(model, seed, r as u64, 0)).collect();
+            let params = genome.decode(model.cfg.dt);
+            let jobs: Vec<batch::phase1::Job> = (0..reps as usize)
+                .map(|r| batch::phase1::Job {
+                    params: params.clone(),
+                    setups: &setups[r],
+                    seed,
+                    generation: r as u64,
+                    index: 0,
+                })
+                .collect();
+            let chunk = super::run::batch_chunk(jobs.len(), rayon::current_num_threads());
+            jobs.par_chunks(chunk).flat_map_iter(|c| batch::phase1::evaluate(model, c)).collect()
+        }
+        _ => (0..reps)
+            .into_par_iter()
+            .map(|r| {
+                let s = phase2::Setups::new(model, seed, r as u64, 0);
+                phase2::evaluate(model, genome, &s, seed, r as u64, 0).fitness
+            })
+            .collect(),
+    })
+}
+
+/// Mean, sample standard deviation and standard error of the mean.
+pub fn summary(v: &[f64]) -> (f64, f64, f64) {
+    let n = v.len() as f64;
+    let mean = v.iter().sum::<f64>() / n;
+    let var = if v.len() > 1 { v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0) } else { 0.0 };
+    let sd = var.sqrt();
+    (mean, sd, sd / n.sqrt())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::evolve::ga;
+    use crate::rng::{stream, Purpose};
+
+    /// Evaluation r is generation r's fitness of genome 0 in a run of the same seed.
+    #[test]
+    fn evaluation_r_is_a_runs_generation_r() {
+        let model = Model::default_model();
+        let g = ga::random_genome(&mut stream(4, Purpose::InitialPopulation, &[0]));
+        let pool = crate::evolve::run::pool(1).unwrap();
+        let v = fitness_samples(&model, 1, &g, 3, 9, &pool);
+        for (r, f) in v.iter().enumerate() {
+            let want = phase1::evaluate(&model, &g, &phase1::setups(&model, 9, r as u64, 0), 9, r as u64, 0);
+            assert_eq!(f.to_bits(), want.to_bits());
+        }
+        assert_ne!(v[0], v[1], "fresh set-ups give another draw");
+        let (m, sd, se) = summary(&[1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(m, 2.5);
+        assert!((sd - (5.0f64 / 3.0).sqrt()).abs() < 1e-15 && (se - sd / 2.0).abs() < 1e-15);
+    }
+}
