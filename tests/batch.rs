@@ -4,12 +4,12 @@
 use mimic::batch::lanes::Lanes;
 use mimic::batch::{phase1 as bphase1, rng::seed_state, LANES};
 use mimic::brain::{CtrnnState, Genome};
+use mimic::config::Kernel;
 use mimic::evolve::{ga, store};
 use mimic::rng::{key, stream, Purpose};
 use mimic::sim::robot::{Body, Pose};
 use mimic::sim::world::World;
 use mimic::task::{phase1, Trial};
-use mimic::config::Kernel;
 use mimic::Model;
 use std::path::Path;
 
@@ -149,4 +149,56 @@ fn lane_steps(model: &Model) -> Vec<u64> {
     assert!(compared >= 1);
     assert!(want.iter().map(|t| t.world.collisions).sum::<u64>() > 0, "the worlds are crowded");
     want.iter().flat_map(|t| t.world.bodies[..3].iter().map(|b| b.x.to_bits())).collect()
+}
+
+/// Table 1's groups in lanes count what `group_run` counts, group by group.
+#[test]
+fn batched_table1_groups_are_group_run() {
+    use mimic::posteval::individual::{group_run, group_runs};
+    for kernel in [Kernel::Scalar, Kernel::Batched] {
+        let m = model(kernel);
+        let params = genomes()[8].decode(m.cfg.dt);
+        let units: Vec<(bool, usize, u32)> = (0..40).map(|i| (i % 3 != 0, i % 8, 100 + i as u32 / 8)).collect();
+        let batched = group_runs(&m, &params, 2027, &units);
+        for (u, c) in units.iter().zip(&batched) {
+            assert_eq!(*c, group_run(&m, &params, 2027, u.0, u.1, u.2), "{kernel:?} unit {u:?}");
+        }
+        assert!(batched.iter().map(|c| c.successes).sum::<u64>() > 100);
+    }
+}
+
+/// A phase-2 evaluation with its gate in lanes is `phase2::evaluate`, bit for bit.
+#[test]
+fn batched_phase2_gate_gives_phase2_evaluate() {
+    use mimic::batch::phase2 as bphase2;
+    use mimic::task::phase2;
+    for kernel in [Kernel::Scalar, Kernel::Batched] {
+        let m = model(kernel);
+        let gs = genomes();
+        let setups = phase2::Setups::new(&m, 8, 3, 0);
+        let jobs: Vec<bphase2::Job> = gs
+            .iter()
+            .enumerate()
+            .map(|(i, g)| bphase2::Job {
+                params: g.decode(m.cfg.dt),
+                setups: &setups,
+                seed: 8,
+                generation: 3,
+                index: i as u64,
+            })
+            .collect();
+        let gates = bphase2::gate(&m, &jobs);
+        let mut passed = 0;
+        for (i, g) in gs.iter().enumerate() {
+            let want = phase2::evaluate(&m, g, &setups, 8, 3, i as u64);
+            let got = phase2::finish(&m, &jobs[i].params, &setups, i as u64, &gates[i].0, gates[i].1);
+            assert_eq!(got.fitness.to_bits(), want.fitness.to_bits(), "{kernel:?} genome {i}");
+            assert_eq!(
+                (got.individual_mean.to_bits(), got.individual_successes),
+                (want.individual_mean.to_bits(), want.individual_successes)
+            );
+            passed += want.gate_passed as u32;
+        }
+        assert!(passed >= 1, "some genome passes the gate, so the pairs ran too");
+    }
 }

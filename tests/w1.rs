@@ -17,7 +17,10 @@ fn w1_check_sums_equal_the_c_reference() {
     let model = model(Kernel::Scalar);
     // bench/README.md: IR look-ups per robot-step 0.149 (k = 2) and 0.294 (k = 3).
     let lookups = [0.0, 0.149, 0.294];
-    for (k, run) in [1, 2, 3].into_iter().flat_map(|k| [(k, w1::run as fn(&Model, usize, u64) -> w1::CheckSums), (k, w1::run_batched)]) {
+    for (k, run) in [1, 2, 3]
+        .into_iter()
+        .flat_map(|k| [(k, w1::run as fn(&Model, usize, u64) -> w1::CheckSums), (k, w1::run_batched)])
+    {
         let c = run(&model, k, 100);
         let (x, y, th, coll) = w1::REFERENCE[k - 1];
         assert_eq!(c.collisions, coll, "k={k} collisions");

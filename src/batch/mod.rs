@@ -5,6 +5,7 @@
 pub mod lanes;
 pub mod lives;
 pub mod phase1;
+pub mod phase2;
 pub mod rng;
 
 /// Trials per batch: 8 f64 lanes (one AVX-512 register, two AVX2 ones).

@@ -11,10 +11,18 @@ use crate::task::{phase1, phase2};
 use rayon::prelude::*;
 
 /// The fitness of `genome` in `reps` fresh phase-`phase` evaluations, in order.
-pub fn fitness_samples(model: &Model, phase: u8, genome: &Genome, reps: u32, seed: u64, pool: &rayon::ThreadPool) -> Vec<f64> {
+pub fn fitness_samples(
+    model: &Model,
+    phase: u8,
+    genome: &Genome,
+    reps: u32,
+    seed: u64,
+    pool: &rayon::ThreadPool,
+) -> Vec<f64> {
     pool.install(|| match phase {
         1 => {
-            let setups: Vec<Vec<_>> = (0..reps).into_par_iter().map(|r| phase1::setups(model, seed, r as u64, 0)).collect();
+            let setups: Vec<Vec<_>> =
+                (0..reps).into_par_iter().map(|r| phase1::setups(model, seed, r as u64, 0)).collect();
             let params = genome.decode(model.cfg.dt);
             let jobs: Vec<batch::phase1::Job> = (0..reps as usize)
                 .map(|r| batch::phase1::Job {

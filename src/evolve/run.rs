@@ -195,27 +195,38 @@ pub fn evaluate_generation(
             jobs.par_chunks(chunk).flat_map_iter(|c| batch::phase1::evaluate(model, c)).collect()
         }
         _ => {
-            let common = shared.then(|| phase2::Setups::new(model, seed, g, 0));
-            pop.par_iter()
+            let setups: Vec<phase2::Setups> = match shared {
+                true => vec![phase2::Setups::new(model, seed, g, 0)],
+                false => {
+                    (0..pop.len()).into_par_iter().map(|i| phase2::Setups::new(model, seed, g, i as u64 + 1)).collect()
+                }
+            };
+            let setups_of = |i: usize| if shared { &setups[0] } else { &setups[i] };
+            let jobs: Vec<batch::phase2::Job> = pop
+                .iter()
                 .enumerate()
-                .map(|(i, genome)| {
-                    let own;
-                    let s = match &common {
-                        Some(s) => s,
-                        None => {
-                            own = phase2::Setups::new(model, seed, g, i as u64 + 1);
-                            &own
-                        }
-                    };
-                    phase2::evaluate(model, genome, s, seed, g, i as u64).fitness
+                .map(|(i, genome)| batch::phase2::Job {
+                    params: genome.decode(model.cfg.dt),
+                    setups: setups_of(i),
+                    seed,
+                    generation: g,
+                    index: i as u64,
+                })
+                .collect();
+            // The gates in lanes, then each genome's demo/copy pairs.
+            let chunk = batch_chunk(pop.len(), rayon::current_num_threads());
+            let gates: Vec<(Vec<f64>, u32)> =
+                jobs.par_chunks(chunk).flat_map_iter(|c| batch::phase2::gate(model, c)).collect();
+            jobs.par_iter()
+                .zip(gates.par_iter())
+                .map(|(j, (scores, successes))| {
+                    phase2::finish(model, &j.params, j.setups, j.index, scores, *successes).fitness
                 })
                 .collect()
         }
     })
 }
 
-/// Genomes per batched-kernel task: about 4 tasks per thread, at least 2 genomes (8
-/// lives per robot count, one per lane).
 pub fn batch_chunk(genomes: usize, threads: usize) -> usize {
     genomes.div_ceil(4 * threads.max(1)).max(2)
 }

@@ -8,6 +8,7 @@
 //! group, rep, trial]`.
 
 use super::{noise_rng, par_collect, rate, setup_rng, Options};
+use crate::batch::lives::{self, Lives, TrialSpec};
 use crate::brain::{CtrnnParams, CtrnnState};
 use crate::error::Result;
 use crate::model::Model;
@@ -98,6 +99,58 @@ pub fn group_run(model: &Model, params: &CtrnnParams, seed: u64, front: bool, gr
     c
 }
 
+/// Groups per run of the batched kernel.
+const BATCH: usize = 32;
+
+/// The groups `units` (front, group, rep) in the lanes of the batched kernel: the counts
+/// `group_run` gives each.
+pub fn group_runs(model: &Model, params: &CtrnnParams, seed: u64, units: &[(bool, usize, u32)]) -> Vec<Counts> {
+    struct Groups<'a> {
+        cfg: &'a crate::config::Config,
+        params: &'a CtrnnParams,
+        seed: u64,
+        units: &'a [(bool, usize, u32)],
+    }
+    impl Lives for Groups<'_> {
+        fn count(&self) -> usize {
+            self.units.len()
+        }
+        fn params(&self, _life: usize) -> &CtrnnParams {
+            self.params
+        }
+        fn trials(&self, _life: usize) -> usize {
+            GROUP_TRIALS
+        }
+        fn trial(&self, life: usize, t: usize) -> TrialSpec {
+            let (front, group, rep) = self.units[life];
+            let keys = [BATTERY, front as u64, group as u64, rep as u64, t as u64];
+            TrialSpec {
+                setup: facing(self.cfg, front, &mut setup_rng(self.seed, &keys)),
+                kind: kind_of(group, t),
+                noise_seed: crate::rng::key(self.seed, crate::rng::Purpose::PostNoise, &keys),
+            }
+        }
+    }
+    let lives = Groups { cfg: &model.cfg, params, seed, units };
+    lives::run::<1, _>(model, &lives)
+        .iter()
+        .map(|outcomes| {
+            let mut c = Counts::default();
+            for o in outcomes.iter().filter(|o| o.kind != TrialKind::Tone) {
+                c.scored += 1;
+                if o.success {
+                    c.successes += 1;
+                } else if o.kind == TrialKind::Antiphototaxis {
+                    c.e1 += 1;
+                } else {
+                    c.e2 += 1;
+                }
+            }
+            c
+        })
+        .collect()
+}
+
 /// Runs Table 1: 2 conditions × 8 groups × `reps` repetitions.
 pub fn run(
     model: &Model,
@@ -121,10 +174,23 @@ pub fn count(
 ) -> Result<Vec<Vec<Counts>>> {
     let n = reps.len();
     let per_cond = GROUPS * n;
-    let counts = par_collect(opt.threads, 2 * per_cond, cancel, progress, |i| {
+    // Work items are batches of groups, each batch one run of the batched kernel (a
+    // group is a life of 8 trials); the counts are those of `group_run`, bit for bit.
+    let unit = |i: usize| {
         let (front, rest) = (i / per_cond == 0, i % per_cond);
-        group_run(model, params, opt.seed, front, rest / n, reps.start + (rest % n) as u32)
-    })?;
+        (front, rest / n, reps.start + (rest % n) as u32)
+    };
+    let total = 2 * per_cond;
+    let batches = total.div_ceil(BATCH);
+    let mut progress = progress;
+    let in_groups = |d: u64, _: u64| progress((d * BATCH as u64).min(total as u64), total as u64);
+    let counts: Vec<Counts> = par_collect(opt.threads, batches, cancel, in_groups, |b| {
+        let units: Vec<_> = (b * BATCH..((b + 1) * BATCH).min(total)).map(unit).collect();
+        group_runs(model, params, opt.seed, &units)
+    })?
+    .into_iter()
+    .flatten()
+    .collect();
     Ok((0..2)
         .map(|ci| {
             let mut groups = vec![Counts::default(); GROUPS];

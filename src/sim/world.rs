@@ -159,7 +159,10 @@ mod tests {
     use crate::config::Config;
     use crate::sim::{ir::IrTable, robot::Pose};
     fn world(ps: &[(f64, f64)]) -> World {
-        let m = SensorModel::new(&Config { kernel: crate::config::Kernel::Scalar, ..Config::default() }, IrTable::generated());
+        let m = SensorModel::new(
+            &Config { kernel: crate::config::Kernel::Scalar, ..Config::default() },
+            IrTable::generated(),
+        );
         let b: Vec<Body> = ps.iter().map(|&(x, y)| Body::new(Pose { x, y, theta: 0.0 })).collect();
         World::new(m, &b, (60.0, 0.0))
     }

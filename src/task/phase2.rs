@@ -229,6 +229,21 @@ pub fn evaluate_params(
     let scores = phase1::run_set(model, params, &setups.individual, INDIVIDUAL, &key, |_, t| {
         successes += t.success() as u32;
     });
+    debug_assert!(setups.seed == seed && setups.generation == generation);
+    finish(model, params, setups, index, &scores, successes)
+}
+
+/// The rest of [`evaluate_params`] once the 32 individual trials have scored `scores`
+/// with `successes` successes: the gate, then the 32 demo/copy pairs.
+pub fn finish(
+    model: &Model,
+    params: &CtrnnParams,
+    setups: &Setups,
+    index: u64,
+    scores: &[f64],
+    successes: u32,
+) -> Evaluation {
+    let (seed, generation) = (setups.seed, setups.generation);
     let ind_sum: f64 = scores.iter().sum();
     let mean = ind_sum / INDIVIDUAL as f64;
     let mut ev = Evaluation {
