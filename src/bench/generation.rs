@@ -10,6 +10,12 @@ pub fn time(model: &Model, threads: usize, reps: usize) -> crate::Result<f64> {
     let pop: Vec<_> = (0..model.cfg.population)
         .map(|k| ga::random_genome(&mut stream(1, Purpose::InitialPopulation, &[k as u64])))
         .collect();
+    time_population(model, &pop, threads, reps)
+}
+
+/// Seconds for one phase-1 generation of `pop` at `threads` threads: the median of
+/// `reps` runs.
+pub fn time_population(model: &Model, pop: &[crate::brain::Genome], threads: usize, reps: usize) -> crate::Result<f64> {
     let info = RunInfo {
         format: 0,
         mimic_version: String::new(),
@@ -23,7 +29,7 @@ pub fn time(model: &Model, threads: usize, reps: usize) -> crate::Result<f64> {
     let mut t: Vec<f64> = (0..reps.max(1))
         .map(|_| {
             let t0 = Instant::now();
-            std::hint::black_box(run::evaluate_generation(model, &info, &pop, 0, &pool));
+            std::hint::black_box(run::evaluate_generation(model, &info, pop, 0, &pool));
             t0.elapsed().as_secs_f64()
         })
         .collect();

@@ -228,6 +228,9 @@ pub fn evaluate_generation(
 }
 
 pub fn batch_chunk(genomes: usize, threads: usize) -> usize {
+    if let Some(c) = std::env::var("MIMIC_CHUNK").ok().and_then(|v| v.parse().ok()) {
+        return c;
+    }
     genomes.div_ceil(4 * threads.max(1)).max(2)
 }
 
