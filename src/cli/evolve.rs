@@ -1,5 +1,6 @@
 //! `mimic evolve`: start or resume a run directory.
 
+use mimic::config::Kernel;
 use mimic::evolve::run::{self, RunSpec};
 use mimic::evolve::store::{load_config, load_genome, RunDir};
 use mimic::{Config, Error, Result};
@@ -29,6 +30,11 @@ pub struct Args {
     /// Model settings (RON `Config`); unnamed settings keep the SPEC defaults.
     #[arg(long, conflicts_with = "resume")]
     config: Option<PathBuf>,
+    /// The simulation kernel of a new run: batched (default) or scalar (libm's
+    /// sincos/atan2, the bits of runs made before the setting). A run is resumed under
+    /// the kernel it was made with (recorded in its run.ron).
+    #[arg(long)]
+    kernel: Option<Kernel>,
     /// Continue the run in this directory where it stopped.
     #[arg(long)]
     resume: Option<PathBuf>,
@@ -86,6 +92,16 @@ pub fn main(a: Args) -> Result<()> {
                     d.display()
                 )));
             }
+            if let Some(k) = a.kernel {
+                if k != info.config.kernel {
+                    return Err(Error::input(format!(
+                        "--kernel {}: {} was made under the {} kernel and resumes only under it (mixing two kernels in one run would mix two models); drop --kernel, or start a new run with --out",
+                        k.name(),
+                        d.display(),
+                        info.config.kernel.name()
+                    )));
+                }
+            }
             let cp = dir.load_checkpoint(&info)?;
             dir.load_history(cp.generations_done)?;
             if let Some(g) = a.generations {
@@ -108,10 +124,13 @@ pub fn main(a: Args) -> Result<()> {
                 None => base,
             };
             let generations = a.generations.ok_or_else(|| Error::input("evolve needs --generations G"))?;
-            let config: Config = match &a.config {
+            let mut config: Config = match &a.config {
                 Some(p) => load_config(p)?,
                 None => Config::default(),
             };
+            if let Some(k) = a.kernel {
+                config.kernel = k;
+            }
             let seed_genome = a.seed_genome.as_deref().map(seed_genome_file).transpose()?;
             if let Some(g) = &seed_genome {
                 if g.phase == Some(2) {

@@ -50,6 +50,11 @@ pub struct Args {
     /// for a shipped phase-2 agent, saved/replication/config-2.ron); default: the SPEC's.
     #[arg(long)]
     config: Option<PathBuf>,
+    /// The simulation kernel (scalar or batched); default: the config's, else batched.
+    /// A trial under the batched kernel is the same bits as that trial in a batched
+    /// evaluation.
+    #[arg(long)]
+    kernel: Option<mimic::config::Kernel>,
 }
 
 pub fn main(a: Args) -> Result<()> {
@@ -65,6 +70,12 @@ pub fn main(a: Args) -> Result<()> {
             .map_err(|e| mimic::Error::input(format!("{}: {e}", p.display())))?,
         (None, Some(c)) => Model::new(c).map_err(|e| mimic::Error::input(format!("{}: {e}", a.genome.display())))?,
         (None, None) => Model::default_model(),
+    };
+    let model = match a.kernel {
+        Some(k) if k != model.cfg.kernel => {
+            Model::new(mimic::Config { kernel: k, ..model.cfg.clone() }).map_err(Error::input)?
+        }
+        _ => model,
     };
     let params = g.genes.decode(model.cfg.dt);
     if let Some(b) = a.social.as_deref() {
