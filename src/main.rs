@@ -27,6 +27,8 @@ enum Command {
     Replicate(cli::replicate::Args),
     /// Run the speed workloads (W1 and one phase-1 generation).
     Bench(cli::bench::Args),
+    /// One line per run at or below each DIR: generation, best, s/gen, ETA, running/stopped/done/error.
+    Status(cli::status::Args),
     /// Re-score a genome over N fresh evaluations: mean, sd and standard error of its fitness.
     Eval(cli::eval::Args),
     /// Post-evaluation batteries of one genome: Table 1, Table 2, demo-length sweep.
@@ -54,6 +56,7 @@ fn main() -> ExitCode {
         Some(Command::Replicate(a)) => cli::replicate::main(a),
         Some(Command::PostEval(a)) => cli::posteval::main(a),
         Some(Command::Eval(a)) => cli::eval::main(a),
+        Some(Command::Status(a)) => cli::status::main(a),
         Some(Command::Choose(a)) => cli::choose::main(a),
         Some(Command::Tui(a)) => cli::tui::main(a),
         Some(Command::Slurm(a)) => cli::slurm::main(a),

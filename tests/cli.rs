@@ -234,16 +234,26 @@ fn bench_json_prints_one_object_with_the_five_keys() {
         let (k, v) = kv.split_once(':').unwrap_or_else(|| panic!("{kv}"));
         let k = k.trim();
         assert!(k.starts_with('"') && k.ends_with('"'), "{k}");
-        let v: f64 = v.trim().parse().unwrap_or_else(|_| panic!("not a number: {v}"));
-        assert!(v.is_finite() && v > 0.0, "{k} = {v}");
-        keys.push(k.trim_matches('"').to_string());
+        let k = k.trim_matches('"').to_string();
+        if k == "kernel" {
+            assert_eq!(v.trim(), "\"batched\"", "the default kernel");
+        } else {
+            let v: f64 = v.trim().parse().unwrap_or_else(|_| panic!("not a number: {v}"));
+            assert!(v.is_finite() && v > 0.0, "{k} = {v}");
+        }
+        keys.push(k);
     }
+    // The five keys of earlier versions first, then the real workload and the kernel.
     let want = [
         "w1_ns_per_robot_step_1",
         "w1_ns_per_robot_step_2",
         "w1_ns_per_robot_step_3",
         "generation_s_threads_1",
         "generation_s_threads_2",
+        "generation_evolved_s_threads_1",
+        "generation_evolved_s_threads_2",
+        "eval_seed0_s_threads_1",
+        "kernel",
     ];
     assert_eq!(keys, want);
 }

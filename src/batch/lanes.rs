@@ -338,29 +338,11 @@ impl<const N: usize> Lanes<N> {
 
     /// AL0, AL1 on every lane (`SensorModel::ambient`): the bracket of the cheap `atan2`
     /// decides the fields where both of its ends agree; the other live lanes ask the
-    /// one-lane code, which calls libm's `atan2`.
+    /// one-lane code, which calls the kernel's `atan2` (libm's or `vmath`'s).
     #[inline(always)]
     fn ambient<const VM: bool>(&self, i: usize, u: &[F; DRAWS_PER_STEP], out: &mut [F; SENSOR_COUNT]) {
         let m = &self.sensors;
-        if VM {
-            // Batched kernel: the bearing of `vmath::atan2` decides (`SensorModel::ambient`).
-            for l in 0..LANES {
-                let (dx, dy) = (self.light_x[l] - self.x[i][l], self.light_y[l] - self.y[i][l]);
-                let (cs, sn) = (self.cs[i][l], self.sn[i][l]);
-                let lx = dx * cs + dy * sn;
-                let ly = -dx * sn + dy * cs;
-                let d = (dx * dx + dy * dy).sqrt();
-                let dn = d * (1.0 + (-m.al_dnoise + (2.0 * m.al_dnoise) * u[8][l]));
-                let dark = dn > m.al_range || dn.is_nan();
-                let noise = (-m.al_bnoise + (2.0 * m.al_bnoise) * u[9][l]) * PI;
-                let bn = crate::sim::vmath::atan2(ly, lx) + noise;
-                let left = wrap_pi(bn - 0.5 * PI).abs() <= m.al_half;
-                let right = wrap_pi(bn + 0.5 * PI).abs() <= m.al_half;
-                out[8][l] = if !dark && left { 1.0 } else { 0.0 };
-                out[9][l] = if !dark && right { 1.0 } else { 0.0 };
-            }
-            return;
-        }
+
         let mut settled = [true; LANES];
         for l in 0..LANES {
             let (dx, dy) = (self.light_x[l] - self.x[i][l], self.light_y[l] - self.y[i][l]);

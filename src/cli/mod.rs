@@ -7,6 +7,7 @@ pub mod merge;
 pub mod posteval;
 pub mod replicate;
 pub mod slurm;
+pub mod status;
 pub mod trial;
 pub mod trial_social;
 pub mod tui;

@@ -2,4 +2,5 @@
 pub mod ga;
 pub mod reevaluate;
 pub mod run;
+pub mod status;
 pub mod store;

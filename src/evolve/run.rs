@@ -227,11 +227,11 @@ pub fn evaluate_generation(
     })
 }
 
+/// Genomes per batched-kernel task: about 8 tasks per thread, from 2 genomes (8 lives per
+/// robot count, one per lane) to 10 (40 lives, enough to keep 8 lanes full to the end).
+/// Each genome's fitness is its own bits, whatever the chunk.
 pub fn batch_chunk(genomes: usize, threads: usize) -> usize {
-    if let Some(c) = std::env::var("MIMIC_CHUNK").ok().and_then(|v| v.parse().ok()) {
-        return c;
-    }
-    genomes.div_ceil(4 * threads.max(1)).max(2)
+    genomes.div_ceil(8 * threads.max(1)).clamp(2, 10)
 }
 
 pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
@@ -265,12 +265,13 @@ pub fn run_partial(
     mut report: impl FnMut(&Progress),
 ) -> Result<Checkpoint> {
     let mut info = dir.load_info()?;
-    let _lock = dir.lock()?;
+    let mut lock = dir.lock()?;
     let model =
         Model::new(info.config.clone()).map_err(|e| Error::input(format!("{}: {e}", dir.file(RUN_FILE).display())))?;
     let mut cp = dir.load_checkpoint(&info)?;
     check_same_bits(dir, &model, &info, &cp)?;
     let mut history = dir.load_history(cp.generations_done)?;
+    super::store::mark_lock_owner(&mut lock);
     if let Some(u) = until {
         if u != info.generations {
             info.generations = u;

@@ -201,6 +201,18 @@ pub fn parse_genome(text: &str) -> std::result::Result<GenomeFile, String> {
     Ok(gf)
 }
 
+/// Writes who holds the lock `f` (host and pid) into it, for `mimic status` on another
+/// machine of a cluster; done once a run really evolves (a refused resume changes no byte).
+pub fn mark_lock_owner(f: &mut std::fs::File) {
+    let _ = f.set_len(0);
+    let _ = writeln!(f, "{} {}", hostname().unwrap_or_else(|| "?".into()), std::process::id());
+}
+
+/// This machine's host name (Linux: /proc/sys/kernel/hostname).
+pub fn hostname() -> Option<String> {
+    std::fs::read_to_string("/proc/sys/kernel/hostname").ok().map(|s| s.trim().to_string()).filter(|s| !s.is_empty())
+}
+
 pub struct RunDir {
     pub path: PathBuf,
 }

@@ -148,16 +148,13 @@ impl SensorModel {
             let bn = bear + noise;
             (wrap_pi(bn - 0.5 * PI).abs() <= self.al_half, wrap_pi(bn + 0.5 * PI).abs() <= self.al_half)
         };
-        if self.kernel == Kernel::Batched {
-            let (l, r) = fields(vmath::atan2(ly, lx));
-            return (l as u8 as f64, r as u8 as f64);
-        }
         // Both ends agreeing means every bearing between them, the exact one included, gives
-        // that answer.
+        // that answer — and so does the Batched kernel's `vmath::atan2`, within 4 ulp of
+        // the exact one; the kernel's own `atan2` decides the rest.
         let bracket = atan2_approx(ly, lx).map(|a| (fields(a - BEARING_MARGIN), fields(a + BEARING_MARGIN)));
         let (l, r) = match bracket {
             Some((lo, hi)) if lo == hi => lo,
-            _ => fields(ly.atan2(lx)),
+            _ => fields(self.bearing(ly, lx)),
         };
         (l as u8 as f64, r as u8 as f64)
     }

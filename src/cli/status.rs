@@ -1,0 +1,89 @@
+//! `mimic status DIR…`: one line per run found at or below each DIR — what the lab's
+//! runs table shows, printed once for cron, Slurm logs and scripts.
+
+use mimic::evolve::run::human_duration;
+use mimic::evolve::status::{find_runs, status, RunStatus, State};
+use mimic::{Error, Result};
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Run directories, or directories holding runs (a replication, a folder of runs).
+    #[arg(required = true)]
+    dirs: Vec<PathBuf>,
+    /// Print a JSON array, one object per run.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn main(a: Args) -> Result<()> {
+    let mut rows: Vec<RunStatus> = vec![];
+    for d in &a.dirs {
+        if !d.is_dir() {
+            return Err(Error::input(format!("{}: no such directory", d.display())));
+        }
+        for r in find_runs(d) {
+            let name = match r.strip_prefix(d) {
+                Ok(rel) if !rel.as_os_str().is_empty() => rel.display().to_string(),
+                _ => r.display().to_string(),
+            };
+            rows.push(status(&r, name));
+        }
+    }
+    if rows.is_empty() {
+        let names: Vec<String> = a.dirs.iter().map(|d| d.display().to_string()).collect();
+        return Err(Error::input(format!("no run found in {} (a run directory holds run.ron)", names.join(", "))));
+    }
+    if a.json {
+        let items: Vec<String> = rows.iter().map(json).collect();
+        println!("[{}]", items.join(",\n "));
+        return Ok(());
+    }
+    let w = rows.iter().map(|r| r.run.chars().count()).max().unwrap_or(3).max(3);
+    println!(
+        "{:<w$}  phase  {:>11}  {:>7}  {:>7}  {:>6}  {:>8}  state",
+        "run", "generation", "best", "mean", "s/gen", "ETA"
+    );
+    for r in &rows {
+        let f = |v: Option<f64>, p: usize| v.map_or("-".to_string(), |x| format!("{x:.p$}"));
+        let state = match &r.state {
+            State::Error(e) => format!("error: {e}"),
+            s => s.name().to_string(),
+        };
+        println!(
+            "{:<w$}  {:>5}  {:>11}  {:>7}  {:>7}  {:>6}  {:>8}  {state}",
+            r.run,
+            r.phase.map_or("-".into(), |p| p.to_string()),
+            format!("{}/{}", r.generation, r.generations),
+            f(r.best, 4),
+            f(r.mean, 4),
+            f(r.seconds_per_generation, 2),
+            r.eta_seconds.map_or("-".into(), human_duration),
+        );
+    }
+    Ok(())
+}
+
+fn json(r: &RunStatus) -> String {
+    let num = |v: Option<f64>| match v {
+        Some(x) if x.is_finite() => format!("{x}"),
+        _ => "null".into(),
+    };
+    let esc = |s: &str| s.replace('\\', "\\\\").replace('"', "\\\"").replace('\n', " ");
+    let error = match &r.state {
+        State::Error(e) => format!(", \"error\": \"{}\"", esc(e)),
+        _ => String::new(),
+    };
+    format!(
+        "{{\"run\": \"{}\", \"phase\": {}, \"generation\": {}, \"generations\": {}, \"best\": {}, \"mean\": {}, \"seconds_per_generation\": {}, \"eta_seconds\": {}, \"state\": \"{}\"{error}}}",
+        esc(&r.run),
+        r.phase.map_or("null".into(), |p| p.to_string()),
+        r.generation,
+        r.generations,
+        num(r.best),
+        num(r.mean),
+        num(r.seconds_per_generation),
+        num(r.eta_seconds),
+        r.state.name()
+    )
+}

@@ -1,0 +1,175 @@
+//! What a run directory is doing, read from its files without touching them (`mimic
+//! status`): generation, best and mean of the last generation, recent seconds per
+//! generation, ETA, and a state — `running` (a process holds the run's lock, or its
+//! history grows at its own pace: a run on another cluster node, whose lock this machine
+//! cannot see), `stopped` (nobody writes it and it is not finished), `done`, or `error`
+//! (a file cannot be read; the reason is kept).
+
+use super::store::{RunDir, HISTORY_FILE, RUN_FILE};
+use std::path::{Path, PathBuf};
+use std::time::SystemTime;
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum State {
+    Running,
+    Stopped,
+    Done,
+    Error(String),
+}
+
+impl State {
+    pub fn name(&self) -> &'static str {
+        match self {
+            State::Running => "running",
+            State::Stopped => "stopped",
+            State::Done => "done",
+            State::Error(_) => "error",
+        }
+    }
+}
+
+/// One run's row.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunStatus {
+    /// The run's path relative to the root it was found under (the root itself: its path).
+    pub run: String,
+    pub phase: Option<u8>,
+    /// Generations done, and the run's target.
+    pub generation: u32,
+    pub generations: u32,
+    pub best: Option<f64>,
+    pub mean: Option<f64>,
+    /// Mean seconds of the last (up to) 10 generations.
+    pub seconds_per_generation: Option<f64>,
+    pub eta_seconds: Option<f64>,
+    pub state: State,
+}
+
+/// The run directories at or below `root` (depth ≤ 4, sorted by path): `root` itself if it
+/// holds a run.ron, else every directory below it that does (not descending into runs).
+pub fn find_runs(root: &Path) -> Vec<PathBuf> {
+    fn walk(d: &Path, depth: u32, out: &mut Vec<PathBuf>) {
+        if d.join(RUN_FILE).is_file() {
+            out.push(d.to_path_buf());
+            return;
+        }
+        if depth == 0 {
+            return;
+        }
+        let Ok(rd) = std::fs::read_dir(d) else { return };
+        let mut subs: Vec<PathBuf> = rd
+            .filter_map(|e| e.ok())
+            .filter(|e| e.file_type().is_ok_and(|t| t.is_dir()))
+            .map(|e| e.path())
+            .filter(|p| !p.file_name().is_some_and(|n| n.to_string_lossy().starts_with('.')))
+            .collect();
+        subs.sort();
+        for s in subs {
+            walk(&s, depth - 1, out);
+        }
+    }
+    let mut out = vec![];
+    walk(root, 4, &mut out);
+    out
+}
+
+/// Whether a process on this machine holds the run's lock (read from /proc/locks, so
+/// probing never gets in an evolving process's way; false where that is not readable).
+pub fn lock_held(dir: &Path) -> bool {
+    #[cfg(target_os = "linux")]
+    {
+        use std::os::unix::fs::MetadataExt;
+        let Ok(m) = std::fs::metadata(dir.join("lock")) else { return false };
+        let Ok(locks) = std::fs::read_to_string("/proc/locks") else { return false };
+        let ino = m.ino();
+        // "1: FLOCK  ADVISORY  WRITE 1234 00:2f:123456 0 EOF": major:minor:inode.
+        locks.lines().any(|l| {
+            l.split_whitespace().nth(5).and_then(|f| f.rsplit(':').next()).and_then(|i| i.parse::<u64>().ok())
+                == Some(ino)
+        })
+    }
+    #[cfg(not(target_os = "linux"))]
+    {
+        let _ = dir;
+        false
+    }
+}
+
+/// The status of the run in `dir`, named `name`.
+pub fn status(dir: &Path, name: String) -> RunStatus {
+    let mut st = RunStatus {
+        run: name,
+        phase: None,
+        generation: 0,
+        generations: 0,
+        best: None,
+        mean: None,
+        seconds_per_generation: None,
+        eta_seconds: None,
+        state: State::Stopped,
+    };
+    let rd = RunDir::new(dir);
+    let info = match rd.load_info() {
+        Ok(i) => i,
+        Err(e) => {
+            st.state = State::Error(e.to_string());
+            return st;
+        }
+    };
+    st.phase = Some(info.phase);
+    st.generations = info.generations;
+    let cp = match rd.load_checkpoint(&info) {
+        Ok(c) => c,
+        Err(e) => {
+            st.state = State::Error(e.to_string());
+            return st;
+        }
+    };
+    st.generation = cp.generations_done;
+    let history = match rd.load_history(cp.generations_done) {
+        Ok(h) => h,
+        Err(e) => {
+            st.state = State::Error(e.to_string());
+            return st;
+        }
+    };
+    if let Some(last) = history.last() {
+        st.best = Some(last.best);
+        st.mean = Some(last.mean);
+    }
+    let recent: Vec<f64> = history.iter().rev().take(10).map(|r| r.seconds).filter(|s| s.is_finite()).collect();
+    if !recent.is_empty() {
+        let per = recent.iter().sum::<f64>() / recent.len() as f64;
+        st.seconds_per_generation = Some(per);
+        st.eta_seconds = Some(per * info.generations.saturating_sub(cp.generations_done) as f64);
+    }
+    st.state = if cp.generations_done >= info.generations {
+        State::Done
+    } else if lock_held(dir) || (elsewhere(dir) && growing(&dir.join(HISTORY_FILE), st.seconds_per_generation)) {
+        State::Running
+    } else {
+        State::Stopped
+    };
+    if st.state != State::Running {
+        st.eta_seconds = if st.state == State::Done { Some(0.0) } else { None };
+    }
+    st
+}
+
+/// Whether the run's lock file names another host than this one (its last evolving
+/// process ran there: its lock cannot be seen from here).
+fn elsewhere(dir: &Path) -> bool {
+    let Ok(text) = std::fs::read_to_string(dir.join("lock")) else { return false };
+    match (text.split_whitespace().next(), super::store::hostname()) {
+        (Some(h), Some(me)) => h != me,
+        _ => false,
+    }
+}
+
+/// Whether history.csv was written within three of its generations (and a minute).
+fn growing(history: &Path, per: Option<f64>) -> bool {
+    let Some(per) = per else { return false };
+    let Ok(m) = std::fs::metadata(history).and_then(|m| m.modified()) else { return false };
+    let age = SystemTime::now().duration_since(m).map(|d| d.as_secs_f64()).unwrap_or(0.0);
+    age <= 3.0 * per + 60.0
+}

@@ -1,0 +1,78 @@
+//! `mimic status`: a finished run is `done`, one a process is evolving is `running`, one
+//! stopped by SIGTERM is `stopped`, an unreadable one is `error`; no run found is exit 2.
+
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+const M: &str = env!("CARGO_BIN_EXE_mimic");
+
+fn evolve(root: &Path, name: &str, seed: u32, generations: u32) -> Command {
+    let mut c = Command::new(M);
+    c.args(["evolve", "--phase", "1", "--quiet", "--threads", "1"])
+        .args(["--seed", &seed.to_string(), "--generations", &generations.to_string()])
+        .arg("--config")
+        .arg(root.join("small.ron"))
+        .arg("--out")
+        .arg(root.join(name));
+    c
+}
+
+fn rows_after(dir: &Path, n: usize) {
+    let t0 = Instant::now();
+    while std::fs::read_to_string(dir.join("history.csv")).map_or(0, |s| s.lines().count()) < n + 1 {
+        assert!(t0.elapsed() < Duration::from_secs(60), "{} made no progress", dir.display());
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+fn state_of<'a>(json: &'a str, run: &str) -> &'a str {
+    let line =
+        json.lines().find(|l| l.contains(&format!("\"run\": \"{run}\""))).unwrap_or_else(|| panic!("{run} in {json}"));
+    let i = line.find("\"state\": \"").unwrap() + 10;
+    &line[i..i + line[i..].find('"').unwrap()]
+}
+
+#[test]
+fn running_stopped_done_and_error() {
+    let t = tempfile::tempdir().unwrap();
+    let root = t.path();
+    std::fs::write(root.join("small.ron"), "(population: 10, elite: 1, max_steps: 120, tone_latest_onset: 60)")
+        .unwrap();
+    assert!(evolve(root, "done", 1, 2).status().unwrap().success());
+    let mut running = evolve(root, "running", 2, 1_000_000).stdout(Stdio::null()).spawn().unwrap();
+    let mut stopped = evolve(root, "stopped", 3, 1_000_000).stdout(Stdio::null()).spawn().unwrap();
+    rows_after(&root.join("running"), 1);
+    rows_after(&root.join("stopped"), 1);
+    let kill = Command::new("sh").args(["-c", &format!("kill -TERM {}", stopped.id())]).status().unwrap();
+    assert!(kill.success());
+    assert_eq!(stopped.wait().unwrap().code(), Some(75), "SIGTERM checkpoints and exits 75");
+    std::fs::create_dir(root.join("broken")).unwrap();
+    std::fs::write(root.join("broken/run.ron"), "(not a run").unwrap();
+    let out = Command::new(M).arg("status").arg(root).arg("--json").output().unwrap();
+    let json = String::from_utf8(out.stdout).unwrap();
+    assert!(out.status.success(), "{json}");
+    let _ = running.kill();
+    let _ = running.wait();
+    assert_eq!(state_of(&json, "done"), "done");
+    assert_eq!(state_of(&json, "running"), "running");
+    assert_eq!(state_of(&json, "stopped"), "stopped");
+    assert_eq!(state_of(&json, "broken"), "error");
+    assert!(json.contains("\"generations\": 2") && json.contains("\"seconds_per_generation\": "), "{json}");
+    // After the SIGKILL nothing holds the lock: stopped. The table names every run.
+    let out = Command::new(M).arg("status").arg(root).output().unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    let line = text.lines().find(|l| l.starts_with("running ")).unwrap();
+    assert!(line.ends_with("stopped"), "{text}");
+    assert!(text.lines().any(|l| l.starts_with("done ") && l.contains("2/2") && l.ends_with("done")), "{text}");
+}
+
+#[test]
+fn no_run_is_one_line_and_exit_2() {
+    let t = tempfile::tempdir().unwrap();
+    let out = Command::new(M).arg("status").arg(t.path()).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("no run found"), "{err}");
+}
