@@ -36,13 +36,30 @@ pub fn fitness_samples(
             let chunk = super::run::batch_chunk(jobs.len(), rayon::current_num_threads());
             jobs.par_chunks(chunk).flat_map_iter(|c| batch::phase1::evaluate(model, c)).collect()
         }
-        _ => (0..reps)
-            .into_par_iter()
-            .map(|r| {
-                let s = phase2::Setups::new(model, seed, r as u64, 0);
-                phase2::evaluate(model, genome, &s, seed, r as u64, 0).fitness
-            })
-            .collect(),
+        _ => {
+            // The gates in lanes, then each evaluation's demo/copy pairs (as a run does).
+            let setups: Vec<phase2::Setups> =
+                (0..reps).into_par_iter().map(|r| phase2::Setups::new(model, seed, r as u64, 0)).collect();
+            let params = genome.decode(model.cfg.dt);
+            let jobs: Vec<batch::phase2::Job> = (0..reps as usize)
+                .map(|r| batch::phase2::Job {
+                    params: params.clone(),
+                    setups: &setups[r],
+                    seed,
+                    generation: r as u64,
+                    index: 0,
+                })
+                .collect();
+            let chunk = super::run::batch_chunk(jobs.len(), rayon::current_num_threads());
+            let gates: Vec<(Vec<f64>, u32)> =
+                jobs.par_chunks(chunk).flat_map_iter(|c| batch::phase2::gate(model, c)).collect();
+            jobs.par_iter()
+                .zip(gates.par_iter())
+                .map(|(j, (scores, successes))| {
+                    phase2::finish(model, &j.params, j.setups, 0, scores, *successes).fitness
+                })
+                .collect()
+        }
     })
 }
 
@@ -73,6 +90,14 @@ mod tests {
             assert_eq!(f.to_bits(), want.to_bits());
         }
         assert_ne!(v[0], v[1], "fresh set-ups give another draw");
+        let shipped =
+            crate::evolve::store::parse_genome(include_str!("../../saved/champions/phase2/agent-0.ron")).unwrap();
+        let v2 = fitness_samples(&model, 2, &shipped.genes, 2, 9, &pool);
+        for (r, f) in v2.iter().enumerate() {
+            let s = phase2::Setups::new(&model, 9, r as u64, 0);
+            assert_eq!(f.to_bits(), phase2::evaluate(&model, &shipped.genes, &s, 9, r as u64, 0).fitness.to_bits());
+        }
+        assert!(v2[0] > 0.5, "agent 0 passes the gate ({})", v2[0]);
         let (m, sd, se) = summary(&[1.0, 2.0, 3.0, 4.0]);
         assert_eq!(m, 2.5);
         assert!((sd - (5.0f64 / 3.0).sqrt()).abs() < 1e-15 && (se - sd / 2.0).abs() < 1e-15);
