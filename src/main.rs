@@ -12,9 +12,13 @@ use std::process::ExitCode;
     version,
     about = "A terminal lab for evolutionary robotics: individual and social learning in simulated e-pucks"
 )]
+#[command(args_conflicts_with_subcommands = true)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// With no subcommand, `mimic` is `mimic tui`, and takes its flags (--attach, --ascii, …).
+    #[command(flatten)]
+    tui: cli::tui::Args,
 }
 
 #[derive(Subcommand)]
@@ -49,7 +53,7 @@ fn main() -> ExitCode {
         Err(e) => return usage_error(e),
     };
     let result = match cli.command {
-        None => mimic::tui::run(Default::default()),
+        None => cli::tui::main(cli.tui),
         Some(Command::Evolve(a)) => cli::evolve::main(a),
         Some(Command::Trial(a)) => cli::trial::main(a),
         Some(Command::Bench(a)) => cli::bench::main(a),

@@ -257,3 +257,20 @@ fn bench_json_prints_one_object_with_the_five_keys() {
     ];
     assert_eq!(keys, want);
 }
+
+/// `mimic` is `mimic tui`, flags included: `mimic --attach DIR` checks DIR as
+/// `mimic tui --attach DIR` does (here before any terminal is touched).
+#[test]
+fn bare_mimic_takes_the_labs_flags() {
+    let bin = env!("CARGO_BIN_EXE_mimic");
+    let run = |args: &[&str]| {
+        let o = std::process::Command::new(bin).args(args).stdin(std::process::Stdio::null()).output().unwrap();
+        (o.status.code(), String::from_utf8(o.stderr).unwrap())
+    };
+    let bare = run(&["--attach", "/nonexistent-mimic-dir"]);
+    assert_eq!(bare, run(&["tui", "--attach", "/nonexistent-mimic-dir"]));
+    assert_eq!(bare.0, Some(2));
+    assert!(bare.1.contains("/nonexistent-mimic-dir: not a run directory"), "{}", bare.1);
+    let (code, err) = run(&["--ascii", "evolve"]);
+    assert_eq!(code, Some(2), "{err}");
+}
