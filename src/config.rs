@@ -237,22 +237,71 @@ impl Config {
     /// Checks ranges a user could break in a hand-edited `run.ron`.
     pub fn validate(&self) -> Result<(), String> {
         let bad = |w: &str| Err(format!("config: {w}"));
-        if !(self.dt > 0.0) {
-            return bad("dt must be > 0");
+        // Every number in a range, named in the message (NaN fails every range).
+        let reals: [(&str, f64, f64, f64); 22] = [
+            ("dt", self.dt, 1e-6, 10.0),
+            ("ir_noise", self.ir_noise, 0.0, 1.0),
+            ("ir_range_cm", self.ir_range_cm, 0.0, 100.0),
+            ("al_range_cm", self.al_range_cm, 0.0, 1e4),
+            ("al_half_field_deg", self.al_half_field_deg, 1e-6, 180.0),
+            ("al_distance_noise", self.al_distance_noise, 0.0, 1.0),
+            ("al_bearing_noise", self.al_bearing_noise, 0.0, 1.0),
+            ("d0_min_cm", self.d0_min_cm, 1e-6, 1e4),
+            ("d0_max_cm", self.d0_max_cm, 1e-6, 1e4),
+            ("goal_cm", self.goal_cm, 0.0, 1e4),
+            ("anti_goal_factor", self.anti_goal_factor, 1.0 + 1e-9, 100.0),
+            ("group_gap_max_cm", self.group_gap_max_cm, 0.0, 100.0),
+            ("tone_onset_fraction", self.tone_onset_fraction, 1e-9, 1.0),
+            ("c_max", self.c_max, 1e-9, 1e6),
+            ("crossover_prob", self.crossover_prob, 0.0, 1.0),
+            ("mutation_prob", self.mutation_prob, 0.0, 1.0),
+            ("mutation_sigma", self.mutation_sigma, 0.0, 10.0),
+            ("demo_gap_min_cm", self.demo_gap_min_cm, 0.0, 100.0),
+            ("demo_gap_max_cm", self.demo_gap_max_cm, 0.0, 100.0),
+            ("ddl_cap_cm", self.ddl_cap_cm, 1e-9, 1e4),
+            ("follow_cm", self.follow_cm, 0.0, 1e4),
+            ("post_heading_noise_deg", self.post_heading_noise_deg, 0.0, 180.0),
+        ];
+        for (name, v, lo, hi) in reals {
+            if !(v >= lo && v <= hi) {
+                return bad(&format!("{name} must be in [{lo}, {hi}], not {v}"));
+            }
         }
-        if self.max_steps == 0 || self.max_steps > 100_000 {
-            return bad("max_steps must be in 1..=100000");
+        let ints: [(&str, u64, u64, u64); 8] = [
+            ("max_steps", self.max_steps as u64, 1, 100_000),
+            ("tone_latest_onset", self.tone_latest_onset as u64, 0, 100_000),
+            ("tone_len_min", self.tone_len_min as u64, 1, 100_000),
+            ("tone_len_max", self.tone_len_max as u64, 1, 100_000),
+            ("wrong_way_steps", self.wrong_way_steps as u64, 0, 100_000),
+            ("population", self.population as u64, 2, 100_000),
+            ("train_tries", self.train_tries as u64, 1, 10_000),
+            ("demo_attempts", self.demo_attempts as u64, 1, 10_000),
+        ];
+        for (name, v, lo, hi) in ints {
+            if !(lo..=hi).contains(&v) {
+                return bad(&format!("{name} must be in {lo}..={hi}, not {v}"));
+            }
         }
-        if self.population < 2 || self.elite >= self.population {
-            return bad("population must be ≥ 2 and elite < population");
+        if self.elite >= self.population {
+            return bad(&format!("elite must be below population ({}), not {}", self.population, self.elite));
         }
-        if !(0.0..=1.0).contains(&self.mutation_prob) || !(0.0..=1.0).contains(&self.crossover_prob) {
-            return bad("probabilities must lie in [0,1]");
+        match self.gate {
+            Gate::MeanScore(t) if !(0.0..=1.0).contains(&t) => {
+                return bad(&format!("gate MeanScore must be in [0, 1], not {t}"));
+            }
+            Gate::Successes(n) if n > 32 => return bad(&format!("gate Successes must be in 0..=32, not {n}")),
+            _ => {}
         }
-        if self.tone_len_min > self.tone_len_max || self.d0_min_cm > self.d0_max_cm {
-            return bad("a min exceeds its max");
+        if self.tone_len_min > self.tone_len_max {
+            return bad("tone_len_min exceeds tone_len_max");
         }
-        if self.tone_latest_onset + self.tone_len_max > self.max_steps {
+        if self.d0_min_cm > self.d0_max_cm {
+            return bad("d0_min_cm exceeds d0_max_cm");
+        }
+        if self.demo_gap_min_cm > self.demo_gap_max_cm {
+            return bad("demo_gap_min_cm exceeds demo_gap_max_cm");
+        }
+        if self.tone_latest_onset as u64 + self.tone_len_max as u64 > self.max_steps as u64 {
             return bad(
                 "tone_latest_onset + tone_len_max must not exceed max_steps (every tone trial must hear its tone)",
             );

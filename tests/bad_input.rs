@@ -305,8 +305,31 @@ fn bad_config_files() {
     std::fs::write(p.join("type.ron"), "(population: \"many\")").unwrap();
     refused(p, &new("type.ron"), &["type.ron"]);
     std::fs::write(p.join("prob.ron"), "(mutation_prob: 1.5)").unwrap();
-    refused(p, &new("prob.ron"), &["prob.ron", "[0,1]"]);
+    refused(p, &new("prob.ron"), &["prob.ron", "mutation_prob", "[0, 1]"]);
     refused(p, &new("absent.ron"), &["absent.ron", "no such"]);
+    // Every number has a range, named in the message; NaN and inf fail it; sums that
+    // would overflow do not pass.
+    for (i, (text, name)) in [
+        ("(dt: inf)", "dt"),
+        ("(mutation_sigma: NaN)", "mutation_sigma"),
+        ("(gate: MeanScore(NaN))", "gate"),
+        ("(ir_noise: -0.1)", "ir_noise"),
+        ("(al_range_cm: -1.0)", "al_range_cm"),
+        ("(c_max: -2.0)", "c_max"),
+        ("(follow_cm: -5.0)", "follow_cm"),
+        ("(al_half_field_deg: -30.0)", "al_half_field_deg"),
+        ("(population: 1000000000000)", "population"),
+        ("(population: 18446744073709551615)", "population"),
+        ("(tone_latest_onset: 4294967295)", "tone_latest_onset"),
+        ("(demo_gap_min_cm: -1.0)", "demo_gap_min_cm"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let f = format!("range{i}.ron");
+        std::fs::write(p.join(&f), text).unwrap();
+        refused(p, &new(&f), &[&f, name]);
+    }
 }
 
 #[test]
