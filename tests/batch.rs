@@ -259,3 +259,20 @@ fn a_lab_trial_is_the_batched_kernels_trial() {
         }
     }
 }
+
+/// Which kernel a file means: a run.ron or whole config written before the setting is
+/// `Scalar` (what it was computed under), a partial `--config` gets the default for new
+/// runs, a file that names one gets it.
+#[test]
+fn config_files_get_the_kernel_they_were_written_under() {
+    let whole = store::load_config(Path::new("saved/replication/config-2.ron")).unwrap();
+    assert_eq!(whole.kernel, Kernel::Scalar, "the shipped replication's phase-2 settings");
+    let t = tempfile::tempdir().unwrap();
+    let part = t.path().join("part.ron");
+    std::fs::write(&part, "(population: 40)").unwrap();
+    assert_eq!(store::load_config(&part).unwrap().kernel, Kernel::Batched);
+    std::fs::write(&part, "(population: 40, kernel: Scalar)").unwrap();
+    assert_eq!(store::load_config(&part).unwrap().kernel, Kernel::Scalar);
+    let info = store::RunDir::new("runs/replicate/phase1/run-10").load_info().unwrap();
+    assert_eq!(info.config.kernel, Kernel::Scalar, "a run made before the setting");
+}

@@ -113,7 +113,10 @@ fn variant() -> Variant {
     #[cfg(target_arch = "x86_64")]
     {
         if crate::brain::fastexp::usable() {
-            if std::arch::is_x86_feature_detected!("avx512f") {
+            if std::arch::is_x86_feature_detected!("avx512f")
+                && std::arch::is_x86_feature_detected!("avx512dq")
+                && std::arch::is_x86_feature_detected!("avx512vl")
+            {
                 return Variant::Avx512;
             }
             return Variant::Avx2Fma;

@@ -64,7 +64,7 @@ pub fn main(a: Args) -> Result<()> {
             a.genome.display(),
             a.seed
         );
-        if let Some(f) = genome.fitness {
+        if let (Some(f), true) = (genome.fitness, se > 0.0) {
             println!("  recorded fitness {f:.4} ({:+.1} se from the mean)", (f - mean) / se.max(1e-300));
         }
     }

@@ -19,10 +19,12 @@ pub fn fitness_samples(
     seed: u64,
     pool: &rayon::ThreadPool,
 ) -> Vec<f64> {
+    // Genome 0's set-ups: shared (salt 0), or its own (salt 1) without C-13.
+    let salt = if model.cfg.shared_setups { 0 } else { 1 };
     pool.install(|| match phase {
         1 => {
             let setups: Vec<Vec<_>> =
-                (0..reps).into_par_iter().map(|r| phase1::setups(model, seed, r as u64, 0)).collect();
+                (0..reps).into_par_iter().map(|r| phase1::setups(model, seed, r as u64, salt)).collect();
             let params = genome.decode(model.cfg.dt);
             let jobs: Vec<batch::phase1::Job> = (0..reps as usize)
                 .map(|r| batch::phase1::Job {
@@ -39,7 +41,7 @@ pub fn fitness_samples(
         _ => {
             // The gates in lanes, then each evaluation's demo/copy pairs (as a run does).
             let setups: Vec<phase2::Setups> =
-                (0..reps).into_par_iter().map(|r| phase2::Setups::new(model, seed, r as u64, 0)).collect();
+                (0..reps).into_par_iter().map(|r| phase2::Setups::new(model, seed, r as u64, salt)).collect();
             let params = genome.decode(model.cfg.dt);
             let jobs: Vec<batch::phase2::Job> = (0..reps as usize)
                 .map(|r| batch::phase2::Job {

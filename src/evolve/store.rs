@@ -125,14 +125,19 @@ pub fn load_config(path: &Path) -> Result<Config> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| Error::input(format!("{}: cannot read config: {e}", path.display())))?;
     let mut cfg = cfg;
-    if let Ok(v) = ron::from_str::<ron::Value>(&text) {
-        check_config_fields(&v).map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
-        // A config file lists the settings it changes: one that does not name the kernel
-        // gets the default for new runs (a run.ron, which lists every setting, gets the
-        // kernel it was written under).
-        if !names_setting(&v, "kernel") {
-            cfg.kernel = Config::default().kernel;
-        }
+    let parsed = ron::from_str::<ron::Value>(&text).ok();
+    if let Some(v) = &parsed {
+        check_config_fields(v).map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
+    }
+    // A config file lists the settings it changes: one that does not name the kernel gets
+    // the default for new runs. A whole config written before the setting existed (every
+    // other setting named: a copy of an old run's, saved/replication/config-*.ron) was
+    // computed under the kernel of that time.
+    if !parsed.as_ref().is_some_and(|v| names_setting(v, "kernel")) {
+        let whole = parsed
+            .as_ref()
+            .is_some_and(|v| config_fields().iter().filter(|f| f.as_str() != "kernel").all(|f| names_setting(v, f)));
+        cfg.kernel = if whole { crate::config::Kernel::unnamed() } else { Config::default().kernel };
     }
     cfg.validate().map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
     Ok(cfg)
