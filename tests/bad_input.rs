@@ -341,3 +341,17 @@ fn help_and_version_still_print_in_full() {
     assert_eq!(out.status.code(), Some(0));
     assert!(String::from_utf8_lossy(&out.stdout).contains(env!("CARGO_PKG_VERSION")));
 }
+
+/// An output that is a file, and an empty run: refused before anything runs or is written.
+#[test]
+fn outputs_that_are_files_and_empty_runs() {
+    let t = fixture();
+    let p = t.path();
+    refused(p, &["replicate", "--out", "keep.csv"], &["--out keep.csv", "is a file"]);
+    refused(p, &["slurm", "replicate", "--out", "keep.csv", "--partition", "p"], &["keep.csv", "is a file"]);
+    refused(
+        p,
+        &["evolve", "--phase", "1", "--seed", "1", "--generations", "0", "--out", "empty"],
+        &["--generations", "at least 1"],
+    );
+}

@@ -124,6 +124,9 @@ pub fn main(a: Args) -> Result<()> {
                 None => base,
             };
             let generations = a.generations.ok_or_else(|| Error::input("evolve needs --generations G"))?;
+            if generations == 0 {
+                return Err(Error::input("--generations must be at least 1 for a new run"));
+            }
             let mut config: Config = match &a.config {
                 Some(p) => load_config(p)?,
                 None => Config::default(),

@@ -74,6 +74,9 @@ pub struct PlanArgs {
 impl PlanArgs {
     /// The plan these flags ask for (not yet checked against the directory: see `Plan::open`).
     pub fn plan(&self) -> Result<Plan> {
+        if self.out.exists() && !self.out.is_dir() {
+            return Err(Error::input(format!("--out {}: is a file, not a replication directory", self.out.display())));
+        }
         let base: Plan = if let Some(existing) = Plan::load_current(&self.out)? {
             existing
         } else {
