@@ -167,13 +167,22 @@ fn batched_table1_groups_are_group_run() {
     }
 }
 
-/// A phase-2 evaluation with its gate in lanes is `phase2::evaluate`, bit for bit.
+/// A phase-2 evaluation in lanes (the gate, then the pairs as episodes) is
+/// `phase2::evaluate`, bit for bit, under both demo-length rules.
 #[test]
-fn batched_phase2_gate_gives_phase2_evaluate() {
+fn batched_phase2_is_phase2_evaluate() {
     use mimic::batch::phase2 as bphase2;
+    use mimic::config::DemoLength;
     use mimic::task::phase2;
-    for kernel in [Kernel::Scalar, Kernel::Batched] {
-        let m = model(kernel);
+    for (kernel, demo_length) in [
+        (Kernel::Scalar, DemoLength::Full),
+        (Kernel::Batched, DemoLength::Random { min: 300, max: 600 }),
+        (Kernel::Batched, DemoLength::PaperEarlyEnd),
+    ] {
+        // Every genome passes the gate, so random ones meet failed training and failed
+        // demonstrators too.
+        let gate = mimic::config::Gate::Successes(0);
+        let m = Model::new(mimic::Config { kernel, demo_length, gate, ..Default::default() }).unwrap();
         let gs = genomes();
         let setups = phase2::Setups::new(&m, 8, 3, 0);
         let jobs: Vec<bphase2::Job> = gs
@@ -188,18 +197,68 @@ fn batched_phase2_gate_gives_phase2_evaluate() {
             })
             .collect();
         let gates = bphase2::gate(&m, &jobs);
+        let all = bphase2::evaluate(&m, &jobs, 3);
         let mut passed = 0;
         for (i, g) in gs.iter().enumerate() {
             let want = phase2::evaluate(&m, g, &setups, 8, 3, i as u64);
             let got = phase2::finish(&m, &jobs[i].params, &setups, i as u64, &gates[i].0, gates[i].1);
-            assert_eq!(got.fitness.to_bits(), want.fitness.to_bits(), "{kernel:?} genome {i}");
-            assert_eq!(
-                (got.individual_mean.to_bits(), got.individual_successes),
-                (want.individual_mean.to_bits(), want.individual_successes)
-            );
+            assert_eq!(format!("{got:?}"), format!("{want:?}"), "{kernel:?} genome {i}: gate in lanes");
+            assert_eq!(format!("{:?}", all[i]), format!("{want:?}"), "{kernel:?} genome {i}: pairs in lanes");
             passed += want.gate_passed as u32;
         }
-        assert!(passed >= 1, "some genome passes the gate, so the pairs ran too");
+        assert_eq!(passed, gs.len() as u32);
+        let kinds: std::collections::HashSet<String> =
+            all.iter().flat_map(|e| e.pairs.iter().map(|p| format!("{:?} {}", p.outcome, p.attempts))).collect();
+        assert!(kinds.len() >= 4, "pairs end in several ways: {kinds:?}");
+    }
+}
+
+/// Battery episodes in lanes (Table 2's repetitions, the ghost control, the sweep's cut
+/// demos, retried demos) end exactly as `Episode::run` ends them: every summary, score
+/// and count, bit for bit.
+#[test]
+fn battery_episodes_in_lanes_are_episode_run() {
+    use mimic::posteval::social::{self, RepSource};
+    use mimic::task::episode::{Episode, Rules};
+    use mimic::task::{Behaviour, Condition};
+    fn print(e: &Episode<RepSource>) -> String {
+        format!("{:?} {} {:?} {:?} {:?}", e.outcome, e.attempts, e.demo, e.copies, e.copy_scores)
+    }
+    for (kernel, retries) in [(Kernel::Scalar, false), (Kernel::Batched, false), (Kernel::Batched, true)] {
+        let m = Model::new(mimic::Config { kernel, post_demo_retries: retries, ..Default::default() }).unwrap();
+        let gs = genomes();
+        for ghost in [false, true] {
+            let mut eps = Vec::new();
+            for (n, g) in [&gs[8], &gs[6], &gs[1]].into_iter().enumerate() {
+                let params = g.decode(m.cfg.dt);
+                for rep in 0..6u32 {
+                    let b = if rep % 2 == 0 { Behaviour::Phototaxis } else { Behaviour::Antiphototaxis };
+                    let c = Condition::ALL[(rep as usize + n) % 4];
+                    let src = RepSource { seed: 31, behaviour: b, condition: c, rep };
+                    let length = [None, Some(1), Some(40)][(rep as usize / 2 + n) % 3];
+                    eps.push(social::episode(&m, &params, src, ghost, length));
+                    if rep < 2 {
+                        let tr = social::training(&m, &params, 31, b, c, rep);
+                        eps.push(Episode::taught(&m, &params, Rules::battery(&m.cfg, ghost, Some(7)), src, tr));
+                    }
+                }
+            }
+            let want: Vec<String> = eps
+                .iter()
+                .map(|e| {
+                    let mut e = e.clone();
+                    e.run();
+                    print(&e)
+                })
+                .collect();
+            let mut lanes = eps.clone();
+            mimic::batch::episodes::run(&m, &mut lanes);
+            for (k, (e, w)) in lanes.iter().zip(&want).enumerate() {
+                assert_eq!(&print(e), w, "{kernel:?} ghost {ghost} retries {retries}: episode {k}");
+            }
+            let copied = lanes.iter().flat_map(|e| &e.copies).filter(|c| c.success).count();
+            assert!(copied > 20, "agent 0 copies often ({copied})");
+        }
     }
 }
 
@@ -275,4 +334,31 @@ fn config_files_get_the_kernel_they_were_written_under() {
     assert_eq!(store::load_config(&part).unwrap().kernel, Kernel::Scalar);
     let info = store::RunDir::new("runs/replicate/phase1/run-10").load_info().unwrap();
     assert_eq!(info.config.kernel, Kernel::Scalar, "a run made before the setting");
+}
+
+/// Table 2's repetitions (with the ghost control) and the sweep's lengths in lanes are
+/// the one-trial kernel's, repetition for repetition.
+#[test]
+fn table2_and_sweep_in_lanes_are_the_one_trial_kernels() {
+    use mimic::posteval::social::{rep_outcome, rep_outcomes, RepSource};
+    use mimic::posteval::sweep::{lengths, lengths_in_lanes};
+    use mimic::task::{Behaviour, Condition};
+    let m = model(Kernel::Batched).for_batteries();
+    let params = genomes()[8].decode(m.cfg.dt);
+    let units: Vec<RepSource> = (0..20u32)
+        .map(|rep| RepSource {
+            seed: 2027,
+            behaviour: if rep % 3 == 0 { Behaviour::Phototaxis } else { Behaviour::Antiphototaxis },
+            condition: Condition::ALL[rep as usize % 4],
+            rep,
+        })
+        .collect();
+    let lanes = rep_outcomes(&m, &params, &units, true);
+    for (u, got) in units.iter().zip(&lanes) {
+        assert_eq!(format!("{got:?}"), format!("{:?}", rep_outcome(&m, &params, *u, true)), "{u:?}");
+    }
+    let swept = lengths_in_lanes(&m, &params, &units[..5], 12);
+    for (u, got) in units.iter().zip(&swept) {
+        assert_eq!(format!("{got:?}"), format!("{:?}", lengths(&m, &params, *u, 12)), "{u:?}");
+    }
 }

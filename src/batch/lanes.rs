@@ -177,6 +177,11 @@ impl<const N: usize> Lanes<N> {
         }
     }
 
+    /// Lane `l`'s robot `i`'s motor commands of the last step.
+    pub fn motors(&self, l: usize, i: usize) -> (f64, f64) {
+        (self.ml[i][l], self.mr[i][l])
+    }
+
     pub fn set_brain(&mut self, l: usize, i: usize, s: &CtrnnState) {
         for k in 0..NEURONS {
             self.ny[i][k][l] = s.y[k];
@@ -346,7 +351,9 @@ impl<const N: usize> Lanes<N> {
     fn ambient<const VM: bool>(&self, i: usize, u: &[F; DRAWS_PER_STEP], out: &mut [F; SENSOR_COUNT]) {
         let m = &self.sensors;
 
-        let mut settled = [true; LANES];
+        // Branch-free and in plain per-lane loops, so that it vectorises: the light in
+        // each robot's frame, the noisy distance and the cheap atan2.
+        let (mut a, mut noise, mut dark, mut some) = ([0.0; LANES], [0.0; LANES], [false; LANES], [false; LANES]);
         for l in 0..LANES {
             let (dx, dy) = (self.light_x[l] - self.x[i][l], self.light_y[l] - self.y[i][l]);
             let (cs, sn) = (self.cs[i][l], self.sn[i][l]);
@@ -354,28 +361,33 @@ impl<const N: usize> Lanes<N> {
             let ly = -dx * sn + dy * cs;
             let d = (dx * dx + dy * dy).sqrt();
             let dn = d * (1.0 + (-m.al_dnoise + (2.0 * m.al_dnoise) * u[8][l]));
-            let dark = dn > m.al_range || dn.is_nan();
-            let noise = (-m.al_bnoise + (2.0 * m.al_bnoise) * u[9][l]) * PI;
+            dark[l] = dn > m.al_range || dn.is_nan();
+            noise[l] = (-m.al_bnoise + (2.0 * m.al_bnoise) * u[9][l]) * PI;
             // `atan2_approx`, branch-free.
             let (ax, ay) = (lx.abs(), ly.abs());
             let low = ay <= ax;
-            let (num, den) = if low { (ay, ax) } else { (ax, ay) };
-            let some = den != 0.0 && den.is_finite();
+            let num = if low { ay } else { ax };
+            let den = if low { ax } else { ay };
+            some[l] = den != 0.0 && den.is_finite();
             let z = num / den;
             let z2 = z * z;
-            let mut a = z * (A[0] + z2 * (A[1] + z2 * (A[2] + z2 * (A[3] + z2 * A[4]))));
-            a = if ay > ax { FRAC_PI_2 - a } else { a };
-            a = if lx < 0.0 { PI - a } else { a };
-            a = if ly < 0.0 { -a } else { a };
-            let fields = |bear: f64| {
-                let bn = bear + noise;
-                (wrap_pi(bn - 0.5 * PI).abs() <= m.al_half, wrap_pi(bn + 0.5 * PI).abs() <= m.al_half)
-            };
-            let (lo, hi) = (fields(a - BEARING_MARGIN), fields(a + BEARING_MARGIN));
-            settled[l] = dark || (some && lo == hi);
-            let on = !dark && some && lo == hi;
-            out[8][l] = (on && lo.0) as u8 as f64;
-            out[9][l] = (on && lo.1) as u8 as f64;
+            let mut b = z * (A[0] + z2 * (A[1] + z2 * (A[2] + z2 * (A[3] + z2 * A[4]))));
+            b = if ay > ax { FRAC_PI_2 - b } else { b };
+            b = if lx < 0.0 { PI - b } else { b };
+            a[l] = if ly < 0.0 { -b } else { b };
+        }
+        // The two fields at both ends of the bracket.
+        let mut settled = [true; LANES];
+        for l in 0..LANES {
+            let in_field = |bn: f64| wrap_pi(bn).abs() <= m.al_half;
+            let (lo, hi) = (a[l] - BEARING_MARGIN + noise[l], a[l] + BEARING_MARGIN + noise[l]);
+            let (lo0, lo1) = (in_field(lo - 0.5 * PI), in_field(lo + 0.5 * PI));
+            let (hi0, hi1) = (in_field(hi - 0.5 * PI), in_field(hi + 0.5 * PI));
+            let agree = lo0 == hi0 && lo1 == hi1;
+            settled[l] = dark[l] || (some[l] && agree);
+            let on = !dark[l] && some[l] && agree;
+            out[8][l] = if on && lo0 { 1.0 } else { 0.0 };
+            out[9][l] = if on && lo1 { 1.0 } else { 0.0 };
         }
         for l in 0..LANES {
             if !settled[l] && self.live[l] {

@@ -1,14 +1,17 @@
-//! The 32 individual trials of a phase-2 evaluation (the gate) on the batched kernel:
-//! each genome's four lives (10, 10, 10 and 2 trials, as `phase1::run_set` resets the
-//! controller every 10) in lanes beside other genomes'. The demo/copy pairs that follow
-//! run on the one-trial kernel (`task::phase2::finish`).
+//! A phase-2 evaluation on the batched kernel. The 32 individual trials (the gate): each
+//! genome's four lives (10, 10, 10 and 2 trials, as `phase1::run_set` resets the
+//! controller every 10) in lanes beside other genomes'. Then the 32 demo/copy pairs of
+//! every genome that passed, as episodes in lanes (`batch::episodes`). The fitness is
+//! summed as `task::phase2::finish` sums it, so every genome gets the bits of
+//! `task::phase2::evaluate`, whatever batch it was in.
 
 use super::lives::{self, Lives, TrialSpec};
 use crate::brain::CtrnnParams;
 use crate::model::Model;
 use crate::rng::{key, Purpose};
 use crate::task::phase1::{kind_of, LIFE};
-use crate::task::phase2::{Part, Setups, INDIVIDUAL};
+use crate::task::phase2::{self, Evaluation, PairResult, Part, Setups, INDIVIDUAL, PAIRS};
+use rayon::prelude::*;
 
 /// One genome's gate: its controller, its generation's set-ups and its noise keys.
 pub struct Job<'a> {
@@ -61,4 +64,43 @@ pub fn gate(model: &Model, jobs: &[Job]) -> Vec<(Vec<f64>, u32)> {
             (scores, successes)
         })
         .collect()
+}
+
+/// The demo/copy pairs `units` (job, pair) in lanes: their results in order.
+pub fn pairs(model: &Model, jobs: &[Job], units: &[(usize, usize)]) -> Vec<PairResult> {
+    let mut episodes: Vec<_> = units
+        .iter()
+        .map(|&(j, p)| {
+            let job = &jobs[j];
+            phase2::pair_episode(model, &job.params, job.setups, job.index, p)
+        })
+        .collect();
+    super::episodes::run(model, &mut episodes);
+    episodes.iter().map(phase2::pair_result).collect()
+}
+
+/// Pair episodes per task: about 8 tasks per thread, from 48 (enough to keep the 16
+/// lanes of `episodes::run` busy) to 160.
+fn pair_chunk(units: usize, threads: usize) -> usize {
+    units.div_ceil(8 * threads.max(1)).clamp(48, 160)
+}
+
+/// Every job's phase-2 evaluation, in parallel on the current rayon pool (gates in
+/// chunks of `chunk` jobs, then the pairs of the jobs that passed). The bits of
+/// `task::phase2::evaluate` for each job, whatever the chunks and threads.
+pub fn evaluate(model: &Model, jobs: &[Job], chunk: usize) -> Vec<Evaluation> {
+    let gates: Vec<(Vec<f64>, u32)> = jobs.par_chunks(chunk.max(1)).flat_map_iter(|c| gate(model, c)).collect();
+    let mut evs: Vec<Evaluation> = gates.iter().map(|(s, n)| phase2::gated(model, s, *n)).collect();
+    let units: Vec<(usize, usize)> =
+        (0..jobs.len()).filter(|&j| evs[j].gate_passed).flat_map(|j| (0..PAIRS).map(move |p| (j, p))).collect();
+    let per = pair_chunk(units.len(), rayon::current_num_threads());
+    let results: Vec<PairResult> = units.par_chunks(per).flat_map_iter(|c| pairs(model, jobs, c)).collect();
+    let mut results = results.into_iter();
+    for (j, ev) in evs.iter_mut().enumerate() {
+        if ev.gate_passed {
+            let mine: Vec<PairResult> = results.by_ref().take(PAIRS).collect();
+            phase2::close(model, ev, &gates[j].0, mine);
+        }
+    }
+    evs
 }

@@ -53,14 +53,7 @@ pub fn fitness_samples(
                 })
                 .collect();
             let chunk = super::run::batch_chunk(jobs.len(), rayon::current_num_threads());
-            let gates: Vec<(Vec<f64>, u32)> =
-                jobs.par_chunks(chunk).flat_map_iter(|c| batch::phase2::gate(model, c)).collect();
-            jobs.par_iter()
-                .zip(gates.par_iter())
-                .map(|(j, (scores, successes))| {
-                    phase2::finish(model, &j.params, j.setups, 0, scores, *successes).fitness
-                })
-                .collect()
+            batch::phase2::evaluate(model, &jobs, chunk).iter().map(|e| e.fitness).collect()
         }
     })
 }

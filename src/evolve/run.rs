@@ -213,16 +213,9 @@ pub fn evaluate_generation(
                     index: i as u64,
                 })
                 .collect();
-            // The gates in lanes, then each genome's demo/copy pairs.
+            // The gates in lanes, then the demo/copy pairs of the genomes that passed.
             let chunk = batch_chunk(pop.len(), rayon::current_num_threads());
-            let gates: Vec<(Vec<f64>, u32)> =
-                jobs.par_chunks(chunk).flat_map_iter(|c| batch::phase2::gate(model, c)).collect();
-            jobs.par_iter()
-                .zip(gates.par_iter())
-                .map(|(j, (scores, successes))| {
-                    phase2::finish(model, &j.params, j.setups, j.index, scores, *successes).fitness
-                })
-                .collect()
+            batch::phase2::evaluate(model, &jobs, chunk).iter().map(|e| e.fitness).collect()
         }
     })
 }

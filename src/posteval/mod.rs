@@ -56,6 +56,11 @@ pub fn noise_rng(seed: u64, keys: &[u64]) -> Rng {
     stream(seed, Purpose::PostNoise, keys)
 }
 
+/// The key of [`noise_rng`]`(seed, keys)` (`rng::raw` of it is that stream).
+pub fn noise_key(seed: u64, keys: &[u64]) -> u64 {
+    crate::rng::key(seed, Purpose::PostNoise, keys)
+}
+
 /// `f(0..total)` in parallel on `threads` workers, in order. Calls `progress(done,
 /// total)` after every chunk and stops with [`Error::Stopped`] once `cancel` is set.
 pub fn par_collect<T: Send>(

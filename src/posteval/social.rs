@@ -15,12 +15,11 @@
 //! They do not depend on the demo's length, so the sweep's demo of L steps is the first
 //! L steps of this battery's demo.
 
-use super::{noise_rng, par_collect, rate, setup_rng, Options};
+use super::{noise_key, par_collect, rate, setup_rng, Options};
 use crate::brain::CtrnnParams;
 use crate::config::Config;
 use crate::error::Result;
 use crate::model::Model;
-use crate::rng::Rng;
 use crate::task::copy::{copy_setup, CopySetup};
 use crate::task::demo::{demo_setup, DemoSetup};
 use crate::task::episode::{Episode, Rules, Source};
@@ -58,18 +57,18 @@ fn with_attempt(k: [u64; 6], attempt: u32) -> Vec<u64> {
 }
 
 impl Source for RepSource {
-    fn training(&self, cfg: &Config, attempt: u32, k: u32) -> (TrialSetup, Rng) {
+    fn training(&self, cfg: &Config, attempt: u32, k: u32) -> (TrialSetup, u64) {
         let key = with_attempt(keys(self.behaviour, self.condition, self.rep, 0, k as u64), attempt);
-        (setup::individual(cfg, 1, &mut setup_rng(self.seed, &key)), noise_rng(self.seed, &key))
+        (setup::individual(cfg, 1, &mut setup_rng(self.seed, &key)), noise_key(self.seed, &key))
     }
-    fn demo(&self, cfg: &Config, attempt: u32) -> (DemoSetup, Rng) {
+    fn demo(&self, cfg: &Config, attempt: u32) -> (DemoSetup, u64) {
         let key = with_attempt(keys(self.behaviour, self.condition, self.rep, 1, 0), attempt);
         let s = demo_setup(cfg, self.condition, cfg.post_heading_noise_deg, &mut setup_rng(self.seed, &key));
-        (s, noise_rng(self.seed, &key))
+        (s, noise_key(self.seed, &key))
     }
-    fn copy(&self, cfg: &Config, k: usize) -> (CopySetup, Rng) {
+    fn copy(&self, cfg: &Config, k: usize) -> (CopySetup, u64) {
         let key = keys(self.behaviour, self.condition, self.rep, 2, k as u64);
-        (copy_setup(cfg, &mut setup_rng(self.seed, &key)), noise_rng(self.seed, &key))
+        (copy_setup(cfg, &mut setup_rng(self.seed, &key)), noise_key(self.seed, &key))
     }
 }
 
@@ -88,7 +87,7 @@ pub fn episode(
 /// The demonstrator of one repetition, taught with the battery's streams.
 pub fn training(model: &Model, params: &CtrnnParams, seed: u64, b: Behaviour, c: Condition, rep: u32) -> Training {
     let src = RepSource { seed, behaviour: b, condition: c, rep };
-    train(model, params, b, |k| src.training(&model.cfg, 0, k).0, |k| src.training(&model.cfg, 0, k).1)
+    train(model, params, b, |k| src.training(&model.cfg, 0, k).0, |k| crate::rng::raw(src.training(&model.cfg, 0, k).1))
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -254,13 +253,25 @@ pub fn count(
     let model = &model.for_batteries();
     let n = reps.len();
     let per_b = 4 * n;
-    let out = par_collect(opt.threads, behaviours.len() * per_b, cancel, progress, |i| {
-        let (b, c, rep) = (behaviours[i / per_b], Condition::ALL[(i % per_b) / n], reps.start + (i % n) as u32);
-        let tr = training(model, params, opt.seed, b, c, rep);
-        let real = demo_and_copies(model, params, opt.seed, b, c, rep, &tr, false, None);
-        let ghost = control.then(|| demo_and_copies(model, params, opt.seed, b, c, rep, &tr, true, None));
-        (real, ghost)
-    })?;
+    let total = behaviours.len() * per_b;
+    let unit = |i: usize| RepSource {
+        seed: opt.seed,
+        behaviour: behaviours[i / per_b],
+        condition: Condition::ALL[(i % per_b) / n],
+        rep: reps.start + (i % n) as u32,
+    };
+    // Work items are batches of repetitions, each batch one run of the batched kernel
+    // (`rep_outcomes`); the outcomes are `rep_outcome`'s, bit for bit.
+    let batches = total.div_ceil(REP_BATCH);
+    let mut progress = progress;
+    let in_reps = |d: u64, _: u64| progress((d * REP_BATCH as u64).min(total as u64), total as u64);
+    let out: Vec<(RepOutcome, Option<RepOutcome>)> = par_collect(opt.threads, batches, cancel, in_reps, |k| {
+        let units: Vec<RepSource> = (k * REP_BATCH..((k + 1) * REP_BATCH).min(total)).map(unit).collect();
+        rep_outcomes(model, params, &units, control)
+    })?
+    .into_iter()
+    .flatten()
+    .collect();
     let follow = model.cfg.follow_cm;
     let mut counts = vec![];
     for bi in 0..behaviours.len() {
@@ -277,6 +288,50 @@ pub fn count(
         }
     }
     Ok(counts)
+}
+
+/// Repetitions per run of the batched kernel: enough episodes to keep its 24 lanes busy
+/// to near the end of the batch.
+const REP_BATCH: usize = 96;
+
+/// One repetition on the one-trial kernel: the demonstrator taught, the demo-trial and
+/// its 8 copy-trials, and with `control` the same from the same demonstrator with a
+/// ghost. [`rep_outcomes`] gives the same bits in lanes.
+pub fn rep_outcome(model: &Model, params: &CtrnnParams, src: RepSource, control: bool) -> (RepOutcome, Option<RepOutcome>) {
+    let (b, c, rep) = (src.behaviour, src.condition, src.rep);
+    let tr = training(model, params, src.seed, b, c, rep);
+    let real = demo_and_copies(model, params, src.seed, b, c, rep, &tr, false, None);
+    let ghost = control.then(|| demo_and_copies(model, params, src.seed, b, c, rep, &tr, true, None));
+    (real, ghost)
+}
+
+/// [`rep_outcome`] of every repetition `units`, in the lanes of the batched kernel: the
+/// repetitions' episodes (training included) together, then the ghost controls from
+/// each one's taught demonstrator.
+pub fn rep_outcomes(
+    model: &Model,
+    params: &CtrnnParams,
+    units: &[RepSource],
+    control: bool,
+) -> Vec<(RepOutcome, Option<RepOutcome>)> {
+    let mut real: Vec<Episode<RepSource>> = units.iter().map(|&s| episode(model, params, s, false, None)).collect();
+    crate::batch::episodes::run(model, &mut real);
+    let ghosts: Option<Vec<Episode<RepSource>>> = control.then(|| {
+        let rules = Rules::battery(&model.cfg, true, None);
+        let mut g: Vec<Episode<RepSource>> = real
+            .iter()
+            .map(|e| {
+                let tr = e.first_training.clone().expect("every battery episode is taught");
+                Episode::taught(model, params, rules, e.source, tr)
+            })
+            .collect();
+        crate::batch::episodes::run(model, &mut g);
+        g
+    });
+    real.iter()
+        .enumerate()
+        .map(|(k, e)| (outcome_of(e), ghosts.as_ref().map(|g| outcome_of(&g[k]))))
+        .collect()
 }
 
 /// Table 2 from its counts (as [`count`] gives them) over `reps` repetitions.

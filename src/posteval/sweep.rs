@@ -5,7 +5,8 @@
 //! streams as the Social battery, so the demo of L steps is the first L steps of
 //! Table 2's demo and the curves differ only by the cut.
 
-use super::social::{behaviour_name, demo_and_copies, training};
+use super::social::{behaviour_name, demo_and_copies, episode, outcome_of, training, RepOutcome, RepSource};
+use crate::task::episode::{Episode, Rules};
 use super::{par_collect, rate, Options};
 use crate::brain::CtrnnParams;
 use crate::error::{Error, Result};
@@ -91,24 +92,25 @@ pub fn count(
     }
     let n = reps.len();
     let per_b = 4 * n;
-    let out = par_collect(opt.threads, behaviours.len() * per_b, cancel, progress, |i| {
-        let (b, c, rep) = (behaviours[i / per_b], Condition::ALL[(i % per_b) / n], reps.start + (i % n) as u32);
-        let tr = training(model, params, opt.seed, b, c, rep);
-        (1..=max_len)
-            .map(|l| {
-                let r = demo_and_copies(model, params, opt.seed, b, c, rep, &tr, false, Some(l));
-                let mut n = Counts::default();
-                for k in &r.copies {
-                    n.copy_trials += 1;
-                    n.successes += k.success as u64;
-                    n.steps += k.steps as u64;
-                    n.forward += k.forward as u64;
-                    n.backward += k.backward as u64;
-                }
-                n
-            })
-            .collect::<Vec<Counts>>()
-    })?;
+    let total = behaviours.len() * per_b;
+    let unit = |i: usize| RepSource {
+        seed: opt.seed,
+        behaviour: behaviours[i / per_b],
+        condition: Condition::ALL[(i % per_b) / n],
+        rep: reps.start + (i % n) as u32,
+    };
+    // Batches of repetitions, each one run of the batched kernel (`lengths_in_lanes`);
+    // the counts are `lengths`', bit for bit.
+    let batches = total.div_ceil(SWEEP_BATCH);
+    let mut progress = progress;
+    let in_reps = |d: u64, _: u64| progress((d * SWEEP_BATCH as u64).min(total as u64), total as u64);
+    let out: Vec<Vec<Counts>> = par_collect(opt.threads, batches, cancel, in_reps, |k| {
+        let units: Vec<RepSource> = (k * SWEEP_BATCH..((k + 1) * SWEEP_BATCH).min(total)).map(unit).collect();
+        lengths_in_lanes(model, params, &units, max_len)
+    })?
+    .into_iter()
+    .flatten()
+    .collect();
     let mut counts = vec![];
     for bi in 0..behaviours.len() {
         for ci in 0..Condition::ALL.len() {
@@ -125,6 +127,56 @@ pub fn count(
         }
     }
     Ok(counts)
+}
+
+/// Repetitions per run of the batched kernel (each brings `max_len` episodes).
+const SWEEP_BATCH: usize = 8;
+
+/// A demo-length's copy-trial counts of one repetition.
+fn counts_of(r: &RepOutcome) -> Counts {
+    let mut n = Counts::default();
+    for k in &r.copies {
+        n.copy_trials += 1;
+        n.successes += k.success as u64;
+        n.steps += k.steps as u64;
+        n.forward += k.forward as u64;
+        n.backward += k.backward as u64;
+    }
+    n
+}
+
+/// One repetition on the one-trial kernel: the demonstrator taught once, then for every
+/// L = 1..=max_len a demo-trial cut after L steps and its 8 copy-trials.
+/// [`lengths_in_lanes`] gives the same bits.
+pub fn lengths(model: &Model, params: &CtrnnParams, src: RepSource, max_len: u32) -> Vec<Counts> {
+    let (b, c, rep) = (src.behaviour, src.condition, src.rep);
+    let tr = training(model, params, src.seed, b, c, rep);
+    (1..=max_len).map(|l| counts_of(&demo_and_copies(model, params, src.seed, b, c, rep, &tr, false, Some(l)))).collect()
+}
+
+/// [`lengths`] of every repetition `units` in the lanes of the batched kernel: the
+/// L = 1 episodes (training included) first, then every other L from each one's taught
+/// demonstrator.
+pub fn lengths_in_lanes(model: &Model, params: &CtrnnParams, units: &[RepSource], max_len: u32) -> Vec<Vec<Counts>> {
+    let mut first: Vec<Episode<RepSource>> = units.iter().map(|&s| episode(model, params, s, false, Some(1))).collect();
+    crate::batch::episodes::run(model, &mut first);
+    let mut rest: Vec<Episode<RepSource>> = Vec::with_capacity(units.len() * (max_len as usize - 1));
+    for e in &first {
+        let tr = e.first_training.as_ref().expect("every battery episode is taught");
+        for l in 2..=max_len {
+            let rules = Rules::battery(&model.cfg, false, Some(l));
+            rest.push(Episode::taught(model, params, rules, e.source, tr.clone()));
+        }
+    }
+    crate::batch::episodes::run(model, &mut rest);
+    let per = max_len as usize - 1;
+    first
+        .iter()
+        .enumerate()
+        .map(|(k, e)| {
+            std::iter::once(e).chain(&rest[k * per..(k + 1) * per]).map(|e| counts_of(&outcome_of(e))).collect()
+        })
+        .collect()
 }
 
 /// The sweep from its counts (as [`count`] gives them) over `reps` repetitions.

@@ -90,7 +90,17 @@ impl CopyTrial {
         }
         let e = self.inner.step();
         let b = &self.inner.trial.world.bodies[0];
-        let v = b.ml + b.mr;
+        self.track(b.ml, b.mr);
+        e
+    }
+
+    /// After a step whose motor commands were `ml`, `mr` and whose §7 rules have run
+    /// (`inner.state.after_step`): the Fig. 7 counts and Eq. 6's extremes. [`step`]
+    /// calls it; so do the lanes of `batch::episodes`.
+    ///
+    /// [`step`]: CopyTrial::step
+    pub fn track(&mut self, ml: f64, mr: f64) {
+        let v = ml + mr;
         if v > 0.0 {
             self.forward_steps += 1;
         } else if v < 0.0 {
@@ -98,7 +108,6 @@ impl CopyTrial {
         }
         self.min_dll = self.min_dll.min(self.inner.d);
         self.max_dll = self.max_dll.max(self.inner.d);
-        e
     }
 
     pub fn run(&mut self) -> EndReason {

@@ -13,7 +13,7 @@ use crate::config::{Config, DemoLength, WrongWayRule};
 use crate::rng::{int_incl, uniform, Rng};
 use crate::sim::robot::{Body, Pose, BODY_RADIUS_CM};
 use crate::sim::sensors::SensorModel;
-use crate::sim::world::World;
+use crate::sim::world::{centroid, distance, World};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -233,10 +233,22 @@ impl DemoTrial {
         self.trial.step();
         let w = &self.trial.world;
         let (d, l) = (&w.bodies[DEMONSTRATOR], &w.bodies[LEARNER]);
+        let pos = [(d.x, d.y), (l.x, l.y)];
+        self.after_step(self.trial.steps, pos, w.light_xy(), w.collisions)
+    }
+
+    /// The rules after a world step: `done` steps are complete, demonstrator and learner
+    /// stand at `pos`, the light at `light`, and `collisions` pair collisions have
+    /// happened since the start. Returns the end once the demo-trial is over. [`step`]
+    /// calls it on its own world; the lanes of `batch::episodes` call it on theirs.
+    ///
+    /// [`step`]: DemoTrial::step
+    pub fn after_step(&mut self, done: u32, pos: [(f64, f64); 2], light: (f64, f64), collisions: u64) -> Option<DemoEnd> {
+        let (d, l) = (pos[DEMONSTRATOR], pos[LEARNER]);
         let prev = self.dd;
-        self.dd = w.light_distance((d.x, d.y));
-        self.dl = w.light_distance((l.x, l.y));
-        self.ddl = ((d.x - l.x).powi(2) + (d.y - l.y).powi(2)).sqrt();
+        self.dd = distance(light, d);
+        self.dl = distance(light, l);
+        self.ddl = ((d.0 - l.0).powi(2) + (d.1 - l.1).powi(2)).sqrt();
         self.ddl_max = self.ddl_max.max(self.ddl);
         if self.at_goal(self.dl, self.setup.dl0) {
             self.learner_reached_goal = true;
@@ -269,12 +281,12 @@ impl DemoTrial {
         self.end = if failed && self.stop_on_failure {
             Some(DemoEnd::DemonstratorFailed)
         } else if r.paper_early_end {
-            let dc = self.trial.world.light_distance(self.trial.world.centroid());
+            let dc = distance(light, centroid(&pos));
             if dc < r.goal {
                 Some(DemoEnd::ReachedLight)
             } else if dc > r.anti_factor * self.centroid_d0 {
                 Some(DemoEnd::LeftLight)
-            } else if self.collisions_per_robot() > r.c_max {
+            } else if score::collisions_per_robot(collisions, 2) > r.c_max {
                 Some(DemoEnd::Collisions)
             } else if self.ddl > r.ddl_cap {
                 Some(DemoEnd::Apart)
@@ -284,7 +296,7 @@ impl DemoTrial {
         } else {
             None
         };
-        if self.end.is_none() && self.trial.steps >= self.length {
+        if self.end.is_none() && done >= self.length {
             self.end = Some(DemoEnd::Length);
         }
         self.end

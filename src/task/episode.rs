@@ -15,17 +15,19 @@ use super::training::Training;
 use crate::brain::{CtrnnParams, CtrnnState};
 use crate::config::Config;
 use crate::model::Model;
-use crate::rng::Rng;
+use crate::rng::raw;
 use serde::{Deserialize, Serialize};
 
-/// The set-ups and noise streams of one episode.
+/// The set-ups and noise streams of one episode. A noise stream is given by its key
+/// (`rng::key(...)`, the u64 `rng::stream` seeds its generator with), so the one-trial
+/// kernel and the lanes of `batch::episodes` start the same stream.
 pub trait Source {
     /// Training trial `k` (0-based, a tone trial included) of demo attempt `attempt`.
-    fn training(&self, cfg: &Config, attempt: u32, k: u32) -> (TrialSetup, Rng);
+    fn training(&self, cfg: &Config, attempt: u32, k: u32) -> (TrialSetup, u64);
     /// The demo-trial of attempt `attempt`.
-    fn demo(&self, cfg: &Config, attempt: u32) -> (DemoSetup, Rng);
+    fn demo(&self, cfg: &Config, attempt: u32) -> (DemoSetup, u64);
     /// Copy-trial `k`.
-    fn copy(&self, cfg: &Config, k: usize) -> (CopySetup, Rng);
+    fn copy(&self, cfg: &Config, k: usize) -> (CopySetup, u64);
 }
 
 /// How an episode runs.
@@ -158,6 +160,11 @@ pub struct Episode<S: Source> {
     /// Eq. 6 scores of the copy-trials.
     pub copy_scores: Vec<f64>,
     pub outcome: Option<Outcome>,
+    /// The noise key of the running trial (what its stream was seeded with).
+    pub noise_key: u64,
+    /// The demonstrator as the first attempt's training left it (the batteries run
+    /// their ghost control and the sweep's other lengths from it).
+    pub first_training: Option<Training>,
 }
 
 impl<S: Source> Episode<S> {
@@ -191,6 +198,8 @@ impl<S: Source> Episode<S> {
             copies: Vec::with_capacity(rules.copies),
             copy_scores: Vec::with_capacity(rules.copies),
             outcome: None,
+            noise_key: 0,
+            first_training: None,
         }
     }
 
@@ -198,14 +207,18 @@ impl<S: Source> Episode<S> {
         if self.training.outcome.is_some() {
             return self.training_over();
         }
-        let (setup, noise) = self.source.training(&self.model.cfg, self.attempts - 1, self.training.trials);
-        match self.training.next(&self.model, &self.params, &setup, noise) {
+        let (setup, key) = self.source.training(&self.model.cfg, self.attempts - 1, self.training.trials);
+        self.noise_key = key;
+        match self.training.next(&self.model, &self.params, &setup, raw(key)) {
             Some(t) => self.stage = Stage::Training(t),
             None => self.training_over(),
         }
     }
 
     fn training_over(&mut self) {
+        if self.attempts == 1 {
+            self.first_training = Some(self.training.clone());
+        }
         let trained = self.training.outcome == Some(true);
         if !trained && self.rules.failures_end {
             self.outcome = Some(Outcome::TrainingFailed);
@@ -213,7 +226,8 @@ impl<S: Source> Episode<S> {
             return;
         }
         let cfg = &self.model.cfg;
-        let (setup, noise) = self.source.demo(cfg, self.attempts - 1);
+        let (setup, key) = self.source.demo(cfg, self.attempts - 1);
+        self.noise_key = key;
         let learner = CtrnnState::reset(&self.params);
         let mut d = DemoTrial::new(
             cfg,
@@ -223,7 +237,7 @@ impl<S: Source> Episode<S> {
             &setup,
             self.training.state,
             learner,
-            noise,
+            raw(key),
             self.rules.ghost,
         );
         d.stop_on_failure = self.rules.stop_on_failure;
@@ -266,8 +280,9 @@ impl<S: Source> Episode<S> {
             return;
         }
         let cfg = &self.model.cfg;
-        let (setup, noise) = self.source.copy(cfg, self.copies.len());
-        let t = CopyTrial::new(cfg, self.model.sensors, &self.params, self.behaviour, pose, state, &setup, noise);
+        let (setup, key) = self.source.copy(cfg, self.copies.len());
+        self.noise_key = key;
+        let t = CopyTrial::new(cfg, self.model.sensors, &self.params, self.behaviour, pose, state, &setup, raw(key));
         self.stage = Stage::Copy(t);
     }
 
@@ -310,7 +325,7 @@ impl<S: Source> Episode<S> {
     }
 
     /// The running trial ended: record it and start the next one.
-    fn trial_over(&mut self) {
+    pub(crate) fn trial_over(&mut self) {
         match std::mem::replace(&mut self.stage, Stage::Done) {
             Stage::Training(t) => {
                 self.training.finish(&t);

@@ -18,7 +18,7 @@ use super::setup::{self, TrialSetup};
 use crate::brain::{CtrnnParams, Genome};
 use crate::config::{Config, CopyScore, Gate};
 use crate::model::Model;
-use crate::rng::{int_incl, stream, Purpose, Rng};
+use crate::rng::{int_incl, key, stream, Purpose, Rng};
 use serde::{Deserialize, Serialize};
 
 /// The phase-2 evaluation exists; `evolve::run::create` accepts phase 2.
@@ -123,28 +123,29 @@ impl PairSource {
 }
 
 impl Source for PairSource {
-    fn training(&self, cfg: &Config, a: u32, k: u32) -> (TrialSetup, Rng) {
+    fn training(&self, cfg: &Config, a: u32, k: u32) -> (TrialSetup, u64) {
         let keys = [self.p as u64, a as u64, k as u64];
         let s = setup::individual(cfg, 1, &mut self.rng(Part::Training, &keys));
-        (s, noise(self.seed, self.generation, self.index, Part::Training, &keys))
+        (s, noise_key(self.seed, self.generation, self.index, Part::Training, &keys))
     }
-    fn demo(&self, cfg: &Config, a: u32) -> (DemoSetup, Rng) {
+    fn demo(&self, cfg: &Config, a: u32) -> (DemoSetup, u64) {
         let keys = [self.p as u64, a as u64];
         let s = demo_setup(cfg, self.pair.condition, 0.0, &mut self.rng(Part::Demo, &keys));
-        (s, noise(self.seed, self.generation, self.index, Part::Demo, &keys))
+        (s, noise_key(self.seed, self.generation, self.index, Part::Demo, &keys))
     }
-    fn copy(&self, cfg: &Config, _k: usize) -> (CopySetup, Rng) {
+    fn copy(&self, cfg: &Config, _k: usize) -> (CopySetup, u64) {
         let keys = [self.p as u64];
         let s = copy_setup(cfg, &mut self.rng(Part::Copy, &keys));
-        (s, noise(self.seed, self.generation, self.index, Part::Copy, &keys))
+        (s, noise_key(self.seed, self.generation, self.index, Part::Copy, &keys))
     }
 }
 
-/// The sensor-noise stream of genome `index` for one trial of its evaluation.
-pub fn noise(seed: u64, generation: u64, index: u64, part: Part, keys: &[u64]) -> Rng {
+/// The key of genome `index`'s sensor-noise stream for one trial of its evaluation
+/// (`rng::raw` of it is the stream).
+pub fn noise_key(seed: u64, generation: u64, index: u64, part: Part, keys: &[u64]) -> u64 {
     let mut k = vec![2, generation, index, part as u64];
     k.extend_from_slice(keys);
-    stream(seed, Purpose::SensorNoise, &k)
+    key(seed, Purpose::SensorNoise, &k)
 }
 
 /// Scored, TrainingFailed (both trials 0) or DemonstratorFailed (both 0).
@@ -198,10 +199,16 @@ pub fn run_pair(
 ) -> PairResult {
     debug_assert!(setups.seed == seed && setups.generation == generation);
     let mut e = pair_episode(model, params, setups, index, p);
-    let outcome = e.run();
+    e.run();
+    pair_result(&e)
+}
+
+/// The result of a finished pair episode.
+pub fn pair_result(e: &Episode<PairSource>) -> PairResult {
+    let outcome = e.outcome.expect("episode over");
     let scored = outcome == PairOutcome::Scored;
     PairResult {
-        pair: setups.pairs[p],
+        pair: e.source.pair,
         outcome,
         attempts: e.attempts,
         demo: if scored { e.demo.map(|d| d.score).unwrap_or(0.0) } else { 0.0 },
@@ -244,24 +251,36 @@ pub fn finish(
     successes: u32,
 ) -> Evaluation {
     let (seed, generation) = (setups.seed, setups.generation);
+    let mut ev = gated(model, scores, successes);
+    if ev.gate_passed {
+        let pairs = (0..PAIRS).map(|p| run_pair(model, params, setups, seed, generation, index, p)).collect();
+        close(model, &mut ev, scores, pairs);
+    }
+    ev
+}
+
+/// The evaluation after its 32 individual trials: their mean and successes, and whether
+/// they open the pairs (fitness 0 until [`close`]).
+pub fn gated(model: &Model, scores: &[f64], successes: u32) -> Evaluation {
     let ind_sum: f64 = scores.iter().sum();
     let mean = ind_sum / INDIVIDUAL as f64;
-    let mut ev = Evaluation {
+    Evaluation {
         fitness: 0.0,
         individual_mean: mean,
         individual_successes: successes,
-        gate_passed: false,
+        gate_passed: gate_passes(model.cfg.gate, mean, successes),
         pairs: vec![],
-    };
-    if !gate_passes(model.cfg.gate, mean, successes) {
-        return ev;
     }
-    ev.gate_passed = true;
-    ev.pairs = (0..PAIRS).map(|p| run_pair(model, params, setups, seed, generation, index, p)).collect();
+}
+
+/// A gated evaluation takes its 32 pair results (in pair order) and its fitness.
+pub fn close(model: &Model, ev: &mut Evaluation, scores: &[f64], pairs: Vec<PairResult>) {
+    debug_assert!(ev.gate_passed && pairs.len() == PAIRS);
+    let ind_sum: f64 = scores.iter().sum();
+    ev.pairs = pairs;
     let demo_sum: f64 = ev.pairs.iter().map(|r| r.demo).sum();
     let copy_part = copy_part(model.cfg.copy_score, &ev.pairs);
     ev.fitness = (ind_sum + demo_sum + copy_part) / TRIALS as f64;
-    ev
 }
 
 /// The copy-trials' contribution to the fitness sum (C-15).
