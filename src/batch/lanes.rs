@@ -223,7 +223,7 @@ impl<const N: usize> Lanes<N> {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
     unsafe fn step_avx512<const VM: bool>(&mut self) {
-        self.step_with::<VM>(|x| unsafe { sigma_exp4(x) })
+        self.step_with::<VM>(|x| unsafe { sigma_exp8(x) })
     }
 
     #[cfg(target_arch = "x86_64")]
@@ -539,6 +539,25 @@ impl<const N: usize> Lanes<N> {
 #[inline(always)]
 fn sigma_libm(x: &F) -> F {
     std::array::from_fn(|l| crate::brain::ctrnn::sigma(x[l]))
+}
+
+/// σ on every lane with the 8-lane glibc-exact `exp` (`fastexp::exp8`, the bits of
+/// `exp4`).
+///
+/// # Safety
+/// AVX-512F, AVX2 and FMA, and `fastexp::usable()`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512dq,avx2,fma")]
+#[inline]
+unsafe fn sigma_exp8(x: &F) -> F {
+    use std::arch::x86_64::*;
+    let mut out = [0.0; LANES];
+    let one = _mm512_set1_pd(1.0);
+    // SAFETY: `x` and `out` hold 8 f64 each.
+    let v = unsafe { _mm512_loadu_pd(x.as_ptr()) };
+    let e = unsafe { crate::brain::fastexp::exp8(_mm512_xor_pd(v, _mm512_set1_pd(-0.0))) };
+    unsafe { _mm512_storeu_pd(out.as_mut_ptr(), _mm512_div_pd(one, _mm512_add_pd(one, e))) };
+    out
 }
 
 /// σ on every lane with the 4-lane glibc-exact `exp` (`CtrnnState::step_avx2_fma`).

@@ -229,6 +229,52 @@ pub unsafe fn exp4(x: __m256d) -> __m256d {
     _mm256_loadu_pd(ys.as_ptr())
 }
 
+/// [`exp4`] on 8 lanes with AVX-512: the same operations in the same order (the table
+/// pair read by two gathers instead of four loads), so the same bits lane for lane.
+///
+/// # Safety
+/// The CPU must support AVX-512F (and AVX2, FMA), and `usable()` must be true.
+#[target_feature(enable = "avx512f,avx2,fma")]
+#[inline]
+pub unsafe fn exp8(x: __m512d) -> __m512d {
+    let kd = _mm512_fmadd_pd(x, _mm512_set1_pd(INV_LN2_N), _mm512_set1_pd(SHIFT));
+    let ki = _mm512_castpd_si512(kd);
+    let kd = _mm512_sub_pd(kd, _mm512_set1_pd(SHIFT));
+    let r = _mm512_fmadd_pd(kd, _mm512_set1_pd(NEG_LN2_HI_N), x);
+    let r = _mm512_fmadd_pd(kd, _mm512_set1_pd(NEG_LN2_LO_N), r);
+    let idx = _mm512_and_si512(ki, _mm512_set1_epi64(0x7f));
+    let at = _mm512_slli_epi64::<1>(idx);
+    // SAFETY: 0 ≤ 2·idx < 256 and 2·idx + 1 < 256: every gathered index is inside TAB.
+    let tail = unsafe { _mm512_i64gather_pd::<8>(at, TAB.as_ptr() as *const f64) };
+    let sbits = unsafe {
+        _mm512_i64gather_epi64::<8>(_mm512_add_epi64(at, _mm512_set1_epi64(1)), TAB.as_ptr() as *const i64)
+    };
+    let scale = _mm512_castsi512_pd(_mm512_add_epi64(sbits, _mm512_slli_epi64::<45>(ki)));
+    let r2 = _mm512_mul_pd(r, r);
+    let p23 = _mm512_fmadd_pd(r, _mm512_set1_pd(C3), _mm512_set1_pd(C2));
+    let p45 = _mm512_fmadd_pd(r, _mm512_set1_pd(C5), _mm512_set1_pd(C4));
+    let tmp = _mm512_fmadd_pd(p23, r2, _mm512_add_pd(r, tail));
+    let tmp = _mm512_fmadd_pd(_mm512_mul_pd(r2, r2), p45, tmp);
+    let y = _mm512_fmadd_pd(scale, tmp, scale);
+
+    // Lanes off glibc's fast path (NaN fails both ordered compares).
+    let ax = _mm512_abs_pd(x);
+    let fast = _mm512_cmp_pd_mask::<_CMP_GE_OQ>(ax, _mm512_set1_pd(FAST_MIN))
+        & _mm512_cmp_pd_mask::<_CMP_LT_OQ>(ax, _mm512_set1_pd(FAST_END));
+    if fast == 0xff {
+        return y;
+    }
+    let (mut xs, mut ys) = ([0.0; 8], [0.0; 8]);
+    _mm512_storeu_pd(xs.as_mut_ptr(), x);
+    _mm512_storeu_pd(ys.as_mut_ptr(), y);
+    for lane in 0..8 {
+        if fast & (1 << lane) == 0 {
+            ys[lane] = xs[lane].exp();
+        }
+    }
+    _mm512_loadu_pd(ys.as_ptr())
+}
+
 /// Recomputes with the scalar libm every lane whose bit is clear in `fast`.
 #[cold]
 #[inline(never)]
@@ -391,6 +437,37 @@ mod tests {
         let (n, bad, first) = mismatches(xs);
         eprintln!("{name}: {n} inputs, {bad} mismatches");
         assert_eq!(bad, 0, "{name}: exp4 differs from f64::exp at {first:?}");
+    }
+
+    /// The 8-lane AVX-512 `exp8` gives `exp4`'s bits, lane for lane (probes, random bit
+    /// patterns, a dense sweep, and lanes mixed on and off the fast path).
+    #[test]
+    fn exp8_is_exp4() {
+        if !(have_cpu() && is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512dq")) {
+            eprintln!("note: no AVX-512 here; exp8 not compared");
+            return;
+        }
+        let mut xs = probes();
+        let mut r = xorshift(0x9E3779B97F4A7C15);
+        xs.extend((0..200_000).map(|_| f64::from_bits(r())));
+        xs.extend((0..400_000).map(|i| -60.0 + 120.0 * i as f64 / 400_000.0));
+        while xs.len() % 8 != 0 {
+            xs.push(1.5);
+        }
+        for c in xs.chunks(8) {
+            // SAFETY: AVX2, FMA (have_cpu) and AVX-512F/DQ (checked above).
+            let (a, b) = unsafe {
+                let e8 = exp8(_mm512_loadu_pd(c.as_ptr()));
+                let (mut a, mut b) = ([0.0f64; 8], [0.0f64; 8]);
+                _mm512_storeu_pd(a.as_mut_ptr(), e8);
+                _mm256_storeu_pd(b.as_mut_ptr(), exp4(_mm256_loadu_pd(c.as_ptr())));
+                _mm256_storeu_pd(b[4..].as_mut_ptr(), exp4(_mm256_loadu_pd(c[4..].as_ptr())));
+                (a, b)
+            };
+            for k in 0..8 {
+                assert_eq!(a[k].to_bits(), b[k].to_bits(), "exp8 vs exp4 at {:e}", c[k]);
+            }
+        }
     }
 
     #[test]
