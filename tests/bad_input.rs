@@ -160,6 +160,66 @@ fn corrupt_history() {
     refused(t.path(), &["evolve", "--resume", "run", "--generations", "3"], &["history.csv", "line 2"]);
 }
 
+/// history.csv is the record of a run: resume checks it against the checkpoint (one
+/// row per generation 0..g, in order, whole generation numbers, finite values) and
+/// refuses anything else, naming the file (and the line), with no byte changed.
+#[test]
+fn history_that_disagrees_with_the_checkpoint() {
+    let t = tempfile::tempdir().unwrap();
+    let p = t.path();
+    std::fs::write(p.join("small.ron"), "(population: 4, elite: 1)\n").unwrap();
+    let out = mimic()
+        .args(["evolve", "--phase", "1", "--seed", "5", "--generations", "3", "--out", "run", "--config", "small.ron"])
+        .args(["--threads", "1", "--quiet"])
+        .current_dir(p)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let h = p.join("run/history.csv");
+    let good = std::fs::read_to_string(&h).unwrap();
+    let rows: Vec<&str> = good.lines().collect();
+    assert_eq!(rows.len(), 4, "{good}");
+    let with = |f: &dyn Fn(&mut Vec<String>)| {
+        let mut v: Vec<String> = rows.iter().map(|s| s.to_string()).collect();
+        f(&mut v);
+        v.join("\n") + "\n"
+    };
+    let cases: Vec<(&str, Vec<u8>, Vec<&str>)> = vec![
+        ("NaN", with(&|v| v[2] = "1,NaN,0.2,0.1,0.5".into()).into_bytes(), vec!["line 3", "best NaN"]),
+        ("inf seconds", with(&|v| v[3] = "2,0.3,0.2,0.1,inf".into()).into_bytes(), vec!["line 4", "seconds"]),
+        ("generation -5", with(&|v| v[2] = v[2].replacen('1', "-5", 1)).into_bytes(), vec!["line 3", "\"-5\""]),
+        ("generation 1.7", with(&|v| v[2] = v[2].replacen('1', "1.7", 1)).into_bytes(), vec!["line 3", "\"1.7\""]),
+        ("duplicated", with(&|v| v.insert(2, v[1].clone())).into_bytes(), vec!["line 3", "generation 0 where generation 1"]),
+        ("deleted", with(&|v| drop(v.remove(2))).into_bytes(), vec!["line 3", "generation 2 where generation 1"]),
+        ("header only", with(&|v| v.truncate(1)).into_bytes(), vec!["0 generations recorded", "generation 3"]),
+        ("one row short", with(&|v| v.truncate(3)).into_bytes(), vec!["2 generations recorded", "generation 3"]),
+        ("empty", vec![], vec!["0 generations recorded"]),
+        ("wrong header", with(&|v| v[0] = "gen,b,m,w,s".into()).into_bytes(), vec!["line 1", "header"]),
+        ("binary", vec![0xff], vec!["line 1", "not text"]),
+    ];
+    for (name, bytes, names) in cases {
+        std::fs::write(&h, &bytes).unwrap();
+        let mut want = vec!["history.csv"];
+        want.extend(names);
+        let line = refused(p, &["evolve", "--resume", "run", "--generations", "5"], &want);
+        eprintln!("{name}: {line}");
+    }
+    std::fs::remove_file(&h).unwrap();
+    refused(p, &["evolve", "--resume", "run", "--generations", "5"], &["history.csv", "0 generations recorded"]);
+    std::fs::create_dir(&h).unwrap();
+    refused(p, &["evolve", "--resume", "run", "--generations", "5"], &["history.csv", "cannot read"]);
+    std::fs::remove_dir(&h).unwrap();
+    // A row past the checkpoint (a crash between the two writes) is evaluated again.
+    let extra = good.clone() + "3,0.5,0.4,0.3,0.010\n";
+    std::fs::write(&h, extra).unwrap();
+    let out = mimic().args(["evolve", "--resume", "run", "--generations", "4", "--quiet"]).current_dir(p).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let after = std::fs::read_to_string(&h).unwrap();
+    assert_eq!(after.lines().count(), 5);
+    assert!(after.starts_with(&good), "the recorded rows are kept as they were");
+    assert!(!after.contains("3,0.5,0.4,0.3,0.010"), "the uncheckpointed row is replaced by its re-evaluation");
+}
+
 #[test]
 fn run_written_by_an_older_version() {
     let t = fixture();

@@ -329,32 +329,71 @@ impl RunDir {
         Ok(c)
     }
 
-    /// History rows up to (excluding) generation `upto`; missing file = none.
-    pub fn load_history(&self, upto: u32) -> Result<Vec<HistoryRow>> {
+    /// Every row of `history.csv`, checked: the header, then one row per generation 0, 1,
+    /// 2, … in order, five columns, a whole generation number and finite values. A
+    /// missing file is an empty history (a run created but never evolved); any other
+    /// problem is refused with the file and line.
+    pub fn read_history(&self) -> Result<Vec<HistoryRow>> {
         let p = self.file(HISTORY_FILE);
-        let Ok(text) = std::fs::read_to_string(&p) else { return Ok(vec![]) };
-        let mut rows = vec![];
-        for (n, line) in text.lines().enumerate().skip(1) {
-            let v: Vec<&str> = line.split(',').collect();
-            let parse = |s: &str| {
-                s.trim()
-                    .parse::<f64>()
-                    .map_err(|_| Error::input(format!("{}: line {}: not a number: {s:?}", p.display(), n + 1)))
-            };
-            if v.len() != 5 {
-                return Err(Error::input(format!("{}: line {}: expected 5 columns", p.display(), n + 1)));
-            }
-            let row = HistoryRow {
-                generation: parse(v[0])? as u32,
-                best: parse(v[1])?,
-                mean: parse(v[2])?,
-                worst: parse(v[3])?,
-                seconds: parse(v[4])?,
-            };
-            if row.generation < upto {
-                rows.push(row);
-            }
+        let bytes = match std::fs::read(&p) {
+            Ok(b) => b,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(vec![]),
+            Err(e) => return Err(Error::input(format!("{}: cannot read the run's history: {e}", p.display()))),
+        };
+        let bad = |line: usize, what: String| Error::input(format!("{}: line {line}: {what}", p.display()));
+        let text = std::str::from_utf8(&bytes).map_err(|e| {
+            let line = bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count() + 1;
+            bad(line, "not text (the history is damaged)".into())
+        })?;
+        let mut lines = text.lines();
+        match lines.next() {
+            None => return Ok(vec![]),
+            Some(h) if h.trim() == HISTORY_HEADER => {}
+            Some(h) => return Err(bad(1, format!("expected the header {HISTORY_HEADER:?}, found {h:?}"))),
         }
+        let mut rows = vec![];
+        for (n, line) in lines.enumerate() {
+            let at = n + 2;
+            let v: Vec<&str> = line.split(',').map(str::trim).collect();
+            if v.len() != 5 {
+                return Err(bad(at, format!("expected 5 columns ({HISTORY_HEADER}), found {}", v.len())));
+            }
+            let generation: u32 = v[0].parse().map_err(|_| bad(at, format!("not a generation number: {:?}", v[0])))?;
+            if generation as usize != rows.len() {
+                return Err(bad(
+                    at,
+                    format!("generation {generation} where generation {} belongs (rows missing, repeated or out of order)", rows.len()),
+                ));
+            }
+            let mut x = [0.0; 4];
+            for (k, name) in ["best", "mean", "worst", "seconds"].iter().enumerate() {
+                let f: f64 = v[k + 1].parse().map_err(|_| bad(at, format!("{name} is not a number: {:?}", v[k + 1])))?;
+                if !f.is_finite() || (k == 3 && f < 0.0) {
+                    return Err(bad(at, format!("{name} {f} is not a finite{} value", if k == 3 { ", non-negative" } else { "" })));
+                }
+                x[k] = f;
+            }
+            rows.push(HistoryRow { generation, best: x[0], mean: x[1], worst: x[2], seconds: x[3] });
+        }
+        Ok(rows)
+    }
+
+    /// The history of generations 0..`upto` (what a checkpoint at generation `upto` has
+    /// done), checked as [`read_history`]. Rows past `upto` are a generation written just
+    /// before a crash, before its checkpoint: it is evaluated again, to the same bits. Fewer
+    /// rows than `upto` are refused: the record of the run is not complete.
+    ///
+    /// [`read_history`]: RunDir::read_history
+    pub fn load_history(&self, upto: u32) -> Result<Vec<HistoryRow>> {
+        let mut rows = self.read_history()?;
+        if rows.len() < upto as usize {
+            return Err(Error::input(format!(
+                "{}: {} generations recorded, but {CHECKPOINT_FILE} is at generation {upto}: the run's history is incomplete",
+                self.file(HISTORY_FILE).display(),
+                rows.len()
+            )));
+        }
+        rows.truncate(upto as usize);
         Ok(rows)
     }
 

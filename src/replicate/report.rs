@@ -19,7 +19,7 @@ fn histories(out: &Path, plan: &Plan, phase: u8) -> Result<Vec<Vec<HistoryRow>>>
     (0..n)
         .map(|k| {
             let d = RunDir::new(if phase == 1 { Plan::dir_1(out, k) } else { Plan::dir_2(out, k) });
-            d.load_history(u32::MAX)
+            d.read_history()
         })
         .collect()
 }
