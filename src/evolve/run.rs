@@ -220,11 +220,12 @@ pub fn evaluate_generation(
     })
 }
 
-/// Genomes per batched-kernel task: about 8 tasks per thread, from 2 genomes (8 lives per
-/// robot count, one per lane) to 10 (40 lives, enough to keep 8 lanes full to the end).
+/// Genomes per batched-kernel task: about 4 tasks per thread, from 2 genomes (8 lives per
+/// robot count, one per lane) to 10 (40 lives, enough to keep 8 lanes full to near the
+/// end: with 20 lives a task's lanes were 82 % busy, with 40 91 %).
 /// Each genome's fitness is its own bits, whatever the chunk.
 pub fn batch_chunk(genomes: usize, threads: usize) -> usize {
-    genomes.div_ceil(8 * threads.max(1)).clamp(2, 10)
+    genomes.div_ceil(4 * threads.max(1)).clamp(2, 10)
 }
 
 pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
