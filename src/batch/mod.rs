@@ -16,3 +16,15 @@ pub const LANES: usize = 8;
 
 /// One f64 per lane.
 pub type F = [f64; LANES];
+
+/// One genome to evaluate: its decoded controller, its generation's set-ups (`S`: phase
+/// 1's trial set-ups, phase 2's `task::phase2::Setups`) and the keys of its noise streams
+/// (the seed, generation and index `task::phase1::evaluate` / `task::phase2::evaluate`
+/// take).
+pub struct Job<'a, S: ?Sized> {
+    pub params: crate::brain::CtrnnParams,
+    pub setups: &'a S,
+    pub seed: u64,
+    pub generation: u64,
+    pub index: u64,
+}

@@ -10,15 +10,8 @@ use crate::rng::{key, Purpose};
 use crate::task::phase1::{kind_of, LIFE, SET_SIZE, TRIALS};
 use crate::task::setup::TrialSetup;
 
-/// One genome to evaluate: decoded controller, its generation's set-ups, and the keys of
-/// its noise streams (as `phase1::evaluate(model, genome, setups, seed, generation, index)`).
-pub struct Job<'a> {
-    pub params: CtrnnParams,
-    pub setups: &'a [TrialSetup],
-    pub seed: u64,
-    pub generation: u64,
-    pub index: u64,
-}
+/// A phase-1 job: a genome and its generation's 120 trial set-ups.
+pub type Job<'a> = super::Job<'a, [TrialSetup]>;
 
 /// The lives of set `set` (set + 1 robots) of every job: job-major, 4 lives a job.
 struct SetLives<'a, 'b> {

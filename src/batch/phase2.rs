@@ -13,14 +13,8 @@ use crate::task::phase1::{kind_of, LIFE};
 use crate::task::phase2::{self, Evaluation, PairResult, Part, Setups, INDIVIDUAL, PAIRS};
 use rayon::prelude::*;
 
-/// One genome's gate: its controller, its generation's set-ups and its noise keys.
-pub struct Job<'a> {
-    pub params: CtrnnParams,
-    pub setups: &'a Setups,
-    pub seed: u64,
-    pub generation: u64,
-    pub index: u64,
-}
+/// A phase-2 job: a genome and its generation's set-ups.
+pub type Job<'a> = super::Job<'a, Setups>;
 
 const LIVES: usize = INDIVIDUAL.div_ceil(LIFE);
 
