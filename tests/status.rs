@@ -76,3 +76,51 @@ fn no_run_is_one_line_and_exit_2() {
     assert_eq!(err.trim().lines().count(), 1, "{err}");
     assert!(err.contains("no run found"), "{err}");
 }
+
+/// A whole-pipeline `mimic replicate` evolves its runs in turns: the run not evolving this
+/// moment is `queued` (the live pipeline holds the plan), not `stopped`; a second pipeline
+/// on the same plan is refused; after SIGTERM every unfinished run is `stopped`.
+#[test]
+fn runs_of_a_live_replication_are_queued() {
+    let t = tempfile::tempdir().unwrap();
+    let root = t.path();
+    std::fs::write(root.join("small.ron"), "(population: 10, elite: 1, max_steps: 120, tone_latest_onset: 60)")
+        .unwrap();
+    let plan = |c: &mut Command| {
+        c.args(["replicate", "--quiet", "--threads", "1", "--runs", "2", "--runs-2", "1", "--seeding", "1"])
+            .args(["--best-agents", "1", "--generations-1", "100000", "--generations-2", "2", "--chunk", "1"])
+            .arg("--config")
+            .arg(root.join("small.ron"))
+            .arg("--out")
+            .arg(root.join("rep"));
+    };
+    let mut c = Command::new(M);
+    plan(&mut c);
+    let mut rep = c.stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+    rows_after(&root.join("rep/phase1/run-01"), 2);
+    let mut seen = std::collections::BTreeSet::new();
+    for _ in 0..20 {
+        let out = Command::new(M).arg("status").arg(root.join("rep")).arg("--json").output().unwrap();
+        let json = String::from_utf8(out.stdout).unwrap();
+        for run in ["phase1/run-00", "phase1/run-01"] {
+            let s = state_of(&json, run).to_string();
+            assert!(s == "running" || s == "queued", "{run}: {s} in {json}");
+            seen.insert(s);
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert!(seen.contains("queued"), "{seen:?}");
+    let mut second = Command::new(M);
+    plan(&mut second);
+    let o = second.output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("another `mimic replicate` is running this plan"), "{err}");
+    let kill = Command::new("sh").args(["-c", &format!("kill -TERM {}", rep.id())]).status().unwrap();
+    assert!(kill.success());
+    let _ = rep.wait();
+    let out = Command::new(M).arg("status").arg(root.join("rep")).arg("--json").output().unwrap();
+    let json = String::from_utf8(out.stdout).unwrap();
+    assert_eq!(state_of(&json, "phase1/run-00"), "stopped", "{json}");
+    assert_eq!(state_of(&json, "phase1/run-01"), "stopped", "{json}");
+}

@@ -190,7 +190,10 @@ pub fn main(a: Args) -> Result<()> {
         return mimic::replicate::publish::publish(&out, &plan, to, &mut report).map(|_| ());
     }
     match stage {
-        None => pipeline::run_all(&out, &plan, threads, &stop, &mut report),
+        None => {
+            let _lock = mimic::replicate::plan::lock_plan(&out)?;
+            pipeline::run_all(&out, &plan, threads, &stop, &mut report)
+        }
         Some(s) => pipeline::run_stage(&out, &plan, s, a.task, threads, &stop, &mut report),
     }
 }

@@ -2,8 +2,9 @@
 //! status`): generation, best and mean of the last generation, recent seconds per
 //! generation, ETA, and a state — `running` (a process holds the run's lock, or its
 //! history grows at its own pace: a run on another cluster node, whose lock this machine
-//! cannot see), `stopped` (nobody writes it and it is not finished), `done`, or `error`
-//! (a file cannot be read; the reason is kept).
+//! cannot see), `queued` (a live `mimic replicate` pipeline holds the plan the run belongs
+//! to and evolves its runs in turn), `stopped` (nobody writes it and it is not finished),
+//! `done`, or `error` (a file cannot be read; the reason is kept).
 
 use super::store::{RunDir, HISTORY_FILE, RUN_FILE};
 use std::path::{Path, PathBuf};
@@ -12,6 +13,9 @@ use std::time::SystemTime;
 #[derive(Clone, Debug, PartialEq)]
 pub enum State {
     Running,
+    /// Not evolving this moment, but a live whole-pipeline `mimic replicate` holds the
+    /// plan it belongs to and will evolve it in turn.
+    Queued,
     Stopped,
     Done,
     Error(String),
@@ -21,6 +25,7 @@ impl State {
     pub fn name(&self) -> &'static str {
         match self {
             State::Running => "running",
+            State::Queued => "queued",
             State::Stopped => "stopped",
             State::Done => "done",
             State::Error(_) => "error",
@@ -147,13 +152,21 @@ pub fn status(dir: &Path, name: String) -> RunStatus {
         State::Done
     } else if lock_held(dir) || (elsewhere(dir) && growing(&dir.join(HISTORY_FILE), st.seconds_per_generation)) {
         State::Running
+    } else if in_live_plan(dir) {
+        State::Queued
     } else {
         State::Stopped
     };
-    if st.state != State::Running {
+    if !matches!(st.state, State::Running | State::Queued) {
         st.eta_seconds = if st.state == State::Done { Some(0.0) } else { None };
     }
     st
+}
+
+/// Whether the run lies in a replication plan (a `replicate.ron` in its parent or
+/// grandparent: `OUT/phase1/run-03`) whose pipeline lock a process on this machine holds.
+fn in_live_plan(dir: &Path) -> bool {
+    dir.ancestors().skip(1).take(2).any(|d| d.join("replicate.ron").is_file() && lock_held(d))
 }
 
 /// Whether the run's lock file names another host than this one (its last evolving
