@@ -415,3 +415,64 @@ fn outputs_that_are_files_and_empty_runs() {
         &["--generations", "at least 1"],
     );
 }
+
+/// A SIGKILL at each rename of a new run (strace's fault injection) never leaves a
+/// directory that can get stuck: killed before run.ron is in place, the same command
+/// starts the run again; killed later, `--resume` finishes it. Either way the run ends on
+/// the bits of an uninterrupted one. A directory with a real run's files but no run.ron
+/// is refused, naming them.
+#[test]
+fn kill_at_each_rename_of_run_creation() {
+    if std::process::Command::new("strace").arg("-V").output().is_err() {
+        eprintln!("note: strace is not installed; the kill-at-each-rename case is not run (.ci/run installs it)");
+        return;
+    }
+    let t = tempfile::tempdir().unwrap();
+    let p = t.path();
+    std::fs::write(p.join("small.ron"), "(population: 4, elite: 1)\n").unwrap();
+    let args = |out: &str| {
+        let mut v: Vec<String> =
+            ["evolve", "--phase", "1", "--seed", "5", "--generations", "2", "--config", "small.ron", "--quiet"]
+                .iter()
+                .map(|s| s.to_string())
+                .collect();
+        v.extend(["--threads".into(), "1".into(), "--out".into(), out.into()]);
+        v
+    };
+    let ok = |a: &[String]| {
+        let o = mimic().args(a).current_dir(p).output().unwrap();
+        assert!(o.status.success(), "{a:?}: {}", String::from_utf8_lossy(&o.stderr));
+    };
+    ok(&args("whole"));
+    let result = |d: &str| {
+        let h = std::fs::read_to_string(p.join(d).join("history.csv")).unwrap();
+        let fit: Vec<String> = h.lines().map(|l| l.rsplit_once(',').unwrap().0.to_string()).collect();
+        (std::fs::read(p.join(d).join("checkpoint.ron")).unwrap(), std::fs::read(p.join(d).join("best.ron")).unwrap(), fit)
+    };
+    let want = result("whole");
+    for k in 1..=5 {
+        let d = format!("k{k}");
+        let o = std::process::Command::new("strace")
+            .args(["-f", "-o", "/dev/null", "-e", "trace=rename,renameat,renameat2"])
+            .arg("-e")
+            .arg(format!("inject=rename,renameat,renameat2:signal=KILL:when={k}"))
+            .arg(env!("CARGO_BIN_EXE_mimic"))
+            .args(args(&d))
+            .current_dir(p)
+            .output()
+            .unwrap();
+        assert!(!o.status.success(), "kill at rename {k} did not happen");
+        if p.join(&d).join("run.ron").exists() {
+            let o = mimic().args(["evolve", "--resume", &d, "--quiet"]).current_dir(p).output().unwrap();
+            assert!(o.status.success(), "rename {k}: resume: {}", String::from_utf8_lossy(&o.stderr));
+        } else {
+            ok(&args(&d));
+        }
+        assert!(result(&d) == want, "killed at rename {k}, then finished: not the uninterrupted run's bits");
+    }
+    // A real run's files without its run.ron: refused, naming them, nothing touched.
+    std::fs::remove_file(p.join("whole/run.ron")).unwrap();
+    let a = args("whole");
+    let a: Vec<&str> = a.iter().map(|s| s.as_str()).collect();
+    refused(p, &a, &["whole", "checkpoint.ron", "no run.ron"]);
+}

@@ -63,14 +63,26 @@ pub fn human_duration(s: f64) -> String {
     }
 }
 
-/// Creates a run directory: `run.ron` and a checkpoint holding generation 0.
-/// Refuses a directory that already holds a run.
+/// Creates a run directory: a checkpoint holding generation 0, an empty history, and
+/// last `run.ron`, whose rename makes the directory a run. Refuses a directory that holds
+/// a run, or files of one without its `run.ron` — unless they are what an interrupted
+/// creation leaves (a generation-0 checkpoint, no history rows, no best genome), which
+/// holds nothing that is not made again from the seed.
 pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
     if dir.exists() {
         return Err(Error::input(format!(
             "{}: already holds a run; continue it with `mimic evolve --resume {}` or choose another --out",
             dir.path.display(),
             dir.path.display()
+        )));
+    }
+    let present: Vec<&str> =
+        [CHECKPOINT_FILE, super::store::HISTORY_FILE, BEST_FILE].into_iter().filter(|f| dir.file(f).exists()).collect();
+    if !present.is_empty() && !interrupted_creation(dir) {
+        return Err(Error::input(format!(
+            "{}: holds files of a run ({}) but no {RUN_FILE}: a damaged run; move them away or choose another --out",
+            dir.path.display(),
+            present.join(", ")
         )));
     }
     if spec.phase == 2 && spec.seed_genome.is_none() {
@@ -111,9 +123,30 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
         last_fitness: vec![],
         best: None,
     };
-    super::store::save_ron(&dir.file(RUN_FILE), &info)?;
+    std::fs::create_dir_all(&dir.path).map_err(|e| Error::io(&dir.path, e))?;
     super::store::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
-    dir.save_history(&[])
+    dir.save_history(&[])?;
+    super::store::save_ron(&dir.file(RUN_FILE), &info)
+}
+
+/// Whether the run files in `dir` (it has no `run.ron`) are an interrupted creation's: no
+/// best genome, at most a header in history.csv, and a checkpoint (if any) that is
+/// unreadable — cut by the kill — or at generation 0.
+fn interrupted_creation(dir: &RunDir) -> bool {
+    if dir.file(BEST_FILE).exists() {
+        return false;
+    }
+    if let Ok(text) = std::fs::read_to_string(dir.file(super::store::HISTORY_FILE)) {
+        if text.lines().count() > 1 {
+            return false;
+        }
+    } else if dir.file(super::store::HISTORY_FILE).exists() {
+        return false;
+    }
+    match std::fs::read_to_string(dir.file(CHECKPOINT_FILE)) {
+        Err(_) => !dir.file(CHECKPOINT_FILE).exists(),
+        Ok(text) => ron::from_str::<Checkpoint>(&text).is_ok_and(|c| c.generations_done == 0),
+    }
 }
 
 /// The fitness genome `index` of generation `generation` was given (the same as its entry
