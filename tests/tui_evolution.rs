@@ -29,7 +29,7 @@ fn a_lab_run_reports_every_generation_stops_and_resumes() {
     }
     assert_eq!(last, EvoMsg::Stopped);
     let rd = RunDir::new(&dir);
-    let done = rd.load_history(u32::MAX).unwrap().len() as u32;
+    let done = rd.read_history().unwrap().len() as u32;
     assert!(done >= 1);
     let cp = run::run(&rd, 1, Some(done + 1), &AtomicBool::new(false), |_| {}).unwrap();
     assert_eq!(cp.generations_done, done + 1, "resumed where the lab stopped");
