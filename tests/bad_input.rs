@@ -476,3 +476,26 @@ fn kill_at_each_rename_of_run_creation() {
     let a: Vec<&str> = a.iter().map(|s| s.as_str()).collect();
     refused(p, &a, &["whole", "checkpoint.ron", "no run.ron"]);
 }
+
+/// An output path that is a directory, or lies under a file, is refused before any work
+/// (post-eval --csv and --out-partial, choose --out, merge --csv).
+#[test]
+fn output_paths_checked_before_the_work() {
+    let t = fixture();
+    let p = t.path();
+    std::fs::create_dir(p.join("adir")).unwrap();
+    let pe = |flag: &str, path: &str| {
+        vec!["post-eval".to_string(), "individual".into(), "--genome".into(), "good.ron".into(), "--reps".into(), "2".into(), flag.into(), path.into()]
+    };
+    for (flag, path, says) in [
+        ("--csv", "adir", "is a directory"),
+        ("--csv", "keep.csv/t.csv", "is a file"),
+        ("--out-partial", "adir", "is a directory"),
+    ] {
+        let a = pe(flag, path);
+        let a: Vec<&str> = a.iter().map(|s| s.as_str()).collect();
+        refused(p, &a, &[flag, path, says]);
+    }
+    refused(p, &["choose", "--run", "run", "--reps", "2", "--out", "adir"], &["--out", "adir", "is a directory"]);
+    refused(p, &["merge", "nothing.ron", "--csv", "adir"], &["--csv", "adir", "is a directory"]);
+}

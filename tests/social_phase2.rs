@@ -160,7 +160,7 @@ fn phase2_run(threads: usize, dir: &std::path::Path) -> (String, Vec<(f64, f64, 
     run::create(&rd, &RunSpec { phase: 2, seed: 5, generations: 2, config, seed_genome: Some(seed_genome) }).unwrap();
     run::run(&rd, threads, None, &AtomicBool::new(false), |_| {}).unwrap();
     let cp = std::fs::read_to_string(rd.file("checkpoint.ron")).unwrap();
-    let h = rd.load_history(99).unwrap().iter().map(|r| (r.best, r.mean, r.worst)).collect();
+    let h = rd.read_history().unwrap().iter().map(|r| (r.best, r.mean, r.worst)).collect();
     (cp, h)
 }
 

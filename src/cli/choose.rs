@@ -74,6 +74,7 @@ pub fn table(c: &AgentChoice, by: ChooseBy) -> String {
 }
 
 pub fn main(a: Args) -> Result<()> {
+    super::check_output("--out", a.out.as_deref())?;
     let stop = super::stop_flag();
     let reps = count("--reps", &a.reps, MAX_REPS as u64)? as u32;
     let threads = super::threads_flag(a.threads.as_deref())?;

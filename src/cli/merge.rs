@@ -17,6 +17,7 @@ pub struct Args {
 }
 
 pub fn main(a: Args) -> Result<()> {
+    super::check_output("--csv", a.csv.as_deref())?;
     let parts: Vec<Partial> = a.files.iter().map(|f| load_ron(f, "partial result")).collect::<Result<_>>()?;
     let names: Vec<String> = a.files.iter().map(|f| f.display().to_string()).collect();
     let (text, csv) = merge(&parts, &names)?.text_and_csv();

@@ -36,6 +36,21 @@ pub fn threads_flag(t: Option<&str>) -> Result<usize> {
     }
 }
 
+/// An output file flag, checked before any work: not a directory, and not under a file.
+/// (A missing parent directory is made when the file is written.)
+pub fn check_output(flag: &str, path: Option<&std::path::Path>) -> Result<()> {
+    let Some(p) = path else { return Ok(()) };
+    if p.is_dir() {
+        return Err(Error::input(format!("{flag} {}: is a directory; give a file path", p.display())));
+    }
+    if let Some(parent) = p.ancestors().skip(1).find(|a| !a.as_os_str().is_empty() && a.exists()) {
+        if !parent.is_dir() {
+            return Err(Error::input(format!("{flag} {}: {} is a file, not a directory", p.display(), parent.display())));
+        }
+    }
+    Ok(())
+}
+
 pub fn check_threads(t: usize) -> Result<usize> {
     if t == 0 || t > 1024 {
         return Err(Error::input(format!("--threads must be in 1..=1024, not {t}")));

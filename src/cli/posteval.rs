@@ -103,6 +103,8 @@ struct Loaded {
 }
 
 fn load(c: &Common) -> Result<Loaded> {
+    super::check_output("--csv", c.csv.as_deref())?;
+    super::check_output("--out-partial", c.out_partial.as_deref())?;
     let reps = count("--reps", &c.reps, MAX_REPS as u64)? as u32;
     let threads = super::threads_flag(c.threads.as_deref())?;
     let (genome, cfg) = resolve(&c.genome, c.config.as_deref(), c.kernel)?;
