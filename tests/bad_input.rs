@@ -499,3 +499,38 @@ fn output_paths_checked_before_the_work() {
     refused(p, &["choose", "--run", "run", "--reps", "2", "--out", "adir"], &["--out", "adir", "is a directory"]);
     refused(p, &["merge", "nothing.ron", "--csv", "adir"], &["--csv", "adir", "is a directory"]);
 }
+
+/// `mimic merge` checks its partials before it adds them: the format, the slice's shape
+/// and size, and counts that add up — each refused in one line naming the file.
+#[test]
+fn merge_refuses_partials_that_do_not_add_up() {
+    let t = fixture();
+    let p = t.path();
+    for k in 0..2 {
+        let o = mimic()
+            .args(["post-eval", "individual", "--genome", "good.ron", "--reps", "4", "--quiet"])
+            .args(["--chunk", &format!("{k}/2"), "--out-partial", &format!("p{k}.ron")])
+            .current_dir(p)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let good = std::fs::read_to_string(p.join("p1.ron")).unwrap();
+    let row = good.lines().find(|l| l.contains("(scored: ")).unwrap().trim().trim_end_matches(',').to_string();
+    let cases: Vec<(&str, String, Vec<&str>)> = vec![
+        ("format 2", good.replacen("format: 1,", "format: 2,", 1), vec!["format 2"]),
+        ("4e9 chunks", good.replacen("chunks: 2,", "chunks: 4000000000,", 1), vec!["chunks 4000000000"]),
+        ("S > scored", good.replacen(&row, &row.replacen("successes: ", "successes: 9", 1), 1), vec!["S + E1 + E2"]),
+        ("a group short", good.replacen(&format!("{row},"), "", 1), vec!["2 conditions × 8 groups"]),
+    ];
+    for (name, text, names) in cases {
+        assert_ne!(text, good, "{name}: the edit did nothing");
+        std::fs::write(p.join("bad.ron"), text).unwrap();
+        let mut want = vec!["bad.ron"];
+        want.extend(names);
+        let line = refused(p, &["merge", "p0.ron", "bad.ron"], &want);
+        eprintln!("{name}: {line}");
+    }
+    let o = mimic().args(["merge", "p0.ron", "p1.ron"]).current_dir(p).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}

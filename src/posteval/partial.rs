@@ -72,6 +72,79 @@ impl Partial {
         (self.format, &self.genes, &self.config, self.seed, self.reps, self.chunks, kind)
     }
 
+    /// What a partial file must be before it is merged: this format, a whole genome and
+    /// valid settings, a slice of at most `MAX_REPS` repetitions in 1..=reps chunks, counts
+    /// of the battery's shape (conditions × groups, behaviours × conditions, × L), and
+    /// counts that add up: every trial a success or one failure class, `reps_in_slice × 8`
+    /// copy-trials per Table-2 group (0 for an absent control) and per sweep length.
+    /// `Err` says what is wrong, for the caller to name the file.
+    pub fn check(&self) -> std::result::Result<(), String> {
+        if self.format != FORMAT_VERSION {
+            return Err(format!(
+                "format {} (written by mimic {}); this mimic {} reads format {FORMAT_VERSION}",
+                self.format,
+                self.mimic_version,
+                env!("CARGO_PKG_VERSION")
+            ));
+        }
+        crate::brain::Genome::check(&self.genes).map_err(|e| format!("genes: {e}"))?;
+        self.config.validate()?;
+        let max = super::MAX_REPS;
+        if self.reps == 0 || self.reps > max {
+            return Err(format!("reps {} outside 1..={max}", self.reps));
+        }
+        if self.chunks == 0 || self.chunks > self.reps {
+            return Err(format!("chunks {} outside 1..={} (the reps)", self.chunks, self.reps));
+        }
+        let n = (self.end_rep.saturating_sub(self.first_rep)) as u64;
+        let copies = n * social::COPIES as u64;
+        match &self.counts {
+            Counts::Individual(c) => {
+                if c.len() != 2 || c.iter().any(|g| g.len() != individual::GROUPS) {
+                    return Err(format!("Table 1 counts must be 2 conditions × {} groups", individual::GROUPS));
+                }
+                for (i, k) in c.iter().flatten().enumerate() {
+                    if k.successes + k.e1 + k.e2 != k.scored {
+                        return Err(format!("Table 1 count {i}: S + E1 + E2 = {} ≠ {} scored", k.successes + k.e1 + k.e2, k.scored));
+                    }
+                }
+            }
+            Counts::Social { behaviours, control, counts } => {
+                if behaviours.is_empty() || counts.len() != behaviours.len() * 4 {
+                    return Err(format!("Table 2 counts must be {} behaviour(s) × 4 conditions", behaviours.len()));
+                }
+                for (i, (real, ghost)) in counts.iter().enumerate() {
+                    for (what, k, want) in [("", real, copies), (" (control)", ghost, if *control { copies } else { 0 })] {
+                        if k.successes + k.e3 + k.e4 + k.e5 != k.copy_trials || k.copy_trials != want {
+                            return Err(format!(
+                                "Table 2 count {i}{what}: {} copy-trials (S + E3 + E4 + E5 = {}), {want} expected for {n} repetitions",
+                                k.copy_trials,
+                                k.successes + k.e3 + k.e4 + k.e5
+                            ));
+                        }
+                    }
+                }
+            }
+            Counts::Sweep { behaviours, max_len, counts } => {
+                if *max_len == 0 || *max_len > self.config.max_steps {
+                    return Err(format!("sweep max_len {max_len} outside 1..={}", self.config.max_steps));
+                }
+                if behaviours.is_empty()
+                    || counts.len() != behaviours.len() * 4
+                    || counts.iter().any(|c| c.len() != *max_len as usize)
+                {
+                    return Err(format!("sweep counts must be {} behaviour(s) × 4 conditions × {max_len} lengths", behaviours.len()));
+                }
+                for (i, k) in counts.iter().flatten().enumerate() {
+                    if k.copy_trials != copies || k.successes > k.copy_trials || k.forward + k.backward > k.steps {
+                        return Err(format!("sweep count {i}: {} copy-trials ({copies} expected), {} successes, forward + backward {} of {} steps", k.copy_trials, k.successes, k.forward + k.backward, k.steps));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Whether `self` is the same unit of work as `o` (a rerun of it would do nothing).
     pub fn same_unit(&self, o: &Partial) -> bool {
         self.identity() == o.identity() && self.chunk == o.chunk
@@ -104,6 +177,9 @@ fn add_all<T>(into: &mut [T], from: &[T], add: impl Fn(&mut T, &T)) {
 /// 0..N must be there, each once.
 pub fn merge(parts: &[Partial], names: &[String]) -> Result<Merged> {
     let first = parts.first().ok_or_else(|| Error::input("merge: no partial result files given"))?;
+    for (p, name) in parts.iter().zip(names) {
+        p.check().map_err(|e| Error::input(format!("{name}: {e}")))?;
+    }
     let mut seen = vec![None::<usize>; first.chunks as usize];
     for (i, p) in parts.iter().enumerate() {
         if p.identity() != first.identity() {
