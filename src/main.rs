@@ -47,8 +47,16 @@ enum Command {
     Tui(cli::tui::Args),
 }
 
+/// Every command takes negative numbers as values, so `--generations -1` is refused by
+/// the flag's own check, naming the flag, not as an unknown argument `-1`.
+fn negatives(c: clap::Command) -> clap::Command {
+    c.allow_negative_numbers(true).mut_subcommands(negatives)
+}
+
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    use clap::{CommandFactory, FromArgMatches};
+    let parsed = negatives(Cli::command()).try_get_matches().and_then(|m| Cli::from_arg_matches(&m));
+    let cli = match parsed {
         Ok(c) => c,
         Err(e) => return usage_error(e),
     };

@@ -534,3 +534,22 @@ fn merge_refuses_partials_that_do_not_add_up() {
     let o = mimic().args(["merge", "p0.ron", "p1.ron"]).current_dir(p).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
+
+/// A negative number for a numeric flag is refused by that flag's check, naming it (not
+/// as an unknown argument "-1").
+#[test]
+fn negative_numbers_name_their_flag() {
+    let t = fixture();
+    let p = t.path();
+    for (args, flag) in [
+        (vec!["evolve", "--phase", "1", "--generations", "-1", "--out", "x"], "--generations"),
+        (vec!["evolve", "--phase", "1", "--seed", "-1", "--out", "x"], "--seed"),
+        (vec!["evolve", "--resume", "run", "--threads", "-1"], "--threads"),
+        (vec!["trial", "--genome", "good.ron", "--csv", "t.csv", "--robots", "-1"], "--robots"),
+        (vec!["post-eval", "individual", "--genome", "good.ron", "--reps", "-2"], "--reps"),
+        (vec!["trial", "--genome", "good.ron", "--csv", "t.csv", "--social", "anti", "--rep", "-1"], "--rep"),
+    ] {
+        let line = refused(p, &args, &[flag]);
+        assert!(!line.contains("unexpected argument"), "{args:?}: {line}");
+    }
+}
