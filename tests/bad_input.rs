@@ -553,3 +553,25 @@ fn negative_numbers_name_their_flag() {
         assert!(!line.contains("unexpected argument"), "{args:?}: {line}");
     }
 }
+
+/// Every setting of every stage of a replication is checked before anything runs or is
+/// written: a sweep longer than a demo-trial, a NaN check level, a stage that needs an
+/// earlier one on a fresh directory.
+#[test]
+fn replicate_checks_every_stage_first() {
+    let t = fixture();
+    let p = t.path();
+    for (extra, names) in [
+        (vec!["--sweep-max-len", "0"], vec!["--sweep-max-len", "1..=600"]),
+        (vec!["--sweep-max-len", "601"], vec!["--sweep-max-len", "601"]),
+        (vec!["--check-min-s", "NaN"], vec!["--check-min-s", "NaN"]),
+        (vec!["--select-threshold", "inf"], vec!["--select-threshold"]),
+        (vec!["--sweep-reps", "0"], vec!["--sweep-reps"]),
+        (vec!["--stage", "phase2"], vec!["--stage phase2", "holds no replication yet"]),
+    ] {
+        let mut a = vec!["replicate", "--out", "rep", "--quiet"];
+        a.extend(extra);
+        refused(p, &a, &names);
+        assert!(!p.join("rep").exists());
+    }
+}

@@ -172,8 +172,19 @@ pub fn main(a: Args) -> Result<()> {
     if a.task.is_some() && stage.is_none() {
         return Err(Error::input("--task needs --stage"));
     }
+    if let Some(s) = stage {
+        if s != Stage::Phase1 && mimic::replicate::plan::Plan::load_current(&out)?.is_none() {
+            return Err(Error::input(format!(
+                "--stage {}: {} holds no replication yet; start it with --stage phase1, or without --stage",
+                s.name(),
+                out.display()
+            )));
+        }
+    }
     // (After the flags are checked: opening a grown plan moves the old results.)
-    let plan = Plan::open(&out, a.plan.plan()?)?;
+    let fresh = a.plan.plan()?;
+    fresh.check()?;
+    let plan = Plan::open(&out, fresh)?;
     let stop = super::stop_flag();
     let quiet = a.quiet;
     let mut report = |e: Event| {

@@ -106,20 +106,40 @@ impl Plan {
         if self.generations_1 == 0 || self.generations_2 == 0 {
             return bad("generations must be ≥ 1");
         }
-        if [self.check_reps, self.choose_reps, self.final_reps, self.sweep_reps]
-            .iter()
-            .any(|&r| r == 0 || r > 1_000_000)
-        {
-            return bad("repetition counts must be in 1..=1000000");
+        let max = crate::posteval::MAX_REPS;
+        for (flag, r) in [
+            ("--check-reps", self.check_reps),
+            ("--choose-reps", self.choose_reps),
+            ("--reps", self.final_reps),
+            ("--sweep-reps", self.sweep_reps),
+        ] {
+            if r == 0 || r > max {
+                return Err(Error::input(format!("{flag} must be in 1..={max}, not {r}")));
+            }
         }
         if self.chunk == 0 {
             return bad("--chunk must be ≥ 1");
         }
-        self.config.validate().map_err(Error::input)?;
-        match &self.config_2 {
-            Some(c) => c.validate().map_err(|e| Error::input(format!("--config-2: {e}"))),
-            None => Ok(()),
+        if !(self.select_threshold.is_finite()) {
+            return Err(Error::input(format!("--select-threshold must be a finite fitness, not {}", self.select_threshold)));
         }
+        if !(0.0..=1.0).contains(&self.check_min_s) {
+            return Err(Error::input(format!("--check-min-s must be a success rate in 0..=1, not {}", self.check_min_s)));
+        }
+        self.config.validate().map_err(Error::input)?;
+        if let Some(c) = &self.config_2 {
+            c.validate().map_err(|e| Error::input(format!("--config-2: {e}")))?;
+        }
+        // The batteries' sweep runs under the phase-2 settings: its demo-trials are at most
+        // that many steps long.
+        let steps = self.config_2.as_ref().unwrap_or(&self.config).max_steps;
+        if self.sweep_max_len == 0 || self.sweep_max_len > steps {
+            return Err(Error::input(format!(
+                "--sweep-max-len must be in 1..={steps} (the phase-2 max_steps), not {}",
+                self.sweep_max_len
+            )));
+        }
+        Ok(())
     }
 
     /// The plan `out` holds: the one it is being grown to if a grow was interrupted (see
