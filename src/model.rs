@@ -17,7 +17,8 @@ impl Model {
         let table: &'static IrTable = match &cfg.ir_table_file {
             None => IrTable::generated(),
             Some(path) => {
-                let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+                let text = crate::evolve::store::read_text(std::path::Path::new(path), "IR table")
+                    .map_err(|e| e.to_string())?;
                 let t = IrTable::parse_sample(&text).map_err(|e| format!("{path}: {e}"))?;
                 // One table per process and run: leaking it keeps trials free of lifetimes.
                 Box::leak(Box::new(t))

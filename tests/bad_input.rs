@@ -575,3 +575,31 @@ fn replicate_checks_every_stage_first() {
         assert!(!p.join("rep").exists());
     }
 }
+
+/// Inputs that used to crash or hang: a FIFO given as a genome or IR table (reading it
+/// would wait forever), and an IR table whose header announces more data than it holds
+/// (an allocation abort) or counts that are not whole numbers. One line, exit 2, at once.
+#[test]
+fn fifo_inputs_and_hostile_ir_headers() {
+    let t = fixture();
+    let p = t.path();
+    let fifo = p.join("pipe");
+    assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    // `refused` reads every file of the directory: keep the FIFO out of it.
+    let q = tempfile::tempdir().unwrap();
+    std::fs::rename(&fifo, q.path().join("pipe")).unwrap();
+    let pipe = q.path().join("pipe").display().to_string();
+    refused(p, &["eval", "--phase", "1", "--genome", &pipe, "--reps", "1"], &["pipe", "not a regular file"]);
+    refused(p, &["post-eval", "individual", "--genome", &pipe, "--reps", "1"], &["pipe", "not a regular file"]);
+    std::fs::write(p.join("fifo-ir.ron"), format!("(ir_table_file: Some({pipe:?}))\n")).unwrap();
+    refused(
+        p,
+        &["eval", "--phase", "1", "--genome", "good.ron", "--reps", "1", "--config", "fifo-ir.ron"],
+        &["pipe", "not a regular file"],
+    );
+    for (header, says) in [("8 2 1000000000 0 5", "announces 1000000000 distances"), ("8 2 1e19 0 5", "whole numbers"), ("8 2.5 3 0 5", "whole numbers")] {
+        std::fs::write(p.join("h.sample"), format!("{header}\n")).unwrap();
+        std::fs::write(p.join("h.ron"), "(ir_table_file: Some(\"h.sample\"))\n").unwrap();
+        refused(p, &["eval", "--phase", "1", "--genome", "good.ron", "--reps", "1", "--config", "h.ron"], &["h.sample", says]);
+    }
+}

@@ -100,12 +100,30 @@ pub fn save_ron<T: Serialize>(path: &Path, v: &T) -> Result<()> {
     write_atomic(path, to_ron(v).as_bytes())
 }
 
-/// Reads a RON file; a missing, unreadable or corrupt file gets one line naming it.
-pub fn load_ron<T: DeserializeOwned>(path: &Path, what: &str) -> Result<T> {
-    let text = std::fs::read_to_string(path).map_err(|e| match e.kind() {
+/// Refuses a path that exists but is not a regular file: reading a FIFO would wait for
+/// a writer forever, a device or a directory is no input file.
+pub fn check_regular(path: &Path, what: &str) -> Result<()> {
+    match std::fs::metadata(path) {
+        Ok(m) if !m.is_file() => Err(Error::input(format!(
+            "{}: not a regular file (a directory, FIFO or device), so not a {what} file",
+            path.display()
+        ))),
+        _ => Ok(()),
+    }
+}
+
+/// Reads an input text file; a missing, unreadable or irregular one gets one line naming it.
+pub fn read_text(path: &Path, what: &str) -> Result<String> {
+    check_regular(path, what)?;
+    std::fs::read_to_string(path).map_err(|e| match e.kind() {
         std::io::ErrorKind::NotFound => Error::input(format!("{}: no such {what} file", path.display())),
         _ => Error::input(format!("{}: cannot read {what}: {e}", path.display())),
-    })?;
+    })
+}
+
+/// Reads a RON file; a missing, unreadable or corrupt file gets one line naming it.
+pub fn load_ron<T: DeserializeOwned>(path: &Path, what: &str) -> Result<T> {
+    let text = read_text(path, what)?;
     ron::from_str(&text).map_err(|e| {
         Error::input(format!(
             "{}: not a valid {what} (line {}, column {}: {})",
@@ -181,10 +199,7 @@ fn check_config_fields(v: &ron::Value) -> std::result::Result<(), String> {
 
 /// Loads and checks a genome file: RON `GenomeFile`, or a bare list of 69 genes.
 pub fn load_genome(path: &Path) -> Result<GenomeFile> {
-    let text = std::fs::read_to_string(path).map_err(|e| match e.kind() {
-        std::io::ErrorKind::NotFound => Error::input(format!("{}: no such genome file", path.display())),
-        _ => Error::input(format!("{}: cannot read genome: {e}", path.display())),
-    })?;
+    let text = read_text(path, "genome")?;
     parse_genome(&text).map_err(|e| Error::input(format!("{}: {e}", path.display())))
 }
 

@@ -17,6 +17,7 @@ use std::path::Path;
 /// phase-2 settings of the nearest enclosing replication (None if there is none). A file
 /// that is neither gets the genome file's error.
 pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>)> {
+    crate::evolve::store::check_regular(path, "genome")?;
     let plain = match load_genome(path) {
         Ok(g) => return Ok((g, None)),
         Err(e) => e,

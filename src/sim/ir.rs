@@ -123,7 +123,25 @@ impl IrTable {
         if h.len() != 5 {
             return Err(format!("line {}: header must be 5 numbers, found {}", hl + 1, h.len()));
         }
+        if h[..3].iter().any(|v| !(v.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(v))) {
+            return Err(format!(
+                "line {}: the sensor, angle and distance counts must be whole numbers, found {} {} {}",
+                hl + 1,
+                h[0],
+                h[1],
+                h[2]
+            ));
+        }
         let (ns, na, nd) = (h[0] as usize, h[1] as usize, h[2] as usize);
+        // The counts must be what the file holds (a TURN line and `na` readings per
+        // distance) before anything is sized by them.
+        let rest = text.lines().skip(hl + 1).filter(|l| !l.trim().is_empty()).count();
+        if nd.checked_mul(na + 1).is_none_or(|need| need > rest) {
+            return Err(format!(
+                "line {}: the header announces {nd} distances × {na} angles, but the file has only {rest} more lines",
+                hl + 1
+            ));
+        }
         if ns != IR_COUNT || na < 2 || nd < 2 {
             return Err(format!(
                 "line {}: need {IR_COUNT} sensors, ≥ 2 angles and ≥ 2 distances, found {ns} {na} {nd}",
