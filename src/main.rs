@@ -55,6 +55,13 @@ fn negatives(c: clap::Command) -> clap::Command {
 
 fn main() -> ExitCode {
     use clap::{CommandFactory, FromArgMatches};
+    // Rust ignores SIGPIPE, so printing into a closed pipe (`mimic status | head`) would
+    // panic; as a Unix command, end quietly instead.
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to its default, before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let parsed = negatives(Cli::command()).try_get_matches().and_then(|m| Cli::from_arg_matches(&m));
     let cli = match parsed {
         Ok(c) => c,

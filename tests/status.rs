@@ -110,6 +110,16 @@ fn runs_of_a_live_replication_are_queued() {
         std::thread::sleep(Duration::from_millis(20));
     }
     assert!(seen.contains("queued"), "{seen:?}");
+    // The runs take turns, so each finishes when the phase does: one ETA for both.
+    let out = Command::new(M).arg("status").arg(root.join("rep")).arg("--json").output().unwrap();
+    let json = String::from_utf8(out.stdout).unwrap();
+    let eta = |run: &str| {
+        let line = json.lines().find(|l| l.contains(&format!("\"run\": \"{run}\""))).unwrap();
+        let i = line.find("\"eta_seconds\": ").unwrap() + 15;
+        line[i..].split(',').next().unwrap().trim().to_string()
+    };
+    assert_eq!(eta("phase1/run-00"), eta("phase1/run-01"), "{json}");
+    assert_ne!(eta("phase1/run-00"), "null", "{json}");
     let mut second = Command::new(M);
     plan(&mut second);
     let o = second.output().unwrap();

@@ -2,7 +2,7 @@
 //! runs table shows, printed once for cron, Slurm logs and scripts.
 
 use mimic::evolve::run::human_duration;
-use mimic::evolve::status::{find_runs, status, RunStatus, State};
+use mimic::evolve::status::{find_runs, pipeline_etas, status, RunStatus, State};
 use mimic::{Error, Result};
 use std::path::PathBuf;
 
@@ -18,6 +18,7 @@ pub struct Args {
 
 pub fn main(a: Args) -> Result<()> {
     let mut rows: Vec<RunStatus> = vec![];
+    let mut run_dirs: Vec<PathBuf> = vec![];
     for d in &a.dirs {
         if !d.is_dir() {
             return Err(Error::input(format!("{}: no such directory", d.display())));
@@ -28,8 +29,10 @@ pub fn main(a: Args) -> Result<()> {
                 _ => r.display().to_string(),
             };
             rows.push(status(&r, name));
+            run_dirs.push(r);
         }
     }
+    pipeline_etas(&run_dirs, &mut rows);
     if rows.is_empty() {
         let names: Vec<String> = a.dirs.iter().map(|d| d.display().to_string()).collect();
         return Err(Error::input(format!("no run found in {} (a run directory holds run.ron)", names.join(", "))));

@@ -163,6 +163,29 @@ pub fn status(dir: &Path, name: String) -> RunStatus {
     st
 }
 
+/// A live pipeline evolves its runs one at a time, in turns that keep them level, so a
+/// run in it finishes when the whole phase does: the ETA of each running or queued run of
+/// a live plan becomes the sum of its phase's remaining evaluation times (`dirs[i]` is
+/// the directory of `rows[i]`).
+pub fn pipeline_etas(dirs: &[PathBuf], rows: &mut [RunStatus]) {
+    let live: Vec<bool> = dirs
+        .iter()
+        .zip(rows.iter())
+        .map(|(d, r)| matches!(r.state, State::Running | State::Queued) && in_live_plan(d))
+        .collect();
+    let group = |d: &Path| d.parent().map(Path::to_path_buf);
+    let own: Vec<Option<f64>> = rows.iter().map(|r| r.eta_seconds).collect();
+    for i in 0..rows.len() {
+        if !live[i] {
+            continue;
+        }
+        let g = group(&dirs[i]);
+        let total: f64 =
+            (0..rows.len()).filter(|&j| live[j] && group(&dirs[j]) == g).filter_map(|j| own[j]).sum();
+        rows[i].eta_seconds = Some(total);
+    }
+}
+
 /// Whether the run lies in a replication plan (a `replicate.ron` in its parent or
 /// grandparent: `OUT/phase1/run-03`) whose pipeline lock a process on this machine holds.
 fn in_live_plan(dir: &Path) -> bool {
