@@ -31,7 +31,7 @@ enum Command {
     Replicate(cli::replicate::Args),
     /// Run the speed workloads (W1 and one phase-1 generation).
     Bench(cli::bench::Args),
-    /// One line per run at or below each DIR: generation, best, s/gen, ETA, running/stopped/done/error.
+    /// One line per run at or below each DIR: generation, best, s/gen, ETA, running/queued/stopped/done/error.
     Status(cli::status::Args),
     /// Re-score a genome over N fresh evaluations: mean, sd and standard error of its fitness.
     Eval(cli::eval::Args),
