@@ -189,7 +189,11 @@ fn history_that_disagrees_with_the_checkpoint() {
         ("inf seconds", with(&|v| v[3] = "2,0.3,0.2,0.1,inf".into()).into_bytes(), vec!["line 4", "seconds"]),
         ("generation -5", with(&|v| v[2] = v[2].replacen('1', "-5", 1)).into_bytes(), vec!["line 3", "\"-5\""]),
         ("generation 1.7", with(&|v| v[2] = v[2].replacen('1', "1.7", 1)).into_bytes(), vec!["line 3", "\"1.7\""]),
-        ("duplicated", with(&|v| v.insert(2, v[1].clone())).into_bytes(), vec!["line 3", "generation 0 where generation 1"]),
+        (
+            "duplicated",
+            with(&|v| v.insert(2, v[1].clone())).into_bytes(),
+            vec!["line 3", "generation 0 where generation 1"],
+        ),
         ("deleted", with(&|v| drop(v.remove(2))).into_bytes(), vec!["line 3", "generation 2 where generation 1"]),
         ("header only", with(&|v| v.truncate(1)).into_bytes(), vec!["0 generations recorded", "generation 3"]),
         ("one row short", with(&|v| v.truncate(3)).into_bytes(), vec!["2 generations recorded", "generation 3"]),
@@ -212,7 +216,8 @@ fn history_that_disagrees_with_the_checkpoint() {
     // A row past the checkpoint (a crash between the two writes) is evaluated again.
     let extra = good.clone() + "3,0.5,0.4,0.3,0.010\n";
     std::fs::write(&h, extra).unwrap();
-    let out = mimic().args(["evolve", "--resume", "run", "--generations", "4", "--quiet"]).current_dir(p).output().unwrap();
+    let out =
+        mimic().args(["evolve", "--resume", "run", "--generations", "4", "--quiet"]).current_dir(p).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let after = std::fs::read_to_string(&h).unwrap();
     assert_eq!(after.lines().count(), 5);
@@ -447,7 +452,11 @@ fn kill_at_each_rename_of_run_creation() {
     let result = |d: &str| {
         let h = std::fs::read_to_string(p.join(d).join("history.csv")).unwrap();
         let fit: Vec<String> = h.lines().map(|l| l.rsplit_once(',').unwrap().0.to_string()).collect();
-        (std::fs::read(p.join(d).join("checkpoint.ron")).unwrap(), std::fs::read(p.join(d).join("best.ron")).unwrap(), fit)
+        (
+            std::fs::read(p.join(d).join("checkpoint.ron")).unwrap(),
+            std::fs::read(p.join(d).join("best.ron")).unwrap(),
+            fit,
+        )
     };
     let want = result("whole");
     for k in 1..=5 {
@@ -485,7 +494,16 @@ fn output_paths_checked_before_the_work() {
     let p = t.path();
     std::fs::create_dir(p.join("adir")).unwrap();
     let pe = |flag: &str, path: &str| {
-        vec!["post-eval".to_string(), "individual".into(), "--genome".into(), "good.ron".into(), "--reps".into(), "2".into(), flag.into(), path.into()]
+        vec![
+            "post-eval".to_string(),
+            "individual".into(),
+            "--genome".into(),
+            "good.ron".into(),
+            "--reps".into(),
+            "2".into(),
+            flag.into(),
+            path.into(),
+        ]
     };
     for (flag, path, says) in [
         ("--csv", "adir", "is a directory"),
@@ -597,9 +615,17 @@ fn fifo_inputs_and_hostile_ir_headers() {
         &["eval", "--phase", "1", "--genome", "good.ron", "--reps", "1", "--config", "fifo-ir.ron"],
         &["pipe", "not a regular file"],
     );
-    for (header, says) in [("8 2 1000000000 0 5", "announces 1000000000 distances"), ("8 2 1e19 0 5", "whole numbers"), ("8 2.5 3 0 5", "whole numbers")] {
+    for (header, says) in [
+        ("8 2 1000000000 0 5", "announces 1000000000 distances"),
+        ("8 2 1e19 0 5", "whole numbers"),
+        ("8 2.5 3 0 5", "whole numbers"),
+    ] {
         std::fs::write(p.join("h.sample"), format!("{header}\n")).unwrap();
         std::fs::write(p.join("h.ron"), "(ir_table_file: Some(\"h.sample\"))\n").unwrap();
-        refused(p, &["eval", "--phase", "1", "--genome", "good.ron", "--reps", "1", "--config", "h.ron"], &["h.sample", says]);
+        refused(
+            p,
+            &["eval", "--phase", "1", "--genome", "good.ron", "--reps", "1", "--config", "h.ron"],
+            &["h.sample", says],
+        );
     }
 }

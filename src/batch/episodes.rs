@@ -221,4 +221,3 @@ fn step_twos<S: Source>(pool: &mut Pool<2>, episodes: &mut [Episode<S>], next: &
         }
     }
 }
-

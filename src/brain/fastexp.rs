@@ -246,9 +246,8 @@ pub unsafe fn exp8(x: __m512d) -> __m512d {
     let at = _mm512_slli_epi64::<1>(idx);
     // SAFETY: 0 ≤ 2·idx < 256 and 2·idx + 1 < 256: every gathered index is inside TAB.
     let tail = unsafe { _mm512_i64gather_pd::<8>(at, TAB.as_ptr() as *const f64) };
-    let sbits = unsafe {
-        _mm512_i64gather_epi64::<8>(_mm512_add_epi64(at, _mm512_set1_epi64(1)), TAB.as_ptr() as *const i64)
-    };
+    let sbits =
+        unsafe { _mm512_i64gather_epi64::<8>(_mm512_add_epi64(at, _mm512_set1_epi64(1)), TAB.as_ptr() as *const i64) };
     let scale = _mm512_castsi512_pd(_mm512_add_epi64(sbits, _mm512_slli_epi64::<45>(ki)));
     let r2 = _mm512_mul_pd(r, r);
     let p23 = _mm512_fmadd_pd(r, _mm512_set1_pd(C3), _mm512_set1_pd(C2));

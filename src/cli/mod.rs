@@ -45,7 +45,11 @@ pub fn check_output(flag: &str, path: Option<&std::path::Path>) -> Result<()> {
     }
     if let Some(parent) = p.ancestors().skip(1).find(|a| !a.as_os_str().is_empty() && a.exists()) {
         if !parent.is_dir() {
-            return Err(Error::input(format!("{flag} {}: {} is a file, not a directory", p.display(), parent.display())));
+            return Err(Error::input(format!(
+                "{flag} {}: {} is a file, not a directory",
+                p.display(),
+                parent.display()
+            )));
         }
     }
     Ok(())

@@ -180,8 +180,7 @@ pub fn pipeline_etas(dirs: &[PathBuf], rows: &mut [RunStatus]) {
             continue;
         }
         let g = group(&dirs[i]);
-        let total: f64 =
-            (0..rows.len()).filter(|&j| live[j] && group(&dirs[j]) == g).filter_map(|j| own[j]).sum();
+        let total: f64 = (0..rows.len()).filter(|&j| live[j] && group(&dirs[j]) == g).filter_map(|j| own[j]).sum();
         rows[i].eta_seconds = Some(total);
     }
 }

@@ -377,14 +377,21 @@ impl RunDir {
             if generation as usize != rows.len() {
                 return Err(bad(
                     at,
-                    format!("generation {generation} where generation {} belongs (rows missing, repeated or out of order)", rows.len()),
+                    format!(
+                        "generation {generation} where generation {} belongs (rows missing, repeated or out of order)",
+                        rows.len()
+                    ),
                 ));
             }
             let mut x = [0.0; 4];
             for (k, name) in ["best", "mean", "worst", "seconds"].iter().enumerate() {
-                let f: f64 = v[k + 1].parse().map_err(|_| bad(at, format!("{name} is not a number: {:?}", v[k + 1])))?;
+                let f: f64 =
+                    v[k + 1].parse().map_err(|_| bad(at, format!("{name} is not a number: {:?}", v[k + 1])))?;
                 if !f.is_finite() || (k == 3 && f < 0.0) {
-                    return Err(bad(at, format!("{name} {f} is not a finite{} value", if k == 3 { ", non-negative" } else { "" })));
+                    return Err(bad(
+                        at,
+                        format!("{name} {f} is not a finite{} value", if k == 3 { ", non-negative" } else { "" }),
+                    ));
                 }
                 x[k] = f;
             }

@@ -105,7 +105,11 @@ impl Partial {
                 }
                 for (i, k) in c.iter().flatten().enumerate() {
                     if k.successes + k.e1 + k.e2 != k.scored {
-                        return Err(format!("Table 1 count {i}: S + E1 + E2 = {} ≠ {} scored", k.successes + k.e1 + k.e2, k.scored));
+                        return Err(format!(
+                            "Table 1 count {i}: S + E1 + E2 = {} ≠ {} scored",
+                            k.successes + k.e1 + k.e2,
+                            k.scored
+                        ));
                     }
                 }
             }
@@ -114,7 +118,9 @@ impl Partial {
                     return Err(format!("Table 2 counts must be {} behaviour(s) × 4 conditions", behaviours.len()));
                 }
                 for (i, (real, ghost)) in counts.iter().enumerate() {
-                    for (what, k, want) in [("", real, copies), (" (control)", ghost, if *control { copies } else { 0 })] {
+                    for (what, k, want) in
+                        [("", real, copies), (" (control)", ghost, if *control { copies } else { 0 })]
+                    {
                         if k.successes + k.e3 + k.e4 + k.e5 != k.copy_trials || k.copy_trials != want {
                             return Err(format!(
                                 "Table 2 count {i}{what}: {} copy-trials (S + E3 + E4 + E5 = {}), {want} expected for {n} repetitions",
@@ -133,7 +139,10 @@ impl Partial {
                     || counts.len() != behaviours.len() * 4
                     || counts.iter().any(|c| c.len() != *max_len as usize)
                 {
-                    return Err(format!("sweep counts must be {} behaviour(s) × 4 conditions × {max_len} lengths", behaviours.len()));
+                    return Err(format!(
+                        "sweep counts must be {} behaviour(s) × 4 conditions × {max_len} lengths",
+                        behaviours.len()
+                    ));
                 }
                 for (i, k) in counts.iter().flatten().enumerate() {
                     if k.copy_trials != copies || k.successes > k.copy_trials || k.forward + k.backward > k.steps {

@@ -297,7 +297,12 @@ const REP_BATCH: usize = 96;
 /// One repetition on the one-trial kernel: the demonstrator taught, the demo-trial and
 /// its 8 copy-trials, and with `control` the same from the same demonstrator with a
 /// ghost. [`rep_outcomes`] gives the same bits in lanes.
-pub fn rep_outcome(model: &Model, params: &CtrnnParams, src: RepSource, control: bool) -> (RepOutcome, Option<RepOutcome>) {
+pub fn rep_outcome(
+    model: &Model,
+    params: &CtrnnParams,
+    src: RepSource,
+    control: bool,
+) -> (RepOutcome, Option<RepOutcome>) {
     let (b, c, rep) = (src.behaviour, src.condition, src.rep);
     let tr = training(model, params, src.seed, b, c, rep);
     let real = demo_and_copies(model, params, src.seed, b, c, rep, &tr, false, None);
@@ -328,10 +333,7 @@ pub fn rep_outcomes(
         crate::batch::episodes::run(model, &mut g);
         g
     });
-    real.iter()
-        .enumerate()
-        .map(|(k, e)| (outcome_of(e), ghosts.as_ref().map(|g| outcome_of(&g[k]))))
-        .collect()
+    real.iter().enumerate().map(|(k, e)| (outcome_of(e), ghosts.as_ref().map(|g| outcome_of(&g[k])))).collect()
 }
 
 /// Table 2 from its counts (as [`count`] gives them) over `reps` repetitions.

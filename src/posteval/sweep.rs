@@ -6,11 +6,11 @@
 //! Table 2's demo and the curves differ only by the cut.
 
 use super::social::{behaviour_name, demo_and_copies, episode, outcome_of, training, RepOutcome, RepSource};
-use crate::task::episode::{Episode, Rules};
 use super::{par_collect, rate, Options};
 use crate::brain::CtrnnParams;
 use crate::error::{Error, Result};
 use crate::model::Model;
+use crate::task::episode::{Episode, Rules};
 use crate::task::{Behaviour, Condition};
 use serde::{Deserialize, Serialize};
 use std::ops::Range;
@@ -151,7 +151,9 @@ fn counts_of(r: &RepOutcome) -> Counts {
 pub fn lengths(model: &Model, params: &CtrnnParams, src: RepSource, max_len: u32) -> Vec<Counts> {
     let (b, c, rep) = (src.behaviour, src.condition, src.rep);
     let tr = training(model, params, src.seed, b, c, rep);
-    (1..=max_len).map(|l| counts_of(&demo_and_copies(model, params, src.seed, b, c, rep, &tr, false, Some(l)))).collect()
+    (1..=max_len)
+        .map(|l| counts_of(&demo_and_copies(model, params, src.seed, b, c, rep, &tr, false, Some(l))))
+        .collect()
 }
 
 /// [`lengths`] of every repetition `units` in the lanes of the batched kernel: the

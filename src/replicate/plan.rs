@@ -121,10 +121,16 @@ impl Plan {
             return bad("--chunk must be ≥ 1");
         }
         if !(self.select_threshold.is_finite()) {
-            return Err(Error::input(format!("--select-threshold must be a finite fitness, not {}", self.select_threshold)));
+            return Err(Error::input(format!(
+                "--select-threshold must be a finite fitness, not {}",
+                self.select_threshold
+            )));
         }
         if !(0.0..=1.0).contains(&self.check_min_s) {
-            return Err(Error::input(format!("--check-min-s must be a success rate in 0..=1, not {}", self.check_min_s)));
+            return Err(Error::input(format!(
+                "--check-min-s must be a success rate in 0..=1, not {}",
+                self.check_min_s
+            )));
         }
         self.config.validate().map_err(Error::input)?;
         if let Some(c) = &self.config_2 {
@@ -352,12 +358,8 @@ mod tests {
 pub fn lock_plan(out: &std::path::Path) -> crate::error::Result<std::fs::File> {
     use crate::error::Error;
     let p = out.join("lock");
-    let mut f = std::fs::OpenOptions::new()
-        .create(true)
-        .truncate(false)
-        .write(true)
-        .open(&p)
-        .map_err(|e| Error::io(&p, e))?;
+    let mut f =
+        std::fs::OpenOptions::new().create(true).truncate(false).write(true).open(&p).map_err(|e| Error::io(&p, e))?;
     match f.try_lock() {
         Ok(()) => {
             crate::evolve::store::mark_lock_owner(&mut f);

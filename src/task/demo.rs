@@ -243,7 +243,13 @@ impl DemoTrial {
     /// calls it on its own world; the lanes of `batch::episodes` call it on theirs.
     ///
     /// [`step`]: DemoTrial::step
-    pub fn after_step(&mut self, done: u32, pos: [(f64, f64); 2], light: (f64, f64), collisions: u64) -> Option<DemoEnd> {
+    pub fn after_step(
+        &mut self,
+        done: u32,
+        pos: [(f64, f64); 2],
+        light: (f64, f64),
+        collisions: u64,
+    ) -> Option<DemoEnd> {
         let (d, l) = (pos[DEMONSTRATOR], pos[LEARNER]);
         let prev = self.dd;
         self.dd = distance(light, d);
