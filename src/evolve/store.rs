@@ -223,6 +223,19 @@ pub fn parse_genome(text: &str) -> std::result::Result<GenomeFile, String> {
 
 /// Writes who holds the lock `f` (host and pid) into it, for `mimic status` on another
 /// machine of a cluster; done once a run really evolves (a refused resume changes no byte).
+/// An exclusive advisory lock on the file `p` (created if missing), released by the OS
+/// when the process dies; held by another process, it is refused with `busy()` and the
+/// lock's path.
+pub fn lock_file(p: &Path, busy: impl FnOnce() -> String) -> Result<std::fs::File> {
+    let f =
+        std::fs::OpenOptions::new().create(true).truncate(false).write(true).open(p).map_err(|e| Error::io(p, e))?;
+    match f.try_lock() {
+        Ok(()) => Ok(f),
+        Err(std::fs::TryLockError::WouldBlock) => Err(Error::input(format!("{} (it holds {})", busy(), p.display()))),
+        Err(std::fs::TryLockError::Error(e)) => Err(Error::io(p, e)),
+    }
+}
+
 pub fn mark_lock_owner(f: &mut std::fs::File) {
     let _ = f.set_len(0);
     let _ = writeln!(f, "{} {}", hostname().unwrap_or_else(|| "?".into()), std::process::id());
@@ -252,24 +265,9 @@ impl RunDir {
     /// releases it when the process dies, so a killed run never leaves a stale lock.
     pub fn lock(&self) -> Result<std::fs::File> {
         let p = self.file("lock");
-        let f = std::fs::OpenOptions::new()
-            .create(true)
-            .truncate(false)
-            .write(true)
-            .open(&p)
-            .map_err(|e| Error::io(&p, e))?;
-        match f.try_lock() {
-            Ok(()) => {
-                self.remove_stale_temps();
-                Ok(f)
-            }
-            Err(std::fs::TryLockError::WouldBlock) => Err(Error::input(format!(
-                "{}: another mimic process is evolving this run (it holds {})",
-                self.path.display(),
-                p.display()
-            ))),
-            Err(std::fs::TryLockError::Error(e)) => Err(Error::io(&p, e)),
-        }
+        let f = lock_file(&p, || format!("{}: another mimic process is evolving this run", self.path.display()))?;
+        self.remove_stale_temps();
+        Ok(f)
     }
 
     /// Temp files of the run's own files (`.checkpoint.ron.tmpPID`, …) left by a process

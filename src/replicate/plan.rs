@@ -356,20 +356,10 @@ mod tests {
 /// those nobody will (`stopped`). Stage jobs (`--stage`, Slurm's job arrays) do not take
 /// it: they run side by side, each run under its own lock.
 pub fn lock_plan(out: &std::path::Path) -> crate::error::Result<std::fs::File> {
-    use crate::error::Error;
     let p = out.join("lock");
-    let mut f =
-        std::fs::OpenOptions::new().create(true).truncate(false).write(true).open(&p).map_err(|e| Error::io(&p, e))?;
-    match f.try_lock() {
-        Ok(()) => {
-            crate::evolve::store::mark_lock_owner(&mut f);
-            Ok(f)
-        }
-        Err(std::fs::TryLockError::WouldBlock) => Err(Error::input(format!(
-            "{}: another `mimic replicate` is running this plan (it holds {})",
-            out.display(),
-            p.display()
-        ))),
-        Err(std::fs::TryLockError::Error(e)) => Err(Error::io(&p, e)),
-    }
+    let mut f = crate::evolve::store::lock_file(&p, || {
+        format!("{}: another `mimic replicate` is running this plan", out.display())
+    })?;
+    crate::evolve::store::mark_lock_owner(&mut f);
+    Ok(f)
 }
