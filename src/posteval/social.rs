@@ -254,12 +254,7 @@ pub fn count(
     let n = reps.len();
     let per_b = 4 * n;
     let total = behaviours.len() * per_b;
-    let unit = |i: usize| RepSource {
-        seed: opt.seed,
-        behaviour: behaviours[i / per_b],
-        condition: Condition::ALL[(i % per_b) / n],
-        rep: reps.start + (i % n) as u32,
-    };
+    let unit = |i: usize| rep_unit(opt.seed, behaviours, &reps, i);
     // Work items are batches of repetitions, each batch one run of the batched kernel
     // (`rep_outcomes`); the outcomes are `rep_outcome`'s, bit for bit.
     let batches = total.div_ceil(REP_BATCH);
@@ -288,6 +283,17 @@ pub fn count(
         }
     }
     Ok(counts)
+}
+
+/// Work item `i` of a battery over `behaviours` × FL FR BL BR × `reps`, in that order.
+pub fn rep_unit(seed: u64, behaviours: &[Behaviour], reps: &Range<u32>, i: usize) -> RepSource {
+    let n = reps.len();
+    RepSource {
+        seed,
+        behaviour: behaviours[i / (4 * n)],
+        condition: Condition::ALL[(i % (4 * n)) / n],
+        rep: reps.start + (i % n) as u32,
+    }
 }
 
 /// Repetitions per run of the batched kernel: enough episodes to keep its 24 lanes busy

@@ -93,12 +93,7 @@ pub fn count(
     let n = reps.len();
     let per_b = 4 * n;
     let total = behaviours.len() * per_b;
-    let unit = |i: usize| RepSource {
-        seed: opt.seed,
-        behaviour: behaviours[i / per_b],
-        condition: Condition::ALL[(i % per_b) / n],
-        rep: reps.start + (i % n) as u32,
-    };
+    let unit = |i: usize| super::social::rep_unit(opt.seed, behaviours, &reps, i);
     // Batches of repetitions, each one run of the batched kernel (`lengths_in_lanes`);
     // the counts are `lengths`', bit for bit.
     let batches = total.div_ceil(SWEEP_BATCH);
