@@ -2,15 +2,22 @@
 # Interleaved speed comparison of two mimic binaries on this machine (the issue-#13
 # workloads): W1 via `mimic bench --json` (and the C reference if its source is given),
 # Table 1 and Table 2 of the shipped agent 0, and resumed copies of a phase-1 and a
-# phase-2 run of runs/replicate (or any run directories given in P1/P2).
+# phase-2 run of the shipped seed-2026 replication (or any run directories given in P1/P2).
+# That replication's working directory, runs/replicate, left the tree once published to
+# saved/; its runs are read from the last commit that holds it (REC), so this needs a
+# clone with history.
 #
 #   scripts/speed-compare.sh OLD_MIMIC NEW_MIMIC [ROUNDS] [W1_C_SOURCE]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OLD=$1 NEW=$2 ROUNDS=${3:-2} WC=${4:-}
-P1=${P1:-runs/replicate/phase1/run-10}
-P2=${P2:-runs/replicate/phase2/run-00}
 T=$(mktemp -d)
+REC=${REC:-ed322bc43b973f8a287ca5a2976f34d8bc3280ee}
+if [ -z "${P1:-}" ] || [ -z "${P2:-}" ]; then
+  git archive "$REC" runs/replicate/phase1/run-10 runs/replicate/phase2/run-00 | tar -x -C "$T"
+fi
+P1=${P1:-$T/runs/replicate/phase1/run-10}
+P2=${P2:-$T/runs/replicate/phase2/run-00}
 AGENT=saved/replication/batteries/agent-0.ron
 secs() { /usr/bin/time -f %e "$@" 2>&1 >/dev/null | tail -1; }
 if [ -n "$WC" ]; then gcc -std=c11 -O3 -march=native -o "$T/w1_strict" "$WC" -lm; fi
