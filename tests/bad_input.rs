@@ -551,6 +551,27 @@ fn merge_refuses_partials_that_do_not_add_up() {
     }
     let o = mimic().args(["merge", "p0.ron", "p1.ron"]).current_dir(p).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // A Table-2 slice with the controls from before the still-demonstrator control (no
+    // `still` counts) is refused by name; today's slices merge, with S_still.
+    for k in 0..2 {
+        let o = mimic()
+            .args(["post-eval", "social", "--genome", "good.ron", "--behaviour", "anti", "--control", "--reps", "2"])
+            .args(["--quiet", "--chunk", &format!("{k}/2"), "--out-partial", &format!("s{k}.ron")])
+            .current_dir(p)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let good = std::fs::read_to_string(p.join("s1.ron")).unwrap();
+    let at = good.find("still: [").expect("a slice with --control holds the still counts");
+    let end = at + good[at..].find(']').unwrap() + 1;
+    let old = format!("{}{}", &good[..at], good[end..].trim_start_matches(','));
+    std::fs::write(p.join("old.ron"), old).unwrap();
+    refused(p, &["merge", "s0.ron", "old.ron"], &["old.ron", "no still-demonstrator counts", "evaluate the slice again"]);
+    let o = mimic().args(["merge", "s0.ron", "s1.ron", "--csv", "s.csv"]).current_dir(p).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(p.join("s.csv")).unwrap();
+    assert!(csv.starts_with("behaviour,condition,S,E3,E4,E5,S_control,S_still\n"), "{csv}");
 }
 
 /// A negative number for a numeric flag is refused by that flag's check, naming it (not

@@ -9,6 +9,7 @@ use mimic::evolve::{ga, store};
 use mimic::rng::{key, stream, Purpose};
 use mimic::sim::robot::{Body, Pose};
 use mimic::sim::world::World;
+use mimic::task::demo::Demonstrator;
 use mimic::task::{phase1, Trial};
 use mimic::Model;
 use std::path::Path;
@@ -236,10 +237,17 @@ fn battery_episodes_in_lanes_are_episode_run() {
                     let c = Condition::ALL[(rep as usize + n) % 4];
                     let src = RepSource { seed: 31, behaviour: b, condition: c, rep };
                     let length = [None, Some(1), Some(40)][(rep as usize / 2 + n) % 3];
-                    eps.push(social::episode(&m, &params, src, ghost, length));
+                    // A ghost batch is ghosts only; still demonstrators (a per-lane flag)
+                    // share their batch with moving ones.
+                    let who = match (ghost, (rep as usize + n) % 3) {
+                        (true, _) => Demonstrator::Ghost,
+                        (false, 2) => Demonstrator::Still,
+                        _ => Demonstrator::Moving,
+                    };
+                    eps.push(social::episode(&m, &params, src, who, length));
                     if rep < 2 {
                         let tr = social::training(&m, &params, 31, b, c, rep);
-                        eps.push(Episode::taught(&m, &params, Rules::battery(&m.cfg, ghost, Some(7)), src, tr));
+                        eps.push(Episode::taught(&m, &params, Rules::battery(&m.cfg, who, Some(7)), src, tr));
                     }
                 }
             }

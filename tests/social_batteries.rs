@@ -2,6 +2,7 @@
 //! up, cancel/progress, and the same numbers with 1 and 2 threads.
 mod social_common;
 
+use mimic::task::demo::Demonstrator;
 use mimic::evolve::ga::random_genome;
 use mimic::posteval::social::{demo_and_copies, training};
 use mimic::posteval::{individual, social, sweep, Options};
@@ -82,7 +83,7 @@ fn the_control_separates_a_follower_from_a_loner() {
         let c = r.control.unwrap();
         assert_eq!(c.e4, c.copy_trials, "ghost demonstrator never moves: all E4");
     }
-    assert!(social::csv(&t).starts_with("behaviour,condition,S,E3,E4,E5,S_control\nanti,FL,"));
+    assert!(social::csv(&t).starts_with("behaviour,condition,S,E3,E4,E5,S_control,S_still\nanti,FL,"));
 }
 
 #[test]
@@ -91,10 +92,10 @@ fn sweep_cuts_the_social_batterys_demo() {
     let p = random_genome(&mut raw(9)).decode(m.cfg.dt);
     let (b, c) = (Behaviour::Antiphototaxis, Condition::ALL[2]);
     let tr = training(&m, &p, 11, b, c, 0);
-    let full = demo_and_copies(&m, &p, 11, b, c, 0, &tr, false, None);
+    let full = demo_and_copies(&m, &p, 11, b, c, 0, &tr, Demonstrator::Moving, None);
     assert_eq!(full.demo.steps, 600);
-    assert_eq!(full, demo_and_copies(&m, &p, 11, b, c, 0, &tr, false, Some(600)));
-    let cut = demo_and_copies(&m, &p, 11, b, c, 0, &tr, false, Some(7));
+    assert_eq!(full, demo_and_copies(&m, &p, 11, b, c, 0, &tr, Demonstrator::Moving, Some(600)));
+    let cut = demo_and_copies(&m, &p, 11, b, c, 0, &tr, Demonstrator::Moving, Some(7));
     assert_eq!(cut.demo.steps, 7);
     assert!(sweep::run(&m, &p, &opt(1, 1), &[b], 0, &no(), |_, _| {}).is_err());
 }

@@ -107,7 +107,7 @@ fn csv_headers_and_thread_independent_output() {
     };
     let cases: [(&[&str], &str); 3] = [
         (&["post-eval", "individual"], "condition,S,E1,E2\n"),
-        (&["post-eval", "social", "--behaviour", "anti", "--control"], "behaviour,condition,S,E3,E4,E5,S_control\n"),
+        (&["post-eval", "social", "--behaviour", "anti", "--control"], "behaviour,condition,S,E3,E4,E5,S_control,S_still\n"),
         (
             &["post-eval", "sweep", "--max-len", "3", "--behaviour", "photo"],
             "behaviour,condition,L,S,forward,backward\n",

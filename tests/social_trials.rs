@@ -2,6 +2,7 @@
 //! with hand-built controllers (tests/social_common).
 mod social_common;
 
+use mimic::task::demo::Demonstrator;
 use mimic::brain::{CtrnnState, Genome};
 use mimic::config::{Config, DemoLength};
 use mimic::evolve::ga::random_genome;
@@ -23,7 +24,7 @@ fn model(cfg: Config) -> Model {
 
 fn demo(m: &Model, p: &mimic::brain::CtrnnParams, b: Behaviour, c: Condition, dem: CtrnnState, seed: u64) -> DemoTrial {
     let s = demo_setup(&m.cfg, c, 0.0, &mut raw(seed));
-    DemoTrial::new(&m.cfg, m.sensors, p, b, &s, dem, CtrnnState::reset(p), raw(seed + 1000), false)
+    DemoTrial::new(&m.cfg, m.sensors, p, b, &s, dem, CtrnnState::reset(p), raw(seed + 1000), Demonstrator::Moving)
 }
 
 #[test]
@@ -218,20 +219,20 @@ fn error_classes_of_hand_built_learners() {
     for rep in 0..4 {
         // A learner that never moves, with a clone demonstrator that never moves: E4.
         let s = still();
-        let r = demo_and_copies(&m, &s, 7, anti, f, rep, &taught(&s, CtrnnState::reset(&s)), false, None);
+        let r = demo_and_copies(&m, &s, 7, anti, f, rep, &taught(&s, CtrnnState::reset(&s)), Demonstrator::Moving, None);
         assert_eq!(count(&r), [0, 0, 8, 0], "still: all E4");
         // A latched demonstrator backs away; the reset latch learner stays: E3.
         let p = latch();
-        let r = demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, latched(&p)), false, None);
+        let r = demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, latched(&p)), Demonstrator::Moving, None);
         assert!(r.demo.demonstrator_reached_goal && r.demo.end_distance > 100.0);
         assert_eq!(count(&r), [0, 8, 0, 0], "latch: all E3");
         // The follower backs away with the demonstrator, then stands alone: E5.
         let p = follower();
-        let r = demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, CtrnnState::reset(&p)), false, None);
+        let r = demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, CtrnnState::reset(&p)), Demonstrator::Moving, None);
         assert!(r.demo.demonstrator_reached_goal && r.demo.end_distance <= follow, "{:?}", r.demo);
         assert_eq!(count(&r), [0, 0, 0, 8], "follower: all E5");
         // With a ghost demonstrator nobody senses anybody: nobody moves, E4.
-        let g = demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, CtrnnState::reset(&p)), true, None);
+        let g = demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, CtrnnState::reset(&p)), Demonstrator::Ghost, None);
         assert_eq!(count(&g), [0, 0, 8, 0], "ghost: all E4");
     }
 }
@@ -260,12 +261,66 @@ fn battery_demo_runs_its_length_unless_post_demo_retries() {
     let anti = Behaviour::Antiphototaxis;
     let p = latch();
     let m = model(Config::default());
-    let r = demo_and_copies(&m, &p, 3, anti, b_cond, 0, &taught(&p, latched(&p)), false, None);
+    let r = demo_and_copies(&m, &p, 3, anti, b_cond, 0, &taught(&p, latched(&p)), Demonstrator::Moving, None);
     assert_eq!(r.demo.steps, 600, "the battery's demo runs on");
     let m = model(Config { post_demo_retries: true, ..Config::default() });
-    let r = demo_and_copies(&m, &p, 3, anti, b_cond, 0, &taught(&p, latched(&p)), false, None);
+    let r = demo_and_copies(&m, &p, 3, anti, b_cond, 0, &taught(&p, latched(&p)), Demonstrator::Moving, None);
     assert!(r.demo.steps < 600 && !r.demo.demonstrator_reached_goal, "{:?}", r.demo);
     for c in &r.copies {
         assert_eq!(classify(c.success, &r.demo, m.cfg.follow_cm), Class::E4);
     }
+}
+
+/// The still-demonstrator control: the demonstrator's motors are 0 for the whole
+/// demo-trial, which runs its usual length; it moves only when the learner pushes it
+/// (C-1), and never turns. The learner drives as usual.
+#[test]
+fn a_still_demonstrator_never_drives_but_is_pushed() {
+    use mimic::task::DEMONSTRATOR;
+    let m = model(Config::default());
+    let p = follower();
+    let (mut pushed, mut learner_moved) = (0, 0.0f64);
+    for (k, c) in Condition::ALL.into_iter().enumerate() {
+        let s = demo_setup(&m.cfg, c, 0.0, &mut raw(40 + k as u64));
+        let mut d = DemoTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, &s, CtrnnState::reset(&p), CtrnnState::reset(&p), raw(9), Demonstrator::Still);
+        d.stop_on_failure = false;
+        let start = d.trial.world.bodies[LEARNER];
+        loop {
+            let before = (d.trial.world.bodies[DEMONSTRATOR], d.trial.world.collisions);
+            let end = d.step();
+            let now = &d.trial.world.bodies[DEMONSTRATOR];
+            assert_eq!((now.ml, now.mr), (0.0, 0.0), "{} step {}", c.name(), d.trial.steps);
+            assert_eq!(now.theta.to_bits(), before.0.theta.to_bits(), "a still demonstrator never turns");
+            if d.trial.world.collisions == before.1 {
+                assert_eq!((now.x.to_bits(), now.y.to_bits()), (before.0.x.to_bits(), before.0.y.to_bits()));
+            } else if (now.x, now.y) != (before.0.x, before.0.y) {
+                pushed += 1;
+            }
+            if let Some(e) = end {
+                assert_eq!(e, DemoEnd::Length);
+                break;
+            }
+        }
+        assert_eq!(d.trial.steps, 600, "the demo-trial runs its usual length");
+        assert!(!d.demonstrator_reached_goal);
+        let l = d.trial.world.bodies[LEARNER];
+        learner_moved = learner_moved.max(((l.x - start.x).powi(2) + (l.y - start.y).powi(2)).sqrt());
+        // The moving demonstrator of the same set-up does drive.
+        let mut moving = DemoTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, &s, CtrnnState::reset(&p), CtrnnState::reset(&p), raw(9), Demonstrator::Moving);
+        moving.step();
+        assert_ne!(moving.trial.world.bodies[DEMONSTRATOR].ml, 0.0);
+    }
+    assert!(learner_moved > 5.0, "the learner drives ({learner_moved} cm)");
+    assert_eq!(pushed, 0, "the follower backs away from a robot it sees, so never pushes");
+    // A learner started overlapping the still demonstrator pushes it away (C-1), as it
+    // would a moving one.
+    let s = demo_setup(&m.cfg, Condition::ALL[0], 0.0, &mut raw(40));
+    let mut d = DemoTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, &s, CtrnnState::reset(&p), CtrnnState::reset(&p), raw(9), Demonstrator::Still);
+    let at = d.trial.world.bodies[DEMONSTRATOR];
+    d.trial.world.bodies[LEARNER].x = at.x + 3.0;
+    d.trial.world.bodies[LEARNER].y = at.y;
+    d.step();
+    let now = d.trial.world.bodies[DEMONSTRATOR];
+    assert_eq!(d.trial.world.collisions, 1);
+    assert!(now.x < at.x - 1.0, "pushed from {} to {}", at.x, now.x);
 }

@@ -2,6 +2,7 @@
 //! trace's copy-trials succeed exactly where `posteval::social` says they do, and the
 //! CSV holds every step of every segment, with each robot's role.
 
+use mimic::task::demo::Demonstrator;
 use mimic::evolve::store::{load_config, load_genome};
 use mimic::posteval::social::{demo_and_copies, training};
 use mimic::task::{Behaviour, Condition};
@@ -39,7 +40,7 @@ fn segments(text: &str) -> Vec<(String, Vec<(String, u32)>)> {
 }
 
 /// One repetition traced by the binary against the battery's own outcome of it.
-fn check(genome: &str, config: Option<&str>, b: Behaviour, c: Condition, rep: u32, ghost: bool, t: &Path) -> usize {
+fn check(genome: &str, config: Option<&str>, b: Behaviour, c: Condition, rep: u32, who: Demonstrator, t: &Path) -> usize {
     let model = match config {
         Some(p) => Model::new(load_config(Path::new(p)).unwrap()).unwrap(),
         None => Model::default_model(),
@@ -47,18 +48,20 @@ fn check(genome: &str, config: Option<&str>, b: Behaviour, c: Condition, rep: u3
     .for_batteries();
     let params = load_genome(Path::new(genome)).unwrap().genes.decode(model.cfg.dt);
     let flag = if b == Behaviour::Antiphototaxis { "anti" } else { "photo" };
-    let csv = t.join(format!("{flag}-{}-{rep}-{ghost}.csv", c.name()));
+    let csv = t.join(format!("{flag}-{}-{rep}-{who:?}.csv", c.name()));
     let rep_s = rep.to_string();
     let mut args = vec!["--social", flag, "--condition", c.name(), "--seed", "7", "--rep", &rep_s];
-    if ghost {
-        args.push("--ghost");
+    match who {
+        Demonstrator::Moving => {}
+        Demonstrator::Ghost => args.push("--ghost"),
+        Demonstrator::Still => args.push("--still"),
     }
     if let Some(p) = config {
         args.extend(["--config", p]);
     }
     let err = record(genome, &args, &csv);
     let taught = training(&model, &params, 7, b, c, rep);
-    let want = demo_and_copies(&model, &params, 7, b, c, rep, &taught, ghost, None);
+    let want = demo_and_copies(&model, &params, 7, b, c, rep, &taught, who, None);
     // One summary line per copy-trial, success or failure as the battery counts it.
     let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("copy ")).collect();
     assert_eq!(lines.len(), 8, "{err}");
@@ -110,8 +113,12 @@ fn the_trace_is_the_batterys_repetition() {
     let t = tempfile::tempdir().unwrap();
     let seed0 = format!("{DIR}/saved/champions/phase1/seed-0.ron");
     for b in [Behaviour::Antiphototaxis, Behaviour::Phototaxis] {
-        for (c, rep, ghost) in [(Condition::ALL[1], 3, false), (Condition::ALL[2], 0, true)] {
-            check(&seed0, None, b, c, rep, ghost, t.path());
+        for (c, rep, who) in [
+            (Condition::ALL[1], 3, Demonstrator::Moving),
+            (Condition::ALL[2], 0, Demonstrator::Ghost),
+            (Condition::ALL[3], 1, Demonstrator::Still),
+        ] {
+            check(&seed0, None, b, c, rep, who, t.path());
         }
     }
     // The shipped best agent under its own (C-16) settings: the batteries' 600-step demo,
@@ -120,8 +127,8 @@ fn the_trace_is_the_batterys_repetition() {
     let cfg = format!("{DIR}/saved/replication/config-2.ron");
     let mut real = 0;
     for rep in 0..3 {
-        real += check(&agent, Some(&cfg), Behaviour::Antiphototaxis, Condition::ALL[0], rep, false, t.path());
-        assert_eq!(check(&agent, Some(&cfg), Behaviour::Antiphototaxis, Condition::ALL[0], rep, true, t.path()), 0);
+        real += check(&agent, Some(&cfg), Behaviour::Antiphototaxis, Condition::ALL[0], rep, Demonstrator::Moving, t.path());
+        assert_eq!(check(&agent, Some(&cfg), Behaviour::Antiphototaxis, Condition::ALL[0], rep, Demonstrator::Ghost, t.path()), 0);
     }
     assert!(real > 0, "agent 0 imitated in none of 3 FL repetitions");
 }

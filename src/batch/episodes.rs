@@ -17,6 +17,7 @@ use super::lanes::Lanes;
 use super::rng::seed_state;
 use super::LANES;
 use crate::model::Model;
+use crate::task::demo::Demonstrator;
 use crate::task::episode::{Episode, Source, Stage};
 use crate::task::trial::Trial;
 use std::collections::VecDeque;
@@ -76,6 +77,7 @@ impl<const N: usize> Pool<N> {
             for i in 0..N {
                 self.lanes.set_body(l, i, &t.world.bodies[i]);
                 self.lanes.set_brain(l, i, &t.brains[i]);
+                self.lanes.still[i][l] = t.world.still[i];
             }
             let light = t.world.light_xy();
             self.lanes.light_x[l] = light.0;
@@ -111,11 +113,13 @@ const ONES: usize = 2;
 const FULL: usize = LANES * 3 / 4;
 
 /// Runs every episode to its end (as `Episode::run` would, with the same bits). All
-/// must share `model` and the same `rules.ghost` (the ghost control runs in lanes of its
-/// own).
+/// must share `model` and the same ghost rule (the ghost control runs in lanes of its
+/// own, since a lane set is ghost or not on all its lanes; a still demonstrator is a
+/// per-lane flag, loaded from the trial's world).
 pub fn run<S: Source>(model: &Model, episodes: &mut [Episode<S>]) {
-    let ghost = episodes.first().is_some_and(|e| e.rules.ghost);
-    assert!(episodes.iter().all(|e| e.rules.ghost == ghost), "one batch, one ghost rule");
+    let is_ghost = |e: &Episode<S>| e.rules.demonstrator == Demonstrator::Ghost;
+    let ghost = episodes.first().is_some_and(is_ghost);
+    assert!(episodes.iter().all(|e| is_ghost(e) == ghost), "one batch, one ghost rule");
     let mut ones: [Pool<1>; ONES] = std::array::from_fn(|_| Pool::<1>::new(model, ghost));
     let mut twos = Pool::<2>::new(model, ghost);
     // Episodes waiting for a lane of one and of two robots.

@@ -95,6 +95,8 @@ pub struct Lanes<const N: usize> {
     pub ir_lookups: [u64; LANES],
     /// §9 no-contact control on every lane.
     pub ghost: bool,
+    /// Robots held still (motors at zero) on each lane (`World::still`).
+    pub still: [[bool; LANES]; N],
     sensors: SensorModel,
     dt: f64,
 }
@@ -148,6 +150,7 @@ impl<const N: usize> Lanes<N> {
             collisions: [0; LANES],
             ir_lookups: [0; LANES],
             ghost: false,
+            still: [[false; LANES]; N],
             sensors,
             dt,
         }
@@ -270,6 +273,7 @@ impl<const N: usize> Lanes<N> {
         for (i, input) in inputs.iter().enumerate() {
             self.brain_step(i, input, &sigma);
         }
+        self.hold_still();
         for i in 0..N {
             self.advance::<VM>(i);
         }
@@ -448,6 +452,22 @@ impl<const N: usize> Lanes<N> {
         for l in 0..LANES {
             self.ml[i][l] = 2000.0 * self.nr[i][FIRST_MOTOR][l] - 1000.0;
             self.mr[i][l] = 2000.0 * self.nr[i][FIRST_MOTOR + 1][l] - 1000.0;
+        }
+    }
+
+    /// Robots held still drive nowhere: their motor commands are 0 (`Trial::step`).
+    #[inline(always)]
+    fn hold_still(&mut self) {
+        for i in 0..N {
+            if !self.still[i].contains(&true) {
+                continue;
+            }
+            for l in 0..LANES {
+                if self.still[i][l] {
+                    self.ml[i][l] = 0.0;
+                    self.mr[i][l] = 0.0;
+                }
+            }
         }
     }
 

@@ -31,7 +31,9 @@ enum Battery {
         /// Which behaviour the demonstrator is taught: anti, photo or both.
         #[arg(long, default_value = "both", value_parser = ["anti", "photo", "both"])]
         behaviour: String,
-        /// Add the no-contact control (ghost demonstrator) as S_control.
+        /// Add the two controls from the same taught demonstrators: the no-contact control
+        /// (a ghost demonstrator) as S_control and a still demonstrator (motors at zero) as
+        /// S_still.
         #[arg(long)]
         control: bool,
     },
@@ -261,13 +263,13 @@ pub fn main(a: Args) -> Result<()> {
             let l = load(&common)?;
             let bs = behaviours(&behaviour);
             let pr = progress("social", common.quiet);
-            let kind = |counts| partial::Counts::Social { behaviours: bs.clone(), control, counts };
-            match slice_of(&common, &l, kind(vec![]))? {
+            let kind = |counts: &[social::GroupCounts]| partial::Counts::social(bs.clone(), control, counts);
+            match slice_of(&common, &l, kind(&[]))? {
                 Some(None) => Ok(()),
                 Some(Some(s)) => {
                     let r = partial::slice(l.opt.reps, s.header.chunk, s.header.chunks);
                     let c = social::count(&l.model, &l.params, &l.opt, &bs, control, r, &stop, pr)?;
-                    save_slice(&common, s, kind(c), t0)
+                    save_slice(&common, s, kind(&c), t0)
                 }
                 None => {
                     let t = social::run(&l.model, &l.params, &l.opt, &bs, control, &stop, pr)?;

@@ -4,6 +4,7 @@
 use mimic::brain::CtrnnState;
 use mimic::evolve::store::write_atomic;
 use mimic::rng::{stream, Purpose};
+use mimic::task::demo::Demonstrator;
 use mimic::task::record::StepRecord;
 use mimic::task::{setup, Behaviour, IndividualTrial, TrialKind};
 use mimic::{Error, Model, Result};
@@ -36,8 +37,12 @@ pub struct Args {
     #[arg(long, default_value_t = 0, requires = "social")]
     rep: u32,
     /// With --social: the no-contact control's ghost demonstrator.
-    #[arg(long, requires = "social")]
+    #[arg(long, requires = "social", conflicts_with = "still")]
     ghost: bool,
+    /// With --social: the still-demonstrator control (its motors held at zero for the
+    /// whole demo-trial).
+    #[arg(long, requires = "social")]
+    still: bool,
     /// With --social: cut the demo-trial after this many steps (as the sweep does).
     #[arg(long, requires = "social")]
     demo_length: Option<u32>,
@@ -85,7 +90,11 @@ pub fn main(a: Args) -> Result<()> {
             condition: &a.condition,
             seed: a.seed,
             rep: a.rep,
-            ghost: a.ghost,
+            demonstrator: match (a.ghost, a.still) {
+                (true, _) => Demonstrator::Ghost,
+                (_, true) => Demonstrator::Still,
+                _ => Demonstrator::Moving,
+            },
             demo_length: a.demo_length,
         };
         eprintln!("{}", super::trial_social::run(&model, &params, &q, &a.csv)?);

@@ -9,6 +9,7 @@
 use mimic::evolve::store::write_atomic;
 use mimic::posteval::social::{behaviour_name, episode, RepSource};
 use mimic::task::episode::Stage;
+use mimic::task::demo::Demonstrator;
 use mimic::task::record::StepRecord;
 use mimic::task::{Behaviour, Condition};
 use mimic::{Error, Model, Result};
@@ -21,7 +22,7 @@ pub struct Request<'a> {
     pub condition: &'a str,
     pub seed: u64,
     pub rep: u32,
-    pub ghost: bool,
+    pub demonstrator: Demonstrator,
     pub demo_length: Option<u32>,
 }
 
@@ -50,7 +51,7 @@ pub fn run(model: &Model, params: &mimic::brain::CtrnnParams, q: &Request, csv: 
         }
     }
     let src = RepSource { seed: q.seed, behaviour: q.behaviour, condition: c, rep: q.rep };
-    let mut ep = episode(&model, params, src, q.ghost, q.demo_length);
+    let mut ep = episode(&model, params, src, q.demonstrator, q.demo_length);
     let mut out = format!("segment,role,{}\n", StepRecord::csv_header());
     let mut name = ep.trial_name().expect("an episode starts with training");
     push(&mut out, &name, &ep.stage);
@@ -78,7 +79,11 @@ pub fn run(model: &Model, params: &mimic::brain::CtrnnParams, q: &Request, csv: 
         "social {} {}{}, seed {} rep {}: demonstrator {} after {trainings} training trial(s)\n",
         behaviour_name(q.behaviour),
         c.name(),
-        if q.ghost { " (ghost demonstrator)" } else { "" },
+        match q.demonstrator {
+            Demonstrator::Moving => "",
+            Demonstrator::Ghost => " (ghost demonstrator)",
+            Demonstrator::Still => " (still demonstrator)",
+        },
         q.seed,
         q.rep,
         if ep.training.outcome == Some(true) { "taught" } else { "NOT taught" },

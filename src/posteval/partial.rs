@@ -12,13 +12,33 @@ use crate::task::Behaviour;
 use serde::{Deserialize, Serialize};
 use std::ops::Range;
 
+impl Counts {
+    /// A Table-2 slice's counts.
+    pub fn social(behaviours: Vec<Behaviour>, control: bool, counts: &[social::GroupCounts]) -> Counts {
+        Counts::Social {
+            behaviours,
+            control,
+            counts: counts.iter().map(|g| (g.real, g.ghost)).collect(),
+            still: if control { counts.iter().map(|g| g.still).collect() } else { vec![] },
+        }
+    }
+}
+
 /// Which battery, with its settings, and the counts of one slice.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Counts {
     /// Per condition F, B, per group.
     Individual(Vec<Vec<individual::Counts>>),
-    /// Per behaviour, per group, (real, ghost).
-    Social { behaviours: Vec<Behaviour>, control: bool, counts: Vec<(social::Counts, social::Counts)> },
+    /// Per behaviour, per group, (real, ghost), and with `control` the still
+    /// demonstrator's per group (absent from partials written before that control, which
+    /// `check` then refuses).
+    Social {
+        behaviours: Vec<Behaviour>,
+        control: bool,
+        counts: Vec<(social::Counts, social::Counts)>,
+        #[serde(default)]
+        still: Vec<social::Counts>,
+    },
     /// Per behaviour, per group, per L.
     Sweep { behaviours: Vec<Behaviour>, max_len: u32, counts: Vec<Vec<sweep::Counts>> },
 }
@@ -113,13 +133,27 @@ impl Partial {
                     }
                 }
             }
-            Counts::Social { behaviours, control, counts } => {
+            Counts::Social { behaviours, control, counts, still } => {
                 if behaviours.is_empty() || counts.len() != behaviours.len() * 4 {
                     return Err(format!("Table 2 counts must be {} behaviour(s) × 4 conditions", behaviours.len()));
                 }
+                if *control && still.is_empty() {
+                    return Err("a Table 2 with --control but no still-demonstrator counts (written by a mimic before S_still): evaluate the slice again".into());
+                }
+                if still.len() != if *control { counts.len() } else { 0 } {
+                    return Err(format!(
+                        "{} still-demonstrator counts for {} groups{}",
+                        still.len(),
+                        counts.len(),
+                        if *control { "" } else { " without --control" }
+                    ));
+                }
+                let zero = social::Counts::default();
                 for (i, (real, ghost)) in counts.iter().enumerate() {
+                    let st = still.get(i).unwrap_or(&zero);
+                    let want_control = if *control { copies } else { 0 };
                     for (what, k, want) in
-                        [("", real, copies), (" (control)", ghost, if *control { copies } else { 0 })]
+                        [("", real, copies), (" (control)", ghost, want_control), (" (still)", st, want_control)]
                     {
                         if k.successes + k.e3 + k.e4 + k.e5 != k.copy_trials || k.copy_trials != want {
                             return Err(format!(
@@ -218,10 +252,13 @@ pub fn merge(parts: &[Partial], names: &[String]) -> Result<Merged> {
             (Counts::Individual(a), Counts::Individual(b)) => {
                 a.iter_mut().zip(b).for_each(|(x, y)| add_all(x, y, individual::Counts::add))
             }
-            (Counts::Social { counts: a, .. }, Counts::Social { counts: b, .. }) => add_all(a, b, |x, y| {
-                x.0.merge(&y.0);
-                x.1.merge(&y.1);
-            }),
+            (Counts::Social { counts: a, still: sa, .. }, Counts::Social { counts: b, still: sb, .. }) => {
+                add_all(a, b, |x, y| {
+                    x.0.merge(&y.0);
+                    x.1.merge(&y.1);
+                });
+                add_all(sa, sb, social::Counts::merge);
+            }
             (Counts::Sweep { counts: a, .. }, Counts::Sweep { counts: b, .. }) => {
                 a.iter_mut().zip(b).for_each(|(x, y)| add_all(x, y, sweep::Counts::add))
             }
@@ -230,8 +267,14 @@ pub fn merge(parts: &[Partial], names: &[String]) -> Result<Merged> {
     }
     Ok(match total {
         Counts::Individual(c) => Merged::Table1(individual::table(first.reps, first.seed, &c)),
-        Counts::Social { behaviours, control, counts } => {
-            Merged::Table2(social::table(first.reps, first.seed, &behaviours, control, &counts))
+        Counts::Social { behaviours, control, counts, still } => {
+            let zero = social::Counts::default();
+            let groups: Vec<social::GroupCounts> = counts
+                .iter()
+                .enumerate()
+                .map(|(i, &(real, ghost))| social::GroupCounts { real, ghost, still: *still.get(i).unwrap_or(&zero) })
+                .collect();
+            Merged::Table2(social::table(first.reps, first.seed, &behaviours, control, &groups))
         }
         Counts::Sweep { behaviours, max_len, counts } => {
             Merged::Sweep(sweep::table(first.reps, first.seed, max_len, &behaviours, &counts))

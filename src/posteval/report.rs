@@ -67,10 +67,13 @@ pub fn table2(t: &Table2) -> String {
             t.reps,
             t.seed
         );
-        let ctl = if t.control { format!(" {:>9}", "S_control") } else { String::new() };
+        let ctl = if t.control { format!(" {:>9} {:>7}", "S_control", "S_still") } else { String::new() };
         let _ = writeln!(s, "{:<6}{:>6} {:>6} {:>6} {:>6}{ctl}", "group", "S", "E3", "E4", "E5");
         for r in t.rows.iter().filter(|r| r.behaviour == b) {
-            let ctl = r.s_control.map(|c| format!(" {:>9.3}", c)).unwrap_or_default();
+            let mut ctl = r.s_control.map(|c| format!(" {:>9.3}", c)).unwrap_or_default();
+            if let Some(st) = r.s_still {
+                ctl.push_str(&format!(" {st:>7.3}"));
+            }
             let _ = writeln!(s, "{:<6}{} {} {} {}{ctl}", r.condition, f3(r.s), f3(r.e3), f3(r.e4), f3(r.e5));
         }
         match b {
@@ -99,6 +102,7 @@ pub fn table2(t: &Table2) -> String {
         }
         if t.control {
             let _ = writeln!(s, "S_control: the same trials with a ghost demonstrator (no IR, no contact); social learning is S − S_control");
+            let _ = writeln!(s, "S_still: the same trials with a still demonstrator (motors at zero, sensed and colliding as usual): what the learner does when shown no movement");
         }
         s.push('\n');
     }

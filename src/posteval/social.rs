@@ -4,7 +4,9 @@
 //! pose and state carried through all 8). Each failed copy-trial is E4 (the demonstrator
 //! never reached its own goal in the demo), else E3 (the learner ended the demo more
 //! than `follow_cm` from it, C-11), else E5. With `control`, the same repetitions are
-//! run again with a ghost demonstrator (§9 no-contact control) and reported as S_control.
+//! run twice more from the same taught demonstrator: with a ghost demonstrator (§9
+//! no-contact control), reported as S_control, and with a still one (motors held at zero
+//! for the whole demo-trial, which runs its usual length), reported as S_still.
 //!
 //! Choices: the batteries' demo-trial does not stop on demonstrator failure (it runs
 //! its length and the failure shows as E4; `Config::post_demo_retries` retries it as in
@@ -21,7 +23,7 @@ use crate::config::Config;
 use crate::error::Result;
 use crate::model::Model;
 use crate::task::copy::{copy_setup, CopySetup};
-use crate::task::demo::{demo_setup, DemoSetup};
+use crate::task::demo::{demo_setup, DemoSetup, Demonstrator};
 use crate::task::episode::{Episode, Rules, Source};
 use crate::task::setup::{self, TrialSetup};
 use crate::task::training::{train, Training};
@@ -72,16 +74,16 @@ impl Source for RepSource {
     }
 }
 
-/// The steppable episode of one repetition: training, a demo-trial (ghost for the
-/// control, cut after `length` steps for the sweep), 8 copy-trials.
+/// The steppable episode of one repetition: training, a demo-trial (by `who`: the
+/// demonstrator or a control; cut after `length` steps for the sweep), 8 copy-trials.
 pub fn episode(
     model: &Model,
     params: &CtrnnParams,
     src: RepSource,
-    ghost: bool,
+    who: Demonstrator,
     length: Option<u32>,
 ) -> Episode<RepSource> {
-    Episode::new(model, params, src.behaviour, Rules::battery(&model.cfg, ghost, length), src)
+    Episode::new(model, params, src.behaviour, Rules::battery(&model.cfg, who, length), src)
 }
 
 /// The demonstrator of one repetition, taught with the battery's streams.
@@ -149,11 +151,11 @@ pub fn demo_and_copies(
     c: Condition,
     rep: u32,
     demonstrator: &Training,
-    ghost: bool,
+    who: Demonstrator,
     length: Option<u32>,
 ) -> RepOutcome {
     let src = RepSource { seed, behaviour: b, condition: c, rep };
-    let mut e = Episode::taught(model, params, Rules::battery(&model.cfg, ghost, length), src, demonstrator.clone());
+    let mut e = Episode::taught(model, params, Rules::battery(&model.cfg, who, length), src, demonstrator.clone());
     e.run();
     outcome_of(&e)
 }
@@ -172,6 +174,15 @@ pub fn outcome_of(e: &Episode<RepSource>) -> RepOutcome {
         *o = CopyOutcome { success: c.success, steps: c.steps, forward: c.forward, backward: c.backward };
     }
     RepOutcome { demo, copies }
+}
+
+/// One repetition with the demonstrator as trained, and (with `control`) the same
+/// repetition with each control from the same taught demonstrator.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct RepOutcomes {
+    pub real: RepOutcome,
+    pub ghost: Option<RepOutcome>,
+    pub still: Option<RepOutcome>,
 }
 
 /// Copy-trial counts of one condition.
@@ -208,9 +219,31 @@ pub struct Row {
     pub e4: f64,
     pub e5: f64,
     pub counts: Counts,
-    /// With the no-contact control: its success rate and counts.
+    /// With the controls: the no-contact control's success rate and counts,
     pub s_control: Option<f64>,
     pub control: Option<Counts>,
+    /// and the still demonstrator's (absent in tables written before it existed).
+    #[serde(default)]
+    pub s_still: Option<f64>,
+    #[serde(default)]
+    pub still: Option<Counts>,
+}
+
+/// The counts of one group (behaviour × condition): with the demonstrator as trained,
+/// with a ghost and with a still demonstrator (the last two zero without `control`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct GroupCounts {
+    pub real: Counts,
+    pub ghost: Counts,
+    pub still: Counts,
+}
+
+impl GroupCounts {
+    pub fn merge(&mut self, o: &GroupCounts) {
+        self.real.merge(&o.real);
+        self.ghost.merge(&o.ghost);
+        self.still.merge(&o.still);
+    }
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -222,7 +255,7 @@ pub struct Table2 {
     pub rows: Vec<Row>,
 }
 
-/// Runs the battery for each behaviour in `behaviours` (and the control if asked).
+/// Runs the battery for each behaviour in `behaviours` (and the controls if asked).
 pub fn run(
     model: &Model,
     params: &CtrnnParams,
@@ -238,7 +271,7 @@ pub fn run(
 }
 
 /// The counts of repetitions `reps` (a slice of the battery): per behaviour, per group FL
-/// FR BL BR, (real demonstrator, ghost demonstrator — zero without `control`).
+/// FR BL BR.
 #[allow(clippy::too_many_arguments)]
 pub fn count(
     model: &Model,
@@ -249,7 +282,7 @@ pub fn count(
     reps: Range<u32>,
     cancel: &AtomicBool,
     progress: impl FnMut(u64, u64),
-) -> Result<Vec<(Counts, Counts)>> {
+) -> Result<Vec<GroupCounts>> {
     let model = &model.for_batteries();
     let n = reps.len();
     let per_b = 4 * n;
@@ -260,7 +293,7 @@ pub fn count(
     let batches = total.div_ceil(REP_BATCH);
     let mut progress = progress;
     let in_reps = |d: u64, _: u64| progress((d * REP_BATCH as u64).min(total as u64), total as u64);
-    let out: Vec<(RepOutcome, Option<RepOutcome>)> = par_collect(opt.threads, batches, cancel, in_reps, |k| {
+    let out: Vec<RepOutcomes> = par_collect(opt.threads, batches, cancel, in_reps, |k| {
         let units: Vec<RepSource> = (k * REP_BATCH..((k + 1) * REP_BATCH).min(total)).map(unit).collect();
         rep_outcomes(model, params, &units, control)
     })?
@@ -271,15 +304,18 @@ pub fn count(
     let mut counts = vec![];
     for bi in 0..behaviours.len() {
         for ci in 0..Condition::ALL.len() {
-            let (mut r, mut g) = (Counts::default(), Counts::default());
+            let mut g = GroupCounts::default();
             let base = bi * per_b + ci * n;
-            for (real, ghost) in &out[base..base + n] {
-                r.add(real, follow);
-                if let Some(gh) = ghost {
-                    g.add(gh, follow);
+            for o in &out[base..base + n] {
+                g.real.add(&o.real, follow);
+                if let Some(x) = &o.ghost {
+                    g.ghost.add(x, follow);
+                }
+                if let Some(x) = &o.still {
+                    g.still.add(x, follow);
                 }
             }
-            counts.push((r, g));
+            counts.push(g);
         }
     }
     Ok(counts)
@@ -301,34 +337,28 @@ pub fn rep_unit(seed: u64, behaviours: &[Behaviour], reps: &Range<u32>, i: usize
 const REP_BATCH: usize = 96;
 
 /// One repetition on the one-trial kernel: the demonstrator taught, the demo-trial and
-/// its 8 copy-trials, and with `control` the same from the same demonstrator with a
-/// ghost. [`rep_outcomes`] gives the same bits in lanes.
-pub fn rep_outcome(
-    model: &Model,
-    params: &CtrnnParams,
-    src: RepSource,
-    control: bool,
-) -> (RepOutcome, Option<RepOutcome>) {
+/// its 8 copy-trials, and with `control` the same from the same taught demonstrator with
+/// a ghost and with a still demonstrator. [`rep_outcomes`] gives the same bits in lanes.
+pub fn rep_outcome(model: &Model, params: &CtrnnParams, src: RepSource, control: bool) -> RepOutcomes {
     let (b, c, rep) = (src.behaviour, src.condition, src.rep);
     let tr = training(model, params, src.seed, b, c, rep);
-    let real = demo_and_copies(model, params, src.seed, b, c, rep, &tr, false, None);
-    let ghost = control.then(|| demo_and_copies(model, params, src.seed, b, c, rep, &tr, true, None));
-    (real, ghost)
+    let run = |who| demo_and_copies(model, params, src.seed, b, c, rep, &tr, who, None);
+    RepOutcomes {
+        real: run(Demonstrator::Moving),
+        ghost: control.then(|| run(Demonstrator::Ghost)),
+        still: control.then(|| run(Demonstrator::Still)),
+    }
 }
 
 /// [`rep_outcome`] of every repetition `units`, in the lanes of the batched kernel: the
-/// repetitions' episodes (training included) together, then the ghost controls from
-/// each one's taught demonstrator.
-pub fn rep_outcomes(
-    model: &Model,
-    params: &CtrnnParams,
-    units: &[RepSource],
-    control: bool,
-) -> Vec<(RepOutcome, Option<RepOutcome>)> {
-    let mut real: Vec<Episode<RepSource>> = units.iter().map(|&s| episode(model, params, s, false, None)).collect();
+/// repetitions' episodes (training included) together, then each control from each
+/// one's taught demonstrator (the ghosts in lanes of their own).
+pub fn rep_outcomes(model: &Model, params: &CtrnnParams, units: &[RepSource], control: bool) -> Vec<RepOutcomes> {
+    let mut real: Vec<Episode<RepSource>> =
+        units.iter().map(|&s| episode(model, params, s, Demonstrator::Moving, None)).collect();
     crate::batch::episodes::run(model, &mut real);
-    let ghosts: Option<Vec<Episode<RepSource>>> = control.then(|| {
-        let rules = Rules::battery(&model.cfg, true, None);
+    let from_taught = |who| {
+        let rules = Rules::battery(&model.cfg, who, None);
         let mut g: Vec<Episode<RepSource>> = real
             .iter()
             .map(|e| {
@@ -338,17 +368,26 @@ pub fn rep_outcomes(
             .collect();
         crate::batch::episodes::run(model, &mut g);
         g
-    });
-    real.iter().enumerate().map(|(k, e)| (outcome_of(e), ghosts.as_ref().map(|g| outcome_of(&g[k])))).collect()
+    };
+    let ghosts = control.then(|| from_taught(Demonstrator::Ghost));
+    let stills = control.then(|| from_taught(Demonstrator::Still));
+    real.iter()
+        .enumerate()
+        .map(|(k, e)| RepOutcomes {
+            real: outcome_of(e),
+            ghost: ghosts.as_ref().map(|g| outcome_of(&g[k])),
+            still: stills.as_ref().map(|g| outcome_of(&g[k])),
+        })
+        .collect()
 }
 
 /// Table 2 from its counts (as [`count`] gives them) over `reps` repetitions.
-pub fn table(reps: u32, seed: u64, behaviours: &[Behaviour], control: bool, counts: &[(Counts, Counts)]) -> Table2 {
+pub fn table(reps: u32, seed: u64, behaviours: &[Behaviour], control: bool, counts: &[GroupCounts]) -> Table2 {
     let mut rows = vec![];
     let mut it = counts.iter();
     for &b in behaviours {
         for c in Condition::ALL.iter() {
-            let Some(&(n, g)) = it.next() else { break };
+            let Some(&GroupCounts { real: n, ghost: g, still: st }) = it.next() else { break };
             let t = n.copy_trials;
             rows.push(Row {
                 behaviour: b,
@@ -360,6 +399,8 @@ pub fn table(reps: u32, seed: u64, behaviours: &[Behaviour], control: bool, coun
                 counts: n,
                 s_control: control.then(|| rate(g.successes, g.copy_trials)),
                 control: control.then_some(g),
+                s_still: control.then(|| rate(st.successes, st.copy_trials)),
+                still: control.then_some(st),
             });
         }
     }
@@ -384,14 +425,17 @@ pub fn behaviour_name(b: Behaviour) -> &'static str {
     }
 }
 
-/// CSV: `behaviour,condition,S,E3,E4,E5` (+ `,S_control`).
+/// CSV: `behaviour,condition,S,E3,E4,E5` (+ `,S_control,S_still`).
 pub fn csv(t: &Table2) -> String {
     let mut s = String::from("behaviour,condition,S,E3,E4,E5");
-    s.push_str(if t.control { ",S_control\n" } else { "\n" });
+    s.push_str(if t.control { ",S_control,S_still\n" } else { "\n" });
     for r in &t.rows {
         s.push_str(&format!("{},{},{},{},{},{}", behaviour_name(r.behaviour), r.condition, r.s, r.e3, r.e4, r.e5));
         if let Some(sc) = r.s_control {
             s.push_str(&format!(",{sc}"));
+        }
+        if let Some(st) = r.s_still {
+            s.push_str(&format!(",{st}"));
         }
         s.push('\n');
     }

@@ -10,6 +10,7 @@ use super::{par_collect, rate, Options};
 use crate::brain::CtrnnParams;
 use crate::error::{Error, Result};
 use crate::model::Model;
+use crate::task::demo::Demonstrator;
 use crate::task::episode::{Episode, Rules};
 use crate::task::{Behaviour, Condition};
 use serde::{Deserialize, Serialize};
@@ -147,7 +148,7 @@ pub fn lengths(model: &Model, params: &CtrnnParams, src: RepSource, max_len: u32
     let (b, c, rep) = (src.behaviour, src.condition, src.rep);
     let tr = training(model, params, src.seed, b, c, rep);
     (1..=max_len)
-        .map(|l| counts_of(&demo_and_copies(model, params, src.seed, b, c, rep, &tr, false, Some(l))))
+        .map(|l| counts_of(&demo_and_copies(model, params, src.seed, b, c, rep, &tr, Demonstrator::Moving, Some(l))))
         .collect()
 }
 
@@ -155,13 +156,13 @@ pub fn lengths(model: &Model, params: &CtrnnParams, src: RepSource, max_len: u32
 /// L = 1 episodes (training included) first, then every other L from each one's taught
 /// demonstrator.
 pub fn lengths_in_lanes(model: &Model, params: &CtrnnParams, units: &[RepSource], max_len: u32) -> Vec<Vec<Counts>> {
-    let mut first: Vec<Episode<RepSource>> = units.iter().map(|&s| episode(model, params, s, false, Some(1))).collect();
+    let mut first: Vec<Episode<RepSource>> = units.iter().map(|&s| episode(model, params, s, Demonstrator::Moving, Some(1))).collect();
     crate::batch::episodes::run(model, &mut first);
     let mut rest: Vec<Episode<RepSource>> = Vec::with_capacity(units.len() * (max_len as usize - 1));
     for e in &first {
         let tr = e.first_training.as_ref().expect("every battery episode is taught");
         for l in 2..=max_len {
-            let rules = Rules::battery(&model.cfg, false, Some(l));
+            let rules = Rules::battery(&model.cfg, Demonstrator::Moving, Some(l));
             rest.push(Episode::taught(model, params, rules, e.source, tr.clone()));
         }
     }

@@ -22,6 +22,21 @@ pub const DEMONSTRATOR: usize = 0;
 /// World index of the learner.
 pub const LEARNER: usize = 1;
 
+/// The demonstrator of a demo-trial: as trained, or one of the two controls of the
+/// batteries (docs/model.md, "Controls"). Both controls place and train it as usual.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Demonstrator {
+    /// The trained demonstrator, driving.
+    #[default]
+    Moving,
+    /// §9 no-contact control: demonstrator and learner neither sense each other (IR)
+    /// nor touch.
+    Ghost,
+    /// Its motors held at zero for the whole demo-trial: sensed by the learner, and
+    /// pushed in contacts, as usual, but it never drives.
+    Still,
+}
+
 /// Where the light and the demonstrator start relative to the learner (the paper's
 /// evaluation groups FL, FR, BL, BR).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -162,7 +177,7 @@ struct Rules {
 
 impl DemoTrial {
     /// A demo-trial from `setup`: `demonstrator` is the trained state, the learner starts
-    /// from `learner` (y = 0 in the model). `ghost` is the §9 no-contact control.
+    /// from `learner` (y = 0 in the model). `who` chooses a control.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         cfg: &Config,
@@ -173,11 +188,12 @@ impl DemoTrial {
         demonstrator: CtrnnState,
         learner: CtrnnState,
         noise: Rng,
-        ghost: bool,
+        who: Demonstrator,
     ) -> DemoTrial {
         let bodies = [Body::new(setup.demonstrator), Body::new(setup.learner)];
         let mut world = World::new(sensors, &bodies, setup.light);
-        world.ghost = ghost;
+        world.ghost = who == Demonstrator::Ghost;
+        world.still[DEMONSTRATOR] = who == Demonstrator::Still;
         let brains = [demonstrator, learner, learner];
         let dd = world.light_distance((bodies[0].x, bodies[0].y));
         let dl = world.light_distance((bodies[1].x, bodies[1].y));

@@ -7,7 +7,7 @@
 //! [`super::phase2::PairSource`] or the batteries' `posteval::social::RepSource`.
 
 use super::copy::{CopySetup, CopyTrial};
-use super::demo::{DemoEnd, DemoSetup, DemoTrial};
+use super::demo::{DemoEnd, DemoSetup, DemoTrial, Demonstrator};
 use super::individual::{Behaviour, IndividualTrial};
 use super::record::StepRecord;
 use super::setup::TrialSetup;
@@ -45,8 +45,8 @@ pub struct Rules {
     /// (after the last attempt, with whatever state training left), so the failure
     /// shows as E4.
     pub failures_end: bool,
-    /// §9 no-contact control: a ghost demonstrator.
-    pub ghost: bool,
+    /// The demonstrator as trained, or a control (a ghost, a still one).
+    pub demonstrator: Demonstrator,
     /// Cut the demo-trial after this many steps (the sweep).
     pub demo_length: Option<u32>,
 }
@@ -59,20 +59,20 @@ impl Rules {
             copies: 1,
             stop_on_failure: true,
             failures_end: true,
-            ghost: false,
+            demonstrator: Demonstrator::Moving,
             demo_length: None,
         }
     }
     /// The batteries' repetition: a demo-trial (retried only under
     /// `Config::post_demo_retries`), then 8 copy-trials.
-    pub fn battery(cfg: &Config, ghost: bool, demo_length: Option<u32>) -> Rules {
+    pub fn battery(cfg: &Config, demonstrator: Demonstrator, demo_length: Option<u32>) -> Rules {
         let retry = cfg.post_demo_retries;
         Rules {
             attempts: if retry { cfg.demo_attempts } else { 1 },
             copies: 8,
             stop_on_failure: retry,
             failures_end: false,
-            ghost,
+            demonstrator,
             demo_length,
         }
     }
@@ -238,7 +238,7 @@ impl<S: Source> Episode<S> {
             self.training.state,
             learner,
             raw(key),
-            self.rules.ghost,
+            self.rules.demonstrator,
         );
         d.stop_on_failure = self.rules.stop_on_failure;
         if let Some(l) = self.rules.demo_length {

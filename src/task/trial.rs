@@ -81,7 +81,7 @@ impl Trial {
         }
         for i in 0..n {
             brain_step(&mut self.brains[i], &self.params, &self.inputs[i]);
-            let (ml, mr) = self.brains[i].motors();
+            let (ml, mr) = if self.world.still[i] { (0.0, 0.0) } else { self.brains[i].motors() };
             self.world.bodies[i].ml = ml;
             self.world.bodies[i].mr = mr;
         }

@@ -120,6 +120,10 @@ impl Job for BatteryJob {
                         v[0] = f.s_control;
                         v[4] = bk.s_control;
                         ours.push(Row { label: format!("{side} S_control"), values: v });
+                        let mut v = vec![None; 8];
+                        v[0] = f.s_still;
+                        v[4] = bk.s_still;
+                        ours.push(Row { label: format!("{side} S_still"), values: v });
                     }
                 }
                 Ok(TableView { kind, about, ours })

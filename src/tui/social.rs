@@ -24,7 +24,7 @@ pub struct SocialRun {
 impl SocialRun {
     pub fn new(model: &Model, params: &CtrnnParams, seed: u64, b: Behaviour, c: Condition) -> SocialRun {
         let src = RepSource { seed, behaviour: b, condition: c, rep: 0 };
-        let ep = episode(model, params, src, false, None);
+        let ep = episode(model, params, src, crate::task::demo::Demonstrator::Moving, None);
         let mut run = SocialRun {
             model: model.clone(),
             behaviour: b,
