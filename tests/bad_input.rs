@@ -540,6 +540,12 @@ fn merge_refuses_partials_that_do_not_add_up() {
         ("4e9 chunks", good.replacen("chunks: 2,", "chunks: 4000000000,", 1), vec!["chunks 4000000000"]),
         ("S > scored", good.replacen(&row, &row.replacen("successes: ", "successes: 9", 1), 1), vec!["S + E1 + E2"]),
         ("a group short", good.replacen(&format!("{row},"), "", 1), vec!["2 conditions × 8 groups"]),
+        (
+            "no per-run sums",
+            good.replace("runs: 2,", "runs: 0,"),
+            vec!["no per-repetition sums", "evaluate the slice again"],
+        ),
+        ("impossible squares", good.replacen("sq: (", "sq: (999", 1), vec!["sum of squares"]),
     ];
     for (name, text, names) in cases {
         assert_ne!(text, good, "{name}: the edit did nothing");
@@ -567,11 +573,15 @@ fn merge_refuses_partials_that_do_not_add_up() {
     let end = at + good[at..].find(']').unwrap() + 1;
     let old = format!("{}{}", &good[..at], good[end..].trim_start_matches(','));
     std::fs::write(p.join("old.ron"), old).unwrap();
-    refused(p, &["merge", "s0.ron", "old.ron"], &["old.ron", "no still-demonstrator counts", "evaluate the slice again"]);
+    refused(
+        p,
+        &["merge", "s0.ron", "old.ron"],
+        &["old.ron", "no still-demonstrator counts", "evaluate the slice again"],
+    );
     let o = mimic().args(["merge", "s0.ron", "s1.ron", "--csv", "s.csv"]).current_dir(p).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(p.join("s.csv")).unwrap();
-    assert!(csv.starts_with("behaviour,condition,S,E3,E4,E5,S_control,S_still\n"), "{csv}");
+    assert!(csv.starts_with("behaviour,condition,S,E3,E4,E5,S_control,S_still,S_lo,"), "{csv}");
 }
 
 /// A negative number for a numeric flag is refused by that flag's check, naming it (not

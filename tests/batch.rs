@@ -341,7 +341,11 @@ fn config_files_get_the_kernel_they_were_written_under() {
     std::fs::write(&part, "(population: 40, kernel: Scalar)").unwrap();
     assert_eq!(store::load_config(&part).unwrap().kernel, Kernel::Scalar);
     let info = store::RunDir::new("tests/fixtures/run-before-kernel").load_info().unwrap();
-    assert_eq!(info.config.kernel, Kernel::Scalar, "a run made before the setting (the run.ron of the shipped replication's phase-1 run 10)");
+    assert_eq!(
+        info.config.kernel,
+        Kernel::Scalar,
+        "a run made before the setting (the run.ron of the shipped replication's phase-1 run 10)"
+    );
 }
 
 /// Table 2's repetitions (with the ghost control) and the sweep's lengths in lanes are

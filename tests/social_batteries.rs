@@ -2,11 +2,11 @@
 //! up, cancel/progress, and the same numbers with 1 and 2 threads.
 mod social_common;
 
-use mimic::task::demo::Demonstrator;
 use mimic::evolve::ga::random_genome;
 use mimic::posteval::social::{demo_and_copies, training};
 use mimic::posteval::{individual, social, sweep, Options};
 use mimic::rng::raw;
+use mimic::task::demo::Demonstrator;
 use mimic::task::{Behaviour, Condition};
 use mimic::{Config, Error, Model};
 use social_common::*;
@@ -41,7 +41,16 @@ fn table1_of_hand_built_controllers() {
     for (n, g) in f.groups.iter().enumerate() {
         assert_eq!((g.e2, g.successes), (3 * n as u64, 3 * (7 - n as u64)));
     }
-    assert!(individual::csv(&t).starts_with("condition,S,E1,E2\nF,0.5,0,0.5\n"));
+    assert!(individual::csv(&t).starts_with("condition,S,E1,E2,S_lo,S_hi,E1_lo,E1_hi,E2_lo,E2_hi\nF,0.5,0,0.5,"));
+    // The 95 % interval of S in F, worked by hand (docs/model.md, "Intervals"): 24 group
+    // runs (8 groups × 3 reps) of 7 scored trials, 7 − n successes in group n: Σy = 84,
+    // Σy² = 420, so Σ(y − 3.5)² = 126, v = 24/23 · 126/168² and the design effect
+    // deff = v / (0.25/168) ≈ 3.13: Wilson's interval over 168/deff ≈ 54 trials.
+    let deff = (24.0 / 23.0 * 126.0 / (168.0f64 * 168.0)) / (0.25 / 168.0);
+    assert!((deff - 3.130).abs() < 1e-3, "{deff}");
+    let (lo, hi) = f.counts.intervals().unwrap()[0];
+    assert_eq!((lo, hi), mimic::posteval::interval::wilson(0.5, 168.0 / deff));
+    assert!(lo > 0.36 && lo < 0.38 && hi > 0.62 && hi < 0.64, "{lo} {hi}");
 }
 
 #[test]
@@ -83,7 +92,9 @@ fn the_control_separates_a_follower_from_a_loner() {
         let c = r.control.unwrap();
         assert_eq!(c.e4, c.copy_trials, "ghost demonstrator never moves: all E4");
     }
-    assert!(social::csv(&t).starts_with("behaviour,condition,S,E3,E4,E5,S_control,S_still\nanti,FL,"));
+    assert!(social::csv(&t).starts_with(
+        "behaviour,condition,S,E3,E4,E5,S_control,S_still,S_lo,S_hi,E3_lo,E3_hi,E4_lo,E4_hi,E5_lo,E5_hi,S_control_lo,S_control_hi,S_still_lo,S_still_hi\nanti,FL,"
+    ));
 }
 
 #[test]

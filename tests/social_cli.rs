@@ -106,11 +106,14 @@ fn csv_headers_and_thread_independent_output() {
         (String::from_utf8(out.stdout).unwrap(), std::fs::read_to_string(&csv).unwrap())
     };
     let cases: [(&[&str], &str); 3] = [
-        (&["post-eval", "individual"], "condition,S,E1,E2\n"),
-        (&["post-eval", "social", "--behaviour", "anti", "--control"], "behaviour,condition,S,E3,E4,E5,S_control,S_still\n"),
+        (&["post-eval", "individual"], "condition,S,E1,E2,S_lo,S_hi,E1_lo,E1_hi,E2_lo,E2_hi\n"),
+        (
+            &["post-eval", "social", "--behaviour", "anti", "--control"],
+            "behaviour,condition,S,E3,E4,E5,S_control,S_still,S_lo,",
+        ),
         (
             &["post-eval", "sweep", "--max-len", "3", "--behaviour", "photo"],
-            "behaviour,condition,L,S,forward,backward\n",
+            "behaviour,condition,L,S,forward,backward,S_lo,S_hi\n",
         ),
     ];
     for (args, header) in cases {

@@ -2,7 +2,6 @@
 //! with hand-built controllers (tests/social_common).
 mod social_common;
 
-use mimic::task::demo::Demonstrator;
 use mimic::brain::{CtrnnState, Genome};
 use mimic::config::{Config, DemoLength};
 use mimic::evolve::ga::random_genome;
@@ -10,6 +9,7 @@ use mimic::posteval::social::{classify, demo_and_copies, Class, DemoOutcome};
 use mimic::rng::{raw, stream, Purpose};
 use mimic::task::copy::{copy_setup, CopySetup};
 use mimic::task::demo::demo_setup;
+use mimic::task::demo::Demonstrator;
 use mimic::task::setup;
 use mimic::task::training::{train, Training};
 use mimic::task::{Behaviour, Condition, CopyTrial, DemoEnd, DemoTrial, LEARNER};
@@ -219,7 +219,8 @@ fn error_classes_of_hand_built_learners() {
     for rep in 0..4 {
         // A learner that never moves, with a clone demonstrator that never moves: E4.
         let s = still();
-        let r = demo_and_copies(&m, &s, 7, anti, f, rep, &taught(&s, CtrnnState::reset(&s)), Demonstrator::Moving, None);
+        let r =
+            demo_and_copies(&m, &s, 7, anti, f, rep, &taught(&s, CtrnnState::reset(&s)), Demonstrator::Moving, None);
         assert_eq!(count(&r), [0, 0, 8, 0], "still: all E4");
         // A latched demonstrator backs away; the reset latch learner stays: E3.
         let p = latch();
@@ -228,7 +229,8 @@ fn error_classes_of_hand_built_learners() {
         assert_eq!(count(&r), [0, 8, 0, 0], "latch: all E3");
         // The follower backs away with the demonstrator, then stands alone: E5.
         let p = follower();
-        let r = demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, CtrnnState::reset(&p)), Demonstrator::Moving, None);
+        let r =
+            demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, CtrnnState::reset(&p)), Demonstrator::Moving, None);
         assert!(r.demo.demonstrator_reached_goal && r.demo.end_distance <= follow, "{:?}", r.demo);
         assert_eq!(count(&r), [0, 0, 0, 8], "follower: all E5");
         // With a ghost demonstrator nobody senses anybody: nobody moves, E4.
@@ -282,7 +284,17 @@ fn a_still_demonstrator_never_drives_but_is_pushed() {
     let (mut pushed, mut learner_moved) = (0, 0.0f64);
     for (k, c) in Condition::ALL.into_iter().enumerate() {
         let s = demo_setup(&m.cfg, c, 0.0, &mut raw(40 + k as u64));
-        let mut d = DemoTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, &s, CtrnnState::reset(&p), CtrnnState::reset(&p), raw(9), Demonstrator::Still);
+        let mut d = DemoTrial::new(
+            &m.cfg,
+            m.sensors,
+            &p,
+            Behaviour::Antiphototaxis,
+            &s,
+            CtrnnState::reset(&p),
+            CtrnnState::reset(&p),
+            raw(9),
+            Demonstrator::Still,
+        );
         d.stop_on_failure = false;
         let start = d.trial.world.bodies[LEARNER];
         loop {
@@ -306,7 +318,17 @@ fn a_still_demonstrator_never_drives_but_is_pushed() {
         let l = d.trial.world.bodies[LEARNER];
         learner_moved = learner_moved.max(((l.x - start.x).powi(2) + (l.y - start.y).powi(2)).sqrt());
         // The moving demonstrator of the same set-up does drive.
-        let mut moving = DemoTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, &s, CtrnnState::reset(&p), CtrnnState::reset(&p), raw(9), Demonstrator::Moving);
+        let mut moving = DemoTrial::new(
+            &m.cfg,
+            m.sensors,
+            &p,
+            Behaviour::Antiphototaxis,
+            &s,
+            CtrnnState::reset(&p),
+            CtrnnState::reset(&p),
+            raw(9),
+            Demonstrator::Moving,
+        );
         moving.step();
         assert_ne!(moving.trial.world.bodies[DEMONSTRATOR].ml, 0.0);
     }
@@ -315,7 +337,17 @@ fn a_still_demonstrator_never_drives_but_is_pushed() {
     // A learner started overlapping the still demonstrator pushes it away (C-1), as it
     // would a moving one.
     let s = demo_setup(&m.cfg, Condition::ALL[0], 0.0, &mut raw(40));
-    let mut d = DemoTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, &s, CtrnnState::reset(&p), CtrnnState::reset(&p), raw(9), Demonstrator::Still);
+    let mut d = DemoTrial::new(
+        &m.cfg,
+        m.sensors,
+        &p,
+        Behaviour::Antiphototaxis,
+        &s,
+        CtrnnState::reset(&p),
+        CtrnnState::reset(&p),
+        raw(9),
+        Demonstrator::Still,
+    );
     let at = d.trial.world.bodies[DEMONSTRATOR];
     d.trial.world.bodies[LEARNER].x = at.x + 3.0;
     d.trial.world.bodies[LEARNER].y = at.y;

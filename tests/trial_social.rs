@@ -2,9 +2,9 @@
 //! trace's copy-trials succeed exactly where `posteval::social` says they do, and the
 //! CSV holds every step of every segment, with each robot's role.
 
-use mimic::task::demo::Demonstrator;
 use mimic::evolve::store::{load_config, load_genome};
 use mimic::posteval::social::{demo_and_copies, training};
+use mimic::task::demo::Demonstrator;
 use mimic::task::{Behaviour, Condition};
 use mimic::Model;
 use std::path::Path;
@@ -40,7 +40,15 @@ fn segments(text: &str) -> Vec<(String, Vec<(String, u32)>)> {
 }
 
 /// One repetition traced by the binary against the battery's own outcome of it.
-fn check(genome: &str, config: Option<&str>, b: Behaviour, c: Condition, rep: u32, who: Demonstrator, t: &Path) -> usize {
+fn check(
+    genome: &str,
+    config: Option<&str>,
+    b: Behaviour,
+    c: Condition,
+    rep: u32,
+    who: Demonstrator,
+    t: &Path,
+) -> usize {
     let model = match config {
         Some(p) => Model::new(load_config(Path::new(p)).unwrap()).unwrap(),
         None => Model::default_model(),
@@ -127,8 +135,19 @@ fn the_trace_is_the_batterys_repetition() {
     let cfg = format!("{DIR}/saved/replication/config-2.ron");
     let mut real = 0;
     for rep in 0..3 {
-        real += check(&agent, Some(&cfg), Behaviour::Antiphototaxis, Condition::ALL[0], rep, Demonstrator::Moving, t.path());
-        assert_eq!(check(&agent, Some(&cfg), Behaviour::Antiphototaxis, Condition::ALL[0], rep, Demonstrator::Ghost, t.path()), 0);
+        real += check(
+            &agent,
+            Some(&cfg),
+            Behaviour::Antiphototaxis,
+            Condition::ALL[0],
+            rep,
+            Demonstrator::Moving,
+            t.path(),
+        );
+        assert_eq!(
+            check(&agent, Some(&cfg), Behaviour::Antiphototaxis, Condition::ALL[0], rep, Demonstrator::Ghost, t.path()),
+            0
+        );
     }
     assert!(real > 0, "agent 0 imitated in none of 3 FL repetitions");
 }

@@ -8,8 +8,8 @@
 
 use mimic::evolve::store::write_atomic;
 use mimic::posteval::social::{behaviour_name, episode, RepSource};
-use mimic::task::episode::Stage;
 use mimic::task::demo::Demonstrator;
+use mimic::task::episode::Stage;
 use mimic::task::record::StepRecord;
 use mimic::task::{Behaviour, Condition};
 use mimic::{Error, Model, Result};

@@ -22,7 +22,8 @@ pub const GROUPS: usize = 8;
 pub const GROUP_TRIALS: usize = 8;
 const BATTERY: u64 = 1;
 
-/// Counts over scored trials.
+/// Counts over scored trials, with the per-group-run sums of their intervals (zero in
+/// tables written before them).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
     pub scored: u64,
@@ -31,6 +32,12 @@ pub struct Counts {
     pub e1: u64,
     /// Failed phototaxis trials.
     pub e2: u64,
+    /// Group runs counted (one controller carried through 8 trials: a cluster).
+    #[serde(default)]
+    pub runs: u64,
+    /// Σ over group runs of the run's count², for S, E1, E2.
+    #[serde(default)]
+    pub sq: [u64; 3],
 }
 
 impl Counts {
@@ -39,6 +46,33 @@ impl Counts {
         self.successes += o.successes;
         self.e1 += o.e1;
         self.e2 += o.e2;
+        self.runs += o.runs;
+        for k in 0..3 {
+            self.sq[k] += o.sq[k];
+        }
+    }
+
+    /// The counts of one group run, as a cluster of its own.
+    fn one_run(mut self) -> Counts {
+        self.runs = 1;
+        self.sq = self.classes().map(|x| x * x);
+        self
+    }
+
+    /// S, E1, E2 as counts.
+    pub fn classes(&self) -> [u64; 3] {
+        [self.successes, self.e1, self.e2]
+    }
+
+    /// The 95 % intervals of S, E1, E2 (`interval::rate_interval`, the 7 scored trials of
+    /// a group run a cluster); `None` without per-run sums.
+    pub fn intervals(&self) -> Option<[(f64, f64); 3]> {
+        let c = self.classes();
+        let mut out = [(0.0, 0.0); 3];
+        for k in 0..3 {
+            out[k] = super::interval::rate_interval(c[k], self.scored, self.sq[k], self.runs)?;
+        }
+        Some(out)
     }
 }
 
@@ -96,7 +130,7 @@ pub fn group_run(model: &Model, params: &CtrnnParams, seed: u64, front: bool, gr
             c.e2 += 1;
         }
     }
-    c
+    c.one_run()
 }
 
 /// Groups per run of the batched kernel.
@@ -146,7 +180,7 @@ pub fn group_runs(model: &Model, params: &CtrnnParams, seed: u64, units: &[(bool
                     c.e2 += 1;
                 }
             }
-            c
+            c.one_run()
         })
         .collect()
 }
@@ -223,11 +257,13 @@ pub fn table(reps: u32, seed: u64, counts: &[Vec<Counts>]) -> Table1 {
     Table1 { reps, seed, rows }
 }
 
-/// CSV: `condition,S,E1,E2`.
+/// CSV: `condition,S,E1,E2`, then each one's 95 % interval (`S_lo,S_hi,…`).
 pub fn csv(t: &Table1) -> String {
-    let mut s = String::from("condition,S,E1,E2\n");
+    let mut s = String::from("condition,S,E1,E2,S_lo,S_hi,E1_lo,E1_hi,E2_lo,E2_hi\n");
     for r in &t.rows {
-        s.push_str(&format!("{},{},{},{}\n", r.condition, r.s, r.e1, r.e2));
+        s.push_str(&format!("{},{},{},{}", r.condition, r.s, r.e1, r.e2));
+        super::interval::csv_cells(&mut s, r.counts.intervals().as_ref().map(|c| &c[..]), 3);
+        s.push('\n');
     }
     s
 }

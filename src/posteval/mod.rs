@@ -10,6 +10,7 @@
 //! progress callback runs on the calling thread and the cancel flag is checked.
 
 pub mod individual;
+pub mod interval;
 pub mod partial;
 pub mod report;
 pub mod social;

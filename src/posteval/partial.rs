@@ -64,6 +64,33 @@ pub struct Partial {
     pub counts: Counts,
 }
 
+/// A slice's per-cluster sums of one count (`interval`): `clusters` of the `want`
+/// expected, each of `m` trials, and each count's Σ y² possible. A cluster's count lies in
+/// 0..=m, so y ≤ Σ y² ≤ m·y.
+fn check_spread(
+    what: &str,
+    clusters: u64,
+    want: u64,
+    m: u64,
+    ys: &[u64],
+    sq: &[u64],
+) -> std::result::Result<(), String> {
+    if want > 0 && clusters == 0 {
+        return Err(format!(
+            "{what}: no per-repetition sums (written by a mimic before the 95 % intervals): evaluate the slice again"
+        ));
+    }
+    if clusters != want {
+        return Err(format!("{what}: {clusters} repetitions counted, {want} expected"));
+    }
+    for (y, q) in ys.iter().zip(sq) {
+        if q < y || *q > m.saturating_mul(*y) {
+            return Err(format!("{what}: a sum of squares {q} is impossible for a count of {y} in clusters of {m}"));
+        }
+    }
+    Ok(())
+}
+
 /// Parses `K/N` (K in 0..N).
 pub fn parse_chunk(s: &str) -> Result<(u32, u32)> {
     let bad = || Error::input(format!("--chunk {s:?}: expected K/N with 0 ≤ K < N, e.g. 0/8"));
@@ -131,6 +158,8 @@ impl Partial {
                             k.scored
                         ));
                     }
+                    let m = (individual::GROUP_TRIALS - 1) as u64;
+                    check_spread(&format!("Table 1 count {i}"), k.runs, n, m, &k.classes(), &k.sq)?;
                 }
             }
             Counts::Social { behaviours, control, counts, still } => {
@@ -162,6 +191,8 @@ impl Partial {
                                 k.successes + k.e3 + k.e4 + k.e5
                             ));
                         }
+                        let m = social::COPIES as u64;
+                        check_spread(&format!("Table 2 count {i}{what}"), k.reps, want / m, m, &k.classes(), &k.sq)?;
                     }
                 }
             }
@@ -182,6 +213,8 @@ impl Partial {
                     if k.copy_trials != copies || k.successes > k.copy_trials || k.forward + k.backward > k.steps {
                         return Err(format!("sweep count {i}: {} copy-trials ({copies} expected), {} successes, forward + backward {} of {} steps", k.copy_trials, k.successes, k.forward + k.backward, k.steps));
                     }
+                    let m = social::COPIES as u64;
+                    check_spread(&format!("sweep count {i}"), k.reps, n, m, &[k.successes], &[k.sq_successes])?;
                 }
             }
         }

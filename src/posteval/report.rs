@@ -28,6 +28,16 @@ fn f3(x: f64) -> String {
     format!("{x:>6.3}")
 }
 
+/// A 95 % interval as `lo-hi` (3 decimals), or `-` when the table has none.
+fn ci3(c: Option<(f64, f64)>) -> String {
+    c.map(|(lo, hi)| format!("{lo:.3}-{hi:.3}")).unwrap_or_else(|| "-".into())
+}
+
+/// How the intervals are made, printed under each table.
+fn ci_note(cluster: &str) -> String {
+    format!("95%: Wilson interval, design effect of {cluster}")
+}
+
 pub fn table1(t: &Table1) -> String {
     let mut s = String::new();
     let scored = t.rows.first().map(|r| r.counts.scored).unwrap_or(0);
@@ -42,6 +52,14 @@ pub fn table1(t: &Table1) -> String {
     if let (Some(f), Some(b)) = (cell("F"), cell("B")) {
         let _ =
             writeln!(s, "{:<8}{} {} {}   {} {} {}", "this", f3(f.s), f3(f.e1), f3(f.e2), f3(b.s), f3(b.e1), f3(b.e2));
+    }
+    if let (Some(f), Some(b)) = (cell("F"), cell("B")) {
+        for r in [f, b] {
+            let c = r.counts.intervals();
+            let at = |k: usize| ci3(c.map(|c| c[k]));
+            let _ = writeln!(s, "  95% {}: S {}  E1 {}  E2 {}", r.condition, at(0), at(1), at(2));
+        }
+        let _ = writeln!(s, "  {}", ci_note("a group run's 7 scored trials"));
     }
     let _ = writeln!(s, "paper:");
     for (name, v) in PAPER_TABLE1 {
@@ -76,6 +94,24 @@ pub fn table2(t: &Table2) -> String {
             }
             let _ = writeln!(s, "{:<6}{} {} {} {}{ctl}", r.condition, f3(r.s), f3(r.e3), f3(r.e4), f3(r.e5));
         }
+        let mut head = format!("{:<6}{:<12}{:<12}{:<12}{:<12}", "95%", "S", "E3", "E4", "E5");
+        if t.control {
+            head.push_str(&format!("{:<12}{}", "S_control", "S_still"));
+        }
+        let _ = writeln!(s, "{}", head.trim_end());
+        for r in t.rows.iter().filter(|r| r.behaviour == b) {
+            let c = r.counts.intervals();
+            let mut line = format!("{:<6}", r.condition);
+            for k in 0..4 {
+                line.push_str(&format!("{:<12}", ci3(c.map(|c| c[k]))));
+            }
+            if t.control {
+                let first = |x: &Option<super::social::Counts>| ci3(x.and_then(|x| x.intervals()).map(|c| c[0]));
+                line.push_str(&format!("{:<12}{}", first(&r.control), first(&r.still)));
+            }
+            let _ = writeln!(s, "{}", line.trim_end());
+        }
+        let _ = writeln!(s, "{}", ci_note("a repetition's 8 copy-trials"));
         match b {
             Behaviour::Antiphototaxis => {
                 let _ = writeln!(s, "paper (Table 2, antiphototaxis), S E3 E4 E5:");
@@ -135,6 +171,19 @@ pub fn sweep(t: &Sweep) -> String {
             }
             let _ = writeln!(s, "{line}");
         }
+        let _ = writeln!(s, "{:>4}  {:>11} {:>11} {:>11} {:>11}", "L", "FL S 95%", "FR S 95%", "BL S 95%", "BR S 95%");
+        for l in 1..=t.max_len {
+            let mut line = format!("{l:>4} ");
+            for c in ["FL", "FR", "BL", "BR"] {
+                if let Some(r) = t.rows.iter().find(|r| r.behaviour == b && r.length == l && r.condition == c) {
+                    let ci =
+                        r.counts.interval().map(|(lo, hi)| format!("{lo:.2}-{hi:.2}")).unwrap_or_else(|| "-".into());
+                    let _ = write!(line, " {ci:>11}");
+                }
+            }
+            let _ = writeln!(s, "{line}");
+        }
+        let _ = writeln!(s, "{}", ci_note("a repetition's 8 copy-trials"));
         let _ = writeln!(
             s,
             "paper (I2): {}",

@@ -17,6 +17,7 @@
 //! They do not depend on the demo's length, so the sweep's demo of L steps is the first
 //! L steps of this battery's demo.
 
+use super::interval::rate_interval;
 use super::{noise_key, par_collect, rate, setup_rng, Options};
 use crate::brain::CtrnnParams;
 use crate::config::Config;
@@ -185,7 +186,8 @@ pub struct RepOutcomes {
     pub still: Option<RepOutcome>,
 }
 
-/// Copy-trial counts of one condition.
+/// Copy-trial counts of one condition, with the per-repetition sums of their intervals
+/// (`interval`; zero in tables written before them).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
     pub copy_trials: u64,
@@ -193,19 +195,45 @@ pub struct Counts {
     pub e3: u64,
     pub e4: u64,
     pub e5: u64,
+    /// Repetitions counted.
+    #[serde(default)]
+    pub reps: u64,
+    /// Σ over repetitions of the repetition's count², for S, E3, E4, E5.
+    #[serde(default)]
+    pub sq: [u64; 4],
 }
 
 impl Counts {
+    /// Counts one repetition's copy-trials.
     pub fn add(&mut self, r: &RepOutcome, follow_cm: f64) {
+        let mut one = Counts { reps: 1, ..Counts::default() };
         for c in &r.copies {
-            self.copy_trials += 1;
+            one.copy_trials += 1;
             match classify(c.success, &r.demo, follow_cm) {
-                Class::Success => self.successes += 1,
-                Class::E3 => self.e3 += 1,
-                Class::E4 => self.e4 += 1,
-                Class::E5 => self.e5 += 1,
+                Class::Success => one.successes += 1,
+                Class::E3 => one.e3 += 1,
+                Class::E4 => one.e4 += 1,
+                Class::E5 => one.e5 += 1,
             }
         }
+        one.sq = one.classes().map(|x| x * x);
+        self.merge(&one);
+    }
+
+    /// S, E3, E4, E5 as counts.
+    pub fn classes(&self) -> [u64; 4] {
+        [self.successes, self.e3, self.e4, self.e5]
+    }
+
+    /// The 95 % intervals of S, E3, E4, E5 (`interval::rate_interval`, a repetition's 8
+    /// copy-trials a cluster); `None` without per-repetition sums.
+    pub fn intervals(&self) -> Option<[(f64, f64); 4]> {
+        let c = self.classes();
+        let mut out = [(0.0, 0.0); 4];
+        for k in 0..4 {
+            out[k] = rate_interval(c[k], self.copy_trials, self.sq[k], self.reps)?;
+        }
+        Some(out)
     }
 }
 
@@ -415,6 +443,10 @@ impl Counts {
         self.e3 += o.e3;
         self.e4 += o.e4;
         self.e5 += o.e5;
+        self.reps += o.reps;
+        for k in 0..4 {
+            self.sq[k] += o.sq[k];
+        }
     }
 }
 
@@ -425,10 +457,13 @@ pub fn behaviour_name(b: Behaviour) -> &'static str {
     }
 }
 
-/// CSV: `behaviour,condition,S,E3,E4,E5` (+ `,S_control,S_still`).
+/// CSV: `behaviour,condition,S,E3,E4,E5` (+ `,S_control,S_still`), then the 95 %
+/// intervals of S, E3, E4, E5 (+ S_control, S_still) as `_lo,_hi` pairs.
 pub fn csv(t: &Table2) -> String {
     let mut s = String::from("behaviour,condition,S,E3,E4,E5");
-    s.push_str(if t.control { ",S_control,S_still\n" } else { "\n" });
+    s.push_str(if t.control { ",S_control,S_still" } else { "" });
+    s.push_str(",S_lo,S_hi,E3_lo,E3_hi,E4_lo,E4_hi,E5_lo,E5_hi");
+    s.push_str(if t.control { ",S_control_lo,S_control_hi,S_still_lo,S_still_hi\n" } else { "\n" });
     for r in &t.rows {
         s.push_str(&format!("{},{},{},{},{},{}", behaviour_name(r.behaviour), r.condition, r.s, r.e3, r.e4, r.e5));
         if let Some(sc) = r.s_control {
@@ -436,6 +471,13 @@ pub fn csv(t: &Table2) -> String {
         }
         if let Some(st) = r.s_still {
             s.push_str(&format!(",{st}"));
+        }
+        super::interval::csv_cells(&mut s, r.counts.intervals().as_ref().map(|c| &c[..]), 4);
+        if t.control {
+            for c in [&r.control, &r.still] {
+                let ci = c.and_then(|c| c.intervals()).map(|c| c[0]);
+                super::interval::csv_cells(&mut s, ci.as_ref().map(std::slice::from_ref), 1);
+            }
         }
         s.push('\n');
     }

@@ -17,7 +17,8 @@ use serde::{Deserialize, Serialize};
 use std::ops::Range;
 use std::sync::atomic::AtomicBool;
 
-/// Sums over the copy-trials of one (behaviour, group, L).
+/// Sums over the copy-trials of one (behaviour, group, L), with the per-repetition sums
+/// of the success interval (zero in sweeps written before intervals).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
     pub copy_trials: u64,
@@ -25,6 +26,12 @@ pub struct Counts {
     pub steps: u64,
     pub forward: u64,
     pub backward: u64,
+    /// Repetitions counted.
+    #[serde(default)]
+    pub reps: u64,
+    /// Σ over repetitions of the repetition's successes².
+    #[serde(default)]
+    pub sq_successes: u64,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -55,6 +62,13 @@ impl Counts {
         self.steps += k.steps;
         self.forward += k.forward;
         self.backward += k.backward;
+        self.reps += k.reps;
+        self.sq_successes += k.sq_successes;
+    }
+
+    /// The success rate's 95 % interval (a repetition's 8 copy-trials a cluster).
+    pub fn interval(&self) -> Option<(f64, f64)> {
+        super::interval::rate_interval(self.successes, self.copy_trials, self.sq_successes, self.reps)
     }
 }
 
@@ -138,6 +152,8 @@ fn counts_of(r: &RepOutcome) -> Counts {
         n.forward += k.forward as u64;
         n.backward += k.backward as u64;
     }
+    n.reps = 1;
+    n.sq_successes = n.successes * n.successes;
     n
 }
 
@@ -156,7 +172,8 @@ pub fn lengths(model: &Model, params: &CtrnnParams, src: RepSource, max_len: u32
 /// L = 1 episodes (training included) first, then every other L from each one's taught
 /// demonstrator.
 pub fn lengths_in_lanes(model: &Model, params: &CtrnnParams, units: &[RepSource], max_len: u32) -> Vec<Vec<Counts>> {
-    let mut first: Vec<Episode<RepSource>> = units.iter().map(|&s| episode(model, params, s, Demonstrator::Moving, Some(1))).collect();
+    let mut first: Vec<Episode<RepSource>> =
+        units.iter().map(|&s| episode(model, params, s, Demonstrator::Moving, Some(1))).collect();
     crate::batch::episodes::run(model, &mut first);
     let mut rest: Vec<Episode<RepSource>> = Vec::with_capacity(units.len() * (max_len as usize - 1));
     for e in &first {
@@ -202,10 +219,10 @@ pub fn table(reps: u32, seed: u64, max_len: u32, behaviours: &[Behaviour], count
 
 /// CSV: `behaviour,condition,L,S,forward,backward`.
 pub fn csv(s: &Sweep) -> String {
-    let mut out = String::from("behaviour,condition,L,S,forward,backward\n");
+    let mut out = String::from("behaviour,condition,L,S,forward,backward,S_lo,S_hi\n");
     for r in &s.rows {
         out.push_str(&format!(
-            "{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{}",
             behaviour_name(r.behaviour),
             r.condition,
             r.length,
@@ -213,6 +230,8 @@ pub fn csv(s: &Sweep) -> String {
             r.forward,
             r.backward
         ));
+        super::interval::csv_cells(&mut out, r.counts.interval().as_ref().map(std::slice::from_ref), 1);
+        out.push('\n');
     }
     out
 }
