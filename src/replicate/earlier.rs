@@ -145,10 +145,10 @@ fn four(r: &AgentResults, b: Behaviour, f: impl Fn(f64, Option<f64>) -> f64) -> 
 /// The best agent's targets met (those that depend on it: Table 1, Table 2 both ways,
 /// imitation), as "k of 4".
 fn agent_targets(r: &AgentResults) -> String {
-    let t2: Vec<T2Row> = r.table2.rows.iter().map(|x| (x.behaviour, x.condition.as_str(), x.s, x.s_control)).collect();
-    let c = targets::checks(&[], Some([r.table1.rows[0].s, r.table1.rows[1].s]), Some(&t2));
+    let t2: Vec<T2Row> = r.table2.rows.iter().map(T2Row::of).collect();
+    let c = targets::checks(&[], Some(targets::table1_cells(&r.table1)), Some(&t2));
     let of = &c[1..];
-    format!("{} of {}", of.iter().filter(|c| c.met == Some(true)).count(), of.len())
+    format!("{} of {}", of.iter().filter(|c| c.met == Some(targets::Verdict::Met)).count(), of.len())
 }
 
 /// The report's section on earlier settings: one row per setting, the current one last

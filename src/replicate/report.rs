@@ -167,14 +167,10 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
     );
     let p1_best: Vec<f64> = h1.iter().map(|rows| rows.iter().map(|r| r.best).fold(0.0, f64::max)).collect();
     let best = current_results(out, plan, 0);
-    let t2: Option<Vec<super::targets::T2Row>> = best
-        .as_ref()
-        .map(|r| r.table2.rows.iter().map(|x| (x.behaviour, x.condition.as_str(), x.s, x.s_control)).collect());
-    let checks = super::targets::checks(
-        &p1_best,
-        best.as_ref().map(|r| [r.table1.rows[0].s, r.table1.rows[1].s]),
-        t2.as_deref(),
-    );
+    let t2: Option<Vec<super::targets::T2Row>> =
+        best.as_ref().map(|r| r.table2.rows.iter().map(super::targets::T2Row::of).collect());
+    let checks =
+        super::targets::checks(&p1_best, best.as_ref().map(|r| super::targets::table1_cells(&r.table1)), t2.as_deref());
     let _ = writeln!(
         md,
         "## Targets\n\nThe paper's best, and above it (issue #5); \"best agent\" is agent 0 of the batteries, at {} reps.\n\n{}",

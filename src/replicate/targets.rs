@@ -1,69 +1,138 @@
 //! The replication's targets (issue #5: the paper's best, and above it), checked against
 //! the numbers the report already holds, so the report says plainly which were met.
 
+use crate::posteval::{individual, interval, social};
 use crate::task::Behaviour;
 use std::fmt::Write;
 
-/// One target: what it asks, what we have, whether it is met (None: not measured yet).
+/// How a measured number stands against its target.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    Met,
+    /// Missed by the point value, but the 95 % interval reaches the target.
+    Within,
+    Missed,
+}
+
+/// One target: what it asks, what we have, and its verdict (None: not measured yet).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Check {
     pub target: &'static str,
     pub ours: String,
-    pub met: Option<bool>,
+    pub met: Option<Verdict>,
 }
 
-/// A Table 2 row as the checks need it: behaviour, condition, S, S_control.
-pub type T2Row<'a> = (Behaviour, &'a str, f64, Option<f64>);
+/// A measured rate and its 95 % interval (None in tables written before intervals).
+pub type Cell = (f64, Option<(f64, f64)>);
 
-/// The rows of behaviour `b` as "FL 0.970, …", and their minimum (None if any is missing).
-fn list(rows: &[T2Row], b: Behaviour, f: impl Fn(&T2Row) -> Option<f64>) -> (String, Option<f64>) {
-    let mut min = Some(f64::INFINITY);
-    let mut parts = vec![];
-    for r in rows.iter().filter(|r| r.0 == b) {
-        let v = f(r);
-        parts.push(v.map_or(format!("{} —", r.1), |v| format!("{} {v:.3}", r.1)));
-        min = min.zip(v).map(|(m, v)| m.min(v));
+/// A Table 2 row as the checks need it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct T2Row<'a> {
+    pub behaviour: Behaviour,
+    pub condition: &'a str,
+    pub s: Cell,
+    /// The no-contact control's S, where it was run.
+    pub s_control: Option<Cell>,
+}
+
+impl<'a> T2Row<'a> {
+    pub fn of(r: &'a social::Row) -> T2Row<'a> {
+        let first = |c: &Option<social::Counts>| c.and_then(|c| c.intervals()).map(|c| c[0]);
+        T2Row {
+            behaviour: r.behaviour,
+            condition: &r.condition,
+            s: (r.s, r.counts.intervals().map(|c| c[0])),
+            s_control: r.s_control.map(|v| (v, first(&r.control))),
+        }
     }
-    (parts.join(", "), min.filter(|m| m.is_finite()))
+
+    /// S − S_control, with the interval from the two intervals' far ends (conservative).
+    fn imitation(&self) -> Option<Cell> {
+        let ((s, si), (c, ci)) = (self.s, self.s_control?);
+        Some((s - c, si.zip(ci).map(|((slo, shi), (clo, chi))| (slo - chi, shi - clo))))
+    }
+}
+
+/// A Table 1 row's S (F, then B).
+pub fn table1_cells(t: &individual::Table1) -> [Cell; 2] {
+    let cell = |r: &individual::Row| (r.s, r.counts.intervals().map(|c| c[0]));
+    [cell(&t.rows[0]), cell(&t.rows[1])]
+}
+
+/// All cells against `≥ level`: met if every point is, within the interval if every
+/// interval reaches it, else missed.
+fn verdict_all(cells: &[Cell], level: f64) -> Verdict {
+    let v: Vec<&str> = cells.iter().map(|&(x, ci)| interval::verdict(x, ci, level, true)).collect();
+    if v.iter().all(|&s| s == "met") {
+        Verdict::Met
+    } else if v.iter().all(|&s| s != "missed") {
+        Verdict::Within
+    } else {
+        Verdict::Missed
+    }
+}
+
+fn show(name: &str, c: Option<Cell>) -> String {
+    match c {
+        None => format!("{name} —"),
+        Some((v, None)) => format!("{name} {v:.3}"),
+        Some((v, Some((lo, hi)))) => format!("{name} {v:.3} [{lo:.3}, {hi:.3}]"),
+    }
+}
+
+/// The rows of behaviour `b` as "FL 0.970 [0.95, 0.98], …", with the cells (None if any
+/// is missing).
+fn list(rows: &[T2Row], b: Behaviour, f: impl Fn(&T2Row) -> Option<Cell>) -> (String, Option<Vec<Cell>>) {
+    let mut cells = Some(vec![]);
+    let mut parts = vec![];
+    for r in rows.iter().filter(|r| r.behaviour == b) {
+        let v = f(r);
+        parts.push(show(r.condition, v));
+        cells = cells.zip(v).map(|(mut c, v)| {
+            c.push(v);
+            c
+        });
+    }
+    (parts.join(", "), cells.filter(|c| !c.is_empty()))
 }
 
 /// `phase1_best`: each phase-1 run's best fitness; `table1_s`: the best agent's S in F and
 /// B; `table2`: its Table 2 rows (both behaviours, with the no-contact control).
-pub fn checks(phase1_best: &[f64], table1_s: Option<[f64; 2]>, table2: Option<&[T2Row]>) -> Vec<Check> {
+pub fn checks(phase1_best: &[f64], table1_s: Option<[Cell; 2]>, table2: Option<&[T2Row]>) -> Vec<Check> {
     let above = phase1_best.iter().filter(|&&f| f > 0.8).count();
     let mut v = vec![Check {
         target: "phase 1: best fitness > 0.8 in at least 3 runs",
         ours: format!("{above} of {} runs", phase1_best.len()),
-        met: Some(above >= 3),
+        met: Some(if above >= 3 { Verdict::Met } else { Verdict::Missed }),
     }];
     v.push(match table1_s {
         Some([f, b]) => Check {
             target: "best agent, Table 1: S ≥ 0.99 in F and B",
-            ours: format!("F {f:.3}, B {b:.3}"),
-            met: Some(f >= 0.99 && b >= 0.99),
+            ours: format!("{}, {}", show("F", Some(f)), show("B", Some(b))),
+            met: Some(verdict_all(&[f, b], 0.99)),
         },
         None => Check { target: "best agent, Table 1: S ≥ 0.99 in F and B", ours: "—".into(), met: None },
     });
     let rows = table2.unwrap_or(&[]);
     let pending = table2.is_none();
-    let min_check = |target, (ours, min): (String, Option<f64>), level: f64| Check {
+    let min_check = |target, (ours, cells): (String, Option<Vec<Cell>>), level: f64| Check {
         target,
-        met: if pending { None } else { Some(min.is_some_and(|m| m >= level)) },
+        met: if pending { None } else { Some(cells.map_or(Verdict::Missed, |c| verdict_all(&c, level))) },
         ours: if pending { "—".into() } else { ours },
     };
     v.push(min_check(
         "best agent, Table 2 antiphototaxis: S ≥ 0.95 in FL, FR, BL, BR",
-        list(rows, Behaviour::Antiphototaxis, |r| Some(r.2)),
+        list(rows, Behaviour::Antiphototaxis, |r| Some(r.s)),
         0.95,
     ));
     v.push(min_check(
         "best agent, Table 2 phototaxis: S ≥ 0.95 in FL, FR, BL, BR",
-        list(rows, Behaviour::Phototaxis, |r| Some(r.2)),
+        list(rows, Behaviour::Phototaxis, |r| Some(r.s)),
         0.95,
     ));
     v.push(min_check(
         "it is imitation: antiphototaxis S − S_control ≥ 0.8 in every condition",
-        list(rows, Behaviour::Antiphototaxis, |r| r.3.map(|c| r.2 - c)),
+        list(rows, Behaviour::Antiphototaxis, |r| r.imitation()),
         0.8,
     ));
     v
@@ -71,11 +140,12 @@ pub fn checks(phase1_best: &[f64], table1_s: Option<[f64; 2]>, table2: Option<&[
 
 /// The checks as a markdown table.
 pub fn markdown(checks: &[Check]) -> String {
-    let mut s = String::from("| target | ours | met |\n|---|---|---|\n");
+    let mut s = String::from("| target | ours [95 % interval] | met |\n|---|---|---|\n");
     for c in checks {
         let met = match c.met {
-            Some(true) => "yes",
-            Some(false) => "**no**",
+            Some(Verdict::Met) => "yes",
+            Some(Verdict::Within) => "within the interval",
+            Some(Verdict::Missed) => "**no**",
             None => "not yet measured",
         };
         let _ = writeln!(s, "| {} | {} | {met} |", c.target, c.ours);
@@ -90,8 +160,14 @@ mod tests {
 
     fn rows(anti: [f64; 4], anti_control: [f64; 4], photo: [f64; 4]) -> Vec<T2Row<'static>> {
         let c = ["FL", "FR", "BL", "BR"];
-        let mut v: Vec<T2Row> = (0..4).map(|i| (Phototaxis, c[i], photo[i], Some(0.0))).collect();
-        v.extend((0..4).map(|i| (Antiphototaxis, c[i], anti[i], Some(anti_control[i]))));
+        let row = |behaviour, i: usize, s: f64, ctl: f64| T2Row {
+            behaviour,
+            condition: c[i],
+            s: (s, None),
+            s_control: Some((ctl, None)),
+        };
+        let mut v: Vec<T2Row> = (0..4).map(|i| row(Phototaxis, i, photo[i], 0.0)).collect();
+        v.extend((0..4).map(|i| row(Antiphototaxis, i, anti[i], anti_control[i])));
         v
     }
 
@@ -99,9 +175,10 @@ mod tests {
     fn the_reference_one_sided_learner_fails_the_imitation_targets() {
         // The SPEC's reference run: FL .97, BL .92, FR and BR 0, with a ghost scoring 0.
         let r = rows([0.97, 0.0, 0.92, 0.0], [0.0; 4], [1.0; 4]);
-        let c = checks(&[0.85, 0.81, 0.45, 0.83], Some([1.0, 0.995]), Some(&r));
-        let met: Vec<Option<bool>> = c.iter().map(|c| c.met).collect();
-        assert_eq!(met, [Some(true), Some(true), Some(false), Some(true), Some(false)]);
+        let c = checks(&[0.85, 0.81, 0.45, 0.83], Some([(1.0, None), (0.995, None)]), Some(&r));
+        let met: Vec<Option<Verdict>> = c.iter().map(|c| c.met).collect();
+        let (y, n) = (Some(Verdict::Met), Some(Verdict::Missed));
+        assert_eq!(met, [y, y, n, y, n]);
         assert_eq!(c[2].ours, "FL 0.970, FR 0.000, BL 0.920, BR 0.000");
     }
 
@@ -109,19 +186,40 @@ mod tests {
     fn a_clock_passes_s_but_not_s_minus_control() {
         // The C-14 pilot: antiphototaxis S high, and as high with a ghost demonstrator.
         let r = rows([0.98, 0.97, 0.96, 0.96], [0.93, 0.99, 0.99, 0.97], [0.96; 4]);
-        let c = checks(&[0.9; 3], Some([0.99, 0.99]), Some(&r));
-        assert_eq!(c[2].met, Some(true));
-        assert_eq!(c[4].met, Some(false));
+        let c = checks(&[0.9; 3], Some([(0.99, None), (0.99, None)]), Some(&r));
+        assert_eq!(c[2].met, Some(Verdict::Met));
+        assert_eq!(c[4].met, Some(Verdict::Missed));
         assert!(c[4].ours.starts_with("FL 0.050"), "{}", c[4].ours);
     }
 
     #[test]
     fn every_target_met_and_nothing_measured_yet() {
         let r = rows([0.99; 4], [0.1; 4], [0.97; 4]);
-        assert!(checks(&[0.81; 3], Some([0.99, 1.0]), Some(&r)).iter().all(|c| c.met == Some(true)));
+        let t1 = Some([(0.99, None), (1.0, None)]);
+        assert!(checks(&[0.81; 3], t1, Some(&r)).iter().all(|c| c.met == Some(Verdict::Met)));
         let c = checks(&[0.81, 0.5], None, None);
-        assert_eq!(c[0].met, Some(false));
+        assert_eq!(c[0].met, Some(Verdict::Missed));
         assert!(c[1..].iter().all(|c| c.met.is_none()));
         assert!(markdown(&c).contains("| phase 1: best fitness > 0.8 in at least 3 runs | 1 of 2 runs | **no** |"));
+    }
+
+    /// A point that misses while its interval reaches the target is "within the
+    /// interval"; S − S_control's interval spans from the far ends of the two.
+    #[test]
+    fn within_the_interval() {
+        let mut r = rows([0.99; 4], [0.0; 4], [0.97; 4]);
+        r[4].s = (0.94, Some((0.92, 0.96)));
+        let c = checks(&[0.9; 3], Some([(0.985, Some((0.98, 0.99))), (1.0, None)]), Some(&r));
+        assert_eq!(c[1].met, Some(Verdict::Within));
+        assert_eq!(c[1].ours, "F 0.985 [0.980, 0.990], B 1.000");
+        assert_eq!(c[2].met, Some(Verdict::Within));
+        r[4].s = (0.90, Some((0.88, 0.92)));
+        assert_eq!(checks(&[], None, Some(&r))[2].met, Some(Verdict::Missed));
+        r[4].s = (0.85, Some((0.80, 0.90)));
+        r[4].s_control = Some((0.06, Some((0.02, 0.11))));
+        let c = checks(&[], None, Some(&r));
+        assert!(c[4].ours.starts_with("FL 0.790 [0.690, 0.880]"), "{}", c[4].ours);
+        assert_eq!(c[4].met, Some(Verdict::Within));
+        assert!(markdown(&c).contains("| within the interval |"));
     }
 }

@@ -55,6 +55,14 @@ pub fn make(kind: usize, genome: &NamedGenome, reps: u64) -> Result<Box<dyn Job>
     Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps, model: Model::default_model() }))
 }
 
+/// A Table-2 row's 8 cells with only the two S columns (F, B) filled.
+fn in_s_columns<T>(f: Option<T>, b: Option<T>) -> Vec<Option<T>> {
+    let mut v: Vec<Option<T>> = (0..8).map(|_| None).collect();
+    v[0] = f;
+    v[4] = b;
+    v
+}
+
 fn vals(v: &[f64]) -> Vec<Option<f64>> {
     v.iter().map(|x| Some(*x)).collect()
 }
@@ -83,7 +91,9 @@ impl Job for BatteryJob {
             Battery::Individual => {
                 let t = individual::run(&self.model, &params, &opt, cancel, report).map_err(err)?;
                 let (f, b) = (&t.rows[0], &t.rows[1]);
-                let row = Row { label: name, values: vals(&[f.s, f.e1, f.e2, b.s, b.e1, b.e2]) };
+                let ci = |r: &individual::Row| r.counts.intervals().map_or(vec![None; 3], |c| c.map(Some).to_vec());
+                let row =
+                    Row { label: name, values: vals(&[f.s, f.e1, f.e2, b.s, b.e1, b.e2]), ci: [ci(f), ci(b)].concat() };
                 Ok(TableView { kind: TableKind::Individual, about, ours: vec![row] })
             }
             Battery::SweepAnti | Battery::SweepPhoto => {
@@ -94,8 +104,13 @@ impl Job for BatteryJob {
                 let t = sweep::run(&self.model, &params, &opt, &[b], SWEEP_MAX_LEN, cancel, report).map_err(err)?;
                 let ours = (1..=SWEEP_MAX_LEN)
                     .map(|l| {
-                        let s = |c: &str| t.rows.iter().find(|r| r.length == l && r.condition == c).map(|r| r.success);
-                        Row { label: format!("L {l}"), values: vec![s("FL"), s("FR"), s("BL"), s("BR")] }
+                        let r = |c: &str| t.rows.iter().find(|r| r.length == l && r.condition == c);
+                        let conds = ["FL", "FR", "BL", "BR"];
+                        Row {
+                            label: format!("L {l}"),
+                            values: conds.iter().map(|&c| r(c).map(|r| r.success)).collect(),
+                            ci: conds.iter().map(|&c| r(c).and_then(|r| r.counts.interval())).collect(),
+                        }
                     })
                     .collect();
                 Ok(TableView { kind, about, ours })
@@ -111,19 +126,25 @@ impl Job for BatteryJob {
                 let mut ours = vec![];
                 for side in ["L", "R"] {
                     let (f, bk) = (by(&format!("F{side}")), by(&format!("B{side}")));
+                    let ci = |r: &social::Row| r.counts.intervals().map_or(vec![None; 4], |c| c.map(Some).to_vec());
                     ours.push(Row {
                         label: format!("{name} {side}"),
                         values: vals(&[f.s, f.e3, f.e4, f.e5, bk.s, bk.e3, bk.e4, bk.e5]),
+                        ci: [ci(f), ci(bk)].concat(),
                     });
                     if control {
-                        let mut v = vec![None; 8];
-                        v[0] = f.s_control;
-                        v[4] = bk.s_control;
-                        ours.push(Row { label: format!("{side} S_control"), values: v });
-                        let mut v = vec![None; 8];
-                        v[0] = f.s_still;
-                        v[4] = bk.s_still;
-                        ours.push(Row { label: format!("{side} S_still"), values: v });
+                        // The control's S in the S columns of F and B.
+                        let first = |c: &Option<social::Counts>| c.and_then(|c| c.intervals()).map(|c| c[0]);
+                        ours.push(Row {
+                            label: format!("{side} S_control"),
+                            values: in_s_columns(f.s_control, bk.s_control),
+                            ci: in_s_columns(first(&f.control), first(&bk.control)),
+                        });
+                        ours.push(Row {
+                            label: format!("{side} S_still"),
+                            values: in_s_columns(f.s_still, bk.s_still),
+                            ci: in_s_columns(first(&f.still), first(&bk.still)),
+                        });
                     }
                 }
                 Ok(TableView { kind, about, ours })

@@ -37,11 +37,14 @@ impl TableKind {
     }
 }
 
-/// One row: a label ("I1", "demo L") and, per group F then B, the columns' values.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// One row: a label ("I1", "demo L") and, per group F then B, the columns' values, with
+/// their 95 % intervals where the battery gives them (none for the paper's rows).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Row {
     pub label: String,
     pub values: Vec<Option<f64>>,
+    #[serde(default)]
+    pub ci: Vec<Option<(f64, f64)>>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -59,7 +62,7 @@ impl TableView {
 }
 
 fn row(label: &str, v: &[f64]) -> Row {
-    Row { label: label.into(), values: v.iter().map(|x| Some(*x)).collect() }
+    Row { label: label.into(), values: v.iter().map(|x| Some(*x)).collect(), ..Default::default() }
 }
 
 /// What the paper says where it gives a figure, not numbers.
@@ -92,8 +95,16 @@ pub fn paper(kind: TableKind) -> Vec<Row> {
         ],
         TableKind::SweepAnti | TableKind::SweepPhoto => vec![],
         TableKind::SocialPhoto => vec![
-            Row { label: "L".into(), values: vec![Some(0.9), None, None, None, Some(0.9), None, None, None] },
-            Row { label: "R".into(), values: vec![Some(0.6), None, None, None, Some(0.6), None, None, None] },
+            Row {
+                label: "L".into(),
+                values: vec![Some(0.9), None, None, None, Some(0.9), None, None, None],
+                ..Default::default()
+            },
+            Row {
+                label: "R".into(),
+                values: vec![Some(0.6), None, None, None, Some(0.6), None, None, None],
+                ..Default::default()
+            },
         ],
     }
 }

@@ -55,7 +55,11 @@ mod tests {
     use crate::tui::results::{Row, TableKind};
 
     fn table(kind: TableKind, s: f64) -> TableView {
-        TableView { kind, about: format!("s {s}"), ours: vec![Row { label: "x".into(), values: vec![Some(s)] }] }
+        TableView {
+            kind,
+            about: format!("s {s}"),
+            ours: vec![Row { label: "x".into(), values: vec![Some(s)], ..Default::default() }],
+        }
     }
 
     #[test]

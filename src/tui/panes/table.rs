@@ -32,6 +32,29 @@ fn cells(r: &Row, per: usize, s_only: bool, style: Style) -> Line<'static> {
     Line::from(spans)
 }
 
+/// The 95 % intervals of `r`'s cells as half-widths (the larger side: the intervals are
+/// Wilson's, not symmetric), on a line of their own; `None` if the row has none.
+fn interval_cells(r: &Row, per: usize, s_only: bool, style: Style) -> Option<Line<'static>> {
+    if r.ci.iter().all(Option::is_none) {
+        return None;
+    }
+    let mut spans = vec![Span::styled(format!("{:<LABEL$}", "  ±95%"), style)];
+    for (i, v) in r.values.iter().enumerate() {
+        if s_only && i % per != 0 {
+            continue;
+        }
+        let s = match (v, r.ci.get(i).copied().flatten()) {
+            (Some(x), Some((lo, hi))) => format!("{:>CELL$}", format!("±{:.3}", (x - lo).max(hi - x))),
+            _ => " ".repeat(CELL),
+        };
+        spans.push(Span::styled(s, style));
+        if i % per == per - 1 {
+            spans.push(Span::raw("  "));
+        }
+    }
+    Some(Line::from(spans))
+}
+
 pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool) {
     let t = app.theme;
     let tv = &view.tables[app.table_sel.min(view.tables.len() - 1)];
@@ -76,6 +99,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         }
         for r in &tv.ours {
             lines.push(cells(r, per, s_only, Style::default()));
+            lines.extend(interval_cells(r, per, s_only, t.dim()));
         }
     }
     lines.push(Line::from(Span::styled("paper:", t.dim())));
