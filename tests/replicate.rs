@@ -164,6 +164,20 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
     let cells =
         format!("| {} | {} | {} |", four(&c.table2_s[..4]), four(&c.table2_s[4..]), four(&c.table2_s_control[4..]));
     assert!(row.contains(&cells), "{cells} not in {row}");
+    // "What the learners learnt": each battery agent's S_still and decision latency, from
+    // its own tables.
+    let r: mimic::replicate::batteries::AgentResults =
+        mimic::evolve::store::load_ron(&a.join("batteries/agent-0.ron"), "agent").unwrap();
+    let learnt = &report[report.find("## What the learners learnt").expect("the section")..];
+    let row = learnt.lines().find(|l| l.starts_with("| 0 | ")).expect("agent 0's row");
+    let anti = mimic::task::Behaviour::Antiphototaxis;
+    let still: Vec<String> =
+        r.table2.rows.iter().filter(|x| x.behaviour == anti).map(|x| format!("{:.3}", x.s_still.unwrap())).collect();
+    assert!(row.contains(&format!("| {} |", still.join(" "))), "{still:?} not in {row}");
+    let fl = mimic::replicate::learnt::latency(&r.sweep, anti, mimic::task::Condition::ALL[0]);
+    let first = fl.map_or(format!(">{}", r.sweep.max_len), |l| l.to_string());
+    assert!(learnt.contains(&format!("within {first} ")), "{learnt}");
+    assert!(learnt.contains("- Agent 0 "), "{learnt}");
 }
 
 /// `--publish TO` lays a finished replication out like the repo's saved/: the seeding

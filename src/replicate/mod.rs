@@ -3,6 +3,7 @@
 pub mod agent_genome;
 pub mod batteries;
 pub mod earlier;
+pub mod learnt;
 pub mod pipeline;
 pub mod plan;
 pub mod plots;

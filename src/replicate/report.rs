@@ -235,6 +235,11 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
             );
         }
     }
+    let agents: Vec<_> = (0..plan.best_agents).filter_map(|rank| current_results(out, plan, rank)).collect();
+    if !agents.is_empty() {
+        md.push('\n');
+        md.push_str(&super::learnt::markdown(&agents));
+    }
     let _ = writeln!(md, "\n## Batteries of the best {} agents\n", plan.best_agents);
     for rank in 0..plan.best_agents {
         let Some(r) = current_results(out, plan, rank) else { continue };
