@@ -239,9 +239,10 @@ fn battery_episodes_in_lanes_are_episode_run() {
                     let length = [None, Some(1), Some(40)][(rep as usize / 2 + n) % 3];
                     // A ghost batch is ghosts only; still demonstrators (a per-lane flag)
                     // share their batch with moving ones.
-                    let who = match (ghost, (rep as usize + n) % 3) {
+                    let who = match (ghost, (rep as usize + n) % 4) {
                         (true, _) => Demonstrator::Ghost,
                         (false, 2) => Demonstrator::Still,
+                        (false, 3) => Demonstrator::StopsAfter(5 + 20 * rep),
                         _ => Demonstrator::Moving,
                     };
                     eps.push(social::episode(&m, &params, src, who, length));

@@ -4,7 +4,7 @@ mod social_common;
 
 use mimic::evolve::ga::random_genome;
 use mimic::posteval::social::{demo_and_copies, training};
-use mimic::posteval::{individual, social, sweep, Options};
+use mimic::posteval::{individual, report, social, sweep, Options};
 use mimic::rng::raw;
 use mimic::task::demo::Demonstrator;
 use mimic::task::{Behaviour, Condition};
@@ -149,4 +149,23 @@ fn batteries_use_full_length_demos_under_c16() {
     let a = sweep::run(&full, &p, &opt(2, 2), &BOTH, 3, &no(), |_, _| {}).unwrap();
     let b = sweep::run(&c16, &p, &opt(2, 2), &BOTH, 3, &no(), |_, _| {}).unwrap();
     assert_eq!(a, b);
+}
+
+/// The stop-after probe spans the two ends it lies between: a demonstrator that stops
+/// after 0 steps is the still-demonstrator control (S = S_still, count for count), and one
+/// that stops after the demo-trial's last step is the demonstrator as trained.
+#[test]
+fn the_stop_after_probe_spans_still_and_moving() {
+    let m = Model::default_model();
+    let p = random_genome(&mut raw(8)).decode(m.cfg.dt);
+    let both = [Behaviour::Phototaxis, Behaviour::Antiphototaxis];
+    let usual = social::run(&m, &p, &opt(6, 2), &both, true, &no(), |_, _| {}).unwrap();
+    let probe =
+        |k| social::run_probe(&m, &p, &opt(6, 2), &both, Demonstrator::StopsAfter(k), &no(), |_, _| {}).unwrap();
+    let (still, moving) = (probe(0), probe(m.cfg.max_steps));
+    for ((u, s), mv) in usual.rows.iter().zip(&still.rows).zip(&moving.rows) {
+        assert_eq!(Some(s.counts), u.still, "{:?} {}", u.behaviour, u.condition);
+        assert_eq!(mv.counts, u.counts, "{:?} {}", u.behaviour, u.condition);
+    }
+    assert!(report::table2(&probe(15)).contains("probe: the demonstrator drives for 15 steps"));
 }

@@ -238,7 +238,9 @@ fn neuron_and_arena_keys() {
 fn a_long_table_scrolls_with_pgdn_and_stops_at_its_end() {
     use mimic::tui::results::{Row, TableKind, TableView};
     let mut a = lab(false);
-    let rows = (1..=30).map(|l| Row { label: format!("L {l}"), values: vec![Some(l as f64 / 30.0); 4], ..Default::default() }).collect();
+    let rows = (1..=30)
+        .map(|l| Row { label: format!("L {l}"), values: vec![Some(l as f64 / 30.0); 4], ..Default::default() })
+        .collect();
     a.table_sel = a.put_table(TableView { kind: TableKind::SweepAnti, about: "sweep".into(), ours: rows });
     a.key(k('l')); // the monitor layout: the Tables pane along the bottom
     while a.focused() != PaneKind::Tables {

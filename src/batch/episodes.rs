@@ -222,6 +222,11 @@ fn step_twos<S: Source>(pool: &mut Pool<2>, episodes: &mut [Episode<S>], next: &
             pool.write_back(l, steps, &mut d.trial);
             ep.trial_over();
             next.push(e);
+        } else {
+            // The rules may have stopped the demonstrator (`Demonstrator::StopsAfter`).
+            for i in 0..2 {
+                pool.lanes.still[i][l] = d.trial.world.still[i];
+            }
         }
     }
 }

@@ -36,6 +36,11 @@ enum Battery {
         /// S_still.
         #[arg(long)]
         control: bool,
+        /// A probe instead of the usual demonstrator: it drives for the first K steps of
+        /// every demo-trial, then its motors are held at zero (0: still throughout).
+        /// Not with --control, --chunk or --out-partial.
+        #[arg(long, value_name = "K", conflicts_with = "control")]
+        stop_after: Option<u32>,
     },
     /// Figs. 6/7: copy success and forward/backward fractions per demo length L.
     Sweep {
@@ -259,7 +264,17 @@ pub fn main(a: Args) -> Result<()> {
                 }
             }
         }
-        Battery::Social { common, behaviour, control } => {
+        Battery::Social { common, behaviour, stop_after: Some(k), .. } => {
+            if common.chunk.is_some() || common.out_partial.is_some() {
+                return Err(Error::input("--stop-after runs on one machine: no --chunk or --out-partial"));
+            }
+            let l = load(&common)?;
+            let who = mimic::task::demo::Demonstrator::StopsAfter(k);
+            let pr = progress("social", common.quiet);
+            let t = social::run_probe(&l.model, &l.params, &l.opt, &behaviours(&behaviour), who, &stop, pr)?;
+            finish(&common, report::table2(&t), Some(social::csv(&t)), &l.label, t0)
+        }
+        Battery::Social { common, behaviour, control, stop_after: None } => {
             let l = load(&common)?;
             let bs = behaviours(&behaviour);
             let pr = progress("social", common.quiet);

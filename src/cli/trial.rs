@@ -41,8 +41,12 @@ pub struct Args {
     ghost: bool,
     /// With --social: the still-demonstrator control (its motors held at zero for the
     /// whole demo-trial).
-    #[arg(long, requires = "social")]
+    #[arg(long, requires = "social", conflicts_with = "stop_after")]
     still: bool,
+    /// With --social: a probe, the demonstrator drives for K steps of the demo-trial and
+    /// is still (motors at zero) for the rest.
+    #[arg(long, value_name = "K", requires = "social", conflicts_with = "ghost")]
+    stop_after: Option<u32>,
     /// With --social: cut the demo-trial after this many steps (as the sweep does).
     #[arg(long, requires = "social")]
     demo_length: Option<u32>,
@@ -90,9 +94,10 @@ pub fn main(a: Args) -> Result<()> {
             condition: &a.condition,
             seed: a.seed,
             rep: a.rep,
-            demonstrator: match (a.ghost, a.still) {
-                (true, _) => Demonstrator::Ghost,
-                (_, true) => Demonstrator::Still,
+            demonstrator: match (a.ghost, a.still, a.stop_after) {
+                (true, _, _) => Demonstrator::Ghost,
+                (_, true, _) => Demonstrator::Still,
+                (_, _, Some(k)) => Demonstrator::StopsAfter(k),
                 _ => Demonstrator::Moving,
             },
             demo_length: a.demo_length,

@@ -80,9 +80,10 @@ pub fn run(model: &Model, params: &mimic::brain::CtrnnParams, q: &Request, csv: 
         behaviour_name(q.behaviour),
         c.name(),
         match q.demonstrator {
-            Demonstrator::Moving => "",
-            Demonstrator::Ghost => " (ghost demonstrator)",
-            Demonstrator::Still => " (still demonstrator)",
+            Demonstrator::Moving => String::new(),
+            Demonstrator::Ghost => " (ghost demonstrator)".into(),
+            Demonstrator::Still => " (still demonstrator)".into(),
+            Demonstrator::StopsAfter(k) => format!(" (the demonstrator stops after {k} steps)"),
         },
         q.seed,
         q.rep,

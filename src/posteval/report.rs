@@ -80,10 +80,14 @@ pub fn table2(t: &Table2) -> String {
         let per = t.rows.first().map(|r| r.counts.copy_trials).unwrap_or(0);
         let _ = writeln!(
             s,
-            "Table 2: social learning, demonstrator taught {} ({} reps, {per} copy-trials per group, seed {})",
+            "Table 2: social learning, demonstrator taught {} ({} reps, {per} copy-trials per group, seed {}){}",
             behaviour_name(b),
             t.reps,
-            t.seed
+            t.seed,
+            match t.demonstrator.stops_after() {
+                Some(k) => format!("\nprobe: the demonstrator drives for {k} steps, then its motors are held at zero"),
+                None => String::new(),
+            }
         );
         let ctl = if t.control { format!(" {:>9} {:>7}", "S_control", "S_still") } else { String::new() };
         let _ = writeln!(s, "{:<6}{:>6} {:>6} {:>6} {:>6}{ctl}", "group", "S", "E3", "E4", "E5");

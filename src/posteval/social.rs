@@ -279,6 +279,9 @@ pub struct Table2 {
     pub reps: u32,
     pub seed: u64,
     pub control: bool,
+    /// The demonstrator of the demo-trials: as trained, or a probe (`--stop-after`).
+    #[serde(default)]
+    pub demonstrator: Demonstrator,
     /// Per behaviour asked, FL FR BL BR.
     pub rows: Vec<Row>,
 }
@@ -298,6 +301,22 @@ pub fn run(
     Ok(table(opt.reps, opt.seed, behaviours, control, &counts))
 }
 
+/// Table 2 with a probe demonstrator (`Demonstrator::StopsAfter`: it drives for the first
+/// K steps, then is still) in every repetition, no controls.
+pub fn run_probe(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    behaviours: &[Behaviour],
+    who: Demonstrator,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<Table2> {
+    opt.check()?;
+    let counts = count_with(model, params, opt, behaviours, who, false, 0..opt.reps, cancel, progress)?;
+    Ok(Table2 { demonstrator: who, ..table(opt.reps, opt.seed, behaviours, false, &counts) })
+}
+
 /// The counts of repetitions `reps` (a slice of the battery): per behaviour, per group FL
 /// FR BL BR.
 #[allow(clippy::too_many_arguments)]
@@ -306,6 +325,22 @@ pub fn count(
     params: &CtrnnParams,
     opt: &Options,
     behaviours: &[Behaviour],
+    control: bool,
+    reps: Range<u32>,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<Vec<GroupCounts>> {
+    count_with(model, params, opt, behaviours, Demonstrator::Moving, control, reps, cancel, progress)
+}
+
+/// [`count`] with demonstrator `who` in the demo-trials.
+#[allow(clippy::too_many_arguments)]
+fn count_with(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    behaviours: &[Behaviour],
+    who: Demonstrator,
     control: bool,
     reps: Range<u32>,
     cancel: &AtomicBool,
@@ -323,7 +358,7 @@ pub fn count(
     let in_reps = |d: u64, _: u64| progress((d * REP_BATCH as u64).min(total as u64), total as u64);
     let out: Vec<RepOutcomes> = par_collect(opt.threads, batches, cancel, in_reps, |k| {
         let units: Vec<RepSource> = (k * REP_BATCH..((k + 1) * REP_BATCH).min(total)).map(unit).collect();
-        rep_outcomes(model, params, &units, control)
+        rep_outcomes_with(model, params, &units, who, control)
     })?
     .into_iter()
     .flatten()
@@ -382,8 +417,19 @@ pub fn rep_outcome(model: &Model, params: &CtrnnParams, src: RepSource, control:
 /// repetitions' episodes (training included) together, then each control from each
 /// one's taught demonstrator (the ghosts in lanes of their own).
 pub fn rep_outcomes(model: &Model, params: &CtrnnParams, units: &[RepSource], control: bool) -> Vec<RepOutcomes> {
-    let mut real: Vec<Episode<RepSource>> =
-        units.iter().map(|&s| episode(model, params, s, Demonstrator::Moving, None)).collect();
+    rep_outcomes_with(model, params, units, Demonstrator::Moving, control)
+}
+
+/// [`rep_outcomes`] with demonstrator `who` in the first demo-trial of each repetition
+/// (its `real` outcome).
+pub fn rep_outcomes_with(
+    model: &Model,
+    params: &CtrnnParams,
+    units: &[RepSource],
+    who: Demonstrator,
+    control: bool,
+) -> Vec<RepOutcomes> {
+    let mut real: Vec<Episode<RepSource>> = units.iter().map(|&s| episode(model, params, s, who, None)).collect();
     crate::batch::episodes::run(model, &mut real);
     let from_taught = |who| {
         let rules = Rules::battery(&model.cfg, who, None);
@@ -432,7 +478,7 @@ pub fn table(reps: u32, seed: u64, behaviours: &[Behaviour], control: bool, coun
             });
         }
     }
-    Table2 { reps, seed, control, rows }
+    Table2 { reps, seed, control, demonstrator: Demonstrator::Moving, rows }
 }
 
 /// Adds `o` into `self` (merging slices of a battery).

@@ -35,6 +35,20 @@ pub enum Demonstrator {
     /// Its motors held at zero for the whole demo-trial: sensed by the learner, and
     /// pushed in contacts, as usual, but it never drives.
     Still,
+    /// A probe: it drives as trained for the first K steps, then is still (as `Still`)
+    /// for the rest of the demo-trial. `StopsAfter(0)` is `Still`.
+    StopsAfter(u32),
+}
+
+impl Demonstrator {
+    /// The steps it drives before its motors are held at zero (None: it never stops).
+    pub fn stops_after(self) -> Option<u32> {
+        match self {
+            Demonstrator::Moving | Demonstrator::Ghost => None,
+            Demonstrator::Still => Some(0),
+            Demonstrator::StopsAfter(k) => Some(k),
+        }
+    }
 }
 
 /// Where the light and the demonstrator start relative to the learner (the paper's
@@ -161,6 +175,8 @@ pub struct DemoTrial {
     best_dd: f64,
     streak: u32,
     centroid_d0: f64,
+    /// The demonstrator's motors are held at zero once this many steps are done.
+    stops_after: Option<u32>,
     rules: Rules,
 }
 
@@ -193,7 +209,7 @@ impl DemoTrial {
         let bodies = [Body::new(setup.demonstrator), Body::new(setup.learner)];
         let mut world = World::new(sensors, &bodies, setup.light);
         world.ghost = who == Demonstrator::Ghost;
-        world.still[DEMONSTRATOR] = who == Demonstrator::Still;
+        world.still[DEMONSTRATOR] = who.stops_after() == Some(0);
         let brains = [demonstrator, learner, learner];
         let dd = world.light_distance((bodies[0].x, bodies[0].y));
         let dl = world.light_distance((bodies[1].x, bodies[1].y));
@@ -215,6 +231,7 @@ impl DemoTrial {
             end: None,
             best_dd: dd,
             streak: 0,
+            stops_after: who.stops_after(),
             centroid_d0,
             rules: Rules {
                 wrong_way: cfg.wrong_way,
@@ -266,6 +283,10 @@ impl DemoTrial {
         light: (f64, f64),
         collisions: u64,
     ) -> Option<DemoEnd> {
+        // A demonstrator that stops after K steps is still from step K + 1 on.
+        if self.stops_after.is_some_and(|k| done >= k) {
+            self.trial.world.still[DEMONSTRATOR] = true;
+        }
         let (d, l) = (pos[DEMONSTRATOR], pos[LEARNER]);
         let prev = self.dd;
         self.dd = distance(light, d);

@@ -35,7 +35,11 @@ pub fn lab(ascii: bool) -> App {
     app.tables[0] = TableView {
         kind: TableKind::Individual,
         about: "shipped/demo · 1000 repetitions".into(),
-        ours: vec![Row { label: "demo".into(), values: [0.91, 0.05, 0.04, 0.88, 0.07, 0.05].map(Some).to_vec(), ..Default::default() }],
+        ours: vec![Row {
+            label: "demo".into(),
+            values: [0.91, 0.05, 0.04, 0.88, 0.07, 0.05].map(Some).to_vec(),
+            ..Default::default()
+        }],
     };
     app
 }
