@@ -616,6 +616,9 @@ fn replicate_checks_every_stage_first() {
         (vec!["--check-min-s", "NaN"], vec!["--check-min-s", "NaN"]),
         (vec!["--select-threshold", "inf"], vec!["--select-threshold"]),
         (vec!["--sweep-reps", "0"], vec!["--sweep-reps"]),
+        (vec!["--generations-1", "0"], vec!["--generations-1 must be ≥ 1"]),
+        (vec!["--generations-2", "0"], vec!["--generations-2 must be ≥ 1"]),
+        (vec!["--runs-2", "0"], vec!["--runs-2 must be ≥ 1"]),
         (vec!["--stage", "phase2"], vec!["--stage phase2", "holds no replication yet"]),
     ] {
         let mut a = vec!["replicate", "--out", "rep", "--quiet"];

@@ -63,6 +63,14 @@ fn check(
         Demonstrator::Moving => {}
         Demonstrator::Ghost => args.push("--ghost"),
         Demonstrator::Still => args.push("--still"),
+        Demonstrator::StopsAfter(_) => args.push("--stop-after"),
+    }
+    let k = match who {
+        Demonstrator::StopsAfter(k) => k.to_string(),
+        _ => String::new(),
+    };
+    if !k.is_empty() {
+        args.push(&k);
     }
     if let Some(p) = config {
         args.extend(["--config", p]);
@@ -125,6 +133,7 @@ fn the_trace_is_the_batterys_repetition() {
             (Condition::ALL[1], 3, Demonstrator::Moving),
             (Condition::ALL[2], 0, Demonstrator::Ghost),
             (Condition::ALL[3], 1, Demonstrator::Still),
+            (Condition::ALL[0], 2, Demonstrator::StopsAfter(30)),
         ] {
             check(&seed0, None, b, c, rep, who, t.path());
         }

@@ -91,8 +91,10 @@ impl Plan {
 
     pub fn check(&self) -> Result<()> {
         let bad = |m: &str| Err(Error::input(m.to_string()));
-        if self.runs_1 == 0 || self.runs_2 == 0 {
-            return bad("--runs must be ≥ 1");
+        for (flag, n) in [("--runs", self.runs_1), ("--runs-2", self.runs_2)] {
+            if n == 0 {
+                return Err(Error::input(format!("{flag} must be ≥ 1, not 0")));
+            }
         }
         if self.seeding == 0 || self.seeding > self.runs_1 {
             return bad("--seeding must be in 1..=runs (seeding genomes come from different runs)");
@@ -103,8 +105,10 @@ impl Plan {
         if self.best_agents == 0 || self.best_agents > self.runs_2 {
             return bad("--best-agents must be in 1..=runs-2");
         }
-        if self.generations_1 == 0 || self.generations_2 == 0 {
-            return bad("generations must be ≥ 1");
+        for (flag, n) in [("--generations-1", self.generations_1), ("--generations-2", self.generations_2)] {
+            if n == 0 {
+                return Err(Error::input(format!("{flag} must be ≥ 1, not 0")));
+            }
         }
         let max = crate::posteval::MAX_REPS;
         for (flag, r) in [
