@@ -281,20 +281,14 @@ fn a_still_demonstrator_never_drives_but_is_pushed() {
     use mimic::task::DEMONSTRATOR;
     let m = model(Config::default());
     let p = follower();
+    let trial = |s: &mimic::task::demo::DemoSetup, who| {
+        let r = CtrnnState::reset(&p);
+        DemoTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, s, r, r, raw(9), who)
+    };
     let (mut pushed, mut learner_moved) = (0, 0.0f64);
     for (k, c) in Condition::ALL.into_iter().enumerate() {
         let s = demo_setup(&m.cfg, c, 0.0, &mut raw(40 + k as u64));
-        let mut d = DemoTrial::new(
-            &m.cfg,
-            m.sensors,
-            &p,
-            Behaviour::Antiphototaxis,
-            &s,
-            CtrnnState::reset(&p),
-            CtrnnState::reset(&p),
-            raw(9),
-            Demonstrator::Still,
-        );
+        let mut d = trial(&s, Demonstrator::Still);
         d.stop_on_failure = false;
         let start = d.trial.world.bodies[LEARNER];
         loop {
@@ -318,17 +312,7 @@ fn a_still_demonstrator_never_drives_but_is_pushed() {
         let l = d.trial.world.bodies[LEARNER];
         learner_moved = learner_moved.max(((l.x - start.x).powi(2) + (l.y - start.y).powi(2)).sqrt());
         // The moving demonstrator of the same set-up does drive.
-        let mut moving = DemoTrial::new(
-            &m.cfg,
-            m.sensors,
-            &p,
-            Behaviour::Antiphototaxis,
-            &s,
-            CtrnnState::reset(&p),
-            CtrnnState::reset(&p),
-            raw(9),
-            Demonstrator::Moving,
-        );
+        let mut moving = trial(&s, Demonstrator::Moving);
         moving.step();
         assert_ne!(moving.trial.world.bodies[DEMONSTRATOR].ml, 0.0);
     }
@@ -337,17 +321,7 @@ fn a_still_demonstrator_never_drives_but_is_pushed() {
     // A learner started overlapping the still demonstrator pushes it away (C-1), as it
     // would a moving one.
     let s = demo_setup(&m.cfg, Condition::ALL[0], 0.0, &mut raw(40));
-    let mut d = DemoTrial::new(
-        &m.cfg,
-        m.sensors,
-        &p,
-        Behaviour::Antiphototaxis,
-        &s,
-        CtrnnState::reset(&p),
-        CtrnnState::reset(&p),
-        raw(9),
-        Demonstrator::Still,
-    );
+    let mut d = trial(&s, Demonstrator::Still);
     let at = d.trial.world.bodies[DEMONSTRATOR];
     d.trial.world.bodies[LEARNER].x = at.x + 3.0;
     d.trial.world.bodies[LEARNER].y = at.y;
