@@ -214,6 +214,24 @@ fn published(out: &Path, to: &Path) {
         std::fs::read(to.join("replication/report.md")).unwrap(),
         std::fs::read(out.join("report/report.md")).unwrap()
     );
+    // A file as the target is refused before anything is written, the report included.
+    let file = to.join("not-a-dir");
+    std::fs::write(&file, "x").unwrap();
+    let report = std::fs::read(out.join("report/report.md")).unwrap();
+    let when = std::fs::metadata(out.join("report/report.md")).unwrap().modified().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["replicate", "--out"])
+        .arg(out)
+        .args(PLAN)
+        .arg("--publish")
+        .arg(&file)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("not a directory") && err.trim().lines().count() == 1, "{err}");
+    assert_eq!(std::fs::read(out.join("report/report.md")).unwrap(), report);
+    assert_eq!(std::fs::metadata(out.join("report/report.md")).unwrap().modified().unwrap(), when, "report rewritten");
 }
 
 /// A finished replication whose phase 2 is then grown evolves on, chooses and runs the

@@ -45,6 +45,16 @@ fn copy_tree(from: &Path, to: &Path, n: &mut usize) -> Result<()> {
 
 /// Writes the report (so it is current), then copies into `to`.
 pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)) -> Result<Published> {
+    // The target is checked before anything is written (the report included).
+    for d in [to.to_path_buf(), to.join("champions"), to.join("replication")] {
+        if d.exists() && !d.is_dir() {
+            return Err(Error::input(format!(
+                "--publish {}: {} is not a directory (publish writes a saved/-shaped tree there)",
+                to.display(),
+                d.display()
+            )));
+        }
+    }
     super::report::write(out, plan, report)?;
     let mut done = Published::default();
     match load_seeding(out, plan) {
