@@ -88,3 +88,40 @@ fn lab_starts_takes_keys_quits_and_restores_the_terminal() {
     assert!(stty.contains(" icanon") && stty.contains(" echo"), "terminal left in raw mode: {stty}");
     assert_eq!(t.run(&["display", "-p", "-t", "lab", "#{alternate_on}"]).trim(), "0", "main screen restored");
 }
+
+/// SIGTERM and SIGHUP (an SSH link dropping) end the lab as `q` does: the terminal is
+/// restored (main screen, cooked mode) and the exit code says a signal stopped it (75).
+#[test]
+fn signals_end_the_lab_and_restore_the_terminal() {
+    if Command::new("tmux").arg("-V").output().is_err() {
+        eprintln!("SKIPPED: tmux is not installed; the end-to-end lab test needs it (apt-get install tmux)");
+        return;
+    }
+    for sig in ["TERM", "HUP"] {
+        let d = tempfile::tempdir().unwrap();
+        let p = |n: &str| d.path().join(n).display().to_string();
+        let script = format!(
+            "XDG_CONFIG_HOME={cfg} XDG_DATA_HOME={data} {bin} tui --out {out} & echo $! > {pid}; wait $!; echo EXIT=$? > {done}; stty -a > {stty}; sleep 60",
+            cfg = p("cfg"),
+            data = p("data"),
+            bin = env!("CARGO_BIN_EXE_mimic"),
+            out = p("runs"),
+            pid = p("pid"),
+            done = p("done"),
+            stty = p("stty"),
+        );
+        let t = Tmux { sock: format!("mimic-sig-{sig}-{}", std::process::id()) };
+        // Job control (`set -m`) so that the shell can report the lab's pid and wait for it.
+        t.run(&["new-session", "-d", "-s", "lab", "-x", "80", "-y", "24", "bash", "-c", &format!("set -m; {script}")]);
+        t.wait_for("Arena");
+        assert_eq!(t.run(&["display", "-p", "-t", "lab", "#{alternate_on}"]).trim(), "1");
+        let pid = wait_file(&d.path().join("pid"));
+        let k = Command::new("kill").args([&format!("-{sig}"), pid.trim()]).status().unwrap();
+        assert!(k.success());
+        let done = wait_file(&d.path().join("done"));
+        assert_eq!(done.trim(), "EXIT=75", "SIG{sig}");
+        let stty = wait_file(&d.path().join("stty"));
+        assert!(stty.contains(" icanon") && stty.contains(" echo"), "SIG{sig}: terminal left in raw mode: {stty}");
+        assert_eq!(t.run(&["display", "-p", "-t", "lab", "#{alternate_on}"]).trim(), "0", "SIG{sig}: main screen");
+    }
+}

@@ -19,6 +19,9 @@ pub enum Event {
     Evolution(usize, EvoMsg),
     History(Vec<HistoryUpdate>),
     JobDone(String, Result<TableView, String>),
+    /// SIGTERM, SIGHUP (the SSH link dropped), SIGINT or SIGQUIT from outside: the lab
+    /// ends as `q` ends it, and the terminal is restored.
+    Signal(i32),
 }
 
 /// 10 ticks a second: a playing trial at speed 1 is real time (dt = 0.1 s), and no
@@ -40,6 +43,21 @@ pub fn spawn_input(tx: Sender<Event>) {
             }
         })
         .expect("spawn input thread");
+}
+
+/// Signals that end the lab arrive as [`Event::Signal`] (none of them kills it with
+/// the terminal left raw on the alternate screen).
+pub fn spawn_signals(tx: Sender<Event>) -> std::io::Result<()> {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+    let mut signals = signal_hook::iterator::Signals::new([SIGTERM, SIGHUP, SIGINT, SIGQUIT])?;
+    std::thread::Builder::new().name("mimic-signals".into()).spawn(move || {
+        for s in signals.forever() {
+            if tx.send(Event::Signal(s)).is_err() {
+                return;
+            }
+        }
+    })?;
+    Ok(())
 }
 
 pub fn spawn_tick(tx: Sender<Event>) {

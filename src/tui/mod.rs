@@ -109,6 +109,8 @@ fn event_loop(
     let (tx, rx) = mpsc::channel::<Event>();
     event::spawn_input(tx.clone());
     event::spawn_tick(tx.clone());
+    event::spawn_signals(tx.clone()).map_err(|e| Error::input(format!("cannot watch for signals: {e}")))?;
+    let mut signalled = None;
     let (watch_tx, watch_rx) = mpsc::channel::<PathBuf>();
     let txw = tx.clone();
     watch::spawn(watch_rx, move |u| txw.send(Event::History(u)).is_ok());
@@ -136,6 +138,11 @@ fn event_loop(
         dirty |= match ev {
             Event::Key(k) => app.key(k),
             Event::Resize => true,
+            Event::Signal(s) => {
+                signalled = Some(s);
+                app.quit = true;
+                false
+            }
             Event::Tick => {
                 ticks += 1;
                 if let (Some(f), true) = (stats.as_mut(), ticks.is_multiple_of(10)) {
@@ -224,7 +231,11 @@ fn event_loop(
         r.stop_and_wait(deadline.saturating_duration_since(Instant::now()));
     }
     jobs.cancel();
-    Ok(())
+    // Ended by a signal: the caller restores the terminal, and the exit says so (75).
+    match signalled {
+        Some(_) => Err(Error::Stopped),
+        None => Ok(()),
+    }
 }
 
 /// Where the lab keeps what it makes: `--out`, else the user's data dir.
