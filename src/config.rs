@@ -320,8 +320,13 @@ impl Config {
     /// The settings that differ from the SPEC defaults, as `name=value` strings, for
     /// reports that quote numbers.
     pub fn differences_from_default(&self) -> Vec<String> {
+        self.differences_from(&Config::default())
+    }
+
+    /// The settings of `self` that differ from `base`, as `name=value` strings.
+    pub fn differences_from(&self, base: &Config) -> Vec<String> {
         let me = ron::to_string(self).unwrap_or_default();
-        let def = ron::to_string(&Config::default()).unwrap_or_default();
+        let def = ron::to_string(base).unwrap_or_default();
         if me == def {
             return vec![];
         }

@@ -235,22 +235,66 @@ fn run_written_by_an_older_version() {
     assert!(msg.contains(env!("CARGO_PKG_VERSION")), "{msg}");
 }
 
+/// A checkpoint or run.ron edited after mimic wrote them is named, file and field, not
+/// blamed on another build: a gene, a fitness, a setting.
+#[test]
+fn edited_checkpoint_or_run_ron_names_the_file_and_field() {
+    let t = fixture();
+    let cp = t.path().join("run/checkpoint.ron");
+    let text = std::fs::read_to_string(&cp).unwrap();
+    let c: mimic::evolve::store::Checkpoint = ron::from_str(&text).unwrap();
+    let gene = format!("{:?}", c.population[3].0[5]);
+    let fit = format!("{:?}", c.last_fitness[2]);
+    let pos = text.find("last_fitness").unwrap();
+    let cases = [
+        ("a gene", text.replacen(&gene, "0.123", 1), "checkpoint.ron: the population was edited"),
+        (
+            "a fitness",
+            format!("{}{}", &text[..pos], text[pos..].replacen(&fit, "0.5", 1)),
+            "checkpoint.ron: last_fitness was edited",
+        ),
+    ];
+    for (what, edited, want) in cases {
+        assert_ne!(edited, text, "{what}: the edit did nothing");
+        std::fs::write(&cp, &edited).unwrap();
+        let msg = refused(t.path(), &["evolve", "--resume", "run", "--generations", "3"], &[want]);
+        assert!(!msg.contains("another build"), "{what}: {msg}");
+    }
+    std::fs::write(&cp, &text).unwrap();
+    let run = t.path().join("run/run.ron");
+    let info = std::fs::read_to_string(&run).unwrap();
+    let c_max = info.lines().find(|l| l.trim_start().starts_with("c_max:")).unwrap().trim().to_string();
+    edit(&run, &c_max, "c_max: 7.5,");
+    refused(
+        t.path(),
+        &["evolve", "--resume", "run", "--generations", "3"],
+        &["run.ron: settings changed", "c_max=7.5", "(was c_max="],
+    );
+    std::fs::write(&run, &info).unwrap();
+    let out = mimic()
+        .args(["evolve", "--resume", "run", "--generations", "3", "--quiet"])
+        .current_dir(t.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "put back, it resumes: {}", String::from_utf8_lossy(&out.stderr));
+}
+
 /// A build (or libm) that gives the run's last best genome another fitness than the run
 /// recorded would mix two models in one run: refused, unless the user says go on.
 #[test]
 fn resume_with_a_build_that_evaluates_differently() {
     let t = fixture();
     let cp = t.path().join("run/checkpoint.ron");
-    let text = std::fs::read_to_string(&cp).unwrap();
-    let c: mimic::evolve::store::Checkpoint = ron::from_str(&text).unwrap();
+    let mut c: mimic::evolve::store::Checkpoint = ron::from_str(&std::fs::read_to_string(&cp).unwrap()).unwrap();
     let best = mimic::evolve::ga::ranking(&c.last_fitness)[0];
     let recorded = c.last_fitness[best];
-    // The same run as this build would give, recorded one ulp off.
+    // The same run as another build would have written it: its fitness one ulp off, and
+    // sealed by that build (so it is not an edited file).
     let off = f64::from_bits(recorded.to_bits() + 1);
-    let needle = format!("{recorded:?}");
-    let pos = text.find("last_fitness").unwrap();
-    let tail = text[pos..].replacen(&needle, &format!("{off:?}"), 1);
-    std::fs::write(&cp, format!("{}{tail}", &text[..pos])).unwrap();
+    c.last_fitness[best] = off;
+    let config = c.seal.clone().expect("a checkpoint of this mimic is sealed").config;
+    c.seal(&config);
+    std::fs::write(&cp, ron::ser::to_string_pretty(&c, Default::default()).unwrap()).unwrap();
     let msg = refused(
         t.path(),
         &["evolve", "--resume", "run", "--generations", "2"],

@@ -122,7 +122,10 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
         population,
         last_fitness: vec![],
         best: None,
+        seal: None,
     };
+    let mut cp = cp;
+    cp.seal(&spec.config);
     std::fs::create_dir_all(&dir.path).map_err(|e| Error::io(&dir.path, e))?;
     super::store::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
     dir.save_history(&[])?;
@@ -296,6 +299,13 @@ pub fn run_partial(
     let model =
         Model::new(info.config.clone()).map_err(|e| Error::input(format!("{}: {e}", dir.file(RUN_FILE).display())))?;
     let mut cp = dir.load_checkpoint(&info)?;
+    let go_on = std::env::var(ALLOW_OTHER_BITS).is_ok_and(|v| v == "1");
+    if let Some(what) = cp.tampering(&info).filter(|_| !go_on) {
+        return Err(Error::input(format!(
+            "{}: {what}; put it back as it was, start a new run, or set {ALLOW_OTHER_BITS}=1 to go on anyway",
+            dir.path.display()
+        )));
+    }
     check_same_bits(dir, &model, &info, &cp)?;
     let mut history = dir.load_history(cp.generations_done)?;
     super::store::mark_lock_owner(&mut lock);
@@ -342,6 +352,7 @@ pub fn run_partial(
         if let Some(b) = &cp.best {
             super::store::save_ron(&dir.file(BEST_FILE), b)?;
         }
+        cp.seal(&info.config);
         super::store::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
         recent.insert(0, seconds);
         recent.truncate(10);

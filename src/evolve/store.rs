@@ -58,6 +58,65 @@ pub struct Checkpoint {
     /// Fitness of the last evaluated generation, in population order.
     pub last_fitness: Vec<f64>,
     pub best: Option<GenomeFile>,
+    /// What it was written with (`seal`), so a resume can tell an edited file from a
+    /// build that evaluates differently; absent in checkpoints of older mimics.
+    #[serde(default)]
+    pub seal: Option<Seal>,
+}
+
+/// A checkpoint's record of itself: digests of its numbers and the run's settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Seal {
+    /// FNV-1a of the bits of every gene, in population order.
+    pub population: String,
+    /// FNV-1a of the bits of `last_fitness`.
+    pub last_fitness: String,
+    /// run.ron's settings when this checkpoint was written.
+    pub config: Config,
+}
+
+fn digest<'a>(xs: impl Iterator<Item = &'a f64>) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for x in xs {
+        for b in x.to_bits().to_le_bytes() {
+            h = (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    format!("{h:016x}")
+}
+
+impl Checkpoint {
+    /// Records its digests and the run's settings, just before it is saved.
+    pub fn seal(&mut self, config: &Config) {
+        self.seal = Some(Seal {
+            population: digest(self.population.iter().flat_map(|g| g.0.iter())),
+            last_fitness: digest(self.last_fitness.iter()),
+            config: config.clone(),
+        });
+    }
+
+    /// What was changed after mimic wrote this checkpoint (of the run `info`): a field of
+    /// checkpoint.ron, or a setting in run.ron. `None` if nothing was, or if the checkpoint
+    /// is too old to tell.
+    pub fn tampering(&self, info: &RunInfo) -> Option<String> {
+        let s = self.seal.as_ref()?;
+        if digest(self.population.iter().flat_map(|g| g.0.iter())) != s.population {
+            return Some(format!("{CHECKPOINT_FILE}: the population was edited after mimic wrote it"));
+        }
+        if digest(self.last_fitness.iter()) != s.last_fitness {
+            return Some(format!("{CHECKPOINT_FILE}: last_fitness was edited after mimic wrote it"));
+        }
+        let changed = info.config.differences_from(&s.config);
+        if !changed.is_empty() {
+            let was = s.config.differences_from(&info.config);
+            return Some(format!(
+                "{RUN_FILE}: settings changed since the checkpoint was written: {} (was {})",
+                changed.join(", "),
+                was.join(", ")
+            ));
+        }
+        None
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
