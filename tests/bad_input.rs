@@ -115,6 +115,32 @@ fn corrupt_genome() {
     refused(t.path(), &["trial", "--genome", "bad.ron", "--csv", "keep.csv"], &["bad.ron", "not a valid genome"]);
     std::fs::write(t.path().join("empty.ron"), "").unwrap();
     refused(t.path(), &["trial", "--genome", "empty.ron", "--csv", "keep.csv"], &["empty.ron"]);
+    // One rule for unknown fields, as in configs: a misspelt field is refused by name,
+    // for every command that reads a genome.
+    let list = format!("[{}]", vec!["0.5"; 69].join(", "));
+    std::fs::write(t.path().join("typo.ron"), format!("(genes: {list}, fitnes: 0.9)")).unwrap();
+    for args in [
+        vec!["trial", "--genome", "typo.ron", "--csv", "keep.csv"],
+        vec!["post-eval", "individual", "--genome", "typo.ron", "--reps", "1"],
+        vec![
+            "evolve",
+            "--phase",
+            "2",
+            "--seed",
+            "3",
+            "--seed-genome",
+            "typo.ron",
+            "--generations",
+            "1",
+            "--out",
+            "typo-run",
+        ],
+    ] {
+        refused(t.path(), &args, &["typo.ron", "fitnes"]);
+    }
+    std::fs::write(t.path().join("ok.ron"), format!("(genes: {list}, fitness: Some(0.9))")).unwrap();
+    let o = mimic().args(["trial", "--genome", "ok.ron", "--csv", "ok.csv"]).current_dir(t.path()).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
 #[test]

@@ -18,8 +18,10 @@ pub const HISTORY_FILE: &str = "history.csv";
 pub const BEST_FILE: &str = "best.ron";
 pub const HISTORY_HEADER: &str = "generation,best,mean,worst,seconds";
 
-/// A saved genome (a champion, a run's best, a seeding genome).
+/// A saved genome (a champion, a run's best, a seeding genome). An unknown field is
+/// refused, as in configs: a typo (`fitnes:`) must not be dropped silently.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct GenomeFile {
     pub genes: Genome,
     #[serde(default)]
