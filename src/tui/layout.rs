@@ -69,14 +69,33 @@ pub struct PaneLayout {
     pub root: Node,
 }
 
+/// Most panes a layout may hold, and most levels of rows and columns: a screen of 80×24
+/// holds a handful of panes; a layout of 50 panes would freeze the layout solver.
+pub const MAX_PANES: usize = 12;
+pub const MAX_DEPTH: usize = 6;
+
+fn depth(n: &Node) -> usize {
+    match n {
+        Node::Pane(_) => 0,
+        Node::Row(v) | Node::Col(v) => 1 + v.iter().map(|(_, c)| depth(c)).max().unwrap_or(0),
+    }
+}
+
 impl PaneLayout {
-    /// Parses a layout; errors name the line and column.
+    /// Parses a layout; errors name the line and column, or the limit it breaks.
     pub fn parse(name: &str, text: &str) -> Result<PaneLayout, String> {
         let f: LayoutFile = ron::from_str(text)
             .map_err(|e| format!("line {}, column {}: {}", e.span.start.line, e.span.start.col, e.code))?;
         let l = PaneLayout { name: name.to_string(), root: f.root };
-        if l.panes().is_empty() {
+        let n = l.panes().len();
+        if n == 0 {
             return Err("no panes".into());
+        }
+        if n > MAX_PANES {
+            return Err(format!("{n} panes; a layout holds at most {MAX_PANES}"));
+        }
+        if depth(&l.root) > MAX_DEPTH {
+            return Err(format!("rows and columns nested {} deep; at most {MAX_DEPTH}", depth(&l.root)));
         }
         Ok(l)
     }
@@ -173,5 +192,21 @@ mod tests {
         assert!(errs[0].contains("broken.ron: line 2"), "{}", errs[0]);
         assert_eq!(ls.iter().find(|l| l.name == "trial").unwrap().panes(), vec![PaneKind::Arena]);
         assert!(ls.iter().any(|l| l.name == "mine"));
+    }
+
+    /// A layout the screen cannot hold (50 panes in a row, rows nested 8 deep) is refused
+    /// at load, with the limit it breaks, instead of freezing the layout solver.
+    #[test]
+    fn huge_layouts_are_refused_by_their_limit() {
+        let row = |n: usize| format!("Row([{}])", vec!["(Fill(1), Pane(Arena))"; n].join(", "));
+        let e = PaneLayout::parse("wide", &format!("(root: {})", row(50))).unwrap_err();
+        assert!(e.contains("50 panes") && e.contains(&format!("at most {MAX_PANES}")), "{e}");
+        assert!(PaneLayout::parse("ok", &format!("(root: {})", row(MAX_PANES))).is_ok());
+        let mut deep = "Pane(Arena)".to_string();
+        for _ in 0..8 {
+            deep = format!("Col([(Fill(1), {deep})])");
+        }
+        let e = PaneLayout::parse("deep", &format!("(root: {deep})")).unwrap_err();
+        assert!(e.contains("nested 8 deep"), "{e}");
     }
 }
