@@ -178,6 +178,24 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
     let first = fl.map_or(format!(">{}", r.sweep.max_len), |l| l.to_string());
     assert!(learnt.contains(&format!("within {first} ")), "{learnt}");
     assert!(learnt.contains("- Agent 0 "), "{learnt}");
+    // summary.json: the same numbers, for scripts.
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(a.join("report/summary.json")).unwrap()).unwrap();
+    let plan: mimic::replicate::plan::Plan = mimic::evolve::store::load_ron(&a.join("replicate.ron"), "plan").unwrap();
+    assert_eq!(j["seed"], plan.seed);
+    assert_eq!(j["phase2_runs"], plan.runs_2);
+    let imitating = (0..plan.runs_2)
+        .filter(|&k| mimic::replicate::summary::imitating(&mimic::replicate::select::load_agent(&a, k).unwrap()))
+        .count();
+    assert_eq!(j["phase2_runs_imitating"], imitating as u64);
+    let b = &j["best_agent"];
+    assert_eq!(b["run"], r.agent.run);
+    for (k, x) in r.table2.rows.iter().filter(|x| x.behaviour == anti).enumerate() {
+        assert_eq!(b["anti_s"][k].as_f64(), Some(x.s));
+        assert_eq!(b["s_still"][k].as_f64(), x.s_still);
+    }
+    assert_eq!(b["table1_s"][1].as_f64(), Some(r.table1.rows[1].s));
+    assert!(b["anti_s_short_demo"].as_array().is_some_and(|v| v.len() == 4));
 }
 
 /// `--publish TO` lays a finished replication out like the repo's saved/: the seeding

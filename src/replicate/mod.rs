@@ -12,4 +12,5 @@ pub mod report;
 pub mod select;
 pub mod slurm;
 pub mod stages;
+pub mod summary;
 pub mod targets;

@@ -1,0 +1,108 @@
+//! `report/summary.json`: a replication in the numbers a script compares across
+//! replications (issue #17): how many runs reached what, and the best agent's tables.
+
+use super::batteries::AgentResults;
+use super::plan::Plan;
+use super::select::AgentChoice;
+use crate::posteval::social::Row;
+use crate::task::{Behaviour, Condition};
+use serde::Serialize;
+
+/// S − S_control at or above which a phase-2 run's chosen agent counts as imitating, in
+/// all four conditions (the shipping rule of runs/replicate-7021/PLAN.md).
+pub const IMITATING: f64 = 0.8;
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    pub seed: u64,
+    pub phase1_runs: u32,
+    pub phase1_runs_over_0_8: u32,
+    pub phase2_runs: u32,
+    /// Phase-2 runs whose chosen agent has antiphototaxis S − S_control ≥ 0.8 in every
+    /// condition, at the choice's repetitions (`phase2_imitating_reps`); None until every
+    /// run's agent is chosen.
+    pub phase2_runs_imitating: Option<u32>,
+    pub phase2_imitating_reps: u32,
+    pub best_agent: Option<BestAgent>,
+}
+
+/// Agent 0 of the batteries (at the batteries' repetitions), conditions FL FR BL BR.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BestAgent {
+    pub run: u32,
+    pub reps: u32,
+    pub table1_s: [f64; 2],
+    pub anti_s: [f64; 4],
+    pub photo_s: [f64; 4],
+    /// Antiphototaxis S_control (the ghost).
+    pub s_control: [f64; 4],
+    /// Antiphototaxis S_still (None in batteries computed before the control existed).
+    pub s_still: Option<[f64; 4]>,
+    /// Antiphototaxis copy success after a 1- and a 2-step demo: the larger of the two.
+    pub anti_s_short_demo: [f64; 4],
+}
+
+fn four(r: &AgentResults, b: Behaviour, f: impl Fn(&Row) -> Option<f64>) -> Option<[f64; 4]> {
+    let mut out = [0.0; 4];
+    for (k, c) in Condition::ALL.iter().enumerate() {
+        out[k] = f(r.table2.rows.iter().find(|x| x.behaviour == b && x.condition == c.name())?)?;
+    }
+    Some(out)
+}
+
+fn best_agent(r: &AgentResults) -> Option<BestAgent> {
+    let anti = Behaviour::Antiphototaxis;
+    let short = |c: Condition| {
+        r.sweep
+            .rows
+            .iter()
+            .filter(|x| x.behaviour == anti && x.condition == c.name() && x.length <= 2)
+            .map(|x| x.success)
+            .fold(0.0, f64::max)
+    };
+    Some(BestAgent {
+        run: r.agent.run,
+        reps: r.table2.reps,
+        table1_s: [r.table1.rows.first()?.s, r.table1.rows.get(1)?.s],
+        anti_s: four(r, anti, |x| Some(x.s))?,
+        photo_s: four(r, Behaviour::Phototaxis, |x| Some(x.s))?,
+        s_control: four(r, anti, |x| x.s_control)?,
+        s_still: four(r, anti, |x| x.s_still),
+        anti_s_short_demo: Condition::ALL.map(short),
+    })
+}
+
+/// Whether a chosen agent imitates: antiphototaxis S − S_control ≥ [`IMITATING`] in all
+/// four conditions (its choice's table: photo FL FR BL BR, then anti FL FR BL BR).
+pub fn imitating(c: &AgentChoice) -> bool {
+    let b = c.best();
+    b.table2_s.len() == 8
+        && b.table2_s_control.len() == 8
+        && (4..8).all(|i| b.table2_s[i] - b.table2_s_control[i] >= IMITATING)
+}
+
+/// The summary from what the report already read: each phase-1 run's best fitness, each
+/// phase-2 run's agent choice (None: not chosen yet), and agent 0's batteries.
+pub fn summary(
+    plan: &Plan,
+    phase1_best: &[f64],
+    choices: &[Option<AgentChoice>],
+    agent0: Option<&AgentResults>,
+) -> Summary {
+    let all_chosen = choices.len() == plan.runs_2 as usize && choices.iter().all(Option::is_some);
+    Summary {
+        seed: plan.seed,
+        phase1_runs: plan.runs_1,
+        phase1_runs_over_0_8: phase1_best.iter().filter(|&&f| f > 0.8).count() as u32,
+        phase2_runs: plan.runs_2,
+        phase2_runs_imitating: all_chosen.then(|| choices.iter().flatten().filter(|c| imitating(c)).count() as u32),
+        phase2_imitating_reps: plan.choose_reps,
+        best_agent: agent0.and_then(best_agent),
+    }
+}
+
+pub fn json(s: &Summary) -> String {
+    let mut t = serde_json::to_string_pretty(s).expect("a summary serialises");
+    t.push('\n');
+    t
+}
