@@ -44,10 +44,14 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
             }
             (f.title.clone(), v, "↑↓ field · ←→ change · digits · Enter go · Esc")
         }
-        Dialog::Message(m) => ("Note".into(), vec![Line::from(m.as_str())], "any key closes"),
+        // Every problem on its own line, wrapped, none cut off.
+        Dialog::Message(m) => ("Note".into(), m.lines().map(Line::from).collect(), "any key closes"),
     };
-    let w = 64.min(area.width);
-    let h = (lines.len() as u16 + 2).min(area.height);
+    let wide = if matches!(d, Dialog::Message(_)) { 76 } else { 64 };
+    let w = wide.min(area.width);
+    let inner = w.saturating_sub(2).max(1) as usize;
+    let rows: usize = lines.iter().map(|l| l.width().max(1).div_ceil(inner)).sum();
+    let h = (rows as u16).saturating_add(2).min(area.height);
     let r = centred(area, w, h);
     Clear.render(r, buf);
     let block = Block::bordered()
