@@ -262,3 +262,15 @@ fn a_long_table_scrolls_with_pgdn_and_stops_at_its_end() {
     a.key(k('j'));
     assert_eq!(a.table_scroll, 0);
 }
+
+/// Several problems at start-up (broken layout files, say) are each shown whole in the
+/// Note, wrapped at 80×24, not cut to the first line.
+#[test]
+fn a_note_shows_every_problem_wrapped() {
+    let mut app = lab(false);
+    let a = "/home/someone/.config/mimic/layouts/broken.ron: line 1, column 28: unexpected variant named `Nope`; END-ONE";
+    let b = "/home/someone/.config/mimic/layouts/wide.ron: 50 panes; a layout holds at most 12; END-TWO";
+    app.dialog = Some(Dialog::Message(format!("{a}\n{b}")));
+    let s = screen(&app, 80, 24);
+    assert!(s.contains("END-ONE") && s.contains("END-TWO"), "{s}");
+}
