@@ -268,7 +268,8 @@ fn a_long_table_scrolls_with_pgdn_and_stops_at_its_end() {
 #[test]
 fn a_note_shows_every_problem_wrapped() {
     let mut app = lab(false);
-    let a = "/home/someone/.config/mimic/layouts/broken.ron: line 1, column 28: unexpected variant named `Nope`; END-ONE";
+    let a =
+        "/home/someone/.config/mimic/layouts/broken.ron: line 1, column 28: unexpected variant named `Nope`; END-ONE";
     let b = "/home/someone/.config/mimic/layouts/wide.ron: 50 panes; a layout holds at most 12; END-TWO";
     app.dialog = Some(Dialog::Message(format!("{a}\n{b}")));
     let s = screen(&app, 80, 24);

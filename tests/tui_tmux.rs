@@ -53,23 +53,33 @@ fn wait_file(p: &Path) -> String {
     panic!("{} never appeared", p.display());
 }
 
+/// True (after saying why) where tmux is missing: the end-to-end tests then skip.
+fn no_tmux() -> bool {
+    let missing = Command::new("tmux").arg("-V").output().is_err();
+    if missing {
+        eprintln!("SKIPPED: tmux is not installed; the end-to-end lab test needs it (apt-get install tmux)");
+    }
+    missing
+}
+
+/// The shell line that runs the lab with its own config, data and runs dirs under `d`
+/// (with `pid`: in the background of a job-control shell, its pid in `d/pid`, waited
+/// for), then writes its exit code to `d/done` and the terminal's mode to `d/stty`.
+fn lab_script(d: &Path, pid: bool) -> String {
+    let p = |n: &str| d.join(n).display().to_string();
+    let bin = env!("CARGO_BIN_EXE_mimic");
+    let run = format!("XDG_CONFIG_HOME={} XDG_DATA_HOME={} {bin} tui --out {}", p("cfg"), p("data"), p("runs"));
+    let wait = if pid { format!(" & echo $! > {}; wait $!", p("pid")) } else { String::new() };
+    format!("{run}{wait}; echo EXIT=$? > {}; stty -a > {}; sleep 60", p("done"), p("stty"))
+}
+
 #[test]
 fn lab_starts_takes_keys_quits_and_restores_the_terminal() {
-    if Command::new("tmux").arg("-V").output().is_err() {
-        eprintln!("SKIPPED: tmux is not installed; the end-to-end lab test needs it (apt-get install tmux)");
+    if no_tmux() {
         return;
     }
     let d = tempfile::tempdir().unwrap();
-    let p = |n: &str| d.path().join(n).display().to_string();
-    let script = format!(
-        "XDG_CONFIG_HOME={cfg} XDG_DATA_HOME={data} {bin} tui --out {out}; echo EXIT=$? > {done}; stty -a > {stty}; sleep 60",
-        cfg = p("cfg"),
-        data = p("data"),
-        bin = env!("CARGO_BIN_EXE_mimic"),
-        out = p("runs"),
-        done = p("done"),
-        stty = p("stty"),
-    );
+    let script = lab_script(d.path(), false);
     let t = Tmux { sock: format!("mimic-e2e-{}", std::process::id()) };
     t.run(&["new-session", "-d", "-s", "lab", "-x", "80", "-y", "24", "sh", "-c", &script]);
     let first = t.wait_for("Arena");
@@ -93,23 +103,12 @@ fn lab_starts_takes_keys_quits_and_restores_the_terminal() {
 /// restored (main screen, cooked mode) and the exit code says a signal stopped it (75).
 #[test]
 fn signals_end_the_lab_and_restore_the_terminal() {
-    if Command::new("tmux").arg("-V").output().is_err() {
-        eprintln!("SKIPPED: tmux is not installed; the end-to-end lab test needs it (apt-get install tmux)");
+    if no_tmux() {
         return;
     }
     for sig in ["TERM", "HUP"] {
         let d = tempfile::tempdir().unwrap();
-        let p = |n: &str| d.path().join(n).display().to_string();
-        let script = format!(
-            "XDG_CONFIG_HOME={cfg} XDG_DATA_HOME={data} {bin} tui --out {out} & echo $! > {pid}; wait $!; echo EXIT=$? > {done}; stty -a > {stty}; sleep 60",
-            cfg = p("cfg"),
-            data = p("data"),
-            bin = env!("CARGO_BIN_EXE_mimic"),
-            out = p("runs"),
-            pid = p("pid"),
-            done = p("done"),
-            stty = p("stty"),
-        );
+        let script = lab_script(d.path(), true);
         let t = Tmux { sock: format!("mimic-sig-{sig}-{}", std::process::id()) };
         // Job control (`set -m`) so that the shell can report the lab's pid and wait for it.
         t.run(&["new-session", "-d", "-s", "lab", "-x", "80", "-y", "24", "bash", "-c", &format!("set -m; {script}")]);
