@@ -275,7 +275,15 @@ impl App {
                 r.generations = g;
             }
             r.rows.extend(u.rows);
-            if r.generations > 0 && r.rows.last().is_some_and(|l| l.generation + 1 >= r.generations) {
+            match u.problem {
+                Some(p) => r.state = RunState::Failed(p),
+                None if matches!(r.state, RunState::Failed(_)) => r.state = RunState::Watching,
+                None => {}
+            }
+            if r.generations > 0
+                && r.rows.last().is_some_and(|l| l.generation + 1 >= r.generations)
+                && !matches!(r.state, RunState::Failed(_))
+            {
                 r.state = RunState::Done;
             }
         }

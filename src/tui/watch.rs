@@ -19,6 +19,9 @@ pub struct HistoryUpdate {
     pub rows: Vec<HistoryRow>,
     /// (phase, total generations) from `run.ron`, when readable.
     pub meta: Option<(u8, u32)>,
+    /// What is wrong with the run's files, if anything (the run is shown as failed with
+    /// this reason; the rows before the problem are kept).
+    pub problem: Option<String>,
 }
 
 /// The run directories under `root`: itself if it holds a run, else those among its
@@ -69,12 +72,41 @@ struct Tail {
     dir: PathBuf,
     offset: u64,
     seen: Option<(u64, SystemTime)>,
+    /// The last whole line read, ending at `offset`: if the file no longer holds it
+    /// there, it was replaced by another history (not grown), and is read again.
+    last: String,
+    /// The generation the next row must have.
+    next: u32,
+    /// The problem last reported (reported once, until the files change).
+    problem: Option<String>,
+    /// A history.csv was there once.
+    ever: bool,
 }
 
 /// Parses one `history.csv` data line.
 pub fn parse_row(line: &str) -> Option<HistoryRow> {
     let v: Vec<f64> = line.split(',').map(|s| s.trim().parse::<f64>()).collect::<Result<_, _>>().ok()?;
     (v.len() == 5).then(|| HistoryRow { generation: v[0] as u32, best: v[1], mean: v[2], worst: v[3], seconds: v[4] })
+}
+
+/// Checks a data line as a resume does: five numbers, a whole generation equal to
+/// `want`, finite fitness and time.
+fn checked_row(line: &str, want: u32) -> Result<HistoryRow, String> {
+    let v: Vec<f64> = line
+        .split(',')
+        .map(|s| s.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| "not five numbers".to_string())?;
+    if v.len() != 5 {
+        return Err(format!("{} values, 5 expected", v.len()));
+    }
+    if v[0] != want as f64 {
+        return Err(format!("generation {}, {want} expected", v[0]));
+    }
+    if v[1..].iter().any(|x| !x.is_finite()) {
+        return Err("a value that is not a finite number".into());
+    }
+    Ok(HistoryRow { generation: want, best: v[1], mean: v[2], worst: v[3], seconds: v[4] })
 }
 
 #[derive(Default)]
@@ -98,7 +130,15 @@ impl Watcher {
         for r in &self.roots {
             for d in expand(r) {
                 if !self.tails.iter().any(|t| t.dir == d) {
-                    self.tails.push(Tail { dir: d, offset: 0, seen: None });
+                    self.tails.push(Tail {
+                        dir: d,
+                        offset: 0,
+                        seen: None,
+                        last: String::new(),
+                        next: 0,
+                        problem: None,
+                        ever: false,
+                    });
                 }
             }
         }
@@ -108,30 +148,98 @@ impl Watcher {
 
 fn poll_one(t: &mut Tail) -> Option<HistoryUpdate> {
     let p = t.dir.join(HISTORY_FILE);
-    let md = std::fs::metadata(&p).ok()?;
+    let meta = || RunDir::new(&t.dir).load_info().ok().map(|i| (i.phase, i.generations));
+    let md = match std::fs::metadata(&p) {
+        Ok(md) if md.is_file() => md,
+        // A run that had a history and lost it (or whose directory went) is said so once.
+        other => {
+            let gone = if !t.dir.exists() {
+                "the run directory is gone"
+            } else if other.is_ok() {
+                "history.csv is not a file"
+            } else if t.ever {
+                "history.csv is gone"
+            } else {
+                "no history.csv"
+            };
+            return report(t, gone.into(), meta(), false);
+        }
+    };
     let now = (md.len(), md.modified().unwrap_or(SystemTime::UNIX_EPOCH));
     if t.seen == Some(now) {
         return None;
     }
     let first = t.seen.is_none();
     t.seen = Some(now);
-    let reset = md.len() < t.offset;
-    if reset {
-        t.offset = 0;
-    }
+    t.ever = true;
     let mut f = std::fs::File::open(&p).ok()?;
+    // Still the history read so far? Its last line must end where reading stopped;
+    // otherwise the file was replaced (shorter, or another run's longer one): read it all.
+    let back = t.last.len() as u64;
+    let mut same = md.len() >= t.offset;
+    if same && back > 0 {
+        let mut prev = vec![0; back as usize];
+        same = f.seek(SeekFrom::Start(t.offset - back)).is_ok()
+            && f.read_exact(&mut prev).is_ok()
+            && prev == t.last.as_bytes();
+    }
+    let reset = !same;
+    if reset {
+        (t.offset, t.last, t.next, t.problem) = (0, String::new(), 0, None);
+    }
     f.seek(SeekFrom::Start(t.offset)).ok()?;
-    let mut buf = String::new();
-    f.read_to_string(&mut buf).ok()?;
+    let mut bytes = vec![];
+    f.read_to_end(&mut bytes).ok()?;
+    let Ok(buf) = String::from_utf8(bytes) else {
+        return report(t, "history.csv is not text".into(), meta(), reset);
+    };
     // Only whole lines: a line without its newline is read again next time.
     let whole = buf.rfind('\n').map_or(0, |i| i + 1);
-    t.offset += whole as u64;
-    let rows: Vec<HistoryRow> = buf[..whole].lines().filter_map(parse_row).collect();
+    let mut rows = vec![];
+    let mut problem = None;
+    let mut used = 0;
+    for line in buf[..whole].split_inclusive('\n') {
+        let text = line.trim_end();
+        if t.offset == 0 && used == 0 && !text.starts_with(|c: char| c.is_ascii_digit() || c == '-') {
+            used += line.len(); // the header
+            t.last = line.to_string();
+            continue;
+        }
+        match checked_row(text, t.next) {
+            Ok(r) => {
+                rows.push(r);
+                t.next += 1;
+                used += line.len();
+                t.last = line.to_string();
+            }
+            Err(e) => {
+                problem = Some(format!("history.csv, generation {}: {e}", t.next));
+                break;
+            }
+        }
+    }
+    t.offset += used as u64;
+    if let Some(e) = problem {
+        let mut u = report(t, e, meta(), reset)?;
+        u.rows = rows;
+        return Some(u);
+    }
+    t.problem = None;
     if rows.is_empty() && !reset && !first {
         return None;
     }
-    let meta = RunDir::new(&t.dir).load_info().ok().map(|i| (i.phase, i.generations));
-    Some(HistoryUpdate { dir: t.dir.clone(), reset, rows, meta })
+    Some(HistoryUpdate { dir: t.dir.clone(), reset, rows, meta: meta(), problem: None })
+}
+
+/// An update saying what is wrong, once per problem.
+fn report(t: &mut Tail, problem: String, meta: Option<(u8, u32)>, reset: bool) -> Option<HistoryUpdate> {
+    if t.problem.as_deref() == Some(problem.as_str()) && !reset {
+        return None;
+    }
+    t.problem = Some(problem.clone());
+    // The file changes under us once it is fixed: look at it again then.
+    t.seen = None;
+    Some(HistoryUpdate { dir: t.dir.clone(), reset, rows: vec![], meta, problem: Some(problem) })
 }
 
 /// Polls on its own thread: every second, and at once when a root arrives on `add`.
@@ -204,5 +312,57 @@ mod tests {
         let labels: Vec<String> = u.iter().map(|u| label(&u.dir)).collect();
         assert_eq!(labels, ["p1/run-00", "p1/run-01", "p2/run-00"], "pilot runs beside a replicate are not its runs");
         assert_eq!(expand(&d.path().join("phase1")).len(), 2);
+    }
+    /// What goes wrong with an attached run's files is said, never drawn as numbers or
+    /// spliced into the curve: NaN rows, a generation out of order (4294967295 included),
+    /// binary data, a history replaced by another run's longer one, a history deleted or
+    /// made a directory, the run directory deleted.
+    #[test]
+    fn bad_or_replaced_histories_are_named_not_drawn() {
+        let d = tempfile::tempdir().unwrap();
+        let run = d.path().join("run-0");
+        std::fs::create_dir_all(&run).unwrap();
+        std::fs::write(run.join(RUN_FILE), "").unwrap();
+        let h = run.join(HISTORY_FILE);
+        let row = |g: u32, best: &str| format!("{g},{best},0.25,0.1,1.000\n");
+        let write = |rows: &[String]| std::fs::write(&h, format!("{HISTORY_HEADER}\n{}", rows.concat())).unwrap();
+        let mut w = Watcher::default();
+        assert!(w.add(run.clone()));
+        let problem = |w: &mut Watcher| -> (Vec<HistoryUpdate>, Option<String>) {
+            // mtime granularity: make every write a new (size, mtime).
+            std::thread::sleep(std::time::Duration::from_millis(15));
+            let u = w.poll();
+            let p = u.iter().find_map(|u| u.problem.clone());
+            (u, p)
+        };
+        write(&[row(0, "0.5"), row(1, "0.6")]);
+        let (u, p) = problem(&mut w);
+        assert_eq!((u[0].rows.len(), p), (2, None));
+        // Grown with a NaN row: the good rows come, the bad one is named.
+        write(&[row(0, "0.5"), row(1, "0.6"), row(2, "0.7"), row(3, "NaN")]);
+        let (u, p) = problem(&mut w);
+        assert_eq!(u[0].rows.iter().map(|r| r.generation).collect::<Vec<_>>(), [2]);
+        assert!(p.as_deref().is_some_and(|p| p.contains("generation 3") && p.contains("finite")), "{p:?}");
+        assert!(problem(&mut w).0.is_empty(), "said once");
+        for (bad, want) in
+            [(row(4294967295, "0.8"), "generation 4294967295, 3 expected"), (row(7, "0.8"), "generation 7, 3 expected")]
+        {
+            write(&[row(0, "0.5"), row(1, "0.6"), row(2, "0.7"), bad]);
+            let (_, p) = problem(&mut w);
+            assert!(p.as_deref().is_some_and(|p| p.contains(want)), "{p:?}");
+        }
+        // Another run's longer history in its place: read again from the start, not spliced.
+        write(&[row(0, "0.1"), row(1, "0.2"), row(2, "0.3"), row(3, "0.4"), row(4, "0.45")]);
+        let (u, p) = problem(&mut w);
+        assert!(u[0].reset && p.is_none(), "{u:?}");
+        assert_eq!(u[0].rows.iter().map(|r| r.best).collect::<Vec<_>>(), [0.1, 0.2, 0.3, 0.4, 0.45]);
+        std::fs::write(&h, [0xffu8, 0xfe, 0x00, b'\n']).unwrap();
+        assert_eq!(problem(&mut w).1.as_deref(), Some("history.csv is not text"));
+        std::fs::remove_file(&h).unwrap();
+        assert_eq!(problem(&mut w).1.as_deref(), Some("history.csv is gone"));
+        std::fs::create_dir(&h).unwrap();
+        assert_eq!(problem(&mut w).1.as_deref(), Some("history.csv is not a file"));
+        std::fs::remove_dir_all(&run).unwrap();
+        assert_eq!(problem(&mut w).1.as_deref(), Some("the run directory is gone"));
     }
 }

@@ -27,11 +27,11 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let extra = match sel {
         Some(r) => {
             let state = match &r.state {
-                RunState::Running => "running",
-                RunState::Watching => "watching",
-                RunState::Done => "done",
-                RunState::Stopped => "stopped",
-                RunState::Failed(_) => "failed",
+                RunState::Running => "running".to_string(),
+                RunState::Watching => "watching".to_string(),
+                RunState::Done => "done".to_string(),
+                RunState::Stopped => "stopped".to_string(),
+                RunState::Failed(why) => format!("failed: {why}"),
             };
             match r.rows.last() {
                 Some(l) => format!(
