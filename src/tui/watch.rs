@@ -83,12 +83,6 @@ struct Tail {
     ever: bool,
 }
 
-/// Parses one `history.csv` data line.
-pub fn parse_row(line: &str) -> Option<HistoryRow> {
-    let v: Vec<f64> = line.split(',').map(|s| s.trim().parse::<f64>()).collect::<Result<_, _>>().ok()?;
-    (v.len() == 5).then(|| HistoryRow { generation: v[0] as u32, best: v[1], mean: v[2], worst: v[3], seconds: v[4] })
-}
-
 /// Checks a data line as a resume does: five numbers, a whole generation equal to
 /// `want`, finite fitness and time.
 fn checked_row(line: &str, want: u32) -> Result<HistoryRow, String> {
