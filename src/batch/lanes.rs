@@ -20,7 +20,7 @@ use crate::config::Kernel;
 use crate::sim::bearing::{A, BEARING_MARGIN};
 use crate::sim::ir::IR_COUNT;
 use crate::sim::robot::{sincos, Body, AXLE_CM, BODY_RADIUS_CM, CM_PER_MOTOR_STEP, OMEGA_EPS};
-use crate::sim::sensors::{wrap_pi, SensorModel, DRAWS_PER_STEP, SENSOR_COUNT};
+use crate::sim::sensors::{SensorModel, DRAWS_PER_STEP, SENSOR_COUNT};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Controller parameters, one set per lane.
@@ -383,15 +383,16 @@ impl<const N: usize> Lanes<N> {
         // The two fields at both ends of the bracket.
         let mut settled = [true; LANES];
         for l in 0..LANES {
-            let in_field = |bn: f64| wrap_pi(bn).abs() <= m.al_half;
+            let in_field = |bn: f64| wrap_pi_select(bn).abs() <= m.al_half;
             let (lo, hi) = (a[l] - BEARING_MARGIN + noise[l], a[l] + BEARING_MARGIN + noise[l]);
             let (lo0, lo1) = (in_field(lo - 0.5 * PI), in_field(lo + 0.5 * PI));
             let (hi0, hi1) = (in_field(hi - 0.5 * PI), in_field(hi + 0.5 * PI));
-            let agree = lo0 == hi0 && lo1 == hi1;
-            settled[l] = dark[l] || (some[l] && agree);
-            let on = !dark[l] && some[l] && agree;
-            out[8][l] = if on && lo0 { 1.0 } else { 0.0 };
-            out[9][l] = if on && lo1 { 1.0 } else { 0.0 };
+            // `&` and `|`, not `&&` and `||`: no branches, so the loop vectorises.
+            let agree = (lo0 == hi0) & (lo1 == hi1);
+            settled[l] = dark[l] | (some[l] & agree);
+            let on = !dark[l] & some[l] & agree;
+            out[8][l] = if on & lo0 { 1.0 } else { 0.0 };
+            out[9][l] = if on & lo1 { 1.0 } else { 0.0 };
         }
         for l in 0..LANES {
             if !settled[l] && self.live[l] {
@@ -555,6 +556,18 @@ impl<const N: usize> Lanes<N> {
     }
 }
 
+/// `sensors::wrap_pi` as two selects, so that a loop over lanes vectorises (the
+/// branches of `wrap_pi` kept it scalar): the same value for every input, NaN included.
+#[inline(always)]
+fn wrap_pi_select(a: f64) -> f64 {
+    let b = if a <= -PI { a + 2.0 * PI } else { a };
+    if a > PI {
+        a - 2.0 * PI
+    } else {
+        b
+    }
+}
+
 /// σ on every lane with libm's `exp` (`ctrnn::sigma`).
 #[inline(always)]
 fn sigma_libm(x: &F) -> F {
@@ -597,4 +610,24 @@ unsafe fn sigma_exp4(x: &F) -> F {
         _mm256_storeu_pd(out[c..].as_mut_ptr(), _mm256_div_pd(one, _mm256_add_pd(one, e)));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap_pi_select;
+    use crate::sim::sensors::wrap_pi;
+    use std::f64::consts::PI;
+
+    #[test]
+    fn wrap_pi_select_is_wrap_pi() {
+        let mut s = super::super::rng::seed_state(3);
+        let edges = [0.0, PI, -PI, 3.0 * PI, -3.0 * PI, f64::INFINITY, f64::NEG_INFINITY, -0.0];
+        let near =
+            edges.iter().flat_map(|&e: &f64| [e, f64::from_bits(e.to_bits() + 1), f64::from_bits(e.to_bits() - 1)]);
+        let random = (0..100_000).map(|_| (super::super::rng::u01(&mut s) - 0.5) * 8.0 * PI);
+        for a in near.chain(random) {
+            assert_eq!(wrap_pi_select(a).to_bits(), wrap_pi(a).to_bits(), "a = {a}");
+        }
+        assert!(wrap_pi_select(f64::NAN).is_nan());
+    }
 }

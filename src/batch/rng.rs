@@ -93,6 +93,18 @@ fn step_linear(mut s: [u64; 4]) -> [u64; 4] {
     s
 }
 
+/// `x as f64` for x < 2^53 (exact), in plain integer and float operations that vectorise
+/// on AVX2, which has no 64-bit integer conversion: the high and low 32 bits become the
+/// mantissas of 2^84 + hi·2^32 and 2^52 + lo, and (2^84 + hi·2^32 − (2^84 + 2^52)) +
+/// (2^52 + lo) = hi·2^32 + lo = x, every step exact.
+#[inline(always)]
+pub fn exact_f64(x: u64) -> f64 {
+    const HI: u64 = 0x4530_0000_0000_0000; // 2^84
+    const LO: u64 = 0x4330_0000_0000_0000; // 2^52
+    let hi = f64::from_bits(HI | (x >> 32)) - f64::from_bits(HI | (1 << 20)); // − (2^84 + 2^52)
+    hi + f64::from_bits(LO | (x & 0xffff_ffff))
+}
+
 /// One stream per lane.
 #[derive(Clone, Debug, Default)]
 pub struct LaneRng {
@@ -126,8 +138,7 @@ impl LaneRng {
             s[0][l] ^= s[3][l];
             s[2][l] ^= t;
             s[3][l] = s[3][l].rotate_left(45);
-            // r >> 11 < 2^53 converts exactly, also through the signed conversion.
-            out[l] = ((r >> 11) as i64) as f64 * (1.0 / 9_007_199_254_740_992.0);
+            out[l] = exact_f64(r >> 11) * (1.0 / 9_007_199_254_740_992.0);
         }
         out
     }
@@ -138,6 +149,15 @@ mod tests {
     use super::*;
     use crate::rng::{raw, stream, Purpose};
     use rand::RngCore;
+
+    #[test]
+    fn exact_f64_is_the_conversion() {
+        let mut s = seed_state(5);
+        let edges = [0, 1, (1 << 32) - 1, 1 << 32, (1 << 32) + 1, (1 << 52) - 1, 1 << 52, (1 << 53) - 1];
+        for x in edges.into_iter().chain((0..1_000_000).map(|_| next(&mut s) >> 11)) {
+            assert_eq!(exact_f64(x).to_bits(), (x as f64).to_bits(), "x = {x}");
+        }
+    }
 
     #[test]
     fn lanes_draw_what_the_scalar_streams_draw() {
