@@ -226,17 +226,17 @@ impl<const N: usize> Lanes<N> {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
     unsafe fn step_avx512<const VM: bool>(&mut self) {
-        self.step_with::<VM>(|x| unsafe { sigma_exp8(x) })
+        self.step_with::<VM>(|x| unsafe { sigma_exp8(x) }, |r| unsafe { r.u01_avx2() })
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn step_avx2_fma<const VM: bool>(&mut self) {
-        self.step_with::<VM>(|x| unsafe { sigma_exp4(x) })
+        self.step_with::<VM>(|x| unsafe { sigma_exp4(x) }, |r| unsafe { r.u01_avx2() })
     }
 
     fn step_portable<const VM: bool>(&mut self) {
-        self.step_with::<VM>(sigma_libm)
+        self.step_with::<VM>(sigma_libm, LaneRng::u01)
     }
 
     /// The compiled variants, for tests: 0 portable, 1 AVX2+FMA, 2 AVX-512 (each where
@@ -261,12 +261,12 @@ impl<const N: usize> Lanes<N> {
     }
 
     #[inline(always)]
-    fn step_with<const VM: bool>(&mut self, sigma: impl Fn(&F) -> F) {
+    fn step_with<const VM: bool>(&mut self, sigma: impl Fn(&F) -> F, draw: impl Fn(&mut LaneRng) -> F) {
         let mut inputs = [[[0.0; LANES]; SENSOR_COUNT]; N];
         for (i, input) in inputs.iter_mut().enumerate() {
             let mut u = [[0.0; LANES]; DRAWS_PER_STEP];
             for v in u.iter_mut() {
-                *v = self.noise.u01();
+                *v = draw(&mut self.noise);
             }
             self.sense::<VM>(i, &u, input);
         }

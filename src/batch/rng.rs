@@ -93,16 +93,20 @@ fn step_linear(mut s: [u64; 4]) -> [u64; 4] {
     s
 }
 
+/// 2^−53: u01 is the top 53 bits of a draw times this.
+const U01_SCALE: f64 = 1.0 / 9_007_199_254_740_992.0;
+/// The exponent bits of 2^84 and of 2^52.
+const EXP_HI: u64 = 0x4530_0000_0000_0000;
+const EXP_LO: u64 = 0x4330_0000_0000_0000;
+
 /// `x as f64` for x < 2^53 (exact), in plain integer and float operations that vectorise
 /// on AVX2, which has no 64-bit integer conversion: the high and low 32 bits become the
 /// mantissas of 2^84 + hi·2^32 and 2^52 + lo, and (2^84 + hi·2^32 − (2^84 + 2^52)) +
-/// (2^52 + lo) = hi·2^32 + lo = x, every step exact.
+/// (2^52 + lo) = hi·2^32 + lo = x, each step exact.
 #[inline(always)]
 pub fn exact_f64(x: u64) -> f64 {
-    const HI: u64 = 0x4530_0000_0000_0000; // 2^84
-    const LO: u64 = 0x4330_0000_0000_0000; // 2^52
-    let hi = f64::from_bits(HI | (x >> 32)) - f64::from_bits(HI | (1 << 20)); // − (2^84 + 2^52)
-    hi + f64::from_bits(LO | (x & 0xffff_ffff))
+    let hi = f64::from_bits(EXP_HI | (x >> 32)) - f64::from_bits(EXP_HI | (1 << 20));
+    hi + f64::from_bits(EXP_LO | (x & 0xffff_ffff))
 }
 
 /// One stream per lane.
@@ -124,6 +128,61 @@ impl LaneRng {
         std::array::from_fn(|k| self.s[k][l])
     }
 
+    /// [`u01`](Self::u01) in AVX2 instructions, four lanes at a time: the same integer
+    /// steps and the same exact conversion, so the same bits. (Left to itself, LLVM
+    /// vectorises `u01` but for the rotation by 45, which it does lane by lane with eight
+    /// extracts, `rol`s and inserts.)
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    pub unsafe fn u01_avx2(&mut self) -> F {
+        use std::arch::x86_64::*;
+        const _: () = assert!(LANES % 4 == 0);
+        let mut out = [0.0; LANES];
+        let (hi_bits, lo_bits) = (_mm256_set1_epi64x(EXP_HI as i64), _mm256_set1_epi64x(EXP_LO as i64));
+        let (bias, scale) = (_mm256_set1_pd(f64::from_bits(EXP_HI | (1 << 20))), _mm256_set1_pd(U01_SCALE));
+        let base = self.s.as_mut_ptr() as *mut u64;
+        for c in (0..LANES).step_by(4) {
+            // SAFETY: `s` is 4 rows of LANES ≥ c + 4 values, one after the other.
+            let at = |k: usize| unsafe { base.add(k * LANES + c) as *mut __m256i };
+            let (s0, s1, s2, s3) = unsafe {
+                (
+                    _mm256_loadu_si256(at(0)),
+                    _mm256_loadu_si256(at(1)),
+                    _mm256_loadu_si256(at(2)),
+                    _mm256_loadu_si256(at(3)),
+                )
+            };
+            let t0 = _mm256_add_epi64(s0, s3);
+            let r = _mm256_add_epi64(_mm256_or_si256(_mm256_slli_epi64::<23>(t0), _mm256_srli_epi64::<41>(t0)), s0);
+            let t = _mm256_slli_epi64::<17>(s1);
+            let s2 = _mm256_xor_si256(s2, s0);
+            let s3 = _mm256_xor_si256(s3, s1);
+            let s1 = _mm256_xor_si256(s1, s2);
+            let s0 = _mm256_xor_si256(s0, s3);
+            let s2 = _mm256_xor_si256(s2, t);
+            let s3 = _mm256_or_si256(_mm256_slli_epi64::<45>(s3), _mm256_srli_epi64::<19>(s3));
+            unsafe {
+                _mm256_storeu_si256(at(0), s0);
+                _mm256_storeu_si256(at(1), s1);
+                _mm256_storeu_si256(at(2), s2);
+                _mm256_storeu_si256(at(3), s3);
+            }
+            // `exact_f64(r >> 11)`: the high half under 2^84's exponent, the low half
+            // (the blend keeps x's low 32 bits) under 2^52's.
+            let x = _mm256_srli_epi64::<11>(r);
+            let hi = _mm256_castsi256_pd(_mm256_or_si256(_mm256_srli_epi64::<32>(x), hi_bits));
+            let lo = _mm256_castsi256_pd(_mm256_blend_epi32::<0b1010_1010>(x, lo_bits));
+            let v = _mm256_mul_pd(_mm256_add_pd(_mm256_sub_pd(hi, bias), lo), scale);
+            // SAFETY: `out` holds LANES ≥ c + 4 values.
+            unsafe { _mm256_storeu_pd(out.as_mut_ptr().add(c), v) };
+        }
+        out
+    }
+
     /// One u01 draw on every lane.
     #[inline(always)]
     pub fn u01(&mut self) -> F {
@@ -138,7 +197,7 @@ impl LaneRng {
             s[0][l] ^= s[3][l];
             s[2][l] ^= t;
             s[3][l] = s[3][l].rotate_left(45);
-            out[l] = exact_f64(r >> 11) * (1.0 / 9_007_199_254_740_992.0);
+            out[l] = exact_f64(r >> 11) * U01_SCALE;
         }
         out
     }
@@ -157,6 +216,26 @@ mod tests {
         for x in edges.into_iter().chain((0..1_000_000).map(|_| next(&mut s) >> 11)) {
             assert_eq!(exact_f64(x).to_bits(), (x as f64).to_bits(), "x = {x}");
         }
+    }
+
+    #[test]
+    fn the_avx2_draw_is_the_draw() {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            let mut a = LaneRng::default();
+            for l in 0..LANES {
+                a.set(l, seed_state(100 + l as u64));
+            }
+            let mut b = a.clone();
+            for _ in 0..100_000 {
+                // SAFETY: the CPU has AVX2.
+                let va = unsafe { a.u01_avx2() };
+                assert_eq!(va.map(f64::to_bits), b.u01().map(f64::to_bits));
+            }
+            assert_eq!(a.s, b.s);
+            return;
+        }
+        eprintln!("skipped: this CPU has no AVX2");
     }
 
     #[test]
