@@ -9,7 +9,7 @@ use mimic::posteval::social::{classify, demo_and_copies, Class, DemoOutcome};
 use mimic::rng::{raw, stream, Purpose};
 use mimic::task::copy::{copy_setup, CopySetup};
 use mimic::task::demo::demo_setup;
-use mimic::task::demo::Demonstrator;
+use mimic::task::demo::{Demonstrator, Pair};
 use mimic::task::setup;
 use mimic::task::training::{train, Training};
 use mimic::task::{Behaviour, Condition, CopyTrial, DemoEnd, DemoTrial, LEARNER};
@@ -24,7 +24,8 @@ fn model(cfg: Config) -> Model {
 
 fn demo(m: &Model, p: &mimic::brain::CtrnnParams, b: Behaviour, c: Condition, dem: CtrnnState, seed: u64) -> DemoTrial {
     let s = demo_setup(&m.cfg, c, 0.0, &mut raw(seed));
-    DemoTrial::new(&m.cfg, m.sensors, p, b, &s, dem, CtrnnState::reset(p), raw(seed + 1000), Demonstrator::Moving)
+    let pair = Pair { demonstrator: dem, learner: CtrnnState::reset(p), who: Demonstrator::Moving };
+    DemoTrial::new(m, p, b, &s, pair, raw(seed + 1000))
 }
 
 #[test]
@@ -130,11 +131,11 @@ fn eq6_copy_score_on_a_hand_worked_path() {
     let p = latch();
     let pose = mimic::sim::robot::Pose { x: 10.0, y: -3.0, theta: 0.3 };
     let ahead = CopySetup { dll0: 60.0, bearing: 0.3 };
-    let mut t = CopyTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, pose, latched(&p), &ahead, raw(1));
+    let mut t = CopyTrial::new(&m, &p, Behaviour::Antiphototaxis, (pose, latched(&p)), &ahead, raw(1));
     assert_eq!(t.run(), mimic::task::EndReason::LeftLight);
     assert!(t.success() && t.score() == 1.0 && t.backward_steps == t.steps() && t.forward_steps == 0);
     let behind = CopySetup { dll0: 60.0, bearing: 0.3 + std::f64::consts::PI };
-    let mut t = CopyTrial::new(&m.cfg, m.sensors, &p, Behaviour::Phototaxis, pose, latched(&p), &behind, raw(1));
+    let mut t = CopyTrial::new(&m, &p, Behaviour::Phototaxis, (pose, latched(&p)), &behind, raw(1));
     assert_eq!(t.run(), mimic::task::EndReason::ReachedLight);
     assert!(t.success());
     assert!((t.score() - ((60.0 - t.min_dll) / 55.0).min(1.0)).abs() < 1e-12 && t.min_dll < 5.0);
@@ -143,8 +144,7 @@ fn eq6_copy_score_on_a_hand_worked_path() {
     assert!((mimic::task::score::copy_score_antiphototaxis(60.0, 75.0, 1.5) - 0.5).abs() < 1e-15);
     // A still learner earns nothing either way.
     let s = still();
-    let mut t =
-        CopyTrial::new(&m.cfg, m.sensors, &s, Behaviour::Antiphototaxis, pose, CtrnnState::reset(&s), &ahead, raw(2));
+    let mut t = CopyTrial::new(&m, &s, Behaviour::Antiphototaxis, (pose, CtrnnState::reset(&s)), &ahead, raw(2));
     t.run();
     assert_eq!((t.score(), t.forward_steps, t.backward_steps), (0.0, 0, 0));
 }
@@ -248,7 +248,7 @@ fn copy_trial_starts_where_the_demo_left_the_learner() {
     let (pose, state) = d.learner();
     assert_eq!(pose, d.trial.world.bodies[LEARNER].pose());
     let cs = copy_setup(&m.cfg, &mut raw(3));
-    let t = CopyTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, pose, state, &cs, raw(4));
+    let t = CopyTrial::new(&m, &p, Behaviour::Antiphototaxis, (pose, state), &cs, raw(4));
     let b = t.inner.trial.world.bodies[0];
     assert_eq!((b.x, b.y, b.theta), (pose.x, pose.y, pose.theta));
     assert_eq!(t.inner.trial.brains[0], state);
@@ -283,7 +283,7 @@ fn a_still_demonstrator_never_drives_but_is_pushed() {
     let p = follower();
     let trial = |s: &mimic::task::demo::DemoSetup, who| {
         let r = CtrnnState::reset(&p);
-        DemoTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, s, r, r, raw(9), who)
+        DemoTrial::new(&m, &p, Behaviour::Antiphototaxis, s, Pair { demonstrator: r, learner: r, who }, raw(9))
     };
     let (mut pushed, mut learner_moved) = (0, 0.0f64);
     for (k, c) in Condition::ALL.into_iter().enumerate() {

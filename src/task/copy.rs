@@ -7,9 +7,9 @@ use super::score;
 use super::setup::TrialSetup;
 use crate::brain::{CtrnnParams, CtrnnState};
 use crate::config::Config;
+use crate::model::Model;
 use crate::rng::{uniform, Rng};
 use crate::sim::robot::Pose;
-use crate::sim::sensors::SensorModel;
 use crate::sim::world::MAX_ROBOTS;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
@@ -52,23 +52,25 @@ pub struct CopyTrial {
 }
 
 impl CopyTrial {
-    /// A copy-trial for a learner at `pose` with neuron state `state`.
-    #[allow(clippy::too_many_arguments)]
+    /// A copy-trial of `behaviour` for a learner at `pose` with neuron state `state` (as
+    /// [`DemoTrial::learner`] or [`CopyTrial::learner`] leave them).
+    ///
+    /// [`DemoTrial::learner`]: super::demo::DemoTrial::learner
     pub fn new(
-        cfg: &Config,
-        sensors: SensorModel,
+        model: &Model,
         params: &CtrnnParams,
         behaviour: Behaviour,
-        pose: Pose,
-        state: CtrnnState,
+        (pose, state): (Pose, CtrnnState),
         setup: &CopySetup,
         noise: Rng,
     ) -> CopyTrial {
+        let cfg = &model.cfg;
         let light = (pose.x + setup.dll0 * setup.bearing.cos(), pose.y + setup.dll0 * setup.bearing.sin());
         let mut poses = [Pose::default(); MAX_ROBOTS];
         poses[0] = pose;
         let ts = TrialSetup { n: 1, poses, light, d0: setup.dll0, tone_len: 0 };
-        let inner = IndividualTrial::new(cfg, sensors, &ts, kind_of(behaviour), [state; MAX_ROBOTS], params, noise);
+        let inner =
+            IndividualTrial::new(cfg, model.sensors, &ts, kind_of(behaviour), [state; MAX_ROBOTS], params, noise);
         let d = inner.d0;
         CopyTrial {
             inner,

@@ -10,9 +10,9 @@ use super::score;
 use super::trial::Trial;
 use crate::brain::{CtrnnParams, CtrnnState};
 use crate::config::{Config, DemoLength, WrongWayRule};
+use crate::model::Model;
 use crate::rng::{int_incl, uniform, Rng};
 use crate::sim::robot::{Body, Pose, BODY_RADIUS_CM};
-use crate::sim::sensors::SensorModel;
 use crate::sim::world::{centroid, distance, World};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
@@ -191,26 +191,31 @@ struct Rules {
     paper_early_end: bool,
 }
 
+/// Who is in a demo-trial: the demonstrator's trained state, the learner's start (y = 0
+/// in the model), and what drives the demonstrator's body (as trained, or a control).
+#[derive(Clone, Copy, Debug)]
+pub struct Pair {
+    pub demonstrator: CtrnnState,
+    pub learner: CtrnnState,
+    pub who: Demonstrator,
+}
+
 impl DemoTrial {
-    /// A demo-trial from `setup`: `demonstrator` is the trained state, the learner starts
-    /// from `learner` (y = 0 in the model). `who` chooses a control.
-    #[allow(clippy::too_many_arguments)]
+    /// A demo-trial of `behaviour` from `setup`, with the brains and the control of `pair`.
     pub fn new(
-        cfg: &Config,
-        sensors: SensorModel,
+        model: &Model,
         params: &CtrnnParams,
         behaviour: Behaviour,
         setup: &DemoSetup,
-        demonstrator: CtrnnState,
-        learner: CtrnnState,
+        pair: Pair,
         noise: Rng,
-        who: Demonstrator,
     ) -> DemoTrial {
+        let (cfg, who) = (&model.cfg, pair.who);
         let bodies = [Body::new(setup.demonstrator), Body::new(setup.learner)];
-        let mut world = World::new(sensors, &bodies, setup.light);
+        let mut world = World::new(model.sensors, &bodies, setup.light);
         world.ghost = who == Demonstrator::Ghost;
         world.still[DEMONSTRATOR] = who.stops_after() == Some(0);
-        let brains = [demonstrator, learner, learner];
+        let brains = [pair.demonstrator, pair.learner, pair.learner];
         let dd = world.light_distance((bodies[0].x, bodies[0].y));
         let dl = world.light_distance((bodies[1].x, bodies[1].y));
         let ddl = world.gap(0, 1) + 2.0 * BODY_RADIUS_CM;

@@ -7,7 +7,7 @@
 //! [`super::phase2::PairSource`] or the batteries' `posteval::social::RepSource`.
 
 use super::copy::{CopySetup, CopyTrial};
-use super::demo::{DemoEnd, DemoSetup, DemoTrial, Demonstrator};
+use super::demo::{DemoEnd, DemoSetup, DemoTrial, Demonstrator, Pair};
 use super::individual::{Behaviour, IndividualTrial};
 use super::record::StepRecord;
 use super::setup::TrialSetup;
@@ -229,17 +229,8 @@ impl<S: Source> Episode<S> {
         let (setup, key) = self.source.demo(cfg, self.attempts - 1);
         self.noise_key = key;
         let learner = CtrnnState::reset(&self.params);
-        let mut d = DemoTrial::new(
-            cfg,
-            self.model.sensors,
-            &self.params,
-            self.behaviour,
-            &setup,
-            self.training.state,
-            learner,
-            raw(key),
-            self.rules.demonstrator,
-        );
+        let pair = Pair { demonstrator: self.training.state, learner, who: self.rules.demonstrator };
+        let mut d = DemoTrial::new(&self.model, &self.params, self.behaviour, &setup, pair, raw(key));
         d.stop_on_failure = self.rules.stop_on_failure;
         if let Some(l) = self.rules.demo_length {
             d.length = l;
@@ -282,7 +273,7 @@ impl<S: Source> Episode<S> {
         let cfg = &self.model.cfg;
         let (setup, key) = self.source.copy(cfg, self.copies.len());
         self.noise_key = key;
-        let t = CopyTrial::new(cfg, self.model.sensors, &self.params, self.behaviour, pose, state, &setup, raw(key));
+        let t = CopyTrial::new(&self.model, &self.params, self.behaviour, (pose, state), &setup, raw(key));
         self.stage = Stage::Copy(t);
     }
 
