@@ -264,8 +264,9 @@ fn battery_episodes_in_lanes_are_episode_run() {
                     };
                     eps.push(social::episode(&m, &params, src, who, length));
                     if rep < 2 {
-                        let tr = social::training(&m, &params, 31, b, c, rep);
-                        eps.push(Episode::taught(&m, &params, Rules::battery(&m.cfg, who, Some(7)), src, tr));
+                        let tr = social::training(&m, &params, src);
+                        let rules = Rules::battery(&m.cfg, who).cut_after(7);
+                        eps.push(Episode::taught(&m, &params, rules, src, tr));
                     }
                 }
             }

@@ -3,10 +3,11 @@
 mod social_common;
 
 use mimic::evolve::ga::random_genome;
-use mimic::posteval::social::{demo_and_copies, training};
+use mimic::posteval::social::{demo_and_copies, training, RepSource};
 use mimic::posteval::{individual, report, social, sweep, Options};
 use mimic::rng::raw;
 use mimic::task::demo::Demonstrator;
+use mimic::task::episode::Rules;
 use mimic::task::{Behaviour, Condition};
 use mimic::{Config, Error, Model};
 use social_common::*;
@@ -102,11 +103,13 @@ fn sweep_cuts_the_social_batterys_demo() {
     let m = Model::default_model();
     let p = random_genome(&mut raw(9)).decode(m.cfg.dt);
     let (b, c) = (Behaviour::Antiphototaxis, Condition::ALL[2]);
-    let tr = training(&m, &p, 11, b, c, 0);
-    let full = demo_and_copies(&m, &p, 11, b, c, 0, &tr, Demonstrator::Moving, None);
+    let src = RepSource { seed: 11, behaviour: b, condition: c, rep: 0 };
+    let tr = training(&m, &p, src);
+    let rules = Rules::battery(&m.cfg, Demonstrator::Moving);
+    let full = demo_and_copies(&m, &p, src, &tr, rules);
     assert_eq!(full.demo.steps, 600);
-    assert_eq!(full, demo_and_copies(&m, &p, 11, b, c, 0, &tr, Demonstrator::Moving, Some(600)));
-    let cut = demo_and_copies(&m, &p, 11, b, c, 0, &tr, Demonstrator::Moving, Some(7));
+    assert_eq!(full, demo_and_copies(&m, &p, src, &tr, rules.cut_after(600)));
+    let cut = demo_and_copies(&m, &p, src, &tr, rules.cut_after(7));
     assert_eq!(cut.demo.steps, 7);
     assert!(sweep::run(&m, &p, &opt(1, 1), &[b], 0, &no(), |_, _| {}).is_err());
 }

@@ -5,11 +5,12 @@ mod social_common;
 use mimic::brain::{CtrnnState, Genome};
 use mimic::config::{Config, DemoLength};
 use mimic::evolve::ga::random_genome;
-use mimic::posteval::social::{classify, demo_and_copies, Class, DemoOutcome};
+use mimic::posteval::social::{classify, demo_and_copies, Class, DemoOutcome, RepSource};
 use mimic::rng::{raw, stream, Purpose};
 use mimic::task::copy::{copy_setup, CopySetup};
 use mimic::task::demo::demo_setup;
 use mimic::task::demo::{Demonstrator, Pair};
+use mimic::task::episode::Rules;
 use mimic::task::setup;
 use mimic::task::training::{train, Training};
 use mimic::task::{Behaviour, Condition, CopyTrial, DemoEnd, DemoTrial, LEARNER};
@@ -195,6 +196,16 @@ fn classification_order_e4_then_e3_then_e5() {
     assert_eq!(classify(true, &bad, 20.0), Class::Success);
 }
 
+/// Repetition `rep` of group `c` of the antiphototaxis battery of seed `seed`.
+fn rep_of(seed: u64, c: Condition, rep: u32) -> RepSource {
+    RepSource { seed, behaviour: Behaviour::Antiphototaxis, condition: c, rep }
+}
+
+/// The battery's rules with the demonstrator as taught.
+fn moving(m: &Model) -> Rules {
+    Rules::battery(&m.cfg, Demonstrator::Moving)
+}
+
 fn taught(p: &mimic::brain::CtrnnParams, state: CtrnnState) -> Training {
     let mut t = Training::new(p, Behaviour::Antiphototaxis, 5);
     t.state = state;
@@ -208,7 +219,8 @@ fn error_classes_of_hand_built_learners() {
     let m = model(Config { post_heading_noise_deg: 0.0, ..Config::default() });
     let follow = m.cfg.follow_cm;
     let f = Condition::ALL[0];
-    let anti = Behaviour::Antiphototaxis;
+    let moving = moving(&m);
+    let ghost = Rules::battery(&m.cfg, Demonstrator::Ghost);
     let count = |r: &mimic::posteval::social::RepOutcome| {
         let mut v = [0; 4];
         for c in &r.copies {
@@ -217,24 +229,23 @@ fn error_classes_of_hand_built_learners() {
         v
     };
     for rep in 0..4 {
+        let src = rep_of(7, f, rep);
         // A learner that never moves, with a clone demonstrator that never moves: E4.
         let s = still();
-        let r =
-            demo_and_copies(&m, &s, 7, anti, f, rep, &taught(&s, CtrnnState::reset(&s)), Demonstrator::Moving, None);
+        let r = demo_and_copies(&m, &s, src, &taught(&s, CtrnnState::reset(&s)), moving);
         assert_eq!(count(&r), [0, 0, 8, 0], "still: all E4");
         // A latched demonstrator backs away; the reset latch learner stays: E3.
         let p = latch();
-        let r = demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, latched(&p)), Demonstrator::Moving, None);
+        let r = demo_and_copies(&m, &p, src, &taught(&p, latched(&p)), moving);
         assert!(r.demo.demonstrator_reached_goal && r.demo.end_distance > 100.0);
         assert_eq!(count(&r), [0, 8, 0, 0], "latch: all E3");
         // The follower backs away with the demonstrator, then stands alone: E5.
         let p = follower();
-        let r =
-            demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, CtrnnState::reset(&p)), Demonstrator::Moving, None);
+        let r = demo_and_copies(&m, &p, src, &taught(&p, CtrnnState::reset(&p)), moving);
         assert!(r.demo.demonstrator_reached_goal && r.demo.end_distance <= follow, "{:?}", r.demo);
         assert_eq!(count(&r), [0, 0, 0, 8], "follower: all E5");
         // With a ghost demonstrator nobody senses anybody: nobody moves, E4.
-        let g = demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, CtrnnState::reset(&p)), Demonstrator::Ghost, None);
+        let g = demo_and_copies(&m, &p, src, &taught(&p, CtrnnState::reset(&p)), ghost);
         assert_eq!(count(&g), [0, 0, 8, 0], "ghost: all E4");
     }
 }
@@ -260,13 +271,13 @@ fn copy_trial_starts_where_the_demo_left_the_learner() {
 fn battery_demo_runs_its_length_unless_post_demo_retries() {
     // A latched demonstrator with the light behind backs toward it: wrong way.
     let b_cond = Condition::ALL[2];
-    let anti = Behaviour::Antiphototaxis;
+    let src = rep_of(3, b_cond, 0);
     let p = latch();
     let m = model(Config::default());
-    let r = demo_and_copies(&m, &p, 3, anti, b_cond, 0, &taught(&p, latched(&p)), Demonstrator::Moving, None);
+    let r = demo_and_copies(&m, &p, src, &taught(&p, latched(&p)), moving(&m));
     assert_eq!(r.demo.steps, 600, "the battery's demo runs on");
     let m = model(Config { post_demo_retries: true, ..Config::default() });
-    let r = demo_and_copies(&m, &p, 3, anti, b_cond, 0, &taught(&p, latched(&p)), Demonstrator::Moving, None);
+    let r = demo_and_copies(&m, &p, src, &taught(&p, latched(&p)), moving(&m));
     assert!(r.demo.steps < 600 && !r.demo.demonstrator_reached_goal, "{:?}", r.demo);
     for c in &r.copies {
         assert_eq!(classify(c.success, &r.demo, m.cfg.follow_cm), Class::E4);

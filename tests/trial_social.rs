@@ -3,8 +3,9 @@
 //! CSV holds every step of every segment, with each robot's role.
 
 use mimic::evolve::store::{load_config, load_genome};
-use mimic::posteval::social::{demo_and_copies, training};
+use mimic::posteval::social::{demo_and_copies, training, RepSource};
 use mimic::task::demo::Demonstrator;
+use mimic::task::episode::Rules;
 use mimic::task::{Behaviour, Condition};
 use mimic::Model;
 use std::path::Path;
@@ -76,8 +77,9 @@ fn check(
         args.extend(["--config", p]);
     }
     let err = record(genome, &args, &csv);
-    let taught = training(&model, &params, 7, b, c, rep);
-    let want = demo_and_copies(&model, &params, 7, b, c, rep, &taught, who, None);
+    let src = RepSource { seed: 7, behaviour: b, condition: c, rep };
+    let taught = training(&model, &params, src);
+    let want = demo_and_copies(&model, &params, src, &taught, Rules::battery(&model.cfg, who));
     // One summary line per copy-trial, success or failure as the battery counts it.
     let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("copy ")).collect();
     assert_eq!(lines.len(), 8, "{err}");

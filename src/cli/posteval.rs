@@ -206,8 +206,7 @@ fn slice_of(c: &Common, l: &Loaded, kind: partial::Counts) -> Result<Option<Opti
         return Err(Error::input(format!("--chunk {k}/{n}: more chunks than --reps {}", l.opt.reps)));
     }
     let file = c.out_partial.clone().unwrap_or_default();
-    let header =
-        partial::new(l.label.clone(), l.genes.clone(), l.model.cfg.clone(), l.opt.seed, l.opt.reps, k, n, kind);
+    let header = partial::new(l.label.clone(), l.genes.clone(), l.model.cfg.clone(), &l.opt, (k, n), kind);
     if file.exists() {
         let old: Partial = load_ron(&file, "partial result")?;
         if !old.same_unit(&header) {
@@ -283,7 +282,8 @@ pub fn main(a: Args) -> Result<()> {
                 Some(None) => Ok(()),
                 Some(Some(s)) => {
                     let r = partial::slice(l.opt.reps, s.header.chunk, s.header.chunks);
-                    let c = social::count(&l.model, &l.params, &l.opt, &bs, control, r, &stop, pr)?;
+                    let spec = social::Spec { behaviours: &bs, control, ..Default::default() };
+                    let c = social::count(&l.model, &l.params, &l.opt, spec, r, &stop, pr)?;
                     save_slice(&common, s, kind(&c), t0)
                 }
                 None => {
@@ -302,7 +302,8 @@ pub fn main(a: Args) -> Result<()> {
                 Some(None) => Ok(()),
                 Some(Some(s)) => {
                     let r = partial::slice(l.opt.reps, s.header.chunk, s.header.chunks);
-                    let c = sweep::count(&l.model, &l.params, &l.opt, &bs, max, r, &stop, pr)?;
+                    let spec = sweep::Spec { behaviours: &bs, max_len: max };
+                    let c = sweep::count(&l.model, &l.params, &l.opt, spec, r, &stop, pr)?;
                     save_slice(&common, s, kind(c), t0)
                 }
                 None => {

@@ -4,7 +4,7 @@
 //! printed table and CSV are the same bytes. Trials are keyed by repetition index, never by
 //! machine, thread or slice, so a slice evaluates exactly the trials the whole battery would.
 
-use super::{individual, report, social, sweep};
+use super::{individual, report, social, sweep, Options};
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::evolve::store::FORMAT_VERSION;
@@ -315,18 +315,18 @@ pub fn merge(parts: &[Partial], names: &[String]) -> Result<Merged> {
     })
 }
 
-/// A fresh partial's header (the caller fills in the counts).
-#[allow(clippy::too_many_arguments)]
+/// A fresh partial's header: slice `chunk` of `chunks` of the battery `opt` sets (its
+/// seed and repetitions) of the genome `genes` (from `genome_file`) under `config`; the
+/// caller fills in the counts.
 pub fn new(
     genome_file: String,
     genes: Vec<f64>,
     config: Config,
-    seed: u64,
-    reps: u32,
-    chunk: u32,
-    chunks: u32,
+    opt: &Options,
+    (chunk, chunks): (u32, u32),
     counts: Counts,
 ) -> Partial {
+    let Options { seed, reps, .. } = *opt;
     let r = slice(reps, chunk, chunks);
     Partial {
         format: FORMAT_VERSION,

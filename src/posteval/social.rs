@@ -84,13 +84,19 @@ pub fn episode(
     who: Demonstrator,
     length: Option<u32>,
 ) -> Episode<RepSource> {
-    Episode::new(model, params, src.behaviour, Rules::battery(&model.cfg, who, length), src)
+    let rules = Rules::battery(&model.cfg, who);
+    Episode::new(model, params, src.behaviour, Rules { demo_length: length, ..rules }, src)
 }
 
 /// The demonstrator of one repetition, taught with the battery's streams.
-pub fn training(model: &Model, params: &CtrnnParams, seed: u64, b: Behaviour, c: Condition, rep: u32) -> Training {
-    let src = RepSource { seed, behaviour: b, condition: c, rep };
-    train(model, params, b, |k| src.training(&model.cfg, 0, k).0, |k| crate::rng::raw(src.training(&model.cfg, 0, k).1))
+pub fn training(model: &Model, params: &CtrnnParams, src: RepSource) -> Training {
+    train(
+        model,
+        params,
+        src.behaviour,
+        |k| src.training(&model.cfg, 0, k).0,
+        |k| crate::rng::raw(src.training(&model.cfg, 0, k).1),
+    )
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -141,22 +147,17 @@ pub fn classify(success: bool, demo: &DemoOutcome, follow_cm: f64) -> Class {
     }
 }
 
-/// A demo-trial from the taught `demonstrator`, then 8 copy-trials (an [`Episode`]
-/// that skips the training).
-#[allow(clippy::too_many_arguments)]
+/// Repetition `src`'s demo-trial from the taught `demonstrator`, then its 8 copy-trials
+/// (an [`Episode`] that skips the training), under `rules` (`Rules::battery`: a control,
+/// a cut demo).
 pub fn demo_and_copies(
     model: &Model,
     params: &CtrnnParams,
-    seed: u64,
-    b: Behaviour,
-    c: Condition,
-    rep: u32,
+    src: RepSource,
     demonstrator: &Training,
-    who: Demonstrator,
-    length: Option<u32>,
+    rules: Rules,
 ) -> RepOutcome {
-    let src = RepSource { seed, behaviour: b, condition: c, rep };
-    let mut e = Episode::taught(model, params, Rules::battery(&model.cfg, who, length), src, demonstrator.clone());
+    let mut e = Episode::taught(model, params, rules, src, demonstrator.clone());
     e.run();
     outcome_of(&e)
 }
@@ -286,6 +287,17 @@ pub struct Table2 {
     pub rows: Vec<Row>,
 }
 
+/// What a Table 2 evaluates, beside the shared [`Options`].
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Spec<'a> {
+    /// The behaviours taught, in this order: the table has FL FR BL BR for each.
+    pub behaviours: &'a [Behaviour],
+    /// The demonstrator of every repetition's demo-trial: as trained, or a probe.
+    pub demonstrator: Demonstrator,
+    /// Also the ghost and the still controls, from the same taught demonstrators.
+    pub control: bool,
+}
+
 /// Runs the battery for each behaviour in `behaviours` (and the controls if asked).
 pub fn run(
     model: &Model,
@@ -297,7 +309,8 @@ pub fn run(
     progress: impl FnMut(u64, u64),
 ) -> Result<Table2> {
     opt.check()?;
-    let counts = count(model, params, opt, behaviours, control, 0..opt.reps, cancel, progress)?;
+    let spec = Spec { behaviours, control, ..Spec::default() };
+    let counts = count(model, params, opt, spec, 0..opt.reps, cancel, progress)?;
     Ok(table(opt.reps, opt.seed, behaviours, control, &counts))
 }
 
@@ -313,39 +326,23 @@ pub fn run_probe(
     progress: impl FnMut(u64, u64),
 ) -> Result<Table2> {
     opt.check()?;
-    let counts = count_with(model, params, opt, behaviours, who, false, 0..opt.reps, cancel, progress)?;
+    let spec = Spec { behaviours, demonstrator: who, control: false };
+    let counts = count(model, params, opt, spec, 0..opt.reps, cancel, progress)?;
     Ok(Table2 { demonstrator: who, ..table(opt.reps, opt.seed, behaviours, false, &counts) })
 }
 
-/// The counts of repetitions `reps` (a slice of the battery): per behaviour, per group FL
-/// FR BL BR.
-#[allow(clippy::too_many_arguments)]
+/// The counts of repetitions `reps` (a slice of the battery) of what `spec` asks: per
+/// behaviour, per group FL FR BL BR.
 pub fn count(
     model: &Model,
     params: &CtrnnParams,
     opt: &Options,
-    behaviours: &[Behaviour],
-    control: bool,
+    spec: Spec,
     reps: Range<u32>,
     cancel: &AtomicBool,
     progress: impl FnMut(u64, u64),
 ) -> Result<Vec<GroupCounts>> {
-    count_with(model, params, opt, behaviours, Demonstrator::Moving, control, reps, cancel, progress)
-}
-
-/// [`count`] with demonstrator `who` in the demo-trials.
-#[allow(clippy::too_many_arguments)]
-fn count_with(
-    model: &Model,
-    params: &CtrnnParams,
-    opt: &Options,
-    behaviours: &[Behaviour],
-    who: Demonstrator,
-    control: bool,
-    reps: Range<u32>,
-    cancel: &AtomicBool,
-    progress: impl FnMut(u64, u64),
-) -> Result<Vec<GroupCounts>> {
+    let Spec { behaviours, demonstrator: who, control } = spec;
     let model = &model.for_batteries();
     let n = reps.len();
     let per_b = 4 * n;
@@ -403,9 +400,8 @@ const REP_BATCH: usize = 96;
 /// its 8 copy-trials, and with `control` the same from the same taught demonstrator with
 /// a ghost and with a still demonstrator. [`rep_outcomes`] gives the same bits in lanes.
 pub fn rep_outcome(model: &Model, params: &CtrnnParams, src: RepSource, control: bool) -> RepOutcomes {
-    let (b, c, rep) = (src.behaviour, src.condition, src.rep);
-    let tr = training(model, params, src.seed, b, c, rep);
-    let run = |who| demo_and_copies(model, params, src.seed, b, c, rep, &tr, who, None);
+    let tr = training(model, params, src);
+    let run = |who| demo_and_copies(model, params, src, &tr, Rules::battery(&model.cfg, who));
     RepOutcomes {
         real: run(Demonstrator::Moving),
         ghost: control.then(|| run(Demonstrator::Ghost)),
@@ -432,7 +428,7 @@ pub fn rep_outcomes_with(
     let mut real: Vec<Episode<RepSource>> = units.iter().map(|&s| episode(model, params, s, who, None)).collect();
     crate::batch::episodes::run(model, &mut real);
     let from_taught = |who| {
-        let rules = Rules::battery(&model.cfg, who, None);
+        let rules = Rules::battery(&model.cfg, who);
         let mut g: Vec<Episode<RepSource>> = real
             .iter()
             .map(|e| {

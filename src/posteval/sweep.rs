@@ -72,8 +72,16 @@ impl Counts {
     }
 }
 
+/// What a sweep evaluates, beside the shared [`Options`].
+#[derive(Clone, Copy, Debug)]
+pub struct Spec<'a> {
+    /// The behaviours taught, in this order: FL FR BL BR for each.
+    pub behaviours: &'a [Behaviour],
+    /// The demo lengths L = 1..=max_len.
+    pub max_len: u32,
+}
+
 /// Runs the sweep for L = 1..=max_len.
-#[allow(clippy::too_many_arguments)]
 pub fn run(
     model: &Model,
     params: &CtrnnParams,
@@ -84,23 +92,22 @@ pub fn run(
     progress: impl FnMut(u64, u64),
 ) -> Result<Sweep> {
     opt.check()?;
-    let counts = count(model, params, opt, behaviours, max_len, 0..opt.reps, cancel, progress)?;
+    let counts = count(model, params, opt, Spec { behaviours, max_len }, 0..opt.reps, cancel, progress)?;
     Ok(table(opt.reps, opt.seed, max_len, behaviours, &counts))
 }
 
-/// The counts of repetitions `reps` (a slice of the sweep): per behaviour, per group FL FR
-/// BL BR, per L = 1..=max_len.
-#[allow(clippy::too_many_arguments)]
+/// The counts of repetitions `reps` (a slice of the sweep) of what `spec` asks: per
+/// behaviour, per group FL FR BL BR, per L = 1..=max_len.
 pub fn count(
     model: &Model,
     params: &CtrnnParams,
     opt: &Options,
-    behaviours: &[Behaviour],
-    max_len: u32,
+    spec: Spec,
     reps: Range<u32>,
     cancel: &AtomicBool,
     progress: impl FnMut(u64, u64),
 ) -> Result<Vec<Vec<Counts>>> {
+    let Spec { behaviours, max_len } = spec;
     let model = &model.for_batteries();
     if max_len == 0 || max_len > model.cfg.max_steps {
         return Err(Error::input(format!("--max-len must be in 1..={}, not {max_len}", model.cfg.max_steps)));
@@ -161,11 +168,9 @@ fn counts_of(r: &RepOutcome) -> Counts {
 /// L = 1..=max_len a demo-trial cut after L steps and its 8 copy-trials.
 /// [`lengths_in_lanes`] gives the same bits.
 pub fn lengths(model: &Model, params: &CtrnnParams, src: RepSource, max_len: u32) -> Vec<Counts> {
-    let (b, c, rep) = (src.behaviour, src.condition, src.rep);
-    let tr = training(model, params, src.seed, b, c, rep);
-    (1..=max_len)
-        .map(|l| counts_of(&demo_and_copies(model, params, src.seed, b, c, rep, &tr, Demonstrator::Moving, Some(l))))
-        .collect()
+    let tr = training(model, params, src);
+    let rules = Rules::battery(&model.cfg, Demonstrator::Moving);
+    (1..=max_len).map(|l| counts_of(&demo_and_copies(model, params, src, &tr, rules.cut_after(l)))).collect()
 }
 
 /// [`lengths`] of every repetition `units` in the lanes of the batched kernel: the
@@ -179,7 +184,7 @@ pub fn lengths_in_lanes(model: &Model, params: &CtrnnParams, units: &[RepSource]
     for e in &first {
         let tr = e.first_training.as_ref().expect("every battery episode is taught");
         for l in 2..=max_len {
-            let rules = Rules::battery(&model.cfg, Demonstrator::Moving, Some(l));
+            let rules = Rules::battery(&model.cfg, Demonstrator::Moving).cut_after(l);
             rest.push(Episode::taught(model, params, rules, e.source, tr.clone()));
         }
     }

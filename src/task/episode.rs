@@ -64,8 +64,8 @@ impl Rules {
         }
     }
     /// The batteries' repetition: a demo-trial (retried only under
-    /// `Config::post_demo_retries`), then 8 copy-trials.
-    pub fn battery(cfg: &Config, demonstrator: Demonstrator, demo_length: Option<u32>) -> Rules {
+    /// `Config::post_demo_retries`) with `demonstrator` in it, then 8 copy-trials.
+    pub fn battery(cfg: &Config, demonstrator: Demonstrator) -> Rules {
         let retry = cfg.post_demo_retries;
         Rules {
             attempts: if retry { cfg.demo_attempts } else { 1 },
@@ -73,8 +73,13 @@ impl Rules {
             stop_on_failure: retry,
             failures_end: false,
             demonstrator,
-            demo_length,
+            demo_length: None,
         }
+    }
+
+    /// These rules with the demo-trial cut after `steps` steps (the sweep).
+    pub fn cut_after(self, steps: u32) -> Rules {
+        Rules { demo_length: Some(steps), ..self }
     }
 }
 
