@@ -2,7 +2,7 @@
 //! unit a job array runs.
 
 use super::plan::Plan;
-use super::stages::{self, Event};
+use super::stages::{self, Event, PhaseRuns};
 use super::{batteries, select};
 use crate::error::{Error, Result};
 use std::path::Path;
@@ -71,7 +71,7 @@ pub fn run_stage(
         }
     };
     match stage {
-        Stage::Phase1 => stages::evolve_all(out, plan, 1, &[], task, threads, stop, report),
+        Stage::Phase1 => stages::evolve_all(out, plan, PhaseRuns::One, task, threads, stop, report),
         Stage::Select => select::seeding(out, plan, threads, stop, report),
         Stage::Phase2 => {
             if !select::selection_is_current(out, plan) {
@@ -83,7 +83,7 @@ pub fn run_stage(
             }
             let seeding = select::load_seeding(out, plan)
                 .map_err(|e| Error::input(format!("phase2: run stage select first ({e})")))?;
-            stages::evolve_all(out, plan, 2, &seeding, task, threads, stop, report)
+            stages::evolve_all(out, plan, PhaseRuns::Two { seeding: &seeding }, task, threads, stop, report)
         }
         Stage::Choose => {
             check(plan.runs_2)?;

@@ -21,18 +21,29 @@ pub enum Event {
     Note(String),
 }
 
+/// The runs [`evolve_all`] evolves: phase 1's, from random genomes, or phase 2's, each
+/// seeded by one of the selection's genomes (`plan.runs_2 / plan.seeding` runs each).
+#[derive(Clone, Copy, Debug)]
+pub enum PhaseRuns<'a> {
+    One,
+    Two { seeding: &'a [GenomeFile] },
+}
+
 /// Creates the runs of one phase that do not exist yet, then advances all of them in turns
 /// of `plan.chunk` generations until each has `generations` generations.
 pub fn evolve_all(
     out: &Path,
     plan: &Plan,
-    phase: u8,
-    seeding: &[GenomeFile],
+    which: PhaseRuns,
     only: Option<u32>,
     threads: usize,
     stop: &AtomicBool,
     report: &mut dyn FnMut(Event),
 ) -> Result<()> {
+    let (phase, seeding): (u8, &[GenomeFile]) = match which {
+        PhaseRuns::One => (1, &[]),
+        PhaseRuns::Two { seeding } => (2, seeding),
+    };
     let (runs, target) = if phase == 1 { (plan.runs_1, plan.generations_1) } else { (plan.runs_2, plan.generations_2) };
     let per_seed = if phase == 2 { plan.runs_2 / plan.seeding } else { 0 };
     if let Some(k) = only {
