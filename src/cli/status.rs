@@ -70,12 +70,12 @@ fn json(r: &RunStatus) -> String {
     format!(
         "{{\"run\": \"{}\", \"phase\": {}, \"generation\": {}, \"generations\": {}, \"best\": {}, \"mean\": {}, \"seconds_per_generation\": {}, \"eta_seconds\": {}, \"state\": \"{}\"{error}}}",
         esc(&r.run),
-        r.phase.map_or("null".into(), |p| p.to_string()),
-        r.generation,
-        r.generations,
-        num(r.best),
-        num(r.mean),
-        num(r.seconds_per_generation),
+        r.record.phase.map_or("null".into(), |p| p.to_string()),
+        r.record.generation,
+        r.record.generations,
+        num(r.record.best),
+        num(r.record.mean),
+        num(r.record.seconds_per_generation),
         num(r.eta_seconds),
         r.state.name()
     )

@@ -33,20 +33,13 @@ impl State {
     }
 }
 
-/// One run's row.
+/// One run's row: what its files say, and what it is doing.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunStatus {
     /// The run's path relative to the root it was found under (the root itself: its path).
     pub run: String,
-    pub phase: Option<u8>,
-    /// Generations done, and the run's target.
-    pub generation: u32,
-    pub generations: u32,
-    /// The best fitness of any generation so far; the last generation's mean.
-    pub best: Option<f64>,
-    pub mean: Option<f64>,
-    /// Mean seconds of the last (up to) 10 generations.
-    pub seconds_per_generation: Option<f64>,
+    /// Phase, generation/target, best so far, last mean, recent s/gen.
+    pub record: Record,
     pub eta_seconds: Option<f64>,
     pub state: State,
 }
@@ -57,12 +50,13 @@ impl RunStatus {
     /// status` and the lab's Runs pane.
     pub fn cells(&self, digits: usize) -> [String; 6] {
         let f = |v: Option<f64>, p: usize| v.map_or("-".to_string(), |x| format!("{x:.p$}"));
+        let r = &self.record;
         [
-            self.phase.map_or("-".into(), |p| p.to_string()),
-            format!("{}/{}", self.generation, self.generations),
-            f(self.best, digits),
-            f(self.mean, digits),
-            f(self.seconds_per_generation, 2),
+            r.phase.map_or("-".into(), |p| p.to_string()),
+            format!("{}/{}", r.generation, r.generations),
+            f(r.best, digits),
+            f(r.mean, digits),
+            f(r.seconds_per_generation, 2),
             self.eta_seconds.map_or("-".into(), crate::evolve::run::human_duration),
         ]
     }
@@ -219,17 +213,7 @@ pub fn row(name: String, r: &Record, state: State) -> RunStatus {
         State::Done => Some(0.0),
         State::Stopped | State::Error(_) => None,
     };
-    RunStatus {
-        run: name,
-        phase: r.phase,
-        generation: r.generation,
-        generations: r.generations,
-        best: r.best,
-        mean: r.mean,
-        seconds_per_generation: r.seconds_per_generation,
-        eta_seconds,
-        state,
-    }
+    RunStatus { run: name, record: r.clone(), eta_seconds, state }
 }
 
 /// The status of the run in `dir`, named `name`.

@@ -26,7 +26,7 @@ use std::collections::BTreeMap;
 /// A run's phase, if anything says it: its status row (run.ron), else what the lab started
 /// or the history's metadata gave. `None` before either is known.
 pub fn phase_of(r: &RunCurve) -> Option<u8> {
-    r.status.as_ref().and_then(|s| s.phase).or((r.own.is_some() || r.generations > 0).then_some(r.phase))
+    r.status.as_ref().and_then(|s| s.record.phase).or((r.own.is_some() || r.generations > 0).then_some(r.phase))
 }
 
 /// The runs the pane draws, as indices into `runs`: those of the selected run's phase

@@ -81,8 +81,8 @@ pub fn order(runs: &[RunCurve], v: &RunsView) -> Vec<usize> {
         let first = match v.sort {
             RunSort::Name => Ordering::Equal,
             RunSort::State => state_rank(&x.state).cmp(&state_rank(&y.state)),
-            RunSort::Best => some_first(x.best, y.best, true),
-            RunSort::Generation => y.generation.cmp(&x.generation),
+            RunSort::Best => some_first(x.record.best, y.record.best, true),
+            RunSort::Generation => y.record.generation.cmp(&x.record.generation),
             RunSort::Eta => some_first(x.eta_seconds, y.eta_seconds, false),
         };
         first.then_with(|| x.run.cmp(&y.run)).then(a.cmp(&b))
