@@ -112,9 +112,10 @@ pub fn lock_held(dir: &Path) -> bool {
     }
 }
 
-/// What a run's files say, read and checked (the costly part of a status: run.ron,
-/// checkpoint.ron and history.csv are parsed). The lab keeps one per watched run and reads
-/// it again only when a file changes; [`state`] is cheap and asked every poll.
+/// What a run's files say, read and checked (the costly part of a status: run.ron and
+/// history.csv are parsed, and the head of checkpoint.ron: `RunDir::checkpoint_generation`).
+/// The lab keeps one per watched run and reads it again only when a file changes;
+/// [`state`] is cheap and asked every poll.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Record {
     pub phase: Option<u8>,
@@ -168,15 +169,14 @@ impl Record {
         };
         r.phase = Some(info.phase);
         r.generations = info.generations;
-        let cp = match rd.load_checkpoint(&info) {
-            Ok(c) => c,
+        r.generation = match rd.checkpoint_generation(&info) {
+            Ok(g) => g,
             Err(e) => {
                 r.error = Some(e.to_string());
                 return r;
             }
         };
-        r.generation = cp.generations_done;
-        match rd.load_history(cp.generations_done) {
+        match rd.load_history(r.generation) {
             Ok(h) => Record::from_history(r.phase, r.generations, &h),
             Err(e) => {
                 r.error = Some(e.to_string());
@@ -287,5 +287,33 @@ mod tests {
         assert_eq!(row("x".into(), &r, State::Running).eta_seconds, Some(14.0));
         assert_eq!(row("x".into(), &r, State::Stopped).eta_seconds, None);
         assert_eq!(Record::from_history(None, 10, &[]).best, None);
+    }
+
+    /// The status reads the checkpoint's head only; what it says (the generation, or the
+    /// error) is what the whole checkpoint says, for a checkpoint as written, one cut
+    /// short, another run's, and one that is not there.
+    #[test]
+    fn the_checkpoints_head_says_what_the_whole_file_says() {
+        use crate::evolve::run::{create, RunSpec};
+        let t = tempfile::tempdir().unwrap();
+        let dir = RunDir::new(t.path().join("run"));
+        let config = crate::Config { population: 10, elite: 1, ..crate::Config::default() };
+        create(&dir, &RunSpec { phase: 1, seed: 5, generations: 3, config, seed_genome: None }).unwrap();
+        let info = dir.load_info().unwrap();
+        let same = |why: &str| {
+            let whole = dir.load_checkpoint(&info).map(|c| c.generations_done).map_err(|e| e.to_string());
+            assert_eq!(dir.checkpoint_generation(&info).map_err(|e| e.to_string()), whole, "{why}");
+            whole
+        };
+        let file = dir.file(super::super::store::CHECKPOINT_FILE);
+        let text = std::fs::read_to_string(&file).unwrap();
+        std::fs::write(&file, text.replace("generations_done: 0", "generations_done: 2")).unwrap();
+        assert_eq!(same("as written"), Ok(2));
+        std::fs::write(&file, &text[..text.len() / 2]).unwrap();
+        assert!(same("cut short").is_err());
+        std::fs::write(&file, text.replace("seed: 5,", "seed: 6,")).unwrap();
+        assert!(same("another run's").unwrap_err().contains("another run"));
+        std::fs::remove_file(&file).unwrap();
+        assert!(same("gone").is_err());
     }
 }
