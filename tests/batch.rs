@@ -98,6 +98,7 @@ fn lane_steps(model: &Model) -> Vec<u64> {
     for l in 0..LANES {
         let params = gs[l % gs.len()].decode(model.cfg.dt);
         let mut r = stream(3, Purpose::SingleTrial, &[l as u64]);
+        #[allow(clippy::approx_constant)] // 6.28 is a round range of headings, not τ
         let bodies: Vec<Body> = (0..3)
             .map(|i| {
                 let (x, y) = [(-3.75, 0.0), (3.75, 0.0), (0.0, 6.0)][i];

@@ -193,7 +193,7 @@ fn trial_writes_one_row_per_step_per_robot() {
     let tmp = tempfile::tempdir().unwrap();
     for robots in 1..=3 {
         let (rows, steps, _) = trial_csv(tmp.path(), robots, &[]);
-        assert!(steps >= 1 && steps <= 600);
+        assert!((1..=600).contains(&steps));
         assert!(rows.iter().all(|r| r[6] == "0"), "no tone in a phototaxis trial");
         // Step 0 is the set-up: the robots start within 1 cm of each other.
         if robots > 1 {

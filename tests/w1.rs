@@ -2,6 +2,8 @@
 //! check sums, 100 trials per k. The integers must match exactly; the float sums match
 //! bit for bit with glibc's libm (compared here to 1e-9, as `mimic bench` reports).
 
+#![allow(clippy::excessive_precision)] // the reference sums and genes, typed as the C reference prints them
+
 use mimic::bench::w1;
 use mimic::config::Kernel;
 use mimic::{Config, Model};

@@ -46,7 +46,7 @@ pub fn table1(t: &Table1) -> String {
         "Table 1: individual learning ({} reps, {} scored trials per condition, seed {})",
         t.reps, scored, t.seed
     );
-    let _ = writeln!(s, "{:<8}{:<23}{}", "", "F (facing the light)", "B (facing away)");
+    let _ = writeln!(s, "{:<8}{:<23}B (facing away)", "", "F (facing the light)");
     let _ = writeln!(s, "{:<8}{:>6} {:>6} {:>6}   {:>6} {:>6} {:>6}", "", "S", "E1", "E2", "S", "E1", "E2");
     let cell = |c: &str| t.rows.iter().find(|r| r.condition == c);
     if let (Some(f), Some(b)) = (cell("F"), cell("B")) {

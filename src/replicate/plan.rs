@@ -99,7 +99,7 @@ impl Plan {
         if self.seeding == 0 || self.seeding > self.runs_1 {
             return bad("--seeding must be in 1..=runs (seeding genomes come from different runs)");
         }
-        if self.runs_2 % self.seeding != 0 {
+        if !self.runs_2.is_multiple_of(self.seeding) {
             return bad("--runs-2 must be a multiple of --seeding (each seeding genome seeds the same number of runs)");
         }
         if self.best_agents == 0 || self.best_agents > self.runs_2 {
@@ -255,6 +255,20 @@ impl Plan {
     }
 }
 
+/// The lock of a whole-pipeline `mimic replicate` on its plan directory (`OUT/lock`,
+/// marked with host and pid), held while it runs: a second pipeline on the same plan is
+/// refused, and `mimic status` tells the runs it will evolve in turn (`queued`) from
+/// those nobody will (`stopped`). Stage jobs (`--stage`, Slurm's job arrays) do not take
+/// it: they run side by side, each run under its own lock.
+pub fn lock_plan(out: &std::path::Path) -> crate::error::Result<std::fs::File> {
+    let p = out.join("lock");
+    let mut f = crate::evolve::store::lock_file(&p, || {
+        format!("{}: another `mimic replicate` is running this plan", out.display())
+    })?;
+    crate::evolve::store::mark_lock_owner(&mut f);
+    Ok(f)
+}
+
 /// A tiny plan for unit tests.
 #[cfg(test)]
 pub(crate) fn test_plan() -> Plan {
@@ -352,18 +366,4 @@ mod tests {
         assert!(e.contains("--generations-1 cannot change once phase 2 has begun"), "{e}");
         assert_eq!(Plan::open(d.path(), Plan { generations_2: 5, ..cut }).unwrap().generations_2, 5);
     }
-}
-
-/// The lock of a whole-pipeline `mimic replicate` on its plan directory (`OUT/lock`,
-/// marked with host and pid), held while it runs: a second pipeline on the same plan is
-/// refused, and `mimic status` tells the runs it will evolve in turn (`queued`) from
-/// those nobody will (`stopped`). Stage jobs (`--stage`, Slurm's job arrays) do not take
-/// it: they run side by side, each run under its own lock.
-pub fn lock_plan(out: &std::path::Path) -> crate::error::Result<std::fs::File> {
-    let p = out.join("lock");
-    let mut f = crate::evolve::store::lock_file(&p, || {
-        format!("{}: another `mimic replicate` is running this plan", out.display())
-    })?;
-    crate::evolve::store::mark_lock_owner(&mut f);
-    Ok(f)
 }

@@ -322,7 +322,8 @@ pub fn spawn(
                 }
                 let u = w.poll();
                 let st = w.statuses();
-                if !(u.is_empty() && st.is_empty()) && !send(u, st) {
+                let quiet = u.is_empty() && st.is_empty();
+                if !quiet && !send(u, st) {
                     return;
                 }
             }
