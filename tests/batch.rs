@@ -98,6 +98,7 @@ fn lane_steps(model: &Model) -> Vec<u64> {
     for l in 0..LANES {
         let params = gs[l % gs.len()].decode(model.cfg.dt);
         let mut r = stream(3, Purpose::SingleTrial, &[l as u64]);
+        #[allow(clippy::approx_constant)] // 6.28 is a round range of headings, not τ
         let bodies: Vec<Body> = (0..3)
             .map(|i| {
                 let (x, y) = [(-3.75, 0.0), (3.75, 0.0), (0.0, 6.0)][i];
@@ -264,8 +265,9 @@ fn battery_episodes_in_lanes_are_episode_run() {
                     };
                     eps.push(social::episode(&m, &params, src, who, length));
                     if rep < 2 {
-                        let tr = social::training(&m, &params, 31, b, c, rep);
-                        eps.push(Episode::taught(&m, &params, Rules::battery(&m.cfg, who, Some(7)), src, tr));
+                        let tr = social::training(&m, &params, src);
+                        let rules = Rules::battery(&m.cfg, who).cut_after(7);
+                        eps.push(Episode::taught(&m, &params, rules, src, tr));
                     }
                 }
             }

@@ -5,11 +5,12 @@ mod social_common;
 use mimic::brain::{CtrnnState, Genome};
 use mimic::config::{Config, DemoLength};
 use mimic::evolve::ga::random_genome;
-use mimic::posteval::social::{classify, demo_and_copies, Class, DemoOutcome};
+use mimic::posteval::social::{classify, demo_and_copies, Class, DemoOutcome, RepSource};
 use mimic::rng::{raw, stream, Purpose};
 use mimic::task::copy::{copy_setup, CopySetup};
 use mimic::task::demo::demo_setup;
-use mimic::task::demo::Demonstrator;
+use mimic::task::demo::{Demonstrator, Pair};
+use mimic::task::episode::Rules;
 use mimic::task::setup;
 use mimic::task::training::{train, Training};
 use mimic::task::{Behaviour, Condition, CopyTrial, DemoEnd, DemoTrial, LEARNER};
@@ -24,7 +25,8 @@ fn model(cfg: Config) -> Model {
 
 fn demo(m: &Model, p: &mimic::brain::CtrnnParams, b: Behaviour, c: Condition, dem: CtrnnState, seed: u64) -> DemoTrial {
     let s = demo_setup(&m.cfg, c, 0.0, &mut raw(seed));
-    DemoTrial::new(&m.cfg, m.sensors, p, b, &s, dem, CtrnnState::reset(p), raw(seed + 1000), Demonstrator::Moving)
+    let pair = Pair { demonstrator: dem, learner: CtrnnState::reset(p), who: Demonstrator::Moving };
+    DemoTrial::new(m, p, b, &s, pair, raw(seed + 1000))
 }
 
 #[test]
@@ -130,11 +132,11 @@ fn eq6_copy_score_on_a_hand_worked_path() {
     let p = latch();
     let pose = mimic::sim::robot::Pose { x: 10.0, y: -3.0, theta: 0.3 };
     let ahead = CopySetup { dll0: 60.0, bearing: 0.3 };
-    let mut t = CopyTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, pose, latched(&p), &ahead, raw(1));
+    let mut t = CopyTrial::new(&m, &p, Behaviour::Antiphototaxis, (pose, latched(&p)), &ahead, raw(1));
     assert_eq!(t.run(), mimic::task::EndReason::LeftLight);
     assert!(t.success() && t.score() == 1.0 && t.backward_steps == t.steps() && t.forward_steps == 0);
     let behind = CopySetup { dll0: 60.0, bearing: 0.3 + std::f64::consts::PI };
-    let mut t = CopyTrial::new(&m.cfg, m.sensors, &p, Behaviour::Phototaxis, pose, latched(&p), &behind, raw(1));
+    let mut t = CopyTrial::new(&m, &p, Behaviour::Phototaxis, (pose, latched(&p)), &behind, raw(1));
     assert_eq!(t.run(), mimic::task::EndReason::ReachedLight);
     assert!(t.success());
     assert!((t.score() - ((60.0 - t.min_dll) / 55.0).min(1.0)).abs() < 1e-12 && t.min_dll < 5.0);
@@ -143,8 +145,7 @@ fn eq6_copy_score_on_a_hand_worked_path() {
     assert!((mimic::task::score::copy_score_antiphototaxis(60.0, 75.0, 1.5) - 0.5).abs() < 1e-15);
     // A still learner earns nothing either way.
     let s = still();
-    let mut t =
-        CopyTrial::new(&m.cfg, m.sensors, &s, Behaviour::Antiphototaxis, pose, CtrnnState::reset(&s), &ahead, raw(2));
+    let mut t = CopyTrial::new(&m, &s, Behaviour::Antiphototaxis, (pose, CtrnnState::reset(&s)), &ahead, raw(2));
     t.run();
     assert_eq!((t.score(), t.forward_steps, t.backward_steps), (0.0, 0, 0));
 }
@@ -195,6 +196,16 @@ fn classification_order_e4_then_e3_then_e5() {
     assert_eq!(classify(true, &bad, 20.0), Class::Success);
 }
 
+/// Repetition `rep` of group `c` of the antiphototaxis battery of seed `seed`.
+fn rep_of(seed: u64, c: Condition, rep: u32) -> RepSource {
+    RepSource { seed, behaviour: Behaviour::Antiphototaxis, condition: c, rep }
+}
+
+/// The battery's rules with the demonstrator as taught.
+fn moving(m: &Model) -> Rules {
+    Rules::battery(&m.cfg, Demonstrator::Moving)
+}
+
 fn taught(p: &mimic::brain::CtrnnParams, state: CtrnnState) -> Training {
     let mut t = Training::new(p, Behaviour::Antiphototaxis, 5);
     t.state = state;
@@ -208,7 +219,8 @@ fn error_classes_of_hand_built_learners() {
     let m = model(Config { post_heading_noise_deg: 0.0, ..Config::default() });
     let follow = m.cfg.follow_cm;
     let f = Condition::ALL[0];
-    let anti = Behaviour::Antiphototaxis;
+    let moving = moving(&m);
+    let ghost = Rules::battery(&m.cfg, Demonstrator::Ghost);
     let count = |r: &mimic::posteval::social::RepOutcome| {
         let mut v = [0; 4];
         for c in &r.copies {
@@ -217,24 +229,23 @@ fn error_classes_of_hand_built_learners() {
         v
     };
     for rep in 0..4 {
+        let src = rep_of(7, f, rep);
         // A learner that never moves, with a clone demonstrator that never moves: E4.
         let s = still();
-        let r =
-            demo_and_copies(&m, &s, 7, anti, f, rep, &taught(&s, CtrnnState::reset(&s)), Demonstrator::Moving, None);
+        let r = demo_and_copies(&m, &s, src, &taught(&s, CtrnnState::reset(&s)), moving);
         assert_eq!(count(&r), [0, 0, 8, 0], "still: all E4");
         // A latched demonstrator backs away; the reset latch learner stays: E3.
         let p = latch();
-        let r = demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, latched(&p)), Demonstrator::Moving, None);
+        let r = demo_and_copies(&m, &p, src, &taught(&p, latched(&p)), moving);
         assert!(r.demo.demonstrator_reached_goal && r.demo.end_distance > 100.0);
         assert_eq!(count(&r), [0, 8, 0, 0], "latch: all E3");
         // The follower backs away with the demonstrator, then stands alone: E5.
         let p = follower();
-        let r =
-            demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, CtrnnState::reset(&p)), Demonstrator::Moving, None);
+        let r = demo_and_copies(&m, &p, src, &taught(&p, CtrnnState::reset(&p)), moving);
         assert!(r.demo.demonstrator_reached_goal && r.demo.end_distance <= follow, "{:?}", r.demo);
         assert_eq!(count(&r), [0, 0, 0, 8], "follower: all E5");
         // With a ghost demonstrator nobody senses anybody: nobody moves, E4.
-        let g = demo_and_copies(&m, &p, 7, anti, f, rep, &taught(&p, CtrnnState::reset(&p)), Demonstrator::Ghost, None);
+        let g = demo_and_copies(&m, &p, src, &taught(&p, CtrnnState::reset(&p)), ghost);
         assert_eq!(count(&g), [0, 0, 8, 0], "ghost: all E4");
     }
 }
@@ -248,7 +259,7 @@ fn copy_trial_starts_where_the_demo_left_the_learner() {
     let (pose, state) = d.learner();
     assert_eq!(pose, d.trial.world.bodies[LEARNER].pose());
     let cs = copy_setup(&m.cfg, &mut raw(3));
-    let t = CopyTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, pose, state, &cs, raw(4));
+    let t = CopyTrial::new(&m, &p, Behaviour::Antiphototaxis, (pose, state), &cs, raw(4));
     let b = t.inner.trial.world.bodies[0];
     assert_eq!((b.x, b.y, b.theta), (pose.x, pose.y, pose.theta));
     assert_eq!(t.inner.trial.brains[0], state);
@@ -260,13 +271,13 @@ fn copy_trial_starts_where_the_demo_left_the_learner() {
 fn battery_demo_runs_its_length_unless_post_demo_retries() {
     // A latched demonstrator with the light behind backs toward it: wrong way.
     let b_cond = Condition::ALL[2];
-    let anti = Behaviour::Antiphototaxis;
+    let src = rep_of(3, b_cond, 0);
     let p = latch();
     let m = model(Config::default());
-    let r = demo_and_copies(&m, &p, 3, anti, b_cond, 0, &taught(&p, latched(&p)), Demonstrator::Moving, None);
+    let r = demo_and_copies(&m, &p, src, &taught(&p, latched(&p)), moving(&m));
     assert_eq!(r.demo.steps, 600, "the battery's demo runs on");
     let m = model(Config { post_demo_retries: true, ..Config::default() });
-    let r = demo_and_copies(&m, &p, 3, anti, b_cond, 0, &taught(&p, latched(&p)), Demonstrator::Moving, None);
+    let r = demo_and_copies(&m, &p, src, &taught(&p, latched(&p)), moving(&m));
     assert!(r.demo.steps < 600 && !r.demo.demonstrator_reached_goal, "{:?}", r.demo);
     for c in &r.copies {
         assert_eq!(classify(c.success, &r.demo, m.cfg.follow_cm), Class::E4);
@@ -283,7 +294,7 @@ fn a_still_demonstrator_never_drives_but_is_pushed() {
     let p = follower();
     let trial = |s: &mimic::task::demo::DemoSetup, who| {
         let r = CtrnnState::reset(&p);
-        DemoTrial::new(&m.cfg, m.sensors, &p, Behaviour::Antiphototaxis, s, r, r, raw(9), who)
+        DemoTrial::new(&m, &p, Behaviour::Antiphototaxis, s, Pair { demonstrator: r, learner: r, who }, raw(9))
     };
     let (mut pushed, mut learner_moved) = (0, 0.0f64);
     for (k, c) in Condition::ALL.into_iter().enumerate() {

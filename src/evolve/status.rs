@@ -33,20 +33,13 @@ impl State {
     }
 }
 
-/// One run's row.
+/// One run's row: what its files say, and what it is doing.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunStatus {
     /// The run's path relative to the root it was found under (the root itself: its path).
     pub run: String,
-    pub phase: Option<u8>,
-    /// Generations done, and the run's target.
-    pub generation: u32,
-    pub generations: u32,
-    /// The best fitness of any generation so far; the last generation's mean.
-    pub best: Option<f64>,
-    pub mean: Option<f64>,
-    /// Mean seconds of the last (up to) 10 generations.
-    pub seconds_per_generation: Option<f64>,
+    /// Phase, generation/target, best so far, last mean, recent s/gen.
+    pub record: Record,
     pub eta_seconds: Option<f64>,
     pub state: State,
 }
@@ -57,12 +50,13 @@ impl RunStatus {
     /// status` and the lab's Runs pane.
     pub fn cells(&self, digits: usize) -> [String; 6] {
         let f = |v: Option<f64>, p: usize| v.map_or("-".to_string(), |x| format!("{x:.p$}"));
+        let r = &self.record;
         [
-            self.phase.map_or("-".into(), |p| p.to_string()),
-            format!("{}/{}", self.generation, self.generations),
-            f(self.best, digits),
-            f(self.mean, digits),
-            f(self.seconds_per_generation, 2),
+            r.phase.map_or("-".into(), |p| p.to_string()),
+            format!("{}/{}", r.generation, r.generations),
+            f(r.best, digits),
+            f(r.mean, digits),
+            f(r.seconds_per_generation, 2),
             self.eta_seconds.map_or("-".into(), crate::evolve::run::human_duration),
         ]
     }
@@ -118,9 +112,10 @@ pub fn lock_held(dir: &Path) -> bool {
     }
 }
 
-/// What a run's files say, read and checked (the costly part of a status: run.ron,
-/// checkpoint.ron and history.csv are parsed). The lab keeps one per watched run and reads
-/// it again only when a file changes; [`state`] is cheap and asked every poll.
+/// What a run's files say, read and checked (the costly part of a status: run.ron and
+/// history.csv are parsed, and the head of checkpoint.ron: `RunDir::checkpoint_generation`).
+/// The lab keeps one per watched run and reads it again only when a file changes;
+/// [`state`] is cheap and asked every poll.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Record {
     pub phase: Option<u8>,
@@ -174,15 +169,14 @@ impl Record {
         };
         r.phase = Some(info.phase);
         r.generations = info.generations;
-        let cp = match rd.load_checkpoint(&info) {
-            Ok(c) => c,
+        r.generation = match rd.checkpoint_generation(&info) {
+            Ok(g) => g,
             Err(e) => {
                 r.error = Some(e.to_string());
                 return r;
             }
         };
-        r.generation = cp.generations_done;
-        match rd.load_history(cp.generations_done) {
+        match rd.load_history(r.generation) {
             Ok(h) => Record::from_history(r.phase, r.generations, &h),
             Err(e) => {
                 r.error = Some(e.to_string());
@@ -219,17 +213,7 @@ pub fn row(name: String, r: &Record, state: State) -> RunStatus {
         State::Done => Some(0.0),
         State::Stopped | State::Error(_) => None,
     };
-    RunStatus {
-        run: name,
-        phase: r.phase,
-        generation: r.generation,
-        generations: r.generations,
-        best: r.best,
-        mean: r.mean,
-        seconds_per_generation: r.seconds_per_generation,
-        eta_seconds,
-        state,
-    }
+    RunStatus { run: name, record: r.clone(), eta_seconds, state }
 }
 
 /// The status of the run in `dir`, named `name`.
@@ -303,5 +287,33 @@ mod tests {
         assert_eq!(row("x".into(), &r, State::Running).eta_seconds, Some(14.0));
         assert_eq!(row("x".into(), &r, State::Stopped).eta_seconds, None);
         assert_eq!(Record::from_history(None, 10, &[]).best, None);
+    }
+
+    /// The status reads the checkpoint's head only; what it says (the generation, or the
+    /// error) is what the whole checkpoint says, for a checkpoint as written, one cut
+    /// short, another run's, and one that is not there.
+    #[test]
+    fn the_checkpoints_head_says_what_the_whole_file_says() {
+        use crate::evolve::run::{create, RunSpec};
+        let t = tempfile::tempdir().unwrap();
+        let dir = RunDir::new(t.path().join("run"));
+        let config = crate::Config { population: 10, elite: 1, ..crate::Config::default() };
+        create(&dir, &RunSpec { phase: 1, seed: 5, generations: 3, config, seed_genome: None }).unwrap();
+        let info = dir.load_info().unwrap();
+        let same = |why: &str| {
+            let whole = dir.load_checkpoint(&info).map(|c| c.generations_done).map_err(|e| e.to_string());
+            assert_eq!(dir.checkpoint_generation(&info).map_err(|e| e.to_string()), whole, "{why}");
+            whole
+        };
+        let file = dir.file(super::super::store::CHECKPOINT_FILE);
+        let text = std::fs::read_to_string(&file).unwrap();
+        std::fs::write(&file, text.replace("generations_done: 0", "generations_done: 2")).unwrap();
+        assert_eq!(same("as written"), Ok(2));
+        std::fs::write(&file, &text[..text.len() / 2]).unwrap();
+        assert!(same("cut short").is_err());
+        std::fs::write(&file, text.replace("seed: 5,", "seed: 6,")).unwrap();
+        assert!(same("another run's").unwrap_err().contains("another run"));
+        std::fs::remove_file(&file).unwrap();
+        assert!(same("gone").is_err());
     }
 }

@@ -7,7 +7,7 @@
 //! [`super::phase2::PairSource`] or the batteries' `posteval::social::RepSource`.
 
 use super::copy::{CopySetup, CopyTrial};
-use super::demo::{DemoEnd, DemoSetup, DemoTrial, Demonstrator};
+use super::demo::{DemoEnd, DemoSetup, DemoTrial, Demonstrator, Pair};
 use super::individual::{Behaviour, IndividualTrial};
 use super::record::StepRecord;
 use super::setup::TrialSetup;
@@ -64,8 +64,8 @@ impl Rules {
         }
     }
     /// The batteries' repetition: a demo-trial (retried only under
-    /// `Config::post_demo_retries`), then 8 copy-trials.
-    pub fn battery(cfg: &Config, demonstrator: Demonstrator, demo_length: Option<u32>) -> Rules {
+    /// `Config::post_demo_retries`) with `demonstrator` in it, then 8 copy-trials.
+    pub fn battery(cfg: &Config, demonstrator: Demonstrator) -> Rules {
         let retry = cfg.post_demo_retries;
         Rules {
             attempts: if retry { cfg.demo_attempts } else { 1 },
@@ -73,8 +73,13 @@ impl Rules {
             stop_on_failure: retry,
             failures_end: false,
             demonstrator,
-            demo_length,
+            demo_length: None,
         }
+    }
+
+    /// These rules with the demo-trial cut after `steps` steps (the sweep).
+    pub fn cut_after(self, steps: u32) -> Rules {
+        Rules { demo_length: Some(steps), ..self }
     }
 }
 
@@ -229,17 +234,8 @@ impl<S: Source> Episode<S> {
         let (setup, key) = self.source.demo(cfg, self.attempts - 1);
         self.noise_key = key;
         let learner = CtrnnState::reset(&self.params);
-        let mut d = DemoTrial::new(
-            cfg,
-            self.model.sensors,
-            &self.params,
-            self.behaviour,
-            &setup,
-            self.training.state,
-            learner,
-            raw(key),
-            self.rules.demonstrator,
-        );
+        let pair = Pair { demonstrator: self.training.state, learner, who: self.rules.demonstrator };
+        let mut d = DemoTrial::new(&self.model, &self.params, self.behaviour, &setup, pair, raw(key));
         d.stop_on_failure = self.rules.stop_on_failure;
         if let Some(l) = self.rules.demo_length {
             d.length = l;
@@ -282,7 +278,7 @@ impl<S: Source> Episode<S> {
         let cfg = &self.model.cfg;
         let (setup, key) = self.source.copy(cfg, self.copies.len());
         self.noise_key = key;
-        let t = CopyTrial::new(cfg, self.model.sensors, &self.params, self.behaviour, pose, state, &setup, raw(key));
+        let t = CopyTrial::new(&self.model, &self.params, self.behaviour, (pose, state), &setup, raw(key));
         self.stage = Stage::Copy(t);
     }
 
