@@ -17,8 +17,10 @@ use super::lanes::Lanes;
 use super::rng::seed_state;
 use super::LANES;
 use crate::model::Model;
+use crate::sim::world::{centroid, distance};
 use crate::task::demo::Demonstrator;
 use crate::task::episode::{Episode, Source, Stage};
+use crate::task::individual::{reward, RewardSettings, TrialKind};
 use crate::task::trial::Trial;
 use std::collections::VecDeque;
 
@@ -52,13 +54,15 @@ fn robots(stage: &Stage) -> usize {
 struct Pool<const N: usize> {
     lanes: Lanes<N>,
     slots: [Option<Slot>; LANES],
+    /// The model's reward settings, those of every individual trial here.
+    reward: RewardSettings,
 }
 
 impl<const N: usize> Pool<N> {
     fn new(model: &Model, ghost: bool) -> Self {
         let mut lanes = Lanes::<N>::new(model.sensors, model.cfg.dt);
         lanes.ghost = ghost;
-        Pool { lanes, slots: [None; LANES] }
+        Pool { lanes, slots: [None; LANES], reward: RewardSettings::of(&model.cfg) }
     }
 
     /// Free lanes take the trials waiting in `queue`, in order.
@@ -229,18 +233,42 @@ fn step_ones<S: Source>(pool: &mut Pool<1>, episodes: &mut [&mut Episode<S>], ne
         }
     }
     pool.lanes.step();
+    // Each lane's light distance and reward for all lanes at once, as in
+    // `batch::lives::drive`; the rest of the rules per lane (`after_step_at`).
+    let mut inputs = [(0.0, 0.0, 0.0); LANES];
+    let mut kind = [TrialKind::Tone; LANES];
+    for l in 0..LANES {
+        if let Some(s) = pool.slots[l] {
+            let state = match &episodes[s.episode].stage {
+                Stage::Training(t) => &t.state,
+                Stage::Copy(c) => &c.inner.state,
+                _ => unreachable!("a one-robot lane runs training or copy-trials"),
+            };
+            debug_assert_eq!(state.reward_settings(), pool.reward);
+            inputs[l] = state.reward_inputs();
+            kind[l] = state.kind;
+        }
+    }
+    let lanes = &pool.lanes;
+    let mut d = [0.0; LANES];
+    for l in 0..LANES {
+        d[l] = distance((lanes.light_x[l], lanes.light_y[l]), centroid(&[(lanes.x[0][l], lanes.y[0][l])]));
+    }
+    let mut f = [0.0; LANES];
+    for l in 0..LANES {
+        f[l] = reward(pool.reward, kind[l], inputs[l], d[l]);
+    }
     for l in 0..LANES {
         let Some(s) = pool.slots[l].as_mut() else { continue };
         s.steps += 1;
         let (e, steps) = (s.episode, s.steps);
         let pos = [(pool.lanes.x[0][l], pool.lanes.y[0][l])];
-        let light = (pool.lanes.light_x[l], pool.lanes.light_y[l]);
         let coll = pool.lanes.collisions[l];
         let ep = &mut episodes[e];
         let ended = match &mut ep.stage {
-            Stage::Training(t) => t.state.after_step(steps, &pos, light, coll).is_some(),
+            Stage::Training(t) => t.state.after_step_at(steps, &pos, d[l], f[l], coll).is_some(),
             Stage::Copy(c) => {
-                let end = c.inner.state.after_step(steps, &pos, light, coll);
+                let end = c.inner.state.after_step_at(steps, &pos, d[l], f[l], coll);
                 let (ml, mr) = pool.lanes.motors(l, 0);
                 c.track(ml, mr);
                 end.is_some()

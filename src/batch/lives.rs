@@ -14,7 +14,7 @@ use crate::brain::{CtrnnParams, CtrnnState};
 use crate::model::Model;
 use crate::sim::robot::Body;
 use crate::sim::world::{centroid, distance};
-use crate::task::individual::TrialState;
+use crate::task::individual::{reward, RewardSettings, TrialState};
 use crate::task::setup::TrialSetup;
 use crate::task::{EndReason, TrialKind};
 
@@ -108,6 +108,7 @@ fn drive<const N: usize, L: Lives + ?Sized>(
     finish: &mut dyn FnMut(usize, Vec<Outcome>),
 ) {
     let mut lanes = Lanes::<N>::new(model.sensors, model.cfg.dt);
+    let settings = RewardSettings::of(&model.cfg);
     let mut slots: Vec<Option<Slot>> = (0..LANES).map(|_| None).collect();
     let start_life = |lanes: &mut Lanes<N>,
                       l: usize,
@@ -140,12 +141,32 @@ fn drive<const N: usize, L: Lives + ?Sized>(
             }
         }
         lanes.step();
+        // The rules' arithmetic — each lane's light distance and reward, as
+        // `TrialState::after_step` works them out — for all lanes at once, in loops that
+        // vectorise; the rest of the rules runs per lane (`after_step_at`).
+        let mut inputs = [(0.0, 0.0, 0.0); LANES];
+        let mut kind = [TrialKind::Tone; LANES];
+        for (l, slot) in slots.iter().enumerate() {
+            if let Some(s) = slot {
+                debug_assert_eq!(s.state.reward_settings(), settings);
+                inputs[l] = s.state.reward_inputs();
+                kind[l] = s.state.kind;
+            }
+        }
+        let mut d = [0.0; LANES];
+        for l in 0..LANES {
+            let pos: [(f64, f64); N] = std::array::from_fn(|i| (lanes.x[i][l], lanes.y[i][l]));
+            d[l] = distance((lanes.light_x[l], lanes.light_y[l]), centroid(&pos));
+        }
+        let mut f = [0.0; LANES];
+        for l in 0..LANES {
+            f[l] = reward(settings, kind[l], inputs[l], d[l]);
+        }
         for l in 0..LANES {
             let Some(s) = slots[l].as_mut() else { continue };
             s.steps += 1;
             let pos: [(f64, f64); N] = std::array::from_fn(|i| (lanes.x[i][l], lanes.y[i][l]));
-            let light = (lanes.light_x[l], lanes.light_y[l]);
-            let Some(end) = s.state.after_step(s.steps, &pos, light, lanes.collisions[l]) else { continue };
+            let Some(end) = s.state.after_step_at(s.steps, &pos, d[l], f[l], lanes.collisions[l]) else { continue };
             s.done.push(Outcome {
                 kind: s.state.kind,
                 score: s.state.score_with(lanes.collisions[l], N),

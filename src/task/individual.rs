@@ -109,6 +109,36 @@ struct Rules {
     latest_onset: u32,
 }
 
+/// What the per-step reward depends on besides the trial: the rule (C-12), the goal
+/// radius and the antiphototaxis factor.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RewardSettings {
+    pub rule: crate::config::RewardRule,
+    pub goal: f64,
+    pub anti_factor: f64,
+}
+
+impl RewardSettings {
+    pub fn of(cfg: &Config) -> RewardSettings {
+        RewardSettings { rule: cfg.reward, goal: cfg.goal_cm, anti_factor: cfg.anti_goal_factor }
+    }
+}
+
+/// The per-step reward f_t (Eq. 3 or 4, C-12) of a trial of `kind` whose robots now
+/// stand `d` from the light, given its [`TrialState::reward_inputs`] (best distance so
+/// far, previous distance, d0). Tone trials score nothing; what this gives them is not
+/// used. Branch-free in `kind`, so a loop over lanes vectorises.
+#[inline(always)]
+pub fn reward(s: RewardSettings, kind: TrialKind, (best, prev, d0): (f64, f64, f64), d: f64) -> f64 {
+    let photo = phototaxis_reward(s.rule, best, prev, d, d0, s.goal);
+    let anti = antiphototaxis_reward(s.rule, best, prev, d, d0, s.anti_factor);
+    if kind == TrialKind::Phototaxis {
+        photo
+    } else {
+        anti
+    }
+}
+
 /// Builds the world of a set-up.
 pub fn world_of(setup: &TrialSetup, sensors: SensorModel) -> World {
     let bodies: Vec<Body> = setup.poses().iter().map(|p| Body::new(*p)).collect();
@@ -163,8 +193,36 @@ impl TrialState {
         light: (f64, f64),
         collisions: u64,
     ) -> Option<EndReason> {
-        let prev = self.d;
         let d = distance(light, centroid(pos));
+        let f = reward(self.reward_settings(), self.kind, self.reward_inputs(), d);
+        self.after_step_at(done, pos, d, f, collisions)
+    }
+
+    /// The reward settings this trial's rules were made with.
+    pub fn reward_settings(&self) -> RewardSettings {
+        RewardSettings { rule: self.cfg.reward, goal: self.cfg.goal, anti_factor: self.cfg.anti_factor }
+    }
+
+    /// What [`reward`] needs of this trial besides the new distance: (best, previous
+    /// distance, d0).
+    #[inline(always)]
+    pub fn reward_inputs(&self) -> (f64, f64, f64) {
+        (self.best, self.d, self.d0)
+    }
+
+    /// [`after_step`](Self::after_step) given the step's light distance `d` (of the
+    /// robots' centroid) and its [`reward`] `f`, worked out by the caller — the batched
+    /// kernel does both for all its lanes at once, with the same operations.
+    #[inline(always)]
+    pub fn after_step_at(
+        &mut self,
+        done: u32,
+        pos: &[(f64, f64)],
+        d: f64,
+        f: f64,
+        collisions: u64,
+    ) -> Option<EndReason> {
+        let prev = self.d;
         self.d = d;
         let r = self.cfg;
         if self.kind == TrialKind::Tone {
@@ -185,11 +243,6 @@ impl TrialState {
             return self.end;
         }
         let photo = self.kind == TrialKind::Phototaxis;
-        let f = if photo {
-            phototaxis_reward(r.reward, self.best, prev, d, self.d0, r.goal)
-        } else {
-            antiphototaxis_reward(r.reward, self.best, prev, d, self.d0, r.anti_factor)
-        };
         let st = match pos.len() {
             1 => 0.0,
             2 => score::dispersal(&[gap(pos[0], pos[1])], r.ir_range),
