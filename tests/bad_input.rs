@@ -487,6 +487,11 @@ fn outputs_that_are_files_and_empty_runs() {
     let p = t.path();
     refused(p, &["replicate", "--out", "keep.csv"], &["--out keep.csv", "is a file"]);
     refused(p, &["slurm", "replicate", "--out", "keep.csv", "--partition", "p"], &["keep.csv", "is a file"]);
+    // --publish: a target that is a file, or nothing to publish, refused before the plan
+    // (replicate.ron) is written — into a run directory, or a fresh --out.
+    refused(p, &["replicate", "--out", "run", "--publish", "keep.csv"], &["--publish keep.csv", "not a directory"]);
+    refused(p, &["replicate", "--out", "fresh", "--publish", "pub"], &["--publish pub", "fresh", "no replication"]);
+    assert!(!p.join("fresh").exists() && !p.join("pub").exists());
     refused(
         p,
         &["evolve", "--phase", "1", "--seed", "1", "--generations", "0", "--out", "empty"],
@@ -588,6 +593,12 @@ fn output_paths_checked_before_the_work() {
         refused(p, &a, &[flag, path, says]);
     }
     refused(p, &["choose", "--run", "run", "--reps", "2", "--out", "adir"], &["--out", "adir", "is a directory"]);
+    // (The trial used to run first, then fail with exit 1 "File exists".)
+    refused(
+        p,
+        &["trial", "--genome", "good.ron", "--csv", "keep.csv/t.csv"],
+        &["--csv", "keep.csv/t.csv", "is a file"],
+    );
     refused(p, &["merge", "nothing.ron", "--csv", "adir"], &["--csv", "adir", "is a directory"]);
 }
 
@@ -670,6 +681,10 @@ fn negative_numbers_name_their_flag() {
         (vec!["trial", "--genome", "good.ron", "--csv", "t.csv", "--robots", "-1"], "--robots"),
         (vec!["post-eval", "individual", "--genome", "good.ron", "--reps", "-2"], "--reps"),
         (vec!["trial", "--genome", "good.ron", "--csv", "t.csv", "--social", "anti", "--rep", "-1"], "--rep"),
+        (
+            vec!["post-eval", "individual", "--genome", "good.ron", "--chunk", "-1/2", "--out-partial", "z.ron"],
+            "--chunk",
+        ),
     ] {
         let line = refused(p, &args, &[flag]);
         assert!(!line.contains("unexpected argument"), "{args:?}: {line}");

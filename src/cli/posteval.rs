@@ -82,7 +82,8 @@ struct Common {
     csv: Option<PathBuf>,
     /// Evaluate only slice K of N of the repetitions (K in 0..N), e.g. 3/8 — one work unit
     /// of a battery spread over machines; needs --out-partial. `mimic merge` joins the slices.
-    #[arg(long)]
+    /// (Hyphen values are taken, so `-1/2` is refused by --chunk's own check, naming it.)
+    #[arg(long, allow_hyphen_values = true)]
     chunk: Option<String>,
     /// Write this slice's counts here (RON) instead of printing the table. A file that
     /// already holds this slice means the work is done: nothing is evaluated again.

@@ -184,6 +184,18 @@ pub fn main(a: Args) -> Result<()> {
             )));
         }
     }
+    // Publishing writes nothing, not even the plan, unless there is a replication to
+    // publish and a place it can go.
+    if let Some(to) = &a.publish {
+        mimic::replicate::publish::check_target(to)?;
+        if mimic::replicate::plan::Plan::load_current(&out)?.is_none() {
+            return Err(Error::input(format!(
+                "--publish {}: {} holds no replication to publish",
+                to.display(),
+                out.display()
+            )));
+        }
+    }
     // (After the flags are checked: opening a grown plan moves the old results.)
     let fresh = a.plan.plan()?;
     fresh.check()?;

@@ -74,6 +74,8 @@ pub fn main(a: Args) -> Result<()> {
     if a.csv.is_dir() {
         return Err(Error::input(format!("--csv {}: is a directory; name the CSV file to write", a.csv.display())));
     }
+    // Under a file (`keep.csv/t.csv`): refused now, not after the trial has run.
+    super::check_output("--csv", Some(&a.csv))?;
     let (g, agent_cfg) = mimic::replicate::agent_genome::load(&a.genome)?;
     let model = match (&a.config, agent_cfg) {
         (Some(p), _) => Model::new(mimic::evolve::store::load_config(p)?)

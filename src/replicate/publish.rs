@@ -44,9 +44,10 @@ fn copy_tree(from: &Path, to: &Path, n: &mut usize) -> Result<()> {
     Ok(())
 }
 
-/// Writes the report (so it is current), then copies into `to`.
-pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)) -> Result<Published> {
-    // The target is checked before anything is written (the report included).
+/// Whether `to` can take a published replication: it and the subdirectories publish
+/// writes are directories or do not exist yet. Checked before anything is written (the
+/// report and the plan included).
+pub fn check_target(to: &Path) -> Result<()> {
     let subdirs = [
         "champions",
         "champions/phase1",
@@ -65,6 +66,12 @@ pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)
             )));
         }
     }
+    Ok(())
+}
+
+/// Writes the report (so it is current), then copies into `to`.
+pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)) -> Result<Published> {
+    check_target(to)?;
     super::report::write(out, plan, report)?;
     let mut done = Published::default();
     match load_seeding(out, plan) {
