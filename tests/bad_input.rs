@@ -751,3 +751,44 @@ fn fifo_inputs_and_hostile_ir_headers() {
         );
     }
 }
+
+/// A phase-2 run.ron whose seeding genome was edited out of range (a gene of 2.0, NaN)
+/// is refused on resume like any genome file, naming run.ron; nothing is written.
+#[test]
+fn phase2_run_ron_with_a_bad_seed_genome() {
+    let t = fixture();
+    let p = t.path();
+    let o = mimic()
+        .args(["evolve", "--phase", "2", "--seed-genome", "good.ron", "--seed", "1", "--generations", "1"])
+        .args(["--out", "p2", "--config", "small.ron", "--threads", "1", "--quiet"])
+        .current_dir(p)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let run = p.join("p2/run.ron");
+    let good = std::fs::read_to_string(&run).unwrap();
+    let at = good.find("seed_genome").unwrap();
+    for bad in ["2.0", "NaN"] {
+        let edited = format!("{}{}", &good[..at], good[at..].replacen("0.5", bad, 1));
+        std::fs::write(&run, edited).unwrap();
+        refused(p, &["evolve", "--resume", "p2", "--generations", "2"], &["p2/run.ron", "seed_genome", "gene 0"]);
+    }
+}
+
+/// A directory whose history.csv is not a creation's bare header (rows, or some other
+/// file of that name) is not an interrupted creation: a new run there is refused, and
+/// the file is kept.
+#[test]
+fn a_history_csv_that_is_not_a_bare_header_is_not_overwritten() {
+    let t = fixture();
+    let p = t.path();
+    for (d, text) in [("notes", "x\n"), ("rows", "generation,best,mean,worst,seconds\n0,0.1,0.1,0.1,1.0\n")] {
+        std::fs::create_dir(p.join(d)).unwrap();
+        std::fs::write(p.join(d).join("history.csv"), text).unwrap();
+        refused(
+            p,
+            &["evolve", "--phase", "1", "--seed", "6", "--generations", "1", "--out", d, "--config", "small.ron"],
+            &[d, "history.csv", "no run.ron"],
+        );
+    }
+}

@@ -133,14 +133,17 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
 }
 
 /// Whether the run files in `dir` (it has no `run.ron`) are an interrupted creation's: no
-/// best genome, at most a header in history.csv, and a checkpoint (if any) that is
+/// best genome, a history.csv that is empty or exactly the header, and a checkpoint (if any) that is
 /// unreadable — cut by the kill — or at generation 0.
 fn interrupted_creation(dir: &RunDir) -> bool {
     if dir.file(BEST_FILE).exists() {
         return false;
     }
+    // History is written whole (temp file and rename): what a creation leaves is the
+    // header alone. Any other history.csv (a row, or some other file of that name) is
+    // not ours to overwrite.
     if let Ok(text) = std::fs::read_to_string(dir.file(super::store::HISTORY_FILE)) {
-        if text.lines().count() > 1 {
+        if !text.trim().is_empty() && text.trim() != super::store::HISTORY_HEADER {
             return false;
         }
     } else if dir.file(super::store::HISTORY_FILE).exists() {

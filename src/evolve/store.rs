@@ -372,6 +372,14 @@ impl RunDir {
             }
         }
         info.config.validate().map_err(|e| Error::input(format!("{}: {e}", p.display())))?;
+        // The seeding genome is checked like any genome file (a gene of 2.0 is refused).
+        match (&info.seed_genome, info.phase) {
+            (Some(g), _) => {
+                Genome::check(&g.genes.0).map_err(|e| Error::input(format!("{}: seed_genome: {e}", p.display())))?
+            }
+            (None, 2) => return Err(Error::input(format!("{}: a phase-2 run without a seed_genome", p.display()))),
+            (None, _) => {}
+        }
         Ok(info)
     }
 
