@@ -20,6 +20,7 @@ impl Model {
                 let text = crate::evolve::store::read_text(std::path::Path::new(path), "IR table")
                     .map_err(|e| e.to_string())?;
                 let t = IrTable::parse_sample(&text).map_err(|e| format!("{path}: {e}"))?;
+                check_ir_table(&t).map_err(|e| format!("{path}: {e}"))?;
                 // One table per process and run: leaking it keeps trials free of lifetimes.
                 Box::leak(Box::new(t))
             }
@@ -43,4 +44,24 @@ impl Model {
     pub fn default_model() -> Model {
         Model::new(Config::default()).expect("default config is valid")
     }
+}
+
+/// What the `.sample` parser takes but the sensors cannot use: a first distance or an
+/// interval that is not a finite number of mm (an interval of 0 divides by zero when a
+/// gap is looked up), and readings that are not numbers (NaN would reach every IR input).
+fn check_ir_table(t: &IrTable) -> Result<(), String> {
+    if !(t.gap0_cm.is_finite() && t.gap0_cm >= 0.0) {
+        return Err(format!("header: the first distance must be a finite number of mm ≥ 0, not {}", t.gap0_cm * 10.0));
+    }
+    if !(t.gap_step_cm.is_finite() && t.gap_step_cm > 0.0) {
+        return Err(format!(
+            "header: the distance interval must be a finite number of mm > 0, not {}",
+            t.gap_step_cm * 10.0
+        ));
+    }
+    if let Some(i) = t.cells.iter().position(|c| c.iter().any(|v| !v.is_finite())) {
+        let (d, a) = (i / t.bearings + 1, i % t.bearings + 1);
+        return Err(format!("TURN block {d}, angle {a}: a reading is not a number"));
+    }
+    Ok(())
 }

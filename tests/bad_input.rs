@@ -737,6 +737,26 @@ fn fifo_inputs_and_hostile_ir_headers() {
         &["eval", "--phase", "1", "--genome", "good.ron", "--reps", "1", "--config", "fifo-ir.ron"],
         &["pipe", "not a regular file"],
     );
+    // A table the parser takes but the sensors cannot use: an interval of 0 (a division
+    // by zero at every look-up), a negative or infinite distance, a NaN reading.
+    let block = |r: &str| format!("TURN 0\n{r}\n{r}\n");
+    let ok_row = "0.5 0.5 0.1 0 0 0.1 0.5 0.5";
+    for (header, row, says) in [
+        ("8 2 2 0 0", ok_row, "interval must be a finite number of mm > 0, not 0"),
+        ("8 2 2 0 -5", ok_row, "interval"),
+        ("8 2 2 0 inf", ok_row, "interval"),
+        ("8 2 2 -10 5", ok_row, "first distance"),
+        ("8 2 2 NaN 5", ok_row, "first distance"),
+        ("8 2 2 0 5", "NaN 0.5 0.1 0 0 0.1 0.5 0.5", "TURN block 1, angle 1: a reading is not a number"),
+    ] {
+        std::fs::write(p.join("t.sample"), format!("{header}\n{}{}", block(row), block(row))).unwrap();
+        std::fs::write(p.join("t.ron"), "(ir_table_file: Some(\"t.sample\"))\n").unwrap();
+        refused(
+            p,
+            &["eval", "--phase", "1", "--genome", "good.ron", "--reps", "1", "--config", "t.ron"],
+            &["t.sample", says],
+        );
+    }
     for (header, says) in [
         ("8 2 1000000000 0 5", "announces 1000000000 distances"),
         ("8 2 1e19 0 5", "whole numbers"),
