@@ -67,7 +67,8 @@ fn results(out: &Path) -> Vec<(String, Vec<u8>)> {
                 continue;
             }
             let name = p.strip_prefix(out).unwrap().display().to_string();
-            if name.ends_with("lock") || name.ends_with(".svg") || name.ends_with("report.md") {
+            if name.ends_with("lock") || name.ends_with(".svg") || name.ends_with(".png") || name.ends_with("report.md")
+            {
                 continue;
             }
             let mut bytes = std::fs::read(&p).unwrap();
@@ -96,6 +97,8 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
         "report/report.md",
         "report/fig5a.svg",
         "report/fig6b.svg",
+        "report/fig5a.png",
+        "report/fig6b.png",
     ] {
         assert!(a.join(f).exists(), "missing {f}");
     }
@@ -241,6 +244,8 @@ fn published(out: &Path, to: &Path) {
         "fig5a.svg",
         "fig5b.svg",
         "fig6a.svg",
+        "fig5a.png",
+        "fig7b.png",
         "histories/phase2-run-01.csv",
         "batteries/table2-agent-0.csv",
         "batteries/agent-0.ron",

@@ -91,8 +91,10 @@ pub fn archive(out: &Path, old: &Plan) -> Result<usize> {
         );
         write_atomic(&to.join("report.md"), (note + &text).as_bytes())?;
         for fig in ["fig5a", "fig5b", "fig6a", "fig6b", "fig7a", "fig7b"] {
-            if let Ok(svg) = std::fs::read(report.join(format!("{fig}.svg"))) {
-                write_atomic(&to.join(format!("{fig}.svg")), &svg)?;
+            for ext in ["svg", "png"] {
+                if let Ok(bytes) = std::fs::read(report.join(format!("{fig}.{ext}"))) {
+                    write_atomic(&to.join(format!("{fig}.{ext}")), &bytes)?;
+                }
             }
         }
     }
