@@ -284,6 +284,46 @@ fn published(out: &Path, to: &Path) {
         assert_eq!(now, when, "report rewritten");
     }
     assert!(!half.join("report.md").exists(), "nothing published into {}", half.display());
+    std::fs::remove_file(&file).unwrap();
+    std::fs::remove_dir_all(&half).unwrap();
+    // --figures-only draws the published figures again from the published histories and
+    // batteries, to the same bytes, and touches nothing else.
+    let snapshot = || -> Vec<(std::path::PathBuf, Vec<u8>)> {
+        let mut v = vec![];
+        let mut todo = vec![to.to_path_buf()];
+        while let Some(d) = todo.pop() {
+            for e in std::fs::read_dir(&d).unwrap() {
+                let p = e.unwrap().path();
+                if p.is_dir() {
+                    todo.push(p);
+                } else {
+                    v.push((p.clone(), std::fs::read(&p).unwrap()));
+                }
+            }
+        }
+        v.sort();
+        v
+    };
+    let before = snapshot();
+    let figs = ["fig5a", "fig5b", "fig6a", "fig6b", "fig7a", "fig7b"];
+    for f in figs {
+        for e in ["svg", "png"] {
+            std::fs::remove_file(to.join(format!("{f}.{e}"))).unwrap();
+        }
+    }
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["replicate", "--figures-only", "--quiet", "--out"])
+        .arg(to)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(snapshot() == before, "--figures-only: not the published figures again, or other files changed");
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["replicate", "--figures-only", "--out"])
+        .arg(out)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "a replication's own directory is not a published one");
 }
 
 /// A finished replication whose phase 2 is then grown evolves on, chooses and runs the

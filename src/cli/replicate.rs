@@ -155,6 +155,11 @@ pub struct Args {
     /// champions/phase2/, the report files directly in it).
     #[arg(long, conflicts_with = "stage")]
     publish: Option<PathBuf>,
+    /// Run no stage and read no plan: draw the figures (fig5a … fig7b, SVG and PNG) of the
+    /// published replication in --out (`--publish`'s layout, e.g.
+    /// saved/replications/seed-2026) again from its histories/ and batteries/agent-0.ron.
+    #[arg(long, conflicts_with_all = ["stage", "publish"])]
+    figures_only: bool,
     #[arg(long)]
     threads: Option<usize>,
     #[arg(long)]
@@ -164,6 +169,13 @@ pub struct Args {
 pub fn main(a: Args) -> Result<()> {
     let threads = super::check_threads(a.threads.unwrap_or_else(super::default_threads))?;
     let out = a.plan.out.clone();
+    if a.figures_only {
+        let written = mimic::replicate::report::redraw_figures(&out)?;
+        if !a.quiet {
+            eprintln!("drew {} figures in {}", written.len(), out.display());
+        }
+        return Ok(());
+    }
     let stage = match a.stage.as_deref() {
         None => None,
         Some(s) => Some(Stage::parse(s).ok_or_else(|| {

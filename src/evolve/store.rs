@@ -416,57 +416,63 @@ impl RunDir {
     /// missing file is an empty history (a run created but never evolved); any other
     /// problem is refused with the file and line.
     pub fn read_history(&self) -> Result<Vec<HistoryRow>> {
-        let p = self.file(HISTORY_FILE);
-        let bytes = match std::fs::read(&p) {
-            Ok(b) => b,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(vec![]),
-            Err(e) => return Err(Error::input(format!("{}: cannot read the run's history: {e}", p.display()))),
-        };
-        let bad = |line: usize, what: String| Error::input(format!("{}: line {line}: {what}", p.display()));
-        let text = std::str::from_utf8(&bytes).map_err(|e| {
-            let line = bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count() + 1;
-            bad(line, "not text (the history is damaged)".into())
-        })?;
-        let mut lines = text.lines();
-        match lines.next() {
-            None => return Ok(vec![]),
-            Some(h) if h.trim() == HISTORY_HEADER => {}
-            Some(h) => return Err(bad(1, format!("expected the header {HISTORY_HEADER:?}, found {h:?}"))),
+        read_history_file(&self.file(HISTORY_FILE))
+    }
+}
+
+/// [`RunDir::read_history`] of any file in history.csv's format (a published
+/// replication's `histories/phaseP-run-KK.csv`).
+pub fn read_history_file(p: &Path) -> Result<Vec<HistoryRow>> {
+    let bytes = match std::fs::read(p) {
+        Ok(b) => b,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(vec![]),
+        Err(e) => return Err(Error::input(format!("{}: cannot read the run's history: {e}", p.display()))),
+    };
+    let bad = |line: usize, what: String| Error::input(format!("{}: line {line}: {what}", p.display()));
+    let text = std::str::from_utf8(&bytes).map_err(|e| {
+        let line = bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count() + 1;
+        bad(line, "not text (the history is damaged)".into())
+    })?;
+    let mut lines = text.lines();
+    match lines.next() {
+        None => return Ok(vec![]),
+        Some(h) if h.trim() == HISTORY_HEADER => {}
+        Some(h) => return Err(bad(1, format!("expected the header {HISTORY_HEADER:?}, found {h:?}"))),
+    }
+    let mut rows = vec![];
+    for (n, line) in lines.enumerate() {
+        let at = n + 2;
+        let v: Vec<&str> = line.split(',').map(str::trim).collect();
+        if v.len() != 5 {
+            return Err(bad(at, format!("expected 5 columns ({HISTORY_HEADER}), found {}", v.len())));
         }
-        let mut rows = vec![];
-        for (n, line) in lines.enumerate() {
-            let at = n + 2;
-            let v: Vec<&str> = line.split(',').map(str::trim).collect();
-            if v.len() != 5 {
-                return Err(bad(at, format!("expected 5 columns ({HISTORY_HEADER}), found {}", v.len())));
-            }
-            let generation: u32 = v[0].parse().map_err(|_| bad(at, format!("not a generation number: {:?}", v[0])))?;
-            if generation as usize != rows.len() {
+        let generation: u32 = v[0].parse().map_err(|_| bad(at, format!("not a generation number: {:?}", v[0])))?;
+        if generation as usize != rows.len() {
+            return Err(bad(
+                at,
+                format!(
+                    "generation {generation} where generation {} belongs (rows missing, repeated or out of order)",
+                    rows.len()
+                ),
+            ));
+        }
+        let mut x = [0.0; 4];
+        for (k, name) in ["best", "mean", "worst", "seconds"].iter().enumerate() {
+            let f: f64 = v[k + 1].parse().map_err(|_| bad(at, format!("{name} is not a number: {:?}", v[k + 1])))?;
+            if !f.is_finite() || (k == 3 && f < 0.0) {
                 return Err(bad(
                     at,
-                    format!(
-                        "generation {generation} where generation {} belongs (rows missing, repeated or out of order)",
-                        rows.len()
-                    ),
+                    format!("{name} {f} is not a finite{} value", if k == 3 { ", non-negative" } else { "" }),
                 ));
             }
-            let mut x = [0.0; 4];
-            for (k, name) in ["best", "mean", "worst", "seconds"].iter().enumerate() {
-                let f: f64 =
-                    v[k + 1].parse().map_err(|_| bad(at, format!("{name} is not a number: {:?}", v[k + 1])))?;
-                if !f.is_finite() || (k == 3 && f < 0.0) {
-                    return Err(bad(
-                        at,
-                        format!("{name} {f} is not a finite{} value", if k == 3 { ", non-negative" } else { "" }),
-                    ));
-                }
-                x[k] = f;
-            }
-            rows.push(HistoryRow { generation, best: x[0], mean: x[1], worst: x[2], seconds: x[3] });
+            x[k] = f;
         }
-        Ok(rows)
+        rows.push(HistoryRow { generation, best: x[0], mean: x[1], worst: x[2], seconds: x[3] });
     }
+    Ok(rows)
+}
 
+impl RunDir {
     /// The history of generations 0..`upto` (what a checkpoint at generation `upto` has
     /// done), checked as [`read_history`]. Rows past `upto` are a generation written just
     /// before a crash, before its checkpoint: it is evaluated again, to the same bits. Fewer

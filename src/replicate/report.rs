@@ -1,5 +1,5 @@
 //! Stage "report": `report/report.md` with our tables beside the paper's, the fitness
-//! curves (Figs. 5a/5b), the sweep figures (Figs. 6/7) as SVG, the selection and agent
+//! curves (Figs. 5a/5b), the sweep figures (Figs. 6/7) as SVG and PNG, the selection and agent
 //! choices, the settings, and the wall time — every number from the stage files.
 
 use super::batteries::current_results;
@@ -71,11 +71,8 @@ fn sweep_figures(dir: &Path, s: &Sweep, rank: u32) -> Result<()> {
     Ok(())
 }
 
-pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> Result<()> {
-    report_events(Event::Stage("report: tables, figures and histories in report/".into()));
-    let dir = out.join("report");
-    let h1 = histories(out, plan, 1)?;
-    let h2 = histories(out, plan, 2)?;
+/// Figs. 5a and 5b: every run's best fitness per generation, phase 1 and phase 2.
+fn fitness_figures(dir: &Path, h1: &[Vec<HistoryRow>], h2: &[Vec<HistoryRow>]) -> Result<()> {
     let curves = |h: &[Vec<HistoryRow>]| -> Vec<Series> {
         h.iter()
             .enumerate()
@@ -90,7 +87,7 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
         "Fig. 5a: phase 1, best fitness per generation",
         "generation",
         "fitness",
-        &curves(&h1),
+        &curves(h1),
         (0.0, 1.0),
         Some((0.9, "maximum 0.9")),
     )?;
@@ -99,10 +96,60 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
         "Fig. 5b: phase 2, best fitness per generation",
         "generation",
         "fitness",
-        &curves(&h2),
+        &curves(h2),
         (0.0, 1.0),
         Some((0.97, "maximum 0.97")),
-    )?;
+    )
+}
+
+/// `mimic replicate --figures-only DIR`: draws the figures (SVG and PNG) of a published
+/// replication (`--publish`'s layout, e.g. `saved/replications/seed-S`) again from what
+/// it holds, running nothing and writing nothing else — the histories in
+/// `histories/phaseP-run-KK.csv` and agent 0's sweep in `batteries/agent-0.ron`. (A
+/// replication's own `report/` is drawn again by `--stage report`.) Returns the figures
+/// written.
+pub fn redraw_figures(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
+    if !dir.join("report.md").is_file() || !dir.join("histories").is_dir() {
+        return Err(crate::Error::input(format!(
+            "--figures-only {}: not a published replication (report.md and histories/ in it); \
+             a replication's own report is drawn again by --stage report",
+            dir.display()
+        )));
+    }
+    let figs = dir.to_path_buf();
+    let histories = |phase: u8| -> Result<Vec<Vec<HistoryRow>>> {
+        let mut files: Vec<_> = std::fs::read_dir(figs.join("histories"))
+            .map_err(|e| crate::Error::input(format!("{}: {e}", figs.join("histories").display())))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| {
+                let n = p.file_name().unwrap_or_default().to_string_lossy();
+                n.starts_with(&format!("phase{phase}-run-")) && n.ends_with(".csv")
+            })
+            .collect();
+        files.sort();
+        files.iter().map(|p| crate::evolve::store::read_history_file(p)).collect()
+    };
+    let (h1, h2) = (histories(1)?, histories(2)?);
+    if h1.is_empty() {
+        return Err(crate::Error::input(format!("--figures-only {}: no histories/phase1-run-*.csv", dir.display())));
+    }
+    fitness_figures(&figs, &h1, &h2)?;
+    let mut done = vec!["fig5a", "fig5b"];
+    let best = dir.join("batteries").join("agent-0.ron");
+    if best.exists() {
+        let r: super::batteries::AgentResults = load_ron(&best, "battery results")?;
+        sweep_figures(&figs, &r.sweep, 0)?;
+        done.extend(["fig6a", "fig6b", "fig7a", "fig7b"]);
+    }
+    Ok(done.iter().flat_map(|f| ["svg", "png"].map(|e| figs.join(format!("{f}.{e}")))).collect())
+}
+
+pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> Result<()> {
+    report_events(Event::Stage("report: tables, figures and histories in report/".into()));
+    let dir = out.join("report");
+    let h1 = histories(out, plan, 1)?;
+    let h2 = histories(out, plan, 2)?;
+    fitness_figures(&dir, &h1, &h2)?;
     for (phase, h) in [(1, &h1), (2, &h2)] {
         for (k, rows) in h.iter().enumerate() {
             let mut s = String::from(crate::evolve::store::HISTORY_HEADER);
