@@ -600,6 +600,9 @@ fn output_paths_checked_before_the_work() {
         &["--csv", "keep.csv/t.csv", "is a file"],
     );
     refused(p, &["merge", "nothing.ron", "--csv", "adir"], &["--csv", "adir", "is a directory"]);
+    // `status` on a file says so (it said "no such directory").
+    refused(p, &["status", "keep.csv"], &["keep.csv", "not a directory"]);
+    refused(p, &["status", "nowhere"], &["nowhere", "no such directory"]);
 }
 
 /// `mimic merge` checks its partials before it adds them: the format, the slice's shape

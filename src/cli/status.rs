@@ -20,7 +20,12 @@ pub fn main(a: Args) -> Result<()> {
     let mut run_dirs: Vec<PathBuf> = vec![];
     for d in &a.dirs {
         if !d.is_dir() {
-            return Err(Error::input(format!("{}: no such directory", d.display())));
+            let what = if d.exists() {
+                "not a directory (a run or replication directory is wanted)"
+            } else {
+                "no such directory"
+            };
+            return Err(Error::input(format!("{}: {what}", d.display())));
         }
         for r in find_runs(d) {
             let name = match r.strip_prefix(d) {
