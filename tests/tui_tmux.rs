@@ -82,8 +82,8 @@ fn lab_starts_takes_keys_quits_and_restores_the_terminal() {
     let script = lab_script(d.path(), false);
     let t = Tmux { sock: format!("mimic-e2e-{}", std::process::id()) };
     t.run(&["new-session", "-d", "-s", "lab", "-x", "80", "-y", "24", "sh", "-c", &script]);
-    let first = t.wait_for("Arena");
-    assert!(first.contains("Neurons") && first.contains("Fitness"), "{first}");
+    // (All three: a capture can fall between the bytes of the first frame.)
+    wait_screen(&t, 15, "the first frame", |s| ["Arena", "Neurons", "Fitness"].iter().all(|w| s.contains(w)));
     assert!(t.run(&["display", "-p", "-t", "lab", "#{alternate_on}"]).trim() == "1", "lab uses the alternate screen");
     t.keys("?");
     t.wait_for("Esc or ? closes");
@@ -148,11 +148,15 @@ fn hostile_user_layouts_are_named_and_the_lab_still_quits() {
     }
     std::fs::write(dir.join("deep.ron"), format!("(root: {deep})")).unwrap();
     assert!(Command::new("mkfifo").arg(dir.join("pipe.ron")).status().unwrap().success());
+    // And a FIFO named like a saved battery table in the lab's results directory.
+    let results = d.path().join("runs/results");
+    std::fs::create_dir_all(&results).unwrap();
+    assert!(Command::new("mkfifo").arg(results.join("individual-1.ron")).status().unwrap().success());
     let script = lab_script(d.path(), false);
     let t = Tmux { sock: format!("mimic-layouts-{}", std::process::id()) };
     t.run(&["new-session", "-d", "-s", "lab", "-x", "80", "-y", "24", "sh", "-c", &script]);
     let note = t.wait_for("wide.ron");
-    for what in ["deep.ron", "pipe.ron", "not a regular file", "50 panes", "nested 8"] {
+    for what in ["deep.ron", "pipe.ron", "not a regular file", "50 panes", "nested 8", "individual-1.ron"] {
         assert!(note.contains(what), "the Note does not name {what:?}:\n{note}");
     }
     t.run(&["send-keys", "-t", "lab", "Escape", "q"]);
@@ -188,6 +192,10 @@ impl Drop for Reaper {
     }
 }
 
+/// The tests that evolve a run from the lab take turns (two evolutions at once on a
+/// 2-core machine slow each past the waits).
+static EVOLVING: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// Waits (up to `secs`) until `ok` holds of the screen.
 fn wait_screen(t: &Tmux, secs: u64, what: &str, ok: impl Fn(&str) -> bool) -> String {
     let t0 = Instant::now();
@@ -211,6 +219,7 @@ fn quit_with_a_run_alive_detaches_it_and_the_next_lab_lists_it() {
     if no_tmux() {
         return;
     }
+    let _one = EVOLVING.lock().unwrap_or_else(|e| e.into_inner());
     let d = tempfile::tempdir().unwrap();
     let runs = d.path().join("runs");
     let _reaper = Reaper { root: runs.clone() };
@@ -257,9 +266,18 @@ fn quit_with_a_run_alive_detaches_it_and_the_next_lab_lists_it() {
         std::thread::sleep(Duration::from_millis(200));
     };
     assert!(status.contains("\"state\": \"running\""), "mimic status: {status}");
-    let lock = std::fs::read_to_string(run.join("lock")).unwrap();
-    let pid = lock.split_whitespace().nth(1).expect("the lock names its holder").to_string();
-    let cmd = std::fs::read_to_string(format!("/proc/{pid}/cmdline")).unwrap_or_default().replace('\0', " ");
+    // The holder writes its name into the lock once it really evolves (after resume's
+    // checks), a moment after it took the lock: until then the file names the lab.
+    let t0 = Instant::now();
+    let (pid, cmd) = loop {
+        let lock = std::fs::read_to_string(run.join("lock")).unwrap();
+        let pid = lock.split_whitespace().nth(1).expect("the lock names its holder").to_string();
+        let cmd = std::fs::read_to_string(format!("/proc/{pid}/cmdline")).unwrap_or_default().replace('\0', " ");
+        if cmd.contains("evolve") || t0.elapsed() > Duration::from_secs(30) {
+            break (pid, cmd);
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
     assert!(cmd.contains("evolve") && cmd.contains("--resume"), "the lock's holder is {cmd:?}");
 
     // The next lab on the same --out lists it, running.
@@ -274,4 +292,57 @@ fn quit_with_a_run_alive_detaches_it_and_the_next_lab_lists_it() {
     assert_eq!(wait_file(&d.path().join("done")).trim(), "EXIT=0", "a detached run is not the lab's: q quits at once");
     let still = std::fs::read_to_string(format!("/proc/{pid}/cmdline")).is_ok();
     assert!(still, "the detached run outlived the second lab too");
+}
+
+/// SIGTERM to a lab with a run of its own evolving ends it as `q` + "stop" does: the run
+/// is checkpointed and stopped (no process left holding it), the lab exits 75, and the
+/// terminal is restored.
+#[test]
+fn sigterm_checkpoints_the_labs_own_runs() {
+    if no_tmux() {
+        return;
+    }
+    let _one = EVOLVING.lock().unwrap_or_else(|e| e.into_inner());
+    let d = tempfile::tempdir().unwrap();
+    let runs = d.path().join("runs");
+    let _reaper = Reaper { root: runs.clone() };
+    let script = lab_script(d.path(), false);
+    let t = Tmux { sock: format!("mimic-sigrun-{}", std::process::id()) };
+    t.run(&["new-session", "-d", "-s", "lab", "-x", "80", "-y", "24", "sh", "-c", &script]);
+    t.wait_for("Arena");
+    t.keys("e");
+    t.wait_for("New evolution run");
+    t.run(&["send-keys", "-t", "lab", "Enter"]);
+    t.wait_for("evolving in");
+    let run = runs.join("phase1-seed1-g100");
+    let history = run.join("history.csv");
+    let t0 = Instant::now();
+    while std::fs::read_to_string(&history).map_or(0, |h| h.lines().count()) < 3 {
+        assert!(t0.elapsed() < Duration::from_secs(60), "the run did not evolve:\n{}", t.capture());
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    // The lab is the shell's child (the shell runs it in the foreground, keys reach it).
+    let shell = t.run(&["display", "-p", "-t", "lab", "#{pane_pid}"]);
+    let o = Command::new("pgrep").args(["-P", shell.trim()]).output().unwrap();
+    let pid = String::from_utf8_lossy(&o.stdout).split_whitespace().next().expect("the lab's pid").to_string();
+    assert!(Command::new("kill").args(["-TERM", &pid]).status().unwrap().success());
+    let t0 = Instant::now();
+    while !d.path().join("done").exists() {
+        assert!(t0.elapsed() < Duration::from_secs(60), "SIGTERM did not end the lab:\n{}", t.capture());
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    assert_eq!(wait_file(&d.path().join("done")).trim(), "EXIT=75");
+    let stty = wait_file(&d.path().join("stty"));
+    assert!(stty.contains(" icanon") && stty.contains(" echo"), "terminal left in raw mode: {stty}");
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic")).arg("status").arg(&runs).arg("--json").output().unwrap();
+    let status = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(status.contains("\"state\": \"stopped\""), "the run is stopped at a checkpoint: {status}");
+    let cp: mimic::evolve::store::Checkpoint =
+        ron::from_str(&std::fs::read_to_string(run.join("checkpoint.ron")).unwrap()).unwrap();
+    let rows = std::fs::read_to_string(&history).unwrap().lines().count() as u32 - 1;
+    assert!(
+        cp.generations_done >= 2 && cp.generations_done == rows,
+        "checkpoint {} vs {rows} rows",
+        cp.generations_done
+    );
 }
