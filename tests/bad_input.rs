@@ -487,6 +487,11 @@ fn outputs_that_are_files_and_empty_runs() {
     let p = t.path();
     refused(p, &["replicate", "--out", "keep.csv"], &["--out keep.csv", "is a file"]);
     refused(p, &["slurm", "replicate", "--out", "keep.csv", "--partition", "p"], &["keep.csv", "is a file"]);
+    // --publish: a target that is a file, or nothing to publish, refused before the plan
+    // (replicate.ron) is written — into a run directory, or a fresh --out.
+    refused(p, &["replicate", "--out", "run", "--publish", "keep.csv"], &["--publish keep.csv", "not a directory"]);
+    refused(p, &["replicate", "--out", "fresh", "--publish", "pub"], &["--publish pub", "fresh", "no replication"]);
+    assert!(!p.join("fresh").exists() && !p.join("pub").exists());
     refused(
         p,
         &["evolve", "--phase", "1", "--seed", "1", "--generations", "0", "--out", "empty"],
@@ -588,7 +593,16 @@ fn output_paths_checked_before_the_work() {
         refused(p, &a, &[flag, path, says]);
     }
     refused(p, &["choose", "--run", "run", "--reps", "2", "--out", "adir"], &["--out", "adir", "is a directory"]);
+    // (The trial used to run first, then fail with exit 1 "File exists".)
+    refused(
+        p,
+        &["trial", "--genome", "good.ron", "--csv", "keep.csv/t.csv"],
+        &["--csv", "keep.csv/t.csv", "is a file"],
+    );
     refused(p, &["merge", "nothing.ron", "--csv", "adir"], &["--csv", "adir", "is a directory"]);
+    // `status` on a file says so (it said "no such directory").
+    refused(p, &["status", "keep.csv"], &["keep.csv", "not a directory"]);
+    refused(p, &["status", "nowhere"], &["nowhere", "no such directory"]);
 }
 
 /// `mimic merge` checks its partials before it adds them: the format, the slice's shape
@@ -670,6 +684,10 @@ fn negative_numbers_name_their_flag() {
         (vec!["trial", "--genome", "good.ron", "--csv", "t.csv", "--robots", "-1"], "--robots"),
         (vec!["post-eval", "individual", "--genome", "good.ron", "--reps", "-2"], "--reps"),
         (vec!["trial", "--genome", "good.ron", "--csv", "t.csv", "--social", "anti", "--rep", "-1"], "--rep"),
+        (
+            vec!["post-eval", "individual", "--genome", "good.ron", "--chunk", "-1/2", "--out-partial", "z.ron"],
+            "--chunk",
+        ),
     ] {
         let line = refused(p, &args, &[flag]);
         assert!(!line.contains("unexpected argument"), "{args:?}: {line}");
@@ -722,6 +740,26 @@ fn fifo_inputs_and_hostile_ir_headers() {
         &["eval", "--phase", "1", "--genome", "good.ron", "--reps", "1", "--config", "fifo-ir.ron"],
         &["pipe", "not a regular file"],
     );
+    // A table the parser takes but the sensors cannot use: an interval of 0 (a division
+    // by zero at every look-up), a negative or infinite distance, a NaN reading.
+    let block = |r: &str| format!("TURN 0\n{r}\n{r}\n");
+    let ok_row = "0.5 0.5 0.1 0 0 0.1 0.5 0.5";
+    for (header, row, says) in [
+        ("8 2 2 0 0", ok_row, "interval must be a finite number of mm > 0, not 0"),
+        ("8 2 2 0 -5", ok_row, "interval"),
+        ("8 2 2 0 inf", ok_row, "interval"),
+        ("8 2 2 -10 5", ok_row, "first distance"),
+        ("8 2 2 NaN 5", ok_row, "first distance"),
+        ("8 2 2 0 5", "NaN 0.5 0.1 0 0 0.1 0.5 0.5", "TURN block 1, angle 1: a reading is not a number"),
+    ] {
+        std::fs::write(p.join("t.sample"), format!("{header}\n{}{}", block(row), block(row))).unwrap();
+        std::fs::write(p.join("t.ron"), "(ir_table_file: Some(\"t.sample\"))\n").unwrap();
+        refused(
+            p,
+            &["eval", "--phase", "1", "--genome", "good.ron", "--reps", "1", "--config", "t.ron"],
+            &["t.sample", says],
+        );
+    }
     for (header, says) in [
         ("8 2 1000000000 0 5", "announces 1000000000 distances"),
         ("8 2 1e19 0 5", "whole numbers"),
@@ -733,6 +771,47 @@ fn fifo_inputs_and_hostile_ir_headers() {
             p,
             &["eval", "--phase", "1", "--genome", "good.ron", "--reps", "1", "--config", "h.ron"],
             &["h.sample", says],
+        );
+    }
+}
+
+/// A phase-2 run.ron whose seeding genome was edited out of range (a gene of 2.0, NaN)
+/// is refused on resume like any genome file, naming run.ron; nothing is written.
+#[test]
+fn phase2_run_ron_with_a_bad_seed_genome() {
+    let t = fixture();
+    let p = t.path();
+    let o = mimic()
+        .args(["evolve", "--phase", "2", "--seed-genome", "good.ron", "--seed", "1", "--generations", "1"])
+        .args(["--out", "p2", "--config", "small.ron", "--threads", "1", "--quiet"])
+        .current_dir(p)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let run = p.join("p2/run.ron");
+    let good = std::fs::read_to_string(&run).unwrap();
+    let at = good.find("seed_genome").unwrap();
+    for bad in ["2.0", "NaN"] {
+        let edited = format!("{}{}", &good[..at], good[at..].replacen("0.5", bad, 1));
+        std::fs::write(&run, edited).unwrap();
+        refused(p, &["evolve", "--resume", "p2", "--generations", "2"], &["p2/run.ron", "seed_genome", "gene 0"]);
+    }
+}
+
+/// A directory whose history.csv is not a creation's bare header (rows, or some other
+/// file of that name) is not an interrupted creation: a new run there is refused, and
+/// the file is kept.
+#[test]
+fn a_history_csv_that_is_not_a_bare_header_is_not_overwritten() {
+    let t = fixture();
+    let p = t.path();
+    for (d, text) in [("notes", "x\n"), ("rows", "generation,best,mean,worst,seconds\n0,0.1,0.1,0.1,1.0\n")] {
+        std::fs::create_dir(p.join(d)).unwrap();
+        std::fs::write(p.join(d).join("history.csv"), text).unwrap();
+        refused(
+            p,
+            &["evolve", "--phase", "1", "--seed", "6", "--generations", "1", "--out", d, "--config", "small.ron"],
+            &[d, "history.csv", "no run.ron"],
         );
     }
 }
