@@ -577,37 +577,48 @@ fn sigma_libm(x: &F) -> F {
 /// σ on every lane with the 8-lane glibc-exact `exp` (`fastexp::exp8`, the bits of
 /// `exp4`).
 ///
+/// Not a `target_feature` function but `inline(always)`, so it is always inlined into
+/// `step_avx512` (whose features its intrinsics then get): as a `target_feature`
+/// function it may only be `#[inline]`, and once other code grew the crate LLVM left it
+/// out of line — a call per neuron, a third slower step.
+///
 /// # Safety
-/// AVX-512F, AVX2 and FMA, and `fastexp::usable()`.
+/// Only inside a function with AVX-512F, AVX-512DQ, AVX2 and FMA enabled, and
+/// `fastexp::usable()`.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512dq,avx2,fma")]
-#[inline]
+#[inline(always)]
 unsafe fn sigma_exp8(x: &F) -> F {
     use std::arch::x86_64::*;
     let mut out = [0.0; LANES];
-    let one = _mm512_set1_pd(1.0);
-    // SAFETY: `x` and `out` hold 8 f64 each.
-    let v = unsafe { _mm512_loadu_pd(x.as_ptr()) };
-    let e = unsafe { crate::brain::fastexp::exp8(_mm512_xor_pd(v, _mm512_set1_pd(-0.0))) };
-    unsafe { _mm512_storeu_pd(out.as_mut_ptr(), _mm512_div_pd(one, _mm512_add_pd(one, e))) };
+    // SAFETY: the caller has the CPU features; `x` and `out` hold 8 f64 each.
+    unsafe {
+        let one = _mm512_set1_pd(1.0);
+        let v = _mm512_loadu_pd(x.as_ptr());
+        let e = crate::brain::fastexp::exp8(_mm512_xor_pd(v, _mm512_set1_pd(-0.0)));
+        _mm512_storeu_pd(out.as_mut_ptr(), _mm512_div_pd(one, _mm512_add_pd(one, e)));
+    }
     out
 }
 
 /// σ on every lane with the 4-lane glibc-exact `exp` (`CtrnnState::step_avx2_fma`).
 ///
+/// `inline(always)` for the reason given at [`sigma_exp8`].
+///
 /// # Safety
-/// AVX2 and FMA, and `fastexp::usable()`.
+/// Only inside a function with AVX2 and FMA enabled, and `fastexp::usable()`.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-#[inline]
+#[inline(always)]
 unsafe fn sigma_exp4(x: &F) -> F {
     use std::arch::x86_64::*;
     let mut out = [0.0; LANES];
-    let one = _mm256_set1_pd(1.0);
     for c in (0..LANES).step_by(4) {
-        let v = _mm256_loadu_pd(x[c..].as_ptr());
-        let e = crate::brain::fastexp::exp4(_mm256_xor_pd(v, _mm256_set1_pd(-0.0)));
-        _mm256_storeu_pd(out[c..].as_mut_ptr(), _mm256_div_pd(one, _mm256_add_pd(one, e)));
+        // SAFETY: the caller has the CPU features; `x` and `out` hold LANES ≥ c + 4 f64.
+        unsafe {
+            let one = _mm256_set1_pd(1.0);
+            let v = _mm256_loadu_pd(x[c..].as_ptr());
+            let e = crate::brain::fastexp::exp4(_mm256_xor_pd(v, _mm256_set1_pd(-0.0)));
+            _mm256_storeu_pd(out[c..].as_mut_ptr(), _mm256_div_pd(one, _mm256_add_pd(one, e)));
+        }
     }
     out
 }
