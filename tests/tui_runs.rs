@@ -171,7 +171,7 @@ fn runs_pane_snapshots() {
     app.run_sel = 0;
     for (w, h) in [(80, 24), (160, 48)] {
         for color in [false, true] {
-            app.theme = Theme { color };
+            app.theme = Theme::new(color);
             let b = pane(PaneKind::Runs, &app, w, h);
             let name = format!("runs_{w}x{h}{}", if color { "" } else { "_no_color" });
             insta::assert_snapshot!(name, format!("{}\n{}", text(&b), styles(&b)));
@@ -297,7 +297,7 @@ fn selection_moves_the_highlighted_curve() {
     assert!(s.contains("▶ p1/run-01 best") && !s.contains("▶ p1/run-00"), "{s}");
     assert!(!highlighted(&after).is_empty() && highlighted(&after) != hb, "another curve in half blocks");
     // In colour, the half blocks are the selected run's colours, the others grey.
-    app.theme = Theme { color: true };
+    app.theme = Theme::new(true);
     let b = pane(PaneKind::Fitness, &app, 160, 40);
     let (cb, cm) = app.theme.run(app.run_sel);
     assert!(highlighted(&b).iter().all(|&(x, y)| [cb, cm].contains(&b[(x, y)].fg)));
@@ -458,7 +458,7 @@ fn curve_snapshots_by_phase() {
         app.fitness_aggregate = aggregate;
         for (w, h) in [(80, 24), (160, 48)] {
             for color in [false, true] {
-                app.theme = Theme { color };
+                app.theme = Theme::new(color);
                 let b = pane(PaneKind::Fitness, &app, w, h);
                 let name = format!(
                     "curves_{}_{w}x{h}{}",

@@ -108,8 +108,10 @@ fn a_battery_job_returns_its_table_in_the_papers_layout() {
     let mut app = app;
     let t =
         batteries::make(0, &app.genomes[0], 2).unwrap().run(&Mutex::new(Default::default()), &AtomicBool::new(false));
-    app.on_job_done("Individual".into(), t);
-    assert!(app.notice.as_deref().unwrap().contains("Tables pane"), "default layout has no Tables pane");
+    app.on_job_done("Table 1 (individual learning)".into(), t);
+    assert!(app.tables_popup, "default layout has no Tables pane: the table opens as a pop-up");
+    assert!(screen(&app, 80, 24).contains("2 repetitions"));
+    app.key(crossterm::event::KeyEvent::from(crossterm::event::KeyCode::Esc));
     app.set_layout("monitor");
     assert!(app.current_layout().panes().contains(&PaneKind::Tables));
     assert!(screen(&app, 80, 24).contains("2 repetitions"));

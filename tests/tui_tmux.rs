@@ -66,9 +66,16 @@ fn no_tmux() -> bool {
 /// (with `pid`: in the background of a job-control shell, its pid in `d/pid`, waited
 /// for), then writes its exit code to `d/done` and the terminal's mode to `d/stty`.
 fn lab_script(d: &Path, pid: bool) -> String {
+    lab_script_with(d, pid, "", "tui")
+}
+
+/// [`lab_script`] with environment settings `env` before the binary and its first
+/// arguments `args` (`tui`, `--ascii`…).
+fn lab_script_with(d: &Path, pid: bool, env: &str, args: &str) -> String {
     let p = |n: &str| d.join(n).display().to_string();
     let bin = env!("CARGO_BIN_EXE_mimic");
-    let run = format!("XDG_CONFIG_HOME={} XDG_DATA_HOME={} {bin} tui --out {}", p("cfg"), p("data"), p("runs"));
+    let run =
+        format!("{env} XDG_CONFIG_HOME={} XDG_DATA_HOME={} {bin} {args} --out {}", p("cfg"), p("data"), p("runs"));
     let wait = if pid { format!(" & echo $! > {}; wait $!", p("pid")) } else { String::new() };
     format!("{run}{wait}; echo EXIT=$? > {}; stty -a > {}; sleep 60", p("done"), p("stty"))
 }
@@ -93,7 +100,7 @@ fn lab_starts_takes_keys_quits_and_restores_the_terminal() {
     t.run(&["send-keys", "-t", "lab", "Escape", "l"]);
     let mon = t.wait_for("Tables");
     assert!(!mon.contains("Esc or ? closes"), "help still open:\n{mon}");
-    assert!(mon.contains("paper:"), "{mon}");
+    assert!(mon.contains("shipped:"), "{mon}");
     t.keys("q");
     let done = wait_file(&d.path().join("done"));
     assert_eq!(done.trim(), "EXIT=0");
@@ -274,4 +281,178 @@ fn quit_with_a_run_alive_detaches_it_and_the_next_lab_lists_it() {
     assert_eq!(wait_file(&d.path().join("done")).trim(), "EXIT=0", "a detached run is not the lab's: q quits at once");
     let still = std::fs::read_to_string(format!("/proc/{pid}/cmdline")).is_ok();
     assert!(still, "the detached run outlived the second lab too");
+}
+
+/// Starts the lab of `script` in a new tmux server at `w`×`h`; returns it once the
+/// Arena is drawn.
+fn start(name: &str, w: u16, h: u16, script: &str) -> Tmux {
+    let t = Tmux { sock: format!("mimic-{name}-{}", std::process::id()) };
+    t.run(&["new-session", "-d", "-s", "lab", "-x", &w.to_string(), "-y", &h.to_string(), "sh", "-c", script]);
+    t
+}
+
+/// The bytes the lab writes to its terminal for `secs` seconds (tmux `pipe-pane`).
+fn raw_output(t: &Tmux, d: &Path, secs: f64) -> Vec<u8> {
+    let f = d.join(format!("raw-{}", std::process::id()));
+    t.run(&["pipe-pane", "-t", "lab", "-o", &format!("cat > {}", f.display())]);
+    std::thread::sleep(Duration::from_secs_f64(secs));
+    t.run(&["pipe-pane", "-t", "lab"]);
+    std::thread::sleep(Duration::from_millis(200));
+    std::fs::read(&f).unwrap_or_default()
+}
+
+fn quit_and_check(t: &Tmux, d: &Path) {
+    t.keys("q");
+    assert_eq!(wait_file(&d.join("done")).trim(), "EXIT=0");
+    let stty = wait_file(&d.join("stty"));
+    assert!(stty.contains(" icanon") && stty.contains(" echo"), "terminal left in raw mode: {stty}");
+    assert_eq!(t.run(&["display", "-p", "-t", "lab", "#{alternate_on}"]).trim(), "0", "main screen restored");
+    assert_eq!(t.run(&["display", "-p", "-t", "lab", "#{mouse_any_flag}"]).trim(), "0", "mouse capture off");
+}
+
+/// Item 7: `mimic --ascii` is `mimic tui --ascii`, and what it writes to the terminal is
+/// pure ASCII: every byte below 0x80 while the trial plays, the help and the tables
+/// pop-up are drawn, and on the screen tmux shows.
+#[test]
+fn bare_ascii_writes_nothing_but_ascii() {
+    if no_tmux() {
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    let t = start("ascii", 80, 24, &lab_script_with(d.path(), false, "", "--ascii"));
+    t.wait_for("Arena");
+    let f = d.path().join("raw");
+    t.run(&["pipe-pane", "-t", "lab", "-o", &format!("cat > {}", f.display())]);
+    std::thread::sleep(Duration::from_millis(1500));
+    for k in ["i", "?", "Escape", "T", "j", "Escape", "l", "l", "l"] {
+        t.keys(k);
+        std::thread::sleep(Duration::from_millis(400));
+    }
+    t.run(&["pipe-pane", "-t", "lab"]);
+    std::thread::sleep(Duration::from_millis(200));
+    let raw = std::fs::read(&f).unwrap();
+    assert!(raw.len() > 1000, "the lab drew {} bytes", raw.len());
+    let bad: Vec<(usize, u8)> = raw.iter().copied().enumerate().filter(|(_, b)| *b >= 0x80).take(5).collect();
+    assert!(bad.is_empty(), "non-ASCII bytes at {bad:?}");
+    let screen = t.capture();
+    assert!(screen.is_ascii() && screen.contains("+-"), "{screen}");
+    quit_and_check(&t, d.path());
+}
+
+/// Item 7: TERM=dumb gets one clear line and exit 2, the terminal untouched.
+#[test]
+fn term_dumb_is_refused_in_one_line() {
+    if no_tmux() {
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    let t = start("dumb", 80, 24, &lab_script_with(d.path(), false, "TERM=dumb", "tui"));
+    assert_eq!(wait_file(&d.path().join("done")).trim(), "EXIT=2");
+    // Joined as written (tmux wraps it at 80 columns).
+    let s = t.run(&["capture-pane", "-p", "-J", "-t", "lab"]);
+    let lines: Vec<&str> = s.lines().filter(|l| l.contains("mimic")).collect();
+    assert_eq!(lines.len(), 1, "{s}");
+    assert!(lines[0].starts_with("mimic: error: TERM=dumb: this terminal cannot draw the lab"), "{s}");
+    assert_eq!(t.run(&["display", "-p", "-t", "lab", "#{alternate_on}"]).trim(), "0");
+}
+
+/// Item 7: colours in the codes the terminal advertises: basic SGR codes for TERM=xterm
+/// (8 colours), 256-colour codes for xterm-256color, 24-bit ones for COLORTERM=truecolor.
+#[test]
+fn colour_codes_follow_term() {
+    if no_tmux() {
+        return;
+    }
+    let has = |raw: &[u8], pat: &[u8]| raw.windows(pat.len()).any(|w| w == pat);
+    // A basic foreground colour first in an SGR sequence: ESC [ 3N or 9N, N in 0..=7
+    // (39 is the reset), then `;` or `m`.
+    let basic = |raw: &[u8]| {
+        raw.windows(5).any(|w| {
+            w[0] == 0x1b
+                && w[1] == b'['
+                && matches!(w[2], b'3' | b'9')
+                && (b'0'..=b'7').contains(&w[3])
+                && matches!(w[4], b'm' | b';')
+        })
+    };
+    for (env, want, not) in [
+        ("NO_COLOR= TERM=xterm COLORTERM=", "basic", &b"38;5;"[..]),
+        ("NO_COLOR= TERM=xterm-256color COLORTERM=", "38;5;", b"38;2;"),
+        ("NO_COLOR= TERM=xterm-256color COLORTERM=truecolor", "38;2;", b"38;5;"),
+    ] {
+        let want_ok = |raw: &[u8]| if want == "basic" { basic(raw) } else { has(raw, want.as_bytes()) };
+        let d = tempfile::tempdir().unwrap();
+        let t = start("colour", 80, 24, &lab_script_with(d.path(), false, env, "tui"));
+        t.wait_for("Arena");
+        let raw = raw_output(&t, d.path(), 1.5);
+        assert!(raw.len() > 500, "{env}: {} bytes", raw.len());
+        assert!(want_ok(&raw) && !has(&raw, not), "{env}: {:?}", String::from_utf8_lossy(&raw[..300.min(raw.len())]));
+        quit_and_check(&t, d.path());
+    }
+}
+
+/// Item 6: the mouse: capture is on (tmux sees the lab ask for mouse events), a click
+/// on the Runs pane focuses it (its hint in the status line), and `--no-mouse` leaves
+/// the mouse to the terminal. The terminal gets it back on quit.
+#[test]
+fn a_click_focuses_a_pane_and_no_mouse_turns_capture_off() {
+    if no_tmux() {
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    let t = start("mouse", 80, 24, &lab_script(d.path(), false));
+    let s = t.wait_for("Arena");
+    assert!(s.lines().last().unwrap().contains("Arena:"), "{s}");
+    assert_eq!(t.run(&["display", "-p", "-t", "lab", "#{mouse_any_flag}"]).trim(), "1");
+    // A left click at column 10, row 19 (1-based), in SGR mouse encoding: the Runs pane.
+    t.run(&["send-keys", "-t", "lab", "-l", "\x1b[<0;10;19M\x1b[<0;10;19m"]);
+    wait_screen(&t, 10, "the Runs pane's hint after the click", |s| {
+        s.lines().last().is_some_and(|l| l.contains("Runs: j/k run"))
+    });
+    quit_and_check(&t, d.path());
+
+    let d = tempfile::tempdir().unwrap();
+    let t = start("nomouse", 80, 24, &lab_script_with(d.path(), false, "", "tui --no-mouse"));
+    t.wait_for("Arena");
+    assert_eq!(t.run(&["display", "-p", "-t", "lab", "#{mouse_any_flag}"]).trim(), "0");
+    quit_and_check(&t, d.path());
+}
+
+/// Item 7: the layout, the speed and the attached dirs are remembered (in the data dir
+/// XDG_DATA_HOME gives, never in the repository) from one lab to the next; a corrupt
+/// file is one note and the lab goes on.
+#[test]
+fn settings_are_remembered_from_one_lab_to_the_next() {
+    if no_tmux() {
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    let script = lab_script(d.path(), false);
+    let t = start("remember", 80, 24, &script);
+    t.wait_for("Arena");
+    t.keys("+");
+    t.keys("+");
+    t.keys("l");
+    wait_screen(&t, 10, "the monitor layout", |s| s.contains("Tables") && !s.contains("Arena"));
+    quit_and_check(&t, d.path());
+    let file = d.path().join("data/mimic/lab.ron");
+    let saved = std::fs::read_to_string(&file).expect("lab.ron in the data dir");
+    assert!(saved.contains("\"monitor\"") && saved.contains("speed: Some(5)"), "{saved}");
+    drop(t);
+
+    std::fs::remove_file(d.path().join("done")).unwrap();
+    let t = start("remember2", 80, 24, &script);
+    let s = wait_screen(&t, 15, "the remembered layout", |s| s.contains("Tables") && s.contains("Runs"));
+    assert!(!s.contains("Arena") && s.lines().last().unwrap().contains("×5"), "{s}");
+    quit_and_check(&t, d.path());
+    drop(t);
+
+    std::fs::write(&file, "(layout: Some(\"monitor\"), speed: ").unwrap();
+    std::fs::remove_file(d.path().join("done")).unwrap();
+    let t = start("remember3", 80, 24, &script);
+    let s = t.wait_for("cannot be read");
+    assert!(s.contains("Note") && s.contains("lab.ron"), "{s}");
+    t.keys("Escape");
+    wait_screen(&t, 10, "the lab after the note", |s| s.contains("Arena") && !s.contains("Note"));
+    quit_and_check(&t, d.path());
 }

@@ -7,9 +7,12 @@ pub struct Args {
     /// Watch these run directories (or directories whose subdirectories are runs).
     #[arg(long, num_args = 1..)]
     attach: Vec<PathBuf>,
-    /// ASCII markers, for terminals without braille glyphs.
+    /// Pure ASCII output: no box lines, braille, arrows or other non-ASCII glyphs.
     #[arg(long)]
     ascii: bool,
+    /// No mouse capture (clicks focus panes and pick runs, the wheel scrolls, otherwise).
+    #[arg(long)]
+    no_mouse: bool,
     /// Pane layout to open on (default, monitor, trial, lab, or one of yours).
     #[arg(long)]
     layout: Option<String>,
@@ -19,5 +22,12 @@ pub struct Args {
 }
 
 pub fn main(a: Args) -> mimic::Result<()> {
-    mimic::tui::run(mimic::tui::Options { attach: a.attach, ascii: a.ascii, layout: a.layout, out: a.out })
+    mimic::tui::run(mimic::tui::Options {
+        attach: a.attach,
+        ascii: a.ascii,
+        layout: a.layout,
+        out: a.out,
+        no_mouse: a.no_mouse,
+        remember: mimic::tui::remember::path(),
+    })
 }

@@ -114,6 +114,8 @@ pub struct NeuronView {
 pub struct ArenaView {
     pub zoom: f64,
     pub follow: bool,
+    /// The legend of the arena's marks (`i`).
+    pub legend: bool,
 }
 
 /// What the panes draw: the live state, or the snapshot `f` froze.
@@ -170,6 +172,14 @@ pub struct App {
     /// headless `mimic evolve --resume`) instead of stopping them.
     pub detach: bool,
     pub requests: Vec<Request>,
+    /// The Tables pane as a pop-up over any layout (`T`; opened by a battery when the
+    /// layout has no Tables pane, and kept until dismissed).
+    pub tables_popup: bool,
+    /// The screen the last frame was drawn on (the mouse finds panes in it).
+    pub screen: std::cell::Cell<ratatui::layout::Rect>,
+    /// Directories attached before, newest first (remembered from one lab to the next);
+    /// the attach form offers them.
+    pub recent: Vec<PathBuf>,
 }
 
 impl App {
@@ -206,13 +216,44 @@ impl App {
             frozen: None,
             notice: None,
             neurons: NeuronView { rates: false, sel: 14, enlarged: false, robot: 0 },
-            arena: ArenaView { zoom: 1.0, follow: false },
+            arena: ArenaView { zoom: 1.0, follow: false, legend: false },
             runs_view: RunsView { sort: RunSort::Name, filter: String::new(), typing: false },
             fitness_dots: false,
             fitness_aggregate: false,
             quit: false,
             detach: false,
             requests: vec![],
+            tables_popup: false,
+            screen: std::cell::Cell::new(ratatui::layout::Rect::default()),
+            recent: vec![],
+        }
+    }
+
+    /// Whether the trial is drawn: a layout without Arena and Neurons does not step it.
+    pub fn trial_shown(&self) -> bool {
+        self.current_layout().panes().iter().any(|p| matches!(p, PaneKind::Arena | PaneKind::Neurons))
+    }
+
+    /// Whether the Tables pane is on screen (in the layout or as the pop-up).
+    pub fn tables_shown(&self) -> bool {
+        self.tables_popup || self.current_layout().panes().contains(&PaneKind::Tables)
+    }
+
+    /// `dir` was attached: first among the recent directories.
+    pub fn remember_attached(&mut self, dir: PathBuf) {
+        self.recent.retain(|d| *d != dir);
+        self.recent.insert(0, dir);
+        self.recent.truncate(8);
+    }
+
+    /// Shows the table of `kind` (the Tables pane, or the pop-up when the layout has none).
+    pub fn show_table(&mut self, kind: TableKind) {
+        if let Some(i) = self.tables.iter().position(|t| t.kind == kind) {
+            self.table_sel = i;
+            self.table_scroll = 0;
+        }
+        if !self.current_layout().panes().contains(&PaneKind::Tables) {
+            self.tables_popup = true;
         }
     }
 
@@ -260,6 +301,9 @@ impl App {
 
     /// Steps the playing trial; returns whether anything visible changed.
     pub fn tick(&mut self) -> bool {
+        if !self.trial_shown() {
+            return false;
+        }
         let (model, genomes) = (&self.model, &self.genomes);
         let changed = self.stepper.tick(|spec| stepper::build(model, &genomes[spec.genome].file, spec));
         changed && self.frozen.is_none()
@@ -408,14 +452,10 @@ impl App {
         self.job = None;
         match r {
             Ok(t) => {
-                self.table_sel = self.put_table(t);
-                self.table_scroll = 0;
-                let shown = self.current_layout().panes().contains(&PaneKind::Tables);
-                self.notice = Some(if shown {
-                    format!("{name}: done")
-                } else {
-                    format!("{name}: done — see the Tables pane (l: monitor layout)")
-                });
+                let kind = t.kind;
+                self.put_table(t);
+                self.show_table(kind);
+                self.notice = Some(format!("{name}: done"));
             }
             Err(e) => self.notice = Some(format!("{name}: {e}")),
         }

@@ -35,6 +35,30 @@ pub const ALL: [Battery; 6] = [
     Battery::SweepPhoto,
 ];
 
+impl Battery {
+    /// What the battery is, in the words of the menu (status line, progress bar).
+    pub fn name(self) -> &'static str {
+        match self {
+            Battery::Individual => "Table 1 (individual learning)",
+            Battery::SocialAnti => "Table 2 (social, antiphototaxis)",
+            Battery::SocialPhoto => "Table 2' (social, phototaxis)",
+            Battery::Control => "Table 2 + controls (ghost, still)",
+            Battery::SweepAnti => "demo-length sweep, antiphototaxis",
+            Battery::SweepPhoto => "demo-length sweep, phototaxis",
+        }
+    }
+    /// The table it fills.
+    pub fn table(self) -> TableKind {
+        match self {
+            Battery::Individual => TableKind::Individual,
+            Battery::SocialAnti | Battery::Control => TableKind::SocialAnti,
+            Battery::SocialPhoto => TableKind::SocialPhoto,
+            Battery::SweepAnti => TableKind::SweepAnti,
+            Battery::SweepPhoto => TableKind::SweepPhoto,
+        }
+    }
+}
+
 /// Demo lengths of the menu's sweep (the paper's 1..30, as `mimic post-eval sweep`).
 pub const SWEEP_MAX_LEN: u32 = 30;
 
@@ -69,7 +93,8 @@ fn vals(v: &[f64]) -> Vec<Option<f64>> {
 
 impl Job for BatteryJob {
     fn name(&self) -> String {
-        format!("{:?} · {}", self.battery, self.genome.name)
+        let g = self.genome.name.strip_prefix("shipped/").unwrap_or(&self.genome.name);
+        format!("{} · {g}", self.battery.name())
     }
 
     fn run(&mut self, progress: &Mutex<JobProgress>, cancel: &AtomicBool) -> Result<TableView, String> {

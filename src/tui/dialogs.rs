@@ -75,7 +75,15 @@ impl App {
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Evolve, "New evolution run", fields)));
             }
             Action::Attach => {
-                let fields = vec![Field::text("run dir or replicate dir", "")];
+                // The directories attached before (in earlier labs too), newest first;
+                // Enter attaches the one shown unless a path is typed below it.
+                let mut fields = vec![];
+                if !self.recent.is_empty() {
+                    let shown: Vec<String> = self.recent.iter().map(|d| d.display().to_string()).collect();
+                    let names: Vec<&str> = shown.iter().map(String::as_str).collect();
+                    fields.push(Field::choice("attached before", &names, 0));
+                }
+                fields.push(Field::text("or type a run dir", ""));
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Attach, "Attach to a run", fields)));
             }
             Action::Battery => {
@@ -163,19 +171,30 @@ impl App {
                 });
             }
             FormKind::Attach => {
-                let p = f.text(0).trim();
-                if p.is_empty() {
+                let typed = f.text(f.fields.len() - 1).trim();
+                let p = if !typed.is_empty() {
+                    PathBuf::from(shellexpand_home(typed))
+                } else if f.fields.len() > 1 {
+                    self.recent[f.choice(0).min(self.recent.len() - 1)].clone()
+                } else {
                     return refuse(self, "type a directory");
-                }
-                let p = PathBuf::from(shellexpand_home(p));
+                };
                 if !super::watch::watchable(&p) {
                     return refuse(self, &format!("{}: no run.ron here or in its subdirectories", p.display()));
                 }
                 self.dialog = None;
+                self.remember_attached(p.clone());
                 self.requests.push(Request::Attach(p));
             }
             FormKind::Battery => {
                 self.dialog = None;
+                // Its progress, then its table, in view whatever the layout.
+                if let Some(b) = super::batteries::ALL.get(f.choice(0)) {
+                    if !self.tables.iter().any(|t| t.kind == b.table()) {
+                        self.put_table(super::results::TableView::empty(b.table()));
+                    }
+                    self.show_table(b.table());
+                }
                 self.requests.push(Request::Battery { kind: f.choice(0), genome: f.choice(1), reps: f.number(2) });
             }
         }

@@ -12,6 +12,8 @@ use std::time::Duration;
 #[derive(Debug)]
 pub enum Event {
     Key(KeyEvent),
+    /// A click or the wheel (with mouse capture on).
+    Mouse(crossterm::event::MouseEvent),
     Resize,
     /// Every `TICK`: steps a playing trial, reads job progress.
     Tick,
@@ -39,6 +41,15 @@ pub fn spawn_input(tx: Sender<Event>) {
                     split_alt(k).into_iter().flatten().map(Event::Key).collect()
                 }
                 Ok(crossterm::event::Event::Resize(..)) => vec![Event::Resize],
+                // Moves and drags are not used: only what a click or the wheel does.
+                Ok(crossterm::event::Event::Mouse(m))
+                    if !matches!(
+                        m.kind,
+                        crossterm::event::MouseEventKind::Moved | crossterm::event::MouseEventKind::Drag(_)
+                    ) =>
+                {
+                    vec![Event::Mouse(m)]
+                }
                 Ok(_) => continue,
                 Err(_) => return,
             };

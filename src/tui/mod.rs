@@ -24,10 +24,12 @@ pub mod job;
 pub mod keys;
 pub mod layout;
 pub mod panes;
+pub mod remember;
 pub mod render;
 pub mod results;
 pub mod saved_results;
 pub mod shipped;
+pub mod shipped_results;
 pub mod social;
 pub mod stepper;
 pub mod terminal;
@@ -55,6 +57,11 @@ pub struct Options {
     pub layout: Option<String>,
     /// Where runs started from the lab go (default: the data dir).
     pub out: Option<PathBuf>,
+    /// No mouse capture (the terminal's own selection keeps working).
+    pub no_mouse: bool,
+    /// The file of what the lab remembers between starts (`remember::path()` for the
+    /// binary; none in tests).
+    pub remember: Option<PathBuf>,
 }
 
 fn project_dirs() -> Option<directories::ProjectDirs> {
@@ -71,6 +78,21 @@ pub fn build_app(opts: &Options) -> Result<App> {
         app.put_table(t);
     }
     errors.extend(bad);
+    if let Some(p) = &opts.remember {
+        let (r, note) = remember::load(p);
+        errors.extend(note);
+        if let Some(l) = r.layout.as_deref().filter(|_| opts.layout.is_none()) {
+            // A remembered layout that is gone (a user file removed) is just not used.
+            app.set_layout(l);
+        }
+        if let Some(i) = r.speed.and_then(|v| stepper::SPEEDS.iter().position(|&s| s == v)) {
+            app.stepper.speed = i;
+        }
+        app.recent = r.attached;
+    }
+    for d in opts.attach.iter().rev() {
+        app.remember_attached(d.clone());
+    }
     if let Some(l) = &opts.layout {
         if !app.set_layout(l) {
             let names: Vec<_> = app.layouts.iter().map(|l| l.name.as_str()).collect();
@@ -98,12 +120,27 @@ pub fn build_app(opts: &Options) -> Result<App> {
 }
 
 pub fn run(opts: Options) -> Result<()> {
-    let app = build_app(&opts)?;
+    let mut app = build_app(&opts)?;
+    if let Some(why) = terminal::refuse(std::env::var("TERM").ok().as_deref()) {
+        return Err(Error::input(why));
+    }
     terminal::install_panic_hook();
-    let (mut term, bytes) = terminal::setup().map_err(|e| Error::input(format!("cannot set up the terminal: {e}")))?;
+    let (mut term, bytes) = terminal::setup(app.theme.depth, !opts.no_mouse)
+        .map_err(|e| Error::input(format!("cannot set up the terminal: {e}")))?;
     let mut notes = vec![];
-    let r = event_loop(&mut term, app, &opts, bytes, &mut notes);
+    let r = event_loop(&mut term, &mut app, &opts, bytes, &mut notes);
+    drop(term);
     terminal::restore();
+    if let Some(p) = &opts.remember {
+        let r = remember::Remembered {
+            layout: Some(app.current_layout().name.clone()),
+            speed: Some(stepper::SPEEDS[app.stepper.speed]),
+            attached: app.recent.clone(),
+        };
+        if let Err(e) = remember::save(p, &r) {
+            notes.push(format!("could not remember the lab's settings: {e}"));
+        }
+    }
     // What became of the lab's own runs, on the main screen where it stays readable.
     for n in notes {
         eprintln!("{n}");
@@ -113,7 +150,7 @@ pub fn run(opts: Options) -> Result<()> {
 
 fn event_loop(
     term: &mut terminal::Term,
-    mut app: App,
+    app: &mut App,
     opts: &Options,
     bytes: std::sync::Arc<std::sync::atomic::AtomicU64>,
     notes: &mut Vec<String>,
@@ -153,13 +190,14 @@ fn event_loop(
     let io = |e: std::io::Error| Error::input(format!("terminal: {e}"));
     loop {
         if dirty && last_draw.is_none_or(|t| t.elapsed() >= event::TICK.mul_f64(0.9)) {
-            terminal::frame(term, |f| render::draw(&app, f.area(), f.buffer_mut())).map_err(io)?;
+            terminal::frame(term, |f| render::draw(app, f.area(), f.buffer_mut())).map_err(io)?;
             dirty = false;
             last_draw = Some(Instant::now());
         }
         let Ok(ev) = rx.recv() else { break };
         dirty |= match ev {
             Event::Key(k) => app.key(k),
+            Event::Mouse(m) => app.mouse(m),
             Event::Resize => true,
             Event::Signal(s) => {
                 signalled = Some(s);
@@ -180,7 +218,7 @@ fn event_loop(
             Event::Status(s) => app.on_status(s),
             Event::JobDone(n, r) => {
                 if let Ok(t) = &r {
-                    save_result(opts, t, &mut app);
+                    save_result(opts, t, app);
                 }
                 app.on_job_done(n, r)
             }
@@ -277,7 +315,7 @@ fn event_loop(
         app.dialog = None;
         app.help = false;
         app.notice = Some(format!("detaching: waiting for {} run(s) to reach a checkpoint…", alive.len()));
-        let _ = terminal::frame(term, |f| render::draw(&app, f.area(), f.buffer_mut()));
+        let _ = terminal::frame(term, |f| render::draw(app, f.area(), f.buffer_mut()));
     }
     let wait = Duration::from_secs(if detach { 600 } else { 3 });
     let deadline = Instant::now() + wait;

@@ -37,6 +37,28 @@ impl TableKind {
     }
 }
 
+/// What the columns and rows of a table mean, in plain words (the Tables pane's footer).
+pub fn legend(kind: TableKind) -> &'static [&'static str] {
+    match kind {
+        TableKind::Individual => &[
+            "F / B: light in front of / behind the robot · S: share of trials succeeded",
+            "E1: failed an antiphototaxis trial (after the tone) · E2: failed a phototaxis trial",
+            "±95%: the 95 % interval's half-width",
+        ],
+        TableKind::SocialAnti | TableKind::SocialPhoto => &[
+            "F / B: light ahead of / behind the learner · L / R: demonstrator on its left / right",
+            "S: share of copy-trials succeeded · E3: learner lost its demonstrator in the demo",
+            "E4: demonstrator never reached its goal · E5: any other failed copy-trial",
+            "S_control: S with a ghost demonstrator (no contact) · S_still: with a still one",
+            "±95%: the 95 % interval's half-width (8 copies of a repetition count as one)",
+        ],
+        TableKind::SweepAnti | TableKind::SweepPhoto => &[
+            "L n: the demo-trial cut after n steps · F / B: light ahead of / behind the learner",
+            "S L / S R: share of copy-trials succeeded, demonstrator on the left / right",
+        ],
+    }
+}
+
 /// One row: a label ("I1", "demo L") and, per group F then B, the columns' values, with
 /// their 95 % intervals where the battery gives them (none for the paper's rows).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]

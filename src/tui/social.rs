@@ -79,7 +79,6 @@ impl TrialRun for SocialRun {
     }
 
     fn info(&self) -> TrialInfo {
-        let seg = &self.segments[self.segments.len() - 1].name;
         let trained = match self.ep.demo {
             Some(d) if !d.trained => " (training failed)",
             _ => "",
@@ -87,7 +86,8 @@ impl TrialRun for SocialRun {
         let over = matches!(self.ep.stage, Stage::Done);
         let successes = self.ep.copies.iter().filter(|c| c.success).count();
         TrialInfo {
-            label: format!("social {} {}{trained} · {seg}", behaviour_name(self.behaviour), self.condition.name()),
+            // The Arena adds the name of the segment shown (`[`/`]` move between them).
+            label: format!("social {} {}{trained}", behaviour_name(self.behaviour), self.condition.name()),
             segments: self.segments.clone(),
             goal_cm: self.model.cfg.goal_cm,
             far_factor: self.model.cfg.anti_goal_factor,

@@ -78,10 +78,24 @@ impl TrialRun for IndividualTrial {
             goal_cm: 5.0,
             far_factor: 1.5,
             max_steps: 600,
-            end: self.end.map(|e| format!("{e:?}")),
+            end: self.end.map(end_words),
             score: self.end.map(|_| self.score()),
         }
     }
+}
+
+/// Why an individual trial ended, in plain words.
+pub fn end_words(e: crate::task::individual::EndReason) -> String {
+    use crate::task::individual::EndReason as E;
+    match e {
+        E::Time => "time up",
+        E::ReachedLight => "reached the light",
+        E::LeftLight => "went too far from the light",
+        E::Collisions => "too many collisions",
+        E::WrongWay => "went the wrong way too long",
+        E::ToneEnded => "the tone ended",
+    }
+    .to_string()
 }
 
 /// Where the light starts relative to a single robot's heading.

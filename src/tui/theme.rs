@@ -1,34 +1,139 @@
-//! Colours and styles in one place. `NO_COLOR` turns every colour off; selection and
-//! focus are shown with REVERSED/BOLD so they survive without colour.
+//! Colours and styles in one place. `NO_COLOR` turns every colour off; otherwise the
+//! colours are those the terminal advertises (`COLORTERM`, `TERM`: 8, 16, 256 colours or
+//! truecolour, see [`Depth::from_env`]); selection and focus are shown with
+//! REVERSED/BOLD so they survive without colour.
 
 use ratatui::style::{Color, Modifier, Style};
+
+/// How many colours the terminal says it has.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Depth {
+    /// No colour at all (`TERM=vt100`, or `NO_COLOR`).
+    None,
+    /// The 8 basic colours (`TERM=xterm`, `linux`, `screen`…): no bright ones, no grey.
+    Ansi8,
+    /// 8 basic and 8 bright colours (`TERM=*-16color`).
+    Ansi16,
+    /// `TERM=*-256color`.
+    Ansi256,
+    /// `COLORTERM=truecolor` or `24bit`.
+    TrueColor,
+}
+
+impl Depth {
+    /// What `COLORTERM` and `TERM` advertise.
+    pub fn from_env() -> Depth {
+        let get = |k: &str| std::env::var(k).unwrap_or_default().to_lowercase();
+        Depth::of(&get("TERM"), &get("COLORTERM"))
+    }
+    pub fn of(term: &str, colorterm: &str) -> Depth {
+        if matches!(colorterm, "truecolor" | "24bit") || term.ends_with("-direct") {
+            return Depth::TrueColor;
+        }
+        if term.contains("256color") {
+            return Depth::Ansi256;
+        }
+        if term.contains("16color") || term.contains("88color") {
+            return Depth::Ansi16;
+        }
+        let mono = ["", "dumb", "vt52", "vt100", "vt102", "vt220", "vt320", "xterm-mono", "xterm-old"];
+        if mono.contains(&term) || term.ends_with("-m") || term.ends_with("-mono") {
+            return Depth::None;
+        }
+        Depth::Ansi8
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Depth::None => "no colour",
+            Depth::Ansi8 => "8 colours",
+            Depth::Ansi16 => "16 colours",
+            Depth::Ansi256 => "256 colours",
+            Depth::TrueColor => "truecolour",
+        }
+    }
+}
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Theme {
     pub color: bool,
+    pub depth: Depth,
+}
+
+/// A named colour as 24-bit RGB (xterm's default palette), for truecolour terminals.
+fn rgb(c: Color) -> Color {
+    let (r, g, b) = match c {
+        Color::Black => (0, 0, 0),
+        Color::Red => (205, 0, 0),
+        Color::Green => (0, 205, 0),
+        Color::Yellow => (205, 205, 0),
+        Color::Blue => (0, 0, 238),
+        Color::Magenta => (205, 0, 205),
+        Color::Cyan => (0, 205, 205),
+        Color::Gray => (229, 229, 229),
+        Color::DarkGray => (127, 127, 127),
+        Color::LightRed => (255, 0, 0),
+        Color::LightGreen => (0, 255, 0),
+        Color::LightYellow => (255, 255, 0),
+        Color::LightBlue => (92, 92, 255),
+        Color::LightMagenta => (255, 0, 255),
+        Color::LightCyan => (0, 255, 255),
+        Color::White => (255, 255, 255),
+        c => return c,
+    };
+    Color::Rgb(r, g, b)
+}
+
+/// A named colour among the 8 basic ones (bright → its basic colour; grey → none).
+fn basic(c: Color) -> Color {
+    match c {
+        Color::LightRed => Color::Red,
+        Color::LightGreen => Color::Green,
+        Color::LightYellow => Color::Yellow,
+        Color::LightBlue => Color::Blue,
+        Color::LightMagenta => Color::Magenta,
+        Color::LightCyan => Color::Cyan,
+        Color::White => Color::Gray,
+        Color::DarkGray => Color::Reset,
+        c => c,
+    }
 }
 
 impl Theme {
-    /// Colour unless the `NO_COLOR` environment variable is set (to anything non-empty).
+    /// Colour unless the `NO_COLOR` environment variable is set (to anything non-empty),
+    /// as many colours as the terminal advertises.
     pub fn from_env() -> Theme {
-        Theme { color: std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()) }
+        let no_color = std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty());
+        Theme::with_depth(if no_color { Depth::None } else { Depth::from_env() })
+    }
+    pub fn with_depth(depth: Depth) -> Theme {
+        Theme { color: depth != Depth::None, depth }
+    }
+    /// Colour (256 colours) or none: the screen tests' two themes.
+    pub fn new(color: bool) -> Theme {
+        Theme::with_depth(if color { Depth::Ansi256 } else { Depth::None })
     }
     pub fn plain() -> Theme {
-        Theme { color: false }
+        Theme::new(false)
     }
     fn c(&self, c: Color) -> Color {
-        if self.color {
-            c
-        } else {
-            Color::Reset
+        match self.depth {
+            Depth::None => Color::Reset,
+            Depth::Ansi8 => basic(c),
+            Depth::Ansi16 | Depth::Ansi256 => c,
+            Depth::TrueColor => rgb(c),
         }
     }
     fn fg(&self, c: Color) -> Style {
-        if self.color {
-            Style::default().fg(c)
-        } else {
-            Style::default()
+        match self.depth {
+            Depth::None => Style::default(),
+            // No grey among 8 colours: faint instead.
+            Depth::Ansi8 if c == Color::DarkGray => Style::default().add_modifier(Modifier::DIM),
+            _ => Style::default().fg(self.c(c)),
         }
+    }
+    /// The light's glyph colour.
+    pub fn sun(&self) -> Style {
+        self.fg(Color::Yellow)
     }
     pub fn selected(&self) -> Style {
         Style::default().add_modifier(Modifier::REVERSED)

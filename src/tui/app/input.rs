@@ -95,10 +95,123 @@ impl App {
         if self.focused() == PaneKind::Runs && self.runs_filter_key(k) {
             return true;
         }
+        // The tables pop-up takes the Tables pane's keys; Esc or T closes it.
+        if self.tables_popup {
+            if matches!(k.code, KeyCode::Esc | KeyCode::Char('T')) {
+                self.tables_popup = false;
+                return true;
+            }
+            if matches!(k.code, KeyCode::Char('j' | 'k' | 'J' | 'K') | KeyCode::Down | KeyCode::Up)
+                || matches!(k.code, KeyCode::PageDown | KeyCode::PageUp)
+            {
+                return self.pane_key_in(PaneKind::Tables, k);
+            }
+        }
         if self.global_key(k) {
             return true;
         }
         self.pane_key(k)
+    }
+
+    /// The focused pane's key; a key of another pane works there when it is shown, and
+    /// otherwise the status line says which pane it needs.
+    fn pane_key(&mut self, k: KeyEvent) -> bool {
+        let focused = self.focused();
+        if self.pane_key_in(focused, k) {
+            return true;
+        }
+        let owners = crate::tui::keys::owners(k.code);
+        if owners.is_empty() {
+            return false;
+        }
+        let key = crate::tui::keys::key_name(k.code);
+        let panes = self.current_layout().panes();
+        if let [p] = owners {
+            if panes.contains(p) || (*p == PaneKind::Tables && self.tables_popup) {
+                if k.code == KeyCode::Char('/') {
+                    // The filter takes the keys typed next, in its own pane.
+                    self.focus = panes.iter().position(|x| x == p).unwrap_or(self.focus);
+                }
+                return self.pane_key_in(*p, k);
+            }
+            let how = if *p == PaneKind::Tables { "T shows the tables" } else { "l: next layout" };
+            self.notice = Some(format!(
+                "{key} is for the {} pane, not in layout {} ({how})",
+                p.title(),
+                self.current_layout().name
+            ));
+        } else {
+            let names: Vec<&str> = owners.iter().map(|p| p.title()).collect();
+            self.notice = Some(format!(
+                "{key} selects in the {} panes: Tab (or a click) focuses one; here is {}",
+                names.join(", "),
+                focused.title()
+            ));
+        }
+        true
+    }
+
+    /// A mouse event: a click focuses the pane under it (and picks the run row clicked
+    /// in Runs); the wheel scrolls the pane under the pointer without focusing it.
+    pub fn mouse(&mut self, m: crossterm::event::MouseEvent) -> bool {
+        use crossterm::event::{MouseButton, MouseEventKind};
+        let (x, y) = (m.column, m.row);
+        let screen = self.screen.get();
+        let main = ratatui::layout::Rect { height: screen.height.saturating_sub(1), ..screen };
+        let inside = |r: ratatui::layout::Rect| x >= r.x && x < r.right() && y >= r.y && y < r.bottom();
+        if self.help || self.dialog.is_some() {
+            return false;
+        }
+        if self.tables_popup {
+            let r = crate::tui::render::popup_area(main);
+            return match m.kind {
+                MouseEventKind::Down(MouseButton::Left) if !inside(r) => {
+                    self.tables_popup = false;
+                    true
+                }
+                MouseEventKind::ScrollDown => self.pane_key_in(PaneKind::Tables, KeyEvent::from(KeyCode::PageDown)),
+                MouseEventKind::ScrollUp => self.pane_key_in(PaneKind::Tables, KeyEvent::from(KeyCode::PageUp)),
+                _ => false,
+            };
+        }
+        let panes = self.current_layout().split(main);
+        let Some(i) = panes.iter().position(|(_, r)| inside(*r)) else { return false };
+        let (kind, r) = panes[i];
+        match m.kind {
+            MouseEventKind::Down(MouseButton::Left) => {
+                self.focus = i;
+                self.notice = None;
+                if kind == PaneKind::Runs {
+                    let shown = crate::tui::panes::runs::order(&self.runs, &self.runs_view);
+                    if let Some(p) = crate::tui::panes::runs::row_at(&shown, self.run_sel, r, y) {
+                        self.run_sel = shown[p];
+                    }
+                }
+                true
+            }
+            MouseEventKind::ScrollDown | MouseEventKind::ScrollUp => {
+                let down = m.kind == MouseEventKind::ScrollDown;
+                let key = match kind {
+                    PaneKind::Arena => KeyCode::Char(if down { 'Z' } else { 'z' }),
+                    PaneKind::Tables => {
+                        if down {
+                            KeyCode::PageDown
+                        } else {
+                            KeyCode::PageUp
+                        }
+                    }
+                    _ => {
+                        if down {
+                            KeyCode::Down
+                        } else {
+                            KeyCode::Up
+                        }
+                    }
+                };
+                self.pane_key_in(kind, KeyEvent::from(key))
+            }
+            _ => false,
+        }
     }
 
     /// The Runs pane's filter: while typing (after `/`) every key edits it, Enter keeps
@@ -200,6 +313,11 @@ impl App {
                 None => self.notice = Some("no battery is running".into()),
             },
             KeyCode::Char('m') => self.dialog = Some(Dialog::Menu(Menu::main())),
+            KeyCode::Char('T') => match self.current_layout().panes().iter().position(|&p| p == PaneKind::Tables) {
+                Some(i) => self.focus = i,
+                None => self.tables_popup = true,
+            },
+            KeyCode::Char('g') => self.fitness_aggregate = !self.fitness_aggregate,
             KeyCode::Enter if !matches!(self.focused(), PaneKind::Neurons | PaneKind::Runs) => {
                 self.dialog = Some(Dialog::Menu(Menu::main()))
             }
@@ -237,10 +355,11 @@ impl App {
         true
     }
 
-    fn pane_key(&mut self, k: KeyEvent) -> bool {
+    /// The key `k` as pane `pane` reads it; false if the pane has no use for it.
+    fn pane_key_in(&mut self, pane: PaneKind, k: KeyEvent) -> bool {
         let down = matches!(k.code, KeyCode::Down | KeyCode::Char('j'));
         let up = matches!(k.code, KeyCode::Up | KeyCode::Char('k'));
-        match self.focused() {
+        match pane {
             PaneKind::Neurons => match k.code {
                 KeyCode::Char('s') => self.neurons.rates = !self.neurons.rates,
                 KeyCode::Enter => self.neurons.enlarged = !self.neurons.enlarged,
@@ -256,11 +375,11 @@ impl App {
                 KeyCode::Char('z') => self.arena.zoom = (self.arena.zoom * 1.5).min(8.0),
                 KeyCode::Char('Z') => self.arena.zoom = (self.arena.zoom / 1.5).max(0.25),
                 KeyCode::Char('c') => self.arena.follow = !self.arena.follow,
+                KeyCode::Char('i') => self.arena.legend = !self.arena.legend,
                 _ => return false,
             },
             PaneKind::Fitness => match k.code {
                 KeyCode::Char('d') => self.fitness_dots = !self.fitness_dots,
-                KeyCode::Char('g') => self.fitness_aggregate = !self.fitness_aggregate,
                 KeyCode::Char('x') => match self.runs.get(self.run_sel) {
                     Some(RunCurve { own: Some(id), state: RunState::Running, label, .. }) => {
                         self.notice = Some(format!("{label}: stopping after this generation"));
@@ -286,7 +405,6 @@ impl App {
                 }
                 KeyCode::Enter => self.open_run_curves(),
                 KeyCode::Char('R') => self.resume_selected(),
-                KeyCode::Char('g') => self.fitness_aggregate = !self.fitness_aggregate,
                 _ if down => self.move_in_runs(1),
                 _ if up => self.move_in_runs(-1),
                 _ => return false,

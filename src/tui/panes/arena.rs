@@ -1,6 +1,9 @@
 //! Arena: the robots as discs with heading marks (demonstrator and learner drawn
-//! apart, and labelled so it reads without colour), their trails, the light with its
-//! 5 cm goal circle and the 1.5·d0 circle, the tone while it sounds; zoom and follow.
+//! apart, and labelled so it reads without colour, with an arrow for the heading), their
+//! trails, the light with its 5 cm goal circle and the 1.5·d0 circle, the tone while it
+//! sounds; zoom and follow. The title names the segment shown (training, demo, copy N),
+//! the bottom line says whose light distance `d` is, and `i` toggles a legend of every
+//! mark; how a trial ended is written inside the arena, wrapped, never cut.
 
 use super::frame;
 use crate::sim::robot::BODY_RADIUS_CM;
@@ -8,11 +11,11 @@ use crate::tui::app::{App, View};
 use crate::tui::stepper::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::{Color, Style};
+use ratatui::style::Style;
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::canvas::{Canvas, Circle, Line as Seg, Points};
-use ratatui::widgets::Widget;
+use ratatui::widgets::{Paragraph, Widget, Wrap};
 
 /// The world window [x0, x1] × [y0, y1] for a pane of `w`×`h` cells, keeping circles
 /// round (a cell is about twice as tall as wide).
@@ -26,17 +29,16 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let t = app.theme;
     let rec = &view.records[view.cursor];
     let info = view.info;
-    let mut facts = format!(" step {} · d {:.1} cm", rec.step, rec.distance);
-    if let Some(e) = &info.end {
-        if view.cursor + 1 == view.records.len() {
-            facts.push_str(&format!(" · {e}"));
-            if let Some(s) = info.score {
-                facts.push_str(&format!(" F' {s:.3}"));
-            }
-        }
-    }
-    facts.push(' ');
-    let mut block = frame(app, "Arena", info.label.clone(), area, focused)
+    let seg_id = view.segs[view.cursor];
+    let seg = &info.segments[seg_id.min(info.segments.len() - 1)];
+    let social = seg.roles.iter().any(|r| *r != Role::Clone);
+    let whose = distance_of(&seg.roles);
+    let facts = format!(" step {} · d({whose}) {:.1} cm ", rec.step, rec.distance);
+    // The segment shown; when the title is too long, the behaviour is shortened first.
+    let title = if social { format!("{} · {}", info.label, seg.name) } else { info.label.clone() };
+    let room = area.width.saturating_sub(13) as usize;
+    let title = if title.chars().count() > room { title.replacen("social ", "", 1) } else { title };
+    let mut block = frame(app, "Arena", title, area, focused)
         .title_bottom(Line::from(super::truncate(&facts, area.width.saturating_sub(16) as usize)));
     if rec.tone {
         block = block.title_top(Line::from(Span::styled(" ♪ TONE ", t.tone())).right_aligned());
@@ -48,8 +50,6 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     bottom.push(' ');
     block = block.title_bottom(Line::from(Span::styled(bottom, t.dim())).right_aligned());
     let inner = block.inner(area);
-    let seg_id = view.segs[view.cursor];
-    let seg = &info.segments[seg_id.min(info.segments.len() - 1)];
     // The segment's records: trails and the view window do not jump across segments.
     let first = view.segs[..=view.cursor].iter().rposition(|s| *s != seg_id).map_or(0, |i| i + 1);
     let start = &view.records[first];
@@ -81,10 +81,13 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         Role::Learner => t.learner(),
         Role::Clone => t.clone_robot(i),
     };
-    let label = |i: usize| match seg.roles.get(i).copied().unwrap_or(Role::Clone) {
-        Role::Demonstrator => "D".to_string(),
-        Role::Learner => "L".to_string(),
-        Role::Clone => format!("{}", i + 1),
+    let label = |i: usize, theta: f64| {
+        let who = match seg.roles.get(i).copied().unwrap_or(Role::Clone) {
+            Role::Demonstrator => "D".to_string(),
+            Role::Learner => "L".to_string(),
+            Role::Clone => format!("{}", i + 1),
+        };
+        format!("{who}{}", arrow(theta, ascii))
     };
     Canvas::default()
         .block(block)
@@ -113,11 +116,69 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
             }
             for (i, r) in rec.robots.iter().enumerate() {
                 let s = Style::default().fg(colour(i));
-                ctx.print(r.x + 1.4 * BODY_RADIUS_CM, r.y + 1.4 * BODY_RADIUS_CM, Span::styled(label(i), s));
+                ctx.print(r.x + 1.4 * BODY_RADIUS_CM, r.y + 1.4 * BODY_RADIUS_CM, Span::styled(label(i, r.theta), s));
             }
             let sun = if ascii { "*" } else { "☼" };
-            let ls = Style::default().fg(if t.color { Color::Yellow } else { Color::Reset });
+            let ls = t.sun();
             ctx.print(light.0, light.1, Span::styled(sun, if rec.tone { t.tone() } else { ls }));
         })
         .render(area, buf);
+    let over = (view.cursor + 1 == view.records.len()).then_some(info.end.as_ref()).flatten();
+    let mut notes: Vec<Line> = vec![];
+    if let Some(e) = over {
+        let score = info.score.map_or(String::new(), |s| format!(" · score {s:.3}"));
+        notes.push(Line::from(Span::styled(format!("over: {e}{score}"), t.warn())));
+    }
+    if app.arena.legend {
+        notes.extend(legend(app, &seg.roles).into_iter().map(|l| Line::from(Span::styled(l, t.dim()))));
+    }
+    if !notes.is_empty() && inner.width > 0 {
+        let w = inner.width as usize;
+        let h: usize = notes.iter().map(|l| l.width().max(1).div_ceil(w)).sum();
+        let r = Rect { height: (h as u16).min(inner.height), ..inner };
+        ratatui::widgets::Clear.render(r, buf);
+        Paragraph::new(notes).wrap(Wrap { trim: true }).render(r, buf);
+    }
+}
+
+/// Whose light distance `d` is: the one robot's, the learner's in a demo (the paper's
+/// d_l), or the group's centroid.
+pub fn distance_of(roles: &[Role]) -> &'static str {
+    match roles {
+        [Role::Demonstrator] => "D",
+        [_, Role::Learner] | [Role::Learner] => "L",
+        [_] => "1",
+        _ => "centroid",
+    }
+}
+
+/// The arrow of a heading (radians, counter-clockwise from +x, y up), 8 ways.
+pub fn arrow(theta: f64, ascii: bool) -> &'static str {
+    const U: [&str; 8] = ["→", "↗", "↑", "↖", "←", "↙", "↓", "↘"];
+    const A: [&str; 8] = [">", "/", "^", "\\", "<", "/", "v", "\\"];
+    let k = ((theta / std::f64::consts::FRAC_PI_4).round() as i64).rem_euclid(8) as usize;
+    if ascii {
+        A[k]
+    } else {
+        U[k]
+    }
+}
+
+/// The legend (`i`): every mark of the arena, and whose distance `d` is.
+pub fn legend(app: &App, roles: &[Role]) -> Vec<String> {
+    let a = app.ascii;
+    let (sun, dot, arr) = if a { ("*", "o", ">") } else { ("☼", "○", "→") };
+    let who = match distance_of(roles) {
+        "D" => "the demonstrator's",
+        "L" => "the learner's",
+        "1" => "robot 1's",
+        _ => "the robots' centroid's",
+    };
+    let robots =
+        if roles.iter().any(|r| *r != Role::Clone) { "D demonstrator · L learner" } else { "1 2 3 the clones" };
+    vec![
+        format!("{sun} light · small ring: the 5 cm goal · large ring: 1.5·d0, too far"),
+        format!("{dot}{arr} robot and heading · {robots} · dots: trails"),
+        format!("d: {who} distance to the light · i hides this"),
+    ]
 }

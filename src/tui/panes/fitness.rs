@@ -117,18 +117,28 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
                 RunState::Failed(why) => format!("failed: {why}"),
                 _ => super::runs::state_text(&super::runs::row(r).state),
             };
-            let run = match r.rows.last() {
-                Some(l) => format!(
-                    "{} · {state} · gen {}/{} best {:.3} mean {:.3}",
-                    r.label,
-                    l.generation + 1,
-                    r.generations,
-                    l.best,
-                    l.mean
-                ),
-                None => format!("{} · {state} · no generation yet", r.label),
+            // The whole title if it fits; else shorter ones that keep the numbers
+            // (generation, best) before the names.
+            let phase_s = phase_title(phase, shown.len(), aggregate_view);
+            let p = phase.map_or("p?".to_string(), |p| format!("p{p}"));
+            let room = area.width.saturating_sub("Fitness".len() as u16 + 6) as usize;
+            let candidates = match r.rows.last() {
+                Some(l) => {
+                    let (g, n, b) = (l.generation + 1, r.generations, l.best);
+                    vec![
+                        format!("{phase_s} · {} · {state} · gen {g}/{n} best {b:.3} mean {:.3}", r.label, l.mean),
+                        format!("{phase_s} · {} {g}/{n} best {b:.3}", r.label),
+                        format!("{p} · {} {g}/{n} best {b:.3}", r.label),
+                        format!("{p} {g}/{n} best {b:.3}"),
+                        format!("{p} best {b:.3}"),
+                    ]
+                }
+                None => {
+                    vec![format!("{phase_s} · {} · {state} · no generation yet", r.label), format!("{p} · {}", r.label)]
+                }
             };
-            format!("{} · {run}", phase_title(phase, shown.len(), aggregate_view))
+            let last = candidates.last().cloned().unwrap_or_default();
+            candidates.into_iter().find(|c| c.chars().count() <= room).unwrap_or(last)
         }
         None => String::new(),
     };

@@ -98,7 +98,28 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let wide = inner.width >= 34;
     let label_w: u16 = if wide { 12 } else { 4 };
     let spark_w = inner.width.saturating_sub(label_w) as usize;
-    let start = shown.len().saturating_sub(spark_w);
+    let start = page_start(shown.len(), spark_w);
+    // Rows out of view are counted on the bottom border, so none is hidden unsaid.
+    let (above, below) = (top, rows.len().saturating_sub(top + h));
+    let count = |range: &[Result<usize, &str>]| range.iter().filter(|r| r.is_ok()).count();
+    let (n_above, n_below) = (count(&rows[..above]), count(&rows[rows.len() - below..]));
+    if n_above + n_below > 0 && area.height >= 2 {
+        let (up, down) = if app.ascii { ("^", "v") } else { ("▲", "▼") };
+        let mut m = String::from(" ");
+        if n_above > 0 {
+            m.push_str(&format!("{up}{n_above} above "));
+        }
+        if n_below > 0 {
+            m.push_str(&format!("{down}{n_below} below "));
+        }
+        m.push_str("(j/k) ");
+        buf.set_string(
+            area.x + 1,
+            area.bottom() - 1,
+            super::truncate(&m, area.width.saturating_sub(2) as usize),
+            t.dim(),
+        );
+    }
     for (k, row) in rows.iter().skip(top).take(h).enumerate() {
         let y = inner.y + k as u16;
         let line_area = Rect { y, height: 1, ..inner };
@@ -123,6 +144,17 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         }
         sp.render(Rect { x: inner.x + label_w, y, width: spark_w as u16, height: 1 }, buf);
     }
+}
+
+/// The first step drawn in a trace `w` cells wide of `n` steps: the trace fills its row,
+/// then moves on a quarter of a row at a time (not one cell a step, which would redraw every
+/// cell of every trace at every step: terminal output over a slow link).
+pub fn page_start(n: usize, w: usize) -> usize {
+    if n <= w || w == 0 {
+        return 0;
+    }
+    let page = (w / 4).max(1);
+    (n - w).div_ceil(page) * page
 }
 
 /// min..max, widened when flat so a constant trace sits mid-row.

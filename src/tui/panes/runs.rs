@@ -135,6 +135,25 @@ fn fit_name(name: &str, w: usize) -> String {
     format!("…{tail}")
 }
 
+/// The first row of the list shown when the pane's body holds `body` rows: the
+/// selected row stays in view.
+fn first_shown(at: Option<usize>, body: usize) -> usize {
+    at.map_or(0, |p| (p + 1).saturating_sub(body))
+}
+
+/// The place in `shown` (the listed runs, in order) of the row drawn at screen row `y`
+/// of a Runs pane drawn in `area`, with `sel` selected; `None` for the header, the border
+/// or below the last row.
+pub fn row_at(shown: &[usize], sel: usize, area: Rect, y: u16) -> Option<usize> {
+    let (top, bottom) = (area.y + 2, area.bottom().saturating_sub(1));
+    if y < top || y >= bottom {
+        return None;
+    }
+    let body = bottom.saturating_sub(top) as usize;
+    let k = first_shown(shown.iter().position(|&i| i == sel), body) + (y - top) as usize;
+    (k < shown.len()).then_some(k)
+}
+
 pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool) {
     let t = app.theme;
     let v = &app.runs_view;
@@ -205,7 +224,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     lines.push(Line::from(Span::styled(h, t.title(false))));
     let body = inner.height as usize - 1;
     let at = shown.iter().position(|&i| i == app.run_sel);
-    let skip = at.map_or(0, |p| (p + 1).saturating_sub(body));
+    let skip = first_shown(at, body);
     for (k, (&i, (r, x))) in shown.iter().zip(rows.iter().zip(&texts)).enumerate().skip(skip).take(body) {
         let sel = at == Some(k);
         let mark = match (sel, app.ascii) {

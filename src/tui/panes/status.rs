@@ -1,10 +1,11 @@
 //! The status line: the trial shown, the evolution running (generation, ETA), a
-//! battery's progress, FROZEN, and key hints — dropped from the right when narrow; a
-//! notice (the answer to the last key) is kept whole if the line can hold it.
+//! battery's progress, FROZEN, and key hints — the focused pane's own keys first, then
+//! the global ones, dropped from the right when narrow; a notice (the answer to the last
+//! key) is kept whole if the line can hold it.
 
 use crate::evolve::run::human_duration;
 use crate::tui::app::{App, RunState};
-use crate::tui::keys::HINTS;
+use crate::tui::keys::{pane_hints, HINTS};
 use crate::tui::stepper::SPEEDS;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -18,8 +19,16 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     if app.frozen.is_some() {
         parts.push(Span::styled(" FROZEN (f) ", t.tone()));
     }
-    let play = if s.playing { "▶" } else { "⏸" };
-    let play = if app.ascii {
+    // A layout without Arena and Neurons holds the trial where it is.
+    let hidden = s.playing && !app.trial_shown();
+    let play = if hidden {
+        "hidden"
+    } else if s.playing {
+        "▶"
+    } else {
+        "⏸"
+    };
+    let play = if app.ascii && !hidden {
         if s.playing {
             ">"
         } else {
@@ -68,13 +77,32 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     match &app.notice {
         Some(n) => parts.push(Span::styled(format!("│ {}", super::truncate(n, room.saturating_sub(2))), t.warn())),
         None => {
-            let mut hints = String::from("│");
-            for (k, what) in HINTS {
-                let h = format!(" {k}:{what}");
+            let mut hints = String::from("│ ?:help");
+            let pane = if app.tables_popup { crate::tui::layout::PaneKind::Tables } else { app.focused() };
+            let own = pane_hints(pane);
+            let head = format!(" {}:", pane.title());
+            if hints.chars().count() + head.chars().count() <= room {
+                hints.push_str(&head);
+            }
+            for (k, what) in own {
+                let h = format!(" {k} {what}");
                 if hints.chars().count() + h.chars().count() > room {
                     break;
                 }
                 hints.push_str(&h);
+            }
+            // Then the global keys, after a bar, if any of them fits.
+            let mut globals = String::new();
+            for (k, what) in HINTS.iter().skip(1) {
+                let h = format!(" {k}:{what}");
+                if hints.chars().count() + 2 + globals.chars().count() + h.chars().count() > room {
+                    break;
+                }
+                globals.push_str(&h);
+            }
+            if !globals.is_empty() {
+                hints.push_str(" │");
+                hints.push_str(&globals);
             }
             parts.push(Span::styled(hints, t.dim()));
         }

@@ -1,23 +1,43 @@
 //! Tables: post-evaluation results in the paper's layout (conditions F and B side by
-//! side), our rows above the paper's, and a progress bar while a battery runs. When
-//! narrow only the S columns are kept.
+//! side): the lab's own battery of this kind, the shipped agent's published one (the
+//! agent stepped in the arena, else the opening agent), then the paper's; a progress
+//! bar while a battery runs, and a footer saying what the columns mean. When narrow
+//! only the S columns are kept; the label column is as wide as the labels (cut at the
+//! front, so `…agent-1 L` keeps its side).
 
 use super::frame;
 use crate::tui::app::{App, View};
-use crate::tui::results::{paper, paper_note, Row};
+use crate::tui::results::{legend, paper, paper_note, Row, TableView};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{LineGauge, Paragraph, Widget};
+use ratatui::widgets::{LineGauge, Paragraph, Widget, Wrap};
 
 const CELL: usize = 7;
-const LABEL: usize = 12;
+/// The narrowest label column.
+const LABEL_MIN: usize = 8;
 
-fn cells(r: &Row, per: usize, s_only: bool, style: Style) -> Line<'static> {
-    let mut spans = vec![Span::styled(format!("{:<LABEL$}", super::truncate(&r.label, LABEL - 1)), style)];
+/// `s` in `w` columns, cut at the front (the end tells rows apart: `… L`, `… R`).
+fn fit_label(s: &str, w: usize) -> String {
+    let n = s.chars().count();
+    if n <= w {
+        return format!("{s:<w$}");
+    }
+    let tail: String = s.chars().skip(n + 1 - w.max(1)).collect();
+    format!("…{tail}")
+}
+
+struct Cols {
+    per: usize,
+    s_only: bool,
+    label: usize,
+}
+
+fn cells(r: &Row, c: &Cols, style: Style) -> Line<'static> {
+    let mut spans = vec![Span::styled(format!("{} ", fit_label(&r.label, c.label - 1)), style)];
     for (i, v) in r.values.iter().enumerate() {
-        if s_only && i % per != 0 {
+        if c.s_only && i % c.per != 0 {
             continue;
         }
         let s = match v {
@@ -25,7 +45,7 @@ fn cells(r: &Row, per: usize, s_only: bool, style: Style) -> Line<'static> {
             None => format!("{:>CELL$}", "—"),
         };
         spans.push(Span::styled(s, style));
-        if i % per == per - 1 {
+        if i % c.per == c.per - 1 {
             spans.push(Span::raw("  "));
         }
     }
@@ -34,13 +54,13 @@ fn cells(r: &Row, per: usize, s_only: bool, style: Style) -> Line<'static> {
 
 /// The 95 % intervals of `r`'s cells as half-widths (the larger side: the intervals are
 /// Wilson's, not symmetric), on a line of their own; `None` if the row has none.
-fn interval_cells(r: &Row, per: usize, s_only: bool, style: Style) -> Option<Line<'static>> {
+fn interval_cells(r: &Row, c: &Cols, style: Style) -> Option<Line<'static>> {
     if r.ci.iter().all(Option::is_none) {
         return None;
     }
-    let mut spans = vec![Span::styled(format!("{:<LABEL$}", "  ±95%"), style)];
+    let mut spans = vec![Span::styled(format!("{:<w$}", "  ±95%", w = c.label), style)];
     for (i, v) in r.values.iter().enumerate() {
-        if s_only && i % per != 0 {
+        if c.s_only && i % c.per != 0 {
             continue;
         }
         let s = match (v, r.ci.get(i).copied().flatten()) {
@@ -48,11 +68,21 @@ fn interval_cells(r: &Row, per: usize, s_only: bool, style: Style) -> Option<Lin
             _ => " ".repeat(CELL),
         };
         spans.push(Span::styled(s, style));
-        if i % per == per - 1 {
+        if i % c.per == c.per - 1 {
             spans.push(Span::raw("  "));
         }
     }
     Some(Line::from(spans))
+}
+
+fn section(lines: &mut Vec<Line<'static>>, t: &TableView, c: &Cols, width: usize, dim: Style, style: Style) {
+    if !t.about.is_empty() {
+        lines.push(Line::from(Span::styled(super::truncate(&t.about, width), dim)));
+    }
+    for r in &t.ours {
+        lines.push(cells(r, c, style));
+        lines.extend(interval_cells(r, c, dim));
+    }
 }
 
 pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool) {
@@ -70,19 +100,27 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         LineGauge::default().ratio(j.ratio()).label(label).filled_style(t.warn()).render(g, buf);
         inner.height -= 1;
     }
+    let genome = app.genomes.get(app.stepper.spec.genome).map_or("", |g| g.name.as_str());
+    let shipped = crate::tui::shipped_results::table(genome, tv.kind);
+    let papers = paper(tv.kind);
     let cols = tv.kind.columns();
     let per = cols.len();
-    let full = LABEL + 2 * (per * CELL + 2);
-    let s_only = (inner.width as usize) < full;
+    let numbers = 2 * (per * CELL + 2);
+    let s_only = (inner.width as usize) < LABEL_MIN + numbers;
+    let numbers = if s_only { 2 * (CELL + 2) } else { numbers };
+    let longest = tv.ours.iter().chain(shipped.iter().flat_map(|s| &s.ours)).chain(&papers);
+    let longest = longest.map(|r| r.label.chars().count()).max().unwrap_or(0) + 1;
+    let label = longest.max(LABEL_MIN).min((inner.width as usize).saturating_sub(numbers).max(LABEL_MIN));
+    let c = Cols { per, s_only, label };
     let shown: Vec<&str> = if s_only { vec!["S"] } else { cols.to_vec() };
     let group_w = shown.len() * CELL + 2;
     let mut lines = vec![];
     lines.push(Line::from(vec![
-        Span::raw(" ".repeat(LABEL)),
+        Span::raw(" ".repeat(label)),
         Span::styled(format!("{:<group_w$}", format!("{:>CELL$}", "F")), Style::default()),
         Span::styled(format!("{:>CELL$}", "B"), Style::default()),
     ]));
-    let mut head = vec![Span::raw(" ".repeat(LABEL))];
+    let mut head = vec![Span::raw(" ".repeat(label))];
     for _ in 0..2 {
         for c in &shown {
             head.push(Span::styled(format!("{c:>CELL$}"), t.title(false)));
@@ -91,23 +129,32 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     }
     lines.push(Line::from(head));
     let fixed = lines.len();
+    let w = inner.width as usize;
     if tv.ours.is_empty() {
-        lines.push(Line::from(Span::styled("ours: not run yet · b: run a battery", t.dim())));
+        lines.push(Line::from(Span::styled("this lab: not run yet · b runs a battery", t.dim())));
     } else {
-        if !tv.about.is_empty() {
-            lines.push(Line::from(Span::styled(super::truncate(&tv.about, inner.width as usize), t.dim())));
-        }
-        for r in &tv.ours {
-            lines.push(cells(r, per, s_only, Style::default()));
-            lines.extend(interval_cells(r, per, s_only, t.dim()));
-        }
+        lines.push(Line::from(Span::styled("this lab:", t.dim())));
+        section(&mut lines, tv, &c, w, t.dim(), Style::default());
+    }
+    if let Some(s) = shipped {
+        lines.push(Line::from(Span::styled("shipped:", t.dim())));
+        section(&mut lines, s, &c, w, t.dim(), Style::default());
     }
     lines.push(Line::from(Span::styled("paper:", t.dim())));
     if let Some(n) = paper_note(tv.kind) {
-        lines.push(Line::from(Span::styled(super::truncate(n, inner.width as usize), t.dim())));
+        lines.push(Line::from(Span::styled(super::truncate(n, w), t.dim())));
     }
-    for r in paper(tv.kind) {
-        lines.push(cells(&r, per, s_only, t.dim()));
+    for r in &papers {
+        lines.push(cells(r, &c, t.dim()));
+    }
+    // The footer: what the columns mean, wrapped, when the pane has room for it besides
+    // a few rows of the table.
+    let foot: Vec<Line> = legend(tv.kind).iter().map(|l| Line::from(Span::styled(*l, t.dim()))).collect();
+    let foot_h: usize = foot.iter().map(|l| l.width().max(1).div_ceil(w.max(1))).sum();
+    if inner.height as usize >= fixed + 6 + foot_h {
+        let r = Rect { y: inner.y + inner.height - foot_h as u16, height: foot_h as u16, ..inner };
+        Paragraph::new(foot).wrap(Wrap { trim: true }).render(r, buf);
+        inner.height -= foot_h as u16;
     }
     // The two header lines stay; the body scrolls when it does not fit.
     let room = (inner.height as usize).saturating_sub(fixed);
