@@ -123,6 +123,8 @@ fn plain_words_for_trial_ends_and_batteries() {
     use mimic::task::EndReason;
     assert_eq!(mimic::tui::stepper::end_words(EndReason::ToneEnded), "the tone ended");
     assert_eq!(mimic::tui::stepper::end_words(EndReason::ReachedLight), "reached the light");
+    assert_eq!(mimic::tui::stepper::end_text("LeftLight"), "went too far from the light");
+    assert_eq!(mimic::tui::stepper::end_text("8/8 copies succeeded"), "8/8 copies succeeded");
     let a = lab(false);
     let names: Vec<String> =
         (0..6).map(|i| mimic::tui::batteries::make(i, &a.genomes[0], 10).unwrap().name()).collect();
@@ -407,4 +409,17 @@ fn remembered_settings_come_back_and_a_corrupt_file_is_one_note() {
         }
         d => panic!("no note: {d:?}"),
     }
+}
+
+/// Item 6: a notice too long for the status line keeps its start and its end (where the
+/// run's name or the number is), cut in the middle.
+#[test]
+fn a_long_notice_keeps_its_start_and_its_end() {
+    let mut a = lab(false);
+    a.notice = Some(format!("evolving in /home/someone/{}/phase1-seed1-g200", "very-long-directory/".repeat(5)));
+    let s = screen(&a, 80, 24);
+    let line = status(&s);
+    assert!(line.contains("evolving in /home") && line.contains("phase1-seed1-g200") && line.contains('…'), "{line}");
+    assert_eq!(mimic::tui::panes::truncate_middle("abcdefghijkl", 9), "abcd…ijkl");
+    assert_eq!(mimic::tui::panes::truncate_middle("short", 9), "short");
 }

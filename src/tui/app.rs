@@ -239,8 +239,10 @@ impl App {
         self.tables_popup || self.current_layout().panes().contains(&PaneKind::Tables)
     }
 
-    /// `dir` was attached: first among the recent directories.
+    /// `dir` was attached: first among the recent directories (as an absolute path, so
+    /// that a lab started elsewhere finds it again).
     pub fn remember_attached(&mut self, dir: PathBuf) {
+        let dir = std::fs::canonicalize(&dir).unwrap_or(dir);
         self.recent.retain(|d| *d != dir);
         self.recent.insert(0, dir);
         self.recent.truncate(8);

@@ -78,7 +78,7 @@ impl TrialRun for IndividualTrial {
             goal_cm: 5.0,
             far_factor: 1.5,
             max_steps: 600,
-            end: self.end.map(end_words),
+            end: self.end.map(|e| format!("{e:?}")),
             score: self.end.map(|_| self.score()),
         }
     }
@@ -96,6 +96,15 @@ pub fn end_words(e: crate::task::individual::EndReason) -> String {
         E::ToneEnded => "the tone ended",
     }
     .to_string()
+}
+
+/// `TrialInfo::end` in plain words: an `EndReason`'s name (what the info keeps, as the
+/// kernels' tests compare it) becomes its words; anything else (`8/8 copies succeeded`)
+/// is already words.
+pub fn end_text(end: &str) -> String {
+    use crate::task::individual::EndReason as E;
+    let all = [E::Time, E::ReachedLight, E::LeftLight, E::Collisions, E::WrongWay, E::ToneEnded];
+    all.into_iter().find(|e| format!("{e:?}") == end).map_or_else(|| end.to_string(), end_words)
 }
 
 /// Where the light starts relative to a single robot's heading.

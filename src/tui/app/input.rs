@@ -143,7 +143,7 @@ impl App {
         } else {
             let names: Vec<&str> = owners.iter().map(|p| p.title()).collect();
             self.notice = Some(format!(
-                "{key} selects in the {} panes: Tab (or a click) focuses one; here is {}",
+                "{key} selects in {}: Tab or a click picks one (not {})",
                 names.join(", "),
                 focused.title()
             ));

@@ -127,6 +127,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let mut notes: Vec<Line> = vec![];
     if let Some(e) = over {
         let score = info.score.map_or(String::new(), |s| format!(" · score {s:.3}"));
+        let e = crate::tui::stepper::end_text(e);
         notes.push(Line::from(Span::styled(format!("over: {e}{score}"), t.warn())));
     }
     if app.arena.legend {

@@ -48,3 +48,18 @@ pub fn truncate(s: &str, n: usize) -> String {
         o
     }
 }
+
+/// Cuts `s` to `n` characters in the middle, so that both its start (what happened) and
+/// its end (the run's name, the number) stay: `evolving in /home/…/phase1-seed1-g200`.
+pub fn truncate_middle(s: &str, n: usize) -> String {
+    let len = s.chars().count();
+    if len <= n || n < 8 {
+        return truncate(s, n);
+    }
+    let head = (n - 1) / 2;
+    let tail = n - 1 - head;
+    let mut o: String = s.chars().take(head).collect();
+    o.push('…');
+    o.extend(s.chars().skip(len - tail));
+    o
+}

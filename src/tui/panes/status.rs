@@ -75,7 +75,9 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     let used: usize = parts.iter().map(|p| p.width()).sum();
     let room = (area.width as usize).saturating_sub(used);
     match &app.notice {
-        Some(n) => parts.push(Span::styled(format!("│ {}", super::truncate(n, room.saturating_sub(2))), t.warn())),
+        Some(n) => {
+            parts.push(Span::styled(format!("│ {}", super::truncate_middle(n, room.saturating_sub(2))), t.warn()))
+        }
         None => {
             let mut hints = String::from("│ ?:help");
             let pane = if app.tables_popup { crate::tui::layout::PaneKind::Tables } else { app.focused() };
