@@ -84,6 +84,29 @@ impl TrialRun for IndividualTrial {
     }
 }
 
+/// Why an individual trial ended, in plain words.
+pub fn end_words(e: crate::task::individual::EndReason) -> String {
+    use crate::task::individual::EndReason as E;
+    match e {
+        E::Time => "time up",
+        E::ReachedLight => "reached the light",
+        E::LeftLight => "went too far from the light",
+        E::Collisions => "too many collisions",
+        E::WrongWay => "went the wrong way too long",
+        E::ToneEnded => "the tone ended",
+    }
+    .to_string()
+}
+
+/// `TrialInfo::end` in plain words: an `EndReason`'s name (what the info keeps, as the
+/// kernels' tests compare it) becomes its words; anything else (`8/8 copies succeeded`)
+/// is already words.
+pub fn end_text(end: &str) -> String {
+    use crate::task::individual::EndReason as E;
+    let all = [E::Time, E::ReachedLight, E::LeftLight, E::Collisions, E::WrongWay, E::ToneEnded];
+    all.into_iter().find(|e| format!("{e:?}") == end).map_or_else(|| end.to_string(), end_words)
+}
+
 /// Where the light starts relative to a single robot's heading.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LightPlace {
