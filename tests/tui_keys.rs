@@ -366,3 +366,24 @@ fn a_note_shows_every_problem_wrapped() {
     let s = screen(&app, 80, 24);
     assert!(s.contains("END-ONE") && s.contains("END-TWO"), "{s}");
 }
+
+/// A Note with more problems than 80×24 holds scrolls: its foot says which rows show,
+/// ↓ brings the last problem into view, and another key closes it (issue #14).
+#[test]
+fn a_note_longer_than_the_screen_scrolls() {
+    let mut app = lab(false);
+    let problems: Vec<String> = (0..30).map(|i| format!("layouts/broken-{i:02}.ron: line 1: unexpected end")).collect();
+    app.dialog = Some(Dialog::Message(problems.join("\n")));
+    let s = screen(&app, 80, 24);
+    assert!(s.contains("broken-00") && !s.contains("broken-29"), "{s}");
+    assert!(s.contains("rows 1-21 of 30"), "{s}");
+    for _ in 0..40 {
+        app.key(code(KeyCode::Down));
+    }
+    let s = screen(&app, 80, 24);
+    assert!(s.contains("broken-29") && !s.contains("broken-00") && s.contains("rows 10-30 of 30"), "{s}");
+    app.key(code(KeyCode::Up));
+    assert!(screen(&app, 80, 24).contains("rows 9-29 of 30"));
+    app.key(k('x'));
+    assert!(app.dialog.is_none() && app.note_scroll == 0);
+}

@@ -497,3 +497,23 @@ fn r_resumes_only_a_stopped_run() {
     app.key(k('q'));
     assert!(!app.quit, "q asks while the resumed run evolves");
 }
+
+/// A history replaced by another run's longer one (issue #14) is read again from the
+/// start, not spliced onto the old rows, and the lab says so on the status line.
+#[test]
+fn a_replaced_history_is_read_again_and_the_lab_says_so() {
+    let f = fixture();
+    let (mut app, mut w) = attached(&f);
+    let label = |p: &str| app.runs.iter().position(|r| r.dir.as_deref() == Some(f.root.join(p).as_path())).unwrap();
+    let (i, longer) = (label("phase1/run-01"), label("phase1/run-02"));
+    assert_eq!(app.runs[i].rows.len(), 30);
+    assert!(app.notice.is_none(), "{:?}", app.notice);
+    let other = std::fs::read(f.root.join("phase1/run-02").join(HISTORY_FILE)).unwrap();
+    std::fs::write(f.root.join("phase1/run-01").join(HISTORY_FILE), other).unwrap();
+    app.on_history(w.poll());
+    let r = &app.runs[i];
+    assert_eq!(r.rows.len(), 100, "read again from the start, not 30 old rows + 70 of the other run's");
+    assert_eq!(r.rows, app.runs[longer].rows, "the new file's rows, in order");
+    let notice = app.notice.clone().unwrap_or_default();
+    assert!(notice.contains("history.csv was replaced") && notice.contains(&r.label), "{notice}");
+}

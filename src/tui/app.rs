@@ -155,6 +155,10 @@ pub struct App {
     pub layout: usize,
     pub focus: usize,
     pub dialog: Option<Dialog>,
+    /// How far a Note longer than the screen is scrolled (rows), and how far it can be
+    /// at the size it was last drawn (the drawing sets it).
+    pub note_scroll: usize,
+    pub note_scroll_max: std::cell::Cell<usize>,
     pub help: bool,
     pub frozen: Option<Frozen>,
     /// One line for the status bar (errors, confirmations); cleared by the next key.
@@ -215,6 +219,8 @@ impl App {
             help: false,
             frozen: None,
             notice: None,
+            note_scroll: 0,
+            note_scroll_max: std::cell::Cell::new(0),
             neurons: NeuronView { rates: false, sel: 14, enlarged: false, robot: 0 },
             arena: ArenaView { zoom: 1.0, follow: false, legend: false },
             runs_view: RunsView { sort: RunSort::Name, filter: String::new(), typing: false },
@@ -413,7 +419,16 @@ impl App {
             if r.own.is_some() {
                 continue; // its own channel already reports every generation
             }
+            let mut replaced = None;
             if u.reset {
+                // Rows already drawn and the file started over: another history (a run
+                // restarted, or another run's copied in). Say so, then draw the new one.
+                if !r.rows.is_empty() {
+                    replaced = Some(format!(
+                        "{}: history.csv was replaced (not grown); its curve is read again from the start",
+                        r.label
+                    ));
+                }
                 r.rows.clear();
             }
             if let Some((phase, g)) = u.meta {
@@ -421,6 +436,10 @@ impl App {
                 r.generations = g;
             }
             r.rows.extend(u.rows);
+            if replaced.is_some() {
+                self.notice = replaced;
+            }
+            let r = self.curve_of(&u.dir);
             match u.problem {
                 Some(p) => r.state = RunState::Failed(p),
                 None if matches!(r.state, RunState::Failed(_)) => r.state = RunState::Watching,

@@ -46,7 +46,19 @@ impl App {
                 return true;
             }
             match d {
-                Dialog::Message(_) => self.dialog = None,
+                // A Note longer than the screen scrolls; any other key closes it.
+                Dialog::Message(_) => match k.code {
+                    KeyCode::Down | KeyCode::Char('j') => {
+                        self.note_scroll = (self.note_scroll + 1).min(self.note_scroll_max.get())
+                    }
+                    KeyCode::PageDown => self.note_scroll = (self.note_scroll + 10).min(self.note_scroll_max.get()),
+                    KeyCode::Up | KeyCode::Char('k') => self.note_scroll = self.note_scroll.saturating_sub(1),
+                    KeyCode::PageUp => self.note_scroll = self.note_scroll.saturating_sub(10),
+                    _ => {
+                        self.dialog = None;
+                        self.note_scroll = 0;
+                    }
+                },
                 Dialog::Ask(Ask::Quit(_)) => match k.code {
                     KeyCode::Char('s') => self.quit = true,
                     KeyCode::Char('d') => {

@@ -85,9 +85,18 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
     let rows: usize = lines.iter().map(|l| l.width().max(1).div_ceil(inner)).sum();
     let h = (rows as u16).saturating_add(2).min(area.height);
     let r = centred(area, w, h);
+    // A Note taller than the screen scrolls (↑↓), and its foot says which rows show.
+    let visible = h.saturating_sub(2) as usize;
+    let (scroll, foot) = if matches!(d, Dialog::Message(_)) && rows > visible {
+        app.note_scroll_max.set(rows - visible);
+        let top = app.note_scroll.min(rows - visible);
+        (top, format!("rows {}-{} of {rows} · ↑↓ scroll · any other key closes", top + 1, top + visible))
+    } else {
+        (0, foot.to_string())
+    };
     Clear.render(r, buf);
     let block = Block::bordered()
         .title(Line::from(format!(" {title} ")).style(t.title(true)))
         .title_bottom(Line::from(Span::styled(format!(" {foot} "), t.dim())));
-    Paragraph::new(lines).wrap(Wrap { trim: false }).block(block).render(r, buf);
+    Paragraph::new(lines).wrap(Wrap { trim: false }).scroll((scroll as u16, 0)).block(block).render(r, buf);
 }
