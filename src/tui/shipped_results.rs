@@ -49,7 +49,10 @@ fn ci(r: &HashMap<&str, &str>, c: &str) -> Option<(f64, f64)> {
     Some((num(r, &format!("{c}_lo"))?, num(r, &format!("{c}_hi"))?))
 }
 
-fn cells(rows: &[&HashMap<&str, &str>], cols: &[&str]) -> (Vec<Option<f64>>, Vec<Option<(f64, f64)>>) {
+/// A table's cells and their 95 % intervals, row by row.
+type Cells = (Vec<Option<f64>>, Vec<Option<(f64, f64)>>);
+
+fn cells(rows: &[&HashMap<&str, &str>], cols: &[&str]) -> Cells {
     let mut v = vec![];
     let mut c = vec![];
     for r in rows {
