@@ -10,9 +10,6 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a < b)` on purpose: it is true for NaN, `a >= b` is not
 #![allow(clippy::excessive_precision)] // published coefficients and reference values, typed as printed
 #![allow(clippy::identity_op)] // brain/genome.rs, a test: gene indices as the table writes them (`+ 0`, `1 *`)
-#![allow(clippy::redundant_closure)] // batch/rng.rs: one site, in a file being changed now
-#![allow(clippy::int_plus_one)] // tui/panes/runs.rs: one width test, in a file being changed now
-#![allow(clippy::manual_is_multiple_of)] // brain/fastexp/tests.rs: one test, in a file being changed now
 
 pub mod batch;
 pub mod bench;

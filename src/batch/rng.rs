@@ -45,7 +45,7 @@ pub struct Jump {
 
 impl Jump {
     fn identity() -> Jump {
-        Jump { cols: (0..256).map(|c| unit(c)).collect() }
+        Jump { cols: (0..256).map(unit).collect() }
     }
 
     /// The matrix of `d` steps.
@@ -140,7 +140,7 @@ impl LaneRng {
     #[inline]
     pub unsafe fn u01_avx2(&mut self) -> F {
         use std::arch::x86_64::*;
-        const _: () = assert!(LANES % 4 == 0);
+        const _: () = assert!(LANES.is_multiple_of(4));
         let mut out = [0.0; LANES];
         let (hi_bits, lo_bits) = (_mm256_set1_epi64x(EXP_HI as i64), _mm256_set1_epi64x(EXP_LO as i64));
         let (bias, scale) = (_mm256_set1_pd(f64::from_bits(EXP_HI | (1 << 20))), _mm256_set1_pd(U01_SCALE));

@@ -82,7 +82,7 @@ fn exp8_is_exp4() {
     let mut r = xorshift(0x9E3779B97F4A7C15);
     xs.extend((0..200_000).map(|_| f64::from_bits(r())));
     xs.extend((0..400_000).map(|i| -60.0 + 120.0 * i as f64 / 400_000.0));
-    while xs.len() % 8 != 0 {
+    while !xs.len().is_multiple_of(8) {
         xs.push(1.5);
     }
     for c in xs.chunks(8) {

@@ -206,7 +206,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let mut used = 2 + name_min + 1 + STATE_MIN;
     let mut keep = [false; 6];
     for c in KEEP {
-        if used + widths[c] + 1 <= avail {
+        if used + widths[c] < avail {
             keep[c] = true;
             used += widths[c] + 1;
         }
