@@ -633,8 +633,7 @@ mod tests {
     fn wrap_pi_select_is_wrap_pi() {
         let mut s = super::super::rng::seed_state(3);
         let edges = [0.0, PI, -PI, 3.0 * PI, -3.0 * PI, f64::INFINITY, f64::NEG_INFINITY, -0.0];
-        let near =
-            edges.iter().flat_map(|&e: &f64| [e, f64::from_bits(e.to_bits() + 1), f64::from_bits(e.to_bits() - 1)]);
+        let near = edges.iter().flat_map(|&e: &f64| [e, e.next_up(), e.next_down()]);
         let random = (0..100_000).map(|_| (super::super::rng::u01(&mut s) - 0.5) * 8.0 * PI);
         for a in near.chain(random) {
             assert_eq!(wrap_pi_select(a).to_bits(), wrap_pi(a).to_bits(), "a = {a}");
