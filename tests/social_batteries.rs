@@ -172,3 +172,41 @@ fn the_stop_after_probe_spans_still_and_moving() {
     }
     assert!(report::table2(&probe(15)).contains("probe: the demonstrator drives for 15 steps"));
 }
+
+/// `--per-rep`: the battery one repetition at a time gives the same Table 2, bit for bit,
+/// as the plain battery (with the controls, and with a probe), and its per-repetition
+/// classes add up to the table's counts, condition by condition.
+#[test]
+fn the_per_repetition_outcomes_add_up_to_the_same_table() {
+    use mimic::posteval::per_rep;
+    let m = Model::default_model();
+    let p = random_genome(&mut raw(8)).decode(m.cfg.dt);
+    let follow = m.cfg.follow_cm;
+    for control in [false, true] {
+        let spec = social::Spec { behaviours: &BOTH, control, ..Default::default() };
+        let plain = social::run(&m, &p, &opt(5, 2), &BOTH, control, &no(), |_, _| {}).unwrap();
+        let (t, out) = per_rep::run(&m, &p, &opt(5, 1), spec, &no(), |_, _| {}).unwrap();
+        assert_eq!(t, plain);
+        assert_eq!(social::csv(&t), social::csv(&plain));
+        assert_eq!(out.len(), 2 * 4 * 5);
+        for (k, r) in t.rows.iter().enumerate() {
+            let mut sum = [0u64; 4];
+            for o in &out[k * 5..(k + 1) * 5] {
+                for (s, n) in sum.iter_mut().zip(per_rep::classes(&o.real, follow)) {
+                    *s += n as u64;
+                }
+            }
+            assert_eq!(sum, r.counts.classes(), "{:?} {}", r.behaviour, r.condition);
+        }
+        let text = per_rep::csv(&opt(5, 1), spec, &out, follow);
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 1 + 2 * 4 * 5);
+        assert_eq!(lines[0].ends_with(",class,S_control,S_still"), control, "{}", lines[0]);
+        assert!(lines[1].starts_with("photo,FL,0,"), "{}", lines[1]);
+        assert!(lines[40].starts_with("anti,BR,4,"), "{}", lines[40]);
+    }
+    let who = Demonstrator::StopsAfter(15);
+    let spec = social::Spec { behaviours: &BOTH, demonstrator: who, control: false };
+    let probe = social::run_probe(&m, &p, &opt(5, 2), &BOTH, who, &no(), |_, _| {}).unwrap();
+    assert_eq!(per_rep::run(&m, &p, &opt(5, 2), spec, &no(), |_, _| {}).unwrap().0, probe);
+}

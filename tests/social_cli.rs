@@ -122,3 +122,52 @@ fn csv_headers_and_thread_independent_output() {
         assert_eq!(one, run(args, "2"), "{args:?}");
     }
 }
+
+/// `post-eval social --per-rep FILE` prints and writes the same table as without it, and
+/// its rows name the repetitions behind the table's classes: for the shipped seed-2026
+/// agent 0, phototaxis FL repetitions 7 and 35 of seed 2027 are E3 (docs/replication.md).
+#[test]
+fn per_rep_keeps_the_table_and_names_the_e3_repetitions() {
+    let t = tempfile::tempdir().unwrap();
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("saved/replications/seed-2026");
+    let (g, c) = (dir.join("batteries/agent-0.ron"), dir.join("config-2.ron"));
+    let (g, c) = (g.display().to_string(), c.display().to_string());
+    let csv = t.path().join("t2.csv").display().to_string();
+    let reps = t.path().join("reps.csv").display().to_string();
+    let base = [
+        "post-eval",
+        "social",
+        "--genome",
+        &g,
+        "--config",
+        &c,
+        "--reps",
+        "40",
+        "--seed",
+        "2027",
+        "--behaviour",
+        "photo",
+        "--threads",
+        "2",
+        "--csv",
+        &csv,
+        "--quiet",
+    ];
+    let run = |extra: &[&str]| {
+        let out = mimic(&[&base[..], extra].concat());
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        (String::from_utf8(out.stdout).unwrap(), std::fs::read_to_string(&csv).unwrap())
+    };
+    let plain = run(&[]);
+    assert_eq!(run(&["--per-rep", &reps]), plain);
+    let rows = std::fs::read_to_string(&reps).unwrap();
+    let lines: Vec<&str> = rows.lines().collect();
+    assert_eq!(lines[0], "behaviour,condition,rep,trained,demonstrator_reached_goal,end_distance,S,E3,E4,E5,class");
+    assert_eq!(lines.len(), 1 + 4 * 40);
+    let e3: Vec<&str> =
+        lines.iter().filter(|l| l.starts_with("photo,FL,") && l.ends_with(",0,8,0,0,E3")).copied().collect();
+    assert_eq!(e3.len(), 2, "{e3:?}");
+    assert!(e3[0].starts_with("photo,FL,7,1,1,") && e3[1].starts_with("photo,FL,35,1,1,"), "{e3:?}");
+    let chunked = mimic(&[&base[..12], &["--chunk", "0/2", "--out-partial", &csv, "--per-rep", &reps]].concat());
+    bad(chunked, &["--per-rep", "--chunk"]);
+}

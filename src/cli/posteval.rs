@@ -4,7 +4,8 @@ use super::count;
 use mimic::config::Kernel;
 use mimic::evolve::store::{load_genome, load_ron, write_atomic, GenomeFile, RunDir, BEST_FILE};
 use mimic::posteval::partial::{self, Partial};
-use mimic::posteval::{individual, report, social, sweep, Options, MAX_REPS};
+use mimic::posteval::{individual, per_rep, report, social, sweep, Options, MAX_REPS};
+use mimic::task::demo::Demonstrator;
 use mimic::task::Behaviour;
 use mimic::{Config, Error, Model, Result};
 use std::io::Write;
@@ -41,6 +42,12 @@ enum Battery {
         /// Not with --control, --chunk or --out-partial.
         #[arg(long, value_name = "K", conflicts_with = "control")]
         stop_after: Option<u32>,
+        /// Also write one CSV row per behaviour × group × repetition here: its demo-trial
+        /// (trained, demonstrator reached its goal, end distance) and its 8 copy-trials'
+        /// classes (S, E3, E4, E5). The table is the same with or without it. Not with
+        /// --chunk or --out-partial.
+        #[arg(long, value_name = "FILE")]
+        per_rep: Option<PathBuf>,
     },
     /// Figs. 6/7: copy success and forward/backward fractions per demo length L.
     Sweep {
@@ -264,17 +271,31 @@ pub fn main(a: Args) -> Result<()> {
                 }
             }
         }
+        Battery::Social { common, behaviour, control, stop_after, per_rep: Some(file) } => {
+            if common.chunk.is_some() || common.out_partial.is_some() {
+                return Err(Error::input("--per-rep runs on one machine: no --chunk or --out-partial"));
+            }
+            super::check_output("--per-rep", Some(&file))?;
+            let l = load(&common)?;
+            let bs = behaviours(&behaviour);
+            let demonstrator = stop_after.map_or(Demonstrator::Moving, Demonstrator::StopsAfter);
+            let spec = social::Spec { behaviours: &bs, demonstrator, control };
+            let pr = progress("social", common.quiet);
+            let (t, out) = per_rep::run(&l.model, &l.params, &l.opt, spec, &stop, pr)?;
+            write_atomic(&file, per_rep::csv(&l.opt, spec, &out, l.model.cfg.follow_cm).as_bytes())?;
+            finish(&common, report::table2(&t), Some(social::csv(&t)), &l.label, t0)
+        }
         Battery::Social { common, behaviour, stop_after: Some(k), .. } => {
             if common.chunk.is_some() || common.out_partial.is_some() {
                 return Err(Error::input("--stop-after runs on one machine: no --chunk or --out-partial"));
             }
             let l = load(&common)?;
-            let who = mimic::task::demo::Demonstrator::StopsAfter(k);
+            let who = Demonstrator::StopsAfter(k);
             let pr = progress("social", common.quiet);
             let t = social::run_probe(&l.model, &l.params, &l.opt, &behaviours(&behaviour), who, &stop, pr)?;
             finish(&common, report::table2(&t), Some(social::csv(&t)), &l.label, t0)
         }
-        Battery::Social { common, behaviour, control, stop_after: None } => {
+        Battery::Social { common, behaviour, control, stop_after: None, per_rep: None } => {
             let l = load(&common)?;
             let bs = behaviours(&behaviour);
             let pr = progress("social", common.quiet);

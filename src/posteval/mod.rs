@@ -1,6 +1,6 @@
 //! Post-evaluation batteries (SPEC §9): binary success, no fitness. Table 1
 //! ([`individual`]), Table 2 and the no-contact control ([`social`]), the demo-length
-//! sweep of Figs. 6/7 ([`sweep`]), and their printing beside the paper's numbers
+//! sweep of Figs. 6/7 ([`sweep`]), Table 2 one repetition at a time ([`per_rep`]), and their printing beside the paper's numbers
 //! ([`report`]).
 //!
 //! Every trial condition is drawn from streams keyed by (seed, battery, …, repetition
@@ -12,6 +12,7 @@
 pub mod individual;
 pub mod interval;
 pub mod partial;
+pub mod per_rep;
 pub mod report;
 pub mod social;
 pub mod sweep;

@@ -342,43 +342,60 @@ pub fn count(
     cancel: &AtomicBool,
     progress: impl FnMut(u64, u64),
 ) -> Result<Vec<GroupCounts>> {
+    let out = outcomes(model, params, opt, spec, reps.clone(), cancel, progress)?;
+    Ok(tally(&out, spec.behaviours.len(), reps.len(), model.cfg.follow_cm))
+}
+
+/// The outcome of every repetition `reps` of what `spec` asks, in [`rep_unit`]'s order
+/// (behaviour, then group FL FR BL BR, then repetition): what [`count`] counts.
+pub fn outcomes(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    spec: Spec,
+    reps: Range<u32>,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<Vec<RepOutcomes>> {
     let Spec { behaviours, demonstrator: who, control } = spec;
     let model = &model.for_batteries();
-    let n = reps.len();
-    let per_b = 4 * n;
-    let total = behaviours.len() * per_b;
+    let total = behaviours.len() * 4 * reps.len();
     let unit = |i: usize| rep_unit(opt.seed, behaviours, &reps, i);
     // Work items are batches of repetitions, each batch one run of the batched kernel
     // (`rep_outcomes`); the outcomes are `rep_outcome`'s, bit for bit.
     let batches = total.div_ceil(REP_BATCH);
     let mut progress = progress;
     let in_reps = |d: u64, _: u64| progress((d * REP_BATCH as u64).min(total as u64), total as u64);
-    let out: Vec<RepOutcomes> = par_collect(opt.threads, batches, cancel, in_reps, |k| {
+    Ok(par_collect(opt.threads, batches, cancel, in_reps, |k| {
         let units: Vec<RepSource> = (k * REP_BATCH..((k + 1) * REP_BATCH).min(total)).map(unit).collect();
         rep_outcomes_with(model, params, &units, who, control)
     })?
     .into_iter()
     .flatten()
-    .collect();
-    let follow = model.cfg.follow_cm;
+    .collect())
+}
+
+/// The counts per behaviour and group of `out` ([`outcomes`] of `behaviours` behaviours
+/// × 4 groups × `n` repetitions), each copy-trial classed with `follow_cm` (C-11).
+pub fn tally(out: &[RepOutcomes], behaviours: usize, n: usize, follow_cm: f64) -> Vec<GroupCounts> {
     let mut counts = vec![];
-    for bi in 0..behaviours.len() {
+    for bi in 0..behaviours {
         for ci in 0..Condition::ALL.len() {
             let mut g = GroupCounts::default();
-            let base = bi * per_b + ci * n;
+            let base = (bi * Condition::ALL.len() + ci) * n;
             for o in &out[base..base + n] {
-                g.real.add(&o.real, follow);
+                g.real.add(&o.real, follow_cm);
                 if let Some(x) = &o.ghost {
-                    g.ghost.add(x, follow);
+                    g.ghost.add(x, follow_cm);
                 }
                 if let Some(x) = &o.still {
-                    g.still.add(x, follow);
+                    g.still.add(x, follow_cm);
                 }
             }
             counts.push(g);
         }
     }
-    Ok(counts)
+    counts
 }
 
 /// Work item `i` of a battery over `behaviours` × FL FR BL BR × `reps`, in that order.
