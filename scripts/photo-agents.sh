@@ -5,7 +5,8 @@
 #     the 12 runs' chosen agents and the 4 battery agents, from commit ed322bc's
 #     runs/replicate/ (earlier/generations-2000-G/{agents,batteries}/ and, for 4,000,
 #     phase2/run-NN/agent.ron and batteries/), at the shipped battery seed 2027;
-#   - seed 7021: champions/phase2/run-NN.ron and batteries/agent-K.ron, at its seed 7022.
+#   - seed 7021: the runs' agents of imitation/run-NN.ron and batteries/agent-K.ron, at
+#     its seed 7022.
 # One line per agent: label, photo S FL FR BL BR, E3 FL FR BL BR, mean S, mean E3.
 # Usage: scripts/photo-agents.sh [REPS (default 1000)] [what: all|2026|7021 (default all)]
 # Runs `mimic post-eval social --behaviour photo` under nice -n 10 with --threads 1
@@ -46,6 +47,10 @@ if [ "$WHAT" != 2026 ]; then
   D=saved/replications/seed-7021
   for k in 0 1 2 3; do one "7021 battery agent-$k" "$D/batteries/agent-$k.ron" "$D/config-2.ron" 7022; done
   for r in 00 01 02 03 04 05 06 07 08 09 10 11; do
-    one "7021 run-$r" "$D/champions/phase2/run-$r.ron" "$D/config-2.ron" 7022
+    # The run's chosen agent: the genome inside imitation/run-NN.ron (the shipping rule's
+    # record of it), written out as a plain genome file.
+    python3 -c 'import re, sys; t = open(sys.argv[1]).read()
+print("[" + re.search(r"genes: \[([^\]]*)\]", t).group(1) + "]")' "$D/imitation/run-$r.ron" >"$TMP/run-$r.ron"
+    one "7021 run-$r" "$TMP/run-$r.ron" "$D/config-2.ron" 7022
   done
 fi
