@@ -429,6 +429,39 @@ fn wrong_flag_values() {
     refused(t.path(), &["trial", "--genome", "good.ron", "--csv", "run"], &["--csv run", "directory"]);
 }
 
+/// A key map the lab cannot use (issue #16): refused before the terminal is taken
+/// over, with one line naming the file and the fault, from `--keys` or the config dir.
+#[test]
+fn bad_key_maps() {
+    let t = tempfile::tempdir().unwrap();
+    let p = t.path();
+    for (i, (text, says)) in [
+        (r#"(bindings: { "play": ["p"] "#, "line 1"),
+        (r#"(bindings: { "plya": ["p"] })"#, "no action named \"plya\""),
+        (r#"(bindings: { "play": ["ctrl-"] })"#, "\"play\": \"ctrl-\""),
+        (r#"(bindings: { "play": ["spcae"] })"#, "\"spcae\" is not a key"),
+        (r#"(bindings: { "help": ["q"] })"#, "q is bound to both \"quit\" and \"help\""),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let f = format!("keys{i}.ron");
+        std::fs::write(p.join(&f), text).unwrap();
+        refused(p, &["--keys", &f], &[&f, says]);
+        refused(p, &["tui", "--keys", &f], &[&f, says]);
+    }
+    refused(p, &["--keys", "absent.ron"], &["absent.ron", "no such"]);
+    // keys.ron in the config dir, without --keys.
+    let cfg = p.join("cfg");
+    std::fs::create_dir_all(cfg.join("mimic")).unwrap();
+    std::fs::write(cfg.join("mimic/keys.ron"), r#"(bindings: { "quit": ["bogus"] })"#).unwrap();
+    let out = mimic().env("XDG_CONFIG_HOME", &cfg).current_dir(p).stdin(Stdio::null()).output().unwrap();
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("cfg/mimic/keys.ron: \"quit\": \"bogus\" is not a key"), "{err}");
+}
+
 #[test]
 fn bad_config_files() {
     let t = fixture();

@@ -387,3 +387,164 @@ fn a_note_longer_than_the_screen_scrolls() {
     app.key(k('x'));
     assert!(app.dialog.is_none() && app.note_scroll == 0);
 }
+
+// ---- The one key map (issue #16): help, bindings and dispatch agree. ----
+
+use mimic::tui::app::App;
+use mimic::tui::keys::{key_name, normal, Action, KeyMap, Scope, ACTIONS, ROWS};
+
+/// What a key can change, in one comparable string.
+fn state(a: &App) -> String {
+    format!(
+        "{:?}",
+        (
+            (a.help, &a.dialog, a.focus, a.layout, a.quit, a.detach, &a.notice, &a.requests),
+            (a.stepper.cursor, a.stepper.playing, a.stepper.speed, &a.stepper.spec, a.stepper.records.len()),
+            (&a.arena, &a.neurons, &a.runs_view, a.fitness_dots, a.fitness_aggregate, a.run_sel),
+            (a.table_sel, a.table_scroll, a.frozen.is_some(), a.tables_popup),
+        )
+    )
+}
+
+/// A lab with `pane` focused (in the first layout that has it), set up so that `a` has
+/// something to do.
+fn lab_for(a: Action, pane: PaneKind) -> App {
+    let mut app = lab(false);
+    let l = app.layouts.iter().position(|l| l.panes().contains(&pane)).expect("a layout shows every pane");
+    app.layout = l;
+    app.focus = app.current_layout().panes().iter().position(|&p| p == pane).unwrap();
+    match a {
+        Action::Close => {
+            app.act(Action::Freeze);
+        }
+        Action::NextRobot => {
+            let spec = mimic::tui::stepper::TrialSpec { robots: 2, ..app.stepper.spec.clone() };
+            app.start_trial(spec);
+        }
+        Action::CancelBattery => app.job = Some(mimic::tui::job::JobProgress { name: "T1".into(), done: 1, total: 9 }),
+        Action::ScrollDown => app.table_scroll_max.set(10),
+        Action::ScrollUp => app.table_scroll = 5,
+        Action::StepBack | Action::PrevSegment => app.stepper.cursor = 40,
+        Action::Slower => app.stepper.speed = 2,
+        _ => {}
+    }
+    app
+}
+
+/// (a) Every action has keys and a description, is in one help row, and the help shows
+/// exactly the map's keys, row by row.
+#[test]
+fn every_action_has_keys_and_a_description_and_help_shows_exactly_them() {
+    let m = KeyMap::default();
+    for (i, info) in ACTIONS.iter().enumerate() {
+        assert_eq!(info.action as usize, i, "ACTIONS out of Action order at {}", info.name);
+        assert!(!m.keys(info.action).is_empty(), "{} has no key", info.name);
+        assert!(!info.action.description().is_empty(), "{} has no description", info.name);
+        assert_eq!(ROWS.iter().filter(|r| r.0.contains(&info.action)).count(), 1, "{} in one help row", info.name);
+        assert_eq!(Action::by_name(info.name), Some(info.action));
+    }
+    let app = lab(false);
+    let shown = mimic::tui::panes::help::rows(&app);
+    assert_eq!(shown.len(), ROWS.len());
+    // The key names of the help, in order, are the bindings of its rows' actions.
+    let in_help: Vec<String> = shown.iter().flat_map(|r| r.0.split_whitespace().map(String::from)).collect();
+    let bound: Vec<String> =
+        ROWS.iter().flat_map(|r| r.0.iter().flat_map(|&a| m.keys(a).iter().map(|k| key_name(*k)))).collect();
+    assert_eq!(in_help, bound);
+    // And on screen, one column at 160×48: every row with its keys.
+    let mut app = lab(false);
+    app.help = true;
+    let s = screen(&app, 160, 48);
+    for (keys, what, wher) in &shown {
+        let line = format!("{keys:<10} {what}");
+        assert!(s.lines().any(|l| l.contains(&line) && l.contains(wher)), "help lacks {line:?} ({wher}):\n{s}");
+    }
+}
+
+/// (b) Every default key of every action, pressed where the action applies, does what
+/// the action does (and that is not nothing).
+#[test]
+fn every_default_key_performs_its_action() {
+    let m = KeyMap::default();
+    for info in ACTIONS {
+        let panes: Vec<PaneKind> = match info.scope {
+            // A pane where no pane key shadows a global one.
+            Scope::Global => vec![PaneKind::Arena],
+            Scope::Panes(ps) => ps.to_vec(),
+        };
+        for &pane in &panes {
+            let mut want = lab_for(info.action, pane);
+            let before = state(&want);
+            assert!(want.act(info.action), "{} did nothing in {pane:?}", info.name);
+            assert_ne!(state(&want), before, "{} changed nothing in {pane:?}", info.name);
+            for &key in m.keys(info.action) {
+                let mut got = lab_for(info.action, pane);
+                got.key(key);
+                assert_eq!(state(&got), state(&want), "{} in {pane:?} is not what {} does", key_name(key), info.name);
+            }
+        }
+    }
+}
+
+/// (c) No key is bound to two actions whose scopes overlap: not by default, not after
+/// a rebinding.
+#[test]
+fn no_key_does_two_things_in_one_place() {
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("keys.ron");
+    std::fs::write(&p, r#"(bindings: { "play": ["p"], "zoom_in": ["+"], "quit": ["ctrl-q", "q"] })"#).unwrap();
+    for m in [KeyMap::default(), mimic::tui::keyfile::load(&p).unwrap()] {
+        assert_eq!(m.conflict(), None);
+        for (i, a) in ACTIONS.iter().enumerate() {
+            for b in &ACTIONS[i + 1..] {
+                let share = m.keys(a.action).iter().any(|x| m.keys(b.action).iter().any(|y| normal(*x) == normal(*y)));
+                let common_pane = match (a.scope, b.scope) {
+                    (Scope::Global, Scope::Global) => true,
+                    (Scope::Panes(x), Scope::Panes(y)) => x.iter().any(|p| y.contains(p)),
+                    // A pane's own key comes first in its pane (Enter: menu, but enlarge in Neurons).
+                    _ => false,
+                };
+                assert!(!(share && common_pane), "{} and {} share a key", a.name, b.name);
+            }
+        }
+    }
+    // A key that shadows: "+" zooms in the Arena, and is faster elsewhere.
+    let mut a = mimic::tui::build_app(&mimic::tui::Options { keys: Some(p), ..Default::default() }).unwrap();
+    a.key(k('+'));
+    assert!(a.arena.zoom > 1.0 && a.stepper.speed == 0);
+    a.key(code(KeyCode::Tab));
+    a.key(k('+'));
+    assert_eq!(a.stepper.speed, 1);
+}
+
+/// (d) keys.ron rebinding play to `p` (and the trial form to F2): `p` plays and space
+/// does not, and the help, the status line and the menu name the new keys.
+#[test]
+fn a_rebound_key_works_and_is_shown_everywhere() {
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("keys.ron");
+    std::fs::write(&p, "// mine\n(bindings: {\n  \"play\": [\"p\"],\n  \"choose_trial\": [\"f2\"],\n})\n").unwrap();
+    let opts = mimic::tui::Options { keys: Some(p), ..Default::default() };
+    let mut a = mimic::tui::build_app(&opts).unwrap();
+    let playing = a.stepper.playing;
+    a.key(k(' '));
+    assert_eq!(a.stepper.playing, playing, "space still plays");
+    a.key(k('p'));
+    assert_eq!(a.stepper.playing, !playing, "p does not play");
+    a.key(k('t'));
+    assert!(a.dialog.is_none(), "t still opens the trial form");
+    a.key(code(KeyCode::F(2)));
+    assert!(matches!(a.dialog, Some(Dialog::Form(_))));
+    a.dialog = None;
+    a.notice = None;
+    let s = screen(&a, 160, 48);
+    assert!(s.contains("p:play") && !s.contains("spc:play"), "status line:\n{s}");
+    a.help = true;
+    let s = screen(&a, 160, 48);
+    assert!(s.contains(&format!("{:<10} play / pause the trial", "p")) && !s.contains("space "), "{s}");
+    assert!(s.contains(&format!("{:<10} genome, trial kind, seed…", "F2")), "{s}");
+    a.help = false;
+    a.key(k('m'));
+    let s = screen(&a, 80, 24);
+    assert!(s.contains(&format!("{:<24} F2", "Step a trial…")), "{s}");
+}

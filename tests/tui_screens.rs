@@ -2,7 +2,8 @@
 
 mod tui_support;
 
-use mimic::tui::forms::{Action, Dialog, Menu};
+use mimic::tui::forms::{Dialog, Menu};
+use mimic::tui::keys::Action;
 use mimic::tui::layout::PaneKind;
 use mimic::tui::panes;
 use ratatui::backend::TestBackend;
@@ -54,7 +55,7 @@ fn overlays_and_small_screens() {
     insta::assert_snapshot!("help_80x24", screen(&app, 80, 24));
     insta::assert_snapshot!("help_160x48", screen(&app, 160, 48));
     app.help = false;
-    app.dialog = Some(Dialog::Menu(Menu::main()));
+    app.dialog = Some(Dialog::Menu(Menu::main(&app.keys)));
     insta::assert_snapshot!("menu_80x24", screen(&app, 80, 24));
     app.dialog = None;
     app.act(Action::ChooseTrial);

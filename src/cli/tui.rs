@@ -19,6 +19,9 @@ pub struct Args {
     /// Where runs started from the lab go (default: the user data dir).
     #[arg(long)]
     out: Option<PathBuf>,
+    /// The key map to use instead of ~/.config/mimic/keys.ron (see docs/lab.md).
+    #[arg(long, value_name = "FILE")]
+    keys: Option<PathBuf>,
 }
 
 pub fn main(a: Args) -> mimic::Result<()> {
@@ -29,5 +32,6 @@ pub fn main(a: Args) -> mimic::Result<()> {
         out: a.out,
         no_mouse: a.no_mouse,
         remember: mimic::tui::remember::path(),
+        keys: a.keys.or_else(|| mimic::tui::keyfile::path().filter(|p| p.exists())),
     })
 }

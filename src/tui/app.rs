@@ -16,7 +16,7 @@ use crate::evolve::status::RunStatus;
 use crate::evolve::store::HistoryRow;
 use crate::model::Model;
 use crate::task::record::StepRecord;
-use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use crossterm::event::{KeyCode, KeyEvent};
 use std::path::PathBuf;
 
 mod input;
@@ -184,6 +184,8 @@ pub struct App {
     /// Directories attached before, newest first (remembered from one lab to the next);
     /// the attach form offers them.
     pub recent: Vec<PathBuf>,
+    /// What every key does (the defaults, or as `keys.ron` rebinds them).
+    pub keys: super::keys::KeyMap,
 }
 
 impl App {
@@ -232,6 +234,7 @@ impl App {
             tables_popup: false,
             screen: std::cell::Cell::new(ratatui::layout::Rect::default()),
             recent: vec![],
+            keys: Default::default(),
         }
     }
 

@@ -1,7 +1,7 @@
 //! The lab's forms: what each asks, and what the app does with the answers.
 
 use super::app::{App, Request};
-use super::forms::{Action, Dialog, Field, Form, FormKind};
+use super::forms::{Dialog, Field, Form, FormKind};
 use super::shipped::NamedGenome;
 use super::stepper::{LightPlace, TrialSpec};
 use crate::evolve::store::{load_genome, BEST_FILE};
@@ -30,9 +30,10 @@ pub const BATTERIES: &[&str] = &[
 ];
 
 impl App {
-    pub fn act(&mut self, a: Action) {
-        match a {
-            Action::ChooseTrial => {
+    /// Opens the form of `kind`, filled in with what the lab shows now.
+    pub fn open_form(&mut self, kind: FormKind) {
+        match kind {
+            FormKind::Trial => {
                 self.refresh_genomes();
                 let s = &self.stepper.spec;
                 let names = self.genome_names();
@@ -60,7 +61,7 @@ impl App {
                 ];
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Trial, "Step a trial", fields)));
             }
-            Action::NewRun => {
+            FormKind::Evolve => {
                 self.refresh_genomes();
                 let names = self.genome_names();
                 let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
@@ -74,7 +75,7 @@ impl App {
                 ];
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Evolve, "New evolution run", fields)));
             }
-            Action::Attach => {
+            FormKind::Attach => {
                 // The directories attached before (in earlier labs too), newest first;
                 // Enter attaches the one shown unless a path is typed below it.
                 let mut fields = vec![];
@@ -86,7 +87,7 @@ impl App {
                 fields.push(Field::text("or type a run dir", ""));
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Attach, "Attach to a run", fields)));
             }
-            Action::Battery => {
+            FormKind::Battery => {
                 self.refresh_genomes();
                 let names = self.genome_names();
                 let fields = vec![
@@ -96,13 +97,6 @@ impl App {
                 ];
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Battery, "Post-evaluation battery", fields)));
             }
-            Action::NextLayout => {
-                self.layout = (self.layout + 1) % self.layouts.len();
-                self.focus = 0;
-                self.notice = Some(format!("layout: {}", self.current_layout().name));
-            }
-            Action::Help => self.help = true,
-            Action::Quit => self.ask_quit(),
         }
     }
 

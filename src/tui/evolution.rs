@@ -35,9 +35,7 @@ pub struct OwnRun {
 
 /// Where the lab puts runs it starts: `<data dir>/runs`.
 pub fn default_runs_dir() -> PathBuf {
-    directories::ProjectDirs::from("org", "mimic", "mimic")
-        .map(|d| d.data_dir().join("runs"))
-        .unwrap_or_else(|| PathBuf::from("mimic-runs"))
+    super::project_dirs().map(|d| d.data_dir().join("runs")).unwrap_or_else(|| PathBuf::from("mimic-runs"))
 }
 
 /// A fresh directory name under `base` for a run.

@@ -1,6 +1,7 @@
 //! Dialogs: menus (pick one action), forms (choices and numbers, edited with ←→ and
 //! digits; text for paths) and messages. They only collect answers; `app.rs` acts.
 
+use super::keys::{Action, KeyMap};
 use crossterm::event::{KeyCode, KeyEvent};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -129,18 +130,7 @@ impl Form {
     }
 }
 
-/// Everything the menu offers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Action {
-    ChooseTrial,
-    NewRun,
-    Attach,
-    Battery,
-    NextLayout,
-    Help,
-    Quit,
-}
-
+/// The menu: the lab's main actions, each labelled with its key from the key map.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Menu {
     pub items: Vec<(String, Action)>,
@@ -148,17 +138,17 @@ pub struct Menu {
 }
 
 impl Menu {
-    pub fn main() -> Menu {
+    pub fn main(keys: &KeyMap) -> Menu {
         let items = [
-            ("Step a trial…            t", Action::ChooseTrial),
-            ("New evolution run…       e", Action::NewRun),
-            ("Attach to run dirs…      a", Action::Attach),
-            ("Post-evaluation battery… b", Action::Battery),
-            ("Next layout              l", Action::NextLayout),
-            ("Help                     ?", Action::Help),
-            ("Quit                     q", Action::Quit),
+            ("Step a trial…", Action::ChooseTrial),
+            ("New evolution run…", Action::NewRun),
+            ("Attach to run dirs…", Action::Attach),
+            ("Post-evaluation battery…", Action::Battery),
+            ("Next layout", Action::NextLayout),
+            ("Help", Action::Help),
+            ("Quit", Action::Quit),
         ];
-        Menu { items: items.iter().map(|(s, a)| (s.to_string(), *a)).collect(), sel: 0 }
+        Menu { items: items.iter().map(|(s, a)| (format!("{s:<24} {}", keys.name(*a)), *a)).collect(), sel: 0 }
     }
 }
 

@@ -21,6 +21,7 @@ pub mod event;
 pub mod evolution;
 pub mod forms;
 pub mod job;
+pub mod keyfile;
 pub mod keys;
 pub mod layout;
 pub mod panes;
@@ -62,17 +63,27 @@ pub struct Options {
     /// The file of what the lab remembers between starts (`remember::path()` for the
     /// binary; none in tests).
     pub remember: Option<PathBuf>,
+    /// The key map to read (`--keys`, or `keyfile::path()` if it exists, for the
+    /// binary); none: the default keys.
+    pub keys: Option<PathBuf>,
 }
 
-fn project_dirs() -> Option<directories::ProjectDirs> {
+/// The user's config and data dirs (`directories`), the one place they are named.
+pub(crate) fn project_dirs() -> Option<directories::ProjectDirs> {
     directories::ProjectDirs::from("org", "mimic", "mimic")
 }
 
 /// Builds the app the way the binary opens it (also used by tests, without a terminal).
 pub fn build_app(opts: &Options) -> Result<App> {
+    // A key map that cannot be used stops the lab before it starts (exit 2, one line).
+    let keys = match &opts.keys {
+        Some(p) => keyfile::load(p)?,
+        None => keys::KeyMap::default(),
+    };
     let user_layouts = project_dirs().map(|d| d.config_dir().join("layouts"));
     let (layouts, mut errors) = layout::load_all(user_layouts.as_deref());
     let mut app = App::new(shipped::genomes(), layouts, theme::Theme::from_env(), opts.ascii);
+    app.keys = keys;
     let (saved, bad) = saved_results::load_latest(&data_base(opts));
     for t in saved {
         app.put_table(t);

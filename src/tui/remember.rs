@@ -19,7 +19,7 @@ pub struct Remembered {
 
 /// The file in the user's data dir.
 pub fn path() -> Option<PathBuf> {
-    directories::ProjectDirs::from("org", "mimic", "mimic").map(|d| d.data_dir().join("lab.ron"))
+    super::project_dirs().map(|d| d.data_dir().join("lab.ron"))
 }
 
 /// What `p` remembers: nothing if there is no file; nothing and one note if it cannot be

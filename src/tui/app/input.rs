@@ -2,7 +2,8 @@
 //! changes and queued requests; nothing here draws or starts threads.
 
 use super::*;
-use crate::tui::forms::Ask;
+use crate::tui::forms::{Ask, FormKind};
+use crate::tui::keys::{is_text, key_name, Action};
 
 impl App {
     fn toggle_freeze(&mut self) {
@@ -18,11 +19,13 @@ impl App {
         };
     }
 
-    /// Handles one key; returns whether the screen may have changed.
+    /// Handles one key; returns whether the screen may have changed. The key map says
+    /// what it does (`keys.rs`); only dialogs and text fields read keys of their own.
     pub fn key(&mut self, k: KeyEvent) -> bool {
-        let ctrl = k.modifiers.contains(KeyModifiers::CONTROL);
-        if ctrl && k.code == KeyCode::Char('c') {
-            // A second Ctrl-C in the quit question: stop the runs and quit.
+        let quit = self.keys.is(k, Action::Quit);
+        if quit && !is_text(k) {
+            // Ctrl-C (a quit key that is not text) quits from anywhere, a text field too;
+            // a second one in the quit question stops the runs and quits.
             match self.dialog {
                 Some(Dialog::Ask(Ask::Quit(_))) => self.quit = true,
                 _ => self.ask_quit(),
@@ -31,16 +34,16 @@ impl App {
         }
         self.notice = None;
         if self.help {
-            match k.code {
-                KeyCode::Char('q') => self.ask_quit(),
-                KeyCode::Esc | KeyCode::Char('?') | KeyCode::Enter => self.help = false,
-                _ => {}
+            if quit {
+                self.ask_quit();
+            } else if k.code == KeyCode::Enter || self.keys.is(k, Action::Close) || self.keys.is(k, Action::Help) {
+                self.help = false;
             }
             return true;
         }
         if let Some(d) = self.dialog.as_mut() {
             let typing = matches!(d, Dialog::Form(f) if f.typing());
-            if k.code == KeyCode::Char('q') && !typing && !matches!(d, Dialog::Ask(_)) {
+            if quit && !typing && !matches!(d, Dialog::Ask(_)) {
                 self.dialog = None;
                 self.ask_quit();
                 return true;
@@ -107,46 +110,53 @@ impl App {
         if self.focused() == PaneKind::Runs && self.runs_filter_key(k) {
             return true;
         }
-        // The tables pop-up takes the Tables pane's keys; Esc or T closes it.
+        // The tables pop-up takes the Tables pane's keys; Close (Esc) or Tables (T) closes it.
         if self.tables_popup {
-            if matches!(k.code, KeyCode::Esc | KeyCode::Char('T')) {
+            if self.keys.is(k, Action::Close) || self.keys.is(k, Action::Tables) {
                 self.tables_popup = false;
                 return true;
             }
-            if matches!(k.code, KeyCode::Char('j' | 'k' | 'J' | 'K') | KeyCode::Down | KeyCode::Up)
-                || matches!(k.code, KeyCode::PageDown | KeyCode::PageUp)
-            {
-                return self.pane_key_in(PaneKind::Tables, k);
+            if let Some(a) = self.keys.in_pane(k, PaneKind::Tables) {
+                return self.pane_action(PaneKind::Tables, a);
             }
         }
-        if self.global_key(k) {
-            return true;
+        // The focused pane's own key first (Enter enlarges in Neurons), then a global one.
+        let focused = self.focused();
+        if let Some(a) = self.keys.in_pane(k, focused) {
+            if self.pane_action(focused, a) {
+                return true;
+            }
         }
-        self.pane_key(k)
+        if let Some(a) = self.keys.global(k) {
+            return self.act(a);
+        }
+        self.other_pane_key(k)
     }
 
-    /// The focused pane's key; a key of another pane works there when it is shown, and
-    /// otherwise the status line says which pane it needs.
-    fn pane_key(&mut self, k: KeyEvent) -> bool {
+    /// A key of another pane than the focused one: it works there when that pane is
+    /// shown, and otherwise the status line says which pane it needs.
+    fn other_pane_key(&mut self, k: KeyEvent) -> bool {
         let focused = self.focused();
-        if self.pane_key_in(focused, k) {
-            return true;
-        }
-        let owners = crate::tui::keys::owners(k.code);
+        let owners = self.keys.owners(k);
         if owners.is_empty() {
             return false;
         }
-        let key = crate::tui::keys::key_name(k.code);
+        let key = key_name(k);
         let panes = self.current_layout().panes();
-        if let [p] = owners {
-            if panes.contains(p) || (*p == PaneKind::Tables && self.tables_popup) {
-                if k.code == KeyCode::Char('/') {
+        if let [p] = owners[..] {
+            if panes.contains(&p) || (p == PaneKind::Tables && self.tables_popup) {
+                let Some(a) = self.keys.in_pane(k, p) else { return false };
+                if a == Action::Filter {
                     // The filter takes the keys typed next, in its own pane.
-                    self.focus = panes.iter().position(|x| x == p).unwrap_or(self.focus);
+                    self.focus = panes.iter().position(|&x| x == p).unwrap_or(self.focus);
                 }
-                return self.pane_key_in(*p, k);
+                return self.pane_action(p, a);
             }
-            let how = if *p == PaneKind::Tables { "T shows the tables" } else { "l: next layout" };
+            let how = if p == PaneKind::Tables {
+                format!("{} shows the tables", self.keys.name(Action::Tables))
+            } else {
+                format!("{}: next layout", self.keys.name(Action::NextLayout))
+            };
             self.notice = Some(format!(
                 "{key} is for the {} pane, not in layout {} ({how})",
                 p.title(),
@@ -181,8 +191,8 @@ impl App {
                     self.tables_popup = false;
                     true
                 }
-                MouseEventKind::ScrollDown => self.pane_key_in(PaneKind::Tables, KeyEvent::from(KeyCode::PageDown)),
-                MouseEventKind::ScrollUp => self.pane_key_in(PaneKind::Tables, KeyEvent::from(KeyCode::PageUp)),
+                MouseEventKind::ScrollDown => self.pane_action(PaneKind::Tables, Action::ScrollDown),
+                MouseEventKind::ScrollUp => self.pane_action(PaneKind::Tables, Action::ScrollUp),
                 _ => false,
             };
         }
@@ -203,24 +213,15 @@ impl App {
             }
             MouseEventKind::ScrollDown | MouseEventKind::ScrollUp => {
                 let down = m.kind == MouseEventKind::ScrollDown;
-                let key = match kind {
-                    PaneKind::Arena => KeyCode::Char(if down { 'Z' } else { 'z' }),
-                    PaneKind::Tables => {
-                        if down {
-                            KeyCode::PageDown
-                        } else {
-                            KeyCode::PageUp
-                        }
-                    }
-                    _ => {
-                        if down {
-                            KeyCode::Down
-                        } else {
-                            KeyCode::Up
-                        }
-                    }
+                let a = match (kind, down) {
+                    (PaneKind::Arena, true) => Action::ZoomOut,
+                    (PaneKind::Arena, false) => Action::ZoomIn,
+                    (PaneKind::Tables, true) => Action::ScrollDown,
+                    (PaneKind::Tables, false) => Action::ScrollUp,
+                    (_, true) => Action::SelectDown,
+                    (_, false) => Action::SelectUp,
                 };
-                self.pane_key_in(kind, KeyEvent::from(key))
+                self.pane_action(kind, a)
             }
             _ => false,
         }
@@ -229,9 +230,11 @@ impl App {
     /// The Runs pane's filter: while typing (after `/`) every key edits it, Enter keeps
     /// it, Esc clears it; Esc also clears a kept filter. Returns whether the key was used.
     fn runs_filter_key(&mut self, k: KeyEvent) -> bool {
+        let close = self.keys.is(k, Action::Close);
         let v = &mut self.runs_view;
         match k.code {
-            KeyCode::Esc if v.typing || !v.filter.is_empty() => {
+            // Typing, Esc is the field's own; a kept filter goes with the Close key.
+            _ if (v.typing && k.code == KeyCode::Esc) || (!v.typing && close && !v.filter.is_empty()) => {
                 v.filter.clear();
                 v.typing = false;
             }
@@ -276,7 +279,7 @@ impl App {
     fn resume_selected(&mut self) {
         let shown = crate::tui::panes::runs::order(&self.runs, &self.runs_view);
         let Some(r) = self.runs.get(self.run_sel).filter(|_| shown.contains(&self.run_sel)) else {
-            self.notice = Some("no run selected (j/k)".into());
+            self.notice = Some(format!("no run selected ({})", self.select_keys()));
             return;
         };
         let row = crate::tui::panes::runs::row(r);
@@ -300,142 +303,158 @@ impl App {
         self.focus = self.current_layout().panes().iter().position(|&p| p == PaneKind::Fitness).unwrap_or(0);
     }
 
-    fn global_key(&mut self, k: KeyEvent) -> bool {
-        use crate::tui::forms::Action;
+    /// The select keys as the notices name them (`j/k`).
+    fn select_keys(&self) -> String {
+        format!("{}/{}", self.keys.name(Action::SelectDown), self.keys.name(Action::SelectUp))
+    }
+
+    /// Does `a` (a key's, or the menu's) with the focused pane's actions in the focused
+    /// pane; returns whether it did anything.
+    pub fn act(&mut self, a: Action) -> bool {
         let n = self.current_layout().panes().len();
-        match k.code {
-            KeyCode::Char('q') => self.ask_quit(),
-            KeyCode::Char('?') => self.help = true,
-            KeyCode::Tab => self.focus = (self.focus + 1) % n,
-            KeyCode::BackTab => self.focus = (self.focus + n - 1) % n,
-            // Esc only closes things (a frozen view here); a running battery is
+        match a {
+            Action::Quit => self.ask_quit(),
+            Action::Help => self.help = true,
+            Action::FocusNext => self.focus = (self.focus + 1) % n,
+            Action::FocusPrev => self.focus = (self.focus + n - 1) % n,
+            // Close only closes things (a frozen view here); a running battery is
             // cancelled with C, which asks first.
-            KeyCode::Esc => {
+            Action::Close => {
                 if self.frozen.is_some() {
                     self.frozen = None;
                 } else if let Some(j) = &self.job {
-                    self.notice = Some(format!("{} goes on (C cancels it)", j.name));
+                    let c = self.keys.name(Action::CancelBattery);
+                    self.notice = Some(format!("{} goes on ({c} cancels it)", j.name));
                 }
             }
-            KeyCode::Char('C') => match &self.job {
+            Action::CancelBattery => match &self.job {
                 Some(j) => {
                     let name = if j.name.is_empty() { "the battery".to_string() } else { j.name.clone() };
                     self.dialog = Some(Dialog::Ask(Ask::CancelJob(name)))
                 }
                 None => self.notice = Some("no battery is running".into()),
             },
-            KeyCode::Char('m') => self.dialog = Some(Dialog::Menu(Menu::main())),
-            KeyCode::Char('T') => match self.current_layout().panes().iter().position(|&p| p == PaneKind::Tables) {
+            Action::Menu => self.dialog = Some(Dialog::Menu(Menu::main(&self.keys))),
+            Action::Tables => match self.current_layout().panes().iter().position(|&p| p == PaneKind::Tables) {
                 Some(i) => self.focus = i,
                 None => self.tables_popup = true,
             },
-            KeyCode::Char('g') => self.fitness_aggregate = !self.fitness_aggregate,
-            KeyCode::Enter if !matches!(self.focused(), PaneKind::Neurons | PaneKind::Runs) => {
-                self.dialog = Some(Dialog::Menu(Menu::main()))
+            Action::Aggregate => self.fitness_aggregate = !self.fitness_aggregate,
+            Action::NextLayout => {
+                self.layout = (self.layout + 1) % self.layouts.len();
+                self.focus = 0;
+                self.notice = Some(format!("layout: {}", self.current_layout().name));
             }
-            KeyCode::Char('l') => self.act(Action::NextLayout),
-            KeyCode::Char('f') => self.toggle_freeze(),
-            KeyCode::Char('t') => self.act(Action::ChooseTrial),
-            KeyCode::Char('e') => self.act(Action::NewRun),
-            KeyCode::Char('a') => self.act(Action::Attach),
-            KeyCode::Char('b') => self.act(Action::Battery),
-            KeyCode::Char(' ') => {
+            Action::Freeze => self.toggle_freeze(),
+            Action::ChooseTrial => self.open_form(FormKind::Trial),
+            Action::NewRun => self.open_form(FormKind::Evolve),
+            Action::Attach => self.open_form(FormKind::Attach),
+            Action::Battery => self.open_form(FormKind::Battery),
+            Action::Play => {
                 if self.stepper.at_end() {
                     self.restart(self.stepper.spec.seed + 1);
                 }
                 self.stepper.playing = !self.stepper.playing;
             }
-            KeyCode::Right | KeyCode::Char('.') => {
+            Action::StepForward => {
                 self.stepper.playing = false;
                 self.stepper.forward();
             }
-            KeyCode::Left | KeyCode::Char(',') => {
+            Action::StepBack => {
                 self.stepper.playing = false;
                 self.stepper.back();
             }
-            KeyCode::Home => self.stepper.cursor = 0,
-            KeyCode::Char(']') => self.stepper.next_segment(),
-            KeyCode::Char('[') => self.stepper.prev_segment(),
-            KeyCode::Char('n') => self.restart(self.stepper.spec.seed + 1),
-            KeyCode::Char('r') => self.restart(self.stepper.spec.seed),
-            KeyCode::Char('+') | KeyCode::Char('=') => {
-                self.stepper.speed = (self.stepper.speed + 1).min(stepper::SPEEDS.len() - 1)
+            Action::StepZero => self.stepper.cursor = 0,
+            Action::NextSegment => self.stepper.next_segment(),
+            Action::PrevSegment => self.stepper.prev_segment(),
+            Action::NewSeed => self.restart(self.stepper.spec.seed + 1),
+            Action::SameSeed => self.restart(self.stepper.spec.seed),
+            Action::Faster => self.stepper.speed = (self.stepper.speed + 1).min(stepper::SPEEDS.len() - 1),
+            Action::Slower => self.stepper.speed = self.stepper.speed.saturating_sub(1),
+            Action::ZoomIn
+            | Action::ZoomOut
+            | Action::Follow
+            | Action::Legend
+            | Action::Rates
+            | Action::NextRobot
+            | Action::SelectDown
+            | Action::SelectUp
+            | Action::Open
+            | Action::SortPrev
+            | Action::SortNext
+            | Action::Filter
+            | Action::Resume
+            | Action::Dots
+            | Action::StopRun
+            | Action::ScrollDown
+            | Action::ScrollUp => {
+                let p = self.focused();
+                return self.pane_action(p, a);
             }
-            KeyCode::Char('-') => self.stepper.speed = self.stepper.speed.saturating_sub(1),
-            _ => return false,
         }
         true
     }
 
-    /// The key `k` as pane `pane` reads it; false if the pane has no use for it.
-    fn pane_key_in(&mut self, pane: PaneKind, k: KeyEvent) -> bool {
-        let down = matches!(k.code, KeyCode::Down | KeyCode::Char('j'));
-        let up = matches!(k.code, KeyCode::Up | KeyCode::Char('k'));
-        match pane {
-            PaneKind::Neurons => match k.code {
-                KeyCode::Char('s') => self.neurons.rates = !self.neurons.rates,
-                KeyCode::Enter => self.neurons.enlarged = !self.neurons.enlarged,
-                KeyCode::Char('o') => {
-                    let n = self.stepper.records.iter().map(|r| r.robots.len()).max().unwrap_or(1);
-                    self.neurons.robot = (self.neurons.robot + 1) % n
+    /// Pane action `a` as pane `pane` does it; false if the pane has no use for it.
+    fn pane_action(&mut self, pane: PaneKind, a: Action) -> bool {
+        use Action as A;
+        match (pane, a) {
+            (PaneKind::Neurons, A::Rates) => self.neurons.rates = !self.neurons.rates,
+            (PaneKind::Neurons, A::Open) => self.neurons.enlarged = !self.neurons.enlarged,
+            (PaneKind::Neurons, A::NextRobot) => {
+                let n = self.stepper.records.iter().map(|r| r.robots.len()).max().unwrap_or(1);
+                self.neurons.robot = (self.neurons.robot + 1) % n
+            }
+            (PaneKind::Neurons, A::SelectDown) => self.neurons.sel = (self.neurons.sel + 1) % crate::brain::NEURONS,
+            (PaneKind::Neurons, A::SelectUp) => {
+                self.neurons.sel = (self.neurons.sel + crate::brain::NEURONS - 1) % crate::brain::NEURONS
+            }
+            (PaneKind::Arena, A::ZoomIn) => self.arena.zoom = (self.arena.zoom * 1.5).min(8.0),
+            (PaneKind::Arena, A::ZoomOut) => self.arena.zoom = (self.arena.zoom / 1.5).max(0.25),
+            (PaneKind::Arena, A::Follow) => self.arena.follow = !self.arena.follow,
+            (PaneKind::Arena, A::Legend) => self.arena.legend = !self.arena.legend,
+            (PaneKind::Fitness, A::Dots) => self.fitness_dots = !self.fitness_dots,
+            (PaneKind::Fitness, A::StopRun) => match self.runs.get(self.run_sel) {
+                Some(RunCurve { own: Some(id), state: RunState::Running, label, .. }) => {
+                    self.notice = Some(format!("{label}: stopping after this generation"));
+                    self.requests.push(Request::StopRun(*id));
                 }
-                _ if down => self.neurons.sel = (self.neurons.sel + 1) % crate::brain::NEURONS,
-                _ if up => self.neurons.sel = (self.neurons.sel + crate::brain::NEURONS - 1) % crate::brain::NEURONS,
-                _ => return false,
+                _ => {
+                    let x = self.keys.name(A::StopRun);
+                    self.notice =
+                        Some(format!("{x} stops a run this lab started (select it with {})", self.select_keys()))
+                }
             },
-            PaneKind::Arena => match k.code {
-                KeyCode::Char('z') => self.arena.zoom = (self.arena.zoom * 1.5).min(8.0),
-                KeyCode::Char('Z') => self.arena.zoom = (self.arena.zoom / 1.5).max(0.25),
-                KeyCode::Char('c') => self.arena.follow = !self.arena.follow,
-                KeyCode::Char('i') => self.arena.legend = !self.arena.legend,
-                _ => return false,
-            },
-            PaneKind::Fitness => match k.code {
-                KeyCode::Char('d') => self.fitness_dots = !self.fitness_dots,
-                KeyCode::Char('x') => match self.runs.get(self.run_sel) {
-                    Some(RunCurve { own: Some(id), state: RunState::Running, label, .. }) => {
-                        self.notice = Some(format!("{label}: stopping after this generation"));
-                        self.requests.push(Request::StopRun(*id));
-                    }
-                    _ => self.notice = Some("x stops a run this lab started (select it with j/k)".into()),
-                },
-                _ if down && !self.runs.is_empty() => self.run_sel = (self.run_sel + 1) % self.runs.len(),
-                _ if up && !self.runs.is_empty() => {
-                    self.run_sel = (self.run_sel + self.runs.len() - 1) % self.runs.len()
-                }
-                _ => return false,
-            },
-            PaneKind::Runs => match k.code {
-                KeyCode::Char('/') => {
-                    self.runs_view.typing = true;
-                }
-                KeyCode::Char('<') | KeyCode::Char('>') => {
-                    let all = RunSort::ALL;
-                    let at = all.iter().position(|&s| s == self.runs_view.sort).unwrap_or(0);
-                    let by = if k.code == KeyCode::Char('>') { 1 } else { all.len() - 1 };
-                    self.runs_view.sort = all[(at + by) % all.len()];
-                }
-                KeyCode::Enter => self.open_run_curves(),
-                KeyCode::Char('R') => self.resume_selected(),
-                _ if down => self.move_in_runs(1),
-                _ if up => self.move_in_runs(-1),
-                _ => return false,
-            },
-            PaneKind::Tables => match k.code {
-                KeyCode::PageDown | KeyCode::Char('J') => {
-                    self.table_scroll = (self.table_scroll + 5).min(self.table_scroll_max.get())
-                }
-                KeyCode::PageUp | KeyCode::Char('K') => self.table_scroll = self.table_scroll.saturating_sub(5),
-                _ if down => {
-                    self.table_sel = (self.table_sel + 1) % self.tables.len();
-                    self.table_scroll = 0;
-                }
-                _ if up => {
-                    self.table_sel = (self.table_sel + self.tables.len() - 1) % self.tables.len();
-                    self.table_scroll = 0;
-                }
-                _ => return false,
-            },
+            (PaneKind::Fitness, A::SelectDown) if !self.runs.is_empty() => {
+                self.run_sel = (self.run_sel + 1) % self.runs.len()
+            }
+            (PaneKind::Fitness, A::SelectUp) if !self.runs.is_empty() => {
+                self.run_sel = (self.run_sel + self.runs.len() - 1) % self.runs.len()
+            }
+            (PaneKind::Runs, A::Filter) => self.runs_view.typing = true,
+            (PaneKind::Runs, A::SortPrev | A::SortNext) => {
+                let all = RunSort::ALL;
+                let at = all.iter().position(|&s| s == self.runs_view.sort).unwrap_or(0);
+                let by = if a == A::SortNext { 1 } else { all.len() - 1 };
+                self.runs_view.sort = all[(at + by) % all.len()];
+            }
+            (PaneKind::Runs, A::Open) => self.open_run_curves(),
+            (PaneKind::Runs, A::Resume) => self.resume_selected(),
+            (PaneKind::Runs, A::SelectDown) => self.move_in_runs(1),
+            (PaneKind::Runs, A::SelectUp) => self.move_in_runs(-1),
+            (PaneKind::Tables, A::ScrollDown) => {
+                self.table_scroll = (self.table_scroll + 5).min(self.table_scroll_max.get())
+            }
+            (PaneKind::Tables, A::ScrollUp) => self.table_scroll = self.table_scroll.saturating_sub(5),
+            (PaneKind::Tables, A::SelectDown) => {
+                self.table_sel = (self.table_sel + 1) % self.tables.len();
+                self.table_scroll = 0;
+            }
+            (PaneKind::Tables, A::SelectUp) => {
+                self.table_sel = (self.table_sel + self.tables.len() - 1) % self.tables.len();
+                self.table_scroll = 0;
+            }
+            _ => return false,
         }
         true
     }

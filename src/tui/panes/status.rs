@@ -79,15 +79,15 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
             parts.push(Span::styled(format!("│ {}", super::truncate_middle(n, room.saturating_sub(2))), t.warn()))
         }
         None => {
-            let mut hints = String::from("│ ?:help");
+            let mut hints = format!("│ {}:help", app.keys.hint_keys(&HINTS[0]));
             let pane = if app.tables_popup { crate::tui::layout::PaneKind::Tables } else { app.focused() };
             let own = pane_hints(pane);
             let head = format!(" {}:", pane.title());
             if hints.chars().count() + head.chars().count() <= room {
                 hints.push_str(&head);
             }
-            for (k, what) in own {
-                let h = format!(" {k} {what}");
+            for h in own {
+                let h = format!(" {} {}", app.keys.hint_keys(h), h.2);
                 if hints.chars().count() + h.chars().count() > room {
                     break;
                 }
@@ -95,8 +95,8 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
             }
             // Then the global keys, after a bar, if any of them fits.
             let mut globals = String::new();
-            for (k, what) in HINTS.iter().skip(1) {
-                let h = format!(" {k}:{what}");
+            for h in HINTS.iter().skip(1) {
+                let h = format!(" {}:{}", app.keys.hint_keys(h), h.2);
                 if hints.chars().count() + 2 + globals.chars().count() + h.chars().count() > room {
                     break;
                 }
