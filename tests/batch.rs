@@ -372,7 +372,7 @@ fn config_files_get_the_kernel_they_were_written_under() {
 /// the one-trial kernel's, repetition for repetition.
 #[test]
 fn table2_and_sweep_in_lanes_are_the_one_trial_kernels() {
-    use mimic::posteval::social::{rep_outcome, rep_outcomes, RepSource};
+    use mimic::posteval::social::{rep_outcome, rep_outcomes, Controls, RepSource};
     use mimic::posteval::sweep::{lengths, lengths_in_lanes};
     use mimic::task::{Behaviour, Condition};
     let m = model(Kernel::Batched).for_batteries();
@@ -385,9 +385,9 @@ fn table2_and_sweep_in_lanes_are_the_one_trial_kernels() {
             rep,
         })
         .collect();
-    let lanes = rep_outcomes(&m, &params, &units, true);
+    let lanes = rep_outcomes(&m, &params, &units, Controls::GhostAndStill);
     for (u, got) in units.iter().zip(&lanes) {
-        assert_eq!(format!("{got:?}"), format!("{:?}", rep_outcome(&m, &params, *u, true)), "{u:?}");
+        assert_eq!(format!("{got:?}"), format!("{:?}", rep_outcome(&m, &params, *u, Controls::GhostAndStill)), "{u:?}");
     }
     let swept = lengths_in_lanes(&m, &params, &units[..5], 12);
     for (u, got) in units.iter().zip(&swept) {

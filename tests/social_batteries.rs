@@ -15,6 +15,10 @@ use std::sync::atomic::AtomicBool;
 
 const BOTH: [Behaviour; 2] = [Behaviour::Phototaxis, Behaviour::Antiphototaxis];
 
+fn spec(behaviours: &[Behaviour], control: bool) -> social::Spec<'_> {
+    social::Spec { behaviours, control, ..Default::default() }
+}
+
 fn opt(reps: u32, threads: usize) -> Options {
     Options { reps, seed: 11, threads }
 }
@@ -64,8 +68,8 @@ fn batteries_give_the_same_numbers_with_1_and_2_threads() {
     for r in &a.rows {
         assert!((r.s + r.e1 + r.e2 - 1.0).abs() < 1e-12);
     }
-    let a = social::run(&m, &p, &opt(3, 1), &BOTH, true, &no(), |_, _| {}).unwrap();
-    let b = social::run(&m, &p, &opt(3, 2), &BOTH, true, &no(), |_, _| {}).unwrap();
+    let a = social::run(&m, &p, &opt(3, 1), spec(&BOTH, true), &no(), |_, _| {}).unwrap();
+    let b = social::run(&m, &p, &opt(3, 2), spec(&BOTH, true), &no(), |_, _| {}).unwrap();
     assert_eq!(a, b);
     assert_eq!(a.rows.len(), 8);
     for r in &a.rows {
@@ -86,7 +90,8 @@ fn batteries_give_the_same_numbers_with_1_and_2_threads() {
 fn the_control_separates_a_follower_from_a_loner() {
     // No heading noise so that the follower pair stays side by side.
     let m = Model::new(Config { post_heading_noise_deg: 0.0, ..Config::default() }).unwrap();
-    let t = social::run(&m, &follower(), &opt(2, 2), &[Behaviour::Antiphototaxis], true, &no(), |_, _| {}).unwrap();
+    let t =
+        social::run(&m, &follower(), &opt(2, 2), spec(&[Behaviour::Antiphototaxis], true), &no(), |_, _| {}).unwrap();
     for r in &t.rows {
         // It follows (no E3) but forgets alone (E5); with a ghost nobody moves.
         assert_eq!((r.s, r.e3), (0.0, 0.0), "{}", r.condition);
@@ -143,8 +148,8 @@ fn batteries_use_full_length_demos_under_c16() {
     // Random genomes: whatever they do depends on how long the demo lasted.
     for g in [8, 9, 10] {
         let p = random_genome(&mut raw(g)).decode(full.cfg.dt);
-        let a = social::run(&full, &p, &opt(4, 2), &BOTH, true, &no(), |_, _| {}).unwrap();
-        let b = social::run(&c16, &p, &opt(4, 2), &BOTH, true, &no(), |_, _| {}).unwrap();
+        let a = social::run(&full, &p, &opt(4, 2), spec(&BOTH, true), &no(), |_, _| {}).unwrap();
+        let b = social::run(&c16, &p, &opt(4, 2), spec(&BOTH, true), &no(), |_, _| {}).unwrap();
         assert_eq!(a, b, "genome {g}");
     }
     // The sweep cuts the same full-length demo.
@@ -162,9 +167,11 @@ fn the_stop_after_probe_spans_still_and_moving() {
     let m = Model::default_model();
     let p = random_genome(&mut raw(8)).decode(m.cfg.dt);
     let both = [Behaviour::Phototaxis, Behaviour::Antiphototaxis];
-    let usual = social::run(&m, &p, &opt(6, 2), &both, true, &no(), |_, _| {}).unwrap();
-    let probe =
-        |k| social::run_probe(&m, &p, &opt(6, 2), &both, Demonstrator::StopsAfter(k), &no(), |_, _| {}).unwrap();
+    let usual = social::run(&m, &p, &opt(6, 2), spec(&both, true), &no(), |_, _| {}).unwrap();
+    let probe = |k| {
+        let spec = social::Spec { behaviours: &both, demonstrator: Demonstrator::StopsAfter(k), control: false };
+        social::run(&m, &p, &opt(6, 2), spec, &no(), |_, _| {}).unwrap()
+    };
     let (still, moving) = (probe(0), probe(m.cfg.max_steps));
     for ((u, s), mv) in usual.rows.iter().zip(&still.rows).zip(&moving.rows) {
         assert_eq!(Some(s.counts), u.still, "{:?} {}", u.behaviour, u.condition);

@@ -271,24 +271,26 @@ pub fn main(a: Args) -> Result<()> {
             let l = load(&common)?;
             let who = mimic::task::demo::Demonstrator::StopsAfter(k);
             let pr = progress("social", common.quiet);
-            let t = social::run_probe(&l.model, &l.params, &l.opt, &behaviours(&behaviour), who, &stop, pr)?;
+            let bs = behaviours(&behaviour);
+            let spec = social::Spec { behaviours: &bs, demonstrator: who, control: false };
+            let t = social::run(&l.model, &l.params, &l.opt, spec, &stop, pr)?;
             finish(&common, report::table2(&t), Some(social::csv(&t)), &l.label, t0)
         }
         Battery::Social { common, behaviour, control, stop_after: None } => {
             let l = load(&common)?;
             let bs = behaviours(&behaviour);
             let pr = progress("social", common.quiet);
-            let kind = |counts: &[social::GroupCounts]| partial::Counts::social(bs.clone(), control, counts);
+            let spec = social::Spec { behaviours: &bs, control, ..Default::default() };
+            let kind = |counts: &[social::GroupCounts]| partial::Counts::social(spec, counts);
             match slice_of(&common, &l, kind(&[]))? {
                 Some(None) => Ok(()),
                 Some(Some(s)) => {
                     let r = partial::slice(l.opt.reps, s.header.chunk, s.header.chunks);
-                    let spec = social::Spec { behaviours: &bs, control, ..Default::default() };
                     let c = social::count(&l.model, &l.params, &l.opt, spec, r, &stop, pr)?;
                     save_slice(&common, s, kind(&c), t0)
                 }
                 None => {
-                    let t = social::run(&l.model, &l.params, &l.opt, &bs, control, &stop, pr)?;
+                    let t = social::run(&l.model, &l.params, &l.opt, spec, &stop, pr)?;
                     finish(&common, report::table2(&t), Some(social::csv(&t)), &l.label, t0)
                 }
             }

@@ -13,10 +13,11 @@ use serde::{Deserialize, Serialize};
 use std::ops::Range;
 
 impl Counts {
-    /// A Table-2 slice's counts.
-    pub fn social(behaviours: Vec<Behaviour>, control: bool, counts: &[social::GroupCounts]) -> Counts {
+    /// A Table-2 slice's counts (of a battery with the trained demonstrator).
+    pub fn social(spec: social::Spec, counts: &[social::GroupCounts]) -> Counts {
+        let control = spec.control;
         Counts::Social {
-            behaviours,
+            behaviours: spec.behaviours.to_vec(),
             control,
             counts: counts.iter().map(|g| (g.real, g.ghost)).collect(),
             still: if control { counts.iter().map(|g| g.still).collect() } else { vec![] },
@@ -307,7 +308,8 @@ pub fn merge(parts: &[Partial], names: &[String]) -> Result<Merged> {
                 .enumerate()
                 .map(|(i, &(real, ghost))| social::GroupCounts { real, ghost, still: *still.get(i).unwrap_or(&zero) })
                 .collect();
-            Merged::Table2(social::table(first.reps, first.seed, &behaviours, control, &groups))
+            let spec = social::Spec { behaviours: &behaviours, control, ..Default::default() };
+            Merged::Table2(social::table(first.reps, first.seed, spec, &groups))
         }
         Counts::Sweep { behaviours, max_len, counts } => {
             Merged::Sweep(sweep::table(first.reps, first.seed, max_len, &behaviours, &counts))

@@ -298,37 +298,20 @@ pub struct Spec<'a> {
     pub control: bool,
 }
 
-/// Runs the battery for each behaviour in `behaviours` (and the controls if asked).
+/// Runs the battery `spec` asks: for each of its behaviours, with its demonstrator (a
+/// probe, `Demonstrator::StopsAfter`, drives for the first K steps, then is still), and
+/// the controls if asked.
 pub fn run(
     model: &Model,
     params: &CtrnnParams,
     opt: &Options,
-    behaviours: &[Behaviour],
-    control: bool,
+    spec: Spec,
     cancel: &AtomicBool,
     progress: impl FnMut(u64, u64),
 ) -> Result<Table2> {
     opt.check()?;
-    let spec = Spec { behaviours, control, ..Spec::default() };
     let counts = count(model, params, opt, spec, 0..opt.reps, cancel, progress)?;
-    Ok(table(opt.reps, opt.seed, behaviours, control, &counts))
-}
-
-/// Table 2 with a probe demonstrator (`Demonstrator::StopsAfter`: it drives for the first
-/// K steps, then is still) in every repetition, no controls.
-pub fn run_probe(
-    model: &Model,
-    params: &CtrnnParams,
-    opt: &Options,
-    behaviours: &[Behaviour],
-    who: Demonstrator,
-    cancel: &AtomicBool,
-    progress: impl FnMut(u64, u64),
-) -> Result<Table2> {
-    opt.check()?;
-    let spec = Spec { behaviours, demonstrator: who, control: false };
-    let counts = count(model, params, opt, spec, 0..opt.reps, cancel, progress)?;
-    Ok(Table2 { demonstrator: who, ..table(opt.reps, opt.seed, behaviours, false, &counts) })
+    Ok(table(opt.reps, opt.seed, spec, &counts))
 }
 
 /// The counts of repetitions `reps` (a slice of the battery) of what `spec` asks: per
@@ -355,7 +338,7 @@ pub fn count(
     let in_reps = |d: u64, _: u64| progress((d * REP_BATCH as u64).min(total as u64), total as u64);
     let out: Vec<RepOutcomes> = par_collect(opt.threads, batches, cancel, in_reps, |k| {
         let units: Vec<RepSource> = (k * REP_BATCH..((k + 1) * REP_BATCH).min(total)).map(unit).collect();
-        rep_outcomes_with(model, params, &units, who, control)
+        rep_outcomes_with(model, params, &units, who, Controls::of(control))
     })?
     .into_iter()
     .flatten()
@@ -396,10 +379,33 @@ pub fn rep_unit(seed: u64, behaviours: &[Behaviour], reps: &Range<u32>, i: usize
 /// to near the end of the batch.
 const REP_BATCH: usize = 96;
 
+/// Whether a repetition also runs the ghost and the still controls.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Controls {
+    Without,
+    /// Also the ghost and the still demonstrator, from the same taught one.
+    GhostAndStill,
+}
+
+impl Controls {
+    /// As a [`Spec`]'s `control` asks.
+    pub fn of(control: bool) -> Controls {
+        if control {
+            Controls::GhostAndStill
+        } else {
+            Controls::Without
+        }
+    }
+    fn on(self) -> bool {
+        self == Controls::GhostAndStill
+    }
+}
+
 /// One repetition on the one-trial kernel: the demonstrator taught, the demo-trial and
-/// its 8 copy-trials, and with `control` the same from the same taught demonstrator with
+/// its 8 copy-trials, and with `Controls::GhostAndStill` the same from the same taught demonstrator with
 /// a ghost and with a still demonstrator. [`rep_outcomes`] gives the same bits in lanes.
-pub fn rep_outcome(model: &Model, params: &CtrnnParams, src: RepSource, control: bool) -> RepOutcomes {
+pub fn rep_outcome(model: &Model, params: &CtrnnParams, src: RepSource, controls: Controls) -> RepOutcomes {
+    let control = controls.on();
     let tr = training(model, params, src);
     let run = |who| demo_and_copies(model, params, src, &tr, Rules::battery(&model.cfg, who));
     RepOutcomes {
@@ -412,8 +418,8 @@ pub fn rep_outcome(model: &Model, params: &CtrnnParams, src: RepSource, control:
 /// [`rep_outcome`] of every repetition `units`, in the lanes of the batched kernel: the
 /// repetitions' episodes (training included) together, then each control from each
 /// one's taught demonstrator (the ghosts in lanes of their own).
-pub fn rep_outcomes(model: &Model, params: &CtrnnParams, units: &[RepSource], control: bool) -> Vec<RepOutcomes> {
-    rep_outcomes_with(model, params, units, Demonstrator::Moving, control)
+pub fn rep_outcomes(model: &Model, params: &CtrnnParams, units: &[RepSource], controls: Controls) -> Vec<RepOutcomes> {
+    rep_outcomes_with(model, params, units, Demonstrator::Moving, controls)
 }
 
 /// [`rep_outcomes`] with demonstrator `who` in the first demo-trial of each repetition
@@ -423,8 +429,9 @@ pub fn rep_outcomes_with(
     params: &CtrnnParams,
     units: &[RepSource],
     who: Demonstrator,
-    control: bool,
+    controls: Controls,
 ) -> Vec<RepOutcomes> {
+    let control = controls.on();
     let mut real: Vec<Episode<RepSource>> = units.iter().map(|&s| episode(model, params, s, who, None)).collect();
     crate::batch::episodes::run(model, &mut real);
     let from_taught = |who| {
@@ -451,8 +458,9 @@ pub fn rep_outcomes_with(
         .collect()
 }
 
-/// Table 2 from its counts (as [`count`] gives them) over `reps` repetitions.
-pub fn table(reps: u32, seed: u64, behaviours: &[Behaviour], control: bool, counts: &[GroupCounts]) -> Table2 {
+/// Table 2 of `spec` from its counts (as [`count`] gives them) over `reps` repetitions.
+pub fn table(reps: u32, seed: u64, spec: Spec, counts: &[GroupCounts]) -> Table2 {
+    let Spec { behaviours, demonstrator, control } = spec;
     let mut rows = vec![];
     let mut it = counts.iter();
     for &b in behaviours {
@@ -474,7 +482,7 @@ pub fn table(reps: u32, seed: u64, behaviours: &[Behaviour], control: bool, coun
             });
         }
     }
-    Table2 { reps, seed, control, demonstrator: Demonstrator::Moving, rows }
+    Table2 { reps, seed, control, demonstrator, rows }
 }
 
 /// Adds `o` into `self` (merging slices of a battery).

@@ -91,7 +91,8 @@ pub fn run(
         }
     };
     let table1 = individual::run(&model, &params, &opt, stop, |d, t| progress("Table 1", d, t))?;
-    let table2 = social::run(&model, &params, &opt, &both, true, stop, |d, t| progress("Table 2 + control", d, t))?;
+    let spec = social::Spec { behaviours: &both, control: true, ..Default::default() };
+    let table2 = social::run(&model, &params, &opt, spec, stop, |d, t| progress("Table 2 + control", d, t))?;
     let sopt = Options { reps: plan.sweep_reps, ..opt };
     let sweep = sweep::run(&model, &params, &sopt, &both, plan.sweep_max_len, stop, |d, t| progress("sweep", d, t))?;
     let r = AgentResults { rank, agent, table1, table2, sweep };

@@ -83,7 +83,8 @@ pub fn run(
     let model = Model::new(plan.config_of(2).clone()).map_err(Error::input)?;
     let params = agent.genome.genes.decode(model.cfg.dt);
     let opt = Options { reps: plan.final_reps, seed: plan.battery_seed(), threads };
-    let table2 = social::run(&model, &params, &opt, &[Behaviour::Antiphototaxis], true, stop, |_, _| {})?;
+    let spec = social::Spec { behaviours: &[Behaviour::Antiphototaxis], control: true, ..Default::default() };
+    let table2 = social::run(&model, &params, &opt, spec, stop, |_, _| {})?;
     let r = Imitation { run, agent, table2 };
     write_atomic(&out.join(DIR).join(format!("run-{run:02}.csv")), social::csv(&r.table2).as_bytes())?;
     save_ron(&path(out, run), &r)

@@ -294,15 +294,12 @@ pub fn score_agents(
         let params = g.genes.decode(model.cfg.dt);
         let t1 = table1_s(model, &g, opt, stop)?;
         let control = by == ChooseBy::Imitation;
-        let t2 = social::run(
-            model,
-            &params,
-            opt,
-            &[Behaviour::Phototaxis, Behaviour::Antiphototaxis],
+        let spec = social::Spec {
+            behaviours: &[Behaviour::Phototaxis, Behaviour::Antiphototaxis],
             control,
-            stop,
-            |_, _| {},
-        )?;
+            ..Default::default()
+        };
+        let t2 = social::run(model, &params, opt, spec, stop, |_, _| {})?;
         let s2: Vec<f64> = t2.rows.iter().map(|r| r.s).collect();
         let s2c: Vec<f64> = t2.rows.iter().filter_map(|r| r.s_control).collect();
         let terms: Vec<f64> = t2

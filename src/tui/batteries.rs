@@ -146,7 +146,8 @@ impl Job for BatteryJob {
                     Battery::Control => (Behaviour::Antiphototaxis, TableKind::SocialAnti, true),
                     _ => (Behaviour::Antiphototaxis, TableKind::SocialAnti, false),
                 };
-                let t = social::run(&self.model, &params, &opt, &[b], control, cancel, report).map_err(err)?;
+                let spec = social::Spec { behaviours: &[b], control, ..Default::default() };
+                let t = social::run(&self.model, &params, &opt, spec, cancel, report).map_err(err)?;
                 let by = |c: &str| t.rows.iter().find(|r| r.condition == c).expect("four conditions");
                 let mut ours = vec![];
                 for side in ["L", "R"] {
