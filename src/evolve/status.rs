@@ -113,7 +113,7 @@ pub fn lock_held(dir: &Path) -> bool {
 }
 
 /// What a run's files say, read and checked (the costly part of a status: run.ron and
-/// history.csv are parsed, and the head of checkpoint.ron: `RunDir::checkpoint_generation`).
+/// history.csv and checkpoint.ron are parsed: `RunDir::checkpoint_generation`).
 /// The lab keeps one per watched run and reads it again only when a file changes;
 /// [`state`] is cheap and asked every poll.
 #[derive(Clone, Debug, PartialEq)]
@@ -289,11 +289,12 @@ mod tests {
         assert_eq!(Record::from_history(None, 10, &[]).best, None);
     }
 
-    /// The status reads the checkpoint's head only; what it says (the generation, or the
-    /// error) is what the whole checkpoint says, for a checkpoint as written, one cut
-    /// short, another run's, and one that is not there.
+    /// What the status says of a checkpoint (the generation, or the error) is what a
+    /// resume's reading of it says: for a checkpoint as written, one cut short, another
+    /// run's, one that is not there, and one whose head is intact but whose genes are not
+    /// (a gene out of range, a genome short of a gene, a token that is no number).
     #[test]
-    fn the_checkpoints_head_says_what_the_whole_file_says() {
+    fn the_status_of_a_checkpoint_is_what_a_resume_finds() {
         use crate::evolve::run::{create, RunSpec};
         let t = tempfile::tempdir().unwrap();
         let dir = RunDir::new(t.path().join("run"));
@@ -309,10 +310,35 @@ mod tests {
         let text = std::fs::read_to_string(&file).unwrap();
         std::fs::write(&file, text.replace("generations_done: 0", "generations_done: 2")).unwrap();
         assert_eq!(same("as written"), Ok(2));
+        std::fs::write(&file, &text).unwrap();
+        assert_eq!(Record::read(&dir.path).error, None);
         std::fs::write(&file, &text[..text.len() / 2]).unwrap();
         assert!(same("cut short").is_err());
         std::fs::write(&file, text.replace("seed: 5,", "seed: 6,")).unwrap();
         assert!(same("another run's").unwrap_err().contains("another run"));
+        // The genes: the head and the file's end intact.
+        let at = text.find("population:").unwrap();
+        let (head, genes) = text.split_at(at);
+        let first_gene = genes.find(|c: char| c.is_ascii_digit()).unwrap();
+        let number_end = first_gene + genes[first_gene..].find([',', ']']).unwrap();
+        for (why, bad, says) in [
+            ("a gene out of range", "7.5".to_string(), "genome 0"),
+            ("a token that is no number", "0.5x".to_string(), "not a valid checkpoint"),
+            ("a genome short of a gene", String::new(), "genome 0"),
+        ] {
+            let mut g = genes.to_string();
+            let cut = if bad.is_empty() {
+                number_end + genes[number_end..].find(|c: char| c != ',' && c != ' ').unwrap()
+            } else {
+                number_end
+            };
+            g.replace_range(first_gene..cut, &bad);
+            std::fs::write(&file, format!("{head}{g}")).unwrap();
+            let e = same(why).unwrap_err();
+            assert!(e.contains(says), "{why}: {e}");
+            let r = Record::read(&dir.path);
+            assert!(matches!(state(&dir.path, &r), State::Error(ref m) if m.contains(says)), "{why}: {r:?}");
+        }
         std::fs::remove_file(&file).unwrap();
         assert!(same("gone").is_err());
     }

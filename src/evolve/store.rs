@@ -411,35 +411,17 @@ impl RunDir {
         Ok(c)
     }
 
-    /// The checkpoint's generations done, for `mimic status` and the lab's watcher: read
-    /// from the file's head (format, phase, seed, generations done: what
-    /// [`load_checkpoint`] checks against run.ron before the population) of a file that
-    /// ends whole, without parsing the population (a run's checkpoint is ~140 kB of
-    /// genes). A head that does not parse, or belongs to another run, goes through
-    /// [`load_checkpoint`] and gets its answer and its error. The population itself is
-    /// checked where it is used, by a resume.
+    /// The checkpoint's generations done, for `mimic status` and the lab's watcher, with
+    /// every check a resume makes of the file ([`load_checkpoint`]: its head against
+    /// run.ron, the population's size, each genome's length and range), so that a
+    /// checkpoint whose head is intact but whose genes are not is an error here too, with
+    /// the resume's reason. The whole file is parsed (a run's checkpoint is ~140 kB of
+    /// genes, a few milliseconds): once per `mimic status`, and in the lab only when one
+    /// of the run's files changed size or mtime (its watcher keeps the last reading).
     ///
     /// [`load_checkpoint`]: RunDir::load_checkpoint
     pub fn checkpoint_generation(&self, info: &RunInfo) -> Result<u32> {
-        #[derive(Deserialize)]
-        struct Head {
-            format: u32,
-            phase: u8,
-            seed: u64,
-            generations_done: u32,
-        }
-        let head = |text: &str| -> Option<Head> {
-            let cut = text.find("population:")?;
-            let h: Head = ron::from_str(&format!("{})", &text[..cut])).ok()?;
-            text.trim_end().ends_with(')').then_some(h)
-        };
-        let text = std::fs::read_to_string(self.file(CHECKPOINT_FILE)).ok();
-        match text.as_deref().and_then(head) {
-            Some(h) if h.format == FORMAT_VERSION && h.phase == info.phase && h.seed == info.seed => {
-                Ok(h.generations_done)
-            }
-            _ => self.load_checkpoint(info).map(|c| c.generations_done),
-        }
+        self.load_checkpoint(info).map(|c| c.generations_done)
     }
 
     /// Every row of `history.csv`, checked: the header, then one row per generation 0, 1,
