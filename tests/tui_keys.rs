@@ -523,7 +523,8 @@ fn no_key_does_two_things_in_one_place() {
 fn a_rebound_key_works_and_is_shown_everywhere() {
     let d = tempfile::tempdir().unwrap();
     let p = d.path().join("keys.ron");
-    std::fs::write(&p, "// mine\n(bindings: {\n  \"play\": [\"p\"],\n  \"choose_trial\": [\"f2\"],\n})\n").unwrap();
+    let text = "// mine\n(bindings: {\n  \"play\": [\"p\"],\n  \"choose_trial\": [\"f2\"],\n  \"freeze\": [\"ctrl-f\"],\n})\n";
+    std::fs::write(&p, text).unwrap();
     let opts = mimic::tui::Options { keys: Some(p), ..Default::default() };
     let mut a = mimic::tui::build_app(&opts).unwrap();
     let playing = a.stepper.playing;
@@ -547,4 +548,8 @@ fn a_rebound_key_works_and_is_shown_everywhere() {
     a.key(k('m'));
     let s = screen(&a, 80, 24);
     assert!(s.contains(&format!("{:<24} F2", "Step a trial…")), "{s}");
+    a.key(code(KeyCode::Esc));
+    a.key(KeyEvent::new(KeyCode::Char('f'), KeyModifiers::CONTROL));
+    assert!(a.frozen.is_some());
+    assert!(screen(&a, 80, 24).contains("FROZEN (Ctrl-f)"));
 }

@@ -5,6 +5,7 @@
 use super::frame;
 use crate::brain::NEURONS;
 use crate::tui::app::{App, View};
+use crate::tui::keys::Action;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::symbols::bar;
@@ -112,7 +113,8 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         if n_below > 0 {
             m.push_str(&format!("{down}{n_below} below "));
         }
-        m.push_str("(j/k) ");
+        let keys = &app.keys;
+        m.push_str(&format!("({}/{}) ", keys.name(Action::SelectDown), keys.name(Action::SelectUp)));
         buf.set_string(
             area.x + 1,
             area.bottom() - 1,

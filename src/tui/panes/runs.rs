@@ -17,6 +17,7 @@
 use super::frame;
 use crate::evolve::status::{self, Record, RunStatus, State};
 use crate::tui::app::{App, RunCurve, RunSort, RunState, RunsView, View};
+use crate::tui::keys::Action;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Alignment, Rect};
 use ratatui::style::{Modifier, Style};
@@ -170,9 +171,11 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     }
     if shown.is_empty() {
         let msg = if view.runs.is_empty() {
-            "no runs yet · e: new run · a: attach a run dir".to_string()
+            let k = |a| app.keys.name(a);
+            format!("no runs yet · {}: new run · {}: attach a run dir", k(Action::NewRun), k(Action::Attach))
         } else {
-            format!("no run's name contains {:?} · Esc clears", v.filter)
+            let clears = if v.typing { "Esc".to_string() } else { app.keys.name(Action::Close) };
+            format!("no run's name contains {:?} · {clears} clears", v.filter)
         };
         let r = Rect { y: inner.y + inner.height.saturating_sub(1) / 2, height: 1, ..inner };
         Paragraph::new(Line::from(msg).style(t.dim())).alignment(Alignment::Center).render(r, buf);

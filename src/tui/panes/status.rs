@@ -17,7 +17,7 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     let s = &app.stepper;
     let mut parts: Vec<Span> = vec![];
     if app.frozen.is_some() {
-        parts.push(Span::styled(" FROZEN (f) ", t.tone()));
+        parts.push(Span::styled(format!(" FROZEN ({}) ", app.keys.name(crate::tui::keys::Action::Freeze)), t.tone()));
     }
     // A layout without Arena and Neurons holds the trial where it is.
     let hidden = s.playing && !app.trial_shown();

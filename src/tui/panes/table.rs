@@ -7,6 +7,7 @@
 
 use super::frame;
 use crate::tui::app::{App, View};
+use crate::tui::keys::Action;
 use crate::tui::results::{legend, paper, paper_note, Row, TableView};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -88,7 +89,9 @@ fn section(lines: &mut Vec<Line<'static>>, t: &TableView, c: &Cols, width: usize
 pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool) {
     let t = app.theme;
     let tv = &view.tables[app.table_sel.min(view.tables.len() - 1)];
-    let title = |more: &str| format!("{more}{}  ({}/{} j/k)", tv.kind.title(), app.table_sel + 1, view.tables.len());
+    let k = |a| app.keys.name(a);
+    let jk = format!("{}/{}", k(Action::SelectDown), k(Action::SelectUp));
+    let title = |more: &str| format!("{more}{}  ({}/{} {jk})", tv.kind.title(), app.table_sel + 1, view.tables.len());
     let mut inner = frame(app, "Tables", title(""), area, focused).inner(area);
     if inner.height == 0 {
         frame(app, "Tables", title(""), area, focused).render(area, buf);
@@ -164,8 +167,8 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let (up, down) = if app.ascii { ("^", "v") } else { ("▲", "▼") };
     let more = match (from > 0, from < max) {
         (false, false) => String::new(),
-        (true, false) => format!("{up}PgUp · "),
-        (false, true) => format!("{down}PgDn · "),
+        (true, false) => format!("{up}{} · ", k(Action::ScrollUp)),
+        (false, true) => format!("{down}{} · ", k(Action::ScrollDown)),
         (true, true) => format!("{up}{down} · "),
     };
     frame(app, "Tables", title(&more), area, focused).render(area, buf);
