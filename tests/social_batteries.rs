@@ -191,7 +191,7 @@ fn the_per_repetition_outcomes_add_up_to_the_same_table() {
     let follow = m.cfg.follow_cm;
     for control in [false, true] {
         let spec = social::Spec { behaviours: &BOTH, control, ..Default::default() };
-        let plain = social::run(&m, &p, &opt(5, 2), &BOTH, control, &no(), |_, _| {}).unwrap();
+        let plain = social::run(&m, &p, &opt(5, 2), spec, &no(), |_, _| {}).unwrap();
         let (t, out) = per_rep::run(&m, &p, &opt(5, 1), spec, &no(), |_, _| {}).unwrap();
         assert_eq!(t, plain);
         assert_eq!(social::csv(&t), social::csv(&plain));
@@ -214,6 +214,6 @@ fn the_per_repetition_outcomes_add_up_to_the_same_table() {
     }
     let who = Demonstrator::StopsAfter(15);
     let spec = social::Spec { behaviours: &BOTH, demonstrator: who, control: false };
-    let probe = social::run_probe(&m, &p, &opt(5, 2), &BOTH, who, &no(), |_, _| {}).unwrap();
+    let probe = social::run(&m, &p, &opt(5, 2), spec, &no(), |_, _| {}).unwrap();
     assert_eq!(per_rep::run(&m, &p, &opt(5, 2), spec, &no(), |_, _| {}).unwrap().0, probe);
 }

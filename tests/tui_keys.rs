@@ -523,7 +523,8 @@ fn no_key_does_two_things_in_one_place() {
 fn a_rebound_key_works_and_is_shown_everywhere() {
     let d = tempfile::tempdir().unwrap();
     let p = d.path().join("keys.ron");
-    let text = "// mine\n(bindings: {\n  \"play\": [\"p\"],\n  \"choose_trial\": [\"f2\"],\n  \"freeze\": [\"ctrl-f\"],\n})\n";
+    let text =
+        "// mine\n(bindings: {\n  \"play\": [\"p\"],\n  \"choose_trial\": [\"f2\"],\n  \"freeze\": [\"ctrl-f\"],\n})\n";
     std::fs::write(&p, text).unwrap();
     let opts = mimic::tui::Options { keys: Some(p), ..Default::default() };
     let mut a = mimic::tui::build_app(&opts).unwrap();

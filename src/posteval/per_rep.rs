@@ -13,8 +13,8 @@ use crate::task::Condition;
 use std::fmt::Write;
 use std::sync::atomic::AtomicBool;
 
-/// Table 2 of what `spec` asks (as [`social::run`], or [`social::run_probe`] for a
-/// probe demonstrator, gives it) and the outcome of every repetition, in
+/// Table 2 of what `spec` asks (as [`social::run`] gives it) and the outcome of every
+/// repetition, in
 /// [`social::rep_unit`]'s order.
 pub fn run(
     model: &Model,
@@ -27,8 +27,7 @@ pub fn run(
     opt.check()?;
     let out = social::outcomes(model, params, opt, spec, 0..opt.reps, cancel, progress)?;
     let counts = social::tally(&out, spec.behaviours.len(), opt.reps as usize, model.cfg.follow_cm);
-    let t = social::table(opt.reps, opt.seed, spec.behaviours, spec.control, &counts);
-    Ok((Table2 { demonstrator: spec.demonstrator, ..t }, out))
+    Ok((social::table(opt.reps, opt.seed, spec, &counts), out))
 }
 
 /// The class of every copy-trial of one repetition, counted: S, E3, E4, E5.
