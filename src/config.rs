@@ -68,6 +68,12 @@ pub enum Kernel {
     /// the batched kernel's lanes (within a few ulp of libm's), so the whole step runs in
     /// SIMD lanes. The lab and `mimic trial` compute the same bits one trial at a time.
     Batched,
+    /// `Batched`'s world step with the controller in f32: the CTRNN's parameters, state
+    /// and sums in single precision and σ by `brain::sigma32` (within 2·10^-7 of the f64
+    /// σ), twice the lanes per vector. Everything else — sensing, noise, motion, contacts,
+    /// the rules — is `Batched`'s f64. The same model within sampling error
+    /// (docs/speed.md, "The f32 controller"); not the same bits.
+    BatchedF32,
 }
 
 impl Kernel {
@@ -76,12 +82,23 @@ impl Kernel {
         Kernel::Scalar
     }
 
-    /// "scalar" or "batched", as the CLI spells it.
+    /// "scalar", "batched" or "batched-f32", as the CLI spells it.
     pub fn name(self) -> &'static str {
         match self {
             Kernel::Scalar => "scalar",
             Kernel::Batched => "batched",
+            Kernel::BatchedF32 => "batched-f32",
         }
+    }
+
+    /// Whether headings and bearings use `sim::vmath`'s `sincos`/`atan2` (not libm's).
+    pub fn vector_trig(self) -> bool {
+        self != Kernel::Scalar
+    }
+
+    /// Whether the controller runs in f32 (`CtrnnState::step_f32`).
+    pub fn f32_brain(self) -> bool {
+        self == Kernel::BatchedF32
     }
 }
 
@@ -91,7 +108,8 @@ impl std::str::FromStr for Kernel {
         match s {
             "scalar" | "Scalar" => Ok(Kernel::Scalar),
             "batched" | "Batched" => Ok(Kernel::Batched),
-            _ => Err(format!("unknown kernel {s:?} (scalar or batched)")),
+            "batched-f32" | "BatchedF32" => Ok(Kernel::BatchedF32),
+            _ => Err(format!("unknown kernel {s:?} (scalar, batched or batched-f32)")),
         }
     }
 }

@@ -36,7 +36,7 @@ fn model(kernel: Kernel) -> Model {
 
 #[test]
 fn batched_phase1_fitness_is_the_one_trial_kernels_bits() {
-    for kernel in [Kernel::Scalar, Kernel::Batched] {
+    for kernel in [Kernel::Scalar, Kernel::Batched, Kernel::BatchedF32] {
         phase1_same_bits(&model(kernel));
     }
 }
@@ -86,7 +86,9 @@ fn phase1_same_bits(model: &Model) {
 fn lane_step_variants_agree_with_trial() {
     let scalar = lane_steps(&model(Kernel::Scalar));
     let batched = lane_steps(&model(Kernel::Batched));
+    let f32_brain = lane_steps(&model(Kernel::BatchedF32));
     assert_ne!(scalar, batched, "the two kernels' arithmetic differs in the last bits");
+    assert_ne!(batched, f32_brain, "the f32 controller is not the f64 one");
 }
 
 /// The end positions of the lanes (all variants being equal), for comparing kernels.
@@ -168,7 +170,7 @@ fn lane_steps(model: &Model) -> Vec<u64> {
 #[test]
 fn batched_table1_groups_are_group_run() {
     use mimic::posteval::individual::{group_run, group_runs};
-    for kernel in [Kernel::Scalar, Kernel::Batched] {
+    for kernel in [Kernel::Scalar, Kernel::Batched, Kernel::BatchedF32] {
         let m = model(kernel);
         let params = genomes()[8].decode(m.cfg.dt);
         let units: Vec<(bool, usize, u32)> = (0..40).map(|i| (i % 3 != 0, i % 8, 100 + i as u32 / 8)).collect();
@@ -191,6 +193,7 @@ fn batched_phase2_is_phase2_evaluate() {
         (Kernel::Scalar, DemoLength::Full),
         (Kernel::Batched, DemoLength::Random { min: 300, max: 600 }),
         (Kernel::Batched, DemoLength::PaperEarlyEnd),
+        (Kernel::BatchedF32, DemoLength::Random { min: 300, max: 600 }),
     ] {
         // Every genome passes the gate, so random ones meet failed training and failed
         // demonstrators too.
@@ -243,7 +246,9 @@ fn battery_episodes_in_lanes_are_episode_run() {
     fn print(e: &Episode<RepSource>) -> String {
         format!("{:?} {} {:?} {:?} {:?}", e.outcome, e.attempts, e.demo, e.copies, e.copy_scores)
     }
-    for (kernel, retries) in [(Kernel::Scalar, false), (Kernel::Batched, false), (Kernel::Batched, true)] {
+    for (kernel, retries) in
+        [(Kernel::Scalar, false), (Kernel::Batched, false), (Kernel::Batched, true), (Kernel::BatchedF32, false)]
+    {
         let m = Model::new(mimic::Config { kernel, post_demo_retries: retries, ..Default::default() }).unwrap();
         let gs = genomes();
         for ghost in [false, true] {
@@ -315,7 +320,7 @@ fn a_lab_trial_is_the_batched_kernels_trial() {
         }
     }
     let genome = store::load_genome(Path::new("saved/replications/seed-2026/champions/phase2/agent-0.ron")).unwrap();
-    for kernel in [Kernel::Scalar, Kernel::Batched] {
+    for kernel in [Kernel::Scalar, Kernel::Batched, Kernel::BatchedF32] {
         let m = model(kernel);
         for (robots, kind, seed) in
             [(3, TrialKind::Phototaxis, 4u64), (2, TrialKind::Tone, 5), (1, TrialKind::Antiphototaxis, 6)]

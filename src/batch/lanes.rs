@@ -23,7 +23,10 @@ use crate::sim::robot::{sincos, Body, AXLE_CM, BODY_RADIUS_CM, CM_PER_MOTOR_STEP
 use crate::sim::sensors::{SensorModel, DRAWS_PER_STEP, SENSOR_COUNT};
 use std::f64::consts::{FRAC_PI_2, PI};
 
-/// Controller parameters, one set per lane.
+/// One f32 per lane (the `BatchedF32` kernel's controller).
+type F32 = [f32; LANES];
+
+/// Controller parameters, one set per lane, in f64 and (for `BatchedF32`) in f32.
 #[derive(Clone, Debug)]
 pub struct LaneParams {
     rate: [F; NEURONS],
@@ -31,6 +34,11 @@ pub struct LaneParams {
     gain: F,
     w_sens: [[F; INTER]; SENSORY],
     w_inter: [[F; 5]; INTER],
+    rate32: [F32; NEURONS],
+    bias32: [F32; NEURONS],
+    gain32: F32,
+    w_sens32: [[F32; INTER]; SENSORY],
+    w_inter32: [[F32; 5]; INTER],
 }
 
 impl Default for LaneParams {
@@ -41,6 +49,11 @@ impl Default for LaneParams {
             gain: [0.0; LANES],
             w_sens: [[[0.0; LANES]; INTER]; SENSORY],
             w_inter: [[[0.0; LANES]; 5]; INTER],
+            rate32: [[0.0; LANES]; NEURONS],
+            bias32: [[0.0; LANES]; NEURONS],
+            gain32: [0.0; LANES],
+            w_sens32: [[[0.0; LANES]; INTER]; SENSORY],
+            w_inter32: [[[0.0; LANES]; 5]; INTER],
         }
     }
 }
@@ -66,6 +79,22 @@ impl LaneParams {
                 self.w_inter[j][INTER + k][l] = p.w_inter[j][MOTOR_LANE + k];
             }
         }
+        // The f32 copies round the f64 ones, as `CtrnnState::step_f32` does.
+        for i in 0..NEURONS {
+            self.rate32[i][l] = self.rate[i][l] as f32;
+            self.bias32[i][l] = self.bias[i][l] as f32;
+        }
+        self.gain32[l] = self.gain[l] as f32;
+        for j in 0..SENSORY {
+            for k in 0..INTER {
+                self.w_sens32[j][k][l] = self.w_sens[j][k][l] as f32;
+            }
+        }
+        for j in 0..INTER {
+            for k in 0..5 {
+                self.w_inter32[j][k][l] = self.w_inter[j][k][l] as f32;
+            }
+        }
     }
 }
 
@@ -79,9 +108,13 @@ pub struct Lanes<const N: usize> {
     cs: [F; N],
     ml: [F; N],
     mr: [F; N],
-    /// Potentials and firing rates of every robot's neurons.
-    pub ny: [[F; NEURONS]; N],
-    pub nr: [[F; NEURONS]; N],
+    /// Potentials and firing rates of every robot's neurons (f64 kernels; read them
+    /// through `brain`).
+    ny: [[F; NEURONS]; N],
+    nr: [[F; NEURONS]; N],
+    /// The same under `BatchedF32`.
+    ny32: [[F32; NEURONS]; N],
+    nr32: [[F32; NEURONS]; N],
     pub light_x: F,
     pub light_y: F,
     pub params: LaneParams,
@@ -141,6 +174,8 @@ impl<const N: usize> Lanes<N> {
             mr: z,
             ny: [[[0.0; LANES]; NEURONS]; N],
             nr: [[[0.0; LANES]; NEURONS]; N],
+            ny32: [[[0.0; LANES]; NEURONS]; N],
+            nr32: [[[0.0; LANES]; NEURONS]; N],
             light_x: [0.0; LANES],
             light_y: [0.0; LANES],
             params: LaneParams::default(),
@@ -189,10 +224,18 @@ impl<const N: usize> Lanes<N> {
         for k in 0..NEURONS {
             self.ny[i][k][l] = s.y[k];
             self.nr[i][k][l] = s.rate[k];
+            self.ny32[i][k][l] = s.y[k] as f32;
+            self.nr32[i][k][l] = s.rate[k] as f32;
         }
     }
 
     pub fn brain(&self, l: usize, i: usize) -> CtrnnState {
+        if self.sensors.kernel.f32_brain() {
+            return CtrnnState {
+                y: std::array::from_fn(|k| self.ny32[i][k][l] as f64),
+                rate: std::array::from_fn(|k| self.nr32[i][k][l] as f64),
+            };
+        }
         CtrnnState { y: std::array::from_fn(|k| self.ny[i][k][l]), rate: std::array::from_fn(|k| self.nr[i][k][l]) }
     }
 
@@ -203,40 +246,50 @@ impl<const N: usize> Lanes<N> {
         use std::sync::OnceLock;
         static V: OnceLock<Variant> = OnceLock::new();
         let v = *V.get_or_init(variant);
-        if self.sensors.kernel == Kernel::Batched {
-            self.step_in::<true>(v)
-        } else {
-            self.step_in::<false>(v)
+        self.step_kernel(v)
+    }
+
+    /// The step under this model's kernel, in variant `v`.
+    #[inline(always)]
+    fn step_kernel(&mut self, v: Variant) {
+        match self.sensors.kernel {
+            Kernel::Scalar => self.step_in::<false, false>(v),
+            Kernel::Batched => self.step_in::<true, false>(v),
+            Kernel::BatchedF32 => self.step_in::<true, true>(v),
         }
     }
 
     #[inline(always)]
-    fn step_in<const VM: bool>(&mut self, v: Variant) {
+    fn step_in<const VM: bool, const B32: bool>(&mut self, v: Variant) {
         match v {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: `variant` saw AVX-512F, AVX2 and FMA, and a usable glibc-exact exp.
-            Variant::Avx512 => unsafe { self.step_avx512::<VM>() },
+            Variant::Avx512 => unsafe { self.step_avx512::<VM, B32>() },
             #[cfg(target_arch = "x86_64")]
             // SAFETY: `variant` saw AVX2 and FMA, and a usable glibc-exact exp.
-            Variant::Avx2Fma => unsafe { self.step_avx2_fma::<VM>() },
-            _ => self.step_portable::<VM>(),
+            Variant::Avx2Fma => unsafe { self.step_avx2_fma::<VM, B32>() },
+            _ => self.step_portable::<VM, B32>(),
         }
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
-    unsafe fn step_avx512<const VM: bool>(&mut self) {
-        self.step_with::<VM>(|x| unsafe { sigma_exp8(x) }, |r| unsafe { r.u01_avx2() })
+    unsafe fn step_avx512<const VM: bool, const B32: bool>(&mut self) {
+        self.step_with::<VM, B32>(|x| unsafe { sigma_exp8(x) }, |x| unsafe { sigma32_avx2(x) }, |r| unsafe {
+            r.u01_avx2()
+        })
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn step_avx2_fma<const VM: bool>(&mut self) {
-        self.step_with::<VM>(|x| unsafe { sigma_exp4(x) }, |r| unsafe { r.u01_avx2() })
+    unsafe fn step_avx2_fma<const VM: bool, const B32: bool>(&mut self) {
+        self.step_with::<VM, B32>(|x| unsafe { sigma_exp4(x) }, |x| unsafe { sigma32_avx2(x) }, |r| unsafe {
+            r.u01_avx2()
+        })
     }
 
-    fn step_portable<const VM: bool>(&mut self) {
-        self.step_with::<VM>(sigma_libm, LaneRng::u01)
+    fn step_portable<const VM: bool, const B32: bool>(&mut self) {
+        self.step_with::<VM, B32>(sigma_libm, sigma32_lanes, LaneRng::u01)
     }
 
     /// The compiled variants, for tests: 0 portable, 1 AVX2+FMA, 2 AVX-512 (each where
@@ -252,16 +305,17 @@ impl<const N: usize> Lanes<N> {
         if !ok {
             return false;
         }
-        if self.sensors.kernel == Kernel::Batched {
-            self.step_in::<true>(want)
-        } else {
-            self.step_in::<false>(want)
-        }
+        self.step_kernel(want);
         true
     }
 
     #[inline(always)]
-    fn step_with<const VM: bool>(&mut self, sigma: impl Fn(&F) -> F, draw: impl Fn(&mut LaneRng) -> F) {
+    fn step_with<const VM: bool, const B32: bool>(
+        &mut self,
+        sigma: impl Fn(&F) -> F,
+        sigma32: impl Fn(&F32) -> F32,
+        draw: impl Fn(&mut LaneRng) -> F,
+    ) {
         let mut inputs = [[[0.0; LANES]; SENSOR_COUNT]; N];
         for (i, input) in inputs.iter_mut().enumerate() {
             let mut u = [[0.0; LANES]; DRAWS_PER_STEP];
@@ -271,7 +325,11 @@ impl<const N: usize> Lanes<N> {
             self.sense::<VM>(i, &u, input);
         }
         for (i, input) in inputs.iter().enumerate() {
-            self.brain_step(i, input, &sigma);
+            if B32 {
+                self.brain_step32(i, input, &sigma32);
+            } else {
+                self.brain_step(i, input, &sigma);
+            }
         }
         self.hold_still();
         for i in 0..N {
@@ -456,6 +514,58 @@ impl<const N: usize> Lanes<N> {
         }
     }
 
+    /// `brain_step` of the `BatchedF32` kernel: `CtrnnState::step_f32` on every lane.
+    #[inline(always)]
+    fn brain_step32(&mut self, i: usize, input: &[F; SENSOR_COUNT], sigma32: &impl Fn(&F32) -> F32) {
+        let p = &self.params;
+        let s = &self.nr32[i];
+        let mut inter = [[0.0f32; LANES]; INTER];
+        let mut motor = [[0.0f32; LANES]; 2];
+        for j in 0..SENSORY {
+            for k in 0..INTER {
+                for l in 0..LANES {
+                    inter[k][l] += p.w_sens32[j][k][l] * s[j][l];
+                }
+            }
+        }
+        for j in 0..INTER {
+            for l in 0..LANES {
+                let sj = s[FIRST_INTER + j][l];
+                for k in 0..INTER {
+                    inter[k][l] += p.w_inter32[j][k][l] * sj;
+                }
+                for k in 0..2 {
+                    motor[k][l] += p.w_inter32[j][INTER + k][l] * sj;
+                }
+            }
+        }
+        let y = &mut self.ny32[i];
+        for n in 0..NEURONS {
+            for l in 0..LANES {
+                let d = if n < SENSORY {
+                    p.gain32[l] * input[n][l] as f32
+                } else if n < FIRST_MOTOR {
+                    inter[n - FIRST_INTER][l]
+                } else {
+                    motor[n - FIRST_MOTOR][l]
+                };
+                y[n][l] += p.rate32[n][l] * (d - y[n][l]);
+            }
+        }
+        for n in 0..NEURONS {
+            let mut x = [0.0f32; LANES];
+            for l in 0..LANES {
+                x[l] = y[n][l] + p.bias32[n][l];
+            }
+            self.nr32[i][n] = sigma32(&x);
+        }
+        // The motors in f64 from the f64 value of the f32 rate, as `CtrnnState::motors`.
+        for l in 0..LANES {
+            self.ml[i][l] = 2000.0 * self.nr32[i][FIRST_MOTOR][l] as f64 - 1000.0;
+            self.mr[i][l] = 2000.0 * self.nr32[i][FIRST_MOTOR + 1][l] as f64 - 1000.0;
+        }
+    }
+
     /// Robots held still drive nowhere: their motor commands are 0 (`Trial::step`).
     #[inline(always)]
     fn hold_still(&mut self) {
@@ -566,6 +676,26 @@ fn wrap_pi_select(a: f64) -> f64 {
     } else {
         b
     }
+}
+
+/// `sigma32` on every lane, one at a time (the portable variant).
+#[inline(always)]
+fn sigma32_lanes(x: &F32) -> F32 {
+    x.map(crate::brain::sigma32::sigma32)
+}
+
+/// `sigma32` on every lane with `sigma32x8`: the same bits.
+///
+/// # Safety
+/// Only inside a function with AVX2 and FMA enabled.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+unsafe fn sigma32_avx2(x: &F32) -> F32 {
+    use std::arch::x86_64::*;
+    let mut out = [0.0f32; LANES];
+    // SAFETY: the caller has AVX2 and FMA; `x` and `out` hold LANES = 8 f32.
+    unsafe { _mm256_storeu_ps(out.as_mut_ptr(), crate::brain::sigma32::sigma32x8(_mm256_loadu_ps(x.as_ptr()))) };
+    out
 }
 
 /// σ on every lane with libm's `exp` (`ctrnn::sigma`).

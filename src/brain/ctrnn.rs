@@ -106,6 +106,43 @@ impl CtrnnState {
         }
     }
 
+    /// `step` of the `BatchedF32` kernel (docs/model.md, "Kernels"): the same Euler step
+    /// in f32 — parameters, state and input rounded to f32, the sums in the same order,
+    /// σ by `sigma32` — with the state kept as the f64 values of its f32 results. The
+    /// lanes of `batch::Lanes` compute exactly these operations.
+    #[inline(always)]
+    pub fn step_f32(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
+        let s: [f32; NEURONS] = self.rate.map(|r| r as f32);
+        let mut inter = [0.0f32; INTER];
+        let mut motor = [0.0f32; 2];
+        for (row, &sj) in p.w_sens.iter().zip(s.iter()) {
+            for k in 0..INTER {
+                inter[k] += row[k] as f32 * sj;
+            }
+        }
+        for (row, &sj) in p.w_inter.iter().zip(s[FIRST_INTER..].iter()) {
+            for k in 0..INTER {
+                inter[k] += row[k] as f32 * sj;
+            }
+            for k in 0..2 {
+                motor[k] += row[MOTOR_LANE + k] as f32 * sj;
+            }
+        }
+        for n in 0..NEURONS {
+            let d = if n < SENSORY {
+                p.gain as f32 * input[n] as f32
+            } else if n < FIRST_MOTOR {
+                inter[n - FIRST_INTER]
+            } else {
+                motor[n - FIRST_MOTOR]
+            };
+            let mut y = self.y[n] as f32;
+            y += p.rate[n] as f32 * (d - y);
+            self.y[n] = y as f64;
+            self.rate[n] = super::sigma32::sigma32(y + p.bias[n] as f32) as f64;
+        }
+    }
+
     /// The Euler update of the potentials `y` (everything in a step but the rates).
     #[inline(always)]
     fn integrate(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {

@@ -86,7 +86,7 @@ impl Body {
             let th2 = self.theta + om * dt;
             let (s2, c2) = match kernel {
                 Kernel::Scalar => sincos(th2),
-                Kernel::Batched => crate::sim::vmath::sincos(th2),
+                Kernel::Batched | Kernel::BatchedF32 => crate::sim::vmath::sincos(th2),
             };
             let r = v / om;
             self.x += r * (s2 - self.sn);

@@ -83,7 +83,7 @@ impl SensorModel {
     pub fn bearing(&self, y: f64, x: f64) -> f64 {
         match self.kernel {
             Kernel::Scalar => y.atan2(x),
-            Kernel::Batched => vmath::atan2(y, x),
+            Kernel::Batched | Kernel::BatchedF32 => vmath::atan2(y, x),
         }
     }
 

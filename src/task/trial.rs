@@ -32,6 +32,10 @@ impl Trial {
     /// contacts resolve. Returns this step's pair collisions.
     #[inline]
     pub fn step(&mut self) -> u32 {
+        if self.world.sensors.kernel.f32_brain() {
+            // `BatchedF32`: the f32 controller, whose σ needs no libm.
+            return self.step_with(|b, p, input| b.step_f32(p, input));
+        }
         // The same code compiled three times: with AVX2 and the 4-lane exp of
         // `brain::fastexp` where the CPU has AVX2+FMA and that exp matches this libm; with
         // AVX2 (4-lane f64 SIMD in the CTRNN and sensors) where it has AVX2; portable SSE2
