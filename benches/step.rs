@@ -7,7 +7,7 @@ use mimic::config::Kernel;
 use mimic::{Config, Model};
 
 fn bench(c: &mut Criterion) {
-    for kernel in [Kernel::Scalar, Kernel::Batched] {
+    for kernel in [Kernel::Scalar, Kernel::Batched, Kernel::BatchedF32] {
         let model = Model::new(Config { kernel, ..Config::default() }).unwrap();
         let name = kernel.name();
         for k in 1..=3 {

@@ -11,6 +11,8 @@
 //! straight-line moves and the contacts. What glibc computes — `sincos` of a turning
 //! robot's new heading, the `atan2` of an IR look-up, and the rare ambient bearing
 //! whose bracket straddles a field edge — is called per lane, for the lanes that need it.
+//! Under `Kernel::BatchedF32` the controller runs in f32 (`brain_step32`, the operations
+//! of `CtrnnState::step_f32`, σ by `brain::sigma32`): eight lanes per AVX2 register.
 
 use super::rng::LaneRng;
 use super::{F, LANES};

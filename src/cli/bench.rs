@@ -21,8 +21,8 @@ pub struct Args {
     /// Timed generations per thread count (median).
     #[arg(long, default_value_t = 3)]
     generation_reps: usize,
-    /// The simulation kernel: batched (default) or scalar (libm's sincos/atan2; the
-    /// check sums are then the C reference's bits).
+    /// The simulation kernel: batched (default), batched-f32 (its controller in f32) or
+    /// scalar (libm's sincos/atan2; the check sums are then the C reference's bits).
     #[arg(long, default_value = "batched")]
     kernel: Kernel,
 }
@@ -53,8 +53,12 @@ pub fn main(a: Args) -> Result<()> {
             );
         }
     }
-    if !a.json && a.kernel == Kernel::Batched {
-        println!("  (the batched kernel's sincos/atan2 differ from libm's in the last bits, so its sums differ; --kernel scalar gives the C reference's)");
+    if !a.json && a.kernel != Kernel::Scalar {
+        println!(
+            "  (the {} kernel's sincos/atan2{} differ from libm's in the last bits, so its sums differ; --kernel scalar gives the C reference's)",
+            a.kernel.name(),
+            if a.kernel.f32_brain() { " and f32 controller" } else { "" }
+        );
     }
     if !a.json {
         println!("W1 timing, single thread, median of {} runs of ~{} s:", a.reps, a.seconds);

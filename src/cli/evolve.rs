@@ -30,8 +30,9 @@ pub struct Args {
     /// Model settings (RON `Config`); unnamed settings keep the SPEC defaults.
     #[arg(long, conflicts_with = "resume")]
     config: Option<PathBuf>,
-    /// The simulation kernel of a new run: batched (default) or scalar (libm's
-    /// sincos/atan2, the bits of runs made before the setting). A run is resumed under
+    /// The simulation kernel of a new run: batched (default), batched-f32 (its controller
+    /// in f32) or scalar (libm's sincos/atan2, the bits of runs made before the
+    /// setting); docs/model.md, "Kernels". A run is resumed under
     /// the kernel it was made with (recorded in its run.ron).
     #[arg(long)]
     kernel: Option<Kernel>,

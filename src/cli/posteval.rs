@@ -73,7 +73,8 @@ struct Common {
     /// Model settings (RON `Config`); default: the run's, or the SPEC defaults.
     #[arg(long)]
     config: Option<PathBuf>,
-    /// The simulation kernel (scalar: libm's sincos/atan2; batched: mimic's vector ones);
+    /// The simulation kernel (scalar: libm's sincos/atan2; batched: mimic's vector ones;
+    /// batched-f32: batched with the controller in f32);
     /// default: the run's or the config's, else batched.
     #[arg(long)]
     kernel: Option<Kernel>,

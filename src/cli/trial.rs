@@ -60,7 +60,7 @@ pub struct Args {
     /// the SPEC's.
     #[arg(long)]
     config: Option<PathBuf>,
-    /// The simulation kernel (scalar or batched); default: the config's, else batched.
+    /// The simulation kernel (scalar, batched or batched-f32); default: the config's, else batched.
     /// A trial under the batched kernel is the same bits as that trial in a batched
     /// evaluation.
     #[arg(long)]
