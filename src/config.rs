@@ -64,11 +64,12 @@ pub enum Kernel {
     /// run made before this setting existed. Files that do not name a kernel were
     /// written under it.
     Scalar,
-    /// The default for new runs: `sincos` and `atan2` of `sim::vmath`, vectorised across
+    /// `sincos` and `atan2` of `sim::vmath`, vectorised across
     /// the batched kernel's lanes (within a few ulp of libm's), so the whole step runs in
     /// SIMD lanes. The lab and `mimic trial` compute the same bits one trial at a time.
     Batched,
-    /// `Batched`'s world step with the controller in f32: the CTRNN's parameters, state
+    /// The default for new runs (since 2026-12-22): `Batched`'s world step with the
+    /// controller in f32: the CTRNN's parameters, state
     /// and sums in single precision and σ by `brain::sigma32` (within 2·10^-7 of the f64
     /// σ), twice the lanes per vector. Everything else — sensing, noise, motion, contacts,
     /// the rules — is `Batched`'s f64. The same model within sampling error
@@ -198,7 +199,7 @@ pub struct Config {
     /// times, as in evolution (C-10). Off (default): the one demo-trial runs its length
     /// whatever the demonstrator does, and a failing demonstrator shows up as E4.
     pub post_demo_retries: bool,
-    /// The simulation kernel's arithmetic (see [`Kernel`]); `Batched` for new runs, and
+    /// The simulation kernel's arithmetic (see [`Kernel`]); `BatchedF32` for new runs, and
     /// `Scalar` for any file that does not name it.
     #[serde(default = "Kernel::unnamed")]
     pub kernel: Kernel,
@@ -246,7 +247,7 @@ impl Default for Config {
             follow_cm: 20.0,
             post_heading_noise_deg: 10.0,
             post_demo_retries: false,
-            kernel: Kernel::Batched,
+            kernel: Kernel::BatchedF32,
         }
     }
 }

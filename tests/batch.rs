@@ -362,7 +362,7 @@ fn config_files_get_the_kernel_they_were_written_under() {
     let t = tempfile::tempdir().unwrap();
     let part = t.path().join("part.ron");
     std::fs::write(&part, "(population: 40)").unwrap();
-    assert_eq!(store::load_config(&part).unwrap().kernel, Kernel::Batched);
+    assert_eq!(store::load_config(&part).unwrap().kernel, Kernel::BatchedF32, "the default for new runs");
     std::fs::write(&part, "(population: 40, kernel: Scalar)").unwrap();
     assert_eq!(store::load_config(&part).unwrap().kernel, Kernel::Scalar);
     let info = store::RunDir::new("tests/fixtures/run-before-kernel").load_info().unwrap();

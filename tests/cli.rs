@@ -236,7 +236,7 @@ fn bench_json_prints_one_object_with_the_five_keys() {
         assert!(k.starts_with('"') && k.ends_with('"'), "{k}");
         let k = k.trim_matches('"').to_string();
         if k == "kernel" {
-            assert_eq!(v.trim(), "\"batched\"", "the default kernel");
+            assert_eq!(v.trim(), "\"batched-f32\"", "the default kernel");
         } else {
             let v: f64 = v.trim().parse().unwrap_or_else(|_| panic!("not a number: {v}"));
             assert!(v.is_finite() && v > 0.0, "{k} = {v}");

@@ -277,17 +277,21 @@ impl<const N: usize> Lanes<N> {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
     unsafe fn step_avx512<const VM: bool, const B32: bool>(&mut self) {
-        self.step_with::<VM, B32>(|x| unsafe { sigma_exp8(x) }, |x| unsafe { sigma32_avx2(x) }, |r| unsafe {
-            r.u01_avx2()
-        })
+        self.step_with::<VM, B32>(
+            |x| unsafe { sigma_exp8(x) },
+            |x| unsafe { sigma32_avx2(x) },
+            |r| unsafe { r.u01_avx2() },
+        )
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn step_avx2_fma<const VM: bool, const B32: bool>(&mut self) {
-        self.step_with::<VM, B32>(|x| unsafe { sigma_exp4(x) }, |x| unsafe { sigma32_avx2(x) }, |r| unsafe {
-            r.u01_avx2()
-        })
+        self.step_with::<VM, B32>(
+            |x| unsafe { sigma_exp4(x) },
+            |x| unsafe { sigma32_avx2(x) },
+            |r| unsafe { r.u01_avx2() },
+        )
     }
 
     fn step_portable<const VM: bool, const B32: bool>(&mut self) {

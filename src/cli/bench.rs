@@ -1,7 +1,7 @@
 //! `mimic bench`: W1 (ns per robot-step, k = 1, 2, 3) with its check sums, one phase-1
 //! generation of random and of evolved genomes at 1 and 2 threads, and 200 fresh
 //! evaluations of the seeding genome seed-0 — on the batched kernel, under the kernel
-//! of `--kernel` (default: batched, the default of new runs).
+//! of `--kernel` (default: batched-f32, the default of new runs).
 
 use mimic::bench::{evolved, generation, w1};
 use mimic::config::Kernel;
@@ -21,9 +21,9 @@ pub struct Args {
     /// Timed generations per thread count (median).
     #[arg(long, default_value_t = 3)]
     generation_reps: usize,
-    /// The simulation kernel: batched (default), batched-f32 (its controller in f32) or
+    /// The simulation kernel: batched-f32 (default), batched (its controller in f64) or
     /// scalar (libm's sincos/atan2; the check sums are then the C reference's bits).
-    #[arg(long, default_value = "batched")]
+    #[arg(long, default_value = "batched-f32")]
     kernel: Kernel,
 }
 

@@ -30,7 +30,7 @@ pub struct Args {
     /// Model settings (RON `Config`); default: the run's, or the defaults.
     #[arg(long)]
     config: Option<PathBuf>,
-    /// The simulation kernel (scalar, batched or batched-f32); default: the run's or the config's, else batched.
+    /// The simulation kernel (scalar, batched or batched-f32); default: the run's or the config's, else batched-f32.
     #[arg(long)]
     kernel: Option<Kernel>,
     /// Print one JSON object.

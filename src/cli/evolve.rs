@@ -30,8 +30,8 @@ pub struct Args {
     /// Model settings (RON `Config`); unnamed settings keep the SPEC defaults.
     #[arg(long, conflicts_with = "resume")]
     config: Option<PathBuf>,
-    /// The simulation kernel of a new run: batched (default), batched-f32 (its controller
-    /// in f32) or scalar (libm's sincos/atan2, the bits of runs made before the
+    /// The simulation kernel of a new run: batched-f32 (default), batched (its controller
+    /// in f64) or scalar (libm's sincos/atan2, the bits of runs made before the
     /// setting); docs/model.md, "Kernels". A run is resumed under
     /// the kernel it was made with (recorded in its run.ron).
     #[arg(long)]

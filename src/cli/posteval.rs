@@ -75,7 +75,7 @@ struct Common {
     config: Option<PathBuf>,
     /// The simulation kernel (scalar: libm's sincos/atan2; batched: mimic's vector ones;
     /// batched-f32: batched with the controller in f32);
-    /// default: the run's or the config's, else batched.
+    /// default: the run's or the config's, else batched-f32.
     #[arg(long)]
     kernel: Option<Kernel>,
     /// Also write the table as CSV here.

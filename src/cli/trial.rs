@@ -60,9 +60,8 @@ pub struct Args {
     /// the SPEC's.
     #[arg(long)]
     config: Option<PathBuf>,
-    /// The simulation kernel (scalar, batched or batched-f32); default: the config's, else batched.
-    /// A trial under the batched kernel is the same bits as that trial in a batched
-    /// evaluation.
+    /// The simulation kernel (scalar, batched or batched-f32); default: the config's, else batched-f32.
+    /// A trial is the same bits as that trial in an evaluation under the same kernel.
     #[arg(long)]
     kernel: Option<mimic::config::Kernel>,
 }

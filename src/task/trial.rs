@@ -32,10 +32,6 @@ impl Trial {
     /// contacts resolve. Returns this step's pair collisions.
     #[inline]
     pub fn step(&mut self) -> u32 {
-        if self.world.sensors.kernel.f32_brain() {
-            // `BatchedF32`: the f32 controller, whose σ needs no libm.
-            return self.step_with(|b, p, input| b.step_f32(p, input));
-        }
         // The same code compiled three times: with AVX2 and the 4-lane exp of
         // `brain::fastexp` where the CPU has AVX2+FMA and that exp matches this libm; with
         // AVX2 (4-lane f64 SIMD in the CTRNN and sensors) where it has AVX2; portable SSE2
@@ -83,8 +79,14 @@ impl Trial {
             }
             self.world.sense_into(i, &u, self.tone, &mut self.inputs[i]);
         }
+        // `BatchedF32`: the f32 controller (whose σ needs no libm) in every variant.
+        let f32_brain = self.world.sensors.kernel.f32_brain();
         for i in 0..n {
-            brain_step(&mut self.brains[i], &self.params, &self.inputs[i]);
+            if f32_brain {
+                self.brains[i].step_f32(&self.params, &self.inputs[i]);
+            } else {
+                brain_step(&mut self.brains[i], &self.params, &self.inputs[i]);
+            }
             let (ml, mr) = if self.world.still[i] { (0.0, 0.0) } else { self.brains[i].motors() };
             self.world.bodies[i].ml = ml;
             self.world.bodies[i].mr = mr;
@@ -103,10 +105,16 @@ mod tests {
     use crate::Model;
 
     /// The three compiled variants of `step` end a crowded trial (3 robots, so sensing
-    /// and collisions too) on the same bits.
+    /// and collisions too) on the same bits, under every kernel.
     #[test]
     fn step_variants_agree() {
-        let model = Model::default_model();
+        use crate::config::Kernel;
+        for kernel in [Kernel::Scalar, Kernel::Batched, Kernel::BatchedF32] {
+            step_variants_agree_under(&Model::new(crate::Config { kernel, ..crate::Config::default() }).unwrap());
+        }
+    }
+
+    fn step_variants_agree_under(model: &Model) {
         let params = w1::genome().decode(model.cfg.dt);
         let bodies =
             [(-3.75, 0.0, 0.3), (3.75, 0.0, 2.0), (0.0, 6.0, 4.0)].map(|(x, y, theta)| Body::new(Pose { x, y, theta }));
