@@ -64,10 +64,17 @@ pub enum Kernel {
     /// run made before this setting existed. Files that do not name a kernel were
     /// written under it.
     Scalar,
-    /// The default for new runs: `sincos` and `atan2` of `sim::vmath`, vectorised across
+    /// `sincos` and `atan2` of `sim::vmath`, vectorised across
     /// the batched kernel's lanes (within a few ulp of libm's), so the whole step runs in
     /// SIMD lanes. The lab and `mimic trial` compute the same bits one trial at a time.
     Batched,
+    /// The default for new runs (since 2026-12-22): `Batched`'s world step with the
+    /// controller in f32: the CTRNN's parameters, state
+    /// and sums in single precision and σ by `brain::sigma32` (within 2·10^-7 of the f64
+    /// σ), twice the lanes per vector. Everything else — sensing, noise, motion, contacts,
+    /// the rules — is `Batched`'s f64. The same model within sampling error
+    /// (docs/speed.md, "The f32 controller"); not the same bits.
+    BatchedF32,
 }
 
 impl Kernel {
@@ -76,12 +83,23 @@ impl Kernel {
         Kernel::Scalar
     }
 
-    /// "scalar" or "batched", as the CLI spells it.
+    /// "scalar", "batched" or "batched-f32", as the CLI spells it.
     pub fn name(self) -> &'static str {
         match self {
             Kernel::Scalar => "scalar",
             Kernel::Batched => "batched",
+            Kernel::BatchedF32 => "batched-f32",
         }
+    }
+
+    /// Whether headings and bearings use `sim::vmath`'s `sincos`/`atan2` (not libm's).
+    pub fn vector_trig(self) -> bool {
+        self != Kernel::Scalar
+    }
+
+    /// Whether the controller runs in f32 (`CtrnnState::step_f32`).
+    pub fn f32_brain(self) -> bool {
+        self == Kernel::BatchedF32
     }
 }
 
@@ -91,7 +109,8 @@ impl std::str::FromStr for Kernel {
         match s {
             "scalar" | "Scalar" => Ok(Kernel::Scalar),
             "batched" | "Batched" => Ok(Kernel::Batched),
-            _ => Err(format!("unknown kernel {s:?} (scalar or batched)")),
+            "batched-f32" | "BatchedF32" => Ok(Kernel::BatchedF32),
+            _ => Err(format!("unknown kernel {s:?} (scalar, batched or batched-f32)")),
         }
     }
 }
@@ -180,7 +199,7 @@ pub struct Config {
     /// times, as in evolution (C-10). Off (default): the one demo-trial runs its length
     /// whatever the demonstrator does, and a failing demonstrator shows up as E4.
     pub post_demo_retries: bool,
-    /// The simulation kernel's arithmetic (see [`Kernel`]); `Batched` for new runs, and
+    /// The simulation kernel's arithmetic (see [`Kernel`]); `BatchedF32` for new runs, and
     /// `Scalar` for any file that does not name it.
     #[serde(default = "Kernel::unnamed")]
     pub kernel: Kernel,
@@ -228,7 +247,7 @@ impl Default for Config {
             follow_cm: 20.0,
             post_heading_noise_deg: 10.0,
             post_demo_retries: false,
-            kernel: Kernel::Batched,
+            kernel: Kernel::BatchedF32,
         }
     }
 }

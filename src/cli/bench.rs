@@ -1,7 +1,7 @@
 //! `mimic bench`: W1 (ns per robot-step, k = 1, 2, 3) with its check sums, one phase-1
 //! generation of random and of evolved genomes at 1 and 2 threads, and 200 fresh
 //! evaluations of the seeding genome seed-0 — on the batched kernel, under the kernel
-//! of `--kernel` (default: batched, the default of new runs).
+//! of `--kernel` (default: batched-f32, the default of new runs).
 
 use mimic::bench::{evolved, generation, w1};
 use mimic::config::Kernel;
@@ -21,9 +21,9 @@ pub struct Args {
     /// Timed generations per thread count (median).
     #[arg(long, default_value_t = 3)]
     generation_reps: usize,
-    /// The simulation kernel: batched (default) or scalar (libm's sincos/atan2; the
-    /// check sums are then the C reference's bits).
-    #[arg(long, default_value = "batched")]
+    /// The simulation kernel: batched-f32 (default), batched (its controller in f64) or
+    /// scalar (libm's sincos/atan2; the check sums are then the C reference's bits).
+    #[arg(long, default_value = "batched-f32")]
     kernel: Kernel,
 }
 
@@ -53,8 +53,12 @@ pub fn main(a: Args) -> Result<()> {
             );
         }
     }
-    if !a.json && a.kernel == Kernel::Batched {
-        println!("  (the batched kernel's sincos/atan2 differ from libm's in the last bits, so its sums differ; --kernel scalar gives the C reference's)");
+    if !a.json && a.kernel != Kernel::Scalar {
+        println!(
+            "  (the {} kernel's sincos/atan2{} differ from libm's in the last bits, so its sums differ; --kernel scalar gives the C reference's)",
+            a.kernel.name(),
+            if a.kernel.f32_brain() { " and f32 controller" } else { "" }
+        );
     }
     if !a.json {
         println!("W1 timing, single thread, median of {} runs of ~{} s:", a.reps, a.seconds);

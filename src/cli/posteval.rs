@@ -80,8 +80,9 @@ struct Common {
     /// Model settings (RON `Config`); default: the run's, or the SPEC defaults.
     #[arg(long)]
     config: Option<PathBuf>,
-    /// The simulation kernel (scalar: libm's sincos/atan2; batched: mimic's vector ones);
-    /// default: the run's or the config's, else batched.
+    /// The simulation kernel (scalar: libm's sincos/atan2; batched: mimic's vector ones;
+    /// batched-f32: batched with the controller in f32);
+    /// default: the run's or the config's, else batched-f32.
     #[arg(long)]
     kernel: Option<Kernel>,
     /// Also write the table as CSV here.
