@@ -11,94 +11,25 @@
 //! straight-line moves and the contacts. What glibc computes — `sincos` of a turning
 //! robot's new heading, the `atan2` of an IR look-up, and the rare ambient bearing
 //! whose bracket straddles a field edge — is called per lane, for the lanes that need it.
-//! Under `Kernel::BatchedF32` the controller runs in f32 (`brain_step32`, the operations
-//! of `CtrnnState::step_f32`, σ by `brain::sigma32`): eight lanes per AVX2 register.
+//! The controller's step and σ are in `lanes/brain.rs`, one generic step for f64 and,
+//! under `Kernel::BatchedF32`, f32 (the operations of `CtrnnState::step_f32`, σ by
+//! `brain::sigma32`: eight lanes per AVX2 register).
+
+mod brain;
 
 use super::rng::LaneRng;
 use super::{F, LANES};
-use crate::brain::ctrnn::{FIRST_INTER, FIRST_MOTOR, INTER, MOTOR_LANE, SENSORY};
-use crate::brain::{CtrnnParams, CtrnnState, NEURONS};
+use crate::brain::{CtrnnState, NEURONS};
 use crate::config::Kernel;
 use crate::sim::bearing::{A, BEARING_MARGIN};
 use crate::sim::ir::IR_COUNT;
 use crate::sim::robot::{sincos, Body, AXLE_CM, BODY_RADIUS_CM, CM_PER_MOTOR_STEP, OMEGA_EPS};
 use crate::sim::sensors::{SensorModel, DRAWS_PER_STEP, SENSOR_COUNT};
+pub use brain::LaneParams;
+#[cfg(target_arch = "x86_64")]
+use brain::{sigma32_avx2, sigma_exp4, sigma_exp8};
+use brain::{sigma32_lanes, sigma_libm, F32};
 use std::f64::consts::{FRAC_PI_2, PI};
-
-/// One f32 per lane (the `BatchedF32` kernel's controller).
-type F32 = [f32; LANES];
-
-/// Controller parameters, one set per lane, in f64 and (for `BatchedF32`) in f32.
-#[derive(Clone, Debug)]
-pub struct LaneParams {
-    rate: [F; NEURONS],
-    bias: [F; NEURONS],
-    gain: F,
-    w_sens: [[F; INTER]; SENSORY],
-    w_inter: [[F; 5]; INTER],
-    rate32: [F32; NEURONS],
-    bias32: [F32; NEURONS],
-    gain32: F32,
-    w_sens32: [[F32; INTER]; SENSORY],
-    w_inter32: [[F32; 5]; INTER],
-}
-
-impl Default for LaneParams {
-    fn default() -> Self {
-        LaneParams {
-            rate: [[0.0; LANES]; NEURONS],
-            bias: [[0.0; LANES]; NEURONS],
-            gain: [0.0; LANES],
-            w_sens: [[[0.0; LANES]; INTER]; SENSORY],
-            w_inter: [[[0.0; LANES]; 5]; INTER],
-            rate32: [[0.0; LANES]; NEURONS],
-            bias32: [[0.0; LANES]; NEURONS],
-            gain32: [0.0; LANES],
-            w_sens32: [[[0.0; LANES]; INTER]; SENSORY],
-            w_inter32: [[[0.0; LANES]; 5]; INTER],
-        }
-    }
-}
-
-impl LaneParams {
-    /// Lane `l` takes the parameters `p`.
-    pub fn set(&mut self, l: usize, p: &CtrnnParams) {
-        for i in 0..NEURONS {
-            self.rate[i][l] = p.rate[i];
-            self.bias[i][l] = p.bias[i];
-        }
-        self.gain[l] = p.gain;
-        for j in 0..SENSORY {
-            for k in 0..INTER {
-                self.w_sens[j][k][l] = p.w_sens[j][k];
-            }
-        }
-        for j in 0..INTER {
-            for k in 0..INTER {
-                self.w_inter[j][k][l] = p.w_inter[j][k];
-            }
-            for k in 0..2 {
-                self.w_inter[j][INTER + k][l] = p.w_inter[j][MOTOR_LANE + k];
-            }
-        }
-        // The f32 copies round the f64 ones, as `CtrnnState::step_f32` does.
-        for i in 0..NEURONS {
-            self.rate32[i][l] = self.rate[i][l] as f32;
-            self.bias32[i][l] = self.bias[i][l] as f32;
-        }
-        self.gain32[l] = self.gain[l] as f32;
-        for j in 0..SENSORY {
-            for k in 0..INTER {
-                self.w_sens32[j][k][l] = self.w_sens[j][k][l] as f32;
-            }
-        }
-        for j in 0..INTER {
-            for k in 0..5 {
-                self.w_inter32[j][k][l] = self.w_inter[j][k][l] as f32;
-            }
-        }
-    }
-}
 
 /// [`LANES`] worlds of `N` robots.
 #[derive(Clone, Debug)]
@@ -331,10 +262,11 @@ impl<const N: usize> Lanes<N> {
             self.sense::<VM>(i, &u, input);
         }
         for (i, input) in inputs.iter().enumerate() {
+            let motors = (&mut self.ml[i], &mut self.mr[i]);
             if B32 {
-                self.brain_step32(i, input, &sigma32);
+                brain::step(&self.params.f32, &mut self.ny32[i], &mut self.nr32[i], input, &sigma32, motors);
             } else {
-                self.brain_step(i, input, &sigma);
+                brain::step(&self.params.f64, &mut self.ny[i], &mut self.nr[i], input, &sigma, motors);
             }
         }
         self.hold_still();
@@ -468,110 +400,6 @@ impl<const N: usize> Lanes<N> {
         }
     }
 
-    /// One Euler step of robot i's CTRNN on every lane (`CtrnnState::step`), then its
-    /// motor commands.
-    #[inline(always)]
-    fn brain_step(&mut self, i: usize, input: &[F; SENSOR_COUNT], sigma: &impl Fn(&F) -> F) {
-        let p = &self.params;
-        let s = &self.nr[i];
-        let mut inter = [[0.0; LANES]; INTER];
-        let mut motor = [[0.0; LANES]; 2];
-        for j in 0..SENSORY {
-            for k in 0..INTER {
-                for l in 0..LANES {
-                    inter[k][l] += p.w_sens[j][k][l] * s[j][l];
-                }
-            }
-        }
-        for j in 0..INTER {
-            for l in 0..LANES {
-                let sj = s[FIRST_INTER + j][l];
-                for k in 0..INTER {
-                    inter[k][l] += p.w_inter[j][k][l] * sj;
-                }
-                for k in 0..2 {
-                    motor[k][l] += p.w_inter[j][INTER + k][l] * sj;
-                }
-            }
-        }
-        let y = &mut self.ny[i];
-        for n in 0..NEURONS {
-            for l in 0..LANES {
-                let d = if n < SENSORY {
-                    p.gain[l] * input[n][l]
-                } else if n < FIRST_MOTOR {
-                    inter[n - FIRST_INTER][l]
-                } else {
-                    motor[n - FIRST_MOTOR][l]
-                };
-                y[n][l] += p.rate[n][l] * (d - y[n][l]);
-            }
-        }
-        for n in 0..NEURONS {
-            let mut x = [0.0; LANES];
-            for l in 0..LANES {
-                x[l] = y[n][l] + p.bias[n][l];
-            }
-            self.nr[i][n] = sigma(&x);
-        }
-        for l in 0..LANES {
-            self.ml[i][l] = 2000.0 * self.nr[i][FIRST_MOTOR][l] - 1000.0;
-            self.mr[i][l] = 2000.0 * self.nr[i][FIRST_MOTOR + 1][l] - 1000.0;
-        }
-    }
-
-    /// `brain_step` of the `BatchedF32` kernel: `CtrnnState::step_f32` on every lane.
-    #[inline(always)]
-    fn brain_step32(&mut self, i: usize, input: &[F; SENSOR_COUNT], sigma32: &impl Fn(&F32) -> F32) {
-        let p = &self.params;
-        let s = &self.nr32[i];
-        let mut inter = [[0.0f32; LANES]; INTER];
-        let mut motor = [[0.0f32; LANES]; 2];
-        for j in 0..SENSORY {
-            for k in 0..INTER {
-                for l in 0..LANES {
-                    inter[k][l] += p.w_sens32[j][k][l] * s[j][l];
-                }
-            }
-        }
-        for j in 0..INTER {
-            for l in 0..LANES {
-                let sj = s[FIRST_INTER + j][l];
-                for k in 0..INTER {
-                    inter[k][l] += p.w_inter32[j][k][l] * sj;
-                }
-                for k in 0..2 {
-                    motor[k][l] += p.w_inter32[j][INTER + k][l] * sj;
-                }
-            }
-        }
-        let y = &mut self.ny32[i];
-        for n in 0..NEURONS {
-            for l in 0..LANES {
-                let d = if n < SENSORY {
-                    p.gain32[l] * input[n][l] as f32
-                } else if n < FIRST_MOTOR {
-                    inter[n - FIRST_INTER][l]
-                } else {
-                    motor[n - FIRST_MOTOR][l]
-                };
-                y[n][l] += p.rate32[n][l] * (d - y[n][l]);
-            }
-        }
-        for n in 0..NEURONS {
-            let mut x = [0.0f32; LANES];
-            for l in 0..LANES {
-                x[l] = y[n][l] + p.bias32[n][l];
-            }
-            self.nr32[i][n] = sigma32(&x);
-        }
-        // The motors in f64 from the f64 value of the f32 rate, as `CtrnnState::motors`.
-        for l in 0..LANES {
-            self.ml[i][l] = 2000.0 * self.nr32[i][FIRST_MOTOR][l] as f64 - 1000.0;
-            self.mr[i][l] = 2000.0 * self.nr32[i][FIRST_MOTOR + 1][l] as f64 - 1000.0;
-        }
-    }
-
     /// Robots held still drive nowhere: their motor commands are 0 (`Trial::step`).
     #[inline(always)]
     fn hold_still(&mut self) {
@@ -682,81 +510,6 @@ fn wrap_pi_select(a: f64) -> f64 {
     } else {
         b
     }
-}
-
-/// `sigma32` on every lane, one at a time (the portable variant).
-#[inline(always)]
-fn sigma32_lanes(x: &F32) -> F32 {
-    x.map(crate::brain::sigma32::sigma32)
-}
-
-/// `sigma32` on every lane with `sigma32x8`: the same bits.
-///
-/// # Safety
-/// Only inside a function with AVX2 and FMA enabled.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-unsafe fn sigma32_avx2(x: &F32) -> F32 {
-    use std::arch::x86_64::*;
-    let mut out = [0.0f32; LANES];
-    // SAFETY: the caller has AVX2 and FMA; `x` and `out` hold LANES = 8 f32.
-    unsafe { _mm256_storeu_ps(out.as_mut_ptr(), crate::brain::sigma32::sigma32x8(_mm256_loadu_ps(x.as_ptr()))) };
-    out
-}
-
-/// σ on every lane with libm's `exp` (`ctrnn::sigma`).
-#[inline(always)]
-fn sigma_libm(x: &F) -> F {
-    std::array::from_fn(|l| crate::brain::ctrnn::sigma(x[l]))
-}
-
-/// σ on every lane with the 8-lane glibc-exact `exp` (`fastexp::exp8`, the bits of
-/// `exp4`).
-///
-/// Not a `target_feature` function but `inline(always)`, so it is always inlined into
-/// `step_avx512` (whose features its intrinsics then get): as a `target_feature`
-/// function it may only be `#[inline]`, and once other code grew the crate LLVM left it
-/// out of line — a call per neuron, a third slower step.
-///
-/// # Safety
-/// Only inside a function with AVX-512F, AVX-512DQ, AVX2 and FMA enabled, and
-/// `fastexp::usable()`.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-unsafe fn sigma_exp8(x: &F) -> F {
-    use std::arch::x86_64::*;
-    let mut out = [0.0; LANES];
-    // SAFETY: the caller has the CPU features; `x` and `out` hold 8 f64 each.
-    unsafe {
-        let one = _mm512_set1_pd(1.0);
-        let v = _mm512_loadu_pd(x.as_ptr());
-        let e = crate::brain::fastexp::exp8(_mm512_xor_pd(v, _mm512_set1_pd(-0.0)));
-        _mm512_storeu_pd(out.as_mut_ptr(), _mm512_div_pd(one, _mm512_add_pd(one, e)));
-    }
-    out
-}
-
-/// σ on every lane with the 4-lane glibc-exact `exp` (`CtrnnState::step_avx2_fma`).
-///
-/// `inline(always)` for the reason given at [`sigma_exp8`].
-///
-/// # Safety
-/// Only inside a function with AVX2 and FMA enabled, and `fastexp::usable()`.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-unsafe fn sigma_exp4(x: &F) -> F {
-    use std::arch::x86_64::*;
-    let mut out = [0.0; LANES];
-    for c in (0..LANES).step_by(4) {
-        // SAFETY: the caller has the CPU features; `x` and `out` hold LANES ≥ c + 4 f64.
-        unsafe {
-            let one = _mm256_set1_pd(1.0);
-            let v = _mm256_loadu_pd(x[c..].as_ptr());
-            let e = crate::brain::fastexp::exp4(_mm256_xor_pd(v, _mm256_set1_pd(-0.0)));
-            _mm256_storeu_pd(out[c..].as_mut_ptr(), _mm256_div_pd(one, _mm256_add_pd(one, e)));
-        }
-    }
-    out
 }
 
 #[cfg(test)]
