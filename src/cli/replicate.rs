@@ -2,7 +2,7 @@
 
 use mimic::replicate::pipeline::{self, Stage};
 use mimic::replicate::plan::{ChooseBy, Plan};
-use mimic::replicate::stages::Event;
+use mimic::replicate::Event;
 use mimic::{Config, Error, Result};
 use std::path::PathBuf;
 

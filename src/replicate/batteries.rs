@@ -4,7 +4,7 @@
 
 use super::plan::Plan;
 use super::select::{load_agent, Candidate};
-use super::stages::Event;
+use super::Event;
 use crate::error::{Error, Result};
 use crate::evolve::store::{load_ron, save_ron, write_atomic};
 use crate::model::Model;

@@ -35,11 +35,12 @@ pub fn pending(out: &Path) -> Result<Option<Plan>> {
 }
 
 /// Replaces plan `old` of `out` by `next` (other generations), keeping what `old` chose
-/// and measured in `earlier/`. Safe to repeat after an interruption at any point.
-pub fn grow(out: &Path, old: &Plan, next: &Plan) -> Result<()> {
+/// and measured in `earlier/` (with the report `write_report` makes of `old`). Safe to
+/// repeat after an interruption at any point.
+pub fn grow(out: &Path, old: &Plan, next: &Plan, write_report: &dyn Fn(&Path, &Plan) -> Result<()>) -> Result<()> {
     let marker = out.join(GROWING_FILE);
     save_ron(&marker, next)?;
-    archive(out, old)?;
+    archive(out, old, write_report)?;
     save_ron(&out.join(PLAN_FILE), next)?;
     std::fs::remove_file(&marker).map_err(|e| Error::io(&marker, e))
 }
@@ -47,9 +48,9 @@ pub fn grow(out: &Path, old: &Plan, next: &Plan) -> Result<()> {
 /// Moves what `old` chose and measured to `earlier/`: each phase-2 run's agent choice
 /// made from `old`'s generations, and the batteries of the agents it ranked (a file
 /// left over from another plan stays, to be redone by its stage). First writes `old`
-/// itself, its configs, and its report (made again, so it is current) with the figures.
-/// Returns how many results were moved; none moved, nothing is written.
-pub fn archive(out: &Path, old: &Plan) -> Result<usize> {
+/// itself, its configs, and its report (made again by `write_report`, so it is current)
+/// with the figures. Returns how many results were moved; none moved, nothing is written.
+pub fn archive(out: &Path, old: &Plan, write_report: &dyn Fn(&Path, &Plan) -> Result<()>) -> Result<usize> {
     let to = dir_of(out, old);
     let mut moves: Vec<(PathBuf, PathBuf)> = vec![];
     // The batteries first: whether they are `old`'s depends on the agent choices.
@@ -80,7 +81,7 @@ pub fn archive(out: &Path, old: &Plan) -> Result<usize> {
         for phase in [1, 2] {
             save_ron(&to.join(format!("config-{phase}.ron")), old.config_of(phase))?;
         }
-        super::report::write(out, old, &mut |_| {})?;
+        write_report(out, old)?;
         let report = out.join("report");
         let text = std::fs::read_to_string(report.join("report.md")).map_err(|e| Error::io(&report, e))?;
         let note = format!(
@@ -215,12 +216,12 @@ mod tests {
         assert!(pending(out).unwrap().is_none());
         // Phase 2 begun but nothing chosen yet: nothing to keep, no earlier/ made.
         std::fs::create_dir_all(Plan::dir_2(out, 0)).unwrap();
-        assert_eq!(archive(out, &old).unwrap(), 0);
+        assert_eq!(archive(out, &old, &|_, _| unreachable!("nothing to archive")).unwrap(), 0);
         // Files that are not the old plan's results (a corrupt choice, CSVs without their
         // battery result) stay where their stage will redo them.
         write_atomic(&Plan::dir_2(out, 0).join(AGENT_FILE), b"choice").unwrap();
         write_atomic(&out.join("batteries/table1-agent-0.csv"), b"t1").unwrap();
-        assert_eq!(archive(out, &old).unwrap(), 0);
+        assert_eq!(archive(out, &old, &|_, _| unreachable!("nothing to archive")).unwrap(), 0);
         assert!(!out.join(EARLIER_DIR).exists());
         assert!(Plan::dir_2(out, 0).join(AGENT_FILE).exists());
         let (all, problems) = load_all(out);

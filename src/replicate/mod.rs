@@ -6,6 +6,7 @@ pub mod batteries;
 pub mod earlier;
 pub mod imitation;
 pub mod learnt;
+pub mod open;
 pub mod pipeline;
 pub mod plan;
 pub mod plots;
@@ -16,3 +17,17 @@ pub mod slurm;
 pub mod stages;
 pub mod summary;
 pub mod targets;
+
+use crate::evolve::run::Progress;
+
+/// What the pipeline reports while it works (every stage sends these; the CLI prints
+/// them, the lab shows them).
+#[derive(Clone, Debug)]
+pub enum Event {
+    /// A stage started (its name and a one-line description).
+    Stage(String),
+    /// A generation of run `run` of phase `phase` finished.
+    Generation { phase: u8, run: u32, progress: Progress },
+    /// A line worth showing the user.
+    Note(String),
+}

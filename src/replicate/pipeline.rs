@@ -2,7 +2,8 @@
 //! unit a job array runs.
 
 use super::plan::Plan;
-use super::stages::{self, Event, PhaseRuns};
+use super::stages::{self, PhaseRuns};
+use super::Event;
 use super::{batteries, select};
 use crate::error::{Error, Result};
 use std::path::Path;

@@ -8,7 +8,7 @@
 use super::batteries::{current_results, write_csvs};
 use super::plan::{Plan, PLAN_FILE};
 use super::select::{load_seeding, SELECTION_FILE};
-use super::stages::Event;
+use super::Event;
 use crate::error::{Error, Result};
 use crate::evolve::store::{save_ron, write_atomic};
 use std::path::Path;

@@ -6,7 +6,7 @@ use super::batteries::current_results;
 use super::plan::Plan;
 use super::plots::{lines, Series};
 use super::select::{four_cells, load_agent, Selection, SELECTION_FILE};
-use super::stages::Event;
+use super::Event;
 use crate::error::Result;
 use crate::evolve::store::{load_ron, write_atomic, HistoryRow, RunDir};
 use crate::posteval::{report, social::behaviour_name, sweep::Sweep};

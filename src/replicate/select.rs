@@ -3,7 +3,7 @@
 //! tone, from different runs), and the best agent of each phase-2 run.
 
 use super::plan::{ChooseBy, Plan};
-use super::stages::Event;
+use super::Event;
 use crate::error::{Error, Result};
 use crate::evolve::store::{load_genome, load_ron, save_ron, Checkpoint, GenomeFile, RunDir, BEST_FILE};
 use crate::model::Model;

@@ -4,22 +4,12 @@
 //! it stopped and ends with the same result.
 
 use super::plan::Plan;
+use super::Event;
 use crate::error::{Error, Result};
-use crate::evolve::run::{self, Progress, RunSpec};
+use crate::evolve::run::{self, RunSpec};
 use crate::evolve::store::{load_genome, GenomeFile, RunDir};
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
-
-/// What the pipeline reports while it works.
-#[derive(Clone, Debug)]
-pub enum Event {
-    /// A stage started (its name and a one-line description).
-    Stage(String),
-    /// A generation of run `run` of phase `phase` finished.
-    Generation { phase: u8, run: u32, progress: Progress },
-    /// A line worth showing the user.
-    Note(String),
-}
 
 /// The runs [`evolve_all`] evolves: phase 1's, from random genomes, or phase 2's, each
 /// seeded by one of the selection's genomes (`plan.runs_2 / plan.seeding` runs each).
