@@ -1,6 +1,7 @@
 //! The 16-neuron CTRNN of SPEC §4: neurons 0–10 sensory, 11–13 inter, 14–15 motor.
 //! Forward Euler with all neurons updated from the previous step's states.
 
+use super::Real;
 use serde::{Deserialize, Serialize};
 
 pub const NEURONS: usize = 16;
@@ -81,7 +82,7 @@ impl CtrnnState {
     /// One synchronous Euler step with sensory input `input` (11 values).
     #[inline(always)]
     pub fn step(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
-        self.integrate(p, input);
+        self.integrate::<f64>(p, input);
         for ((f, &y), &b) in self.rate.iter_mut().zip(self.y.iter()).zip(p.bias.iter()) {
             *f = sigma(y + b);
         }
@@ -96,7 +97,7 @@ impl CtrnnState {
     #[inline]
     pub unsafe fn step_avx2_fma(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
         use std::arch::x86_64::*;
-        self.integrate(p, input);
+        self.integrate::<f64>(p, input);
         let one = _mm256_set1_pd(1.0);
         for i in (0..NEURONS).step_by(4) {
             let x = _mm256_add_pd(_mm256_loadu_pd(self.y[i..].as_ptr()), _mm256_loadu_pd(p.bias[i..].as_ptr()));
@@ -112,66 +113,53 @@ impl CtrnnState {
     /// lanes of `batch::Lanes` compute exactly these operations.
     #[inline(always)]
     pub fn step_f32(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
-        let s: [f32; NEURONS] = self.rate.map(|r| r as f32);
-        let mut inter = [0.0f32; INTER];
-        let mut motor = [0.0f32; 2];
-        for (row, &sj) in p.w_sens.iter().zip(s.iter()) {
-            for k in 0..INTER {
-                inter[k] += row[k] as f32 * sj;
-            }
-        }
-        for (row, &sj) in p.w_inter.iter().zip(s[FIRST_INTER..].iter()) {
-            for k in 0..INTER {
-                inter[k] += row[k] as f32 * sj;
-            }
-            for k in 0..2 {
-                motor[k] += row[MOTOR_LANE + k] as f32 * sj;
-            }
-        }
-        for n in 0..NEURONS {
-            let d = if n < SENSORY {
-                p.gain as f32 * input[n] as f32
-            } else if n < FIRST_MOTOR {
-                inter[n - FIRST_INTER]
-            } else {
-                motor[n - FIRST_MOTOR]
-            };
-            let mut y = self.y[n] as f32;
-            y += p.rate[n] as f32 * (d - y);
-            self.y[n] = y as f64;
-            self.rate[n] = super::sigma32::sigma32(y + p.bias[n] as f32) as f64;
+        let y = self.integrate::<f32>(p, input);
+        for ((f, &y), &b) in self.rate.iter_mut().zip(y.iter()).zip(p.bias.iter()) {
+            *f = super::sigma32::sigma32(y + b as f32) as f64;
         }
     }
 
-    /// The Euler update of the potentials `y` (everything in a step but the rates).
+    /// The Euler update of the potentials `y` (everything in a step but the rates) in
+    /// precision `T`: rates, parameters, input and potentials taken as `T` (`Real::of`,
+    /// exact for a state that `T` wrote), every operation in `T`, the new potentials
+    /// stored as `f64` (`Real::wide`) and returned in `T`. For `f64`, `of` and `wide`
+    /// are the identity: the f64 step's operations, nothing else.
     #[inline(always)]
-    fn integrate(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
-        let s = self.rate;
-        // Net inputs from the previous rates, summed in source order j = 0..13.
-        let mut inter = [0.0; 4];
-        let mut motor = [0.0; 4];
+    fn integrate<T: Real>(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) -> [T; NEURONS] {
+        let s: [T; NEURONS] = self.rate.map(T::of);
+        let z = T::default();
+        // Net inputs from the previous rates, summed in source order j = 0..13 (lane 3 of
+        // `inter` and lanes 2, 3 of `motor` are padding, computed and never used).
+        let mut inter = [z; 4];
+        let mut motor = [z; 4];
         for (row, &sj) in p.w_sens.iter().zip(s.iter()) {
             for k in 0..4 {
-                inter[k] += row[k] * sj;
+                inter[k] += T::of(row[k]) * sj;
             }
         }
         for (row, &sj) in p.w_inter.iter().zip(s[FIRST_INTER..].iter()) {
             for k in 0..4 {
-                inter[k] += row[k] * sj;
-                motor[k] += row[MOTOR_LANE + k] * sj;
+                inter[k] += T::of(row[k]) * sj;
+                motor[k] += T::of(row[MOTOR_LANE + k]) * sj;
             }
         }
         // What each neuron relaxes toward: g·I for sensory, the net input otherwise;
         // then one 16-lane Euler update (the same operations per neuron, so the same bits).
-        let mut drive = [0.0; NEURONS];
+        let gain = T::of(p.gain);
+        let mut drive = [z; NEURONS];
         for (d, &x) in drive.iter_mut().zip(input.iter()) {
-            *d = p.gain * x;
+            *d = gain * T::of(x);
         }
         drive[FIRST_INTER..FIRST_MOTOR].copy_from_slice(&inter[..INTER]);
         drive[FIRST_MOTOR..].copy_from_slice(&motor[..2]);
-        for ((y, &r), &d) in self.y.iter_mut().zip(p.rate.iter()).zip(drive.iter()) {
-            *y += r * (d - *y);
+        let mut out = [z; NEURONS];
+        for (((o, y), &r), &d) in out.iter_mut().zip(self.y.iter_mut()).zip(p.rate.iter()).zip(drive.iter()) {
+            let mut v = T::of(*y);
+            v += T::of(r) * (d - v);
+            *y = v.wide();
+            *o = v;
         }
+        out
     }
 
     /// Motor commands (steps/s): m = 2000·σ(y) − 1000.

@@ -3,7 +3,9 @@ pub mod ctrnn;
 #[cfg(target_arch = "x86_64")]
 pub mod fastexp;
 pub mod genome;
+pub mod real;
 pub mod sigma32;
 
 pub use ctrnn::{CtrnnParams, CtrnnState, NEURONS};
 pub use genome::{Genome, GENES};
+pub use real::Real;

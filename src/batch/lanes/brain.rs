@@ -5,42 +5,11 @@
 
 use super::super::{F, LANES};
 use crate::brain::ctrnn::{FIRST_INTER, FIRST_MOTOR, INTER, MOTOR_LANE, SENSORY};
-use crate::brain::{CtrnnParams, NEURONS};
+use crate::brain::{CtrnnParams, Real, NEURONS};
 use crate::sim::sensors::SENSOR_COUNT;
-use std::ops::{Add, AddAssign, Mul, Sub};
 
 /// One f32 per lane (the `BatchedF32` kernel's controller).
 pub type F32 = [f32; LANES];
-
-/// The controller's number type: `f64`, or `f32` under `BatchedF32`.
-pub trait Real: Copy + Default + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + AddAssign {
-    /// A parameter or an input in this precision (`f32`: rounded, as `step_f32` does).
-    fn of(x: f64) -> Self;
-    /// Exactly this value as an `f64`.
-    fn wide(self) -> f64;
-}
-
-impl Real for f64 {
-    #[inline(always)]
-    fn of(x: f64) -> f64 {
-        x
-    }
-    #[inline(always)]
-    fn wide(self) -> f64 {
-        self
-    }
-}
-
-impl Real for f32 {
-    #[inline(always)]
-    fn of(x: f64) -> f32 {
-        x as f32
-    }
-    #[inline(always)]
-    fn wide(self) -> f64 {
-        self as f64
-    }
-}
 
 /// Every lane's controller parameters in one precision. `w_inter` holds the 3
 /// inter-neuron targets, then the 2 motor targets.
