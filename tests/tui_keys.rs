@@ -391,7 +391,7 @@ fn a_note_longer_than_the_screen_scrolls() {
 // ---- The one key map (issue #16): help, bindings and dispatch agree. ----
 
 use mimic::tui::app::App;
-use mimic::tui::keys::{key_name, normal, Action, KeyMap, Scope, ACTIONS, ROWS};
+use mimic::tui::keys::{key_name, normal, Action, DialogKind, KeyMap, Scope, ACTIONS, ROWS};
 
 /// What a key can change, in one comparable string.
 fn state(a: &App) -> String {
@@ -401,7 +401,7 @@ fn state(a: &App) -> String {
             (a.help, &a.dialog, a.focus, a.layout, a.quit, a.detach, &a.notice, &a.requests),
             (a.stepper.cursor, a.stepper.playing, a.stepper.speed, &a.stepper.spec, a.stepper.records.len()),
             (&a.arena, &a.neurons, &a.runs_view, a.fitness_dots, a.fitness_aggregate, a.run_sel),
-            (a.table_sel, a.table_scroll, a.frozen.is_some(), a.tables_popup),
+            (a.table_sel, a.table_scroll, a.frozen.is_some(), a.tables_popup, a.note_scroll),
         )
     )
 }
@@ -428,6 +428,40 @@ fn lab_for(a: Action, pane: PaneKind) -> App {
         Action::Slower => app.stepper.speed = 2,
         _ => {}
     }
+    app
+}
+
+/// A lab with a dialog of `kind` open, set up so that an action there has something
+/// to do (a form with a choice field, or the seed, selected; a note scrolled a little).
+fn lab_in_dialog(kind: DialogKind) -> App {
+    let mut app = match kind {
+        DialogKind::QuitQuestion => lab_with_own_run(),
+        _ => lab(false),
+    };
+    match kind {
+        DialogKind::Menu => app.act(Action::Menu),
+        DialogKind::Form => app.act(Action::ChooseTrial),
+        // The robots (three choices) and the seed.
+        DialogKind::Choice | DialogKind::Number => {
+            app.act(Action::ChooseTrial);
+            if let Some(Dialog::Form(f)) = app.dialog.as_mut() {
+                f.sel = if kind == DialogKind::Choice { 1 } else { 4 };
+            }
+            true
+        }
+        DialogKind::QuitQuestion => app.act(Action::Quit),
+        DialogKind::CancelQuestion => {
+            app.job = Some(mimic::tui::job::JobProgress { name: "T1".into(), done: 1, total: 9 });
+            app.act(Action::CancelBattery)
+        }
+        DialogKind::Note => {
+            app.dialog = Some(Dialog::Message("a\nlong\nnote".into()));
+            app.note_scroll_max.set(20);
+            app.note_scroll = 12;
+            true
+        }
+    };
+    assert_eq!(app.dialog.as_ref().map(|d| d.kinds().contains(&kind)), Some(true), "{kind:?}");
     app
 }
 
@@ -471,7 +505,34 @@ fn every_default_key_performs_its_action() {
             // A pane where no pane key shadows a global one.
             Scope::Global => vec![PaneKind::Arena],
             Scope::Panes(ps) => ps.to_vec(),
+            // In every dialog it works in.
+            Scope::Dialogs(ds) => {
+                for &d in ds {
+                    let mut want = lab_in_dialog(d);
+                    let before = state(&want);
+                    assert!(want.dialog_action(info.action), "{} did nothing in the {d:?}", info.name);
+                    assert_ne!(state(&want), before, "{} changed nothing in the {d:?}", info.name);
+                    for &key in m.keys(info.action) {
+                        let mut got = lab_in_dialog(d);
+                        got.key(key);
+                        assert_eq!(state(&got), state(&want), "{} in the {d:?} is not {}", key_name(key), info.name);
+                    }
+                }
+                continue;
+            }
         };
+        // Close (Esc) cancels the menu, forms and questions too.
+        if info.action == Action::Close {
+            for &d in mimic::tui::keys::CLOSE_DIALOGS {
+                let mut want = lab_in_dialog(d);
+                assert!(want.dialog_action(Action::Close) && want.dialog.is_none(), "close in the {d:?}");
+                for &key in m.keys(Action::Close) {
+                    let mut got = lab_in_dialog(d);
+                    got.key(key);
+                    assert_eq!(state(&got), state(&want), "{} in the {d:?} is not close", key_name(key));
+                }
+            }
+        }
         for &pane in &panes {
             let mut want = lab_for(info.action, pane);
             let before = state(&want);
@@ -498,10 +559,21 @@ fn no_key_does_two_things_in_one_place() {
         for (i, a) in ACTIONS.iter().enumerate() {
             for b in &ACTIONS[i + 1..] {
                 let share = m.keys(a.action).iter().any(|x| m.keys(b.action).iter().any(|y| normal(*x) == normal(*y)));
+                let field = |d: &DialogKind| matches!(d, DialogKind::Choice | DialogKind::Number);
+                let form = |d: &DialogKind| *d == DialogKind::Form;
                 let common_pane = match (a.scope, b.scope) {
                     (Scope::Global, Scope::Global) => true,
                     (Scope::Panes(x), Scope::Panes(y)) => x.iter().any(|p| y.contains(p)),
-                    // A pane's own key comes first in its pane (Enter: menu, but enlarge in Neurons).
+                    // A choice or a number field is in a form.
+                    (Scope::Dialogs(x), Scope::Dialogs(y)) => x
+                        .iter()
+                        .any(|d| y.contains(d) || (form(d) && y.iter().any(field)) || (field(d) && y.iter().any(form))),
+                    // Close (Esc) cancels the menu, forms and questions.
+                    (Scope::Global, Scope::Dialogs(d)) if a.action == Action::Close => {
+                        d.iter().any(|d| *d != DialogKind::Note)
+                    }
+                    // A pane's own key comes first in its pane (Enter: menu, but enlarge in
+                    // Neurons), and a dialog's in the dialog (before q's quit).
                     _ => false,
                 };
                 assert!(!(share && common_pane), "{} and {} share a key", a.name, b.name);
@@ -524,7 +596,7 @@ fn a_rebound_key_works_and_is_shown_everywhere() {
     let d = tempfile::tempdir().unwrap();
     let p = d.path().join("keys.ron");
     let text =
-        "// mine\n(bindings: {\n  \"play\": [\"p\"],\n  \"choose_trial\": [\"f2\"],\n  \"freeze\": [\"ctrl-f\"],\n})\n";
+        "// mine\n(bindings: {\n  \"play\": [\"p\"],\n  \"choose_trial\": [\"f2\"],\n  \"freeze\": [\"ctrl-f\"],\n  \"dialog_ok\": [\"f5\"],\n})\n";
     std::fs::write(&p, text).unwrap();
     let opts = mimic::tui::Options { keys: Some(p), ..Default::default() };
     let mut a = mimic::tui::build_app(&opts).unwrap();
@@ -543,12 +615,21 @@ fn a_rebound_key_works_and_is_shown_everywhere() {
     assert!(s.contains("p:play") && !s.contains("spc:play"), "status line:\n{s}");
     a.help = true;
     let s = screen(&a, 160, 48);
-    assert!(s.contains(&format!("{:<10} play / pause the trial", "p")) && !s.contains("space "), "{s}");
+    // (Space still changes a form's choice: only play's key moved.)
+    assert!(s.contains(&format!("{:<10} play / pause the trial", "p")) && !s.contains("space      play"), "{s}");
     assert!(s.contains(&format!("{:<10} genome, trial kind, seed…", "F2")), "{s}");
+    assert!(s.contains(&format!("{:<10} do the item / send form", "F5")), "{s}");
     a.help = false;
     a.key(k('m'));
     let s = screen(&a, 80, 24);
     assert!(s.contains(&format!("{:<24} F2", "Step a trial…")), "{s}");
+    // A dialog's key too: F5 does the menu's item and Enter does not; the menu says so.
+    assert!(s.contains("↑↓ choose · F5 · Esc"), "{s}");
+    a.key(code(KeyCode::Enter));
+    assert!(matches!(a.dialog, Some(Dialog::Menu(_))), "Enter still does the menu item");
+    a.key(code(KeyCode::F(5)));
+    assert!(matches!(a.dialog, Some(Dialog::Form(_))), "F5 does not do the menu item");
+    assert!(screen(&a, 80, 24).contains("digits · F5 go · Esc"));
     a.key(code(KeyCode::Esc));
     a.key(KeyEvent::new(KeyCode::Char('f'), KeyModifiers::CONTROL));
     assert!(a.frozen.is_some());

@@ -3,7 +3,7 @@
 //! `requests`, so every key can be tested on an `App` without a terminal.
 
 use super::evolution::EvoMsg;
-use super::forms::{Dialog, Menu, Outcome};
+use super::forms::{Dialog, Menu};
 use super::job::JobProgress;
 use super::layout::{PaneKind, PaneLayout};
 use super::results::{TableKind, TableView};

@@ -1,7 +1,7 @@
 //! Dialogs: menus (pick one action), forms (choices and numbers, edited with ←→ and
 //! digits; text for paths) and messages. They only collect answers; `app.rs` acts.
 
-use super::keys::{Action, KeyMap};
+use super::keys::{Action, DialogKind, KeyMap};
 use crossterm::event::{KeyCode, KeyEvent};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -60,13 +60,6 @@ pub struct Form {
     pub error: Option<String>,
 }
 
-#[derive(Debug, PartialEq, Eq)]
-pub enum Outcome {
-    Stay,
-    Submit,
-    Cancel,
-}
-
 impl Form {
     pub fn new(kind: FormKind, title: &str, fields: Vec<Field>) -> Form {
         Form { kind, title: title.into(), fields, sel: 0, error: None }
@@ -95,38 +88,45 @@ impl Form {
         matches!(self.fields[self.sel].value, Value::Text(_))
     }
 
-    pub fn key(&mut self, k: KeyEvent) -> Outcome {
-        let n = self.fields.len();
-        match k.code {
-            KeyCode::Esc => return Outcome::Cancel,
-            KeyCode::Enter => return Outcome::Submit,
-            KeyCode::Down | KeyCode::Tab => self.sel = (self.sel + 1) % n,
-            KeyCode::Up | KeyCode::BackTab => self.sel = (self.sel + n - 1) % n,
-            code => match &mut self.fields[self.sel].value {
-                Value::Choice(o, i) => match code {
-                    KeyCode::Left => *i = (*i + o.len() - 1) % o.len(),
-                    KeyCode::Right | KeyCode::Char(' ') => *i = (*i + 1) % o.len(),
-                    _ => {}
-                },
-                Value::Number { value, min, max } => match code {
-                    KeyCode::Left | KeyCode::Char('-') => *value = value.saturating_sub(1).max(*min),
-                    KeyCode::Right | KeyCode::Char('+') => *value = (*value + 1).min(*max),
-                    KeyCode::Backspace => *value /= 10,
-                    KeyCode::Char(c) if c.is_ascii_digit() => {
-                        *value = (value.saturating_mul(10) + c as u64 - '0' as u64).min(*max)
-                    }
-                    _ => {}
-                },
-                Value::Text(s) => match code {
-                    KeyCode::Backspace => {
-                        s.pop();
-                    }
-                    KeyCode::Char(c) => s.push(c),
-                    _ => {}
-                },
-            },
+    /// The dialog kinds the form reads keys as now: a form, and the selected field's kind.
+    pub fn kinds(&self) -> &'static [DialogKind] {
+        match self.fields[self.sel].value {
+            Value::Choice(..) => &[DialogKind::Form, DialogKind::Choice],
+            Value::Number { .. } => &[DialogKind::Form, DialogKind::Number],
+            Value::Text(_) => &[DialogKind::Form],
         }
-        Outcome::Stay
+    }
+
+    /// A dialog action on the form's fields (the key map's; Enter and Esc are the
+    /// app's). Returns whether it is one.
+    pub fn act(&mut self, a: Action) -> bool {
+        let n = self.fields.len();
+        match (a, &mut self.fields[self.sel].value) {
+            (Action::FieldNext, _) => self.sel = (self.sel + 1) % n,
+            (Action::FieldPrev, _) => self.sel = (self.sel + n - 1) % n,
+            (Action::ChoicePrev, Value::Choice(o, i)) => *i = (*i + o.len() - 1) % o.len(),
+            (Action::ChoiceNext, Value::Choice(o, i)) => *i = (*i + 1) % o.len(),
+            (Action::NumberDown, Value::Number { value, min, .. }) => *value = value.saturating_sub(1).max(*min),
+            (Action::NumberUp, Value::Number { value, max, .. }) => *value = (*value + 1).min(*max),
+            _ => return false,
+        }
+        true
+    }
+
+    /// A key typed into the selected field (not a dialog action's): digits and
+    /// Backspace into a number, characters and Backspace into text.
+    pub fn typed(&mut self, k: KeyEvent) {
+        match (&mut self.fields[self.sel].value, k.code) {
+            (Value::Number { value, .. }, KeyCode::Backspace) => *value /= 10,
+            (Value::Number { value, max, .. }, KeyCode::Char(c)) if c.is_ascii_digit() => {
+                *value = (value.saturating_mul(10) + c as u64 - '0' as u64).min(*max)
+            }
+            (Value::Text(s), KeyCode::Backspace) => {
+                s.pop();
+            }
+            (Value::Text(s), KeyCode::Char(c)) => s.push(c),
+            _ => {}
+        }
     }
 }
 
@@ -152,7 +152,7 @@ impl Menu {
     }
 }
 
-/// A question answered with one key (see `app/input.rs` for the keys).
+/// A question answered with one key (the key map's dialog actions).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Ask {
     /// `q` while runs started in the lab are evolving (their labels): `s` stops them at
@@ -169,4 +169,17 @@ pub enum Dialog {
     Form(Form),
     Message(String),
     Ask(Ask),
+}
+
+impl Dialog {
+    /// The dialog kinds whose actions its keys do now (`keys::Scope::Dialogs`).
+    pub fn kinds(&self) -> &'static [DialogKind] {
+        match self {
+            Dialog::Menu(_) => &[DialogKind::Menu],
+            Dialog::Form(f) => f.kinds(),
+            Dialog::Message(_) => &[DialogKind::Note],
+            Dialog::Ask(Ask::Quit(_)) => &[DialogKind::QuitQuestion],
+            Dialog::Ask(Ask::CancelJob(_)) => &[DialogKind::CancelQuestion],
+        }
+    }
 }

@@ -7,11 +7,11 @@
 //!
 //! An action named replaces all of its default keys; actions not named keep theirs. A
 //! file that cannot be used (corrupt RON, an unknown action, a key that does not parse,
-//! one key for two actions of overlapping scopes) is refused with one line naming it,
+//! one key for two actions read in one place: a pane, the global keys, a dialog) is refused with one line naming it,
 //! before the terminal is taken over. Key strings are read by `parse_key`, the one
 //! parser (the defaults in `keys.rs` go through it too).
 
-use super::keys::{Action, KeyMap, Scope, ACTIONS};
+use super::keys::{Action, KeyMap, Scope, ACTIONS, CLOSE_DIALOGS};
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -127,6 +127,15 @@ pub fn parse(p: &Path, text: &str) -> Result<KeyMap, String> {
                 let p = x.iter().find(|p| y.contains(p)).map_or("a", |p| p.title());
                 format!("both in the {p} pane")
             }
+            (Scope::Dialogs(x), Scope::Dialogs(y)) => {
+                let d = x.iter().find(|d| y.iter().any(|e| d.meets(*e))).map_or("a dialog", |d| d.title());
+                format!("both in the {d}")
+            }
+            // Close and a dialog's action: both in a dialog Close cancels.
+            (_, Scope::Dialogs(x)) | (Scope::Dialogs(x), _) => {
+                let d = x.iter().find(|d| CLOSE_DIALOGS.iter().any(|c| c.meets(**d))).map_or("a dialog", |d| d.title());
+                format!("both in the {d}")
+            }
             _ => "both global".to_string(),
         };
         return Err(bad(format!(
@@ -197,6 +206,15 @@ mod tests {
                 "(bindings: { \"rates\": [\"j\"] })",
                 "j is bound to both \"rates\" and \"select_down\" (both in the Neurons pane)",
             ),
+            (
+                "(bindings: { \"field_next\": [\"enter\"] })",
+                "Enter is bound to both \"dialog_ok\" and \"field_next\" (both in the form)",
+            ),
+            (
+                "(bindings: { \"dialog_ok\": [\"esc\"] })",
+                "Esc is bound to both \"close\" and \"dialog_ok\" (both in the menu)",
+            ),
+            ("(bindings: { \"number_up\": [\"left\"] })", "both \"number_down\" and \"number_up\" (both in the form)"),
             ("(keys: {})", "line 1"),
         ] {
             let e = parse(p, text).err().unwrap_or_else(|| panic!("{text} was taken"));
@@ -205,6 +223,9 @@ mod tests {
                 "{text}: {e}"
             );
         }
+        // A dialog's key may be a global or a pane one's (it comes first in its dialog),
+        // and a choice's a number's (never both selected).
+        assert!(parse(p, "(bindings: { \"menu_next\": [\"n\"], \"choice_next\": [\"+\"] })").is_ok());
         // A pane's key may be a global one's too: it comes first in its pane.
         assert!(parse(p, "(bindings: { \"zoom_in\": [\"space\"] })").is_ok());
         assert_eq!(parse(p, "(bindings: {})"), Ok(KeyMap::default()));

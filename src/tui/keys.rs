@@ -9,9 +9,13 @@
 //! enlarges. So two global actions, or two pane actions of a common pane, never share
 //! a key; a pane action may share a global one's.
 //!
-//! Dialogs (the menu, forms, the quit and cancel questions, notes) and the text fields
-//! (form text, the Runs filter) keep their own keys, shown in the dialog itself: keys
-//! typed into a text field are text.
+//! Dialogs (the menu, forms, the quit and cancel questions, notes) take their keys from
+//! the map too (dialog actions, `Scope::Dialogs`; Close cancels them), shown in the
+//! dialog itself and in the help. In a dialog its own keys come first (before Quit's
+//! `q`; a quit key that is not text, Ctrl-C, still quits from anywhere). What is typed
+//! keeps its own keys: text into a text field (form text, the Runs filter: a character
+//! there is text, never an action), digits and Backspace into a number, and "any other
+//! key" closes a note.
 
 use super::layout::PaneKind;
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
@@ -61,13 +65,70 @@ pub enum Action {
     StopRun,
     ScrollDown,
     ScrollUp,
+    DialogOk,
+    MenuNext,
+    MenuPrev,
+    FieldNext,
+    FieldPrev,
+    ChoicePrev,
+    ChoiceNext,
+    NumberDown,
+    NumberUp,
+    QuitStop,
+    QuitDetach,
+    AskYes,
+    AskNo,
+    NoteDown,
+    NoteUp,
+    NotePageDown,
+    NotePageUp,
 }
+
+/// The dialogs (and, in a form, the kind of the selected field) a dialog action works in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DialogKind {
+    Menu,
+    /// Any form, whatever field is selected.
+    Form,
+    /// A form with a choice field selected.
+    Choice,
+    /// A form with a number field selected.
+    Number,
+    QuitQuestion,
+    CancelQuestion,
+    Note,
+}
+
+impl DialogKind {
+    /// Whether keys of both kinds are read in one place (a choice or number field is
+    /// in a form).
+    pub fn meets(self, other: DialogKind) -> bool {
+        use DialogKind::{Choice, Form, Number};
+        self == other || matches!((self, other), (Form, Choice | Number) | (Choice | Number, Form))
+    }
+    /// How the keyfile's messages name it.
+    pub fn title(self) -> &'static str {
+        match self {
+            DialogKind::Menu => "menu",
+            DialogKind::Form | DialogKind::Choice | DialogKind::Number => "form",
+            DialogKind::QuitQuestion => "quit question",
+            DialogKind::CancelQuestion => "cancel question",
+            DialogKind::Note => "note",
+        }
+    }
+}
+
+/// The dialogs Close (Esc) cancels: all but a note (where any key closes).
+pub const CLOSE_DIALOGS: &[DialogKind] =
+    &[DialogKind::Menu, DialogKind::Form, DialogKind::QuitQuestion, DialogKind::CancelQuestion];
 
 /// Where an action applies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Scope {
     Global,
     Panes(&'static [PaneKind]),
+    /// In the dialogs named, not in the panes.
+    Dialogs(&'static [DialogKind]),
 }
 
 impl Scope {
@@ -76,6 +137,7 @@ impl Scope {
         match (self, other) {
             (Scope::Global, Scope::Global) => true,
             (Scope::Panes(a), Scope::Panes(b)) => a.iter().any(|p| b.contains(p)),
+            (Scope::Dialogs(a), Scope::Dialogs(b)) => a.iter().any(|x| b.iter().any(|y| x.meets(*y))),
             _ => false,
         }
     }
@@ -95,6 +157,7 @@ const fn info(action: Action, name: &'static str, keys: &'static [&'static str],
 }
 
 use Action as A;
+use DialogKind as D;
 use PaneKind::{Arena, Fitness, Neurons, Runs, Tables};
 use Scope::Global as G;
 const SELECTING: Scope = Scope::Panes(&[Neurons, Runs, Fitness, Tables]);
@@ -144,11 +207,29 @@ pub const ACTIONS: &[Info] = &[
     info(A::StopRun, "stop_run", &["x"], Scope::Panes(&[Fitness])),
     info(A::ScrollDown, "scroll_down", &["pgdn", "J"], Scope::Panes(&[Tables])),
     info(A::ScrollUp, "scroll_up", &["pgup", "K"], Scope::Panes(&[Tables])),
+    info(A::DialogOk, "dialog_ok", &["enter"], Scope::Dialogs(&[D::Menu, D::Form])),
+    info(A::MenuNext, "menu_next", &["down", "j", "tab"], Scope::Dialogs(&[D::Menu])),
+    info(A::MenuPrev, "menu_prev", &["up", "k", "shift-tab"], Scope::Dialogs(&[D::Menu])),
+    info(A::FieldNext, "field_next", &["down", "tab"], Scope::Dialogs(&[D::Form])),
+    info(A::FieldPrev, "field_prev", &["up", "shift-tab"], Scope::Dialogs(&[D::Form])),
+    info(A::ChoicePrev, "choice_prev", &["left"], Scope::Dialogs(&[D::Choice])),
+    info(A::ChoiceNext, "choice_next", &["right", "space"], Scope::Dialogs(&[D::Choice])),
+    info(A::NumberDown, "number_down", &["left", "-"], Scope::Dialogs(&[D::Number])),
+    info(A::NumberUp, "number_up", &["right", "+"], Scope::Dialogs(&[D::Number])),
+    info(A::QuitStop, "quit_stop", &["s"], Scope::Dialogs(&[D::QuitQuestion])),
+    info(A::QuitDetach, "quit_detach", &["d"], Scope::Dialogs(&[D::QuitQuestion])),
+    info(A::AskYes, "yes", &["y"], Scope::Dialogs(&[D::CancelQuestion])),
+    info(A::AskNo, "no", &["n"], Scope::Dialogs(&[D::CancelQuestion])),
+    info(A::NoteDown, "note_down", &["down", "j"], Scope::Dialogs(&[D::Note])),
+    info(A::NoteUp, "note_up", &["up", "k"], Scope::Dialogs(&[D::Note])),
+    info(A::NotePageDown, "note_page_down", &["pgdn"], Scope::Dialogs(&[D::Note])),
+    info(A::NotePageUp, "note_page_up", &["pgup"], Scope::Dialogs(&[D::Note])),
 ];
 
 /// The help's rows: the actions of a row (their keys shown in this order), what they
-/// do and where they apply. Descriptions fit 26 columns, so the help overlay fits two
-/// columns at 80×24. Every action is in exactly one row.
+/// do and where they apply. Descriptions fit 26 columns, less what keys longer than 10
+/// columns take, so the help overlay fits two columns at 80×24 (42 rows at most).
+/// Every action is in exactly one row.
 pub const ROWS: &[(&[Action], &str, &str)] = &[
     (&[A::Quit], "quit; asks if runs evolve", "anywhere"),
     (&[A::Help], "this help", "anywhere"),
@@ -184,6 +265,14 @@ pub const ROWS: &[(&[Action], &str, &str)] = &[
     (&[A::StopRun], "stop the selected own run", "fitness"),
     (&[A::ScrollDown], "scroll a long table down", "tables (or wheel)"),
     (&[A::ScrollUp], "scroll a long table up", "tables (or wheel)"),
+    (&[A::DialogOk], "do the item / send form", "menu, forms"),
+    (&[A::MenuNext, A::MenuPrev], "move in the menu", "menu"),
+    (&[A::FieldNext, A::FieldPrev], "next / previous field", "forms"),
+    (&[A::ChoicePrev, A::ChoiceNext], "change a choice", "forms: a choice"),
+    (&[A::NumberDown, A::NumberUp], "number down / up", "forms: a number (or digits)"),
+    (&[A::QuitStop, A::QuitDetach], "quit: stop / detach runs", "the quit question"),
+    (&[A::AskYes, A::AskNo], "cancel battery: yes / no", "the cancel question"),
+    (&[A::NoteDown, A::NoteUp, A::NotePageDown, A::NotePageUp], "scroll a note", "a long note"),
 ];
 
 /// A status-line hint: the first key of each action, joined by the separator, and what
@@ -347,6 +436,14 @@ impl KeyMap {
         self.find(k, |s| matches!(s, Scope::Panes(p) if p.contains(&pane)))
     }
 
+    /// The dialog action of `k` in a dialog of the kinds `kinds` (a dialog, and in a
+    /// form the selected field's kind), Close where it cancels, if any.
+    pub fn in_dialog(&self, k: KeyEvent, kinds: &[DialogKind]) -> Option<Action> {
+        self.find(k, |s| matches!(s, Scope::Dialogs(ds) if ds.iter().any(|d| kinds.contains(d)))).or_else(|| {
+            (self.is(k, Action::Close) && kinds.iter().any(|d| CLOSE_DIALOGS.contains(d))).then_some(Action::Close)
+        })
+    }
+
     /// The global action of `k`, if any.
     pub fn global(&self, k: KeyEvent) -> Option<Action> {
         self.find(k, |s| s == Scope::Global)
@@ -393,11 +490,11 @@ impl KeyMap {
         names.join(h.1)
     }
 
-    /// The first key bound to two actions of overlapping scopes: (key, first, second).
+    /// The first key bound to two actions read in one place: (key, first, second).
     pub fn conflict(&self) -> Option<(KeyEvent, Action, Action)> {
         for (i, a) in ACTIONS.iter().enumerate() {
             for b in &ACTIONS[i + 1..] {
-                if !a.scope.overlaps(b.scope) {
+                if !meet(a, b) {
                     continue;
                 }
                 if let Some(k) = self.keys(a.action).iter().find(|k| self.is(**k, b.action)) {
@@ -407,4 +504,14 @@ impl KeyMap {
         }
         None
     }
+}
+
+/// Whether a key of `a` and one of `b` are read in one place: overlapping scopes, or
+/// Close (global, and the cancel of `CLOSE_DIALOGS`) and an action of those dialogs.
+pub fn meet(a: &Info, b: &Info) -> bool {
+    let cancels = |x: &Info, y: &Info| {
+        x.action == Action::Close
+            && matches!(y.scope, Scope::Dialogs(ds) if ds.iter().any(|d| CLOSE_DIALOGS.iter().any(|c| c.meets(*d))))
+    };
+    a.scope.overlaps(b.scope) || cancels(a, b) || cancels(b, a)
 }

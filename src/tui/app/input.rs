@@ -20,7 +20,8 @@ impl App {
     }
 
     /// Handles one key; returns whether the screen may have changed. The key map says
-    /// what it does (`keys.rs`); only dialogs and text fields read keys of their own.
+    /// what it does (`keys.rs`); only what is typed (text, a number's digits) and the
+    /// key that closes a note are read here.
     pub fn key(&mut self, k: KeyEvent) -> bool {
         let quit = self.keys.is(k, Action::Quit);
         if quit && !is_text(k) {
@@ -41,69 +42,28 @@ impl App {
             }
             return true;
         }
-        if let Some(d) = self.dialog.as_mut() {
+        if let Some(d) = self.dialog.as_ref() {
             let typing = matches!(d, Dialog::Form(f) if f.typing());
+            // The dialog's actions first; a character typed into a text field is text.
+            if !(typing && is_text(k)) {
+                if let Some(a) = self.keys.in_dialog(k, d.kinds()) {
+                    self.dialog_action(a);
+                    return true;
+                }
+            }
             if quit && !typing && !matches!(d, Dialog::Ask(_)) {
                 self.dialog = None;
                 self.ask_quit();
                 return true;
             }
-            match d {
-                // A Note longer than the screen scrolls; any other key closes it.
-                Dialog::Message(_) => match k.code {
-                    KeyCode::Down | KeyCode::Char('j') => {
-                        self.note_scroll = (self.note_scroll + 1).min(self.note_scroll_max.get())
-                    }
-                    KeyCode::PageDown => self.note_scroll = (self.note_scroll + 10).min(self.note_scroll_max.get()),
-                    KeyCode::Up | KeyCode::Char('k') => self.note_scroll = self.note_scroll.saturating_sub(1),
-                    KeyCode::PageUp => self.note_scroll = self.note_scroll.saturating_sub(10),
-                    _ => {
-                        self.dialog = None;
-                        self.note_scroll = 0;
-                    }
-                },
-                Dialog::Ask(Ask::Quit(_)) => match k.code {
-                    KeyCode::Char('s') => self.quit = true,
-                    KeyCode::Char('d') => {
-                        self.quit = true;
-                        self.detach = true;
-                    }
-                    KeyCode::Esc => self.dialog = None,
-                    _ => {}
-                },
-                Dialog::Ask(Ask::CancelJob(name)) => match k.code {
-                    KeyCode::Char('y') => {
-                        self.notice = Some(format!("cancelling {name}…"));
-                        self.requests.push(Request::CancelJob);
-                        self.dialog = None;
-                    }
-                    KeyCode::Char('n') | KeyCode::Esc => {
-                        self.notice = Some(format!("{name} goes on"));
-                        self.dialog = None;
-                    }
-                    _ => {}
-                },
-                Dialog::Menu(m) => match k.code {
-                    KeyCode::Esc => self.dialog = None,
-                    KeyCode::Down | KeyCode::Char('j') | KeyCode::Tab => m.sel = (m.sel + 1) % m.items.len(),
-                    KeyCode::Up | KeyCode::Char('k') | KeyCode::BackTab => {
-                        m.sel = (m.sel + m.items.len() - 1) % m.items.len()
-                    }
-                    KeyCode::Enter => {
-                        let a = m.items[m.sel].1;
-                        self.dialog = None;
-                        self.act(a);
-                    }
-                    _ => {}
-                },
-                Dialog::Form(f) => match f.key(k) {
-                    Outcome::Stay => {}
-                    Outcome::Cancel => self.dialog = None,
-                    Outcome::Submit => {
-                        let f = f.clone();
-                        self.submit(f);
-                    }
-                },
+            match self.dialog.as_mut() {
+                Some(Dialog::Form(f)) => f.typed(k),
+                // Any key that does not scroll a note closes it.
+                Some(Dialog::Message(_)) => {
+                    self.dialog = None;
+                    self.note_scroll = 0;
+                }
+                _ => {}
             }
             return true;
         }
@@ -131,6 +91,54 @@ impl App {
             return self.act(a);
         }
         self.other_pane_key(k)
+    }
+
+    /// Dialog action `a` in the open dialog (the menu, a form, a question, a note);
+    /// returns whether it did anything there.
+    pub fn dialog_action(&mut self, a: Action) -> bool {
+        use Action as A;
+        let Some(d) = self.dialog.as_mut() else { return false };
+        match (d, a) {
+            (Dialog::Menu(_) | Dialog::Form(_), A::Close) => self.dialog = None,
+            (Dialog::Menu(m), A::MenuNext) => m.sel = (m.sel + 1) % m.items.len(),
+            (Dialog::Menu(m), A::MenuPrev) => m.sel = (m.sel + m.items.len() - 1) % m.items.len(),
+            (Dialog::Menu(m), A::DialogOk) => {
+                let a = m.items[m.sel].1;
+                self.dialog = None;
+                self.act(a);
+            }
+            (Dialog::Form(f), A::DialogOk) => {
+                let f = f.clone();
+                self.submit(f);
+            }
+            (Dialog::Form(f), a) => return f.act(a),
+            (Dialog::Ask(Ask::Quit(_)), A::QuitStop) => self.quit = true,
+            (Dialog::Ask(Ask::Quit(_)), A::QuitDetach) => {
+                self.quit = true;
+                self.detach = true;
+            }
+            (Dialog::Ask(Ask::Quit(_)), A::Close) => self.dialog = None,
+            (Dialog::Ask(Ask::CancelJob(name)), A::AskYes) => {
+                self.notice = Some(format!("cancelling {name}…"));
+                self.requests.push(Request::CancelJob);
+                self.dialog = None;
+            }
+            (Dialog::Ask(Ask::CancelJob(name)), A::AskNo | A::Close) => {
+                self.notice = Some(format!("{name} goes on"));
+                self.dialog = None;
+            }
+            // A Note longer than the screen scrolls.
+            (Dialog::Message(_), A::NoteDown) => {
+                self.note_scroll = (self.note_scroll + 1).min(self.note_scroll_max.get())
+            }
+            (Dialog::Message(_), A::NotePageDown) => {
+                self.note_scroll = (self.note_scroll + 10).min(self.note_scroll_max.get())
+            }
+            (Dialog::Message(_), A::NoteUp) => self.note_scroll = self.note_scroll.saturating_sub(1),
+            (Dialog::Message(_), A::NotePageUp) => self.note_scroll = self.note_scroll.saturating_sub(10),
+            _ => return false,
+        }
+        true
     }
 
     /// A key of another pane than the focused one: it works there when that pane is
@@ -391,6 +399,23 @@ impl App {
                 let p = self.focused();
                 return self.pane_action(p, a);
             }
+            Action::DialogOk
+            | Action::MenuNext
+            | Action::MenuPrev
+            | Action::FieldNext
+            | Action::FieldPrev
+            | Action::ChoicePrev
+            | Action::ChoiceNext
+            | Action::NumberDown
+            | Action::NumberUp
+            | Action::QuitStop
+            | Action::QuitDetach
+            | Action::AskYes
+            | Action::AskNo
+            | Action::NoteDown
+            | Action::NoteUp
+            | Action::NotePageDown
+            | Action::NotePageUp => return self.dialog_action(a),
         }
         true
     }

@@ -22,9 +22,11 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     let w = if one { 70 } else { 78 }.min(area.width);
     let r = centred(area, w, rows as u16 + 2);
     Clear.render(r, buf);
+    // A key list longer than its 10 columns takes from its description's.
     let entry = |k: &str, what: &str, col: usize| -> Vec<Span<'static>> {
-        let what = super::truncate(what, col.saturating_sub(12));
-        vec![Span::styled(format!("{k:<10} "), t.title(false)), Span::raw(format!("{what:<w$} ", w = col - 12))]
+        let room = col.saturating_sub(k.chars().count().max(10) + 2);
+        let what = super::truncate(what, room);
+        vec![Span::styled(format!("{k:<10} "), t.title(false)), Span::raw(format!("{what:<room$} "))]
     };
     let lines: Vec<Line> = (0..rows)
         .map(|i| {

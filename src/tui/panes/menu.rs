@@ -2,6 +2,7 @@
 
 use crate::tui::app::App;
 use crate::tui::forms::{Ask, Dialog};
+use crate::tui::keys::Action as A;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
@@ -15,7 +16,9 @@ pub fn centred(area: Rect, w: u16, h: u16) -> Rect {
 
 pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
     let t = app.theme;
-    let (title, lines, foot): (String, Vec<Line>, &str) = match d {
+    // The keys as the key map names them (rebound in keys.ron, shown rebound).
+    let key_of = |a: A| app.keys.name(a);
+    let (title, lines, foot): (String, Vec<Line>, String) = match d {
         Dialog::Menu(m) => (
             "Menu".into(),
             m.items
@@ -26,7 +29,13 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
                     Line::from(Span::styled(format!(" {s} "), st))
                 })
                 .collect(),
-            "↑↓ choose · Enter · Esc",
+            format!(
+                "{}{} choose · {} · {}",
+                key_of(A::MenuPrev),
+                key_of(A::MenuNext),
+                key_of(A::DialogOk),
+                key_of(A::Close)
+            ),
         ),
         Dialog::Form(f) => {
             let mut v: Vec<Line> = f
@@ -42,10 +51,19 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
                 v.push(Line::from(""));
                 v.push(Line::from(Span::styled(format!(" {e}"), t.warn())));
             }
-            (f.title.clone(), v, "↑↓ field · ←→ change · digits · Enter go · Esc")
+            let foot = format!(
+                "{}{} field · {}{} change · digits · {} go · {}",
+                key_of(A::FieldPrev),
+                key_of(A::FieldNext),
+                key_of(A::ChoicePrev),
+                key_of(A::ChoiceNext),
+                key_of(A::DialogOk),
+                key_of(A::Close)
+            );
+            (f.title.clone(), v, foot)
         }
         // Every problem on its own line, wrapped, none cut off.
-        Dialog::Message(m) => ("Note".into(), m.lines().map(Line::from).collect(), "any key closes"),
+        Dialog::Message(m) => ("Note".into(), m.lines().map(Line::from).collect(), "any key closes".into()),
         Dialog::Ask(Ask::Quit(runs)) => {
             let n = runs.len();
             let (them, each) = if n == 1 { ("it", "it") } else { ("them", "each") };
@@ -63,20 +81,21 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
             let key = |k: &str, what: String| {
                 Line::from(vec![Span::styled(format!(" {k:<4}"), t.title(false)), Span::raw(what)])
             };
-            v.push(key("s", format!("stop {them} at the next checkpoint and quit")));
-            v.push(key("d", format!("detach: {each} goes on in the background")));
+            let (s, d, esc) = (key_of(A::QuitStop), key_of(A::QuitDetach), key_of(A::Close));
+            v.push(key(&s, format!("stop {them} at the next checkpoint and quit")));
+            v.push(key(&d, format!("detach: {each} goes on in the background")));
             v.push(Line::from(format!("      (as mimic evolve --resume; the next lab lists {them})")));
-            v.push(key("Esc", "stay in the lab".into()));
-            ("Quit the lab?".into(), v, "s stop · d detach · Esc stay")
+            v.push(key(&esc, "stay in the lab".into()));
+            ("Quit the lab?".into(), v, format!("{s} stop · {d} detach · {esc} stay"))
         }
         Dialog::Ask(Ask::CancelJob(name)) => (
             "Cancel?".into(),
             vec![
                 Line::from(format!(" Cancel the running battery, {name}?")),
                 Line::from(""),
-                Line::from(" y  cancel it · n  let it go on"),
+                Line::from(format!(" {}  cancel it · {}  let it go on", key_of(A::AskYes), key_of(A::AskNo))),
             ],
-            "y yes · n or Esc no",
+            format!("{} yes · {} or {} no", key_of(A::AskYes), key_of(A::AskNo), key_of(A::Close)),
         ),
     };
     let wide = if matches!(d, Dialog::Message(_)) { 76 } else { 64 };
@@ -90,9 +109,10 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
     let (scroll, foot) = if matches!(d, Dialog::Message(_)) && rows > visible {
         app.note_scroll_max.set(rows - visible);
         let top = app.note_scroll.min(rows - visible);
-        (top, format!("rows {}-{} of {rows} · ↑↓ scroll · any other key closes", top + 1, top + visible))
+        let keys = format!("{}{}", key_of(A::NoteUp), key_of(A::NoteDown));
+        (top, format!("rows {}-{} of {rows} · {keys} scroll · any other key closes", top + 1, top + visible))
     } else {
-        (0, foot.to_string())
+        (0, foot)
     };
     Clear.render(r, buf);
     let block = Block::bordered()
