@@ -391,7 +391,8 @@ fn a_note_longer_than_the_screen_scrolls() {
 // ---- The one key map (issue #16): help, bindings and dispatch agree. ----
 
 use mimic::tui::app::App;
-use mimic::tui::keys::{key_name, normal, Action, DialogKind, KeyMap, Scope, ACTIONS, ROWS};
+use mimic::tui::keyname::{key_name, normal};
+use mimic::tui::keys::{Action, DialogKind, KeyMap, Scope, ACTIONS, ROWS};
 
 /// What a key can change, in one comparable string.
 fn state(a: &App) -> String {

@@ -8,11 +8,11 @@
 //! An action named replaces all of its default keys; actions not named keep theirs. A
 //! file that cannot be used (corrupt RON, an unknown action, a key that does not parse,
 //! one key for two actions read in one place: a pane, the global keys, a dialog) is refused with one line naming it,
-//! before the terminal is taken over. Key strings are read by `parse_key`, the one
-//! parser (the defaults in `keys.rs` go through it too).
+//! before the terminal is taken over. Key strings are read by `keyname::parse_key`,
+//! the one parser (the defaults in `keys.rs` go through it too).
 
+use super::keyname::{key_name, parse_key};
 use super::keys::{Action, KeyMap, Scope, ACTIONS, CLOSE_DIALOGS};
-use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -26,73 +26,6 @@ struct KeysFile {
 /// The file in the user's config dir (it need not exist).
 pub fn path() -> Option<PathBuf> {
     super::project_dirs().map(|d| d.config_dir().join("keys.ron"))
-}
-
-const NAMED: &str = "a character, or enter, esc, tab, space, backspace, up, down, left, right, home, end, \
-                     pgup, pgdn, delete, insert, f1-f24, with ctrl- or shift- before it";
-
-/// One key: `"q"`, `"T"`, `"ctrl-c"`, `"shift-tab"`, `"enter"`, `"left"`, `"f5"`, `"space"`…
-pub fn parse_key(s: &str) -> Result<KeyEvent, String> {
-    let mut rest = s;
-    let mut m = KeyModifiers::NONE;
-    loop {
-        let lower = rest.to_ascii_lowercase();
-        if rest.chars().count() > 1 && (lower.starts_with("ctrl-") || lower.starts_with("shift-")) {
-            let (mod_, n) =
-                if lower.starts_with("ctrl-") { (KeyModifiers::CONTROL, 5) } else { (KeyModifiers::SHIFT, 6) };
-            m |= mod_;
-            rest = &rest[n..];
-        } else if lower.starts_with("alt-") && rest.len() > 4 {
-            return Err(format!("{s:?}: Alt keys cannot be bound (the terminal sends Alt-x as Esc, then x)"));
-        } else {
-            break;
-        }
-    }
-    let mut chars = rest.chars();
-    let code = match (chars.next(), chars.next()) {
-        (None, _) => return Err(format!("{s:?}: no key named")),
-        (Some(c), None) => match c {
-            '←' => KeyCode::Left,
-            '→' => KeyCode::Right,
-            '↑' => KeyCode::Up,
-            '↓' => KeyCode::Down,
-            c if c.is_control() => return Err(format!("{s:?}: a control character is not a key name ({NAMED})")),
-            c => KeyCode::Char(c),
-        },
-        _ => match rest.to_ascii_lowercase().as_str() {
-            "enter" | "return" => KeyCode::Enter,
-            "esc" | "escape" => KeyCode::Esc,
-            "tab" => KeyCode::Tab,
-            "backtab" => KeyCode::BackTab,
-            "space" => KeyCode::Char(' '),
-            "backspace" => KeyCode::Backspace,
-            "up" => KeyCode::Up,
-            "down" => KeyCode::Down,
-            "left" => KeyCode::Left,
-            "right" => KeyCode::Right,
-            "home" => KeyCode::Home,
-            "end" => KeyCode::End,
-            "pgup" | "pageup" => KeyCode::PageUp,
-            "pgdn" | "pagedown" => KeyCode::PageDown,
-            "delete" | "del" => KeyCode::Delete,
-            "insert" | "ins" => KeyCode::Insert,
-            f if f.starts_with('f') && f[1..].parse::<u8>().is_ok_and(|n| (1..=24).contains(&n)) => {
-                KeyCode::F(f[1..].parse().unwrap())
-            }
-            _ => return Err(format!("{s:?} is not a key ({NAMED})")),
-        },
-    };
-    // As the terminal sends them: Shift-Tab is BackTab, Shift-a is A, Ctrl-C is Ctrl-c.
-    let code = match code {
-        KeyCode::Tab if m.contains(KeyModifiers::SHIFT) => KeyCode::BackTab,
-        KeyCode::Char(c) if m.contains(KeyModifiers::CONTROL) => KeyCode::Char(c.to_ascii_lowercase()),
-        KeyCode::Char(c) if m.contains(KeyModifiers::SHIFT) => KeyCode::Char(c.to_ascii_uppercase()),
-        c => c,
-    };
-    if matches!(code, KeyCode::Char(_) | KeyCode::BackTab) {
-        m -= KeyModifiers::SHIFT;
-    }
-    Ok(KeyEvent::new(code, m))
 }
 
 /// The key map of `text` (the file `p`'s): the defaults with its rebindings, or the one
@@ -140,7 +73,7 @@ pub fn parse(p: &Path, text: &str) -> Result<KeyMap, String> {
         };
         return Err(bad(format!(
             "{} is bound to both {:?} and {:?} ({both}); give one of them another key",
-            super::keys::key_name(k),
+            key_name(k),
             a.name(),
             b.name()
         )));
@@ -157,40 +90,6 @@ pub fn load(p: &Path) -> crate::Result<KeyMap> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn key_strings() {
-        let k = |c, m| KeyEvent::new(c, m);
-        let none = KeyModifiers::NONE;
-        assert_eq!(parse_key("q"), Ok(k(KeyCode::Char('q'), none)));
-        assert_eq!(parse_key("T"), Ok(k(KeyCode::Char('T'), none)));
-        assert_eq!(parse_key("shift-t"), Ok(k(KeyCode::Char('T'), none)));
-        assert_eq!(parse_key("ctrl-c"), Ok(k(KeyCode::Char('c'), KeyModifiers::CONTROL)));
-        assert_eq!(parse_key("Ctrl-C"), Ok(k(KeyCode::Char('c'), KeyModifiers::CONTROL)));
-        assert_eq!(parse_key("shift-tab"), Ok(k(KeyCode::BackTab, none)));
-        assert_eq!(parse_key("enter"), Ok(k(KeyCode::Enter, none)));
-        assert_eq!(parse_key("left"), Ok(k(KeyCode::Left, none)));
-        assert_eq!(parse_key("F5"), Ok(k(KeyCode::F(5), none)));
-        assert_eq!(parse_key("space"), Ok(k(KeyCode::Char(' '), none)));
-        assert_eq!(parse_key("-"), Ok(k(KeyCode::Char('-'), none)));
-        assert_eq!(parse_key("ctrl--"), Ok(k(KeyCode::Char('-'), KeyModifiers::CONTROL)));
-        assert_eq!(parse_key("shift-left"), Ok(k(KeyCode::Left, KeyModifiers::SHIFT)));
-        for bad in ["", "spcae", "f0", "f25", "alt-x", "ctrl-", "\t"] {
-            assert!(parse_key(bad).is_err(), "{bad:?} parsed");
-        }
-        // Every key the help names is read back as itself.
-        let m = KeyMap::default();
-        for i in ACTIONS {
-            for key in m.keys(i.action) {
-                let n = crate::tui::keys::key_name(*key);
-                let again = match n.as_str() {
-                    "S-Tab" => "shift-tab".to_string(),
-                    n => n.replace("PgDn", "pgdn").replace("PgUp", "pgup"),
-                };
-                assert_eq!(parse_key(&again), Ok(*key), "{n}");
-            }
-        }
-    }
 
     #[test]
     fn bad_files_get_one_line_naming_the_file_and_the_fault() {

@@ -17,6 +17,7 @@
 //! there is text, never an action), digits and Backspace into a number, and "any other
 //! key" closes a note.
 
+use super::keyname::{key_name, normal, parse_key, short_name};
 use super::layout::PaneKind;
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
@@ -143,7 +144,7 @@ impl Scope {
     }
 }
 
-/// An action's name in `keys.ron`, its default keys (as `keyfile::parse_key` reads
+/// An action's name in `keys.ron`, its default keys (as `keyname::parse_key` reads
 /// them) and its scope.
 pub struct Info {
     pub action: Action,
@@ -344,55 +345,9 @@ impl Action {
     }
 }
 
-/// A key as the map compares it: Shift is dropped where the key itself carries it (an
-/// upper-case letter, Shift-Tab), and only Ctrl, Alt and Shift count.
-pub fn normal(k: KeyEvent) -> (KeyCode, KeyModifiers) {
-    let mut m = k.modifiers & (KeyModifiers::CONTROL | KeyModifiers::ALT | KeyModifiers::SHIFT);
-    if matches!(k.code, KeyCode::Char(_) | KeyCode::BackTab) {
-        m -= KeyModifiers::SHIFT;
-    }
-    (k.code, m)
-}
-
 /// Whether `k` is text in a text field (a character without Ctrl or Alt).
 pub fn is_text(k: KeyEvent) -> bool {
     matches!(k.code, KeyCode::Char(_)) && !k.modifiers.intersects(KeyModifiers::CONTROL | KeyModifiers::ALT)
-}
-
-/// A key as the help names it.
-pub fn key_name(k: KeyEvent) -> String {
-    let (code, m) = normal(k);
-    let base = match code {
-        KeyCode::Char(' ') => "space".into(),
-        KeyCode::Char(c) => c.to_string(),
-        KeyCode::BackTab => "S-Tab".into(),
-        KeyCode::PageDown => "PgDn".into(),
-        KeyCode::PageUp => "PgUp".into(),
-        KeyCode::Down => "↓".into(),
-        KeyCode::Up => "↑".into(),
-        KeyCode::Left => "←".into(),
-        KeyCode::Right => "→".into(),
-        KeyCode::F(n) => format!("F{n}"),
-        KeyCode::Delete => "Del".into(),
-        KeyCode::Insert => "Ins".into(),
-        k => format!("{k:?}"),
-    };
-    let mut s = String::new();
-    if m.contains(KeyModifiers::CONTROL) {
-        s.push_str("Ctrl-");
-    }
-    if m.contains(KeyModifiers::SHIFT) {
-        s.push_str("S-");
-    }
-    s + &base
-}
-
-/// A key as the status line names it (shorter where it can be).
-pub fn short_name(k: KeyEvent) -> String {
-    match key_name(k).as_str() {
-        "space" => "spc".into(),
-        n => n.into(),
-    }
 }
 
 /// The keys of every action (defaults, or as `keys.ron` rebinds them).
@@ -406,7 +361,7 @@ impl Default for KeyMap {
     fn default() -> KeyMap {
         let keys = ACTIONS
             .iter()
-            .map(|i| i.keys.iter().map(|s| super::keyfile::parse_key(s).expect("default key parses")).collect())
+            .map(|i| i.keys.iter().map(|s| parse_key(s).expect("default key parses")).collect())
             .collect();
         KeyMap { keys }
     }

@@ -22,6 +22,7 @@ pub mod evolution;
 pub mod forms;
 pub mod job;
 pub mod keyfile;
+pub mod keyname;
 pub mod keys;
 pub mod layout;
 pub mod panes;

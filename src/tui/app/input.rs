@@ -3,7 +3,8 @@
 
 use super::*;
 use crate::tui::forms::{Ask, FormKind};
-use crate::tui::keys::{is_text, key_name, Action};
+use crate::tui::keyname::key_name;
+use crate::tui::keys::{is_text, Action};
 
 impl App {
     fn toggle_freeze(&mut self) {
