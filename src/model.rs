@@ -17,8 +17,7 @@ impl Model {
         let table: &'static IrTable = match &cfg.ir_table_file {
             None => IrTable::generated(),
             Some(path) => {
-                let text = crate::evolve::store::read_text(std::path::Path::new(path), "IR table")
-                    .map_err(|e| e.to_string())?;
+                let text = crate::io::read_text(std::path::Path::new(path), "IR table").map_err(|e| e.to_string())?;
                 let t = IrTable::parse_sample(&text).map_err(|e| format!("{path}: {e}"))?;
                 check_ir_table(&t).map_err(|e| format!("{path}: {e}"))?;
                 // One table per process and run: leaking it keeps trials free of lifetimes.

@@ -150,7 +150,7 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
     }
     // The default choice is imitation-aware: each antiphototaxis S counts as S − S_control.
     let choice: mimic::replicate::select::AgentChoice =
-        mimic::evolve::store::load_ron(&a.join("phase2/run-01/agent.ron"), "agent").unwrap();
+        mimic::io::load_ron(&a.join("phase2/run-01/agent.ron"), "agent").unwrap();
     for c in &choice.candidates {
         assert_eq!((c.table2_s.len(), c.table2_s_control.len()), (8, 8));
         let anti: f64 = (4..8).map(|i| c.table2_s[i] - c.table2_s_control[i]).sum();
@@ -170,7 +170,7 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
     // "What the learners learnt": each battery agent's S_still and decision latency, from
     // its own tables.
     let r: mimic::replicate::batteries::AgentResults =
-        mimic::evolve::store::load_ron(&a.join("batteries/agent-0.ron"), "agent").unwrap();
+        mimic::io::load_ron(&a.join("batteries/agent-0.ron"), "agent").unwrap();
     let learnt = &report[report.find("## What the learners learnt").expect("the section")..];
     let row = learnt.lines().find(|l| l.starts_with("| 0 | ")).expect("agent 0's row");
     let anti = mimic::task::Behaviour::Antiphototaxis;
@@ -184,7 +184,7 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
     // summary.json: the same numbers, for scripts.
     let j: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(a.join("report/summary.json")).unwrap()).unwrap();
-    let plan: mimic::replicate::plan::Plan = mimic::evolve::store::load_ron(&a.join("replicate.ron"), "plan").unwrap();
+    let plan: mimic::replicate::plan::Plan = mimic::io::load_ron(&a.join("replicate.ron"), "plan").unwrap();
     assert_eq!(j["seed"], plan.seed);
     assert_eq!(j["phase2_runs"], plan.runs_2);
     // Stage imitation: every run's agent measured at the batteries' reps and seed; the
@@ -203,7 +203,7 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
     let b = &j["best_agent"];
     // The shipping rule's best agent: the first in rank order passing the short-demo check.
     let ranked: Vec<mimic::replicate::batteries::AgentResults> = (0..plan.best_agents)
-        .map(|k| mimic::evolve::store::load_ron(&a.join(format!("batteries/agent-{k}.ron")), "agent").unwrap())
+        .map(|k| mimic::io::load_ron(&a.join(format!("batteries/agent-{k}.ron")), "agent").unwrap())
         .collect();
     let (best, passed) = mimic::replicate::summary::shipped_best(&ranked).unwrap();
     assert_eq!((b["rank"].as_u64(), b["short_demo_check"].as_bool()), (Some(best.rank as u64), Some(passed)));
@@ -225,7 +225,8 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
 /// saved/replications/seed-S/: the seeding genomes and the best agents are the
 /// replication's own genomes, the report is copied.
 fn published(out: &Path, to: &Path) {
-    use mimic::evolve::store::{load_genome, load_ron};
+    use mimic::evolve::store::load_genome;
+    use mimic::io::load_ron;
     replicate(out, &["--publish", to.to_str().unwrap()]);
     for k in 0..2 {
         let shipped = load_genome(&to.join(format!("champions/phase1/seed-{k}.ron"))).unwrap();
@@ -337,14 +338,14 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
     longer[at + 1] = "3";
     replicate(&a, &[]);
     let before: mimic::replicate::select::AgentChoice =
-        mimic::evolve::store::load_ron(&a.join("phase2/run-00/agent.ron"), "agent").unwrap();
+        mimic::io::load_ron(&a.join("phase2/run-00/agent.ron"), "agent").unwrap();
     assert_eq!(before.generations, 2);
     let old_table1 = std::fs::read(a.join("batteries/table1-agent-0.csv")).unwrap();
     // A grow interrupted before it moved anything (the grown plan written aside) is
     // finished by a plain resume (`--out` alone), not redone under the old plan.
-    let plan: mimic::replicate::plan::Plan = mimic::evolve::store::load_ron(&a.join("replicate.ron"), "plan").unwrap();
+    let plan: mimic::replicate::plan::Plan = mimic::io::load_ron(&a.join("replicate.ron"), "plan").unwrap();
     let grown = mimic::replicate::plan::Plan { generations_2: 3, ..plan };
-    mimic::evolve::store::save_ron(&a.join(mimic::replicate::earlier::GROWING_FILE), &grown).unwrap();
+    mimic::io::save_ron(&a.join(mimic::replicate::earlier::GROWING_FILE), &grown).unwrap();
     let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
         .args(["replicate", "--quiet", "--threads", "2", "--out"])
         .arg(&a)
@@ -355,18 +356,17 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
     replicate_with(&a, &longer, &[]); // the grown plan's flags now agree with the directory
     replicate_with(&c, &longer, &[]);
     let after: mimic::replicate::select::AgentChoice =
-        mimic::evolve::store::load_ron(&a.join("phase2/run-00/agent.ron"), "agent").unwrap();
+        mimic::io::load_ron(&a.join("phase2/run-00/agent.ron"), "agent").unwrap();
     assert_eq!(after.generations, 3);
     // What the 2-generation plan chose and measured is kept, with that plan, not redone over.
     let earlier = a.join("earlier/generations-3-2");
     let kept: mimic::replicate::select::AgentChoice =
-        mimic::evolve::store::load_ron(&earlier.join("agents/run-00.ron"), "agent").unwrap();
+        mimic::io::load_ron(&earlier.join("agents/run-00.ron"), "agent").unwrap();
     assert_eq!(kept, before);
-    let old_plan: mimic::replicate::plan::Plan =
-        mimic::evolve::store::load_ron(&earlier.join("replicate.ron"), "plan").unwrap();
+    let old_plan: mimic::replicate::plan::Plan = mimic::io::load_ron(&earlier.join("replicate.ron"), "plan").unwrap();
     assert_eq!((old_plan.generations_1, old_plan.generations_2), (3, 2));
     let old_best: mimic::replicate::batteries::AgentResults =
-        mimic::evolve::store::load_ron(&earlier.join("batteries/agent-0.ron"), "results").unwrap();
+        mimic::io::load_ron(&earlier.join("batteries/agent-0.ron"), "results").unwrap();
     assert_eq!(std::fs::read(earlier.join("batteries/table1-agent-0.csv")).unwrap(), old_table1);
     let kept_report = std::fs::read_to_string(earlier.join("report.md")).unwrap();
     assert!(kept_report.starts_with("> Kept when the plan grew"), "{kept_report}");
@@ -434,7 +434,7 @@ fn phase_2_runs_only_from_the_current_seeding_genomes() {
     let seed0 = a.join("seeding/seed-0.ron");
     let mut g = mimic::evolve::store::load_genome(&seed0).unwrap();
     g.genes.0[0] = 1.0 - g.genes.0[0];
-    mimic::evolve::store::save_ron(&seed0, &g).unwrap();
+    mimic::io::save_ron(&seed0, &g).unwrap();
     let e = replicate_fails(&a, &["--stage", "phase2"]);
     assert!(e.contains("phase2/run-00") && e.contains("seeded by another genome"), "{e}");
 }
@@ -447,7 +447,7 @@ fn choose_on_a_run_directory_is_the_pipelines_choice() {
     let t = tempfile::tempdir().unwrap();
     let a = t.path().join("a");
     replicate(&a, &[]);
-    let plan: mimic::replicate::plan::Plan = mimic::evolve::store::load_ron(&a.join("replicate.ron"), "plan").unwrap();
+    let plan: mimic::replicate::plan::Plan = mimic::io::load_ron(&a.join("replicate.ron"), "plan").unwrap();
     let mine = t.path().join("choice.ron");
     let run = |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_mimic")).arg("choose").args(args).output().unwrap();
     let seed = plan.seed.to_string();
@@ -467,7 +467,7 @@ fn choose_on_a_run_directory_is_the_pipelines_choice() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(std::fs::read(&mine).unwrap(), std::fs::read(dir.join("agent.ron")).unwrap());
     let table = String::from_utf8_lossy(&o.stdout).into_owned();
-    let choice: mimic::replicate::select::AgentChoice = mimic::evolve::store::load_ron(&mine, "choice").unwrap();
+    let choice: mimic::replicate::select::AgentChoice = mimic::io::load_ron(&mine, "choice").unwrap();
     assert_eq!(table.lines().filter(|l| l.starts_with("* ")).count(), 1, "{table}");
     assert!(table.contains(&format!("* {:<15}", choice.best().label)), "{table}");
     assert_eq!(table.lines().count(), 2 + choice.candidates.len(), "{table}");

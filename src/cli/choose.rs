@@ -5,7 +5,8 @@
 //! written in the layout of a replication's `agent.ron`, which `--genome` accepts.
 
 use super::count;
-use mimic::evolve::store::{load_config, save_ron, RunDir};
+use mimic::evolve::store::{load_config, RunDir};
+use mimic::io::save_ron;
 use mimic::posteval::{Options, MAX_REPS};
 use mimic::replicate::plan::ChooseBy;
 use mimic::replicate::select::{best_and_final_elite, four_cells, score_agents, AgentChoice};

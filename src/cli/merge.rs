@@ -1,7 +1,7 @@
 //! `mimic merge`: joins the partial results of a battery's slices (`post-eval … --chunk K/N
 //! --out-partial FILE`) into the table one machine prints, byte for byte.
 
-use mimic::evolve::store::{load_ron, write_atomic};
+use mimic::io::{load_ron, write_atomic};
 use mimic::posteval::partial::{merge, Partial};
 use mimic::Result;
 use std::path::PathBuf;

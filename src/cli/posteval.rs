@@ -2,7 +2,8 @@
 
 use super::count;
 use mimic::config::Kernel;
-use mimic::evolve::store::{load_genome, load_ron, write_atomic, GenomeFile, RunDir, BEST_FILE};
+use mimic::evolve::store::{load_genome, GenomeFile, RunDir, BEST_FILE};
+use mimic::io::{load_ron, write_atomic};
 use mimic::posteval::partial::{self, Partial};
 use mimic::posteval::{individual, per_rep, report, social, sweep, Options, MAX_REPS};
 use mimic::task::demo::Demonstrator;
@@ -234,7 +235,7 @@ fn slice_of(c: &Common, l: &Loaded, kind: partial::Counts) -> Result<Option<Opti
 
 fn save_slice(c: &Common, s: Slice, counts: partial::Counts, t0: Instant) -> Result<()> {
     let p = Partial { counts, ..s.header };
-    mimic::evolve::store::save_ron(&s.file, &p)?;
+    mimic::io::save_ron(&s.file, &p)?;
     if !c.quiet {
         eprintln!(
             "{}: chunk {}/{} (repetitions {}..{} of {}) in {:.1}s",

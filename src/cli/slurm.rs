@@ -3,7 +3,7 @@
 //! them with `--submit`.
 
 use super::replicate::PlanArgs;
-use mimic::evolve::store::write_atomic;
+use mimic::io::write_atomic;
 use mimic::replicate::plan::Plan;
 use mimic::replicate::slurm::{jobs, sbatch_args, submit_script, SlurmOptions, SLURM_DIR};
 use mimic::{Error, Result};

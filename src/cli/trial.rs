@@ -2,7 +2,7 @@
 //! repetition of the Social battery: `trial_social.rs`).
 
 use mimic::brain::CtrnnState;
-use mimic::evolve::store::write_atomic;
+use mimic::io::write_atomic;
 use mimic::rng::{stream, Purpose};
 use mimic::task::demo::Demonstrator;
 use mimic::task::record::StepRecord;

@@ -6,7 +6,7 @@
 //! column is the trial's own (`Stage::record`): in the demo rows, the learner's to the
 //! light on both robots' rows.
 
-use mimic::evolve::store::write_atomic;
+use mimic::io::write_atomic;
 use mimic::posteval::social::{behaviour_name, episode, RepSource};
 use mimic::task::demo::Demonstrator;
 use mimic::task::episode::Stage;

@@ -127,9 +127,9 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
     let mut cp = cp;
     cp.seal(&spec.config);
     std::fs::create_dir_all(&dir.path).map_err(|e| Error::io(&dir.path, e))?;
-    super::store::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
+    crate::io::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
     dir.save_history(&[])?;
-    super::store::save_ron(&dir.file(RUN_FILE), &info)
+    crate::io::save_ron(&dir.file(RUN_FILE), &info)
 }
 
 /// Whether the run files in `dir` (it has no `run.ron`) are an interrupted creation's: no
@@ -301,11 +301,11 @@ pub fn run_partial(
     }
     check_same_bits(dir, &model, &info, &cp)?;
     let mut history = dir.load_history(cp.generations_done)?;
-    super::store::mark_lock_owner(&mut lock);
+    crate::io::mark_lock_owner(&mut lock);
     if let Some(u) = until {
         if u != info.generations {
             info.generations = u;
-            super::store::save_ron(&dir.file(RUN_FILE), &info)?;
+            crate::io::save_ron(&dir.file(RUN_FILE), &info)?;
         }
     }
     let pool = pool(threads)?;
@@ -343,10 +343,10 @@ pub fn run_partial(
         history.push(HistoryRow { generation: g, best, mean, worst, seconds });
         dir.save_history(&history)?;
         if let Some(b) = &cp.best {
-            super::store::save_ron(&dir.file(BEST_FILE), b)?;
+            crate::io::save_ron(&dir.file(BEST_FILE), b)?;
         }
         cp.seal(&info.config);
-        super::store::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
+        crate::io::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
         recent.insert(0, seconds);
         recent.truncate(10);
         let per = recent.iter().sum::<f64>() / recent.len() as f64;

@@ -255,7 +255,7 @@ fn in_live_plan(dir: &Path) -> bool {
 /// process ran there: its lock cannot be seen from here).
 fn elsewhere(dir: &Path) -> bool {
     let Ok(text) = std::fs::read_to_string(dir.join("lock")) else { return false };
-    match (text.split_whitespace().next(), super::store::hostname()) {
+    match (text.split_whitespace().next(), crate::io::hostname()) {
         (Some(h), Some(me)) => h != me,
         _ => false,
     }

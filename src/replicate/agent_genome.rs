@@ -10,14 +10,15 @@ use super::select::AgentChoice;
 use crate::brain::genome::Genome;
 use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::evolve::store::{load_genome, load_ron, GenomeFile};
+use crate::evolve::store::{load_genome, GenomeFile};
+use crate::io::load_ron;
 use std::path::Path;
 
 /// A genome file (no settings), or the genome of a replication's agent file with the
 /// phase-2 settings of the nearest enclosing replication (None if there is none). A file
 /// that is neither gets the genome file's error.
 pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>)> {
-    crate::evolve::store::check_regular(path, "genome")?;
+    crate::io::check_regular(path, "genome")?;
     let plain = match load_genome(path) {
         Ok(g) => return Ok((g, None)),
         Err(e) => e,

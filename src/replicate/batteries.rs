@@ -6,7 +6,7 @@ use super::plan::Plan;
 use super::select::{load_agent, Candidate};
 use super::stages::Event;
 use crate::error::{Error, Result};
-use crate::evolve::store::{load_ron, save_ron, write_atomic};
+use crate::io::{load_ron, save_ron, write_atomic};
 use crate::model::Model;
 use crate::posteval::{individual, social, sweep, Options};
 use crate::task::Behaviour;

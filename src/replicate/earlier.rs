@@ -10,7 +10,7 @@ use super::plan::{Plan, PLAN_FILE};
 use super::select::{load_agent, AGENT_FILE};
 use super::targets::{self, T2Row};
 use crate::error::{Error, Result};
-use crate::evolve::store::{load_ron, save_ron, write_atomic};
+use crate::io::{load_ron, save_ron, write_atomic};
 use crate::task::Behaviour;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};

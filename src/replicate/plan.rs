@@ -3,7 +3,8 @@
 
 use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::evolve::store::{load_ron, save_ron, FORMAT_VERSION};
+use crate::evolve::store::FORMAT_VERSION;
+use crate::io::{load_ron, save_ron};
 use crate::rng::run_seed;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -262,10 +263,9 @@ impl Plan {
 /// it: they run side by side, each run under its own lock.
 pub fn lock_plan(out: &std::path::Path) -> crate::error::Result<std::fs::File> {
     let p = out.join("lock");
-    let mut f = crate::evolve::store::lock_file(&p, || {
-        format!("{}: another `mimic replicate` is running this plan", out.display())
-    })?;
-    crate::evolve::store::mark_lock_owner(&mut f);
+    let mut f =
+        crate::io::lock_file(&p, || format!("{}: another `mimic replicate` is running this plan", out.display()))?;
+    crate::io::mark_lock_owner(&mut f);
     Ok(f)
 }
 
@@ -279,7 +279,7 @@ pub(crate) fn test_plan() -> Plan {
 mod tests {
     use super::*;
     use crate::config::DemoLength;
-    use crate::evolve::store::to_ron;
+    use crate::io::to_ron;
 
     pub(super) fn plan() -> Plan {
         Plan {

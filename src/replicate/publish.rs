@@ -10,7 +10,7 @@ use super::plan::{Plan, PLAN_FILE};
 use super::select::{load_seeding, SELECTION_FILE};
 use super::stages::Event;
 use crate::error::{Error, Result};
-use crate::evolve::store::{save_ron, write_atomic};
+use crate::io::{save_ron, write_atomic};
 use std::path::Path;
 
 /// What was copied, for the closing line.

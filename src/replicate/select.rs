@@ -5,7 +5,8 @@
 use super::plan::{ChooseBy, Plan};
 use super::stages::Event;
 use crate::error::{Error, Result};
-use crate::evolve::store::{load_genome, load_ron, save_ron, Checkpoint, GenomeFile, RunDir, BEST_FILE};
+use crate::evolve::store::{load_genome, Checkpoint, GenomeFile, RunDir, BEST_FILE};
+use crate::io::{load_ron, save_ron};
 use crate::model::Model;
 use crate::posteval::{individual, social, Options};
 use crate::task::Behaviour;

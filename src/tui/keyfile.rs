@@ -141,7 +141,7 @@ pub fn parse(p: &Path, text: &str) -> Result<KeyMap, String> {
 
 /// The key map of the file `p` (a missing or unreadable file is an error too).
 pub fn load(p: &Path) -> crate::Result<KeyMap> {
-    let text = crate::evolve::store::read_text(p, "key map")?;
+    let text = crate::io::read_text(p, "key map")?;
     parse(p, &text).map_err(crate::Error::input)
 }
 

@@ -4,7 +4,7 @@
 //! quitting.
 
 use super::results::TableView;
-use crate::evolve::store::{load_ron, save_ron};
+use crate::io::{load_ron, save_ron};
 use crate::Result;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
