@@ -77,8 +77,6 @@ pub fn load_ron<T: DeserializeOwned>(path: &Path, what: &str) -> Result<T> {
     })
 }
 
-/// Writes who holds the lock `f` (host and pid) into it, for `mimic status` on another
-/// machine of a cluster; done once a run really evolves (a refused resume changes no byte).
 /// An exclusive advisory lock on the file `p` (created if missing), released by the OS
 /// when the process dies; held by another process, it is refused with `busy()` and the
 /// lock's path.
@@ -92,6 +90,8 @@ pub fn lock_file(p: &Path, busy: impl FnOnce() -> String) -> Result<std::fs::Fil
     }
 }
 
+/// Writes who holds the lock `f` (host and pid) into it, for `mimic status` on another
+/// machine of a cluster; done once a run really evolves (a refused resume changes no byte).
 pub fn mark_lock_owner(f: &mut std::fs::File) {
     let _ = f.set_len(0);
     let _ = writeln!(f, "{} {}", hostname().unwrap_or_else(|| "?".into()), std::process::id());
