@@ -6,7 +6,8 @@
 use super::earlier;
 use super::plan::{Plan, PLAN_FILE};
 use crate::error::{Error, Result};
-use crate::evolve::store::{load_ron, save_ron, FORMAT_VERSION};
+use crate::evolve::store::FORMAT_VERSION;
+use crate::io::{load_ron, save_ron};
 use std::path::Path;
 
 /// The report of plan `plan` of `out`, as the pipeline's last stage writes it (what a

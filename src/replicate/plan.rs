@@ -159,10 +159,9 @@ impl Plan {
 /// it: they run side by side, each run under its own lock.
 pub fn lock_plan(out: &std::path::Path) -> crate::error::Result<std::fs::File> {
     let p = out.join("lock");
-    let mut f = crate::evolve::store::lock_file(&p, || {
-        format!("{}: another `mimic replicate` is running this plan", out.display())
-    })?;
-    crate::evolve::store::mark_lock_owner(&mut f);
+    let mut f =
+        crate::io::lock_file(&p, || format!("{}: another `mimic replicate` is running this plan", out.display()))?;
+    crate::io::mark_lock_owner(&mut f);
     Ok(f)
 }
 
@@ -176,7 +175,8 @@ pub(crate) fn test_plan() -> Plan {
 mod tests {
     use super::*;
     use crate::config::DemoLength;
-    use crate::evolve::store::{load_ron, to_ron, FORMAT_VERSION};
+    use crate::evolve::store::FORMAT_VERSION;
+    use crate::io::{load_ron, to_ron};
 
     pub(super) fn plan() -> Plan {
         Plan {
