@@ -166,7 +166,7 @@ fn arena_legend_heading_arrows_and_whose_distance() {
     assert!(!screen(&a, 80, 24).contains("small ring"));
     assert_eq!(mimic::tui::panes::arena::arrow(0.0, true), ">");
     assert_eq!(mimic::tui::panes::arena::arrow(std::f64::consts::FRAC_PI_2, false), "↑");
-    use mimic::tui::stepper::Role;
+    use mimic::tui::trial_run::Role;
     assert_eq!(mimic::tui::panes::arena::distance_of(&[Role::Demonstrator, Role::Learner]), "L");
     assert_eq!(mimic::tui::panes::arena::distance_of(&[Role::Clone; 3]), "centroid");
 }

@@ -35,6 +35,7 @@ pub mod social;
 pub mod stepper;
 pub mod terminal;
 pub mod theme;
+pub mod trial_run;
 pub mod watch;
 
 use crate::evolve::run::RunSpec;

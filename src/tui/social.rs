@@ -3,7 +3,7 @@
 //! demo-trial and the 8 copy-trials are stepped as segments (`[`/`]` jump between them).
 //! Seed S shows repetition 0 of `mimic post-eval social --seed S`.
 
-use super::stepper::{Role, Segment, TrialInfo, TrialRun};
+use super::trial_run::{Role, Segment, TrialInfo, TrialRun};
 use crate::brain::CtrnnParams;
 use crate::model::Model;
 use crate::posteval::social::{behaviour_name, episode, RepSource};

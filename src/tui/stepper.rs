@@ -1,88 +1,15 @@
 //! Stepping one trial for the Arena and Neurons panes. The trial is the core's own type
-//! (`IndividualTrial` today; the phase-2 demo/copy trials plug in through `TrialRun`),
+//! (`IndividualTrial`, or a social run: any `trial_run::TrialRun`), built here and
 //! stepped one world step at a time; every step's `StepRecord` is kept, so stepping
 //! back is instant and both panes read the same step.
 
+use super::trial_run::{TrialInfo, TrialRun};
 use crate::brain::CtrnnState;
 use crate::evolve::store::GenomeFile;
 use crate::model::Model;
 use crate::rng::{stream, Purpose};
 use crate::task::record::StepRecord;
 use crate::task::{setup, Behaviour, Condition, IndividualTrial, TrialKind};
-
-/// What a robot is in the trial (drawn differently).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Role {
-    /// One of 1–3 clones of an individual trial.
-    Clone,
-    Demonstrator,
-    Learner,
-}
-
-/// One stretch of a run with the same robots and light: a trial, or the demo-trial
-/// and each copy-trial of a social run.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Segment {
-    pub name: String,
-    /// What each robot of the segment's records is.
-    pub roles: Vec<Role>,
-    /// Initial light distance (for the 1.5·d0 circle), cm.
-    pub d0: f64,
-}
-
-/// The facts the panes need besides the per-step records.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TrialInfo {
-    /// e.g. "phototaxis, 2 robots".
-    pub label: String,
-    /// Every segment so far; `Stepper::segs` says which one each record belongs to.
-    pub segments: Vec<Segment>,
-    pub goal_cm: f64,
-    pub far_factor: f64,
-    pub max_steps: u32,
-    /// How it ended and its score, once over.
-    pub end: Option<String>,
-    pub score: Option<f64>,
-}
-
-/// A trial the lab can step. Phase-2 demo and copy trials implement this over the
-/// same types the phase-2 evaluation runs.
-pub trait TrialRun: Send {
-    /// One world step; true once the trial is over.
-    fn step(&mut self) -> bool;
-    fn record(&self) -> StepRecord;
-    fn info(&self) -> TrialInfo;
-    /// The segment the last record belongs to.
-    fn segment(&self) -> usize {
-        0
-    }
-}
-
-impl TrialRun for IndividualTrial {
-    fn step(&mut self) -> bool {
-        IndividualTrial::step(self).is_some()
-    }
-    fn record(&self) -> StepRecord {
-        StepRecord::of(&self.trial, self.d)
-    }
-    fn info(&self) -> TrialInfo {
-        let n = self.trial.world.n;
-        let what = match self.kind {
-            TrialKind::Phototaxis => "phototaxis",
-            TrialKind::Antiphototaxis => "antiphototaxis",
-            TrialKind::Tone => "tone",
-        };
-        TrialInfo {
-            label: format!("{what}, {n} robot{}", if n == 1 { "" } else { "s" }),
-            segments: vec![Segment { name: what.into(), roles: vec![Role::Clone; n], d0: self.d0 }],
-            goal_cm: 5.0,
-            far_factor: 1.5,
-            max_steps: 600,
-            end: self.end.map(|e| format!("{e:?}")),
-            score: self.end.map(|_| self.score()),
-        }
-    }
-}
 
 /// Why an individual trial ended, in plain words.
 pub fn end_words(e: crate::task::individual::EndReason) -> String {

@@ -8,7 +8,7 @@
 use super::frame;
 use crate::sim::robot::BODY_RADIUS_CM;
 use crate::tui::app::{App, View};
-use crate::tui::stepper::Role;
+use crate::tui::trial_run::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;

@@ -46,8 +46,8 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let seg = &view.info.segments[view.segs[view.cursor].min(view.info.segments.len() - 1)];
     // In a social run robot 2 is the learner throughout (alone in the copy-trials).
     let who = match seg.roles.get(robot.min(seg.roles.len() - 1)) {
-        Some(crate::tui::stepper::Role::Demonstrator) => "demonstrator".to_string(),
-        Some(crate::tui::stepper::Role::Learner) => "learner".to_string(),
+        Some(crate::tui::trial_run::Role::Demonstrator) => "demonstrator".to_string(),
+        Some(crate::tui::trial_run::Role::Learner) => "learner".to_string(),
         _ => format!("robot {}", robot + 1),
     };
     let extra = if robots > 1 { format!("{who} · {what}") } else { what.to_string() };
