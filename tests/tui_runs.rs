@@ -13,7 +13,7 @@ use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use mimic::evolve::run::{create, RunSpec};
 use mimic::evolve::status::State;
 use mimic::evolve::store::{load_ron, save_ron, Checkpoint, HistoryRow, RunDir, CHECKPOINT_FILE, HISTORY_FILE};
-use mimic::tui::app::{App, RunSort};
+use mimic::tui::app::{row, App, RunSort};
 use mimic::tui::layout::PaneKind;
 use mimic::tui::panes;
 use mimic::tui::theme::Theme;
@@ -123,7 +123,7 @@ fn styles(b: &Buffer) -> String {
 }
 
 fn names(app: &App) -> Vec<String> {
-    panes::runs::order(&app.runs, &app.runs_view).iter().map(|&i| panes::runs::row(&app.runs[i]).run).collect()
+    panes::runs::order(&app.runs, &app.runs_view).iter().map(|&i| row(&app.runs[i]).run).collect()
 }
 
 fn focus(app: &mut App, kind: PaneKind) {
@@ -234,7 +234,7 @@ fn slash_filters_by_name_and_esc_clears() {
         app.key(k(c));
     }
     assert_eq!(names(&app), ["phase2/run-00"]);
-    assert_eq!(panes::runs::row(&app.runs[app.run_sel]).run, "phase2/run-00", "the selection follows the filter");
+    assert_eq!(row(&app.runs[app.run_sel]).run, "phase2/run-00", "the selection follows the filter");
     app.key(k('q'));
     assert!(!app.quit, "q types into the filter");
     app.key(code(KeyCode::Backspace));
@@ -283,13 +283,13 @@ fn selection_moves_the_highlighted_curve() {
     assert!(!hb.is_empty(), "{}", text(&before));
     assert!(text(&before).contains("▶ p1/run-00 best"), "{}", text(&before));
     app.key(k('j'));
-    assert_eq!(panes::runs::row(&app.runs[app.run_sel]).run, "phase1/run-01");
+    assert_eq!(row(&app.runs[app.run_sel]).run, "phase1/run-01");
     app.key(code(KeyCode::Down));
-    assert_eq!(panes::runs::row(&app.runs[app.run_sel]).run, "phase2/run-00");
+    assert_eq!(row(&app.runs[app.run_sel]).run, "phase2/run-00");
     app.key(k('k'));
     app.key(code(KeyCode::Up));
     app.key(code(KeyCode::Up));
-    assert_eq!(panes::runs::row(&app.runs[app.run_sel]).run, "phase1/run-02", "wraps");
+    assert_eq!(row(&app.runs[app.run_sel]).run, "phase1/run-02", "wraps");
     app.key(k('j'));
     app.key(k('j'));
     let after = pane(PaneKind::Fitness, &app, 160, 40);
@@ -308,7 +308,7 @@ fn selection_moves_the_highlighted_curve() {
     assert!(grey.count() > 0, "the other runs in grey braille");
     app.key(code(KeyCode::Enter));
     assert_eq!(app.focused(), PaneKind::Fitness);
-    assert_eq!(panes::runs::row(&app.runs[app.run_sel]).run, "phase1/run-01");
+    assert_eq!(row(&app.runs[app.run_sel]).run, "phase1/run-01");
 }
 
 #[test]
@@ -339,7 +339,7 @@ fn two_phases() -> Fixture {
 fn select(app: &mut App, name: &str) {
     focus(app, PaneKind::Runs);
     for _ in 0..app.runs.len() {
-        if panes::runs::row(&app.runs[app.run_sel]).run == name {
+        if row(&app.runs[app.run_sel]).run == name {
             return;
         }
         app.key(k('j'));
@@ -378,7 +378,7 @@ fn the_fitness_pane_shows_the_selected_runs_phase_only() {
     app.key(k('k'));
     assert!(text(&pane(PaneKind::Fitness, &app, 80, 24)).contains("phase 2 · 2 runs"));
     app.key(k('k'));
-    assert_eq!(panes::runs::row(&app.runs[app.run_sel]).run, "phase1/run-02");
+    assert_eq!(row(&app.runs[app.run_sel]).run, "phase1/run-02");
     for (w, h) in [(80, 24), (160, 48)] {
         let b = pane(PaneKind::Fitness, &app, w, h);
         let (title, x) = title_and_x_labels(&b);

@@ -13,7 +13,7 @@ use super::theme::Theme;
 use super::trial_run::TrialInfo;
 use super::watch::{HistoryUpdate, StatusUpdate};
 use crate::evolve::run::Progress;
-use crate::evolve::status::RunStatus;
+use crate::evolve::status::{self, Record, RunStatus, State};
 use crate::evolve::store::HistoryRow;
 use crate::model::Model;
 use crate::task::record::StepRecord;
@@ -46,6 +46,30 @@ pub struct RunCurve {
     /// What `evolve::status` says of its directory (the Runs pane's row), once the watcher
     /// has looked.
     pub status: Option<RunStatus>,
+}
+
+/// The Runs pane's row of one run: what `evolve::status` said of its directory; for a run
+/// it has not looked at yet (or one without a directory), the same function over the
+/// curve's history and the lab's own word on it. An own run that failed shows its error.
+pub fn row(r: &RunCurve) -> RunStatus {
+    let mut s = match &r.status {
+        Some(s) => s.clone(),
+        None => {
+            let rec = Record::from_history(Some(r.phase), r.generations, &r.rows);
+            let state = match &r.state {
+                RunState::Running | RunState::Watching => State::Running,
+                RunState::Done => State::Done,
+                RunState::Stopped => State::Stopped,
+                RunState::Failed(why) => State::Error(why.clone()),
+            };
+            status::row(r.label.clone(), &rec, state)
+        }
+    };
+    if let (Some(_), RunState::Failed(why)) = (r.own, &r.state) {
+        s.state = State::Error(why.clone());
+        s.eta_seconds = None;
+    }
+    s
 }
 
 /// The Runs pane's sort columns, in `<` `>` order.
@@ -341,11 +365,7 @@ impl App {
 
     /// The labels of the runs started or resumed in this lab that are still evolving.
     pub fn own_alive(&self) -> Vec<String> {
-        self.runs
-            .iter()
-            .filter(|r| r.own.is_some() && r.state == RunState::Running)
-            .map(|r| super::panes::runs::row(r).run)
-            .collect()
+        self.runs.iter().filter(|r| r.own.is_some() && r.state == RunState::Running).map(|r| row(r).run).collect()
     }
 
     /// `q`, Ctrl-C, the menu's Quit: quits at once, or first asks what becomes of the

@@ -282,7 +282,7 @@ impl App {
             self.notice = Some(format!("no run selected ({})", self.select_keys()));
             return;
         };
-        let row = crate::tui::panes::runs::row(r);
+        let row = super::row(r);
         match (&r.dir, &row.state) {
             (Some(dir), crate::evolve::status::State::Stopped) if r.own.is_none() || r.state != RunState::Running => {
                 self.notice = Some(format!("{}: resuming", row.run));

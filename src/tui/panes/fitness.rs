@@ -14,7 +14,7 @@
 
 use super::frame;
 use crate::evolve::store::HistoryRow;
-use crate::tui::app::{App, RunCurve, RunState, View};
+use crate::tui::app::{row, App, RunCurve, RunState, View};
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Alignment, Constraint, Rect};
 use ratatui::style::{Modifier, Style};
@@ -115,7 +115,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
             // found in the history is named as it found it.
             let state = match &r.state {
                 RunState::Failed(why) => format!("failed: {why}"),
-                _ => super::runs::state_text(&super::runs::row(r).state),
+                _ => super::runs::state_text(&row(r).state),
             };
             // The whole title if it fits; else shorter ones that keep the numbers
             // (generation, best) before the names.

@@ -15,8 +15,8 @@
 //! ```
 
 use super::frame;
-use crate::evolve::status::{self, Record, RunStatus, State};
-use crate::tui::app::{App, RunCurve, RunSort, RunState, RunsView, View};
+use crate::evolve::status::{RunStatus, State};
+use crate::tui::app::{row, App, RunCurve, RunSort, RunsView, View};
 use crate::tui::keys::Action;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Alignment, Rect};
@@ -24,30 +24,6 @@ use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
 use std::cmp::Ordering;
-
-/// The row of one run: what `evolve::status` said of its directory; for a run it has not
-/// looked at yet (or one without a directory), the same function over the curve's
-/// history and the lab's own word on it. An own run that failed shows its error.
-pub fn row(r: &RunCurve) -> RunStatus {
-    let mut s = match &r.status {
-        Some(s) => s.clone(),
-        None => {
-            let rec = Record::from_history(Some(r.phase), r.generations, &r.rows);
-            let state = match &r.state {
-                RunState::Running | RunState::Watching => State::Running,
-                RunState::Done => State::Done,
-                RunState::Stopped => State::Stopped,
-                RunState::Failed(why) => State::Error(why.clone()),
-            };
-            status::row(r.label.clone(), &rec, state)
-        }
-    };
-    if let (Some(_), RunState::Failed(why)) = (r.own, &r.state) {
-        s.state = State::Error(why.clone());
-        s.eta_seconds = None;
-    }
-    s
-}
 
 fn state_rank(s: &State) -> u8 {
     match s {
