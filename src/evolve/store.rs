@@ -130,6 +130,33 @@ pub struct HistoryRow {
     pub seconds: f64,
 }
 
+impl HistoryRow {
+    /// One data line of history.csv, checked as a resume checks it: five columns, the
+    /// generation `want`, finite fitness values and a finite, non-negative time. The one
+    /// parser of a history's rows (a resume, `mimic status`, the lab's live curves).
+    pub fn parse(line: &str, want: u32) -> std::result::Result<HistoryRow, String> {
+        let v: Vec<&str> = line.split(',').map(str::trim).collect();
+        if v.len() != 5 {
+            return Err(format!("expected 5 columns ({HISTORY_HEADER}), found {}", v.len()));
+        }
+        let generation: u32 = v[0].parse().map_err(|_| format!("not a generation number: {:?}", v[0]))?;
+        if generation != want {
+            return Err(format!(
+                "generation {generation} where generation {want} belongs (rows missing, repeated or out of order)"
+            ));
+        }
+        let mut x = [0.0; 4];
+        for (k, name) in ["best", "mean", "worst", "seconds"].iter().enumerate() {
+            let f: f64 = v[k + 1].parse().map_err(|_| format!("{name} is not a number: {:?}", v[k + 1]))?;
+            if !f.is_finite() || (k == 3 && f < 0.0) {
+                return Err(format!("{name} {f} is not a finite{} value", if k == 3 { ", non-negative" } else { "" }));
+            }
+            x[k] = f;
+        }
+        Ok(HistoryRow { generation, best: x[0], mean: x[1], worst: x[2], seconds: x[3] })
+    }
+}
+
 /// Loads a model config (RON `Config`; unnamed settings keep the SPEC defaults) and checks
 /// it: an unknown setting (a typo would otherwise be ignored silently) or a value out of
 /// range gets one line naming the file.
@@ -342,6 +369,17 @@ impl RunDir {
     }
 }
 
+/// `rows` as history.csv holds them: the header, then one line per generation (the one
+/// writer of the format; [`HistoryRow::parse`] reads a line back).
+pub fn history_text(rows: &[HistoryRow]) -> String {
+    let mut s = String::from(HISTORY_HEADER);
+    s.push('\n');
+    for r in rows {
+        s.push_str(&format!("{},{},{},{},{:.3}\n", r.generation, r.best, r.mean, r.worst, r.seconds));
+    }
+    s
+}
+
 /// [`RunDir::read_history`] of any file in history.csv's format (a published
 /// replication's `histories/phaseP-run-KK.csv`).
 pub fn read_history_file(p: &Path) -> Result<Vec<HistoryRow>> {
@@ -363,33 +401,7 @@ pub fn read_history_file(p: &Path) -> Result<Vec<HistoryRow>> {
     }
     let mut rows = vec![];
     for (n, line) in lines.enumerate() {
-        let at = n + 2;
-        let v: Vec<&str> = line.split(',').map(str::trim).collect();
-        if v.len() != 5 {
-            return Err(bad(at, format!("expected 5 columns ({HISTORY_HEADER}), found {}", v.len())));
-        }
-        let generation: u32 = v[0].parse().map_err(|_| bad(at, format!("not a generation number: {:?}", v[0])))?;
-        if generation as usize != rows.len() {
-            return Err(bad(
-                at,
-                format!(
-                    "generation {generation} where generation {} belongs (rows missing, repeated or out of order)",
-                    rows.len()
-                ),
-            ));
-        }
-        let mut x = [0.0; 4];
-        for (k, name) in ["best", "mean", "worst", "seconds"].iter().enumerate() {
-            let f: f64 = v[k + 1].parse().map_err(|_| bad(at, format!("{name} is not a number: {:?}", v[k + 1])))?;
-            if !f.is_finite() || (k == 3 && f < 0.0) {
-                return Err(bad(
-                    at,
-                    format!("{name} {f} is not a finite{} value", if k == 3 { ", non-negative" } else { "" }),
-                ));
-            }
-            x[k] = f;
-        }
-        rows.push(HistoryRow { generation, best: x[0], mean: x[1], worst: x[2], seconds: x[3] });
+        rows.push(HistoryRow::parse(line, rows.len() as u32).map_err(|e| bad(n + 2, e))?);
     }
     Ok(rows)
 }
@@ -415,12 +427,7 @@ impl RunDir {
     }
 
     pub fn save_history(&self, rows: &[HistoryRow]) -> Result<()> {
-        let mut s = String::from(HISTORY_HEADER);
-        s.push('\n');
-        for r in rows {
-            s.push_str(&format!("{},{},{},{},{:.3}\n", r.generation, r.best, r.mean, r.worst, r.seconds));
-        }
-        write_atomic(&self.file(HISTORY_FILE), s.as_bytes())
+        write_atomic(&self.file(HISTORY_FILE), history_text(rows).as_bytes())
     }
 }
 

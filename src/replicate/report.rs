@@ -153,11 +153,7 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
     fitness_figures(&dir, &h1, &h2)?;
     for (phase, h) in [(1, &h1), (2, &h2)] {
         for (k, rows) in h.iter().enumerate() {
-            let mut s = String::from(crate::evolve::store::HISTORY_HEADER);
-            s.push('\n');
-            for r in rows {
-                let _ = writeln!(s, "{},{},{},{},{:.3}", r.generation, r.best, r.mean, r.worst, r.seconds);
-            }
+            let s = crate::evolve::store::history_text(rows);
             write_atomic(&dir.join("histories").join(format!("phase{phase}-run-{k:02}.csv")), s.as_bytes())?;
         }
     }

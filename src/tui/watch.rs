@@ -118,26 +118,6 @@ fn name_under(root: &Path, dir: &Path) -> String {
     }
 }
 
-/// Checks a data line as a resume does: five numbers, a whole generation equal to
-/// `want`, finite fitness and time.
-fn checked_row(line: &str, want: u32) -> Result<HistoryRow, String> {
-    let v: Vec<f64> = line
-        .split(',')
-        .map(|s| s.trim().parse::<f64>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| "not five numbers".to_string())?;
-    if v.len() != 5 {
-        return Err(format!("{} values, 5 expected", v.len()));
-    }
-    if v[0] != want as f64 {
-        return Err(format!("generation {}, {want} expected", v[0]));
-    }
-    if v[1..].iter().any(|x| !x.is_finite()) {
-        return Err("a value that is not a finite number".into());
-    }
-    Ok(HistoryRow { generation: want, best: v[1], mean: v[2], worst: v[3], seconds: v[4] })
-}
-
 #[derive(Default)]
 pub struct Watcher {
     roots: Vec<PathBuf>,
@@ -265,7 +245,7 @@ fn poll_one(t: &mut Tail) -> Option<HistoryUpdate> {
             t.last = line.to_string();
             continue;
         }
-        match checked_row(text, t.next) {
+        match HistoryRow::parse(text, t.next) {
             Ok(r) => {
                 rows.push(r);
                 t.next += 1;
@@ -407,9 +387,10 @@ mod tests {
         assert_eq!(u[0].rows.iter().map(|r| r.generation).collect::<Vec<_>>(), [2]);
         assert!(p.as_deref().is_some_and(|p| p.contains("generation 3") && p.contains("finite")), "{p:?}");
         assert!(problem(&mut w).0.is_empty(), "said once");
-        for (bad, want) in
-            [(row(4294967295, "0.8"), "generation 4294967295, 3 expected"), (row(7, "0.8"), "generation 7, 3 expected")]
-        {
+        for (bad, want) in [
+            (row(4294967295, "0.8"), "generation 4294967295 where generation 3 belongs"),
+            (row(7, "0.8"), "generation 7 where generation 3 belongs"),
+        ] {
             write(&[row(0, "0.5"), row(1, "0.6"), row(2, "0.7"), bad]);
             let (_, p) = problem(&mut w);
             assert!(p.as_deref().is_some_and(|p| p.contains(want)), "{p:?}");
