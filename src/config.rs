@@ -116,8 +116,10 @@ impl std::str::FromStr for Kernel {
 }
 
 /// All model settings. Field docs cite the SPEC (and the paper's section in brackets).
+/// A setting it does not have is refused (`deny_unknown_fields`), so a typo in a config
+/// or a run.ron is never dropped silently (`evolve::store` names it to the user).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct Config {
     /// §1: world and controller time step, s.
     pub dt: f64,
@@ -342,42 +344,79 @@ impl Config {
         self.differences_from(&Config::default())
     }
 
-    /// The settings of `self` that differ from `base`, as `name=value` strings.
+    /// The settings of `self` that differ from `base`, as `name=value` strings, in
+    /// [`Config::FIELDS`] order; a value is its RON text with every `:` read as `=`
+    /// (`demo_length=Random(min=300,max=600)`).
     pub fn differences_from(&self, base: &Config) -> Vec<String> {
-        let me = ron::to_string(self).unwrap_or_default();
-        let def = ron::to_string(base).unwrap_or_default();
-        if me == def {
-            return vec![];
-        }
-        let split = |s: &str| -> Vec<String> {
-            let inner = s.trim().trim_start_matches('(').trim_end_matches(')');
-            split_top_level(inner)
-        };
-        let (a, b) = (split(&me), split(&def));
-        a.into_iter().filter(|x| !b.contains(x)).collect()
+        self.settings()
+            .into_iter()
+            .zip(base.settings())
+            .filter(|((_, a), (_, b))| a != b)
+            .map(|((name, v), _)| format!("{name}={}", v.replace(':', "=")))
+            .collect()
     }
 }
 
-fn split_top_level(s: &str) -> Vec<String> {
-    let (mut out, mut depth, mut cur) = (vec![], 0i32, String::new());
-    for ch in s.chars() {
-        match ch {
-            '(' | '[' | '{' => depth += 1,
-            ')' | ']' | '}' => depth -= 1,
-            ',' if depth == 0 => {
-                out.push(cur.trim().replace(':', "="));
-                cur.clear();
-                continue;
+/// [`Config::FIELDS`] and [`Config::settings`] from one list of the settings.
+macro_rules! settings {
+    ($($f:ident),* $(,)?) => {
+        impl Config {
+            /// The settings' names, in the struct's (and a run.ron's) order.
+            pub const FIELDS: &'static [&'static str] = &[$(stringify!($f)),*];
+
+            /// Each setting's name and its value as RON text (as in the RON of the whole
+            /// struct), in [`Config::FIELDS`] order.
+            fn settings(&self) -> Vec<(&'static str, String)> {
+                // Exhaustive: a setting added to `Config` but not to this list does not compile.
+                let Config { $($f),* } = self;
+                vec![$((stringify!($f), ron::to_string($f).unwrap_or_default())),*]
             }
-            _ => {}
         }
-        cur.push(ch);
-    }
-    if !cur.trim().is_empty() {
-        out.push(cur.trim().replace(':', "="));
-    }
-    out
+    };
 }
+
+settings!(
+    dt,
+    max_steps,
+    ir_table_file,
+    ir_noise,
+    ir_range_cm,
+    al_range_cm,
+    al_half_field_deg,
+    al_distance_noise,
+    al_bearing_noise,
+    d0_min_cm,
+    d0_max_cm,
+    goal_cm,
+    anti_goal_factor,
+    group_gap_max_cm,
+    tone_onset_fraction,
+    tone_latest_onset,
+    tone_len_min,
+    tone_len_max,
+    reward,
+    wrong_way,
+    wrong_way_steps,
+    c_max,
+    population,
+    elite,
+    crossover_prob,
+    mutation_prob,
+    mutation_sigma,
+    shared_setups,
+    gate,
+    demo_length,
+    copy_score,
+    train_tries,
+    demo_attempts,
+    demo_gap_min_cm,
+    demo_gap_max_cm,
+    ddl_cap_cm,
+    follow_cm,
+    post_heading_noise_deg,
+    post_demo_retries,
+    kernel,
+);
 
 #[cfg(test)]
 mod tests {
@@ -404,5 +443,47 @@ mod tests {
         let d = c.differences_from_default();
         assert_eq!(d.len(), 1, "{d:?}");
         assert!(d[0].starts_with("demo_length"), "{d:?}");
+    }
+    #[test]
+    fn settings_are_the_fields_of_the_struct_ron_in_order() {
+        // The settings' list and texts are exactly the top-level `name:value` entries of
+        // the RON of the whole struct, so `differences_from` reads what a run.ron holds.
+        let c = Config {
+            ir_table_file: Some("t.sample".into()),
+            gate: Gate::Successes(20),
+            demo_length: DemoLength::Random { min: 300, max: 600 },
+            ir_noise: -0.0,
+            ..Config::default()
+        };
+        for c in [Config::default(), c] {
+            let whole: Vec<String> = c.settings().iter().map(|(n, v)| format!("{n}:{v}")).collect();
+            assert_eq!(format!("({})", whole.join(",")), ron::to_string(&c).unwrap());
+        }
+    }
+    #[test]
+    fn differences_print_names_and_values() {
+        let c = Config {
+            population: 16,
+            ir_table_file: Some("t.sample".into()),
+            gate: Gate::Successes(20),
+            demo_length: DemoLength::Random { min: 300, max: 600 },
+            ..Config::default()
+        };
+        assert_eq!(
+            c.differences_from_default(),
+            [
+                "ir_table_file=Some(\"t.sample\")",
+                "population=16",
+                "gate=Successes(20)",
+                "demo_length=Random(min=300,max=600)"
+            ]
+        );
+        assert_eq!(
+            Config::default().differences_from(&c),
+            ["ir_table_file=None", "population=80", "gate=MeanScore(0.87)", "demo_length=Full"]
+        );
+        // An unknown setting is refused by name.
+        let e = ron::from_str::<Config>("(populaton: 10)").unwrap_err();
+        assert!(e.code.to_string().contains("`populaton`"), "{e}");
     }
 }

@@ -66,15 +66,18 @@ pub fn read_text(path: &Path, what: &str) -> Result<String> {
 /// Reads a RON file; a missing, unreadable or corrupt file gets one line naming it.
 pub fn load_ron<T: DeserializeOwned>(path: &Path, what: &str) -> Result<T> {
     let text = read_text(path, what)?;
-    ron::from_str(&text).map_err(|e| {
-        Error::input(format!(
-            "{}: not a valid {what} (line {}, column {}: {})",
-            path.display(),
-            e.span.start.line,
-            e.span.start.col,
-            e.code
-        ))
-    })
+    ron::from_str(&text).map_err(|e| ron_error(path, what, &e))
+}
+
+/// The one line for a RON file `path` (a `what`) that does not parse.
+pub fn ron_error(path: &Path, what: &str, e: &ron::error::SpannedError) -> Error {
+    Error::input(format!(
+        "{}: not a valid {what} (line {}, column {}: {})",
+        path.display(),
+        e.span.start.line,
+        e.span.start.col,
+        e.code
+    ))
 }
 
 /// An exclusive advisory lock on the file `p` (created if missing), released by the OS

@@ -6,8 +6,8 @@
 use crate::brain::Genome;
 use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::io::{load_ron, lock_file, read_text, write_atomic};
-use serde::{Deserialize, Serialize};
+use crate::io::{load_ron, lock_file, read_text, ron_error, write_atomic};
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 /// Bumped whenever saved files or the model change meaning.
@@ -134,22 +134,17 @@ pub struct HistoryRow {
 /// it: an unknown setting (a typo would otherwise be ignored silently) or a value out of
 /// range gets one line naming the file.
 pub fn load_config(path: &Path) -> Result<Config> {
-    let cfg: Config = load_ron(path, "config")?;
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::input(format!("{}: cannot read config: {e}", path.display())))?;
-    let mut cfg = cfg;
-    let parsed = ron::from_str::<ron::Value>(&text).ok();
-    if let Some(v) = &parsed {
-        check_config_fields(v).map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
-    }
+    let text = read_text(path, "config")?;
+    let mut cfg: Config = parse_with_config(&text, path, "config")?;
     // A config file lists the settings it changes: one that does not name the kernel gets
     // the default for new runs. A whole config written before the setting existed (every
     // other setting named: a copy of an old run's,
     // saved/replications/seed-2026/config-*.ron) was computed under the kernel of that time.
+    let parsed = ron::from_str::<ron::Value>(&text).ok();
     if !parsed.as_ref().is_some_and(|v| names_setting(v, "kernel")) {
         let whole = parsed
             .as_ref()
-            .is_some_and(|v| config_fields().iter().filter(|f| f.as_str() != "kernel").all(|f| names_setting(v, f)));
+            .is_some_and(|v| Config::FIELDS.iter().filter(|&&f| f != "kernel").all(|f| names_setting(v, f)));
         cfg.kernel = if whole { crate::config::Kernel::unnamed() } else { Config::default().kernel };
     }
     cfg.validate().map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
@@ -164,32 +159,17 @@ fn names_setting(v: &ron::Value, setting: &str) -> bool {
     }
 }
 
-/// The setting names of `Config`, in order.
-pub fn config_fields() -> Vec<String> {
-    match ron::to_string(&Config::default()).ok().and_then(|s| ron::from_str::<ron::Value>(&s).ok()) {
-        Some(ron::Value::Map(m)) => m
-            .keys()
-            .filter_map(|k| match k {
-                ron::Value::String(s) => Some(s.clone()),
-                _ => None,
-            })
-            .collect(),
-        _ => vec![],
-    }
-}
-
-/// Err names the first setting of a parsed config that `Config` does not have.
-fn check_config_fields(v: &ron::Value) -> std::result::Result<(), String> {
-    let ron::Value::Map(m) = v else { return Ok(()) };
-    let known = config_fields();
-    for k in m.keys() {
-        if let ron::Value::String(name) = k {
-            if !known.contains(name) {
-                return Err(format!("config: unknown setting `{name}` (settings are named as in `mimic`'s run.ron files, e.g. population, max_steps)"));
-            }
-        }
-    }
-    Ok(())
+/// Parses the RON text of `path` (a `what`) that holds a `Config`, as `io::load_ron` does,
+/// except that a setting `Config` does not have (it denies unknown fields) gets a line of
+/// its own naming the setting.
+fn parse_with_config<T: DeserializeOwned>(text: &str, path: &Path, what: &str) -> Result<T> {
+    ron::from_str(text).map_err(|e| match &e.code {
+        ron::Error::NoSuchStructField { found, outer: Some(outer), .. } if outer == "Config" => Error::input(format!(
+            "{}: config: unknown setting `{found}` (settings are named as in `mimic`'s run.ron files, e.g. population, max_steps)",
+            path.display()
+        )),
+        _ => ron_error(path, what, &e),
+    })
 }
 
 /// Loads and checks a genome file: RON `GenomeFile`, or a bare list of 69 genes.
@@ -274,12 +254,7 @@ impl RunDir {
                 )));
             }
         }
-        let info: RunInfo = load_ron(&p, "run description")?;
-        if let Ok(ron::Value::Map(m)) = ron::from_str::<ron::Value>(&text) {
-            if let Some(c) = m.get(&ron::Value::String("config".into())) {
-                check_config_fields(c).map_err(|e| Error::input(format!("{}: {e}", p.display())))?;
-            }
-        }
+        let info: RunInfo = parse_with_config(&text, &p, "run description")?;
         info.config.validate().map_err(|e| Error::input(format!("{}: {e}", p.display())))?;
         // The seeding genome is checked like any genome file (a gene of 2.0 is refused).
         match (&info.seed_genome, info.phase) {
@@ -471,14 +446,21 @@ mod tests {
         assert_eq!(std::fs::read_to_string(d.path().join(CHECKPOINT_FILE)).unwrap(), "intact");
     }
     #[test]
-    fn config_fields_are_known_and_typos_are_named() {
-        let f = config_fields();
-        assert!(f.contains(&"population".to_string()) && f.contains(&"max_steps".to_string()), "{f:?}");
-        let v: ron::Value = ron::from_str("(population: 10, max_steps: 5)").unwrap();
-        assert!(check_config_fields(&v).is_ok());
-        let v: ron::Value = ron::from_str("(populaton: 10)").unwrap();
-        assert!(check_config_fields(&v).unwrap_err().contains("`populaton`"));
-        let v: ron::Value = ron::from_str("Config(populaton: 10)").unwrap();
-        assert!(check_config_fields(&v).unwrap_err().contains("`populaton`"));
+    fn config_typos_are_named() {
+        let p = Path::new("c.ron");
+        let c: Config = parse_with_config("(population: 10, max_steps: 5)", p, "config").unwrap();
+        assert_eq!((c.population, c.max_steps), (10, 5));
+        for text in ["(populaton: 10)", "Config(populaton: 10)", "(population: 10, populaton: 10)"] {
+            let e = parse_with_config::<Config>(text, p, "config").unwrap_err().to_string();
+            assert!(e.contains("c.ron: config: unknown setting `populaton` (settings are named"), "{e}");
+        }
+        // Inside a run.ron, too (its `config`).
+        let e = parse_with_config::<Seal>("(population: \"\", last_fitness: \"\", config: (populaton: 4))", p, "seal")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("unknown setting `populaton`"), "{e}");
+        // Any other fault is a plain parse error.
+        let e = parse_with_config::<Config>("(population: x)", p, "config").unwrap_err().to_string();
+        assert!(e.contains("c.ron: not a valid config (line 1, column"), "{e}");
     }
 }
