@@ -3,6 +3,7 @@
 use crate::config::{Config, DemoLength};
 use crate::sim::ir::IrTable;
 use crate::sim::sensors::SensorModel;
+use std::sync::Arc;
 
 #[derive(Clone, Debug)]
 pub struct Model {
@@ -14,14 +15,13 @@ impl Model {
     /// Validates the config and loads (or builds) its IR table.
     pub fn new(cfg: Config) -> Result<Model, String> {
         cfg.validate()?;
-        let table: &'static IrTable = match &cfg.ir_table_file {
+        let table: Arc<IrTable> = match &cfg.ir_table_file {
             None => IrTable::generated(),
             Some(path) => {
                 let text = crate::io::read_text(std::path::Path::new(path), "IR table").map_err(|e| e.to_string())?;
                 let t = IrTable::parse_sample(&text).map_err(|e| format!("{path}: {e}"))?;
                 check_ir_table(&t).map_err(|e| format!("{path}: {e}"))?;
-                // One table per process and run: leaking it keeps trials free of lifetimes.
-                Box::leak(Box::new(t))
+                Arc::new(t)
             }
         };
         let sensors = SensorModel::new(&cfg, table);

@@ -95,7 +95,7 @@ fn lane_step_variants_agree_with_trial() {
 fn lane_steps(model: &Model) -> Vec<u64> {
     let model = model.clone();
     let gs = genomes();
-    let mut lanes = Lanes::<3>::new(model.sensors, model.cfg.dt);
+    let mut lanes = Lanes::<3>::new(model.sensors.clone(), model.cfg.dt);
     let mut trials = Vec::new();
     for l in 0..LANES {
         let params = gs[l % gs.len()].decode(model.cfg.dt);
@@ -109,7 +109,7 @@ fn lane_steps(model: &Model) -> Vec<u64> {
             .collect();
         let light = (40.0 - l as f64, -30.0 + 3.0 * l as f64);
         let seed = key(3, Purpose::SensorNoise, &[l as u64]);
-        let world = World::new(model.sensors, &bodies, light);
+        let world = World::new(model.sensors.clone(), &bodies, light);
         let reset = CtrnnState::reset(&params);
         trials.push(Trial::new(world, [reset; 3], params.clone(), mimic::rng::raw(0), model.cfg.dt));
         // The trial's noise is the stream the lane gets.

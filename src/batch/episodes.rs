@@ -60,7 +60,7 @@ struct Pool<const N: usize> {
 
 impl<const N: usize> Pool<N> {
     fn new(model: &Model, ghost: bool) -> Self {
-        let mut lanes = Lanes::<N>::new(model.sensors, model.cfg.dt);
+        let mut lanes = Lanes::<N>::new(model.sensors.clone(), model.cfg.dt);
         lanes.ghost = ghost;
         Pool { lanes, slots: [None; LANES], reward: RewardSettings::of(&model.cfg) }
     }

@@ -107,7 +107,7 @@ fn drive<const N: usize, L: Lives + ?Sized>(
     next: &mut dyn FnMut() -> Option<usize>,
     finish: &mut dyn FnMut(usize, Vec<Outcome>),
 ) {
-    let mut lanes = Lanes::<N>::new(model.sensors, model.cfg.dt);
+    let mut lanes = Lanes::<N>::new(model.sensors.clone(), model.cfg.dt);
     let settings = RewardSettings::of(&model.cfg);
     let mut slots: Vec<Option<Slot>> = (0..LANES).map(|_| None).collect();
     let start_life = |lanes: &mut Lanes<N>,

@@ -64,7 +64,7 @@ pub fn run(model: &Model, k: usize, trials: u64) -> CheckSums {
             let theta = uniform(&mut noise, 0.0, 2.0 * PI);
             bodies[i] = Body::new(Pose { x: pos[i].0, y: pos[i].1, theta });
         }
-        let world = World::new(model.sensors, &bodies[..k], light);
+        let world = World::new(model.sensors.clone(), &bodies[..k], light);
         let mut t = Trial::new(world, [reset; MAX_ROBOTS], params.clone(), noise, model.cfg.dt);
         for s in 0..STEPS {
             t.tone = (300..335).contains(&s);
@@ -102,7 +102,7 @@ fn run_lanes<const K: usize>(model: &Model, trials: u64) -> CheckSums {
     // Draws per trial: ψ, K headings, 10 per robot-step.
     let jump = rng::Jump::new(1 + K as u64 + 10 * K as u64 * STEPS as u64);
     let mut start = rng::seed_state(NOISE_SEED);
-    let mut lanes = Lanes::<K>::new(model.sensors, model.cfg.dt);
+    let mut lanes = Lanes::<K>::new(model.sensors.clone(), model.cfg.dt);
     for l in 0..LANES {
         lanes.params.set(l, &params);
     }

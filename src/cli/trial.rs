@@ -115,8 +115,15 @@ pub fn main(a: Args) -> Result<()> {
     let n = a.robots as u64;
     let s = setup::individual(&model.cfg, a.robots, &mut stream(a.seed, Purpose::SingleTrial, &[n, 0]));
     let noise = stream(a.seed, Purpose::SingleTrial, &[n, 1]);
-    let mut t =
-        IndividualTrial::new(&model.cfg, model.sensors, &s, kind, [CtrnnState::reset(&params); 3], &params, noise);
+    let mut t = IndividualTrial::new(
+        &model.cfg,
+        model.sensors.clone(),
+        &s,
+        kind,
+        [CtrnnState::reset(&params); 3],
+        &params,
+        noise,
+    );
     let mut out = StepRecord::csv_header();
     out.push('\n');
     let mut push = |t: &IndividualTrial| {

@@ -115,7 +115,8 @@ pub fn group_run(model: &Model, params: &CtrnnParams, seed: u64, front: bool, gr
         let keys = [BATTERY, front as u64, group as u64, rep as u64, t as u64];
         let s = facing(&model.cfg, front, &mut setup_rng(seed, &keys));
         let kind = kind_of(group, t);
-        let mut tr = IndividualTrial::new(&model.cfg, model.sensors, &s, kind, brains, params, noise_rng(seed, &keys));
+        let mut tr =
+            IndividualTrial::new(&model.cfg, model.sensors.clone(), &s, kind, brains, params, noise_rng(seed, &keys));
         tr.run();
         brains = tr.brains();
         if kind == TrialKind::Tone {

@@ -6,7 +6,7 @@
 
 use super::robot::BODY_RADIUS_CM;
 use std::f64::consts::PI;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 
 /// Number of IR sensors.
 pub const IR_COUNT: usize = 8;
@@ -102,10 +102,10 @@ impl IrTable {
         IrTable { gaps, bearings, gap0_cm: 0.0, gap_step_cm: 0.25, cells }
     }
 
-    /// The generated table, built once per process.
-    pub fn generated() -> &'static IrTable {
-        static T: OnceLock<IrTable> = OnceLock::new();
-        T.get_or_init(IrTable::generate)
+    /// The generated table, built once per process and shared.
+    pub fn generated() -> Arc<IrTable> {
+        static T: OnceLock<Arc<IrTable>> = OnceLock::new();
+        T.get_or_init(|| Arc::new(IrTable::generate())).clone()
     }
 
     /// Parses evorobotpy2's `.sample` text: a header `nsensors nangles ndistances

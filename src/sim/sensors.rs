@@ -8,16 +8,18 @@ use super::robot::{Body, BODY_RADIUS_CM};
 use super::vmath;
 use crate::config::{Config, Kernel};
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// Number of sensory neurons.
 pub const SENSOR_COUNT: usize = 11;
 /// Uniform draws per robot-step, in this order: IR0..IR7 noise, AL distance, AL bearing.
 pub const DRAWS_PER_STEP: usize = 10;
 
-/// The sensor constants of a run, precomputed for the step loop.
-#[derive(Clone, Copy, Debug)]
+/// The sensor constants of a run, precomputed for the step loop. Cloned once per trial
+/// or lane set (the table is shared), never per step.
+#[derive(Clone, Debug)]
 pub struct SensorModel {
-    pub table: &'static IrTable,
+    pub table: Arc<IrTable>,
     pub(crate) ir_noise: f64,
     pub(crate) al_range: f64,
     pub(crate) al_half: f64,
@@ -43,9 +45,8 @@ pub fn wrap_pi(a: f64) -> f64 {
 }
 
 impl SensorModel {
-    pub fn new(cfg: &Config, table: &'static IrTable) -> SensorModel {
+    pub fn new(cfg: &Config, table: Arc<IrTable>) -> SensorModel {
         SensorModel {
-            table,
             ir_noise: cfg.ir_noise,
             al_range: cfg.al_range_cm,
             al_half: PI / (180.0 / cfg.al_half_field_deg),
@@ -55,6 +56,7 @@ impl SensorModel {
             inv_gap_step: 1.0 / table.gap_step_cm,
             bearing_scale: table.bearings as f64 / (2.0 * PI),
             kernel: cfg.kernel,
+            table,
         }
     }
 
@@ -91,7 +93,7 @@ impl SensorModel {
     /// bearing `bearing` (rad, relative to the heading) into `ir`.
     #[inline(always)]
     pub fn add_table(&self, d2: f64, bearing: f64, ir: &mut [f64; IR_COUNT]) {
-        let t = self.table;
+        let t = &*self.table;
         let gap = (d2.sqrt() - 2.0 * BODY_RADIUS_CM).max(0.0);
         let mut fa = bearing * self.bearing_scale;
         if fa < 0.0 {

@@ -69,8 +69,15 @@ impl CopyTrial {
         let mut poses = [Pose::default(); MAX_ROBOTS];
         poses[0] = pose;
         let ts = TrialSetup { n: 1, poses, light, d0: setup.dll0, tone_len: 0 };
-        let inner =
-            IndividualTrial::new(cfg, model.sensors, &ts, kind_of(behaviour), [state; MAX_ROBOTS], params, noise);
+        let inner = IndividualTrial::new(
+            cfg,
+            model.sensors.clone(),
+            &ts,
+            kind_of(behaviour),
+            [state; MAX_ROBOTS],
+            params,
+            noise,
+        );
         let d = inner.d0;
         CopyTrial {
             inner,

@@ -212,7 +212,7 @@ impl DemoTrial {
     ) -> DemoTrial {
         let (cfg, who) = (&model.cfg, pair.who);
         let bodies = [Body::new(setup.demonstrator), Body::new(setup.learner)];
-        let mut world = World::new(model.sensors, &bodies, setup.light);
+        let mut world = World::new(model.sensors.clone(), &bodies, setup.light);
         world.ghost = who == Demonstrator::Ghost;
         world.still[DEMONSTRATOR] = who.stops_after() == Some(0);
         let brains = [pair.demonstrator, pair.learner, pair.learner];

@@ -57,7 +57,7 @@ pub fn run_set(
         let mut key = noise_key.to_vec();
         key.push(n as u64);
         let noise = stream(key[0], Purpose::SensorNoise, &key[1..]);
-        let mut t = IndividualTrial::new(&model.cfg, model.sensors, s, kind_of(n), brains, params, noise);
+        let mut t = IndividualTrial::new(&model.cfg, model.sensors.clone(), s, kind_of(n), brains, params, noise);
         t.run();
         scores.push(t.score());
         each(n, &t);

@@ -54,7 +54,7 @@ impl Training {
     /// The next training trial on `setup` (a one-robot set-up), or `None` when over.
     pub fn next(&self, model: &Model, params: &CtrnnParams, setup: &TrialSetup, noise: Rng) -> Option<IndividualTrial> {
         let kind = self.next_kind()?;
-        Some(IndividualTrial::new(&model.cfg, model.sensors, setup, kind, [self.state; 3], params, noise))
+        Some(IndividualTrial::new(&model.cfg, model.sensors.clone(), setup, kind, [self.state; 3], params, noise))
     }
 
     /// Takes back a finished training trial.

@@ -118,7 +118,7 @@ mod tests {
         let params = w1::genome().decode(model.cfg.dt);
         let bodies =
             [(-3.75, 0.0, 0.3), (3.75, 0.0, 2.0), (0.0, 6.0, 4.0)].map(|(x, y, theta)| Body::new(Pose { x, y, theta }));
-        let world = World::new(model.sensors, &bodies, (40.0, -30.0));
+        let world = World::new(model.sensors.clone(), &bodies, (40.0, -30.0));
         let start = Trial::new(world, [CtrnnState::reset(&params); MAX_ROBOTS], params, raw(3), model.cfg.dt);
         let run = |step: &dyn Fn(&mut Trial) -> u32| {
             let mut t = start.clone();

@@ -87,7 +87,7 @@ pub fn build(model: &Model, genome: &GenomeFile, spec: &TrialSpec) -> Box<dyn Tr
     };
     let noise = stream(spec.seed, Purpose::SingleTrial, &[n as u64, 1]);
     let brains = [CtrnnState::reset(&params); 3];
-    Box::new(IndividualTrial::new(&model.cfg, model.sensors, &s, spec.kind, brains, &params, noise))
+    Box::new(IndividualTrial::new(&model.cfg, model.sensors.clone(), &s, spec.kind, brains, &params, noise))
 }
 
 /// Steps per tick (a tick is 0.1 s, one world step is 0.1 s: speed 1 is real time).
