@@ -848,3 +848,27 @@ fn a_history_csv_that_is_not_a_bare_header_is_not_overwritten() {
         );
     }
 }
+
+/// Every command that takes a genome resolves it one way (`GenomeSource::resolve`):
+/// `trial` takes a run directory and a replication's agent file as post-eval does, and
+/// `evolve --seed-genome` a phase-1 run directory; an agent file is resolved there too and
+/// refused as the phase-2 genome it is, in one line.
+#[test]
+fn trial_and_seed_genome_take_a_run_dir_and_an_agent_file() {
+    let t = fixture();
+    let p = t.path();
+    let agent = concat!(env!("CARGO_MANIFEST_DIR"), "/saved/replications/seed-2026/batteries/agent-0.ron");
+    for g in ["run", agent] {
+        let o = mimic().args(["trial", "--genome", g, "--csv", "t.csv"]).current_dir(p).output().unwrap();
+        assert!(o.status.success(), "trial --genome {g}: {}", String::from_utf8_lossy(&o.stderr));
+    }
+    let seeded = |genome: &str, out: &str| {
+        let mut v = vec!["evolve", "--phase", "2", "--seed", "1", "--generations", "1", "--config", "small.ron"];
+        v.extend(["--threads", "1", "--quiet", "--seed-genome", genome, "--out", out]);
+        v.into_iter().map(String::from).collect::<Vec<_>>()
+    };
+    let o = mimic().args(seeded("run", "p2")).current_dir(p).output().unwrap();
+    assert!(o.status.success(), "--seed-genome run: {}", String::from_utf8_lossy(&o.stderr));
+    let args = seeded(agent, "p3");
+    refused(p, &args.iter().map(String::as_str).collect::<Vec<_>>(), &["agent-0.ron", "phase-2 agent"]);
+}

@@ -13,9 +13,7 @@ pub struct Args {
     /// 1 (individual learning, 120 trials) or 2 (social learning, 96 trials).
     #[arg(long, allow_hyphen_values = true)]
     phase: String,
-    /// Genome file (RON), a run directory (its best.ron and its settings), or a
-    /// replication's agent file — what `post-eval --genome` takes.
-    #[arg(long)]
+    #[arg(long, help = super::GENOME_HELP)]
     genome: PathBuf,
     /// Fresh evaluations.
     #[arg(long, default_value = "50", allow_hyphen_values = true)]
@@ -46,8 +44,9 @@ pub fn main(a: Args) -> Result<()> {
     };
     let reps = count("--reps", &a.reps, 1_000_000)? as u32;
     let threads = super::threads_flag(a.threads.as_deref())?;
-    let (genome, cfg) = super::posteval::resolve(&a.genome, a.config.as_deref(), a.kernel)?;
-    let model = Model::new(cfg).map_err(Error::input)?;
+    let genome = mimic::genome_source::GenomeSource::resolve(&a.genome)?;
+    let model = Model::new(genome.settings(a.config.as_deref(), a.kernel)?).map_err(Error::input)?;
+    let genome = genome.genome;
     let pool = run::pool(threads)?;
     let t0 = Instant::now();
     let v = reevaluate::fitness_samples(&model, phase, &genome.genes, reps, a.seed, &pool);

@@ -2,7 +2,8 @@
 
 use mimic::config::Kernel;
 use mimic::evolve::run::{self, RunSpec};
-use mimic::evolve::store::{load_config, load_genome, RunDir};
+use mimic::evolve::store::{load_config, RunDir};
+use mimic::genome_source::GenomeSource;
 use mimic::{Config, Error, Result};
 use std::path::PathBuf;
 
@@ -23,8 +24,10 @@ pub struct Args {
     /// Run directory to create.
     #[arg(long, conflicts_with = "resume")]
     out: Option<PathBuf>,
-    /// Phase 2: the phase-1 genome whose mutants form generation 0 (a genome file, or
-    /// a phase-1 run directory: its best.ron).
+    /// Phase 2: the phase-1 genome whose mutants form generation 0. The same forms as
+    /// --genome elsewhere: a genome file (RON), a run directory (its best.ron), or a
+    /// replication's agent file (phase2/run-NN/agent.ron, batteries/agent-K.ron); it must
+    /// be a phase-1 genome, and the settings that come with it are not used (--config).
     #[arg(long)]
     seed_genome: Option<PathBuf>,
     /// Model settings (RON `Config`); unnamed settings keep the SPEC defaults.
@@ -47,25 +50,21 @@ pub struct Args {
     quiet: bool,
 }
 
-/// A seeding genome: a genome file, or a phase-1 run directory's best.ron.
+/// A seeding genome: whatever `--genome` takes (`GenomeSource::resolve`), if it is a
+/// phase-1 genome; the settings that came with it are not the new run's.
 fn seed_genome_file(p: &std::path::Path) -> Result<mimic::evolve::store::GenomeFile> {
-    if !p.is_dir() {
-        return load_genome(p);
+    let r = GenomeSource::resolve(p)?;
+    match r.source {
+        GenomeSource::RunDir { phase } if phase != 1 => Err(Error::input(format!(
+            "--seed-genome: {} is a phase-{phase} run; phase 2 is seeded with a phase-1 genome",
+            p.display()
+        ))),
+        GenomeSource::Agent => Err(Error::input(format!(
+            "--seed-genome: {} is a replication's phase-2 agent; phase 2 is seeded with a phase-1 genome",
+            p.display()
+        ))),
+        _ => Ok(r.genome),
     }
-    let dir = RunDir::new(p);
-    let info = dir.load_info()?;
-    if info.phase != 1 {
-        return Err(Error::input(format!(
-            "--seed-genome: {} is a phase-{} run; phase 2 is seeded with a phase-1 genome",
-            p.display(),
-            info.phase
-        )));
-    }
-    let best = dir.file(mimic::evolve::store::BEST_FILE);
-    if !best.exists() {
-        return Err(Error::input(format!("--seed-genome: {} has no best.ron yet", p.display())));
-    }
-    load_genome(&best)
 }
 
 pub fn main(a: Args) -> Result<()> {

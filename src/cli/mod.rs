@@ -36,6 +36,10 @@ pub fn threads_flag(t: Option<&str>) -> Result<usize> {
     }
 }
 
+/// `--genome`'s help, the same for every command that takes a genome
+/// (`mimic::genome_source::GenomeSource::resolve` reads it).
+pub const GENOME_HELP: &str = "Genome file (RON), a run directory (its best.ron, with its run.ron's settings), or a replication's agent file (phase2/run-NN/agent.ron, batteries/agent-K.ron, with the replication's phase-2 settings); --config replaces those settings";
+
 /// An output file flag, checked before any work: not a directory, and not under a file.
 /// (A missing parent directory is made when the file is written.)
 pub fn check_output(flag: &str, path: Option<&std::path::Path>) -> Result<()> {

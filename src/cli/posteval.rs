@@ -2,13 +2,13 @@
 
 use super::count;
 use mimic::config::Kernel;
-use mimic::evolve::store::{load_genome, GenomeFile, RunDir, BEST_FILE};
+use mimic::genome_source::GenomeSource;
 use mimic::io::{load_ron, write_atomic};
 use mimic::posteval::partial::{self, Partial};
 use mimic::posteval::{individual, per_rep, report, social, sweep, Options, MAX_REPS};
 use mimic::task::demo::Demonstrator;
 use mimic::task::Behaviour;
-use mimic::{Config, Error, Model, Result};
+use mimic::{Error, Model, Result};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -64,10 +64,7 @@ enum Battery {
 
 #[derive(clap::Args)]
 struct Common {
-    /// Genome file (RON), a run directory (its best.ron and its settings), or a
-    /// replication's agent file (phase2/run-NN/agent.ron, batteries/agent-K.ron; with the
-    /// replication's phase-2 settings).
-    #[arg(long)]
+    #[arg(long, help = super::GENOME_HELP)]
     genome: PathBuf,
     /// Repetitions per evaluation group.
     #[arg(long, default_value = "1000", allow_hyphen_values = true)]
@@ -124,8 +121,9 @@ fn load(c: &Common) -> Result<Loaded> {
     super::check_output("--out-partial", c.out_partial.as_deref())?;
     let reps = count("--reps", &c.reps, MAX_REPS as u64)? as u32;
     let threads = super::threads_flag(c.threads.as_deref())?;
-    let (genome, cfg) = resolve(&c.genome, c.config.as_deref(), c.kernel)?;
-    let model = Model::new(cfg).map_err(Error::input)?;
+    let genome = GenomeSource::resolve(&c.genome)?;
+    let model = Model::new(genome.settings(c.config.as_deref(), c.kernel)?).map_err(Error::input)?;
+    let genome = genome.genome;
     let params = genome.genes.decode(model.cfg.dt);
     Ok(Loaded {
         model,
@@ -134,32 +132,6 @@ fn load(c: &Common) -> Result<Loaded> {
         label: c.genome.display().to_string(),
         genes: genome.genes.0.clone(),
     })
-}
-
-/// What `--genome`, `--config` and `--kernel` name: the genome (a genome file, a run
-/// directory's best.ron, or a replication's agent file) and the settings to run it
-/// under (`--config`, else the run's or agent's own, else the defaults; `--kernel` last).
-pub fn resolve(genome: &Path, config: Option<&Path>, kernel: Option<Kernel>) -> Result<(GenomeFile, Config)> {
-    let (genome_file, run_cfg) = if genome.is_dir() {
-        let dir = RunDir::new(genome);
-        let info = dir.load_info()?;
-        let best = dir.file(BEST_FILE);
-        if !best.exists() {
-            return Err(Error::input(format!("{}: run has no {BEST_FILE} yet", genome.display())));
-        }
-        (load_genome(&best)?, Some(info.config))
-    } else {
-        mimic::replicate::agent_genome::load(genome)?
-    };
-    let mut cfg: Config = match (config, run_cfg) {
-        (Some(p), _) => mimic::evolve::store::load_config(p)?,
-        (None, Some(rc)) => rc,
-        (None, None) => Config::default(),
-    };
-    if let Some(k) = kernel {
-        cfg.kernel = k;
-    }
-    Ok((genome_file, cfg))
 }
 
 /// A progress printer for stderr: at most ~4 updates a second, one line rewritten.

@@ -12,9 +12,7 @@ use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Genome file (RON), or a replication's agent file (phase2/run-NN/agent.ron,
-    /// batteries/agent-K.ron; with the replication's phase-2 settings unless --config).
-    #[arg(long)]
+    #[arg(long, help = super::GENOME_HELP)]
     genome: PathBuf,
     /// 1, 2 or 3 clones.
     #[arg(long, default_value_t = 1, conflicts_with = "social")]
@@ -57,7 +55,7 @@ pub struct Args {
     csv: PathBuf,
     /// Model settings (RON `Config`, e.g. the `config` of the run the genome came from:
     /// for a shipped phase-2 agent, saved/replications/seed-2026/config-2.ron); default:
-    /// the SPEC's.
+    /// the run's or the agent's, else the SPEC's.
     #[arg(long)]
     config: Option<PathBuf>,
     /// The simulation kernel (scalar, batched or batched-f32); default: the config's, else batched-f32.
@@ -75,8 +73,9 @@ pub fn main(a: Args) -> Result<()> {
     }
     // Under a file (`keep.csv/t.csv`): refused now, not after the trial has run.
     super::check_output("--csv", Some(&a.csv))?;
-    let (g, agent_cfg) = mimic::replicate::agent_genome::load(&a.genome)?;
-    let model = match (&a.config, agent_cfg) {
+    let resolved = mimic::genome_source::GenomeSource::resolve(&a.genome)?;
+    let g = resolved.genome;
+    let model = match (&a.config, resolved.config) {
         (Some(p), _) => Model::new(mimic::evolve::store::load_config(p)?)
             .map_err(|e| mimic::Error::input(format!("{}: {e}", p.display())))?,
         (None, Some(c)) => Model::new(c).map_err(|e| mimic::Error::input(format!("{}: {e}", a.genome.display())))?,

@@ -14,13 +14,14 @@ use crate::evolve::store::{load_genome, GenomeFile};
 use crate::io::load_ron;
 use std::path::Path;
 
-/// A genome file (no settings), or the genome of a replication's agent file with the
-/// phase-2 settings of the nearest enclosing replication (None if there is none). A file
-/// that is neither gets the genome file's error.
-pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>)> {
+/// A genome file (no settings; `false`), or the genome of a replication's agent file
+/// (`true`) with the phase-2 settings of the nearest enclosing replication (None if there
+/// is none). A file that is neither gets the genome file's error. `--genome` is resolved
+/// by `genome_source::GenomeSource::resolve`, which calls this for a path that is a file.
+pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>, bool)> {
     crate::io::check_regular(path, "genome")?;
     let plain = match load_genome(path) {
-        Ok(g) => return Ok((g, None)),
+        Ok(g) => return Ok((g, None, false)),
         Err(e) => e,
     };
     let Ok(text) = std::fs::read_to_string(path) else { return Err(plain) };
@@ -55,5 +56,5 @@ pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>)> {
         Some(p) => Some(load_ron::<Plan>(&p, "replication plan")?.config_of(2).clone()),
         None => None,
     };
-    Ok((g, config))
+    Ok((g, config, true))
 }
