@@ -53,7 +53,11 @@ pub struct Args {
 /// A seeding genome: whatever `--genome` takes (`GenomeSource::resolve`), if it is a
 /// phase-1 genome; the settings that came with it are not the new run's.
 fn seed_genome_file(p: &std::path::Path) -> Result<mimic::evolve::store::GenomeFile> {
-    let r = GenomeSource::resolve(p)?;
+    // A run directory's own errors (no best.ron yet, …) name the flag, as they did.
+    let r = GenomeSource::resolve(p).map_err(|e| match e {
+        Error::Input(m) if p.is_dir() => Error::input(format!("--seed-genome: {m}")),
+        e => e,
+    })?;
     match r.source {
         GenomeSource::RunDir { phase } if phase != 1 => Err(Error::input(format!(
             "--seed-genome: {} is a phase-{phase} run; phase 2 is seeded with a phase-1 genome",
