@@ -269,7 +269,7 @@ fn edited_checkpoint_or_run_ron_names_the_file_and_field() {
     let cp = t.path().join("run/checkpoint.ron");
     let text = std::fs::read_to_string(&cp).unwrap();
     let c: mimic::evolve::store::Checkpoint = ron::from_str(&text).unwrap();
-    let gene = format!("{:?}", c.population[3].0[5]);
+    let gene = format!("{:?}", c.population[3].genes()[5]);
     let fit = format!("{:?}", c.last_fitness[2]);
     let pos = text.find("last_fitness").unwrap();
     let cases = [

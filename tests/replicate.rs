@@ -433,7 +433,9 @@ fn phase_2_runs_only_from_the_current_seeding_genomes() {
     replicate(&a, &["--stage", "phase2", "--task", "0"]);
     let seed0 = a.join("seeding/seed-0.ron");
     let mut g = mimic::evolve::store::load_genome(&seed0).unwrap();
-    g.genes.0[0] = 1.0 - g.genes.0[0];
+    let mut genes = g.genes.genes().to_vec();
+    genes[0] = 1.0 - genes[0];
+    g.genes = mimic::brain::Genome::new(genes).unwrap();
     mimic::io::save_ron(&seed0, &g).unwrap();
     let e = replicate_fails(&a, &["--stage", "phase2"]);
     assert!(e.contains("phase2/run-00") && e.contains("seeded by another genome"), "{e}");

@@ -70,6 +70,6 @@ fn w1_reference_is_the_readme_table() {
     ];
     assert_eq!(w1::REFERENCE, readme);
     let g = w1::genome();
-    assert_eq!(g.0[0], 0.81161215888188476);
-    assert_eq!(g.0[68], 0.16355033714890932);
+    assert_eq!(g.genes()[0], 0.81161215888188476);
+    assert_eq!(g.genes()[68], 0.16355033714890932);
 }

@@ -28,7 +28,7 @@ pub struct CheckSums {
 /// The W1 genotype: gene[i] = u01 of seed 1, in order.
 pub fn genome() -> Genome {
     let mut r = raw(GENE_SEED);
-    Genome((0..GENES).map(|_| u01(&mut r)).collect())
+    Genome::new((0..GENES).map(|_| u01(&mut r)).collect()).expect("u01 draws are in [0,1]")
 }
 
 /// W1 start positions: k = 1 at the origin; k = 2 at (±3.75, 0); k = 3 on an equilateral

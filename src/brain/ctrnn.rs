@@ -222,7 +222,7 @@ mod tests {
         }
         let mut r = raw(7);
         for g in 0..200 {
-            let p = Genome((0..crate::brain::GENES).map(|_| u01(&mut r)).collect()).decode(0.1);
+            let p = Genome::new((0..crate::brain::GENES).map(|_| u01(&mut r)).collect()).unwrap().decode(0.1);
             let mut a = CtrnnState::reset(&p);
             let span = [1.0, 30.0, 1000.0][g % 3];
             for y in a.y.iter_mut() {

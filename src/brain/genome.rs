@@ -14,9 +14,24 @@ pub const SENSORY_BIAS: usize = 64;
 pub const INTER_BIAS: usize = 65;
 pub const GAIN: usize = 68;
 
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(transparent)]
-pub struct Genome(pub Vec<f64>);
+/// 69 genes, each in [0,1]: built only through [`Genome::new`]'s check (deserializing
+/// one runs it too), so every `Genome` decodes. On disk it is the bare list of genes.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(try_from = "Vec<f64>")]
+pub struct Genome(Vec<f64>);
+
+impl Serialize for Genome {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.0.serialize(s)
+    }
+}
+
+impl TryFrom<Vec<f64>> for Genome {
+    type Error = String;
+    fn try_from(genes: Vec<f64>) -> Result<Genome, String> {
+        Genome::new(genes)
+    }
+}
 
 impl Genome {
     /// Checks length and range; the message names what is wrong.
@@ -33,6 +48,11 @@ impl Genome {
     pub fn new(genes: Vec<f64>) -> Result<Genome, String> {
         Genome::check(&genes)?;
         Ok(Genome(genes))
+    }
+
+    /// The genes, in the SPEC §5 order.
+    pub fn genes(&self) -> &[f64] {
+        &self.0
     }
 
     /// SPEC §5 with the controller's dt folded into the rates (dt/τ).
@@ -118,5 +138,15 @@ mod tests {
         let mut g = vec![0.5; GENES];
         g[7] = 1.5;
         assert!(Genome::new(g).unwrap_err().contains("gene 7"));
+    }
+    #[test]
+    fn deserializing_checks_and_the_format_is_the_bare_list() {
+        let list = format!("[{}]", vec!["0.5"; GENES].join(","));
+        let g: Genome = ron::from_str(&list).unwrap();
+        assert_eq!(ron::to_string(&g).unwrap(), ron::to_string(&vec![0.5; GENES]).unwrap());
+        assert!(ron::from_str::<Genome>("[0.5]").unwrap_err().to_string().contains("69"));
+        let mut bad = vec![0.5; GENES];
+        bad[3] = 2.0;
+        assert!(ron::from_str::<Genome>(&ron::to_string(&bad).unwrap()).unwrap_err().to_string().contains("gene 3"));
     }
 }

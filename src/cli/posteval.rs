@@ -130,7 +130,7 @@ fn load(c: &Common) -> Result<Loaded> {
         params,
         opt: Options { reps, seed: c.seed, threads },
         label: c.genome.display().to_string(),
-        genes: genome.genes.0.clone(),
+        genes: genome.genes.genes().to_vec(),
     })
 }
 

@@ -54,12 +54,12 @@ pub fn next_generation(cfg: &Config, pop: &[Genome], fitness: &[f64], rng: &mut 
         let a = roulette(fitness, rng);
         let mut child = if u01(rng) < cfg.crossover_prob {
             let b = roulette(fitness, rng);
-            crossover(&pop[a].0, &pop[b].0, rng)
+            crossover(pop[a].genes(), pop[b].genes(), rng)
         } else {
-            pop[a].0.clone()
+            pop[a].genes().to_vec()
         };
         mutate(&mut child, cfg.mutation_prob, cfg.mutation_sigma, rng);
-        next.push(Genome(child));
+        next.push(checked(child));
     }
     next
 }
@@ -68,16 +68,22 @@ pub fn next_generation(cfg: &Config, pop: &[Genome], fitness: &[f64], rng: &mut 
 pub fn mutants(cfg: &Config, seed: &Genome, count: usize, rng: &mut Rng) -> Vec<Genome> {
     (0..count)
         .map(|_| {
-            let mut g = seed.0.clone();
+            let mut g = seed.genes().to_vec();
             mutate(&mut g, cfg.mutation_prob, cfg.mutation_sigma, rng);
-            Genome(g)
+            checked(g)
         })
         .collect()
 }
 
 /// A uniform random genome.
 pub fn random_genome(rng: &mut Rng) -> Genome {
-    Genome((0..GENES).map(|_| u01(rng)).collect())
+    checked((0..GENES).map(|_| u01(rng)).collect())
+}
+
+/// The GA's genomes through the one check: crossover keeps 69 genes and `mutate` clamps
+/// into [0,1], so a refusal here is a bug in the GA.
+fn checked(genes: Vec<f64>) -> Genome {
+    Genome::new(genes).expect("the GA keeps 69 genes in [0,1]")
 }
 
 #[cfg(test)]

@@ -91,7 +91,7 @@ impl Checkpoint {
     /// Records its digests and the run's settings, just before it is saved.
     pub fn seal(&mut self, config: &Config) {
         self.seal = Some(Seal {
-            population: digest(self.population.iter().flat_map(|g| g.0.iter())),
+            population: digest(self.population.iter().flat_map(|g| g.genes().iter())),
             last_fitness: digest(self.last_fitness.iter()),
             config: config.clone(),
         });
@@ -102,7 +102,7 @@ impl Checkpoint {
     /// is too old to tell.
     pub fn tampering(&self, info: &RunInfo) -> Option<String> {
         let s = self.seal.as_ref()?;
-        if digest(self.population.iter().flat_map(|g| g.0.iter())) != s.population {
+        if digest(self.population.iter().flat_map(|g| g.genes().iter())) != s.population {
             return Some(format!("{CHECKPOINT_FILE}: the population was edited after mimic wrote it"));
         }
         if digest(self.last_fitness.iter()) != s.last_fitness {
@@ -198,12 +198,30 @@ pub fn load_genome(path: &Path) -> Result<GenomeFile> {
     parse_genome(&text).map_err(|e| Error::input(format!("{}: {e}", path.display())))
 }
 
+/// [`GenomeFile`] with its genes not yet checked, so that a genome file's bad gene is
+/// named as before (`gene 7 is 1.5, …`), not as a parse error at a line and column.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct UncheckedGenomeFile {
+    genes: Vec<f64>,
+    #[serde(default)]
+    fitness: Option<f64>,
+    #[serde(default)]
+    generation: Option<u32>,
+    #[serde(default)]
+    phase: Option<u8>,
+    #[serde(default)]
+    note: String,
+}
+
 /// Parses a genome file's text (also used for genomes embedded in the binary).
 pub fn parse_genome(text: &str) -> std::result::Result<GenomeFile, String> {
-    let gf = match ron::from_str::<GenomeFile>(text) {
+    let u = match ron::from_str::<UncheckedGenomeFile>(text) {
         Ok(g) => g,
         Err(e) => match ron::from_str::<Vec<f64>>(text) {
-            Ok(v) => GenomeFile { genes: Genome(v), fitness: None, generation: None, phase: None, note: String::new() },
+            Ok(genes) => {
+                UncheckedGenomeFile { genes, fitness: None, generation: None, phase: None, note: String::new() }
+            }
             Err(_) => {
                 return Err(format!(
                     "not a valid genome file (line {}, column {}: {})",
@@ -212,8 +230,27 @@ pub fn parse_genome(text: &str) -> std::result::Result<GenomeFile, String> {
             }
         },
     };
-    Genome::check(&gf.genes.0)?;
-    Ok(gf)
+    let genes = Genome::new(u.genes)?;
+    Ok(GenomeFile { genes, fitness: u.fitness, generation: u.generation, phase: u.phase, note: u.note })
+}
+
+/// Why a run.ron or checkpoint.ron that did not parse was refused, when it is a genome
+/// (its length or a gene's range; `Genome` is checked as it is read): `run.ron`'s
+/// `seed_genome`, or checkpoint genome i, named as the file's other checks name them.
+fn bad_genome_in(p: &Path, text: &str) -> Option<Error> {
+    #[derive(Deserialize)]
+    struct Genes {
+        #[serde(default)]
+        seed_genome: Option<UncheckedGenomeFile>,
+        #[serde(default)]
+        population: Vec<Vec<f64>>,
+    }
+    let g: Genes = ron::from_str(text).ok()?;
+    if let Some(e) = g.seed_genome.and_then(|s| Genome::check(&s.genes).err()) {
+        return Some(Error::input(format!("{}: seed_genome: {e}", p.display())));
+    }
+    let (i, e) = g.population.iter().enumerate().find_map(|(i, v)| Genome::check(v).err().map(|e| (i, e)))?;
+    Some(Error::input(format!("{}: genome {i}: {e}", p.display())))
 }
 
 pub struct RunDir {
@@ -274,27 +311,25 @@ impl RunDir {
                 )));
             }
         }
-        let info: RunInfo = load_ron(&p, "run description")?;
+        let info: RunInfo = load_ron(&p, "run description").map_err(|e| bad_genome_in(&p, &text).unwrap_or(e))?;
         if let Ok(ron::Value::Map(m)) = ron::from_str::<ron::Value>(&text) {
             if let Some(c) = m.get(&ron::Value::String("config".into())) {
                 check_config_fields(c).map_err(|e| Error::input(format!("{}: {e}", p.display())))?;
             }
         }
         info.config.validate().map_err(|e| Error::input(format!("{}: {e}", p.display())))?;
-        // The seeding genome is checked like any genome file (a gene of 2.0 is refused).
-        match (&info.seed_genome, info.phase) {
-            (Some(g), _) => {
-                Genome::check(&g.genes.0).map_err(|e| Error::input(format!("{}: seed_genome: {e}", p.display())))?
-            }
-            (None, 2) => return Err(Error::input(format!("{}: a phase-2 run without a seed_genome", p.display()))),
-            (None, _) => {}
+        // The seeding genome was checked as it was read, like any genome file (a gene of
+        // 2.0 is refused: `bad_genome_in` names it).
+        if info.seed_genome.is_none() && info.phase == 2 {
+            return Err(Error::input(format!("{}: a phase-2 run without a seed_genome", p.display())));
         }
         Ok(info)
     }
 
     pub fn load_checkpoint(&self, info: &RunInfo) -> Result<Checkpoint> {
         let p = self.file(CHECKPOINT_FILE);
-        let c: Checkpoint = load_ron(&p, "checkpoint")?;
+        let c: Checkpoint = load_ron(&p, "checkpoint")
+            .map_err(|e| std::fs::read_to_string(&p).ok().and_then(|text| bad_genome_in(&p, &text)).unwrap_or(e))?;
         if c.format != FORMAT_VERSION || c.phase != info.phase || c.seed != info.seed {
             return Err(Error::input(format!(
                 "{}: belongs to another run (format {}, phase {}, seed {}) than {RUN_FILE} (phase {}, seed {})",
@@ -314,9 +349,7 @@ impl RunDir {
                 info.config.population
             )));
         }
-        for (i, g) in c.population.iter().enumerate() {
-            Genome::check(&g.0).map_err(|e| Error::input(format!("{}: genome {i}: {e}", p.display())))?;
-        }
+        // Each genome was checked as it was read (`bad_genome_in` names a bad one).
         Ok(c)
     }
 
@@ -439,7 +472,7 @@ mod tests {
     fn genome_file_roundtrips_bit_exact() {
         let genes: Vec<f64> = (0..69).map(|i| (i as f64 * 0.1234567891234).fract()).collect();
         let g = GenomeFile {
-            genes: Genome(genes),
+            genes: Genome::new(genes).unwrap(),
             fitness: Some(0.123456789012345),
             generation: Some(3),
             phase: Some(1),

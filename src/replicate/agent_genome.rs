@@ -7,7 +7,6 @@
 use super::batteries::AgentResults;
 use super::plan::{Plan, PLAN_FILE};
 use super::select::AgentChoice;
-use crate::brain::genome::Genome;
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::evolve::store::{load_genome, GenomeFile};
@@ -50,7 +49,6 @@ pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>, bool)> {
     } else {
         return Err(plain);
     };
-    Genome::check(&g.genes.0).map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
     let plan = path.ancestors().skip(1).take(4).map(|d| d.join(PLAN_FILE)).find(|p| p.exists());
     let config = match plan {
         Some(p) => Some(load_ron::<Plan>(&p, "replication plan")?.config_of(2).clone()),
