@@ -24,15 +24,7 @@ pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>, bool)> {
         Err(e) => e,
     };
     let Ok(text) = std::fs::read_to_string(path) else { return Err(plain) };
-    let bad = |what: &str, e: ron::error::SpannedError| {
-        Error::input(format!(
-            "{}: not a valid {what} (line {}, column {}: {})",
-            path.display(),
-            e.span.start.line,
-            e.span.start.col,
-            e.code
-        ))
-    };
+    let bad = |what: &str, e: ron::error::SpannedError| crate::io::ron_error(path, what, &e);
     let g = if text.contains("table1:") {
         ron::from_str::<AgentResults>(&text).map_err(|e| bad("battery results file", e))?.agent.genome
     } else if text.contains("candidates:") {
