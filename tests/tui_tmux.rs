@@ -18,6 +18,8 @@ impl Tmux {
     fn capture(&self) -> String {
         self.run(&["capture-pane", "-p", "-t", "lab"])
     }
+    /// Waits up to 30 s: the lab draws its first frame in well under a second, but a CI
+    /// machine busy with other builds once took more than 15.
     fn wait_for(&self, what: &str) -> String {
         let t0 = Instant::now();
         loop {
@@ -25,7 +27,7 @@ impl Tmux {
             if s.contains(what) {
                 return s;
             }
-            assert!(t0.elapsed() < Duration::from_secs(15), "never saw {what:?} on screen:\n{s}");
+            assert!(t0.elapsed() < Duration::from_secs(30), "never saw {what:?} on screen:\n{s}");
             std::thread::sleep(Duration::from_millis(100));
         }
     }
@@ -42,7 +44,7 @@ impl Drop for Tmux {
 
 fn wait_file(p: &Path) -> String {
     let t0 = Instant::now();
-    while t0.elapsed() < Duration::from_secs(15) {
+    while t0.elapsed() < Duration::from_secs(30) {
         if let Ok(s) = std::fs::read_to_string(p) {
             if s.ends_with('\n') {
                 return s;
