@@ -11,7 +11,7 @@ use crate::error::Result;
 use crate::evolve::store::{HistoryRow, RunDir};
 use crate::io::{load_ron, write_atomic};
 use crate::posteval::{report, social::behaviour_name, sweep::Sweep};
-use crate::task::Behaviour;
+use crate::task::{Behaviour, Condition};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -32,7 +32,7 @@ fn first_at(h: &[HistoryRow], level: f64) -> String {
 fn sweep_figures(dir: &Path, s: &Sweep, rank: u32) -> Result<()> {
     for (b, tag) in [(Behaviour::Phototaxis, "a"), (Behaviour::Antiphototaxis, "b")] {
         let rows = |c: &'static str| s.rows.iter().filter(move |r| r.behaviour == b && r.condition == c);
-        let conds = ["FL", "FR", "BL", "BR"];
+        let conds = Condition::ALL.map(|c| c.name());
         let success: Vec<Series> = conds
             .iter()
             .map(|c| Series { name: c.to_string(), points: rows(c).map(|r| (r.length as f64, r.success)).collect() })

@@ -159,7 +159,7 @@ mod tests {
     use Behaviour::*;
 
     fn rows(anti: [f64; 4], anti_control: [f64; 4], photo: [f64; 4]) -> Vec<T2Row<'static>> {
-        let c = ["FL", "FR", "BL", "BR"];
+        let c = crate::task::Condition::ALL.map(|c| c.name());
         let row = |behaviour, i: usize, s: f64, ctl: f64| T2Row {
             behaviour,
             condition: c[i],

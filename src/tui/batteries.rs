@@ -8,6 +8,7 @@ use super::results::{Row, TableKind, TableView};
 use super::shipped::NamedGenome;
 use crate::model::Model;
 use crate::posteval::{individual, social, sweep, Options};
+use crate::task::demo::Condition;
 use crate::task::Behaviour;
 use crate::Error;
 use std::sync::atomic::AtomicBool;
@@ -130,7 +131,7 @@ impl Job for BatteryJob {
                 let ours = (1..=SWEEP_MAX_LEN)
                     .map(|l| {
                         let r = |c: &str| t.rows.iter().find(|r| r.length == l && r.condition == c);
-                        let conds = ["FL", "FR", "BL", "BR"];
+                        let conds = Condition::ALL.map(|c| c.name());
                         Row {
                             label: format!("L {l}"),
                             values: conds.iter().map(|&c| r(c).map(|r| r.success)).collect(),

@@ -3,6 +3,7 @@
 //! Tables pane shows what each shipped agent scored without running a battery again.
 
 use super::results::{Row, TableKind, TableView};
+use crate::task::demo::Condition;
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
@@ -108,7 +109,8 @@ fn tables(name: &str, from: &str, t1: &str, t2: &str, sweep: &str) -> Vec<TableV
             .iter()
             .map(|l| {
                 let ls = l.to_string();
-                let rows: Vec<&HashMap<&str, &str>> = ["FL", "FR", "BL", "BR"]
+                let rows: Vec<&HashMap<&str, &str>> = Condition::ALL
+                    .map(|c| c.name())
                     .iter()
                     .filter_map(|c| {
                         sw.iter().find(|r| {
