@@ -74,19 +74,10 @@ pub fn main(a: Args) -> Result<()> {
     // Under a file (`keep.csv/t.csv`): refused now, not after the trial has run.
     super::check_output("--csv", Some(&a.csv))?;
     let resolved = mimic::genome_source::GenomeSource::resolve(&a.genome)?;
+    // A model error (an IR table that cannot be read) names the file whose settings asked for it.
+    let model = Model::new(resolved.settings(a.config.as_deref(), a.kernel)?)
+        .map_err(|e| Error::input(format!("{}: {e}", a.config.as_deref().unwrap_or(&a.genome).display())))?;
     let g = resolved.genome;
-    let model = match (&a.config, resolved.config) {
-        (Some(p), _) => Model::new(mimic::evolve::store::load_config(p)?)
-            .map_err(|e| mimic::Error::input(format!("{}: {e}", p.display())))?,
-        (None, Some(c)) => Model::new(c).map_err(|e| mimic::Error::input(format!("{}: {e}", a.genome.display())))?,
-        (None, None) => Model::default_model(),
-    };
-    let model = match a.kernel {
-        Some(k) if k != model.cfg.kernel => {
-            Model::new(mimic::Config { kernel: k, ..model.cfg.clone() }).map_err(Error::input)?
-        }
-        _ => model,
-    };
     let params = g.genes.decode(model.cfg.dt);
     if let Some(b) = a.social.as_deref() {
         let behaviour = if b == "anti" { Behaviour::Antiphototaxis } else { Behaviour::Phototaxis };
