@@ -6,7 +6,7 @@
 use crate::brain::Genome;
 use crate::config::Config;
 use crate::error::{Error, Result};
-use crate::io::{load_ron, lock_file, read_text, ron_error, write_atomic};
+use crate::io::{lock_file, read_text, ron_error, write_atomic};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -331,8 +331,9 @@ impl RunDir {
 
     pub fn load_checkpoint(&self, info: &RunInfo) -> Result<Checkpoint> {
         let p = self.file(CHECKPOINT_FILE);
-        let c: Checkpoint = load_ron(&p, "checkpoint")
-            .map_err(|e| std::fs::read_to_string(&p).ok().and_then(|text| bad_genome_in(&p, &text)).unwrap_or(e))?;
+        let text = read_text(&p, "checkpoint")?;
+        let c: Checkpoint = ron::from_str(&text)
+            .map_err(|e| bad_genome_in(&p, &text).unwrap_or_else(|| ron_error(&p, "checkpoint", &e)))?;
         if c.format != FORMAT_VERSION || c.phase != info.phase || c.seed != info.seed {
             return Err(Error::input(format!(
                 "{}: belongs to another run (format {}, phase {}, seed {}) than {RUN_FILE} (phase {}, seed {})",
