@@ -192,7 +192,7 @@ fn the_per_repetition_outcomes_add_up_to_the_same_table() {
     for control in [false, true] {
         let spec = social::Spec { behaviours: &BOTH, control, ..Default::default() };
         let plain = social::run(&m, &p, &opt(5, 2), spec, &no(), |_, _| {}).unwrap();
-        let (t, out) = per_rep::run(&m, &p, &opt(5, 1), spec, &no(), |_, _| {}).unwrap();
+        let (t, out) = social::run_with_outcomes(&m, &p, &opt(5, 1), spec, &no(), |_, _| {}).unwrap();
         assert_eq!(t, plain);
         assert_eq!(social::csv(&t), social::csv(&plain));
         assert_eq!(out.len(), 2 * 4 * 5);
@@ -215,5 +215,5 @@ fn the_per_repetition_outcomes_add_up_to_the_same_table() {
     let who = Demonstrator::StopsAfter(15);
     let spec = social::Spec { behaviours: &BOTH, demonstrator: who, control: false };
     let probe = social::run(&m, &p, &opt(5, 2), spec, &no(), |_, _| {}).unwrap();
-    assert_eq!(per_rep::run(&m, &p, &opt(5, 2), spec, &no(), |_, _| {}).unwrap().0, probe);
+    assert_eq!(social::run_with_outcomes(&m, &p, &opt(5, 2), spec, &no(), |_, _| {}).unwrap().0, probe);
 }

@@ -255,7 +255,7 @@ pub fn main(a: Args) -> Result<()> {
             let demonstrator = stop_after.map_or(Demonstrator::Moving, Demonstrator::StopsAfter);
             let spec = social::Spec { behaviours: &bs, demonstrator, control };
             let pr = progress("social", common.quiet);
-            let (t, out) = per_rep::run(&l.model, &l.params, &l.opt, spec, &stop, pr)?;
+            let (t, out) = social::run_with_outcomes(&l.model, &l.params, &l.opt, spec, &stop, pr)?;
             write_atomic(&file, per_rep::csv(&l.opt, spec, &out, l.model.cfg.follow_cm).as_bytes())?;
             finish(&common, report::table2(&t), Some(social::csv(&t)), &l.label, t0)
         }

@@ -1,34 +1,14 @@
-//! Table 2 one repetition at a time (`mimic post-eval social --per-rep FILE`): the same
-//! battery as [`social::run`] (the table is the same, bit for bit), and beside it one CSV
-//! row per behaviour × group × repetition with that repetition's demo-trial and the class
-//! of each of its 8 copy-trials. It tells which repetitions make a table's E3, E4 or
-//! E5, so that `mimic trial --social B --condition C --rep R --seed S` can trace them.
+//! Table 2 one repetition at a time (`mimic post-eval social --per-rep FILE`): beside
+//! the table of [`social::run_with_outcomes`] (the same as [`social::run`]'s, bit for
+//! bit), one CSV row per behaviour × group × repetition with that repetition's
+//! demo-trial and the class of each of its 8 copy-trials. It tells which repetitions
+//! make a table's E3, E4 or E5, so that `mimic trial --social B --condition C --rep R
+//! --seed S` can trace them.
 
-use super::social::{self, classify, Class, RepOutcome, RepOutcomes, Spec, Table2};
+use super::social::{self, classify, Class, RepOutcome, RepOutcomes, Spec};
 use super::Options;
-use crate::brain::CtrnnParams;
-use crate::error::Result;
-use crate::model::Model;
 use crate::task::Condition;
 use std::fmt::Write;
-use std::sync::atomic::AtomicBool;
-
-/// Table 2 of what `spec` asks (as [`social::run`] gives it) and the outcome of every
-/// repetition, in
-/// [`social::rep_unit`]'s order.
-pub fn run(
-    model: &Model,
-    params: &CtrnnParams,
-    opt: &Options,
-    spec: Spec,
-    cancel: &AtomicBool,
-    progress: impl FnMut(u64, u64),
-) -> Result<(Table2, Vec<RepOutcomes>)> {
-    opt.check()?;
-    let out = social::outcomes(model, params, opt, spec, 0..opt.reps, cancel, progress)?;
-    let counts = social::tally(&out, spec.behaviours.len(), opt.reps as usize, model.cfg.follow_cm);
-    Ok((social::table(opt.reps, opt.seed, spec, &counts), out))
-}
 
 /// The class of every copy-trial of one repetition, counted: S, E3, E4, E5.
 pub fn classes(r: &RepOutcome, follow_cm: f64) -> [u32; 4] {

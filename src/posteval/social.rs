@@ -309,9 +309,23 @@ pub fn run(
     cancel: &AtomicBool,
     progress: impl FnMut(u64, u64),
 ) -> Result<Table2> {
+    run_with_outcomes(model, params, opt, spec, cancel, progress).map(|(t, _)| t)
+}
+
+/// [`run`], and beside the table the outcome of every repetition, in [`rep_unit`]'s
+/// order (what `mimic post-eval social --per-rep` writes: `posteval::per_rep`).
+pub fn run_with_outcomes(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    spec: Spec,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<(Table2, Vec<RepOutcomes>)> {
     opt.check()?;
-    let counts = count(model, params, opt, spec, 0..opt.reps, cancel, progress)?;
-    Ok(table(opt.reps, opt.seed, spec, &counts))
+    let out = outcomes(model, params, opt, spec, 0..opt.reps, cancel, progress)?;
+    let counts = tally(&out, spec.behaviours.len(), opt.reps as usize, model.cfg.follow_cm);
+    Ok((table(opt.reps, opt.seed, spec, &counts), out))
 }
 
 /// The counts of repetitions `reps` (a slice of the battery) of what `spec` asks: per
