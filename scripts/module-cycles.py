@@ -42,14 +42,12 @@ for m, src in files.items():
     for line in src.split("\n"):
         if line.strip().startswith("//"):
             continue
-        refs = [r for r in re.findall(r"\bcrate::([a-z_0-9]+(?:::[a-z_0-9]+)*)", line)]
+        refs = re.findall(r"\bcrate::([a-z_0-9]+(?:::[a-z_0-9]+)*)", line)
         refs += [(parent + "::" + r) if parent else r for r in re.findall(r"\bsuper::([a-z_0-9]+(?:::[a-z_0-9]+)*)", line)]
         for ref in refs:
             r = resolve(ref)
-            if r is None or r == m or not m or m.startswith(r + "::") and False:
-                continue
-            if r.startswith(m + "::"):
-                continue  # a parent naming its children
+            if r is None or r == m or not m or r.startswith(m + "::"):
+                continue  # itself, the crate root, or a parent naming its children
             uses[m].setdefault(r, line.strip())
 
 # Strongly connected components (Tarjan).
@@ -84,9 +82,9 @@ for v in sorted(mods):
     if v not in index:
         visit(v)
 # The same for the crate's top-level modules (src/x.rs or src/x/), each taken whole.
-files_uses = uses
+file_uses = uses
 uses = collections.defaultdict(dict)
-for a, bs in files_uses.items():
+for a, bs in file_uses.items():
     for b, line in bs.items():
         ta, tb = a.split("::")[0], b.split("::")[0]
         if ta and tb and ta != tb:
