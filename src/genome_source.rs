@@ -2,16 +2,21 @@
 //! a genome file (RON `GenomeFile`, or a bare list of genes), a run directory (its best.ron,
 //! with its run.ron's settings), or a replication's agent file (phase2/run-NN/agent.ron,
 //! batteries/agent-K.ron, with the replication's phase-2 settings: `replicate::agent_genome`).
+//!
+//! A genome file comes with the settings it was evolved under when it sits where mimic
+//! put it: beside a run.ron (a run's best.ron), or inside a replication (a published
+//! replication's champions/phase1/seed-K.ron and champions/phase2/agent-K.ron), with the
+//! replication's settings of the phase the file records. Elsewhere it comes with none.
 
 use crate::config::{Config, Kernel};
 use crate::error::{Error, Result};
-use crate::evolve::store::{load_config, load_genome, GenomeFile, RunDir, BEST_FILE};
+use crate::evolve::store::{load_config, load_genome, GenomeFile, RunDir, BEST_FILE, RUN_FILE};
 use std::path::Path;
 
 /// Which of the three forms a path was.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum GenomeSource {
-    /// A genome file: no settings come with it.
+    /// A genome file (with the settings of the run or replication it sits in, if any).
     File,
     /// A run directory of this phase: its best.ron.
     RunDir { phase: u8 },
@@ -19,8 +24,8 @@ pub enum GenomeSource {
     Agent,
 }
 
-/// A resolved `--genome`: the genome, the settings that came with it (None for a plain
-/// genome file, or an agent file outside any replication), and its form.
+/// A resolved `--genome`: the genome, the settings that came with it (None for a genome
+/// or agent file outside any run or replication), and its form.
 #[derive(Clone, Debug)]
 pub struct Resolved {
     pub genome: GenomeFile,
@@ -46,8 +51,26 @@ impl GenomeSource {
             });
         }
         let (genome, config, agent) = crate::replicate::agent_genome::load(path)?;
-        Ok(Resolved { genome, config, source: if agent { GenomeSource::Agent } else { GenomeSource::File } })
+        if agent {
+            return Ok(Resolved { genome, config, source: GenomeSource::Agent });
+        }
+        let config = settings_beside(path, &genome)?;
+        Ok(Resolved { genome, config, source: GenomeSource::File })
     }
+}
+
+/// The settings of a genome file that sits in a run directory (a run.ron beside it), or
+/// in a replication and records its phase (that phase's settings of the replication).
+fn settings_beside(path: &Path, genome: &GenomeFile) -> Result<Option<Config>> {
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let run = RunDir::new(if dir.as_os_str().is_empty() { Path::new(".") } else { dir });
+    if run.file(RUN_FILE).exists() {
+        return Ok(Some(run.load_info()?.config));
+    }
+    Ok(match genome.phase {
+        Some(phase) => crate::replicate::agent_genome::replication_config(path, phase)?,
+        None => None,
+    })
 }
 
 impl Resolved {

@@ -50,9 +50,12 @@ fn check(
     who: Demonstrator,
     t: &Path,
 ) -> usize {
+    // The settings `--genome` comes with (a champion inside saved/replications/ comes with
+    // its replication's, for the phase it records), or `--config`'s.
+    let resolved = mimic::genome_source::GenomeSource::resolve(Path::new(genome)).unwrap();
     let model = match config {
         Some(p) => Model::new(load_config(Path::new(p)).unwrap()).unwrap(),
-        None => Model::default_model(),
+        None => Model::new(resolved.settings(None, None).unwrap()).unwrap(),
     }
     .for_batteries();
     let params = load_genome(Path::new(genome)).unwrap().genes.decode(model.cfg.dt);

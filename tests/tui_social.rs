@@ -18,7 +18,7 @@ use tui_support::{lab, screen};
 fn a_social_run_steps_training_demo_then_eight_copies_and_back() {
     let app = lab(false);
     let spec = TrialSpec { social: Some((Behaviour::Antiphototaxis, Condition::ALL[2])), ..TrialSpec::default() };
-    let run = build(&app.model, &app.genomes[0].file, &spec);
+    let run = build(&app.genomes[0].model, &app.genomes[0].file, &spec);
     let mut s = Stepper::new(spec, run);
     // C-9: an antiphototaxis demonstrator is taught with a tone trial first.
     assert_eq!(s.info.segments[0].name, "training 1 (tone)");
@@ -61,13 +61,13 @@ fn a_social_run_steps_training_demo_then_eight_copies_and_back() {
 fn next_segment_computes_steps_not_yet_taken() {
     let app = lab(false);
     let spec = TrialSpec { social: Some((Behaviour::Phototaxis, Condition::ALL[0])), ..TrialSpec::default() };
-    let mut s = Stepper::new(spec.clone(), build(&app.model, &app.genomes[0].file, &spec));
+    let mut s = Stepper::new(spec.clone(), build(&app.genomes[0].model, &app.genomes[0].file, &spec));
     s.next_segment();
     assert!(s.segs[s.cursor] == 1 && s.cursor + 1 == s.records.len());
     assert_eq!(s.shown().step, 0);
     // An individual trial has one segment: ] runs it to its end.
     let one = TrialSpec::default();
-    let mut t = Stepper::new(one.clone(), build(&app.model, &app.genomes[0].file, &one));
+    let mut t = Stepper::new(one.clone(), build(&app.genomes[0].model, &app.genomes[0].file, &one));
     t.next_segment();
     assert!(t.at_end());
 }

@@ -38,7 +38,7 @@ pub fn threads_flag(t: Option<&str>) -> Result<usize> {
 
 /// `--genome`'s help, the same for every command that takes a genome
 /// (`mimic::genome_source::GenomeSource::resolve` reads it).
-pub const GENOME_HELP: &str = "Genome file (RON), a run directory (its best.ron, with its run.ron's settings), or a replication's agent file (phase2/run-NN/agent.ron, batteries/agent-K.ron, with the replication's phase-2 settings); --config replaces those settings";
+pub const GENOME_HELP: &str = "Genome file (RON; inside a run directory with its run.ron's settings, inside a replication with the replication's settings of the phase it records, else the defaults), a run directory (its best.ron, with its run.ron's settings), or a replication's agent file (phase2/run-NN/agent.ron, batteries/agent-K.ron, with the replication's phase-2 settings); --config replaces those settings";
 
 /// An output file flag, checked before any work: not a directory, and not under a file.
 /// (A missing parent directory is made when the file is written.)

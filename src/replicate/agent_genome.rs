@@ -41,10 +41,15 @@ pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>, bool)> {
     } else {
         return Err(plain);
     };
+    Ok((g, replication_config(path, 2)?, true))
+}
+
+/// The settings of `phase` of the nearest replication enclosing `path` (a replicate.ron
+/// among its four nearest ancestors), or None outside any replication.
+pub fn replication_config(path: &Path, phase: u8) -> Result<Option<Config>> {
     let plan = path.ancestors().skip(1).take(4).map(|d| d.join(PLAN_FILE)).find(|p| p.exists());
-    let config = match plan {
-        Some(p) => Some(load_ron::<Plan>(&p, "replication plan")?.config_of(2).clone()),
-        None => None,
-    };
-    Ok((g, config, true))
+    match plan {
+        Some(p) => Ok(Some(load_ron::<Plan>(&p, "replication plan")?.config_of(phase).clone())),
+        None => Ok(None),
+    }
 }

@@ -146,6 +146,19 @@ pub fn world_of(setup: &TrialSetup, sensors: SensorModel) -> World {
 }
 
 impl TrialState {
+    /// The goal radius, cm (§7: the trial ends within it).
+    pub fn goal_cm(&self) -> f64 {
+        self.cfg.goal
+    }
+    /// How far, as a multiple of d0, an antiphototaxis trial must get (§7).
+    pub fn anti_goal_factor(&self) -> f64 {
+        self.cfg.anti_factor
+    }
+    /// The trial's length limit, steps.
+    pub fn max_steps(&self) -> u32 {
+        self.cfg.max_steps
+    }
+
     /// The rule state at the start of a trial whose robots (or centroid) start `d0` from
     /// the light.
     pub fn new(cfg: &Config, setup: &TrialSetup, kind: TrialKind, d0: f64) -> TrialState {

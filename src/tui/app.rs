@@ -15,7 +15,6 @@ use super::watch::{HistoryUpdate, StatusUpdate};
 use crate::evolve::run::Progress;
 use crate::evolve::status::{self, Record, RunStatus, State};
 use crate::evolve::store::HistoryRow;
-use crate::model::Model;
 use crate::task::record::StepRecord;
 use crossterm::event::{KeyCode, KeyEvent};
 use std::path::PathBuf;
@@ -164,7 +163,6 @@ pub struct Frozen {
 pub struct App {
     pub theme: Theme,
     pub ascii: bool,
-    pub model: Model,
     pub genomes: Vec<NamedGenome>,
     pub stepper: Stepper,
     pub runs: Vec<RunCurve>,
@@ -217,16 +215,14 @@ impl App {
     /// The lab on its first screen: the first genome stepping a phototaxis trial.
     pub fn new(genomes: Vec<NamedGenome>, layouts: Vec<PaneLayout>, theme: Theme, ascii: bool) -> App {
         assert!(!genomes.is_empty() && !layouts.is_empty());
-        let model = Model::default_model();
         let spec = TrialSpec::default();
-        let run = stepper::build(&model, &genomes[0].file, &spec);
+        let run = stepper::build(&genomes[0].model, &genomes[0].file, &spec);
         let mut s = Stepper::new(spec, run);
         s.playing = true;
         s.auto_next = true;
         App {
             theme,
             ascii,
-            model,
             genomes,
             stepper: s,
             runs: vec![],
@@ -340,8 +336,11 @@ impl App {
         if !self.trial_shown() {
             return false;
         }
-        let (model, genomes) = (&self.model, &self.genomes);
-        let changed = self.stepper.tick(|spec| stepper::build(model, &genomes[spec.genome].file, spec));
+        let genomes = &self.genomes;
+        let changed = self.stepper.tick(|spec| {
+            let g = &genomes[spec.genome];
+            stepper::build(&g.model, &g.file, spec)
+        });
         changed && self.frozen.is_none()
     }
 
@@ -359,7 +358,8 @@ impl App {
     }
 
     pub fn start_trial(&mut self, spec: TrialSpec) {
-        let run = stepper::build(&self.model, &self.genomes[spec.genome].file, &spec);
+        let g = &self.genomes[spec.genome];
+        let run = stepper::build(&g.model, &g.file, &spec);
         self.stepper.replace(spec, run);
     }
 

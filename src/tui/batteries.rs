@@ -77,7 +77,7 @@ struct BatteryJob {
 pub fn make(kind: usize, genome: &NamedGenome, reps: u64) -> Result<Box<dyn Job>, String> {
     let battery = *ALL.get(kind).ok_or("no such battery")?;
     let reps = u32::try_from(reps).map_err(|_| "too many repetitions".to_string())?;
-    Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps, model: Model::default_model() }))
+    Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps, model: genome.model.clone() }))
 }
 
 /// A Table-2 row's 8 cells with only the two S columns (F, B) filled.

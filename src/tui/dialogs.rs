@@ -4,7 +4,6 @@ use super::app::{App, Request};
 use super::forms::{Dialog, Field, Form, FormKind};
 use super::shipped::NamedGenome;
 use super::stepper::{LightPlace, TrialSpec};
-use crate::evolve::store::{load_genome, BEST_FILE};
 use crate::task::{Behaviour, Condition, TrialKind};
 use std::path::PathBuf;
 
@@ -104,15 +103,15 @@ impl App {
         self.genomes.iter().map(|g| g.name.as_str()).collect()
     }
 
-    /// Adds the best genome of every watched run that has one.
+    /// Adds the best genome of every watched run that has one, with its run.ron's
+    /// settings (as `--genome DIR` resolves it).
     pub fn refresh_genomes(&mut self) {
         for r in &self.runs {
             let Some(dir) = &r.dir else { continue };
-            let name = format!("run/{}", r.label);
-            let Ok(file) = load_genome(&dir.join(BEST_FILE)) else { continue };
-            match self.genomes.iter_mut().find(|g| g.name == name) {
-                Some(g) => g.file = file,
-                None => self.genomes.push(NamedGenome { name, file }),
+            let Ok(g) = NamedGenome::load(format!("run/{}", r.label), dir) else { continue };
+            match self.genomes.iter_mut().find(|h| h.name == g.name) {
+                Some(h) => *h = g,
+                None => self.genomes.push(g),
             }
         }
     }

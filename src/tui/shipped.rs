@@ -1,31 +1,44 @@
-//! What ships inside the binary: champion genomes and pane layouts, embedded with
-//! `include_str!` so the lab opens on something alive with no files around it.
+//! What ships inside the binary: champion genomes with the settings they were evolved
+//! under, and pane layouts, embedded with `include_str!` so the lab opens on something
+//! alive with no files around it.
 
+use crate::config::Config;
 use crate::evolve::store::{parse_genome, GenomeFile};
+use crate::genome_source::GenomeSource;
+use crate::model::Model;
+use crate::replicate::plan::Plan;
+use std::path::Path;
 
-/// Shipped genomes, (name, RON text). The first is the one the lab opens on.
-pub const GENOMES: &[(&str, &str)] = &[
+const PLAN_2026: &str = include_str!("../../saved/replications/seed-2026/replicate.ron");
+const PLAN_7021: &str = include_str!("../../saved/replications/seed-7021/replicate.ron");
+
+/// Shipped genomes, (name, RON text, the replicate.ron of the replication it comes from).
+/// The first is the one the lab opens on. A replication's genome runs under that
+/// replication's settings of the phase it records, as `--genome` gives them to the same
+/// file in saved/ (`GenomeSource::resolve`); the others (outside any replication) under
+/// the defaults.
+pub const GENOMES: &[(&str, &str, Option<&str>)] = &[
     // The best agent of the two replications by the rule written before seed 7021's
     // batteries (saved/replications/seed-7021/PLAN.md): seed 7021's battery agent 1, which
     // learns antiphototaxis from a demonstrator in all four conditions.
-    ("7021/agent-1", include_str!("../../saved/replications/seed-7021/champions/phase2/agent-1.ron")),
+    ("7021/agent-1", include_str!("../../saved/replications/seed-7021/champions/phase2/agent-1.ron"), Some(PLAN_7021)),
     // Each replication's battery agents (best-ranked first) and seeding genomes (phase
     // 1): `mimic replicate --out DIR --publish saved/replications/seed-S`.
-    ("2026/agent-0", include_str!("../../saved/replications/seed-2026/champions/phase2/agent-0.ron")),
-    ("2026/agent-1", include_str!("../../saved/replications/seed-2026/champions/phase2/agent-1.ron")),
-    ("2026/agent-2", include_str!("../../saved/replications/seed-2026/champions/phase2/agent-2.ron")),
-    ("2026/agent-3", include_str!("../../saved/replications/seed-2026/champions/phase2/agent-3.ron")),
-    ("7021/agent-0", include_str!("../../saved/replications/seed-7021/champions/phase2/agent-0.ron")),
-    ("7021/agent-2", include_str!("../../saved/replications/seed-7021/champions/phase2/agent-2.ron")),
-    ("7021/agent-3", include_str!("../../saved/replications/seed-7021/champions/phase2/agent-3.ron")),
-    ("2026/seed-0", include_str!("../../saved/replications/seed-2026/champions/phase1/seed-0.ron")),
-    ("2026/seed-1", include_str!("../../saved/replications/seed-2026/champions/phase1/seed-1.ron")),
-    ("2026/seed-2", include_str!("../../saved/replications/seed-2026/champions/phase1/seed-2.ron")),
-    ("7021/seed-0", include_str!("../../saved/replications/seed-7021/champions/phase1/seed-0.ron")),
-    ("7021/seed-1", include_str!("../../saved/replications/seed-7021/champions/phase1/seed-1.ron")),
-    ("7021/seed-2", include_str!("../../saved/replications/seed-7021/champions/phase1/seed-2.ron")),
-    ("demo", include_str!("../../saved/demo.ron")),
-    ("switcher", include_str!("../../saved/switcher.ron")),
+    ("2026/agent-0", include_str!("../../saved/replications/seed-2026/champions/phase2/agent-0.ron"), Some(PLAN_2026)),
+    ("2026/agent-1", include_str!("../../saved/replications/seed-2026/champions/phase2/agent-1.ron"), Some(PLAN_2026)),
+    ("2026/agent-2", include_str!("../../saved/replications/seed-2026/champions/phase2/agent-2.ron"), Some(PLAN_2026)),
+    ("2026/agent-3", include_str!("../../saved/replications/seed-2026/champions/phase2/agent-3.ron"), Some(PLAN_2026)),
+    ("7021/agent-0", include_str!("../../saved/replications/seed-7021/champions/phase2/agent-0.ron"), Some(PLAN_7021)),
+    ("7021/agent-2", include_str!("../../saved/replications/seed-7021/champions/phase2/agent-2.ron"), Some(PLAN_7021)),
+    ("7021/agent-3", include_str!("../../saved/replications/seed-7021/champions/phase2/agent-3.ron"), Some(PLAN_7021)),
+    ("2026/seed-0", include_str!("../../saved/replications/seed-2026/champions/phase1/seed-0.ron"), Some(PLAN_2026)),
+    ("2026/seed-1", include_str!("../../saved/replications/seed-2026/champions/phase1/seed-1.ron"), Some(PLAN_2026)),
+    ("2026/seed-2", include_str!("../../saved/replications/seed-2026/champions/phase1/seed-2.ron"), Some(PLAN_2026)),
+    ("7021/seed-0", include_str!("../../saved/replications/seed-7021/champions/phase1/seed-0.ron"), Some(PLAN_7021)),
+    ("7021/seed-1", include_str!("../../saved/replications/seed-7021/champions/phase1/seed-1.ron"), Some(PLAN_7021)),
+    ("7021/seed-2", include_str!("../../saved/replications/seed-7021/champions/phase1/seed-2.ron"), Some(PLAN_7021)),
+    ("demo", include_str!("../../saved/demo.ron"), None),
+    ("switcher", include_str!("../../saved/switcher.ron"), None),
 ];
 
 /// Shipped layouts, (name, RON text). "default" must exist.
@@ -36,19 +49,40 @@ pub const LAYOUTS: &[(&str, &str)] = &[
     ("lab", include_str!("../../layouts/lab.ron")),
 ];
 
-/// A genome the lab can step: where it came from and the file.
-#[derive(Clone, Debug, PartialEq)]
+/// A genome the lab can step: where it came from, the file, and the model it runs under
+/// (its settings: the lab steps it and runs its batteries as `mimic trial` and
+/// `mimic post-eval --genome` do).
+#[derive(Clone, Debug)]
 pub struct NamedGenome {
     pub name: String,
     pub file: GenomeFile,
+    pub model: Model,
+}
+
+impl NamedGenome {
+    /// A genome as `--genome PATH` names it (a genome file, a run directory or an agent
+    /// file), with the settings that came with it (`GenomeSource::resolve`).
+    pub fn load(name: String, path: &Path) -> Result<NamedGenome, String> {
+        let r = GenomeSource::resolve(path).map_err(|e| e.to_string())?;
+        let model = Model::new(r.settings(None, None).map_err(|e| e.to_string())?)?;
+        Ok(NamedGenome { name, file: r.genome, model })
+    }
+}
+
+/// The settings of a shipped genome: its replication's for the phase it records.
+fn shipped_config(file: &GenomeFile, plan: Option<&str>) -> Option<Config> {
+    let plan: Plan = ron::from_str(plan?).ok()?;
+    Some(plan.config_of(file.phase.unwrap_or(1)).clone())
 }
 
 /// The shipped genomes, parsed (a broken shipped file is a build bug: tests parse them all).
 pub fn genomes() -> Vec<NamedGenome> {
     GENOMES
         .iter()
-        .filter_map(|(name, text)| {
-            parse_genome(text).ok().map(|file| NamedGenome { name: format!("shipped/{name}"), file })
+        .filter_map(|(name, text, plan)| {
+            let file = parse_genome(text).ok()?;
+            let model = Model::new(shipped_config(&file, *plan).unwrap_or_default()).ok()?;
+            Some(NamedGenome { name: format!("shipped/{name}"), file, model })
         })
         .collect()
 }

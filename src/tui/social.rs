@@ -23,10 +23,12 @@ pub struct SocialRun {
 
 impl SocialRun {
     pub fn new(model: &Model, params: &CtrnnParams, seed: u64, b: Behaviour, c: Condition) -> SocialRun {
+        // The battery's model, as `mimic trial --social` runs it (full-length demos).
+        let model = model.for_batteries();
         let src = RepSource { seed, behaviour: b, condition: c, rep: 0 };
-        let ep = episode(model, params, src, crate::task::demo::Demonstrator::Moving, None);
+        let ep = episode(&model, params, src, crate::task::demo::Demonstrator::Moving, None);
         let mut run = SocialRun {
-            model: model.clone(),
+            model,
             behaviour: b,
             condition: c,
             last: record_of(&ep).expect("an episode starts with training"),

@@ -71,9 +71,9 @@ impl TrialRun for IndividualTrial {
         TrialInfo {
             label: format!("{what}, {n} robot{}", if n == 1 { "" } else { "s" }),
             segments: vec![Segment { name: what.into(), roles: vec![Role::Clone; n], d0: self.d0 }],
-            goal_cm: 5.0,
-            far_factor: 1.5,
-            max_steps: 600,
+            goal_cm: self.goal_cm(),
+            far_factor: self.anti_goal_factor(),
+            max_steps: self.max_steps(),
             end: self.end.map(|e| format!("{e:?}")),
             score: self.end.map(|_| self.score()),
         }

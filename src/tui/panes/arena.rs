@@ -1,6 +1,6 @@
 //! Arena: the robots as discs with heading marks (demonstrator and learner drawn
 //! apart, and labelled so it reads without colour, with an arrow for the heading), their
-//! trails, the light with its 5 cm goal circle and the 1.5·d0 circle, the tone while it
+//! trails, the light with its goal circle (goal_cm) and too-far circle (anti_goal_factor·d0), the tone while it
 //! sounds; zoom and follow. The title names the segment shown (training, demo, copy N),
 //! the bottom line says whose light distance `d` is, and `i` toggles a legend of every
 //! mark; how a trial ended is written inside the arena, wrapped, never cut.
@@ -8,7 +8,7 @@
 use super::frame;
 use crate::sim::robot::BODY_RADIUS_CM;
 use crate::tui::app::{App, View};
-use crate::tui::trial_run::Role;
+use crate::tui::trial_run::{Role, TrialInfo};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
@@ -131,7 +131,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         notes.push(Line::from(Span::styled(format!("over: {e}{score}"), t.warn())));
     }
     if app.arena.legend {
-        notes.extend(legend(app, &seg.roles).into_iter().map(|l| Line::from(Span::styled(l, t.dim()))));
+        notes.extend(legend(app, info, &seg.roles).into_iter().map(|l| Line::from(Span::styled(l, t.dim()))));
     }
     if !notes.is_empty() && inner.width > 0 {
         let w = inner.width as usize;
@@ -166,7 +166,7 @@ pub fn arrow(theta: f64, ascii: bool) -> &'static str {
 }
 
 /// The legend (`i`): every mark of the arena, and whose distance `d` is.
-pub fn legend(app: &App, roles: &[Role]) -> Vec<String> {
+pub fn legend(app: &App, info: &TrialInfo, roles: &[Role]) -> Vec<String> {
     let a = app.ascii;
     let (sun, dot, arr) = if a { ("*", "o", ">") } else { ("☼", "○", "→") };
     let who = match distance_of(roles) {
@@ -178,7 +178,7 @@ pub fn legend(app: &App, roles: &[Role]) -> Vec<String> {
     let robots =
         if roles.iter().any(|r| *r != Role::Clone) { "D demonstrator · L learner" } else { "1 2 3 the clones" };
     vec![
-        format!("{sun} light · small ring: the 5 cm goal · large ring: 1.5·d0, too far"),
+        format!("{sun} light · small ring: the {} cm goal · large ring: {}·d0, too far", info.goal_cm, info.far_factor),
         format!("{dot}{arr} robot and heading · {robots} · dots: trails"),
         format!("d: {who} distance to the light · i hides this"),
     ]
