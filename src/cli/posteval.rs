@@ -31,8 +31,8 @@ enum Battery {
         #[command(flatten)]
         common: Common,
         /// Which behaviour the demonstrator is taught: anti, photo or both.
-        #[arg(long, default_value = "both", value_parser = ["anti", "photo", "both"])]
-        behaviour: String,
+        #[arg(long, value_enum, default_value_t = Taught::Both)]
+        behaviour: Taught,
         /// Add the two controls from the same taught demonstrators: the no-contact control
         /// (a ghost demonstrator) as S_control and a still demonstrator (motors at zero) as
         /// S_still.
@@ -54,8 +54,8 @@ enum Battery {
     Sweep {
         #[command(flatten)]
         common: Common,
-        #[arg(long, default_value = "both", value_parser = ["anti", "photo", "both"])]
-        behaviour: String,
+        #[arg(long, value_enum, default_value_t = Taught::Both)]
+        behaviour: Taught,
         /// Longest demo-trial, steps (L = 1..=max).
         #[arg(long, default_value = "30", allow_hyphen_values = true)]
         max_len: String,
@@ -100,11 +100,19 @@ struct Common {
     quiet: bool,
 }
 
-fn behaviours(s: &str) -> Vec<Behaviour> {
-    match s {
-        "anti" => vec![Behaviour::Antiphototaxis],
-        "photo" => vec![Behaviour::Phototaxis],
-        _ => vec![Behaviour::Phototaxis, Behaviour::Antiphototaxis],
+/// `--behaviour`: one of the two behaviours, or both.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum Taught {
+    Anti,
+    Photo,
+    Both,
+}
+
+fn behaviours(t: Taught) -> Vec<Behaviour> {
+    match t {
+        Taught::Anti => vec![Behaviour::Antiphototaxis],
+        Taught::Photo => vec![Behaviour::Phototaxis],
+        Taught::Both => Behaviour::ALL.to_vec(),
     }
 }
 
@@ -251,7 +259,7 @@ pub fn main(a: Args) -> Result<()> {
             }
             super::check_output("--per-rep", Some(&file))?;
             let l = load(&common)?;
-            let bs = behaviours(&behaviour);
+            let bs = behaviours(behaviour);
             let demonstrator = stop_after.map_or(Demonstrator::Moving, Demonstrator::StopsAfter);
             let spec = social::Spec { behaviours: &bs, demonstrator, control };
             let pr = progress("social", common.quiet);
@@ -266,14 +274,14 @@ pub fn main(a: Args) -> Result<()> {
             let l = load(&common)?;
             let who = Demonstrator::StopsAfter(k);
             let pr = progress("social", common.quiet);
-            let bs = behaviours(&behaviour);
+            let bs = behaviours(behaviour);
             let spec = social::Spec { behaviours: &bs, demonstrator: who, control: false };
             let t = social::run(&l.model, &l.params, &l.opt, spec, &stop, pr)?;
             finish(&common, report::table2(&t), Some(social::csv(&t)), &l.label, t0)
         }
         Battery::Social { common, behaviour, control, stop_after: None, per_rep: None } => {
             let l = load(&common)?;
-            let bs = behaviours(&behaviour);
+            let bs = behaviours(behaviour);
             let pr = progress("social", common.quiet);
             let spec = social::Spec { behaviours: &bs, control, ..Default::default() };
             let kind = |counts: &[social::GroupCounts]| partial::Counts::social(spec, counts);
@@ -293,7 +301,7 @@ pub fn main(a: Args) -> Result<()> {
         Battery::Sweep { common, behaviour, max_len } => {
             let l = load(&common)?;
             let max = count("--max-len", &max_len, l.model.cfg.max_steps as u64)? as u32;
-            let bs = behaviours(&behaviour);
+            let bs = behaviours(behaviour);
             let pr = progress("sweep", common.quiet);
             let kind = |counts| partial::Counts::Sweep { behaviours: bs.clone(), max_len: max, counts };
             match slice_of(&common, &l, kind(vec![]))? {

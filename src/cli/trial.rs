@@ -6,7 +6,7 @@ use mimic::io::write_atomic;
 use mimic::rng::{stream, Purpose};
 use mimic::task::demo::Demonstrator;
 use mimic::task::record::StepRecord;
-use mimic::task::{setup, Behaviour, IndividualTrial, TrialKind};
+use mimic::task::{setup, Behaviour, Condition, IndividualTrial, TrialKind};
 use mimic::{Error, Model, Result};
 use std::path::PathBuf;
 
@@ -21,16 +21,16 @@ pub struct Args {
     #[arg(long, conflicts_with_all = ["behaviour", "social"])]
     tone: bool,
     /// What the trial rewards when there is no tone: photo or anti.
-    #[arg(long, value_parser = ["photo", "anti"], conflicts_with = "social")]
-    behaviour: Option<String>,
+    #[arg(long, value_enum, conflicts_with = "social")]
+    behaviour: Option<Behaviour>,
     /// Record one repetition of the Social battery instead: the demonstrator is taught
     /// photo or anti, then the demo-trial and the 8 copy-trials (the episode `mimic
     /// post-eval social --seed S` scores as repetition --rep).
-    #[arg(long, value_parser = ["photo", "anti"])]
-    social: Option<String>,
+    #[arg(long, value_enum)]
+    social: Option<Behaviour>,
     /// With --social: FL, FR, BL or BR (light in front/behind; demonstrator left/right).
-    #[arg(long, default_value = "FL", requires = "social")]
-    condition: String,
+    #[arg(long, default_value = "FL", requires = "social", value_parser = condition)]
+    condition: Condition,
     /// With --social: which repetition of the battery.
     #[arg(long, default_value_t = 0, requires = "social")]
     rep: u32,
@@ -64,6 +64,11 @@ pub struct Args {
     kernel: Option<mimic::config::Kernel>,
 }
 
+/// `--condition`: FL, FR, BL or BR (`Condition`'s names, in either case).
+fn condition(s: &str) -> std::result::Result<Condition, String> {
+    s.parse()
+}
+
 pub fn main(a: Args) -> Result<()> {
     if !(1..=3).contains(&a.robots) {
         return Err(Error::input(format!("--robots must be 1, 2 or 3, not {}", a.robots)));
@@ -79,11 +84,10 @@ pub fn main(a: Args) -> Result<()> {
         .map_err(|e| Error::input(format!("{}: {e}", a.config.as_deref().unwrap_or(&a.genome).display())))?;
     let g = resolved.genome;
     let params = g.genes.decode(model.cfg.dt);
-    if let Some(b) = a.social.as_deref() {
-        let behaviour = if b == "anti" { Behaviour::Antiphototaxis } else { Behaviour::Phototaxis };
+    if let Some(behaviour) = a.social {
         let q = super::trial_social::Request {
             behaviour,
-            condition: &a.condition,
+            condition: a.condition,
             seed: a.seed,
             rep: a.rep,
             demonstrator: match (a.ghost, a.still, a.stop_after) {
@@ -97,9 +101,9 @@ pub fn main(a: Args) -> Result<()> {
         eprintln!("{}", super::trial_social::run(&model, &params, &q, &a.csv)?);
         return Ok(());
     }
-    let kind = match (a.tone, a.behaviour.as_deref()) {
+    let kind = match (a.tone, a.behaviour) {
         (true, _) => TrialKind::Tone,
-        (false, Some("anti")) => TrialKind::Antiphototaxis,
+        (false, Some(Behaviour::Antiphototaxis)) => TrialKind::Antiphototaxis,
         _ => TrialKind::Phototaxis,
     };
     let n = a.robots as u64;

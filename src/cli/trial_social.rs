@@ -7,7 +7,7 @@
 //! light on both robots' rows.
 
 use mimic::io::write_atomic;
-use mimic::posteval::social::{behaviour_name, episode, RepSource};
+use mimic::posteval::social::{episode, RepSource};
 use mimic::task::demo::Demonstrator;
 use mimic::task::episode::Stage;
 use mimic::task::record::StepRecord;
@@ -17,20 +17,13 @@ use std::fmt::Write;
 use std::path::Path;
 
 /// What to record.
-pub struct Request<'a> {
+pub struct Request {
     pub behaviour: Behaviour,
-    pub condition: &'a str,
+    pub condition: Condition,
     pub seed: u64,
     pub rep: u32,
     pub demonstrator: Demonstrator,
     pub demo_length: Option<u32>,
-}
-
-fn condition(name: &str) -> Result<Condition> {
-    Condition::ALL
-        .into_iter()
-        .find(|c| c.name().eq_ignore_ascii_case(name))
-        .ok_or_else(|| Error::input(format!("--condition must be FL, FR, BL or BR, not {name:?}")))
 }
 
 fn push(out: &mut String, trial: &str, stage: &Stage) {
@@ -43,7 +36,7 @@ fn push(out: &mut String, trial: &str, stage: &Stage) {
 
 /// Records the episode to `csv`; returns the summary printed to stderr.
 pub fn run(model: &Model, params: &mimic::brain::CtrnnParams, q: &Request, csv: &Path) -> Result<String> {
-    let c = condition(q.condition)?;
+    let c = q.condition;
     let model = model.for_batteries();
     if let Some(l) = q.demo_length {
         if !(1..=model.cfg.max_steps).contains(&l) {
@@ -77,7 +70,7 @@ pub fn run(model: &Model, params: &mimic::brain::CtrnnParams, q: &Request, csv: 
     write_atomic(csv, out.as_bytes())?;
     let mut s = format!(
         "social {} {}{}, seed {} rep {}: demonstrator {} after {trainings} training trial(s)\n",
-        behaviour_name(q.behaviour),
+        q.behaviour.name(),
         c.name(),
         match q.demonstrator {
             Demonstrator::Moving => String::new(),

@@ -53,7 +53,7 @@ pub fn csv(opt: &Options, spec: Spec, out: &[RepOutcomes], follow_cm: f64) -> St
         let _ = write!(
             s,
             "{},{},{},{},{},{},{},{},{},{},{}",
-            social::behaviour_name(src.behaviour),
+            src.behaviour.name(),
             src.condition.name(),
             src.rep,
             d.trained as u8,

@@ -2,7 +2,7 @@
 //! printed underneath for comparison.
 
 use super::individual::Table1;
-use super::social::{behaviour_name, Table2};
+use super::social::Table2;
 use super::sweep::Sweep;
 use crate::task::demo::Condition;
 use crate::task::Behaviour;
@@ -82,7 +82,7 @@ pub fn table2(t: &Table2) -> String {
         let _ = writeln!(
             s,
             "Table 2: social learning, demonstrator taught {} ({} reps, {per} copy-trials per group, seed {}){}",
-            behaviour_name(b),
+            b.name(),
             t.reps,
             t.seed,
             match t.demonstrator.stops_after() {
@@ -162,7 +162,7 @@ pub fn sweep(t: &Sweep) -> String {
         let _ = writeln!(
             s,
             "Demo-length sweep, demonstrator taught {} ({} reps, seed {}): copy success S and forward fraction fw per L",
-            behaviour_name(b),
+            b.name(),
             t.reps,
             t.seed
         );

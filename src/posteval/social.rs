@@ -531,13 +531,6 @@ impl Counts {
     }
 }
 
-pub fn behaviour_name(b: Behaviour) -> &'static str {
-    match b {
-        Behaviour::Phototaxis => "photo",
-        Behaviour::Antiphototaxis => "anti",
-    }
-}
-
 /// CSV: `behaviour,condition,S,E3,E4,E5` (+ `,S_control,S_still`), then the 95 %
 /// intervals of S, E3, E4, E5 (+ S_control, S_still) as `_lo,_hi` pairs.
 impl Table2 {
@@ -561,7 +554,7 @@ pub fn csv(t: &Table2) -> String {
     s.push_str(",S_lo,S_hi,E3_lo,E3_hi,E4_lo,E4_hi,E5_lo,E5_hi");
     s.push_str(if t.control { ",S_control_lo,S_control_hi,S_still_lo,S_still_hi\n" } else { "\n" });
     for r in &t.rows {
-        s.push_str(&format!("{},{},{},{},{},{}", behaviour_name(r.behaviour), r.condition, r.s, r.e3, r.e4, r.e5));
+        s.push_str(&format!("{},{},{},{},{},{}", r.behaviour.name(), r.condition, r.s, r.e3, r.e4, r.e5));
         if let Some(sc) = r.s_control {
             s.push_str(&format!(",{sc}"));
         }

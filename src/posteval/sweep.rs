@@ -5,7 +5,7 @@
 //! streams as the Social battery, so the demo of L steps is the first L steps of
 //! Table 2's demo and the curves differ only by the cut.
 
-use super::social::{behaviour_name, demo_and_copies, episode, outcome_of, training, RepOutcome, RepSource};
+use super::social::{demo_and_copies, episode, outcome_of, training, RepOutcome, RepSource};
 use super::{par_collect, rate, Options};
 use crate::brain::CtrnnParams;
 use crate::error::{Error, Result};
@@ -228,7 +228,7 @@ pub fn csv(s: &Sweep) -> String {
     for r in &s.rows {
         out.push_str(&format!(
             "{},{},{},{},{},{}",
-            behaviour_name(r.behaviour),
+            r.behaviour.name(),
             r.condition,
             r.length,
             r.success,

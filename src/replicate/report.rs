@@ -10,7 +10,7 @@ use super::Event;
 use crate::error::Result;
 use crate::evolve::store::{HistoryRow, RunDir};
 use crate::io::{load_ron, write_atomic};
-use crate::posteval::{report, social::behaviour_name, sweep::Sweep};
+use crate::posteval::{report, sweep::Sweep};
 use crate::task::{Behaviour, Condition};
 use std::fmt::Write;
 use std::path::Path;
@@ -37,7 +37,7 @@ fn sweep_figures(dir: &Path, s: &Sweep, rank: u32) -> Result<()> {
             .iter()
             .map(|c| Series { name: c.to_string(), points: rows(c).map(|r| (r.length as f64, r.success)).collect() })
             .collect();
-        let title = format!("Fig. 6{tag}: copy success vs demo length ({}, agent {rank})", behaviour_name(b));
+        let title = format!("Fig. 6{tag}: copy success vs demo length ({}, agent {rank})", b.name());
         lines(
             &dir.join(format!("fig6{tag}.svg")),
             &title,
@@ -58,7 +58,7 @@ fn sweep_figures(dir: &Path, s: &Sweep, rank: u32) -> Result<()> {
                 points: rows(c).map(|r| (r.length as f64, r.backward)).collect(),
             });
         }
-        let title = format!("Fig. 7{tag}: learner's forward/backward steps ({}, agent {rank})", behaviour_name(b));
+        let title = format!("Fig. 7{tag}: learner's forward/backward steps ({}, agent {rank})", b.name());
         lines(
             &dir.join(format!("fig7{tag}.svg")),
             &title,

@@ -20,6 +20,42 @@ pub enum Behaviour {
     Antiphototaxis,
 }
 
+impl Behaviour {
+    /// Both, in the order the batteries run them with `--behaviour both`.
+    pub const ALL: [Behaviour; 2] = [Behaviour::Phototaxis, Behaviour::Antiphototaxis];
+
+    /// "photo" or "anti": the one spelling of the CLI, the tables, the CSVs and reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Behaviour::Phototaxis => "photo",
+            Behaviour::Antiphototaxis => "anti",
+        }
+    }
+}
+
+impl std::fmt::Display for Behaviour {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Behaviour {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Behaviour, String> {
+        Behaviour::ALL.into_iter().find(|b| b.name() == s).ok_or_else(|| format!("photo or anti, not {s:?}"))
+    }
+}
+
+/// `--behaviour photo|anti` (and `--social`): the names of [`Behaviour::name`].
+impl clap::ValueEnum for Behaviour {
+    fn value_variants<'a>() -> &'a [Self] {
+        &Behaviour::ALL
+    }
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(clap::builder::PossibleValue::new(self.name()))
+    }
+}
+
 /// What a trial asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum TrialKind {

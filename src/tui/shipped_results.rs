@@ -4,6 +4,7 @@
 
 use super::results::{Row, TableKind, TableView};
 use crate::task::demo::Condition;
+use crate::task::Behaviour;
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
@@ -77,8 +78,10 @@ fn tables(name: &str, from: &str, t1: &str, t2: &str, sweep: &str) -> Vec<TableV
         out.push(TableView { kind: TableKind::Individual, about: about.clone(), ours });
     }
     let t2 = csv(t2);
-    for (b, kind) in [("anti", TableKind::SocialAnti), ("photo", TableKind::SocialPhoto)] {
-        let row = |c: &str| t2.iter().find(|r| r.get("behaviour") == Some(&b) && r.get("condition") == Some(&c));
+    for (b, kind) in
+        [(Behaviour::Antiphototaxis, TableKind::SocialAnti), (Behaviour::Phototaxis, TableKind::SocialPhoto)]
+    {
+        let row = |c: &str| t2.iter().find(|r| r.get("behaviour") == Some(&b.name()) && r.get("condition") == Some(&c));
         let mut ours = vec![];
         for side in ["L", "R"] {
             let (Some(f), Some(bk)) = (row(&format!("F{side}")), row(&format!("B{side}"))) else { continue };
@@ -100,9 +103,13 @@ fn tables(name: &str, from: &str, t1: &str, t2: &str, sweep: &str) -> Vec<TableV
         }
     }
     let sw = csv(sweep);
-    for (b, kind) in [("anti", TableKind::SweepAnti), ("photo", TableKind::SweepPhoto)] {
-        let mut lengths: Vec<u32> =
-            sw.iter().filter(|r| r.get("behaviour") == Some(&b)).filter_map(|r| r.get("L")?.parse().ok()).collect();
+    for (b, kind) in [(Behaviour::Antiphototaxis, TableKind::SweepAnti), (Behaviour::Phototaxis, TableKind::SweepPhoto)]
+    {
+        let mut lengths: Vec<u32> = sw
+            .iter()
+            .filter(|r| r.get("behaviour") == Some(&b.name()))
+            .filter_map(|r| r.get("L")?.parse().ok())
+            .collect();
         lengths.sort_unstable();
         lengths.dedup();
         let ours: Vec<Row> = lengths
@@ -114,7 +121,9 @@ fn tables(name: &str, from: &str, t1: &str, t2: &str, sweep: &str) -> Vec<TableV
                     .iter()
                     .filter_map(|c| {
                         sw.iter().find(|r| {
-                            r.get("behaviour") == Some(&b) && r.get("condition") == Some(c) && r.get("L") == Some(&&*ls)
+                            r.get("behaviour") == Some(&b.name())
+                                && r.get("condition") == Some(c)
+                                && r.get("L") == Some(&&*ls)
                         })
                     })
                     .collect();

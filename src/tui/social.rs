@@ -6,7 +6,7 @@
 use super::trial_run::{Role, Segment, TrialInfo, TrialRun};
 use crate::brain::CtrnnParams;
 use crate::model::Model;
-use crate::posteval::social::{behaviour_name, episode, RepSource};
+use crate::posteval::social::{episode, RepSource};
 use crate::task::episode::{Episode, Stage};
 use crate::task::record::StepRecord;
 use crate::task::{Behaviour, Condition};
@@ -89,7 +89,7 @@ impl TrialRun for SocialRun {
         let successes = self.ep.copies.iter().filter(|c| c.success).count();
         TrialInfo {
             // The Arena adds the name of the segment shown (`[`/`]` move between them).
-            label: format!("social {} {}{trained}", behaviour_name(self.behaviour), self.condition.name()),
+            label: format!("social {} {}{trained}", self.behaviour.name(), self.condition.name()),
             segments: self.segments.clone(),
             goal_cm: self.model.cfg.goal_cm,
             far_factor: self.model.cfg.anti_goal_factor,

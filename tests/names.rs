@@ -1,0 +1,27 @@
+//! Behaviours and conditions have one spelling each — the CLI's, the tables', the CSVs'
+//! and the reports' — read and written by the types themselves.
+
+use clap::ValueEnum;
+use mimic::task::{Behaviour, Condition};
+
+#[test]
+fn behaviour_names_round_trip_and_are_the_clis() {
+    assert_eq!(Behaviour::ALL.map(|b| b.to_string()), ["photo", "anti"]);
+    for b in Behaviour::ALL {
+        assert_eq!(b.to_string().parse::<Behaviour>(), Ok(b));
+        assert_eq!(b.to_possible_value().unwrap().get_name(), b.name());
+    }
+    assert_eq!(Behaviour::value_variants(), &Behaviour::ALL);
+    assert!("Photo".parse::<Behaviour>().is_err() && "both".parse::<Behaviour>().is_err());
+}
+
+#[test]
+fn condition_names_round_trip_in_either_case() {
+    assert_eq!(Condition::ALL.map(|c| c.to_string()), ["FL", "FR", "BL", "BR"]);
+    for (i, c) in Condition::ALL.into_iter().enumerate() {
+        assert_eq!(c.name().parse::<Condition>(), Ok(c));
+        assert_eq!(c.name().to_lowercase().parse::<Condition>(), Ok(c));
+        assert_eq!(c.index(), i);
+    }
+    assert_eq!("XX".parse::<Condition>(), Err("FL, FR, BL or BR, not \"XX\"".to_string()));
+}
