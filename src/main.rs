@@ -89,7 +89,7 @@ fn main() -> ExitCode {
                 return ExitCode::from(75);
             }
             eprintln!("mimic: error: {e}");
-            ExitCode::from(if e.is_input() { 2 } else { 1 })
+            ExitCode::from(e.exit_code())
         }
     }
 }

@@ -74,7 +74,7 @@ fn replicate(a: ReplicateArgs) -> Result<()> {
     }
     let exe = std::env::current_exe()
         .and_then(|p| p.canonicalize())
-        .map_err(|e| Error::input(format!("cannot find the mimic binary's path: {e}")))?;
+        .map_err(|e| Error::system(format!("cannot find the mimic binary's path: {e}")))?;
     let out = absolute(&a.plan.out)?;
     // The logs' `#SBATCH --output=PATH` line cannot be quoted portably across Slurm
     // versions, so a path with white space is refused before anything is written.
@@ -138,9 +138,9 @@ fn replicate(a: ReplicateArgs) -> Result<()> {
             .args(&args)
             .current_dir(&dir)
             .output()
-            .map_err(|e| Error::input(format!("cannot run sbatch (is Slurm installed here?): {e}")))?;
+            .map_err(|e| Error::system(format!("cannot run sbatch (is Slurm installed here?): {e}")))?;
         if !res.status.success() {
-            return Err(Error::input(format!(
+            return Err(Error::system(format!(
                 "sbatch {}: {}{}",
                 args.join(" "),
                 String::from_utf8_lossy(&res.stderr).trim(),
@@ -150,7 +150,7 @@ fn replicate(a: ReplicateArgs) -> Result<()> {
         let text = String::from_utf8_lossy(&res.stdout);
         let id = text.trim().split(';').next().unwrap_or("").to_string();
         if id.is_empty() || !id.chars().all(|c| c.is_ascii_digit()) {
-            return Err(Error::input(format!("sbatch {}: unexpected reply {:?}", args.join(" "), text.trim())));
+            return Err(Error::system(format!("sbatch {}: unexpected reply {:?}", args.join(" "), text.trim())));
         }
         println!("{} {id}", j.stage.name());
         record.push_str(&format!("{} {id}\n", j.stage.name()));

@@ -262,7 +262,7 @@ pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
         .num_threads(threads)
         .thread_name(|i| format!("mimic-eval-{i}"))
         .build()
-        .map_err(|e| Error::input(format!("cannot start {threads} threads: {e}")))
+        .map_err(|e| Error::system(format!("cannot start {threads} threads: {e}")))
 }
 
 /// Runs generations until `info.generations` (or `until`, if given, is reached) or

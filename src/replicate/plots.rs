@@ -45,7 +45,7 @@ fn font() -> Result<()> {
     if ok {
         Ok(())
     } else {
-        Err(Error::input("the embedded font assets/fonts/DejaVuSans.ttf is not a valid font (a broken build)"))
+        Err(Error::system("the embedded font assets/fonts/DejaVuSans.ttf is not a valid font (a broken build)"))
     }
 }
 
@@ -75,7 +75,7 @@ pub fn lines(
     if let Some(d) = path.parent() {
         std::fs::create_dir_all(d).map_err(|e| Error::io(d, e))?;
     }
-    let err = |p: &Path, e: String| Error::input(format!("{}: cannot draw: {e}", p.display()));
+    let err = |p: &Path, e: String| Error::system(format!("{}: cannot draw: {e}", p.display()));
     // Temp files are hidden (dot names), so a kill never leaves one publish would copy.
     let name = path.file_stem().unwrap_or_default().to_string_lossy().into_owned();
     let dir = path.parent().unwrap_or(Path::new(""));

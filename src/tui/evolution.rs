@@ -98,7 +98,7 @@ impl OwnRun {
                 });
                 stopped
             })
-            .map_err(|e| Error::input(format!("cannot start the evolution thread: {e}")))?;
+            .map_err(|e| Error::system(format!("cannot start the evolution thread: {e}")))?;
         Ok(OwnRun { dir, threads, stop, handle: Some(handle), stopped: None })
     }
 
@@ -147,7 +147,7 @@ impl OwnRun {
 pub fn detach(dir: &Path, threads: usize) -> crate::Result<u32> {
     use std::os::unix::process::CommandExt;
     use std::process::{Command, Stdio};
-    let exe = std::env::current_exe().map_err(|e| Error::input(format!("cannot find the mimic executable: {e}")))?;
+    let exe = std::env::current_exe().map_err(|e| Error::system(format!("cannot find the mimic executable: {e}")))?;
     let log_path = dir.join("evolve.log");
     let log =
         std::fs::OpenOptions::new().create(true).append(true).open(&log_path).map_err(|e| Error::io(&log_path, e))?;
@@ -164,6 +164,6 @@ pub fn detach(dir: &Path, threads: usize) -> crate::Result<u32> {
         .stderr(err)
         .process_group(0)
         .spawn()
-        .map_err(|e| Error::input(format!("cannot start mimic evolve --resume {}: {e}", dir.display())))?;
+        .map_err(|e| Error::system(format!("cannot start mimic evolve --resume {}: {e}", dir.display())))?;
     Ok(child.id())
 }

@@ -139,7 +139,7 @@ pub fn run(opts: Options) -> Result<()> {
     }
     terminal::install_panic_hook();
     let (mut term, bytes) = terminal::setup(app.theme.depth, !opts.no_mouse)
-        .map_err(|e| Error::input(format!("cannot set up the terminal: {e}")))?;
+        .map_err(|e| Error::system(format!("cannot set up the terminal: {e}")))?;
     let mut notes = vec![];
     let r = event_loop(&mut term, &mut app, &opts, bytes, &mut notes);
     drop(term);
@@ -171,7 +171,7 @@ fn event_loop(
     let (tx, rx) = mpsc::channel::<Event>();
     event::spawn_input(tx.clone());
     event::spawn_tick(tx.clone());
-    event::spawn_signals(tx.clone()).map_err(|e| Error::input(format!("cannot watch for signals: {e}")))?;
+    event::spawn_signals(tx.clone()).map_err(|e| Error::system(format!("cannot watch for signals: {e}")))?;
     let mut signalled = None;
     let (watch_tx, watch_rx) = mpsc::channel::<PathBuf>();
     let txw = tx.clone();
@@ -200,7 +200,7 @@ fn event_loop(
     let mut ticks = 0u64;
     let mut dirty = true;
     let mut last_draw: Option<Instant> = None;
-    let io = |e: std::io::Error| Error::input(format!("terminal: {e}"));
+    let io = |e: std::io::Error| Error::system(format!("terminal: {e}"));
     loop {
         if dirty && last_draw.is_none_or(|t| t.elapsed() >= event::TICK.mul_f64(0.9)) {
             terminal::frame(term, |f| render::draw(app, f.area(), f.buffer_mut())).map_err(io)?;
