@@ -256,8 +256,8 @@ impl Default for Config {
 
 impl Config {
     /// Checks ranges a user could break in a hand-edited `run.ron`.
-    pub fn validate(&self) -> Result<(), String> {
-        let bad = |w: &str| Err(format!("config: {w}"));
+    pub fn validate(&self) -> crate::Result<()> {
+        let bad = |w: &str| Err(crate::Error::input(format!("config: {w}")));
         // Every number in a range, named in the message (NaN fails every range).
         let reals: [(&str, f64, f64, f64); 22] = [
             ("dt", self.dt, 1e-6, 10.0),
@@ -433,7 +433,7 @@ mod tests {
     #[test]
     fn a_tone_that_cannot_sound_is_refused() {
         let c = Config { max_steps: 500, ..Config::default() };
-        assert!(c.validate().unwrap_err().contains("tone_latest_onset"));
+        assert!(c.validate().unwrap_err().to_string().contains("tone_latest_onset"));
         let ok = Config { max_steps: 500, tone_latest_onset: 460, ..Config::default() };
         ok.validate().unwrap();
     }

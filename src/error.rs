@@ -12,7 +12,12 @@
 //! - `Io`: an I/O failure on a named file while mimic writes or reads what it made (a full
 //!   disk, a permission changed under it): one line, exit code 1.
 //! - `Stopped`: stopped on request after a completed checkpoint: exit code 75.
+//!
+//! The kind is decided where the failure happens: the lower layers return this `Error`
+//! (or a typed error of their own), not a `String` the CLI would have to classify;
+//! `context` names a file or flag in front of a message and keeps its kind.
 
+use std::fmt::Display;
 use std::path::Path;
 
 #[derive(thiserror::Error, Debug)]
@@ -43,6 +48,17 @@ impl Error {
     pub fn io(path: &Path, source: std::io::Error) -> Error {
         Error::Io { path: path.display().to_string(), source }
     }
+    /// The same error with `what: ` (the file or flag it concerns) in front of its
+    /// message, of the same kind (an `Io` becomes a `System` of the same text; `Stopped`
+    /// stays as it is).
+    pub fn context(self, what: impl Display) -> Error {
+        match self {
+            Error::Input(m) => Error::Input(format!("{what}: {m}")),
+            Error::System(m) => Error::System(format!("{what}: {m}")),
+            Error::Stopped => Error::Stopped,
+            e @ Error::Io { .. } => Error::System(format!("{what}: {e}")),
+        }
+    }
     /// True when the user can fix it (exit code 2).
     pub fn is_input(&self) -> bool {
         matches!(self, Error::Input(_))
@@ -67,5 +83,12 @@ mod tests {
         assert_eq!(Error::system("x").exit_code(), 1);
         assert_eq!(Error::io(Path::new("f"), std::io::Error::other("disk full")).exit_code(), 1);
         assert_eq!(Error::Stopped.exit_code(), 75);
+        let e = Error::input("gene 7 is 2").context("a.ron");
+        assert!(matches!(&e, Error::Input(m) if m == "a.ron: gene 7 is 2"));
+        let e = Error::system("no font").context("fig.svg");
+        assert!(matches!(&e, Error::System(m) if m == "fig.svg: no font"));
+        let e = Error::io(Path::new("t.csv"), std::io::Error::other("disk full")).context("IR table");
+        assert_eq!((e.to_string().as_str(), e.exit_code()), ("IR table: t.csv: disk full", 1));
+        assert!(matches!(Error::Stopped.context("x"), Error::Stopped));
     }
 }

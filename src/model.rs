@@ -13,14 +13,16 @@ pub struct Model {
 
 impl Model {
     /// Validates the config and loads (or builds) its IR table.
-    pub fn new(cfg: Config) -> Result<Model, String> {
+    /// Its errors are the user's (`Error::Input`): a setting out of range, an IR table
+    /// file that is missing, unreadable or not a table.
+    pub fn new(cfg: Config) -> crate::Result<Model> {
         cfg.validate()?;
         let table: Arc<IrTable> = match &cfg.ir_table_file {
             None => IrTable::generated(),
             Some(path) => {
-                let text = crate::io::read_text(std::path::Path::new(path), "IR table").map_err(|e| e.to_string())?;
-                let t = IrTable::parse_sample(&text).map_err(|e| format!("{path}: {e}"))?;
-                check_ir_table(&t).map_err(|e| format!("{path}: {e}"))?;
+                let text = crate::io::read_text(std::path::Path::new(path), "IR table")?;
+                let t = IrTable::parse_sample(&text).map_err(|e| e.context(path))?;
+                check_ir_table(&t).map_err(|e| e.context(path))?;
                 Arc::new(t)
             }
         };
@@ -48,19 +50,22 @@ impl Model {
 /// What the `.sample` parser takes but the sensors cannot use: a first distance or an
 /// interval that is not a finite number of mm (an interval of 0 divides by zero when a
 /// gap is looked up), and readings that are not numbers (NaN would reach every IR input).
-fn check_ir_table(t: &IrTable) -> Result<(), String> {
+fn check_ir_table(t: &IrTable) -> crate::Result<()> {
     if !(t.gap0_cm.is_finite() && t.gap0_cm >= 0.0) {
-        return Err(format!("header: the first distance must be a finite number of mm ≥ 0, not {}", t.gap0_cm * 10.0));
+        return Err(crate::Error::input(format!(
+            "header: the first distance must be a finite number of mm ≥ 0, not {}",
+            t.gap0_cm * 10.0
+        )));
     }
     if !(t.gap_step_cm.is_finite() && t.gap_step_cm > 0.0) {
-        return Err(format!(
+        return Err(crate::Error::input(format!(
             "header: the distance interval must be a finite number of mm > 0, not {}",
             t.gap_step_cm * 10.0
-        ));
+        )));
     }
     if let Some(i) = t.cells.iter().position(|c| c.iter().any(|v| !v.is_finite())) {
         let (d, a) = (i / t.bearings + 1, i % t.bearings + 1);
-        return Err(format!("TURN block {d}, angle {a}: a reading is not a number"));
+        return Err(crate::Error::input(format!("TURN block {d}, angle {a}: a reading is not a number")));
     }
     Ok(())
 }

@@ -26,26 +26,42 @@ impl Serialize for Genome {
     }
 }
 
+/// Why a list of genes is not a genome: a fault of the file it came from (so an input
+/// error, exit code 2, once it reaches the library's `Error`).
+#[derive(thiserror::Error, Debug, Clone, PartialEq)]
+pub enum GenomeError {
+    #[error("a genome has {GENES} genes, this one has {0}")]
+    Length(usize),
+    #[error("gene {0} is {1}, outside [0,1]")]
+    OutOfRange(usize, f64),
+}
+
+impl From<GenomeError> for crate::Error {
+    fn from(e: GenomeError) -> crate::Error {
+        crate::Error::input(e.to_string())
+    }
+}
+
 impl TryFrom<Vec<f64>> for Genome {
-    type Error = String;
-    fn try_from(genes: Vec<f64>) -> Result<Genome, String> {
+    type Error = GenomeError;
+    fn try_from(genes: Vec<f64>) -> Result<Genome, GenomeError> {
         Genome::new(genes)
     }
 }
 
 impl Genome {
-    /// Checks length and range; the message names what is wrong.
-    pub fn check(genes: &[f64]) -> Result<(), String> {
+    /// Checks length and range; the error names what is wrong.
+    pub fn check(genes: &[f64]) -> Result<(), GenomeError> {
         if genes.len() != GENES {
-            return Err(format!("a genome has {GENES} genes, this one has {}", genes.len()));
+            return Err(GenomeError::Length(genes.len()));
         }
         if let Some((i, g)) = genes.iter().enumerate().find(|(_, g)| !(0.0..=1.0).contains(*g)) {
-            return Err(format!("gene {i} is {g}, outside [0,1]"));
+            return Err(GenomeError::OutOfRange(i, *g));
         }
         Ok(())
     }
 
-    pub fn new(genes: Vec<f64>) -> Result<Genome, String> {
+    pub fn new(genes: Vec<f64>) -> Result<Genome, GenomeError> {
         Genome::check(&genes)?;
         Ok(Genome(genes))
     }
@@ -134,10 +150,10 @@ mod tests {
     }
     #[test]
     fn rejects_bad_genomes() {
-        assert!(Genome::new(vec![0.5; 68]).unwrap_err().contains("68"));
+        assert!(Genome::new(vec![0.5; 68]).unwrap_err().to_string().contains("68"));
         let mut g = vec![0.5; GENES];
         g[7] = 1.5;
-        assert!(Genome::new(g).unwrap_err().contains("gene 7"));
+        assert!(Genome::new(g).unwrap_err().to_string().contains("gene 7"));
     }
     #[test]
     fn deserializing_checks_and_the_format_is_the_bare_list() {

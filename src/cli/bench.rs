@@ -34,7 +34,7 @@ pub fn main(a: Args) -> Result<()> {
     if a.reps == 0 || a.reps > 1000 || a.generation_reps == 0 || a.generation_reps > 1000 {
         return Err(Error::input("--reps and --generation-reps must be in 1..=1000"));
     }
-    let model = Model::new(Config { kernel: a.kernel, ..Config::default() }).map_err(Error::input)?;
+    let model = Model::new(Config { kernel: a.kernel, ..Config::default() })?;
     let kernel = a.kernel.name();
     let mut w = [0.0; 3];
     if !a.json {

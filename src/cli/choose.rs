@@ -94,7 +94,7 @@ pub fn main(a: Args) -> Result<()> {
         Some(p) => load_config(p)?,
         None => info.config.clone(),
     };
-    let model = Model::new(cfg).map_err(Error::input)?;
+    let model = Model::new(cfg)?;
     let pool = best_and_final_elite(&dir, &cp, model.cfg.elite, 2, 0)?;
     let opt = Options { reps, seed: a.seed, threads };
     eprintln!("{}: scoring {} candidates at {reps} reps…", a.run.display(), pool.len());

@@ -45,7 +45,7 @@ pub fn main(a: Args) -> Result<()> {
     let reps = count("--reps", &a.reps, 1_000_000)? as u32;
     let threads = super::threads_flag(a.threads.as_deref())?;
     let genome = mimic::genome_source::GenomeSource::resolve(&a.genome)?;
-    let model = Model::new(genome.settings(a.config.as_deref(), a.kernel)?).map_err(Error::input)?;
+    let model = Model::new(genome.settings(a.config.as_deref(), a.kernel)?)?;
     let genome = genome.genome;
     let pool = run::pool(threads)?;
     let t0 = Instant::now();

@@ -122,7 +122,7 @@ fn load(c: &Common) -> Result<Loaded> {
     let reps = count("--reps", &c.reps, MAX_REPS as u64)? as u32;
     let threads = super::threads_flag(c.threads.as_deref())?;
     let genome = GenomeSource::resolve(&c.genome)?;
-    let model = Model::new(genome.settings(c.config.as_deref(), c.kernel)?).map_err(Error::input)?;
+    let model = Model::new(genome.settings(c.config.as_deref(), c.kernel)?)?;
     let genome = genome.genome;
     let params = genome.genes.decode(model.cfg.dt);
     Ok(Loaded {

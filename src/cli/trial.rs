@@ -76,7 +76,7 @@ pub fn main(a: Args) -> Result<()> {
     let resolved = mimic::genome_source::GenomeSource::resolve(&a.genome)?;
     // A model error (an IR table that cannot be read) names the file whose settings asked for it.
     let model = Model::new(resolved.settings(a.config.as_deref(), a.kernel)?)
-        .map_err(|e| Error::input(format!("{}: {e}", a.config.as_deref().unwrap_or(&a.genome).display())))?;
+        .map_err(|e| e.context(a.config.as_deref().unwrap_or(&a.genome).display()))?;
     let g = resolved.genome;
     let params = g.genes.decode(model.cfg.dt);
     if let Some(b) = a.social.as_deref() {

@@ -97,7 +97,7 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
     if !(1..=2).contains(&spec.phase) {
         return Err(Error::input(format!("--phase must be 1 or 2, not {}", spec.phase)));
     }
-    let model = Model::new(spec.config.clone()).map_err(Error::input)?;
+    let model = Model::new(spec.config.clone())?;
     let info = RunInfo {
         format: FORMAT_VERSION,
         mimic_version: env!("CARGO_PKG_VERSION").to_string(),
@@ -289,8 +289,7 @@ pub fn run_partial(
 ) -> Result<Checkpoint> {
     let mut info = dir.load_info()?;
     let mut lock = dir.lock()?;
-    let model =
-        Model::new(info.config.clone()).map_err(|e| Error::input(format!("{}: {e}", dir.file(RUN_FILE).display())))?;
+    let model = Model::new(info.config.clone()).map_err(|e| e.context(dir.file(RUN_FILE).display()))?;
     let mut cp = dir.load_checkpoint(&info)?;
     let go_on = std::env::var(ALLOW_OTHER_BITS).is_ok_and(|v| v == "1");
     if let Some(what) = cp.tampering(&info).filter(|_| !go_on) {

@@ -134,22 +134,26 @@ impl HistoryRow {
     /// One data line of history.csv, checked as a resume checks it: five columns, the
     /// generation `want`, finite fitness values and a finite, non-negative time. The one
     /// parser of a history's rows (a resume, `mimic status`, the lab's live curves).
-    pub fn parse(line: &str, want: u32) -> std::result::Result<HistoryRow, String> {
+    pub fn parse(line: &str, want: u32) -> Result<HistoryRow> {
         let v: Vec<&str> = line.split(',').map(str::trim).collect();
         if v.len() != 5 {
-            return Err(format!("expected 5 columns ({HISTORY_HEADER}), found {}", v.len()));
+            return Err(Error::input(format!("expected 5 columns ({HISTORY_HEADER}), found {}", v.len())));
         }
-        let generation: u32 = v[0].parse().map_err(|_| format!("not a generation number: {:?}", v[0]))?;
+        let generation: u32 = v[0].parse().map_err(|_| Error::input(format!("not a generation number: {:?}", v[0])))?;
         if generation != want {
-            return Err(format!(
+            return Err(Error::input(format!(
                 "generation {generation} where generation {want} belongs (rows missing, repeated or out of order)"
-            ));
+            )));
         }
         let mut x = [0.0; 4];
         for (k, name) in ["best", "mean", "worst", "seconds"].iter().enumerate() {
-            let f: f64 = v[k + 1].parse().map_err(|_| format!("{name} is not a number: {:?}", v[k + 1]))?;
+            let f: f64 =
+                v[k + 1].parse().map_err(|_| Error::input(format!("{name} is not a number: {:?}", v[k + 1])))?;
             if !f.is_finite() || (k == 3 && f < 0.0) {
-                return Err(format!("{name} {f} is not a finite{} value", if k == 3 { ", non-negative" } else { "" }));
+                return Err(Error::input(format!(
+                    "{name} {f} is not a finite{} value",
+                    if k == 3 { ", non-negative" } else { "" }
+                )));
             }
             x[k] = f;
         }
@@ -174,7 +178,7 @@ pub fn load_config(path: &Path) -> Result<Config> {
             .is_some_and(|v| Config::FIELDS.iter().filter(|&&f| f != "kernel").all(|f| names_setting(v, f)));
         cfg.kernel = if whole { crate::config::Kernel::unnamed() } else { Config::default().kernel };
     }
-    cfg.validate().map_err(|e| Error::input(format!("{}: {e}", path.display())))?;
+    cfg.validate().map_err(|e| e.context(path.display()))?;
     Ok(cfg)
 }
 
@@ -202,7 +206,7 @@ fn parse_with_config<T: DeserializeOwned>(text: &str, path: &Path, what: &str) -
 /// Loads and checks a genome file: RON `GenomeFile`, or a bare list of 69 genes.
 pub fn load_genome(path: &Path) -> Result<GenomeFile> {
     let text = read_text(path, "genome")?;
-    parse_genome(&text).map_err(|e| Error::input(format!("{}: {e}", path.display())))
+    parse_genome(&text).map_err(|e| e.context(path.display()))
 }
 
 /// [`GenomeFile`] with its genes not yet checked, so that a genome file's bad gene is
@@ -222,7 +226,7 @@ struct UncheckedGenomeFile {
 }
 
 /// Parses a genome file's text (also used for genomes embedded in the binary).
-pub fn parse_genome(text: &str) -> std::result::Result<GenomeFile, String> {
+pub fn parse_genome(text: &str) -> Result<GenomeFile> {
     let u = match ron::from_str::<UncheckedGenomeFile>(text) {
         Ok(g) => g,
         Err(e) => match ron::from_str::<Vec<f64>>(text) {
@@ -230,10 +234,10 @@ pub fn parse_genome(text: &str) -> std::result::Result<GenomeFile, String> {
                 UncheckedGenomeFile { genes, fitness: None, generation: None, phase: None, note: String::new() }
             }
             Err(_) => {
-                return Err(format!(
+                return Err(Error::input(format!(
                     "not a valid genome file (line {}, column {}: {})",
                     e.span.start.line, e.span.start.col, e.code
-                ))
+                )))
             }
         },
     };
@@ -254,10 +258,10 @@ fn bad_genome_in(p: &Path, text: &str) -> Option<Error> {
     }
     let g: Genes = ron::from_str(text).ok()?;
     if let Some(e) = g.seed_genome.and_then(|s| Genome::check(&s.genes).err()) {
-        return Some(Error::input(format!("{}: seed_genome: {e}", p.display())));
+        return Some(Error::from(e).context(format_args!("{}: seed_genome", p.display())));
     }
     let (i, e) = g.population.iter().enumerate().find_map(|(i, v)| Genome::check(v).err().map(|e| (i, e)))?;
-    Some(Error::input(format!("{}: genome {i}: {e}", p.display())))
+    Some(Error::from(e).context(format_args!("{}: genome {i}", p.display())))
 }
 
 pub struct RunDir {
@@ -320,7 +324,7 @@ impl RunDir {
         }
         let info: RunInfo =
             parse_with_config(&text, &p, "run description").map_err(|e| bad_genome_in(&p, &text).unwrap_or(e))?;
-        info.config.validate().map_err(|e| Error::input(format!("{}: {e}", p.display())))?;
+        info.config.validate().map_err(|e| e.context(p.display()))?;
         // The seeding genome was checked as it was read, like any genome file (a gene of
         // 2.0 is refused: `bad_genome_in` names it).
         if info.seed_genome.is_none() && info.phase == 2 {
@@ -398,16 +402,16 @@ pub fn read_history_file(p: &Path) -> Result<Vec<HistoryRow>> {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(vec![]),
         Err(e) => return Err(Error::input(format!("{}: cannot read the run's history: {e}", p.display()))),
     };
-    let bad = |line: usize, what: String| Error::input(format!("{}: line {line}: {what}", p.display()));
+    let bad = |line: usize, what: Error| what.context(format!("{}: line {line}", p.display()));
     let text = std::str::from_utf8(&bytes).map_err(|e| {
         let line = bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count() + 1;
-        bad(line, "not text (the history is damaged)".into())
+        bad(line, Error::input("not text (the history is damaged)"))
     })?;
     let mut lines = text.lines();
     match lines.next() {
         None => return Ok(vec![]),
         Some(h) if h.trim() == HISTORY_HEADER => {}
-        Some(h) => return Err(bad(1, format!("expected the header {HISTORY_HEADER:?}, found {h:?}"))),
+        Some(h) => return Err(bad(1, Error::input(format!("expected the header {HISTORY_HEADER:?}, found {h:?}")))),
     }
     let mut rows = vec![];
     for (n, line) in lines.enumerate() {
@@ -467,8 +471,8 @@ mod tests {
     }
     #[test]
     fn bad_genomes_are_named() {
-        assert!(parse_genome("(genes: [0.5])").unwrap_err().contains("69"));
-        assert!(parse_genome("garbage(").unwrap_err().contains("not a valid genome"));
+        assert!(parse_genome("(genes: [0.5])").unwrap_err().to_string().contains("69"));
+        assert!(parse_genome("garbage(").unwrap_err().to_string().contains("not a valid genome"));
         let list = format!("[{}]", vec!["0.5"; 69].join(","));
         assert!(parse_genome(&list).is_ok());
     }

@@ -68,25 +68,20 @@ pub struct Partial {
 /// A slice's per-cluster sums of one count (`interval`): `clusters` of the `want`
 /// expected, each of `m` trials, and each count's Σ y² possible. A cluster's count lies in
 /// 0..=m, so y ≤ Σ y² ≤ m·y.
-fn check_spread(
-    what: &str,
-    clusters: u64,
-    want: u64,
-    m: u64,
-    ys: &[u64],
-    sq: &[u64],
-) -> std::result::Result<(), String> {
+fn check_spread(what: &str, clusters: u64, want: u64, m: u64, ys: &[u64], sq: &[u64]) -> Result<()> {
     if want > 0 && clusters == 0 {
-        return Err(format!(
+        return Err(Error::input(format!(
             "{what}: no per-repetition sums (written by a mimic before the 95 % intervals): evaluate the slice again"
-        ));
+        )));
     }
     if clusters != want {
-        return Err(format!("{what}: {clusters} repetitions counted, {want} expected"));
+        return Err(Error::input(format!("{what}: {clusters} repetitions counted, {want} expected")));
     }
     for (y, q) in ys.iter().zip(sq) {
         if q < y || *q > m.saturating_mul(*y) {
-            return Err(format!("{what}: a sum of squares {q} is impossible for a count of {y} in clusters of {m}"));
+            return Err(Error::input(format!(
+                "{what}: a sum of squares {q} is impossible for a count of {y} in clusters of {m}"
+            )));
         }
     }
     Ok(())
@@ -126,38 +121,41 @@ impl Partial {
     /// counts that add up: every trial a success or one failure class, `reps_in_slice × 8`
     /// copy-trials per Table-2 group (0 for an absent control) and per sweep length.
     /// `Err` says what is wrong, for the caller to name the file.
-    pub fn check(&self) -> std::result::Result<(), String> {
+    pub fn check(&self) -> Result<()> {
         if self.format != FORMAT_VERSION {
-            return Err(format!(
+            return Err(Error::input(format!(
                 "format {} (written by mimic {}); this mimic {} reads format {FORMAT_VERSION}",
                 self.format,
                 self.mimic_version,
                 env!("CARGO_PKG_VERSION")
-            ));
+            )));
         }
-        crate::brain::Genome::check(&self.genes).map_err(|e| format!("genes: {e}"))?;
+        crate::brain::Genome::check(&self.genes).map_err(|e| Error::from(e).context("genes"))?;
         self.config.validate()?;
         let max = super::MAX_REPS;
         if self.reps == 0 || self.reps > max {
-            return Err(format!("reps {} outside 1..={max}", self.reps));
+            return Err(Error::input(format!("reps {} outside 1..={max}", self.reps)));
         }
         if self.chunks == 0 || self.chunks > self.reps {
-            return Err(format!("chunks {} outside 1..={} (the reps)", self.chunks, self.reps));
+            return Err(Error::input(format!("chunks {} outside 1..={} (the reps)", self.chunks, self.reps)));
         }
         let n = (self.end_rep.saturating_sub(self.first_rep)) as u64;
         let copies = n * social::COPIES as u64;
         match &self.counts {
             Counts::Individual(c) => {
                 if c.len() != 2 || c.iter().any(|g| g.len() != individual::GROUPS) {
-                    return Err(format!("Table 1 counts must be 2 conditions × {} groups", individual::GROUPS));
+                    return Err(Error::input(format!(
+                        "Table 1 counts must be 2 conditions × {} groups",
+                        individual::GROUPS
+                    )));
                 }
                 for (i, k) in c.iter().flatten().enumerate() {
                     if k.successes + k.e1 + k.e2 != k.scored {
-                        return Err(format!(
+                        return Err(Error::input(format!(
                             "Table 1 count {i}: S + E1 + E2 = {} ≠ {} scored",
                             k.successes + k.e1 + k.e2,
                             k.scored
-                        ));
+                        )));
                     }
                     let m = (individual::GROUP_TRIALS - 1) as u64;
                     check_spread(&format!("Table 1 count {i}"), k.runs, n, m, &k.classes(), &k.sq)?;
@@ -165,18 +163,21 @@ impl Partial {
             }
             Counts::Social { behaviours, control, counts, still } => {
                 if behaviours.is_empty() || counts.len() != behaviours.len() * 4 {
-                    return Err(format!("Table 2 counts must be {} behaviour(s) × 4 conditions", behaviours.len()));
+                    return Err(Error::input(format!(
+                        "Table 2 counts must be {} behaviour(s) × 4 conditions",
+                        behaviours.len()
+                    )));
                 }
                 if *control && still.is_empty() {
-                    return Err("a Table 2 with --control but no still-demonstrator counts (written by a mimic before S_still): evaluate the slice again".into());
+                    return Err(Error::input("a Table 2 with --control but no still-demonstrator counts (written by a mimic before S_still): evaluate the slice again"));
                 }
                 if still.len() != if *control { counts.len() } else { 0 } {
-                    return Err(format!(
+                    return Err(Error::input(format!(
                         "{} still-demonstrator counts for {} groups{}",
                         still.len(),
                         counts.len(),
                         if *control { "" } else { " without --control" }
-                    ));
+                    )));
                 }
                 let zero = social::Counts::default();
                 for (i, (real, ghost)) in counts.iter().enumerate() {
@@ -186,11 +187,11 @@ impl Partial {
                         [("", real, copies), (" (control)", ghost, want_control), (" (still)", st, want_control)]
                     {
                         if k.successes + k.e3 + k.e4 + k.e5 != k.copy_trials || k.copy_trials != want {
-                            return Err(format!(
+                            return Err(Error::input(format!(
                                 "Table 2 count {i}{what}: {} copy-trials (S + E3 + E4 + E5 = {}), {want} expected for {n} repetitions",
                                 k.copy_trials,
                                 k.successes + k.e3 + k.e4 + k.e5
-                            ));
+                            )));
                         }
                         let m = social::COPIES as u64;
                         check_spread(&format!("Table 2 count {i}{what}"), k.reps, want / m, m, &k.classes(), &k.sq)?;
@@ -199,20 +200,20 @@ impl Partial {
             }
             Counts::Sweep { behaviours, max_len, counts } => {
                 if *max_len == 0 || *max_len > self.config.max_steps {
-                    return Err(format!("sweep max_len {max_len} outside 1..={}", self.config.max_steps));
+                    return Err(Error::input(format!("sweep max_len {max_len} outside 1..={}", self.config.max_steps)));
                 }
                 if behaviours.is_empty()
                     || counts.len() != behaviours.len() * 4
                     || counts.iter().any(|c| c.len() != *max_len as usize)
                 {
-                    return Err(format!(
+                    return Err(Error::input(format!(
                         "sweep counts must be {} behaviour(s) × 4 conditions × {max_len} lengths",
                         behaviours.len()
-                    ));
+                    )));
                 }
                 for (i, k) in counts.iter().flatten().enumerate() {
                     if k.copy_trials != copies || k.successes > k.copy_trials || k.forward + k.backward > k.steps {
-                        return Err(format!("sweep count {i}: {} copy-trials ({copies} expected), {} successes, forward + backward {} of {} steps", k.copy_trials, k.successes, k.forward + k.backward, k.steps));
+                        return Err(Error::input(format!("sweep count {i}: {} copy-trials ({copies} expected), {} successes, forward + backward {} of {} steps", k.copy_trials, k.successes, k.forward + k.backward, k.steps)));
                     }
                     let m = social::COPIES as u64;
                     check_spread(&format!("sweep count {i}"), k.reps, n, m, &[k.successes], &[k.sq_successes])?;
@@ -255,7 +256,7 @@ fn add_all<T>(into: &mut [T], from: &[T], add: impl Fn(&mut T, &T)) {
 pub fn merge(parts: &[Partial], names: &[String]) -> Result<Merged> {
     let first = parts.first().ok_or_else(|| Error::input("merge: no partial result files given"))?;
     for (p, name) in parts.iter().zip(names) {
-        p.check().map_err(|e| Error::input(format!("{name}: {e}")))?;
+        p.check().map_err(|e| e.context(name))?;
     }
     let mut seen = vec![None::<usize>; first.chunks as usize];
     for (i, p) in parts.iter().enumerate() {

@@ -80,7 +80,7 @@ pub fn run(
         "imitation: phase-2 run {run}'s agent ({}), antiphototaxis Table 2 with controls, {} reps",
         agent.label, plan.final_reps
     )));
-    let model = Model::new(plan.config_of(2).clone()).map_err(Error::input)?;
+    let model = Model::new(plan.config_of(2).clone())?;
     let params = agent.genome.genes.decode(model.cfg.dt);
     let opt = Options { reps: plan.final_reps, seed: plan.battery_seed(), threads };
     let spec = social::Spec { behaviours: &[Behaviour::Antiphototaxis], control: true, ..Default::default() };

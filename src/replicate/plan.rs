@@ -135,9 +135,9 @@ impl Plan {
                 self.check_min_s
             )));
         }
-        self.config.validate().map_err(Error::input)?;
+        self.config.validate()?;
         if let Some(c) = &self.config_2 {
-            c.validate().map_err(|e| Error::input(format!("--config-2: {e}")))?;
+            c.validate().map_err(|e| e.context("--config-2"))?;
         }
         // The batteries' sweep runs under the phase-2 settings: its demo-trials are at most
         // that many steps long.

@@ -75,23 +75,24 @@ pub fn lines(
     if let Some(d) = path.parent() {
         std::fs::create_dir_all(d).map_err(|e| Error::io(d, e))?;
     }
-    let err = |p: &Path, e: String| Error::system(format!("{}: cannot draw: {e}", p.display()));
     // Temp files are hidden (dot names), so a kill never leaves one publish would copy.
     let name = path.file_stem().unwrap_or_default().to_string_lossy().into_owned();
     let dir = path.parent().unwrap_or(Path::new(""));
     let tmp = dir.join(format!(".{name}.svg.tmp"));
-    chart.draw(SVGBackend::new(&tmp, SIZE).into_drawing_area()).map_err(|e| err(path, e))?;
+    chart.draw(SVGBackend::new(&tmp, SIZE).into_drawing_area(), path)?;
     std::fs::rename(&tmp, path).map_err(|e| Error::io(path, e))?;
     // The bitmap backend picks its encoder by the extension: the temp file ends in .png.
     let png = path.with_extension("png");
     let tmp = dir.join(format!(".{name}.tmp.png"));
-    chart.draw(BitMapBackend::new(&tmp, SIZE).into_drawing_area()).map_err(|e| err(&png, e))?;
+    chart.draw(BitMapBackend::new(&tmp, SIZE).into_drawing_area(), &png)?;
     std::fs::rename(&tmp, &png).map_err(|e| Error::io(&png, e))
 }
 
 impl Chart<'_> {
-    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> std::result::Result<(), String> {
-        let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    /// Draws the chart on `root`; a failure of the backend (not the user's) names `path`,
+    /// the figure being made.
+    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>, path: &Path) -> Result<()> {
+        let e = |e: DrawingAreaErrorKind<DB::ErrorType>| Error::system(format!("{}: cannot draw: {e}", path.display()));
         let series = self.series;
         let x_max = series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).fold(1.0, f64::max);
         let x_min = series.iter().flat_map(|s| s.points.iter().map(|p| p.0)).fold(x_max, f64::min).min(0.0);

@@ -115,7 +115,7 @@ pub fn seeding(
         "select: seeding genomes (fitness ≥ {}, Table 1 S ≥ {} in F and B at {} reps)",
         plan.select_threshold, plan.check_min_s, plan.check_reps
     )));
-    let model = Model::new(plan.config_of(1).clone()).map_err(Error::input)?;
+    let model = Model::new(plan.config_of(1).clone())?;
     let opt = options(plan, plan.check_reps, threads);
     let mut candidates = vec![];
     for k in 0..plan.runs_1 {
@@ -261,7 +261,7 @@ pub fn choose(
     if file.exists() && load_agent(out, run)?.generations == plan.generations_2 {
         return Ok(());
     }
-    let model = Model::new(plan.config_of(2).clone()).map_err(Error::input)?;
+    let model = Model::new(plan.config_of(2).clone())?;
     let dir = RunDir::new(Plan::dir_2(out, run));
     let info = dir.load_info()?;
     let cp = dir.load_checkpoint(&info)?;

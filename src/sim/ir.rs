@@ -112,57 +112,61 @@ impl IrTable {
     /// initdist interval` (distances in mm, as evorobot writes them), then one block per
     /// distance opened by a line starting with `TURN`, holding `nangles` lines of
     /// `nsensors` readings. Readings above 1 are raw 10-bit values and are scaled by 1/1023.
-    pub fn parse_sample(text: &str) -> Result<IrTable, String> {
+    pub fn parse_sample(text: &str) -> crate::Result<IrTable> {
         let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
-        let (hl, header) = lines.next().ok_or("empty file")?;
+        let (hl, header) = lines.next().ok_or_else(|| crate::Error::input("empty file"))?;
         let h: Vec<f64> = header
             .split_whitespace()
             .map(|t| t.parse::<f64>())
             .collect::<Result<_, _>>()
-            .map_err(|_| format!("line {}: header must be 5 numbers", hl + 1))?;
+            .map_err(|_| crate::Error::input(format!("line {}: header must be 5 numbers", hl + 1)))?;
         if h.len() != 5 {
-            return Err(format!("line {}: header must be 5 numbers, found {}", hl + 1, h.len()));
+            return Err(crate::Error::input(format!("line {}: header must be 5 numbers, found {}", hl + 1, h.len())));
         }
         if h[..3].iter().any(|v| !(v.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(v))) {
-            return Err(format!(
+            return Err(crate::Error::input(format!(
                 "line {}: the sensor, angle and distance counts must be whole numbers, found {} {} {}",
                 hl + 1,
                 h[0],
                 h[1],
                 h[2]
-            ));
+            )));
         }
         let (ns, na, nd) = (h[0] as usize, h[1] as usize, h[2] as usize);
         // The counts must be what the file holds (a TURN line and `na` readings per
         // distance) before anything is sized by them.
         let rest = text.lines().skip(hl + 1).filter(|l| !l.trim().is_empty()).count();
         if nd.checked_mul(na + 1).is_none_or(|need| need > rest) {
-            return Err(format!(
+            return Err(crate::Error::input(format!(
                 "line {}: the header announces {nd} distances × {na} angles, but the file has only {rest} more lines",
                 hl + 1
-            ));
+            )));
         }
         if ns != IR_COUNT || na < 2 || nd < 2 {
-            return Err(format!(
+            return Err(crate::Error::input(format!(
                 "line {}: need {IR_COUNT} sensors, ≥ 2 angles and ≥ 2 distances, found {ns} {na} {nd}",
                 hl + 1
-            ));
+            )));
         }
         let mut raw = Vec::with_capacity(na * nd);
         for d in 0..nd {
-            let (ln, l) = lines.next().ok_or(format!("missing TURN block {}", d + 1))?;
+            let (ln, l) = lines.next().ok_or_else(|| crate::Error::input(format!("missing TURN block {}", d + 1)))?;
             if !l.trim_start().starts_with("TURN") {
-                return Err(format!("line {}: expected TURN, found {:?}", ln + 1, l.trim()));
+                return Err(crate::Error::input(format!("line {}: expected TURN, found {:?}", ln + 1, l.trim())));
             }
             for _ in 0..na {
-                let (ln, l) = lines.next().ok_or(format!("block {} is short", d + 1))?;
+                let (ln, l) = lines.next().ok_or_else(|| crate::Error::input(format!("block {} is short", d + 1)))?;
                 let v: Vec<f64> = l
                     .split_whitespace()
                     .map(|t| t.parse::<f64>())
                     .collect::<Result<_, _>>()
-                    .map_err(|_| format!("line {}: not a number", ln + 1))?;
+                    .map_err(|_| crate::Error::input(format!("line {}: not a number", ln + 1)))?;
                 if v.len() != ns {
-                    return Err(format!("line {}: expected {ns} readings, found {}", ln + 1, v.len()));
+                    return Err(crate::Error::input(format!(
+                        "line {}: expected {ns} readings, found {}",
+                        ln + 1,
+                        v.len()
+                    )));
                 }
                 let mut c = [0.0; IR_COUNT];
                 c.copy_from_slice(&v);
@@ -240,7 +244,7 @@ mod tests {
         let t = IrTable::parse_sample(&s).unwrap();
         assert_eq!((t.gaps, t.bearings), (2, 4));
         assert!((t.cell(0, 0)[7] - 1.0).abs() < 1e-12 && (t.gap_step_cm - 1.0).abs() < 1e-12);
-        assert!(IrTable::parse_sample("8 4 2 5\n").unwrap_err().contains("header"));
-        assert!(IrTable::parse_sample(&s.replace("TURN 1", "XX")).unwrap_err().contains("TURN"));
+        assert!(IrTable::parse_sample("8 4 2 5\n").unwrap_err().to_string().contains("header"));
+        assert!(IrTable::parse_sample(&s.replace("TURN 1", "XX")).unwrap_err().to_string().contains("TURN"));
     }
 }

@@ -30,8 +30,8 @@ pub fn path() -> Option<PathBuf> {
 
 /// The key map of `text` (the file `p`'s): the defaults with its rebindings, or the one
 /// line that says what is wrong.
-pub fn parse(p: &Path, text: &str) -> Result<KeyMap, String> {
-    let bad = |why: String| format!("{}: {why}", p.display());
+pub fn parse(p: &Path, text: &str) -> crate::Result<KeyMap> {
+    let bad = |why: String| crate::Error::input(format!("{}: {why}", p.display()));
     let f: KeysFile = ron::from_str(text).map_err(|e| {
         bad(format!(
             "not a valid key map (line {}, column {}: {}); the format is (bindings: {{ \"play\": [\"space\"] }})",
@@ -84,7 +84,7 @@ pub fn parse(p: &Path, text: &str) -> Result<KeyMap, String> {
 /// The key map of the file `p` (a missing or unreadable file is an error too).
 pub fn load(p: &Path) -> crate::Result<KeyMap> {
     let text = crate::io::read_text(p, "key map")?;
-    parse(p, &text).map_err(crate::Error::input)
+    parse(p, &text)
 }
 
 #[cfg(test)]
@@ -117,6 +117,8 @@ mod tests {
             ("(keys: {})", "line 1"),
         ] {
             let e = parse(p, text).err().unwrap_or_else(|| panic!("{text} was taken"));
+            assert!(e.is_input(), "{text}: {e}");
+            let e = e.to_string();
             assert!(
                 e.starts_with("/home/u/.config/mimic/keys.ron: ") && e.contains(says) && !e.contains('\n'),
                 "{text}: {e}"
@@ -127,6 +129,6 @@ mod tests {
         assert!(parse(p, "(bindings: { \"menu_next\": [\"n\"], \"choice_next\": [\"+\"] })").is_ok());
         // A pane's key may be a global one's too: it comes first in its pane.
         assert!(parse(p, "(bindings: { \"zoom_in\": [\"space\"] })").is_ok());
-        assert_eq!(parse(p, "(bindings: {})"), Ok(KeyMap::default()));
+        assert_eq!(parse(p, "(bindings: {})").ok(), Some(KeyMap::default()));
     }
 }
