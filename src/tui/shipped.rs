@@ -62,9 +62,9 @@ pub struct NamedGenome {
 impl NamedGenome {
     /// A genome as `--genome PATH` names it (a genome file, a run directory or an agent
     /// file), with the settings that came with it (`GenomeSource::resolve`).
-    pub fn load(name: String, path: &Path) -> Result<NamedGenome, String> {
-        let r = GenomeSource::resolve(path).map_err(|e| e.to_string())?;
-        let model = Model::new(r.settings(None, None).map_err(|e| e.to_string())?)?;
+    pub fn load(name: String, path: &Path) -> crate::error::Result<NamedGenome> {
+        let r = GenomeSource::resolve(path)?;
+        let model = Model::new(r.settings(None, None)?)?;
         Ok(NamedGenome { name, file: r.genome, model })
     }
 }
