@@ -17,7 +17,7 @@ fn bench(c: &mut Criterion) {
         let pool = mimic::evolve::run::pool(1).unwrap();
         let g = evolved::seed0();
         c.bench_function(&format!("phase1_evaluation_seed0_{name}"), |b| {
-            b.iter(|| mimic::evolve::reevaluate::fitness_samples(&model, 1, &g, 1, 1, &pool))
+            b.iter(|| mimic::evolve::reevaluate::fitness_samples(&model, mimic::Phase::One, &g, 1, 1, &pool))
         });
     }
 }

@@ -6,6 +6,7 @@
 use crate::config::{Config, Kernel};
 use crate::error::{Error, Result};
 use crate::evolve::store::{load_config, load_genome, GenomeFile, RunDir, BEST_FILE};
+use crate::phase::Phase;
 use std::path::Path;
 
 /// Which of the three forms a path was.
@@ -14,7 +15,7 @@ pub enum GenomeSource {
     /// A genome file: no settings come with it.
     File,
     /// A run directory of this phase: its best.ron.
-    RunDir { phase: u8 },
+    RunDir { phase: Phase },
     /// A replication's agent file (inside a replication or not).
     Agent,
 }

@@ -153,11 +153,15 @@ fn phase2_run(threads: usize, dir: &std::path::Path) -> (String, Vec<(f64, f64, 
         genes: random_genome(&mut raw(77)),
         fitness: None,
         generation: None,
-        phase: Some(1),
+        phase: Some(mimic::Phase::One),
         note: String::new(),
     };
     let rd = RunDir::new(dir);
-    run::create(&rd, &RunSpec { phase: 2, seed: 5, generations: 2, config, seed_genome: Some(seed_genome) }).unwrap();
+    run::create(
+        &rd,
+        &RunSpec { phase: mimic::Phase::Two, seed: 5, generations: 2, config, seed_genome: Some(seed_genome) },
+    )
+    .unwrap();
     run::run(&rd, threads, None, &AtomicBool::new(false), |_| {}).unwrap();
     let cp = std::fs::read_to_string(rd.file("checkpoint.ron")).unwrap();
     let h = rd.read_history().unwrap().iter().map(|r| (r.best, r.mean, r.worst)).collect();

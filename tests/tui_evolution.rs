@@ -11,7 +11,7 @@ use std::time::Duration;
 
 fn spec(generations: u32) -> RunSpec {
     let config = Config { population: 6, ..Config::default() };
-    RunSpec { phase: 1, seed: 3, generations, config, seed_genome: None }
+    RunSpec { phase: mimic::Phase::One, seed: 3, generations, config, seed_genome: None }
 }
 
 #[test]

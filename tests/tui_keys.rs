@@ -193,7 +193,7 @@ fn evolve_and_battery_forms_queue_requests() {
     a.key(code(KeyCode::Enter));
     assert_eq!(
         a.requests.pop(),
-        Some(Request::StartRun { phase: 1, seed: 9, generations: 5, threads: 1, seed_genome: None })
+        Some(Request::StartRun { phase: mimic::Phase::One, seed: 9, generations: 5, threads: 1, seed_genome: None })
     );
     a.key(k('b'));
     a.key(code(KeyCode::Enter));

@@ -36,7 +36,11 @@ fn code(c: KeyCode) -> KeyEvent {
 /// A run of `done` of `generations` generations in `dir`, each taking `seconds`.
 fn make_run(dir: &Path, phase: u8, done: u32, generations: u32, seconds: f64) {
     let config = Config { population: 10, elite: 1, max_steps: 120, tone_latest_onset: 60, ..Config::default() };
-    let seed_genome = (phase == 2).then(|| mimic::tui::shipped::genomes()[0].file.clone());
+    let phase = mimic::Phase::try_from(phase).unwrap();
+    let seed_genome = match phase {
+        mimic::Phase::One => None,
+        mimic::Phase::Two => Some(mimic::tui::shipped::genomes()[0].file.clone()),
+    };
     std::fs::create_dir_all(dir.parent().unwrap()).unwrap();
     create(&RunDir::new(dir), &RunSpec { phase, seed: 7, generations, config, seed_genome }).unwrap();
     let rd = RunDir::new(dir);

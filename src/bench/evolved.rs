@@ -22,7 +22,7 @@ pub fn eval_seed0(model: &Model, evals: u32, threads: usize) -> crate::Result<f6
     let pool = run::pool(threads)?;
     let g = seed0();
     let t0 = Instant::now();
-    std::hint::black_box(reevaluate::fitness_samples(model, 1, &g, evals, 1, &pool));
+    std::hint::black_box(reevaluate::fitness_samples(model, crate::Phase::One, &g, evals, 1, &pool));
     Ok(t0.elapsed().as_secs_f64())
 }
 

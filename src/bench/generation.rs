@@ -19,7 +19,7 @@ pub fn time_population(model: &Model, pop: &[crate::brain::Genome], threads: usi
     let info = RunInfo {
         format: 0,
         mimic_version: String::new(),
-        phase: 1,
+        phase: crate::phase::Phase::One,
         seed: 1,
         generations: 1,
         seed_genome: None,

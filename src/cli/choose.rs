@@ -10,7 +10,7 @@ use mimic::io::save_ron;
 use mimic::posteval::{Options, MAX_REPS};
 use mimic::replicate::plan::ChooseBy;
 use mimic::replicate::select::{best_and_final_elite, four_cells, score_agents, AgentChoice};
-use mimic::{Error, Model, Result};
+use mimic::{Error, Model, Phase, Result};
 use std::fmt::Write;
 use std::path::PathBuf;
 
@@ -82,7 +82,7 @@ pub fn main(a: Args) -> Result<()> {
     let by = if a.by == "mean-s" { ChooseBy::MeanS } else { ChooseBy::Imitation };
     let dir = RunDir::new(&a.run);
     let info = dir.load_info()?;
-    if info.phase != 2 {
+    if let Phase::One = info.phase {
         return Err(Error::input(format!(
             "{}: a phase-{} run; choose picks a phase-2 (social learning) agent",
             a.run.display(),
@@ -95,7 +95,7 @@ pub fn main(a: Args) -> Result<()> {
         None => info.config.clone(),
     };
     let model = Model::new(cfg).map_err(Error::input)?;
-    let pool = best_and_final_elite(&dir, &cp, model.cfg.elite, 2, 0)?;
+    let pool = best_and_final_elite(&dir, &cp, model.cfg.elite, Phase::Two, 0)?;
     let opt = Options { reps, seed: a.seed, threads };
     eprintln!("{}: scoring {} candidates at {reps} reps…", a.run.display(), pool.len());
     let (candidates, chosen) = score_agents(&model, 0, pool, &opt, by, &stop, &mut |_| {})?;

@@ -4,7 +4,7 @@
 use super::count;
 use mimic::config::Kernel;
 use mimic::evolve::{reevaluate, run};
-use mimic::{Error, Model, Result};
+use mimic::{Error, Model, Phase, Result};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -38,8 +38,8 @@ pub struct Args {
 
 pub fn main(a: Args) -> Result<()> {
     let phase = match a.phase.trim() {
-        "1" => 1u8,
-        "2" => 2u8,
+        "1" => Phase::One,
+        "2" => Phase::Two,
         p => return Err(Error::input(format!("--phase must be 1 or 2, not {p:?}"))),
     };
     let reps = count("--reps", &a.reps, 1_000_000)? as u32;

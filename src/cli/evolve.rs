@@ -4,14 +4,14 @@ use mimic::config::Kernel;
 use mimic::evolve::run::{self, RunSpec};
 use mimic::evolve::store::{load_config, RunDir};
 use mimic::genome_source::GenomeSource;
-use mimic::{Config, Error, Result};
+use mimic::{Config, Error, Phase, Result};
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
     /// 1 (individual learning) or 2 (social learning).
     #[arg(long)]
-    phase: Option<u8>,
+    phase: Option<Phase>,
     /// Base seed of the run.
     #[arg(long, conflicts_with = "resume")]
     seed: Option<u64>,
@@ -59,7 +59,7 @@ fn seed_genome_file(p: &std::path::Path) -> Result<mimic::evolve::store::GenomeF
         e => e,
     })?;
     match r.source {
-        GenomeSource::RunDir { phase } if phase != 1 => Err(Error::input(format!(
+        GenomeSource::RunDir { phase: phase @ Phase::Two } => Err(Error::input(format!(
             "--seed-genome: {} is a phase-{phase} run; phase 2 is seeded with a phase-1 genome",
             p.display()
         ))),
@@ -140,7 +140,7 @@ pub fn main(a: Args) -> Result<()> {
             }
             let seed_genome = a.seed_genome.as_deref().map(seed_genome_file).transpose()?;
             if let Some(g) = &seed_genome {
-                if g.phase == Some(2) {
+                if let Some(Phase::Two) = g.phase {
                     return Err(Error::input(format!(
                         "{}: is a phase-2 genome; phase 2 is seeded with a phase-1 genome",
                         a.seed_genome.as_ref().unwrap().display()

@@ -7,13 +7,14 @@
 use crate::batch;
 use crate::brain::Genome;
 use crate::model::Model;
+use crate::phase::Phase;
 use crate::task::{phase1, phase2};
 use rayon::prelude::*;
 
 /// The fitness of `genome` in `reps` fresh phase-`phase` evaluations, in order.
 pub fn fitness_samples(
     model: &Model,
-    phase: u8,
+    phase: Phase,
     genome: &Genome,
     reps: u32,
     seed: u64,
@@ -22,7 +23,7 @@ pub fn fitness_samples(
     // Genome 0's set-ups: shared (salt 0), or its own (salt 1) without C-13.
     let salt = if model.cfg.shared_setups { 0 } else { 1 };
     pool.install(|| match phase {
-        1 => {
+        Phase::One => {
             let setups: Vec<Vec<_>> =
                 (0..reps).into_par_iter().map(|r| phase1::setups(model, seed, r as u64, salt)).collect();
             let params = genome.decode(model.cfg.dt);
@@ -37,7 +38,7 @@ pub fn fitness_samples(
                 .collect();
             batch::phase1::evaluate(model, &jobs)
         }
-        _ => {
+        Phase::Two => {
             // The gates in lanes, then each evaluation's demo/copy pairs (as a run does).
             let setups: Vec<phase2::Setups> =
                 (0..reps).into_par_iter().map(|r| phase2::Setups::new(model, seed, r as u64, salt)).collect();
@@ -77,7 +78,7 @@ mod tests {
         let model = Model::default_model();
         let g = ga::random_genome(&mut stream(4, Purpose::InitialPopulation, &[0]));
         let pool = crate::evolve::run::pool(1).unwrap();
-        let v = fitness_samples(&model, 1, &g, 3, 9, &pool);
+        let v = fitness_samples(&model, Phase::One, &g, 3, 9, &pool);
         for (r, f) in v.iter().enumerate() {
             let want = phase1::evaluate(&model, &g, &phase1::setups(&model, 9, r as u64, 0), 9, r as u64, 0);
             assert_eq!(f.to_bits(), want.to_bits());
@@ -87,7 +88,7 @@ mod tests {
             "../../saved/replications/seed-2026/champions/phase2/agent-0.ron"
         ))
         .unwrap();
-        let v2 = fitness_samples(&model, 2, &shipped.genes, 2, 9, &pool);
+        let v2 = fitness_samples(&model, Phase::Two, &shipped.genes, 2, 9, &pool);
         for (r, f) in v2.iter().enumerate() {
             let s = phase2::Setups::new(&model, 9, r as u64, 0);
             assert_eq!(f.to_bits(), phase2::evaluate(&model, &shipped.genes, &s, 9, r as u64, 0).fitness.to_bits());

@@ -11,6 +11,7 @@ use crate::brain::Genome;
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::model::Model;
+use crate::phase::Phase;
 use crate::rng::{stream, Purpose};
 use crate::task::{phase1, phase2};
 use rayon::prelude::*;
@@ -20,7 +21,7 @@ use std::time::Instant;
 /// What a new run is.
 #[derive(Clone, Debug)]
 pub struct RunSpec {
-    pub phase: u8,
+    pub phase: Phase,
     pub seed: u64,
     pub generations: u32,
     pub config: Config,
@@ -85,17 +86,15 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
             present.join(", ")
         )));
     }
-    if spec.phase == 2 && spec.seed_genome.is_none() {
-        return Err(Error::input("phase 2 needs --seed-genome FILE"));
-    }
-    if spec.phase == 1 && spec.seed_genome.is_some() {
-        return Err(Error::input("--seed-genome is for phase 2; phase 1 starts from random genomes"));
-    }
-    if spec.phase == 2 && !phase2::IMPLEMENTED {
-        return Err(Error::input("phase 2 is not implemented yet in this build"));
-    }
-    if !(1..=2).contains(&spec.phase) {
-        return Err(Error::input(format!("--phase must be 1 or 2, not {}", spec.phase)));
+    match (spec.phase, &spec.seed_genome) {
+        (Phase::Two, None) => return Err(Error::input("phase 2 needs --seed-genome FILE")),
+        (Phase::One, Some(_)) => {
+            return Err(Error::input("--seed-genome is for phase 2; phase 1 starts from random genomes"))
+        }
+        (Phase::Two, Some(_)) if !phase2::IMPLEMENTED => {
+            return Err(Error::input("phase 2 is not implemented yet in this build"))
+        }
+        _ => {}
     }
     let model = Model::new(spec.config.clone()).map_err(Error::input)?;
     let info = RunInfo {
@@ -161,8 +160,8 @@ pub fn fitness_of(model: &Model, info: &RunInfo, genome: &Genome, generation: u3
     let (seed, g, i) = (info.seed, generation as u64, index as u64);
     let salt = if model.cfg.shared_setups { 0 } else { i + 1 };
     match info.phase {
-        1 => phase1::evaluate(model, genome, &phase1::setups(model, seed, g, salt), seed, g, i),
-        _ => phase2::evaluate(model, genome, &phase2::Setups::new(model, seed, g, salt), seed, g, i).fitness,
+        Phase::One => phase1::evaluate(model, genome, &phase1::setups(model, seed, g, salt), seed, g, i),
+        Phase::Two => phase2::evaluate(model, genome, &phase2::Setups::new(model, seed, g, salt), seed, g, i).fitness,
     }
 }
 
@@ -207,7 +206,7 @@ pub fn evaluate_generation(
     let (seed, g) = (info.seed, generation as u64);
     let shared = model.cfg.shared_setups;
     pool.install(|| match info.phase {
-        1 => {
+        Phase::One => {
             let common = shared.then(|| phase1::setups(model, seed, g, 0));
             let own: Vec<Vec<_>> = match &common {
                 Some(_) => vec![],
@@ -232,7 +231,7 @@ pub fn evaluate_generation(
                 .collect();
             batch::phase1::evaluate(model, &jobs)
         }
-        _ => {
+        Phase::Two => {
             let setups: Vec<phase2::Setups> = match shared {
                 true => vec![phase2::Setups::new(model, seed, g, 0)],
                 false => {

@@ -7,6 +7,7 @@
 //! `done`, or `error` (a file cannot be read; the reason is kept).
 
 use super::store::{HistoryRow, RunDir, HISTORY_FILE, RUN_FILE};
+use crate::phase::Phase;
 use std::path::{Path, PathBuf};
 use std::time::SystemTime;
 
@@ -118,7 +119,7 @@ pub fn lock_held(dir: &Path) -> bool {
 /// [`state`] is cheap and asked every poll.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Record {
-    pub phase: Option<u8>,
+    pub phase: Option<Phase>,
     /// Generations done (the checkpoint's), and the run's target.
     pub generation: u32,
     pub generations: u32,
@@ -134,7 +135,7 @@ impl Record {
     /// The numbers of a run from its history (generations 0..`history.len()` done): the
     /// best fitness so far (the largest `best` of any generation, what the report counts),
     /// the last generation's mean.
-    pub fn from_history(phase: Option<u8>, generations: u32, history: &[HistoryRow]) -> Record {
+    pub fn from_history(phase: Option<Phase>, generations: u32, history: &[HistoryRow]) -> Record {
         let recent: Vec<f64> = history.iter().rev().take(10).map(|r| r.seconds).filter(|s| s.is_finite()).collect();
         Record {
             phase,
@@ -282,7 +283,7 @@ mod tests {
             .enumerate()
             .map(|(g, &(best, mean))| HistoryRow { generation: g as u32, best, mean, worst: 0.0, seconds: 2.0 })
             .collect();
-        let r = Record::from_history(Some(1), 10, &h);
+        let r = Record::from_history(Some(Phase::One), 10, &h);
         assert_eq!((r.generation, r.best, r.mean, r.seconds_per_generation), (3, Some(0.8), Some(0.4), Some(2.0)));
         assert_eq!(row("x".into(), &r, State::Running).eta_seconds, Some(14.0));
         assert_eq!(row("x".into(), &r, State::Stopped).eta_seconds, None);
@@ -299,7 +300,7 @@ mod tests {
         let t = tempfile::tempdir().unwrap();
         let dir = RunDir::new(t.path().join("run"));
         let config = crate::Config { population: 10, elite: 1, ..crate::Config::default() };
-        create(&dir, &RunSpec { phase: 1, seed: 5, generations: 3, config, seed_genome: None }).unwrap();
+        create(&dir, &RunSpec { phase: Phase::One, seed: 5, generations: 3, config, seed_genome: None }).unwrap();
         let info = dir.load_info().unwrap();
         let same = |why: &str| {
             let whole = dir.load_checkpoint(&info).map(|c| c.generations_done).map_err(|e| e.to_string());

@@ -7,6 +7,7 @@ use crate::brain::Genome;
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::io::{lock_file, read_text, ron_error, write_atomic};
+use crate::phase::Phase;
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -29,7 +30,7 @@ pub struct GenomeFile {
     #[serde(default)]
     pub generation: Option<u32>,
     #[serde(default)]
-    pub phase: Option<u8>,
+    pub phase: Option<Phase>,
     #[serde(default)]
     pub note: String,
 }
@@ -39,7 +40,7 @@ pub struct GenomeFile {
 pub struct RunInfo {
     pub format: u32,
     pub mimic_version: String,
-    pub phase: u8,
+    pub phase: Phase,
     pub seed: u64,
     /// Generations to evaluate in total.
     pub generations: u32,
@@ -52,7 +53,7 @@ pub struct RunInfo {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Checkpoint {
     pub format: u32,
-    pub phase: u8,
+    pub phase: Phase,
     pub seed: u64,
     /// Generations evaluated so far; `population` is the one to evaluate next.
     pub generations_done: u32,
@@ -216,7 +217,7 @@ struct UncheckedGenomeFile {
     #[serde(default)]
     generation: Option<u32>,
     #[serde(default)]
-    phase: Option<u8>,
+    phase: Option<Phase>,
     #[serde(default)]
     note: String,
 }
@@ -323,7 +324,7 @@ impl RunDir {
         info.config.validate().map_err(|e| Error::input(format!("{}: {e}", p.display())))?;
         // The seeding genome was checked as it was read, like any genome file (a gene of
         // 2.0 is refused: `bad_genome_in` names it).
-        if info.seed_genome.is_none() && info.phase == 2 {
+        if info.seed_genome.is_none() && info.phase == Phase::Two {
             return Err(Error::input(format!("{}: a phase-2 run without a seed_genome", p.display())));
         }
         Ok(info)
@@ -459,7 +460,7 @@ mod tests {
             genes: Genome::new(genes).unwrap(),
             fitness: Some(0.123456789012345),
             generation: Some(3),
-            phase: Some(1),
+            phase: Some(Phase::One),
             note: "x".into(),
         };
         let back = parse_genome(&to_ron(&g)).unwrap();

@@ -11,6 +11,7 @@ use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::evolve::store::{load_genome, GenomeFile};
 use crate::io::load_ron;
+use crate::phase::Phase;
 use std::path::Path;
 
 /// A genome file (no settings; `false`), or the genome of a replication's agent file
@@ -43,7 +44,7 @@ pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>, bool)> {
     };
     let plan = path.ancestors().skip(1).take(4).map(|d| d.join(PLAN_FILE)).find(|p| p.exists());
     let config = match plan {
-        Some(p) => Some(load_ron::<Plan>(&p, "replication plan")?.config_of(2).clone()),
+        Some(p) => Some(load_ron::<Plan>(&p, "replication plan")?.config_of(Phase::Two).clone()),
         None => None,
     };
     Ok((g, config, true))

@@ -8,6 +8,7 @@ use super::Event;
 use crate::error::{Error, Result};
 use crate::io::{load_ron, save_ron, write_atomic};
 use crate::model::Model;
+use crate::phase::Phase;
 use crate::posteval::{individual, social, sweep, Options};
 use crate::task::Behaviour;
 use serde::{Deserialize, Serialize};
@@ -81,7 +82,7 @@ pub fn run(
         "batteries: agent {rank} (phase-2 run {}, {}), {} reps, sweep {} reps × L 1..{}",
         agent.run, agent.label, plan.final_reps, plan.sweep_reps, plan.sweep_max_len
     )));
-    let model = Model::new(plan.config_of(2).clone()).map_err(Error::input)?;
+    let model = Model::new(plan.config_of(Phase::Two).clone()).map_err(Error::input)?;
     let params = agent.genome.genes.decode(model.cfg.dt);
     let opt = Options { reps: plan.final_reps, seed: plan.battery_seed(), threads };
     let both = [Behaviour::Phototaxis, Behaviour::Antiphototaxis];

@@ -11,6 +11,7 @@ use super::select::{load_agent, AGENT_FILE};
 use super::targets::{self, T2Row};
 use crate::error::{Error, Result};
 use crate::io::{load_ron, save_ron, write_atomic};
+use crate::phase::Phase;
 use crate::task::Behaviour;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -69,7 +70,10 @@ pub fn archive(out: &Path, old: &Plan, write_report: &dyn Fn(&Path, &Plan) -> Re
     }
     for k in 0..old.runs_2 {
         if load_agent(out, k).is_ok_and(|a| a.generations == old.generations_2) {
-            moves.push((Plan::dir_2(out, k).join(AGENT_FILE), to.join("agents").join(format!("run-{k:02}.ron"))));
+            moves.push((
+                Plan::dir(out, Phase::Two, k).join(AGENT_FILE),
+                to.join("agents").join(format!("run-{k:02}.ron")),
+            ));
         }
     }
     moves.retain(|(from, to)| from.is_file() && !to.exists());
@@ -78,7 +82,7 @@ pub fn archive(out: &Path, old: &Plan, write_report: &dyn Fn(&Path, &Plan) -> Re
     }
     if !to.join(PLAN_FILE).exists() {
         save_ron(&to.join(PLAN_FILE), old)?;
-        for phase in [1, 2] {
+        for phase in Phase::ALL {
             save_ron(&to.join(format!("config-{phase}.ron")), old.config_of(phase))?;
         }
         write_report(out, old)?;
@@ -215,15 +219,15 @@ mod tests {
         let old = super::super::plan::test_plan();
         assert!(pending(out).unwrap().is_none());
         // Phase 2 begun but nothing chosen yet: nothing to keep, no earlier/ made.
-        std::fs::create_dir_all(Plan::dir_2(out, 0)).unwrap();
+        std::fs::create_dir_all(Plan::dir(out, Phase::Two, 0)).unwrap();
         assert_eq!(archive(out, &old, &|_, _| unreachable!("nothing to archive")).unwrap(), 0);
         // Files that are not the old plan's results (a corrupt choice, CSVs without their
         // battery result) stay where their stage will redo them.
-        write_atomic(&Plan::dir_2(out, 0).join(AGENT_FILE), b"choice").unwrap();
+        write_atomic(&Plan::dir(out, Phase::Two, 0).join(AGENT_FILE), b"choice").unwrap();
         write_atomic(&out.join("batteries/table1-agent-0.csv"), b"t1").unwrap();
         assert_eq!(archive(out, &old, &|_, _| unreachable!("nothing to archive")).unwrap(), 0);
         assert!(!out.join(EARLIER_DIR).exists());
-        assert!(Plan::dir_2(out, 0).join(AGENT_FILE).exists());
+        assert!(Plan::dir(out, Phase::Two, 0).join(AGENT_FILE).exists());
         let (all, problems) = load_all(out);
         assert!(all.is_empty() && problems.is_empty());
     }

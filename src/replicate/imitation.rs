@@ -10,6 +10,7 @@ use super::Event;
 use crate::error::{Error, Result};
 use crate::io::{load_ron, save_ron, write_atomic};
 use crate::model::Model;
+use crate::phase::Phase;
 use crate::posteval::{social, Options};
 use crate::task::Behaviour;
 use serde::{Deserialize, Serialize};
@@ -80,7 +81,7 @@ pub fn run(
         "imitation: phase-2 run {run}'s agent ({}), antiphototaxis Table 2 with controls, {} reps",
         agent.label, plan.final_reps
     )));
-    let model = Model::new(plan.config_of(2).clone()).map_err(Error::input)?;
+    let model = Model::new(plan.config_of(Phase::Two).clone()).map_err(Error::input)?;
     let params = agent.genome.genes.decode(model.cfg.dt);
     let opt = Options { reps: plan.final_reps, seed: plan.battery_seed(), threads };
     let spec = social::Spec { behaviours: &[Behaviour::Antiphototaxis], control: true, ..Default::default() };

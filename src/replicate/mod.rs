@@ -19,6 +19,7 @@ pub mod summary;
 pub mod targets;
 
 use crate::evolve::run::Progress;
+use crate::phase::Phase;
 
 /// What the pipeline reports while it works (every stage sends these; the CLI prints
 /// them, the lab shows them).
@@ -27,7 +28,7 @@ pub enum Event {
     /// A stage started (its name and a one-line description).
     Stage(String),
     /// A generation of run `run` of phase `phase` finished.
-    Generation { phase: u8, run: u32, progress: Progress },
+    Generation { phase: Phase, run: u32, progress: Progress },
     /// A line worth showing the user.
     Note(String),
 }

@@ -3,6 +3,7 @@
 
 use crate::config::Config;
 use crate::error::{Error, Result};
+use crate::phase::Phase;
 use crate::rng::run_seed;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -25,7 +26,7 @@ pub enum ChooseBy {
 pub struct Plan {
     pub format: u32,
     pub mimic_version: String,
-    /// Base seed; run k of phase p gets `run_seed(seed, p·1000 + k)`.
+    /// Base seed; run k of phase p gets `run_seed(seed, (p − 1)·1000 + k)` ([`Plan::run_seed`]).
     pub seed: u64,
     pub runs_1: u32,
     pub generations_1: u32,
@@ -62,24 +63,39 @@ pub struct Plan {
 }
 
 impl Plan {
-    pub fn dir_1(out: &Path, k: u32) -> PathBuf {
-        out.join("phase1").join(format!("run-{k:02}"))
+    /// Run k of phase `phase`: `phase1/run-KK` or `phase2/run-KK` under `out`.
+    pub fn dir(out: &Path, phase: Phase, k: u32) -> PathBuf {
+        out.join(format!("phase{phase}")).join(format!("run-{k:02}"))
     }
-    pub fn dir_2(out: &Path, k: u32) -> PathBuf {
-        out.join("phase2").join(format!("run-{k:02}"))
+    /// The number of runs of phase `phase` (`runs_1`, `runs_2`).
+    pub fn runs(&self, phase: Phase) -> u32 {
+        match phase {
+            Phase::One => self.runs_1,
+            Phase::Two => self.runs_2,
+        }
+    }
+    /// The generations of each run of phase `phase` (`generations_1`, `generations_2`).
+    pub fn generations(&self, phase: Phase) -> u32 {
+        match phase {
+            Phase::One => self.generations_1,
+            Phase::Two => self.generations_2,
+        }
     }
     /// The settings of phase `phase`'s runs (and of the post-evaluation of their agents).
-    pub fn config_of(&self, phase: u8) -> &Config {
-        match (&self.config_2, phase) {
-            (Some(c), 2) => c,
+    pub fn config_of(&self, phase: Phase) -> &Config {
+        match (phase, &self.config_2) {
+            (Phase::Two, Some(c)) => c,
             _ => &self.config,
         }
     }
-    pub fn seed_1(&self, k: u32) -> u64 {
-        run_seed(self.seed, k as u64)
-    }
-    pub fn seed_2(&self, k: u32) -> u64 {
-        run_seed(self.seed, 1000 + k as u64)
+    /// The seed of run k of phase `phase`: `run_seed(seed, k)` in phase 1,
+    /// `run_seed(seed, 1000 + k)` in phase 2.
+    pub fn run_seed(&self, phase: Phase, k: u32) -> u64 {
+        let base = match phase {
+            Phase::One => 0,
+            Phase::Two => 1000,
+        };
+        run_seed(self.seed, base + k as u64)
     }
     /// The seed of the final batteries: not `seed`, which the seeding check and the agent
     /// choice use, so the reported tables are not scored on the trials the agents were
@@ -216,7 +232,7 @@ mod tests {
         std::fs::write(d.path().join(PLAN_FILE), text).unwrap();
         let p = Plan::open(d.path(), plan()).unwrap();
         assert_eq!(p.config_2, None);
-        assert_eq!(p.config_of(2), &Config::default());
+        assert_eq!(p.config_of(Phase::Two), &Config::default());
     }
 
     #[test]
@@ -225,8 +241,8 @@ mod tests {
         Plan::open(d.path(), plan()).unwrap();
         let with = Plan { config_2: Some(c16()), ..plan() };
         let p = Plan::open(d.path(), with.clone()).unwrap();
-        assert_eq!(p.config_of(2), &c16());
-        assert_eq!(p.config_of(1), &Config::default());
+        assert_eq!(p.config_of(Phase::Two), &c16());
+        assert_eq!(p.config_of(Phase::One), &Config::default());
         // Recorded: a resume without the flag keeps it.
         let again: Plan = load_ron(&d.path().join(PLAN_FILE), "plan").unwrap();
         assert_eq!(again.config_2, Some(c16()));
@@ -234,7 +250,7 @@ mod tests {
         std::fs::create_dir_all(d.path().join("phase2").join("run-00")).unwrap();
         let e = Plan::open(d.path(), plan()).unwrap_err().to_string();
         assert!(e.contains("--config-2 can change only until phase 2 begins"), "{e}");
-        assert_eq!(Plan::open(d.path(), with).unwrap().config_of(2), &c16());
+        assert_eq!(Plan::open(d.path(), with).unwrap().config_of(Phase::Two), &c16());
     }
 
     #[test]

@@ -11,6 +11,7 @@ use super::select::{load_seeding, SELECTION_FILE};
 use super::Event;
 use crate::error::{Error, Result};
 use crate::io::{save_ron, write_atomic};
+use crate::phase::Phase;
 use std::path::Path;
 
 /// What was copied, for the closing line.
@@ -104,7 +105,7 @@ pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)
     copy_tree(&out.join("report"), to, &mut done.report_files)?;
     copy_tree(&out.join(super::earlier::EARLIER_DIR), &to.join(super::earlier::EARLIER_DIR), &mut done.report_files)?;
     copy_tree(&out.join(super::imitation::DIR), &to.join(super::imitation::DIR), &mut done.report_files)?;
-    for phase in [1, 2] {
+    for phase in Phase::ALL {
         save_ron(&to.join(format!("config-{phase}.ron")), plan.config_of(phase))?;
         done.report_files += 1;
     }

@@ -10,19 +10,14 @@ use super::Event;
 use crate::error::Result;
 use crate::evolve::store::{HistoryRow, RunDir};
 use crate::io::{load_ron, write_atomic};
+use crate::phase::Phase;
 use crate::posteval::{report, social::behaviour_name, sweep::Sweep};
 use crate::task::{Behaviour, Condition};
 use std::fmt::Write;
 use std::path::Path;
 
-fn histories(out: &Path, plan: &Plan, phase: u8) -> Result<Vec<Vec<HistoryRow>>> {
-    let n = if phase == 1 { plan.runs_1 } else { plan.runs_2 };
-    (0..n)
-        .map(|k| {
-            let d = RunDir::new(if phase == 1 { Plan::dir_1(out, k) } else { Plan::dir_2(out, k) });
-            d.read_history()
-        })
-        .collect()
+fn histories(out: &Path, plan: &Plan, phase: Phase) -> Result<Vec<Vec<HistoryRow>>> {
+    (0..plan.runs(phase)).map(|k| RunDir::new(Plan::dir(out, phase, k)).read_history()).collect()
 }
 
 fn first_at(h: &[HistoryRow], level: f64) -> String {
@@ -118,7 +113,7 @@ pub fn redraw_figures(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
         )));
     }
     let figs = dir.to_path_buf();
-    let histories = |phase: u8| -> Result<Vec<Vec<HistoryRow>>> {
+    let histories = |phase: Phase| -> Result<Vec<Vec<HistoryRow>>> {
         let mut files: Vec<_> = std::fs::read_dir(figs.join("histories"))
             .map_err(|e| crate::Error::input(format!("{}: {e}", figs.join("histories").display())))?
             .filter_map(|e| e.ok().map(|e| e.path()))
@@ -130,7 +125,7 @@ pub fn redraw_figures(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
         files.sort();
         files.iter().map(|p| crate::evolve::store::read_history_file(p)).collect()
     };
-    let (h1, h2) = (histories(1)?, histories(2)?);
+    let (h1, h2) = (histories(Phase::One)?, histories(Phase::Two)?);
     if h1.is_empty() {
         return Err(crate::Error::input(format!("--figures-only {}: no histories/phase1-run-*.csv", dir.display())));
     }
@@ -148,10 +143,10 @@ pub fn redraw_figures(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
 pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> Result<()> {
     report_events(Event::Stage("report: tables, figures and histories in report/".into()));
     let dir = out.join("report");
-    let h1 = histories(out, plan, 1)?;
-    let h2 = histories(out, plan, 2)?;
+    let h1 = histories(out, plan, Phase::One)?;
+    let h2 = histories(out, plan, Phase::Two)?;
     fitness_figures(&dir, &h1, &h2)?;
-    for (phase, h) in [(1, &h1), (2, &h2)] {
+    for (phase, h) in [(Phase::One, &h1), (Phase::Two, &h2)] {
         for (k, rows) in h.iter().enumerate() {
             let s = crate::evolve::store::history_text(rows);
             write_atomic(&dir.join("histories").join(format!("phase{phase}-run-{k:02}.csv")), s.as_bytes())?;

@@ -8,6 +8,7 @@ use crate::error::{Error, Result};
 use crate::evolve::store::{load_genome, Checkpoint, GenomeFile, RunDir, BEST_FILE};
 use crate::io::{load_ron, save_ron};
 use crate::model::Model;
+use crate::phase::Phase;
 use crate::posteval::{individual, social, Options};
 use crate::task::Behaviour;
 use serde::{Deserialize, Serialize};
@@ -66,7 +67,7 @@ pub fn best_and_final_elite(
     dir: &RunDir,
     cp: &Checkpoint,
     elite: usize,
-    phase: u8,
+    phase: Phase,
     run: u32,
 ) -> Result<Vec<(String, GenomeFile)>> {
     let mut pool: Vec<(String, GenomeFile)> = vec![(BEST_FILE.into(), load_genome(&dir.file(BEST_FILE))?)];
@@ -115,11 +116,11 @@ pub fn seeding(
         "select: seeding genomes (fitness ≥ {}, Table 1 S ≥ {} in F and B at {} reps)",
         plan.select_threshold, plan.check_min_s, plan.check_reps
     )));
-    let model = Model::new(plan.config_of(1).clone()).map_err(Error::input)?;
+    let model = Model::new(plan.config_of(Phase::One).clone()).map_err(Error::input)?;
     let opt = options(plan, plan.check_reps, threads);
     let mut candidates = vec![];
     for k in 0..plan.runs_1 {
-        let dir = RunDir::new(Plan::dir_1(out, k));
+        let dir = RunDir::new(Plan::dir(out, Phase::One, k));
         let info = dir.load_info()?;
         let done = dir.load_checkpoint(&info)?.generations_done;
         if done < plan.generations_1 {
@@ -133,7 +134,7 @@ pub fn seeding(
         // still pays) does not hide an elite that does. The run's candidate is the one with
         // the highest Table 1 check (then fitness).
         let cp = dir.load_checkpoint(&info)?;
-        let pool = best_and_final_elite(&dir, &cp, model.cfg.elite, 1, k)?;
+        let pool = best_and_final_elite(&dir, &cp, model.cfg.elite, Phase::One, k)?;
         let mut best: Option<Candidate> = None;
         for (label, g) in pool {
             let fitness = g.fitness;
@@ -238,7 +239,7 @@ impl AgentChoice {
 }
 
 pub fn agent_path(out: &Path, run: u32) -> PathBuf {
-    Plan::dir_2(out, run).join(AGENT_FILE)
+    Plan::dir(out, Phase::Two, run).join(AGENT_FILE)
 }
 
 pub fn load_agent(out: &Path, run: u32) -> Result<AgentChoice> {
@@ -261,8 +262,8 @@ pub fn choose(
     if file.exists() && load_agent(out, run)?.generations == plan.generations_2 {
         return Ok(());
     }
-    let model = Model::new(plan.config_of(2).clone()).map_err(Error::input)?;
-    let dir = RunDir::new(Plan::dir_2(out, run));
+    let model = Model::new(plan.config_of(Phase::Two).clone()).map_err(Error::input)?;
+    let dir = RunDir::new(Plan::dir(out, Phase::Two, run));
     let info = dir.load_info()?;
     let cp = dir.load_checkpoint(&info)?;
     if cp.generations_done < plan.generations_2 {
@@ -271,7 +272,7 @@ pub fn choose(
             cp.generations_done, plan.generations_2
         )));
     }
-    let pool = best_and_final_elite(&dir, &cp, model.cfg.elite, 2, run)?;
+    let pool = best_and_final_elite(&dir, &cp, model.cfg.elite, Phase::Two, run)?;
     let opt = options(plan, plan.choose_reps, threads);
     let (candidates, chosen) = score_agents(&model, run, pool, &opt, plan.choose_by, stop, report)?;
     save_ron(&file, &AgentChoice { run, generations: plan.generations_2, reps: plan.choose_reps, candidates, chosen })

@@ -8,6 +8,7 @@ use super::Event;
 use crate::error::{Error, Result};
 use crate::evolve::run::{self, RunSpec};
 use crate::evolve::store::{load_genome, GenomeFile, RunDir};
+use crate::phase::Phase;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
@@ -30,12 +31,16 @@ pub fn evolve_all(
     stop: &AtomicBool,
     report: &mut dyn FnMut(Event),
 ) -> Result<()> {
-    let (phase, seeding): (u8, &[GenomeFile]) = match which {
-        PhaseRuns::One => (1, &[]),
-        PhaseRuns::Two { seeding } => (2, seeding),
+    let phase = match which {
+        PhaseRuns::One => Phase::One,
+        PhaseRuns::Two { .. } => Phase::Two,
     };
-    let (runs, target) = if phase == 1 { (plan.runs_1, plan.generations_1) } else { (plan.runs_2, plan.generations_2) };
-    let per_seed = if phase == 2 { plan.runs_2 / plan.seeding } else { 0 };
+    // Run k's seeding genome: phase 2's runs take them in blocks of `runs_2 / seeding`.
+    let seeded_from = |k: u32| match which {
+        PhaseRuns::One => None,
+        PhaseRuns::Two { seeding } => Some(&seeding[(k / (plan.runs_2 / plan.seeding)) as usize]),
+    };
+    let (runs, target) = (plan.runs(phase), plan.generations(phase));
     if let Some(k) = only {
         if k >= runs {
             return Err(Error::input(format!("--task {k}: phase {phase} has runs 0..{}", runs - 1)));
@@ -43,16 +48,15 @@ pub fn evolve_all(
     }
     let mut dirs = vec![];
     for k in (0..runs).filter(|k| only.is_none_or(|o| o == *k)) {
-        let (path, seed) =
-            if phase == 1 { (Plan::dir_1(out, k), plan.seed_1(k)) } else { (Plan::dir_2(out, k), plan.seed_2(k)) };
-        let dir = RunDir::new(path);
+        let seed = plan.run_seed(phase, k);
+        let dir = RunDir::new(Plan::dir(out, phase, k));
         if !dir.exists() {
-            let seed_genome = (phase == 2).then(|| seeding[(k / per_seed) as usize].clone());
+            let seed_genome = seeded_from(k).cloned();
             let spec = RunSpec { phase, seed, generations: target, config: plan.config_of(phase).clone(), seed_genome };
             run::create(&dir, &spec)?;
         } else {
             let info = dir.load_info()?;
-            let seeded_by = (phase == 2).then(|| &seeding[(k / per_seed) as usize].genes);
+            let seeded_by = seeded_from(k).map(|g| &g.genes);
             let other_seed = info.seed_genome.as_ref().map(|g| &g.genes) != seeded_by;
             if info.seed != seed || info.phase != phase || info.config != *plan.config_of(phase) || other_seed {
                 return Err(Error::input(format!(
@@ -88,12 +92,8 @@ pub fn evolve_all(
 }
 
 /// The best genome file of each run of a phase, in run order.
-pub fn bests(out: &Path, plan: &Plan, phase: u8) -> Result<Vec<GenomeFile>> {
-    let runs = if phase == 1 { plan.runs_1 } else { plan.runs_2 };
-    (0..runs)
-        .map(|k| {
-            let d = if phase == 1 { Plan::dir_1(out, k) } else { Plan::dir_2(out, k) };
-            load_genome(&d.join(crate::evolve::store::BEST_FILE))
-        })
+pub fn bests(out: &Path, plan: &Plan, phase: Phase) -> Result<Vec<GenomeFile>> {
+    (0..plan.runs(phase))
+        .map(|k| load_genome(&Plan::dir(out, phase, k).join(crate::evolve::store::BEST_FILE)))
         .collect()
 }

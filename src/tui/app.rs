@@ -16,6 +16,7 @@ use crate::evolve::run::Progress;
 use crate::evolve::status::{self, Record, RunStatus, State};
 use crate::evolve::store::HistoryRow;
 use crate::model::Model;
+use crate::phase::Phase;
 use crate::task::record::StepRecord;
 use crossterm::event::{KeyCode, KeyEvent};
 use std::path::PathBuf;
@@ -36,7 +37,7 @@ pub enum RunState {
 pub struct RunCurve {
     pub label: String,
     pub dir: Option<PathBuf>,
-    pub phase: u8,
+    pub phase: Phase,
     pub generations: u32,
     pub rows: Vec<HistoryRow>,
     pub state: RunState,
@@ -108,7 +109,7 @@ pub struct RunsView {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Request {
     StartRun {
-        phase: u8,
+        phase: Phase,
         seed: u64,
         generations: u32,
         threads: usize,
@@ -407,7 +408,7 @@ impl App {
                 self.runs.push(RunCurve {
                     label: super::watch::label(dir),
                     dir: Some(dir.to_path_buf()),
-                    phase: 1,
+                    phase: Phase::One,
                     generations: 0,
                     rows: vec![],
                     state: RunState::Watching,

@@ -5,6 +5,7 @@ use super::forms::{Dialog, Field, Form, FormKind};
 use super::shipped::NamedGenome;
 use super::stepper::{LightPlace, TrialSpec};
 use crate::evolve::store::{load_genome, BEST_FILE};
+use crate::phase::Phase;
 use crate::task::{Behaviour, Condition, TrialKind};
 use std::path::PathBuf;
 
@@ -154,14 +155,17 @@ impl App {
                 self.start_trial(spec);
             }
             FormKind::Evolve => {
-                let phase = f.choice(0) as u8 + 1;
+                let phase = Phase::ALL[f.choice(0)];
                 self.dialog = None;
                 self.requests.push(Request::StartRun {
                     phase,
                     seed: f.number(1),
                     generations: f.number(2) as u32,
                     threads: f.number(3) as usize,
-                    seed_genome: (phase == 2).then(|| f.choice(4)),
+                    seed_genome: match phase {
+                        Phase::One => None,
+                        Phase::Two => Some(f.choice(4)),
+                    },
                 });
             }
             FormKind::Attach => {

@@ -12,6 +12,7 @@
 
 use crate::evolve::status::{self, Record, RunStatus};
 use crate::evolve::store::{HistoryRow, RunDir, CHECKPOINT_FILE, HISTORY_FILE, RUN_FILE};
+use crate::phase::Phase;
 use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
 use std::time::SystemTime;
@@ -24,7 +25,7 @@ pub struct HistoryUpdate {
     pub reset: bool,
     pub rows: Vec<HistoryRow>,
     /// (phase, total generations) from `run.ron`, when readable.
-    pub meta: Option<(u8, u32)>,
+    pub meta: Option<(Phase, u32)>,
     /// What is wrong with the run's files, if anything (the run is shown as failed with
     /// this reason; the rows before the problem are kept).
     pub problem: Option<String>,
@@ -272,7 +273,7 @@ fn poll_one(t: &mut Tail) -> Option<HistoryUpdate> {
 }
 
 /// An update saying what is wrong, once per problem.
-fn report(t: &mut Tail, problem: String, meta: Option<(u8, u32)>, reset: bool) -> Option<HistoryUpdate> {
+fn report(t: &mut Tail, problem: String, meta: Option<(Phase, u32)>, reset: bool) -> Option<HistoryUpdate> {
     if t.problem.as_deref() == Some(problem.as_str()) && !reset {
         return None;
     }

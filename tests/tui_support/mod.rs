@@ -22,7 +22,7 @@ pub fn curve(label: &str, phase: u8, n: u32, generations: u32, state: RunState) 
     RunCurve {
         label: label.into(),
         dir: None,
-        phase,
+        phase: mimic::Phase::try_from(phase).unwrap(),
         generations,
         rows,
         state,

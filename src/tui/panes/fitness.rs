@@ -14,6 +14,7 @@
 
 use super::frame;
 use crate::evolve::store::HistoryRow;
+use crate::phase::Phase;
 use crate::tui::app::{row, App, RunCurve, RunState, View};
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Alignment, Constraint, Rect};
@@ -25,13 +26,13 @@ use std::collections::BTreeMap;
 
 /// A run's phase, if anything says it: its status row (run.ron), else what the lab started
 /// or the history's metadata gave. `None` before either is known.
-pub fn phase_of(r: &RunCurve) -> Option<u8> {
+pub fn phase_of(r: &RunCurve) -> Option<Phase> {
     r.status.as_ref().and_then(|s| s.record.phase).or((r.own.is_some() || r.generations > 0).then_some(r.phase))
 }
 
 /// The runs the pane draws, as indices into `runs`: those of the selected run's phase
 /// (`sel` clamped to the runs there are), with that phase.
-pub fn phase_runs(runs: &[RunCurve], sel: usize) -> (Option<u8>, Vec<usize>) {
+pub fn phase_runs(runs: &[RunCurve], sel: usize) -> (Option<Phase>, Vec<usize>) {
     let Some(s) = runs.get(sel.min(runs.len().saturating_sub(1))) else { return (None, vec![]) };
     let p = phase_of(s);
     (p, (0..runs.len()).filter(|&i| phase_of(&runs[i]) == p).collect())
@@ -70,7 +71,7 @@ pub fn aggregate(histories: &[&[HistoryRow]]) -> Vec<Band> {
 
 /// The title's phase: `phase 2 · 12 runs` (`phase ?` when unknown), `phase 2 · median of
 /// 12 runs` in aggregate.
-pub fn phase_title(phase: Option<u8>, n: usize, aggregate: bool) -> String {
+pub fn phase_title(phase: Option<Phase>, n: usize, aggregate: bool) -> String {
     let p = phase.map_or("?".to_string(), |p| p.to_string());
     let runs = if n == 1 { "1 run".to_string() } else { format!("{n} runs") };
     if aggregate {
@@ -159,7 +160,10 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
             (best_of(r), mean)
         })
         .collect();
-    let reference = if phase == Some(2) { 0.97 } else { 0.9 };
+    let reference = match phase {
+        Some(Phase::Two) => 0.97,
+        Some(Phase::One) | None => 0.9,
+    };
     let ref_pts = vec![(0.0, reference), (gens, reference)];
     let mut ds = vec![Dataset::default()
         .name(format!("max {reference}"))
@@ -296,7 +300,7 @@ mod tests {
         assert_eq!(aggregate(&[&a]).iter().map(|x| x.median).collect::<Vec<_>>(), [0.1, 0.4, 0.5, 0.6]);
     }
 
-    fn run(phase: u8, generations: u32) -> RunCurve {
+    fn run(phase: Phase, generations: u32) -> RunCurve {
         RunCurve {
             label: format!("p{phase}/{generations}"),
             dir: None,
@@ -314,13 +318,14 @@ mod tests {
     /// run.ron read, not started by the lab) are a group of their own.
     #[test]
     fn the_selected_runs_phase_picks_the_runs_and_unknown_ones_group() {
-        let runs = [run(1, 100), run(2, 250), run(1, 0), run(1, 100), run(2, 250), run(1, 0)];
-        assert_eq!(phase_runs(&runs, 0), (Some(1), vec![0, 3]));
-        assert_eq!(phase_runs(&runs, 4), (Some(2), vec![1, 4]));
+        let (one, two) = (Phase::One, Phase::Two);
+        let runs = [run(one, 100), run(two, 250), run(one, 0), run(one, 100), run(two, 250), run(one, 0)];
+        assert_eq!(phase_runs(&runs, 0), (Some(one), vec![0, 3]));
+        assert_eq!(phase_runs(&runs, 4), (Some(two), vec![1, 4]));
         assert_eq!(phase_runs(&runs, 2), (None, vec![2, 5]));
         assert_eq!(phase_runs(&runs, 99), (None, vec![2, 5]), "clamped to the last run");
         assert_eq!(phase_runs(&[], 0), (None, vec![]));
-        assert_eq!(phase_title(Some(2), 12, false), "phase 2 · 12 runs");
+        assert_eq!(phase_title(Some(Phase::Two), 12, false), "phase 2 · 12 runs");
         assert_eq!(phase_title(None, 1, true), "phase ? · median of 1 run");
     }
 }
