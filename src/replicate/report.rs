@@ -140,22 +140,12 @@ pub fn redraw_figures(dir: &Path) -> Result<Vec<std::path::PathBuf>> {
     Ok(done.iter().flat_map(|f| ["svg", "png"].map(|e| figs.join(format!("{f}.{e}")))).collect())
 }
 
-pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> Result<()> {
-    report_events(Event::Stage("report: tables, figures and histories in report/".into()));
-    let dir = out.join("report");
-    let h1 = histories(out, plan, Phase::One)?;
-    let h2 = histories(out, plan, Phase::Two)?;
-    fitness_figures(&dir, &h1, &h2)?;
-    for (phase, h) in [(Phase::One, &h1), (Phase::Two, &h2)] {
-        for (k, rows) in h.iter().enumerate() {
-            let s = crate::evolve::store::history_text(rows);
-            write_atomic(&dir.join("histories").join(format!("phase{phase}-run-{k:02}.csv")), s.as_bytes())?;
-        }
-    }
+/// The head of report.md: the title, the plan in one line, whether it is a snapshot, the
+/// model settings and the evaluation time.
+fn header(md: &mut String, plan: &Plan, h1: &[Vec<HistoryRow>], h2: &[Vec<HistoryRow>]) {
     // (`+ 0.0`: an empty f64 sum is −0.0.)
     let hours = |h: &[Vec<HistoryRow>]| h.iter().flatten().map(|r| r.seconds).sum::<f64>() / 3600.0 + 0.0;
     let done = |h: &[Vec<HistoryRow>]| h.iter().map(|r| r.len() as u64).sum::<u64>();
-    let mut md = String::new();
     let _ = writeln!(md, "# Replication report\n");
     let _ = writeln!(
         md,
@@ -164,12 +154,12 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
     );
     let (want1, want2) =
         (plan.runs_1 as u64 * plan.generations_1 as u64, plan.runs_2 as u64 * plan.generations_2 as u64);
-    if done(&h1) < want1 || done(&h2) < want2 {
+    if done(h1) < want1 || done(h2) < want2 {
         let _ = writeln!(
             md,
             "**In progress** — a snapshot, not the result: phase 1 has {} of {want1} generations, phase 2 {} of {want2}.\n",
-            done(&h1),
-            done(&h2)
+            done(h1),
+            done(h2)
         );
     }
     let settings = |c: &crate::config::Config| {
@@ -201,17 +191,24 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
     let _ = writeln!(
         md,
         "Evaluation time (sum of generation times, core-parallel): phase 1 {:.2} h, phase 2 {:.2} h.\n",
-        hours(&h1),
-        hours(&h2)
+        hours(h1),
+        hours(h2)
     );
-    let p1_best: Vec<f64> = h1.iter().map(|rows| rows.iter().map(|r| r.best).fold(0.0, f64::max)).collect();
-    // The battery agents in rank order (the ones now at their rank).
-    let agents: Vec<_> = (0..plan.best_agents).map_while(|rank| current_results(out, plan, rank)).collect();
-    let shipped = super::summary::shipped_best(&agents);
+}
+
+/// "## Targets": the paper's targets checked on phase 1's best fitness and the shipping
+/// rule's best agent (returned: None before the batteries).
+fn targets<'a>(
+    md: &mut String,
+    plan: &Plan,
+    p1_best: &[f64],
+    agents: &'a [super::batteries::AgentResults],
+) -> Option<&'a super::batteries::AgentResults> {
+    let shipped = super::summary::shipped_best(agents);
     let best = shipped.map(|(r, _)| r);
     let t2: Option<Vec<super::targets::T2Row>> =
         best.map(|r| r.table2.rows.iter().map(super::targets::T2Row::of).collect());
-    let checks = super::targets::checks(&p1_best, best.map(|r| super::targets::table1_cells(&r.table1)), t2.as_deref());
+    let checks = super::targets::checks(p1_best, best.map(|r| super::targets::table1_cells(&r.table1)), t2.as_deref());
     let which = match shipped {
         Some((r, true)) if r.rank == 0 => "agent 0 of the batteries, which passes the short-demo check".to_string(),
         Some((r, true)) => format!(
@@ -228,8 +225,11 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
         plan.final_reps,
         super::targets::markdown(&checks)
     );
-    let (earlier, problems) = super::earlier::load_all(out);
-    md.push_str(&super::earlier::markdown(out, (&earlier, &problems), plan, best));
+    best
+}
+
+/// "## Phase 1": each run's best fitness (Fig. 5a), and the seeding genomes chosen.
+fn phase_1(md: &mut String, out: &Path, plan: &Plan, h1: &[Vec<HistoryRow>]) {
     let _ = writeln!(md, "## Phase 1\n\n![Fig. 5a](fig5a.svg)\n\n| run | best fitness | generation of best | first > 0.5 | first > 0.8 |\n|---|---|---|---|---|");
     for (k, rows) in h1.iter().enumerate() {
         let best =
@@ -263,6 +263,10 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
             );
         }
     }
+}
+
+/// "## Phase 2": each run's seeding genome, best fitness and chosen agent with its scores (Fig. 5b).
+fn phase_2(md: &mut String, out: &Path, plan: &Plan, h2: &[Vec<HistoryRow>]) {
     let _ = writeln!(
         md,
         "\n## Phase 2\n\n![Fig. 5b](fig5b.svg)\n\nEach run's agent at {} reps: Table 2 S per condition FL FR BL BR, and the no-contact control's S_control where the choice ran it (S_control ≈ S: a cue, not imitation).\n\n| run | seeding genome | best fitness | chosen agent | T1 S F/B | photo S | anti S | anti S_control | score |\n|---|---|---|---|---|---|---|---|---|",
@@ -286,10 +290,11 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
             );
         }
     }
-    if !agents.is_empty() {
-        md.push('\n');
-        md.push_str(&super::learnt::markdown(&agents));
-    }
+}
+
+/// "## Batteries of the best N agents": each agent's tables, its reproduce commands, and
+/// for agent 0 the sweep and its figures (drawn into `dir`).
+fn batteries(md: &mut String, out: &Path, dir: &Path, plan: &Plan) -> Result<()> {
     let _ = writeln!(md, "\n## Batteries of the best {} agents\n", plan.best_agents);
     for rank in 0..plan.best_agents {
         let Some(r) = current_results(out, plan, rank) else { continue };
@@ -318,10 +323,40 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
             seed = plan.seed
         );
         if rank == 0 {
-            sweep_figures(&dir, &r.sweep, rank)?;
+            sweep_figures(dir, &r.sweep, rank)?;
             let _ = writeln!(md, "```\n{}```\n\n![Fig. 6a](fig6a.svg) ![Fig. 6b](fig6b.svg)\n\n![Fig. 7a](fig7a.svg) ![Fig. 7b](fig7b.svg)\n", report::sweep(&r.sweep));
         }
     }
+    Ok(())
+}
+
+pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> Result<()> {
+    report_events(Event::Stage("report: tables, figures and histories in report/".into()));
+    let dir = out.join("report");
+    let h1 = histories(out, plan, Phase::One)?;
+    let h2 = histories(out, plan, Phase::Two)?;
+    fitness_figures(&dir, &h1, &h2)?;
+    for (phase, h) in [(Phase::One, &h1), (Phase::Two, &h2)] {
+        for (k, rows) in h.iter().enumerate() {
+            let s = crate::evolve::store::history_text(rows);
+            write_atomic(&dir.join("histories").join(format!("phase{phase}-run-{k:02}.csv")), s.as_bytes())?;
+        }
+    }
+    let mut md = String::new();
+    header(&mut md, plan, &h1, &h2);
+    let p1_best: Vec<f64> = h1.iter().map(|rows| rows.iter().map(|r| r.best).fold(0.0, f64::max)).collect();
+    // The battery agents in rank order (the ones now at their rank).
+    let agents: Vec<_> = (0..plan.best_agents).map_while(|rank| current_results(out, plan, rank)).collect();
+    let best = targets(&mut md, plan, &p1_best, &agents);
+    let (earlier, problems) = super::earlier::load_all(out);
+    md.push_str(&super::earlier::markdown(out, (&earlier, &problems), plan, best));
+    phase_1(&mut md, out, plan, &h1);
+    phase_2(&mut md, out, plan, &h2);
+    if !agents.is_empty() {
+        md.push('\n');
+        md.push_str(&super::learnt::markdown(&agents));
+    }
+    batteries(&mut md, out, &dir, plan)?;
     let imitation = super::imitation::all_current(out, plan);
     if imitation.iter().any(Option::is_some) {
         md.push_str(&super::imitation::markdown(plan, &imitation));
