@@ -11,6 +11,7 @@
 use crate::config::{Config, Kernel};
 use crate::error::{Error, Result};
 use crate::evolve::store::{load_config, load_genome, GenomeFile, RunDir, BEST_FILE, RUN_FILE};
+use crate::phase::Phase;
 use std::path::Path;
 
 /// Which of the three forms a path was.
@@ -19,7 +20,7 @@ pub enum GenomeSource {
     /// A genome file (with the settings of the run or replication it sits in, if any).
     File,
     /// A run directory of this phase: its best.ron.
-    RunDir { phase: u8 },
+    RunDir { phase: Phase },
     /// A replication's agent file (inside a replication or not).
     Agent,
 }

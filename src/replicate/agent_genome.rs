@@ -11,6 +11,7 @@ use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::evolve::store::{load_genome, GenomeFile};
 use crate::io::load_ron;
+use crate::phase::Phase;
 use std::path::Path;
 
 /// A genome file (no settings; `false`), or the genome of a replication's agent file
@@ -41,12 +42,12 @@ pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>, bool)> {
     } else {
         return Err(plain);
     };
-    Ok((g, replication_config(path, 2)?, true))
+    Ok((g, replication_config(path, Phase::Two)?, true))
 }
 
 /// The settings of `phase` of the nearest replication enclosing `path` (a replicate.ron
 /// among its four nearest ancestors), or None outside any replication.
-pub fn replication_config(path: &Path, phase: u8) -> Result<Option<Config>> {
+pub fn replication_config(path: &Path, phase: Phase) -> Result<Option<Config>> {
     let plan = path.ancestors().skip(1).take(4).map(|d| d.join(PLAN_FILE)).find(|p| p.exists());
     match plan {
         Some(p) => Ok(Some(load_ron::<Plan>(&p, "replication plan")?.config_of(phase).clone())),

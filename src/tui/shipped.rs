@@ -6,6 +6,7 @@ use crate::config::Config;
 use crate::evolve::store::{parse_genome, GenomeFile};
 use crate::genome_source::GenomeSource;
 use crate::model::Model;
+use crate::phase::Phase;
 use crate::replicate::plan::Plan;
 use std::path::Path;
 
@@ -72,7 +73,7 @@ impl NamedGenome {
 /// The settings of a shipped genome: its replication's for the phase it records.
 fn shipped_config(file: &GenomeFile, plan: Option<&str>) -> Option<Config> {
     let plan: Plan = ron::from_str(plan?).ok()?;
-    Some(plan.config_of(file.phase.unwrap_or(1)).clone())
+    Some(plan.config_of(file.phase.unwrap_or(Phase::One)).clone())
 }
 
 /// The shipped genomes, parsed (a broken shipped file is a build bug: tests parse them all).
