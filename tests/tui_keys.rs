@@ -197,7 +197,10 @@ fn evolve_and_battery_forms_queue_requests() {
     );
     a.key(k('b'));
     a.key(code(KeyCode::Enter));
-    assert_eq!(a.requests.pop(), Some(Request::Battery { kind: 0, genome: 0, reps: 1000 }));
+    assert_eq!(
+        a.requests.pop(),
+        Some(Request::Battery { kind: mimic::tui::batteries::Battery::Individual, genome: 0, reps: 1000 })
+    );
     a.job = Some(Default::default());
     a.key(k('C'));
     a.key(k('y'));

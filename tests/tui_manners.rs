@@ -41,7 +41,10 @@ fn a_battery_progress_and_table_stay_in_view_until_dismissed() {
     let mut a = lab(false);
     a.key(k('b'));
     a.key(code(KeyCode::Enter));
-    assert_eq!(a.requests.pop(), Some(Request::Battery { kind: 0, genome: 0, reps: 1000 }));
+    assert_eq!(
+        a.requests.pop(),
+        Some(Request::Battery { kind: mimic::tui::batteries::Battery::Individual, genome: 0, reps: 1000 })
+    );
     assert!(a.tables_popup);
     a.job = Some(mimic::tui::job::JobProgress {
         name: "Table 1 (individual learning) · 7021/agent-1".into(),
@@ -126,8 +129,9 @@ fn plain_words_for_trial_ends_and_batteries() {
     assert_eq!(mimic::tui::stepper::end_text("LeftLight"), "went too far from the light");
     assert_eq!(mimic::tui::stepper::end_text("8/8 copies succeeded"), "8/8 copies succeeded");
     let a = lab(false);
-    let names: Vec<String> =
-        (0..6).map(|i| mimic::tui::batteries::make(i, &a.genomes[0], 10).unwrap().name()).collect();
+    let names: Vec<String> = (0..6)
+        .map(|i| mimic::tui::batteries::make(mimic::tui::batteries::ALL[i], &a.genomes[0], 10).unwrap().name())
+        .collect();
     for n in &names {
         for internal in ["Individual", "SweepAnti", "SweepPhoto", "SocialAnti", "Control ·"] {
             assert!(!n.contains(internal), "{n}");

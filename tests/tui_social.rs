@@ -95,7 +95,7 @@ fn social_arena_and_neurons_draw_on_every_segment() {
 fn a_battery_job_returns_its_table_in_the_papers_layout() {
     let app = lab(false);
     for (i, kind) in [(0, TableKind::Individual), (3, TableKind::SocialAnti)] {
-        let mut job = batteries::make(i, &app.genomes[0], 2).unwrap();
+        let mut job = batteries::make(batteries::ALL[i], &app.genomes[0], 2).unwrap();
         let p = Mutex::new(JobProgress::default());
         let t = job.run(&p, &AtomicBool::new(false)).unwrap();
         assert_eq!(t.kind, kind);
@@ -103,12 +103,13 @@ fn a_battery_job_returns_its_table_in_the_papers_layout() {
         let g = p.lock().unwrap().clone();
         assert!(g.total > 0 && g.done == g.total, "{g:?}");
     }
-    let mut job = batteries::make(1, &app.genomes[0], 50).unwrap();
+    let mut job = batteries::make(batteries::ALL[1], &app.genomes[0], 50).unwrap();
     let r = job.run(&Mutex::new(JobProgress::default()), &AtomicBool::new(true));
     assert_eq!(r.unwrap_err(), "cancelled");
     let mut app = app;
-    let t =
-        batteries::make(0, &app.genomes[0], 2).unwrap().run(&Mutex::new(Default::default()), &AtomicBool::new(false));
+    let t = batteries::make(batteries::ALL[0], &app.genomes[0], 2)
+        .unwrap()
+        .run(&Mutex::new(Default::default()), &AtomicBool::new(false));
     app.on_job_done("Table 1 (individual learning)".into(), t);
     assert!(app.tables_popup, "default layout has no Tables pane: the table opens as a pop-up");
     assert!(screen(&app, 80, 24).contains("2 repetitions"));

@@ -119,7 +119,7 @@ pub enum Request {
     /// Resume the stopped run in this directory in the lab (as `mimic evolve --resume`).
     ResumeRun(PathBuf),
     Battery {
-        kind: usize,
+        kind: crate::tui::batteries::Battery,
         genome: usize,
         reps: u64,
     },

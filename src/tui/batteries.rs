@@ -14,7 +14,7 @@ use crate::Error;
 use std::sync::atomic::AtomicBool;
 use std::sync::Mutex;
 
-/// The batteries the menu offers, in `dialogs::BATTERIES` order.
+/// The batteries the menu offers (the battery form lists them in `ALL` order).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Battery {
     Individual,
@@ -73,9 +73,8 @@ struct BatteryJob {
     model: Model,
 }
 
-/// The job for battery `kind` (index into `ALL`).
-pub fn make(kind: usize, genome: &NamedGenome, reps: u64) -> Result<Box<dyn Job>, String> {
-    let battery = *ALL.get(kind).ok_or("no such battery")?;
+/// The job for `battery`.
+pub fn make(battery: Battery, genome: &NamedGenome, reps: u64) -> Result<Box<dyn Job>, String> {
     let reps = u32::try_from(reps).map_err(|_| "too many repetitions".to_string())?;
     Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps, model: Model::default_model() }))
 }

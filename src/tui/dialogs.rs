@@ -1,33 +1,109 @@
 //! The lab's forms: what each asks, and what the app does with the answers.
 
 use super::app::{App, Request};
-use super::forms::{Dialog, Field, Form, FormKind};
+use super::batteries::Battery;
+use super::forms::{AttachField, BatteryField, Choices, Dialog, EvolveField, Field, Form, FormKind, TrialField};
 use super::shipped::NamedGenome;
 use super::stepper::{LightPlace, TrialSpec};
 use crate::evolve::store::{load_genome, BEST_FILE};
 use crate::task::{Behaviour, Condition, TrialKind};
 use std::path::PathBuf;
 
-const KINDS: &[&str] =
-    &["phototaxis", "antiphototaxis", "tone", "social: demo phototaxis + 8 copies", "social: demo anti + 8 copies"];
-const LIGHTS: &[&str] = &[
-    "random bearing",
-    "in front (F, 1 robot)",
-    "behind (B, 1 robot)",
-    "social FL",
-    "social FR",
-    "social BL",
-    "social BR",
-];
-/// In `batteries::ALL` order.
-pub const BATTERIES: &[&str] = &[
-    "Table 1: individual (F/B)",
-    "Table 2: social, antiphototaxis",
-    "Table 2': social, phototaxis",
-    "Table 2 + no-contact control",
-    "Fig. 6b: demo-length sweep, anti",
-    "Fig. 6a: demo-length sweep, photo",
-];
+/// The trial form's "trial": one robot's trial kind, or a social run teaching a behaviour.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrialChoice {
+    Alone(TrialKind),
+    Social(Behaviour),
+}
+
+impl Choices for TrialChoice {
+    const ALL: &'static [TrialChoice] = &[
+        TrialChoice::Alone(TrialKind::Phototaxis),
+        TrialChoice::Alone(TrialKind::Antiphototaxis),
+        TrialChoice::Alone(TrialKind::Tone),
+        TrialChoice::Social(Behaviour::Phototaxis),
+        TrialChoice::Social(Behaviour::Antiphototaxis),
+    ];
+    fn label(self) -> String {
+        match self {
+            TrialChoice::Alone(TrialKind::Phototaxis) => "phototaxis",
+            TrialChoice::Alone(TrialKind::Antiphototaxis) => "antiphototaxis",
+            TrialChoice::Alone(TrialKind::Tone) => "tone",
+            TrialChoice::Social(Behaviour::Phototaxis) => "social: demo phototaxis + 8 copies",
+            TrialChoice::Social(Behaviour::Antiphototaxis) => "social: demo anti + 8 copies",
+        }
+        .into()
+    }
+}
+
+/// The trial form's "light": where it starts for individual trials, or a social run's
+/// condition (`Condition::ALL`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightChoice {
+    Alone(LightPlace),
+    Social(Condition),
+}
+
+impl Choices for LightChoice {
+    const ALL: &'static [LightChoice] = &[
+        LightChoice::Alone(LightPlace::Random),
+        LightChoice::Alone(LightPlace::Front),
+        LightChoice::Alone(LightPlace::Behind),
+        LightChoice::Social(Condition::ALL[0]),
+        LightChoice::Social(Condition::ALL[1]),
+        LightChoice::Social(Condition::ALL[2]),
+        LightChoice::Social(Condition::ALL[3]),
+    ];
+    fn label(self) -> String {
+        match self {
+            LightChoice::Alone(LightPlace::Random) => "random bearing".into(),
+            LightChoice::Alone(LightPlace::Front) => "in front (F, 1 robot)".into(),
+            LightChoice::Alone(LightPlace::Behind) => "behind (B, 1 robot)".into(),
+            LightChoice::Social(c) => format!("social {}", c.name()),
+        }
+    }
+}
+
+/// The trial form's number of robots.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Robots(pub usize);
+
+impl Choices for Robots {
+    const ALL: &'static [Robots] = &[Robots(1), Robots(2), Robots(3)];
+    fn label(self) -> String {
+        self.0.to_string()
+    }
+}
+
+/// The evolution form's phase (as `mimic evolve --phase`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct EvolvePhase(pub u8);
+
+impl Choices for EvolvePhase {
+    const ALL: &'static [EvolvePhase] = &[EvolvePhase(1), EvolvePhase(2)];
+    fn label(self) -> String {
+        match self.0 {
+            1 => "1 individual".into(),
+            _ => "2 social".into(),
+        }
+    }
+}
+
+/// The battery form's batteries, in `batteries::ALL` order.
+impl Choices for Battery {
+    const ALL: &'static [Battery] = &super::batteries::ALL;
+    fn label(self) -> String {
+        match self {
+            Battery::Individual => "Table 1: individual (F/B)",
+            Battery::SocialAnti => "Table 2: social, antiphototaxis",
+            Battery::SocialPhoto => "Table 2': social, phototaxis",
+            Battery::Control => "Table 2 + no-contact control",
+            Battery::SweepAnti => "Fig. 6b: demo-length sweep, anti",
+            Battery::SweepPhoto => "Fig. 6a: demo-length sweep, photo",
+        }
+        .into()
+    }
+}
 
 impl App {
     /// Opens the form of `kind`, filled in with what the lab shows now.
@@ -37,27 +113,16 @@ impl App {
                 self.refresh_genomes();
                 let s = &self.stepper.spec;
                 let names = self.genome_names();
-                let (kind, light) = match s.social {
-                    Some((b, c)) => (3 + (b == Behaviour::Antiphototaxis) as usize, 3 + c.index()),
-                    None => (
-                        match s.kind {
-                            TrialKind::Phototaxis => 0,
-                            TrialKind::Antiphototaxis => 1,
-                            TrialKind::Tone => 2,
-                        },
-                        match s.light {
-                            LightPlace::Random => 0,
-                            LightPlace::Front => 1,
-                            LightPlace::Behind => 2,
-                        },
-                    ),
+                let (trial, light) = match s.social {
+                    Some((b, c)) => (TrialChoice::Social(b), LightChoice::Social(c)),
+                    None => (TrialChoice::Alone(s.kind), LightChoice::Alone(s.light)),
                 };
                 let fields = vec![
-                    Field::choice("genome", &names, s.genome),
-                    Field::choice("robots", &["1", "2", "3"], s.robots - 1),
-                    Field::choice("trial", KINDS, kind),
-                    Field::choice("light", LIGHTS, light),
-                    Field::number("seed", s.seed, 0, u64::MAX / 16),
+                    Field::list(TrialField::Genome, &names, s.genome),
+                    Field::pick(TrialField::Robots, Robots(s.robots)),
+                    Field::pick(TrialField::Trial, trial),
+                    Field::pick(TrialField::Light, light),
+                    Field::number(TrialField::Seed, s.seed, 0, u64::MAX / 16),
                 ];
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Trial, "Step a trial", fields)));
             }
@@ -66,12 +131,12 @@ impl App {
                 let names = self.genome_names();
                 let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
                 let fields = vec![
-                    Field::choice("phase", &["1 individual", "2 social"], 0),
-                    Field::number("seed", 1, 0, u64::MAX / 16),
-                    Field::number("generations", 100, 1, 1_000_000),
-                    Field::number("threads", 1, 1, cores.max(1)),
+                    Field::pick(EvolveField::Phase, EvolvePhase(1)),
+                    Field::number(EvolveField::Seed, 1, 0, u64::MAX / 16),
+                    Field::number(EvolveField::Generations, 100, 1, 1_000_000),
+                    Field::number(EvolveField::Threads, 1, 1, cores.max(1)),
                     // Phase 2 starts from a phase-1 champion: the first shipped seeding genome.
-                    Field::choice("phase-2 seed genome", &names, seeding_default(&names)),
+                    Field::list(EvolveField::SeedGenome, &names, seeding_default(&names)),
                 ];
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Evolve, "New evolution run", fields)));
             }
@@ -82,18 +147,18 @@ impl App {
                 if !self.recent.is_empty() {
                     let shown: Vec<String> = self.recent.iter().map(|d| d.display().to_string()).collect();
                     let names: Vec<&str> = shown.iter().map(String::as_str).collect();
-                    fields.push(Field::choice("attached before", &names, 0));
+                    fields.push(Field::list(AttachField::Recent, &names, 0));
                 }
-                fields.push(Field::text("or type a run dir", ""));
+                fields.push(Field::text(AttachField::Typed, ""));
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Attach, "Attach to a run", fields)));
             }
             FormKind::Battery => {
                 self.refresh_genomes();
                 let names = self.genome_names();
                 let fields = vec![
-                    Field::choice("battery", BATTERIES, 0),
-                    Field::choice("genome", &names, self.stepper.spec.genome),
-                    Field::number("repetitions", 1000, 1, 100_000),
+                    Field::pick(BatteryField::Battery, Battery::Individual),
+                    Field::list(BatteryField::Genome, &names, self.stepper.spec.genome),
+                    Field::number(BatteryField::Repetitions, 1000, 1, 100_000),
                 ];
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Battery, "Post-evaluation battery", fields)));
             }
@@ -125,27 +190,27 @@ impl App {
         };
         match f.kind {
             FormKind::Trial => {
-                let (k, l) = (f.choice(2), f.choice(3));
-                let robots = f.choice(1) + 1;
-                let mut spec = TrialSpec { genome: f.choice(0), robots, seed: f.number(4), ..TrialSpec::default() };
-                if k >= 3 {
-                    if l < 3 {
+                let Robots(robots) = f.pick(TrialField::Robots);
+                let genome = f.index(TrialField::Genome).unwrap_or(0);
+                let mut spec = TrialSpec { genome, robots, seed: f.number(TrialField::Seed), ..TrialSpec::default() };
+                match (f.pick(TrialField::Trial), f.pick(TrialField::Light)) {
+                    (TrialChoice::Social(_), LightChoice::Alone(_)) => {
                         return refuse(self, "a social run needs a condition: FL, FR, BL or BR");
                     }
-                    let b = if k == 3 { Behaviour::Phototaxis } else { Behaviour::Antiphototaxis };
-                    spec.social = Some((b, Condition::ALL[l - 3]));
-                    spec.robots = 2;
-                    self.neurons.robot = 1;
-                } else {
-                    spec.kind = [TrialKind::Phototaxis, TrialKind::Antiphototaxis, TrialKind::Tone][k];
-                    spec.light = match l {
-                        0 => LightPlace::Random,
-                        1 => LightPlace::Front,
-                        2 => LightPlace::Behind,
-                        _ => return refuse(self, "FL/FR/BL/BR are for social runs"),
-                    };
-                    if robots > 1 && spec.light != LightPlace::Random {
-                        return refuse(self, "light in front / behind is for one robot (§9)");
+                    (TrialChoice::Social(b), LightChoice::Social(c)) => {
+                        spec.social = Some((b, c));
+                        spec.robots = 2;
+                        self.neurons.robot = 1;
+                    }
+                    (TrialChoice::Alone(_), LightChoice::Social(_)) => {
+                        return refuse(self, "FL/FR/BL/BR are for social runs");
+                    }
+                    (TrialChoice::Alone(kind), LightChoice::Alone(light)) => {
+                        spec.kind = kind;
+                        spec.light = light;
+                        if robots > 1 && light != LightPlace::Random {
+                            return refuse(self, "light in front / behind is for one robot (§9)");
+                        }
                     }
                 }
                 self.dialog = None;
@@ -154,22 +219,22 @@ impl App {
                 self.start_trial(spec);
             }
             FormKind::Evolve => {
-                let phase = f.choice(0) as u8 + 1;
+                let EvolvePhase(phase) = f.pick(EvolveField::Phase);
                 self.dialog = None;
                 self.requests.push(Request::StartRun {
                     phase,
-                    seed: f.number(1),
-                    generations: f.number(2) as u32,
-                    threads: f.number(3) as usize,
-                    seed_genome: (phase == 2).then(|| f.choice(4)),
+                    seed: f.number(EvolveField::Seed),
+                    generations: f.number(EvolveField::Generations) as u32,
+                    threads: f.number(EvolveField::Threads) as usize,
+                    seed_genome: (phase == 2).then(|| f.index(EvolveField::SeedGenome).unwrap_or(0)),
                 });
             }
             FormKind::Attach => {
-                let typed = f.text(f.fields.len() - 1).trim();
+                let typed = f.text(AttachField::Typed).trim();
                 let p = if !typed.is_empty() {
                     PathBuf::from(shellexpand_home(typed))
-                } else if f.fields.len() > 1 {
-                    self.recent[f.choice(0).min(self.recent.len() - 1)].clone()
+                } else if let Some(i) = f.index(AttachField::Recent) {
+                    self.recent[i.min(self.recent.len() - 1)].clone()
                 } else {
                     return refuse(self, "type a directory");
                 };
@@ -183,13 +248,16 @@ impl App {
             FormKind::Battery => {
                 self.dialog = None;
                 // Its progress, then its table, in view whatever the layout.
-                if let Some(b) = super::batteries::ALL.get(f.choice(0)) {
-                    if !self.tables.iter().any(|t| t.kind == b.table()) {
-                        self.put_table(super::results::TableView::empty(b.table()));
-                    }
-                    self.show_table(b.table());
+                let b: Battery = f.pick(BatteryField::Battery);
+                if !self.tables.iter().any(|t| t.kind == b.table()) {
+                    self.put_table(super::results::TableView::empty(b.table()));
                 }
-                self.requests.push(Request::Battery { kind: f.choice(0), genome: f.choice(1), reps: f.number(2) });
+                self.show_table(b.table());
+                self.requests.push(Request::Battery {
+                    kind: b,
+                    genome: f.index(BatteryField::Genome).unwrap_or(0),
+                    reps: f.number(BatteryField::Repetitions),
+                });
             }
         }
     }
@@ -206,4 +274,69 @@ fn shellexpand_home(p: &str) -> String {
 /// seeding genome (the lab itself opens on the best phase-2 agent), else the first.
 fn seeding_default(names: &[&str]) -> usize {
     names.iter().position(|n| n.starts_with("shipped/phase1/")).unwrap_or(0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn labels<T: Choices>() -> Vec<String> {
+        T::ALL.iter().map(|o| o.label()).collect()
+    }
+
+    /// The typed choices show the words the forms always showed, in the same order.
+    #[test]
+    fn choices_keep_their_labels_and_order() {
+        let trial = [
+            "phototaxis",
+            "antiphototaxis",
+            "tone",
+            "social: demo phototaxis + 8 copies",
+            "social: demo anti + 8 copies",
+        ];
+        assert_eq!(labels::<TrialChoice>(), trial);
+        let light = [
+            "random bearing",
+            "in front (F, 1 robot)",
+            "behind (B, 1 robot)",
+            "social FL",
+            "social FR",
+            "social BL",
+            "social BR",
+        ];
+        assert_eq!(labels::<LightChoice>(), light);
+        assert_eq!(labels::<Robots>(), ["1", "2", "3"]);
+        assert_eq!(labels::<EvolvePhase>(), ["1 individual", "2 social"]);
+        let batteries = [
+            "Table 1: individual (F/B)",
+            "Table 2: social, antiphototaxis",
+            "Table 2': social, phototaxis",
+            "Table 2 + no-contact control",
+            "Fig. 6b: demo-length sweep, anti",
+            "Fig. 6a: demo-length sweep, photo",
+        ];
+        assert_eq!(labels::<Battery>(), batteries);
+    }
+
+    /// A form is read by field name, wherever the field is: the attach form without
+    /// directories attached before has only the typed one.
+    #[test]
+    fn a_form_is_read_by_field_not_position() {
+        let f = Form::new(FormKind::Attach, "Attach to a run", vec![Field::text(AttachField::Typed, "~/runs")]);
+        assert_eq!(f.text(AttachField::Typed), "~/runs");
+        assert_eq!(f.index(AttachField::Recent), None);
+        let f = Form::new(
+            FormKind::Battery,
+            "Post-evaluation battery",
+            vec![
+                Field::pick(BatteryField::Battery, Battery::SweepAnti),
+                Field::list(BatteryField::Genome, &["a", "b"], 1),
+                Field::number(BatteryField::Repetitions, 7, 1, 100),
+            ],
+        );
+        assert_eq!(f.pick::<Battery>(BatteryField::Battery), Battery::SweepAnti);
+        assert_eq!(f.index(BatteryField::Genome), Some(1));
+        assert_eq!(f.number(BatteryField::Repetitions), 7);
+        assert_eq!(f.fields[0].label(), "battery");
+    }
 }

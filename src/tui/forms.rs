@@ -6,8 +6,13 @@ use crossterm::event::{KeyCode, KeyEvent};
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
-    /// One of the options, by index.
-    Choice(Vec<String>, usize),
+    /// One of the options (their labels), by index; `of` names the type a typed choice
+    /// (`Field::pick`) reads its answer as, `None` for a list made at run time.
+    Choice {
+        options: Vec<String>,
+        sel: usize,
+        of: Option<&'static str>,
+    },
     Number {
         value: u64,
         min: u64,
@@ -16,32 +21,140 @@ pub enum Value {
     Text(String),
 }
 
+/// A choice field's options as a domain type: every option, in the order the form
+/// offers them, and how the form shows each.
+pub trait Choices: Copy + PartialEq + 'static {
+    const ALL: &'static [Self];
+    fn label(self) -> String;
+}
+
+/// What each form asks, by name: the app reads a form's answers by these, never by
+/// position. The order of the fields is the order the form is built in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FieldId {
+    Trial(TrialField),
+    Evolve(EvolveField),
+    Attach(AttachField),
+    Battery(BatteryField),
+}
+
+/// The fields of "Step a trial".
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrialField {
+    Genome,
+    Robots,
+    Trial,
+    Light,
+    Seed,
+}
+
+/// The fields of "New evolution run".
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EvolveField {
+    Phase,
+    Seed,
+    Generations,
+    Threads,
+    SeedGenome,
+}
+
+/// The fields of "Attach to a run".
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AttachField {
+    /// The directories attached before (only when there are some).
+    Recent,
+    Typed,
+}
+
+/// The fields of "Post-evaluation battery".
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BatteryField {
+    Battery,
+    Genome,
+    Repetitions,
+}
+
+impl From<TrialField> for FieldId {
+    fn from(f: TrialField) -> FieldId {
+        FieldId::Trial(f)
+    }
+}
+impl From<EvolveField> for FieldId {
+    fn from(f: EvolveField) -> FieldId {
+        FieldId::Evolve(f)
+    }
+}
+impl From<AttachField> for FieldId {
+    fn from(f: AttachField) -> FieldId {
+        FieldId::Attach(f)
+    }
+}
+impl From<BatteryField> for FieldId {
+    fn from(f: BatteryField) -> FieldId {
+        FieldId::Battery(f)
+    }
+}
+
+impl FieldId {
+    /// Its label in the form.
+    pub fn label(self) -> &'static str {
+        use FieldId::*;
+        match self {
+            Trial(TrialField::Genome) | Battery(BatteryField::Genome) => "genome",
+            Trial(TrialField::Robots) => "robots",
+            Trial(TrialField::Trial) => "trial",
+            Trial(TrialField::Light) => "light",
+            Trial(TrialField::Seed) | Evolve(EvolveField::Seed) => "seed",
+            Evolve(EvolveField::Phase) => "phase",
+            Evolve(EvolveField::Generations) => "generations",
+            Evolve(EvolveField::Threads) => "threads",
+            Evolve(EvolveField::SeedGenome) => "phase-2 seed genome",
+            Attach(AttachField::Recent) => "attached before",
+            Attach(AttachField::Typed) => "or type a run dir",
+            Battery(BatteryField::Battery) => "battery",
+            Battery(BatteryField::Repetitions) => "repetitions",
+        }
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Field {
-    pub label: String,
+    pub id: FieldId,
     pub value: Value,
 }
 
 impl Field {
-    pub fn choice(label: &str, options: &[&str], sel: usize) -> Field {
-        Field { label: label.into(), value: Value::Choice(options.iter().map(|s| s.to_string()).collect(), sel) }
+    /// A choice among `T::ALL`, `sel` chosen.
+    pub fn pick<T: Choices>(id: impl Into<FieldId>, sel: T) -> Field {
+        let options = T::ALL.iter().map(|o| o.label()).collect();
+        let sel = T::ALL.iter().position(|o| *o == sel).unwrap_or(0);
+        Field { id: id.into(), value: Value::Choice { options, sel, of: Some(std::any::type_name::<T>()) } }
     }
-    pub fn number(label: &str, value: u64, min: u64, max: u64) -> Field {
-        Field { label: label.into(), value: Value::Number { value, min, max } }
+    /// A choice among a list made at run time (genomes, directories), read by position
+    /// in that list (`Form::index`).
+    pub fn list(id: impl Into<FieldId>, options: &[&str], sel: usize) -> Field {
+        let options = options.iter().map(|s| s.to_string()).collect();
+        Field { id: id.into(), value: Value::Choice { options, sel, of: None } }
     }
-    pub fn text(label: &str, value: &str) -> Field {
-        Field { label: label.into(), value: Value::Text(value.into()) }
+    pub fn number(id: impl Into<FieldId>, value: u64, min: u64, max: u64) -> Field {
+        Field { id: id.into(), value: Value::Number { value, min, max } }
+    }
+    pub fn text(id: impl Into<FieldId>, value: &str) -> Field {
+        Field { id: id.into(), value: Value::Text(value.into()) }
+    }
+    pub fn label(&self) -> &'static str {
+        self.id.label()
     }
     pub fn shown(&self) -> String {
         match &self.value {
-            Value::Choice(o, i) => format!("< {} >", o[*i]),
+            Value::Choice { options, sel, .. } => format!("< {} >", options[*sel]),
             Value::Number { value, .. } => format!("{value}"),
             Value::Text(s) => format!("{s}_"),
         }
     }
 }
 
-/// What a form is for (the app reads the answers by field order).
+/// What a form is for (the app reads the answers by their `FieldId`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FormKind {
     Trial,
@@ -65,21 +178,39 @@ impl Form {
         Form { kind, title: title.into(), fields, sel: 0, error: None }
     }
 
-    pub fn choice(&self, i: usize) -> usize {
-        match &self.fields[i].value {
-            Value::Choice(_, s) => *s,
+    /// The value of field `id`, if the form has it.
+    fn value(&self, id: impl Into<FieldId>) -> Option<&Value> {
+        let id = id.into();
+        self.fields.iter().find(|f| f.id == id).map(|f| &f.value)
+    }
+    /// The option chosen in typed choice field `id` (the first if the form lacks it).
+    pub fn pick<T: Choices>(&self, id: impl Into<FieldId>) -> T {
+        match self.value(id) {
+            Some(Value::Choice { sel, of, .. }) => {
+                debug_assert_eq!(*of, Some(std::any::type_name::<T>()), "a choice read as another type");
+                T::ALL.get(*sel).copied().unwrap_or(T::ALL[0])
+            }
+            _ => T::ALL[0],
+        }
+    }
+    /// The position chosen in list field `id`, if the form has it.
+    pub fn index(&self, id: impl Into<FieldId>) -> Option<usize> {
+        match self.value(id) {
+            Some(Value::Choice { sel, .. }) => Some(*sel),
+            _ => None,
+        }
+    }
+    /// Number field `id` (0 if the form lacks it).
+    pub fn number(&self, id: impl Into<FieldId>) -> u64 {
+        match self.value(id) {
+            Some(Value::Number { value, .. }) => *value,
             _ => 0,
         }
     }
-    pub fn number(&self, i: usize) -> u64 {
-        match &self.fields[i].value {
-            Value::Number { value, .. } => *value,
-            _ => 0,
-        }
-    }
-    pub fn text(&self, i: usize) -> &str {
-        match &self.fields[i].value {
-            Value::Text(s) => s,
+    /// Text field `id` ("" if the form lacks it).
+    pub fn text(&self, id: impl Into<FieldId>) -> &str {
+        match self.value(id) {
+            Some(Value::Text(s)) => s,
             _ => "",
         }
     }
@@ -91,7 +222,7 @@ impl Form {
     /// The dialog kinds the form reads keys as now: a form, and the selected field's kind.
     pub fn kinds(&self) -> &'static [DialogKind] {
         match self.fields[self.sel].value {
-            Value::Choice(..) => &[DialogKind::Form, DialogKind::Choice],
+            Value::Choice { .. } => &[DialogKind::Form, DialogKind::Choice],
             Value::Number { .. } => &[DialogKind::Form, DialogKind::Number],
             Value::Text(_) => &[DialogKind::Form],
         }
@@ -104,8 +235,8 @@ impl Form {
         match (a, &mut self.fields[self.sel].value) {
             (Action::FieldNext, _) => self.sel = (self.sel + 1) % n,
             (Action::FieldPrev, _) => self.sel = (self.sel + n - 1) % n,
-            (Action::ChoicePrev, Value::Choice(o, i)) => *i = (*i + o.len() - 1) % o.len(),
-            (Action::ChoiceNext, Value::Choice(o, i)) => *i = (*i + 1) % o.len(),
+            (Action::ChoicePrev, Value::Choice { options: o, sel: i, .. }) => *i = (*i + o.len() - 1) % o.len(),
+            (Action::ChoiceNext, Value::Choice { options: o, sel: i, .. }) => *i = (*i + 1) % o.len(),
             (Action::NumberDown, Value::Number { value, min, .. }) => *value = value.saturating_sub(1).max(*min),
             (Action::NumberUp, Value::Number { value, max, .. }) => *value = (*value + 1).min(*max),
             _ => return false,

@@ -44,7 +44,7 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
                 .enumerate()
                 .map(|(i, fl)| {
                     let st = if i == f.sel { t.selected() } else { Default::default() };
-                    Line::from(vec![Span::raw(format!(" {:<22}", fl.label)), Span::styled(fl.shown(), st)])
+                    Line::from(vec![Span::raw(format!(" {:<22}", fl.label())), Span::styled(fl.shown(), st)])
                 })
                 .collect();
             if let Some(e) = &f.error {
