@@ -464,8 +464,22 @@ fn lab_in_dialog(kind: DialogKind) -> App {
             app.note_scroll = 12;
             true
         }
+        DialogKind::Help => app.act(Action::Help),
+        // A filter being typed in the Runs pane (focused).
+        DialogKind::Filter => {
+            let l = app.layouts.iter().position(|l| l.panes().contains(&PaneKind::Runs)).unwrap();
+            app.layout = l;
+            app.focus = app.current_layout().panes().iter().position(|&p| p == PaneKind::Runs).unwrap();
+            app.act(Action::Filter);
+            app.runs_view.filter = "zz".into();
+            true
+        }
     };
-    assert_eq!(app.dialog.as_ref().map(|d| d.kinds().contains(&kind)), Some(true), "{kind:?}");
+    match kind {
+        DialogKind::Help => assert!(app.help && app.dialog.is_none()),
+        DialogKind::Filter => assert!(app.runs_view.typing && app.dialog.is_none()),
+        _ => assert_eq!(app.dialog.as_ref().map(|d| d.kinds().contains(&kind)), Some(true), "{kind:?}"),
+    }
     app
 }
 
@@ -572,9 +586,10 @@ fn no_key_does_two_things_in_one_place() {
                     (Scope::Dialogs(x), Scope::Dialogs(y)) => x
                         .iter()
                         .any(|d| y.contains(d) || (form(d) && y.iter().any(field)) || (field(d) && y.iter().any(form))),
-                    // Close (Esc) cancels the menu, forms and questions.
+                    // Close (Esc) cancels the menu, forms and questions (not a note, nor the
+                    // help, which it closes as its own key does, nor a filter being typed).
                     (Scope::Global, Scope::Dialogs(d)) if a.action == Action::Close => {
-                        d.iter().any(|d| *d != DialogKind::Note)
+                        d.iter().any(|d| !matches!(d, DialogKind::Note | DialogKind::Help | DialogKind::Filter))
                     }
                     // A pane's own key comes first in its pane (Enter: menu, but enlarge in
                     // Neurons), and a dialog's in the dialog (before q's quit).
@@ -638,4 +653,83 @@ fn a_rebound_key_works_and_is_shown_everywhere() {
     a.key(KeyEvent::new(KeyCode::Char('f'), KeyModifiers::CONTROL));
     assert!(a.frozen.is_some());
     assert!(screen(&a, 80, 24).contains("FROZEN (Ctrl-f)"));
+}
+
+/// (e) The help's own close key (Enter) and the typed Runs filter's cancel key (Esc)
+/// come from the key map: rebound in keys.ron, the new key does it and the old does not.
+#[test]
+fn help_close_and_filter_cancel_are_rebindable() {
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("keys.ron");
+    std::fs::write(&p, r#"(bindings: { "help_close": ["f3"], "filter_cancel": ["f4"] })"#).unwrap();
+    let mut a = mimic::tui::build_app(&mimic::tui::Options { keys: Some(p), ..Default::default() }).unwrap();
+    // Defaults first: Enter closes the help, Esc clears the filter being typed.
+    let mut b = lab(false);
+    b.key(k('?'));
+    b.key(code(KeyCode::Enter));
+    assert!(!b.help, "Enter closes the help by default");
+    a.key(k('?'));
+    a.key(code(KeyCode::Enter));
+    assert!(a.help, "Enter no longer closes the help");
+    assert!(screen(&a, 160, 48).contains(&format!("{:<10} this help / close it", "? F3")));
+    a.key(code(KeyCode::F(3)));
+    assert!(!a.help, "F3 closes the help");
+    // Esc (Close) and ? (Help) still close it.
+    a.key(k('?'));
+    a.key(code(KeyCode::Esc));
+    assert!(!a.help);
+
+    let runs = a.layouts.iter().position(|l| l.panes().contains(&PaneKind::Runs)).unwrap();
+    a.layout = runs;
+    a.focus = a.current_layout().panes().iter().position(|&p| p == PaneKind::Runs).unwrap();
+    a.key(k('/'));
+    for c in "zz".chars() {
+        a.key(k(c));
+    }
+    a.key(code(KeyCode::Esc));
+    assert!(a.runs_view.typing && a.runs_view.filter == "zz", "Esc no longer cancels the filter typed");
+    a.key(code(KeyCode::F(4)));
+    assert!(!a.runs_view.typing && a.runs_view.filter.is_empty(), "F4 cancels it");
+    // A character is text in the filter, even if it is the cancel key.
+    let d2 = tempfile::tempdir().unwrap();
+    let p2 = d2.path().join("keys.ron");
+    std::fs::write(&p2, r#"(bindings: { "filter_cancel": ["x"] })"#).unwrap();
+    let mut c = mimic::tui::build_app(&mimic::tui::Options { keys: Some(p2), ..Default::default() }).unwrap();
+    c.layout = runs;
+    c.focus = a.focus;
+    c.key(k('/'));
+    c.key(k('x'));
+    assert!(c.runs_view.typing && c.runs_view.filter == "x");
+}
+
+/// (f) Quit's Ctrl-C quits from anywhere, so a dialog's or a pane's action bound to it
+/// would never run: keys.ron is refused as for any other conflict.
+#[test]
+fn an_action_bound_to_ctrl_c_is_a_conflict() {
+    let p = std::path::Path::new("/home/u/.config/mimic/keys.ron");
+    for (text, says) in [
+        (
+            r#"(bindings: { "dialog_ok": ["ctrl-c"] })"#,
+            "Ctrl-c is bound to both \"quit\" and \"dialog_ok\" (Ctrl-c quits from anywhere, the menu too)",
+        ),
+        (
+            r#"(bindings: { "help_close": ["ctrl-c"] })"#,
+            "\"quit\" and \"help_close\" (Ctrl-c quits from anywhere, the help too)",
+        ),
+        (
+            r#"(bindings: { "zoom_in": ["ctrl-c"] })"#,
+            "\"quit\" and \"zoom_in\" (Ctrl-c quits from anywhere, the Arena pane too)",
+        ),
+        // Quit's other keys too, when they are not text.
+        (r#"(bindings: { "quit": ["f10"], "yes": ["f10"] })"#, "\"quit\" and \"yes\" (F10 quits from anywhere"),
+    ] {
+        let e = mimic::tui::keyfile::parse(p, text).err().unwrap_or_else(|| panic!("{text} was taken"));
+        assert!(
+            e.starts_with("/home/u/.config/mimic/keys.ron: ") && e.contains(says) && !e.contains('\n'),
+            "{text}: {e}"
+        );
+        assert!(e.ends_with("; give one of them another key"), "{e}");
+    }
+    // A text quit key (q) is a dialog's or a pane's to share: their own keys come first.
+    assert!(mimic::tui::keyfile::parse(p, r#"(bindings: { "yes": ["q"], "zoom_in": ["q"] })"#).is_ok());
 }

@@ -12,7 +12,7 @@
 //! the one parser (the defaults in `keys.rs` go through it too).
 
 use super::keyname::{key_name, parse_key};
-use super::keys::{Action, KeyMap, Scope, ACTIONS, CLOSE_DIALOGS};
+use super::keys::{quits_anywhere, Action, KeyMap, Scope, ACTIONS, CLOSE_DIALOGS};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -56,6 +56,10 @@ pub fn parse(p: &Path, text: &str) -> Result<KeyMap, String> {
     }
     if let Some((k, a, b)) = map.conflict() {
         let both = match (a.scope(), b.scope()) {
+            // Ctrl-C quits from anywhere: the other action would never get it.
+            (_, s) if a == Action::Quit && s != Scope::Global && quits_anywhere(k) => {
+                format!("{} quits from anywhere, {} too", key_name(k), scope_words(s))
+            }
             (Scope::Panes(x), Scope::Panes(y)) => {
                 let p = x.iter().find(|p| y.contains(p)).map_or("a", |p| p.title());
                 format!("both in the {p} pane")
@@ -79,6 +83,16 @@ pub fn parse(p: &Path, text: &str) -> Result<KeyMap, String> {
         )));
     }
     Ok(map)
+}
+
+/// Where an action of scope `s` is read, as a conflict's message names it: "the Runs
+/// pane", "the form".
+fn scope_words(s: Scope) -> String {
+    match s {
+        Scope::Panes(ps) => ps.first().map_or("a pane".to_string(), |p| format!("the {} pane", p.title())),
+        Scope::Dialogs(ds) => ds.first().map_or("a dialog".to_string(), |d| format!("the {}", d.title())),
+        Scope::Global => "anywhere".to_string(),
+    }
 }
 
 /// The key map of the file `p` (a missing or unreadable file is an error too).

@@ -12,10 +12,12 @@
 //! Dialogs (the menu, forms, the quit and cancel questions, notes) take their keys from
 //! the map too (dialog actions, `Scope::Dialogs`; Close cancels them), shown in the
 //! dialog itself and in the help. In a dialog its own keys come first (before Quit's
-//! `q`; a quit key that is not text, Ctrl-C, still quits from anywhere). What is typed
-//! keeps its own keys: text into a text field (form text, the Runs filter: a character
-//! there is text, never an action), digits and Backspace into a number, and "any other
-//! key" closes a note.
+//! `q`; a quit key that is not text, Ctrl-C, still quits from anywhere, so no other
+//! action may have it). The `?` help and the Runs filter being typed read their own
+//! keys the same way (`DialogKind::Help`, `DialogKind::Filter`). What is typed keeps its
+//! own keys: text into a text field (form text, the Runs filter: a character there is
+//! text, never an action), digits and Backspace into a number, and "any other key"
+//! closes a note.
 
 use super::keyname::{key_name, normal, parse_key, short_name};
 use super::layout::PaneKind;
@@ -83,6 +85,8 @@ pub enum Action {
     NoteUp,
     NotePageDown,
     NotePageUp,
+    HelpClose,
+    FilterCancel,
 }
 
 /// The dialogs (and, in a form, the kind of the selected field) a dialog action works in.
@@ -98,6 +102,10 @@ pub enum DialogKind {
     QuitQuestion,
     CancelQuestion,
     Note,
+    /// The `?` help overlay.
+    Help,
+    /// The Runs pane's filter while it is typed (after `/`).
+    Filter,
 }
 
 impl DialogKind {
@@ -115,6 +123,8 @@ impl DialogKind {
             DialogKind::QuitQuestion => "quit question",
             DialogKind::CancelQuestion => "cancel question",
             DialogKind::Note => "note",
+            DialogKind::Help => "help",
+            DialogKind::Filter => "runs filter",
         }
     }
 }
@@ -225,6 +235,8 @@ pub const ACTIONS: &[Info] = &[
     info(A::NoteUp, "note_up", &["up", "k"], Scope::Dialogs(&[D::Note])),
     info(A::NotePageDown, "note_page_down", &["pgdn"], Scope::Dialogs(&[D::Note])),
     info(A::NotePageUp, "note_page_up", &["pgup"], Scope::Dialogs(&[D::Note])),
+    info(A::HelpClose, "help_close", &["enter"], Scope::Dialogs(&[D::Help])),
+    info(A::FilterCancel, "filter_cancel", &["esc"], Scope::Dialogs(&[D::Filter])),
 ];
 
 /// The help's rows: the actions of a row (their keys shown in this order), what they
@@ -233,7 +245,7 @@ pub const ACTIONS: &[Info] = &[
 /// Every action is in exactly one row.
 pub const ROWS: &[(&[Action], &str, &str)] = &[
     (&[A::Quit], "quit; asks if runs evolve", "anywhere"),
-    (&[A::Help], "this help", "anywhere"),
+    (&[A::Help, A::HelpClose], "this help / close it", "anywhere / the help"),
     (&[A::FocusNext, A::FocusPrev], "focus next / previous pane", "anywhere (or click)"),
     (&[A::Close], "close dialog / help / T", "anywhere"),
     (&[A::CancelBattery], "cancel the battery (asks)", "anywhere"),
@@ -259,7 +271,7 @@ pub const ROWS: &[(&[Action], &str, &str)] = &[
     (&[A::SelectDown, A::SelectUp], "select neuron/run/table", "the focused pane (or wheel)"),
     (&[A::Open], "enlarge neuron / curves", "neurons / runs"),
     (&[A::SortPrev, A::SortNext], "sort runs: other column", "runs"),
-    (&[A::Filter], "filter runs by name (Esc)", "runs"),
+    (&[A::Filter, A::FilterCancel], "filter runs / clear filter", "runs / the typed filter"),
     (&[A::Resume], "resume the stopped run", "runs"),
     (&[A::Aggregate], "median + min–max per phase", "fitness, runs"),
     (&[A::Dots], "dots instead of braille", "fitness"),
@@ -343,6 +355,12 @@ impl Action {
     pub fn by_name(name: &str) -> Option<Action> {
         ACTIONS.iter().find(|i| i.name == name).map(|i| i.action)
     }
+}
+
+/// Whether quit's key `k` quits from anywhere, before any pane's or dialog's own key
+/// (one that is not text, such as Ctrl-C; `q` types into a text field instead).
+pub fn quits_anywhere(k: KeyEvent) -> bool {
+    !is_text(k)
 }
 
 /// Whether `k` is text in a text field (a character without Ctrl or Alt).
@@ -445,14 +463,18 @@ impl KeyMap {
         names.join(h.1)
     }
 
-    /// The first key bound to two actions read in one place: (key, first, second).
+    /// The first key bound to two actions read in one place: (key, first, second). A
+    /// quit key that is not text (Ctrl-C) is read everywhere: Quit's first, it shadows
+    /// any other action's binding of it, in a pane or a dialog too.
     pub fn conflict(&self) -> Option<(KeyEvent, Action, Action)> {
         for (i, a) in ACTIONS.iter().enumerate() {
             for b in &ACTIONS[i + 1..] {
-                if !meet(a, b) {
-                    continue;
-                }
-                if let Some(k) = self.keys(a.action).iter().find(|k| self.is(**k, b.action)) {
+                let met = meet(a, b);
+                let shared = self
+                    .keys(a.action)
+                    .iter()
+                    .find(|k| self.is(**k, b.action) && (met || (a.action == Action::Quit && quits_anywhere(**k))));
+                if let Some(k) = shared {
                     return Some((*k, a.action, b.action));
                 }
             }

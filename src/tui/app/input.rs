@@ -4,7 +4,7 @@
 use super::*;
 use crate::tui::forms::{Ask, FormKind};
 use crate::tui::keyname::key_name;
-use crate::tui::keys::{is_text, Action};
+use crate::tui::keys::{is_text, Action, DialogKind};
 
 impl App {
     fn toggle_freeze(&mut self) {
@@ -36,10 +36,13 @@ impl App {
         }
         self.notice = None;
         if self.help {
-            if quit {
-                self.ask_quit();
-            } else if k.code == KeyCode::Enter || self.keys.is(k, Action::Close) || self.keys.is(k, Action::Help) {
+            // Its own key first (as in a dialog), then Close or Help, then quit.
+            if self.keys.in_dialog(k, &[DialogKind::Help]) == Some(Action::HelpClose) {
+                self.dialog_action(Action::HelpClose);
+            } else if self.keys.is(k, Action::Close) || self.keys.is(k, Action::Help) {
                 self.help = false;
+            } else if quit {
+                self.ask_quit();
             }
             return true;
         }
@@ -98,6 +101,21 @@ impl App {
     /// returns whether it did anything there.
     pub fn dialog_action(&mut self, a: Action) -> bool {
         use Action as A;
+        // The help and the Runs filter being typed are no `Dialog`.
+        match a {
+            A::HelpClose if self.help => {
+                self.help = false;
+                return true;
+            }
+            A::FilterCancel if self.runs_view.typing => {
+                self.runs_view.filter.clear();
+                self.runs_view.typing = false;
+                self.select_shown_run();
+                return true;
+            }
+            A::HelpClose | A::FilterCancel => return false,
+            _ => {}
+        }
         let Some(d) = self.dialog.as_mut() else { return false };
         match (d, a) {
             (Dialog::Menu(_) | Dialog::Form(_), A::Close) => self.dialog = None,
@@ -237,13 +255,16 @@ impl App {
     }
 
     /// The Runs pane's filter: while typing (after `/`) every key edits it, Enter keeps
-    /// it, Esc clears it; Esc also clears a kept filter. Returns whether the key was used.
+    /// it, FilterCancel (Esc) clears it; Close (Esc) clears a kept filter. Returns
+    /// whether the key was used.
     fn runs_filter_key(&mut self, k: KeyEvent) -> bool {
         let close = self.keys.is(k, Action::Close);
+        // A character typed is text (as in a form's text field), never the cancel key.
+        let cancel = !is_text(k) && self.keys.in_dialog(k, &[DialogKind::Filter]) == Some(Action::FilterCancel);
         let v = &mut self.runs_view;
         match k.code {
-            // Typing, Esc is the field's own; a kept filter goes with the Close key.
-            _ if (v.typing && k.code == KeyCode::Esc) || (!v.typing && close && !v.filter.is_empty()) => {
+            // Typing, the cancel key is the field's own; a kept filter goes with Close.
+            _ if (v.typing && cancel) || (!v.typing && close && !v.filter.is_empty()) => {
                 v.filter.clear();
                 v.typing = false;
             }
@@ -416,7 +437,9 @@ impl App {
             | Action::NoteDown
             | Action::NoteUp
             | Action::NotePageDown
-            | Action::NotePageUp => return self.dialog_action(a),
+            | Action::NotePageUp
+            | Action::HelpClose
+            | Action::FilterCancel => return self.dialog_action(a),
         }
         true
     }
