@@ -169,7 +169,7 @@ pub fn sweep(t: &Sweep) -> String {
         let _ = writeln!(s, "{:>4}  {:>11} {:>11} {:>11} {:>11}", "L", "FL S/fw", "FR S/fw", "BL S/fw", "BR S/fw");
         for l in 1..=t.max_len {
             let mut line = format!("{l:>4} ");
-            for c in Condition::ALL.map(|c| c.name()) {
+            for c in Condition::ALL {
                 if let Some(r) = t.rows.iter().find(|r| r.behaviour == b && r.length == l && r.condition == c) {
                     let _ = write!(line, " {:>5.2}/{:<5.2}", r.success, r.forward);
                 }
@@ -179,7 +179,7 @@ pub fn sweep(t: &Sweep) -> String {
         let _ = writeln!(s, "{:>4}  {:>11} {:>11} {:>11} {:>11}", "L", "FL S 95%", "FR S 95%", "BL S 95%", "BR S 95%");
         for l in 1..=t.max_len {
             let mut line = format!("{l:>4} ");
-            for c in Condition::ALL.map(|c| c.name()) {
+            for c in Condition::ALL {
                 if let Some(r) = t.rows.iter().find(|r| r.behaviour == b && r.length == l && r.condition == c) {
                     let ci =
                         r.counts.interval().map(|(lo, hi)| format!("{lo:.2}-{hi:.2}")).unwrap_or_else(|| "-".into());

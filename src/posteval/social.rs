@@ -241,8 +241,9 @@ impl Counts {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
     pub behaviour: Behaviour,
-    /// FL, FR, BL or BR.
-    pub condition: String,
+    /// Written as its name, FL, FR, BL or BR.
+    #[serde(with = "crate::task::demo::by_name")]
+    pub condition: Condition,
     pub s: f64,
     pub e3: f64,
     pub e4: f64,
@@ -500,7 +501,7 @@ pub fn table(reps: u32, seed: u64, spec: Spec, counts: &[GroupCounts]) -> Table2
             let t = n.copy_trials;
             rows.push(Row {
                 behaviour: b,
-                condition: c.name().to_string(),
+                condition: *c,
                 s: rate(n.successes, t),
                 e3: rate(n.e3, t),
                 e4: rate(n.e4, t),
@@ -545,7 +546,7 @@ impl Table2 {
     /// its value is missing).
     pub fn per_condition(&self, b: Behaviour, f: impl Fn(&Row) -> Option<f64>) -> [Option<f64>; 4] {
         crate::task::Condition::ALL
-            .map(|c| self.rows.iter().find(|r| r.behaviour == b && r.condition == c.name()).and_then(&f))
+            .map(|c| self.rows.iter().find(|r| r.behaviour == b && r.condition == c).and_then(&f))
     }
 
     /// [`Table2::per_condition`] when all four are there.
@@ -578,4 +579,35 @@ pub fn csv(t: &Table2) -> String {
         s.push('\n');
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A row keyed by `Condition` writes the name it always wrote ("FR") in RON and JSON,
+    /// reads files written when it was a string, and names a bad one.
+    #[test]
+    fn a_row_keeps_its_condition_on_disk_as_the_name() {
+        let row = Row {
+            behaviour: Behaviour::Antiphototaxis,
+            condition: Condition::ALL[1],
+            s: 0.5,
+            e3: 0.25,
+            e4: 0.0,
+            e5: 0.25,
+            counts: Counts::default(),
+            s_control: None,
+            control: None,
+            s_still: None,
+            still: None,
+        };
+        let text = ron::to_string(&row).unwrap();
+        assert!(text.contains("condition:\"FR\""), "{text}");
+        assert!(serde_json::to_string(&row).unwrap().contains("\"condition\":\"FR\""));
+        assert_eq!(ron::from_str::<Row>(&text).unwrap(), row);
+        let e = ron::from_str::<Row>(&text.replace("\"FR\"", "\"XR\"")).unwrap_err().to_string();
+        assert!(e.contains("no condition \"XR\""), "{e}");
+        assert_eq!(format!("{:<6}|{}", row.condition, row.condition), "FR    |FR");
+    }
 }

@@ -37,7 +37,9 @@ pub struct Counts {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
     pub behaviour: Behaviour,
-    pub condition: String,
+    /// Written as its name, FL … BR.
+    #[serde(with = "crate::task::demo::by_name")]
+    pub condition: Condition,
     /// Demo length, steps.
     pub length: u32,
     pub success: f64,
@@ -209,7 +211,7 @@ pub fn table(reps: u32, seed: u64, max_len: u32, behaviours: &[Behaviour], count
             for (l, n) in per_l.iter().enumerate() {
                 rows.push(Row {
                     behaviour: b,
-                    condition: c.name().to_string(),
+                    condition: *c,
                     length: l as u32 + 1,
                     success: rate(n.successes, n.copy_trials),
                     forward: rate(n.forward, n.steps),

@@ -135,7 +135,7 @@ mod tests {
             .enumerate()
             .map(|(k, c)| Row {
                 behaviour: Behaviour::Antiphototaxis,
-                condition: c.name().to_string(),
+                condition: *c,
                 s: s[k],
                 e3: 0.0,
                 e4: 0.0,

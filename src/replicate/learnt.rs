@@ -14,7 +14,7 @@ pub const DECIDED: f64 = 0.5;
 /// The first demo length L at which the copies of behaviour `b` in condition `c` succeed
 /// in at least half the copy-trials (`None`: at no L of the sweep).
 pub fn latency(s: &sweep::Sweep, b: Behaviour, c: Condition) -> Option<u32> {
-    let mut rows: Vec<&sweep::Row> = s.rows.iter().filter(|r| r.behaviour == b && r.condition == c.name()).collect();
+    let mut rows: Vec<&sweep::Row> = s.rows.iter().filter(|r| r.behaviour == b && r.condition == c).collect();
     rows.sort_by_key(|r| r.length);
     rows.iter().find(|r| r.success >= DECIDED).map(|r| r.length)
 }

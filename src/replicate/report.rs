@@ -31,11 +31,11 @@ fn first_at(h: &[HistoryRow], level: f64) -> String {
 
 fn sweep_figures(dir: &Path, s: &Sweep, rank: u32) -> Result<()> {
     for (b, tag) in [(Behaviour::Phototaxis, "a"), (Behaviour::Antiphototaxis, "b")] {
-        let rows = |c: &'static str| s.rows.iter().filter(move |r| r.behaviour == b && r.condition == c);
-        let conds = Condition::ALL.map(|c| c.name());
+        let rows = |c: Condition| s.rows.iter().filter(move |r| r.behaviour == b && r.condition == c);
+        let conds = Condition::ALL;
         let success: Vec<Series> = conds
             .iter()
-            .map(|c| Series { name: c.to_string(), points: rows(c).map(|r| (r.length as f64, r.success)).collect() })
+            .map(|c| Series { name: c.to_string(), points: rows(*c).map(|r| (r.length as f64, r.success)).collect() })
             .collect();
         let title = format!("Fig. 6{tag}: copy success vs demo length ({}, agent {rank})", behaviour_name(b));
         lines(

@@ -53,7 +53,7 @@ pub fn short_demo(r: &AgentResults) -> [f64; 4] {
         r.sweep
             .rows
             .iter()
-            .filter(|x| x.behaviour == Behaviour::Antiphototaxis && x.condition == c.name() && x.length <= 2)
+            .filter(|x| x.behaviour == Behaviour::Antiphototaxis && x.condition == c && x.length <= 2)
             .map(|x| x.success)
             .fold(0.0, f64::max)
     })

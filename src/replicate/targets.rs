@@ -2,7 +2,7 @@
 //! the numbers the report already holds, so the report says plainly which were met.
 
 use crate::posteval::{individual, interval, social};
-use crate::task::Behaviour;
+use crate::task::{Behaviour, Condition};
 use std::fmt::Write;
 
 /// How a measured number stands against its target.
@@ -27,20 +27,20 @@ pub type Cell = (f64, Option<(f64, f64)>);
 
 /// A Table 2 row as the checks need it.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct T2Row<'a> {
+pub struct T2Row {
     pub behaviour: Behaviour,
-    pub condition: &'a str,
+    pub condition: Condition,
     pub s: Cell,
     /// The no-contact control's S, where it was run.
     pub s_control: Option<Cell>,
 }
 
-impl<'a> T2Row<'a> {
-    pub fn of(r: &'a social::Row) -> T2Row<'a> {
+impl T2Row {
+    pub fn of(r: &social::Row) -> T2Row {
         let first = |c: &Option<social::Counts>| c.and_then(|c| c.intervals()).map(|c| c[0]);
         T2Row {
             behaviour: r.behaviour,
-            condition: &r.condition,
+            condition: r.condition,
             s: (r.s, r.counts.intervals().map(|c| c[0])),
             s_control: r.s_control.map(|v| (v, first(&r.control))),
         }
@@ -87,7 +87,7 @@ fn list(rows: &[T2Row], b: Behaviour, f: impl Fn(&T2Row) -> Option<Cell>) -> (St
     let mut parts = vec![];
     for r in rows.iter().filter(|r| r.behaviour == b) {
         let v = f(r);
-        parts.push(show(r.condition, v));
+        parts.push(show(r.condition.name(), v));
         cells = cells.zip(v).map(|(mut c, v)| {
             c.push(v);
             c
@@ -158,8 +158,8 @@ mod tests {
     use super::*;
     use Behaviour::*;
 
-    fn rows(anti: [f64; 4], anti_control: [f64; 4], photo: [f64; 4]) -> Vec<T2Row<'static>> {
-        let c = crate::task::Condition::ALL.map(|c| c.name());
+    fn rows(anti: [f64; 4], anti_control: [f64; 4], photo: [f64; 4]) -> Vec<T2Row> {
+        let c = Condition::ALL;
         let row = |behaviour, i: usize, s: f64, ctl: f64| T2Row {
             behaviour,
             condition: c[i],

@@ -84,6 +84,36 @@ impl Condition {
     pub fn index(&self) -> usize {
         (!self.front as usize) * 2 + (!self.demonstrator_left as usize)
     }
+
+    /// The condition named `name` (FL, FR, BL or BR).
+    pub fn from_name(name: &str) -> Option<Condition> {
+        Condition::ALL.into_iter().find(|c| c.name() == name)
+    }
+}
+
+/// Its name (FL, FR, BL, BR), padded as a `str` is (`{:<6}`).
+impl std::fmt::Display for Condition {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.name())
+    }
+}
+
+/// A condition written as its name, "FL" (`#[serde(with = "by_name")]`): the tables'
+/// rows (Table 2, the sweep) are keyed by `Condition` but read and write the string
+/// they always did.
+pub mod by_name {
+    use super::Condition;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(c: &Condition, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(c.name())
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Condition, D::Error> {
+        let name = String::deserialize(d)?;
+        Condition::from_name(&name)
+            .ok_or_else(|| serde::de::Error::custom(format!("no condition {name:?} (FL, FR, BL or BR)")))
+    }
 }
 
 /// The start of one demo-trial.

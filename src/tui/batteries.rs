@@ -129,8 +129,8 @@ impl Job for BatteryJob {
                 let t = sweep::run(&self.model, &params, &opt, &[b], SWEEP_MAX_LEN, cancel, report).map_err(err)?;
                 let ours = (1..=SWEEP_MAX_LEN)
                     .map(|l| {
-                        let r = |c: &str| t.rows.iter().find(|r| r.length == l && r.condition == c);
-                        let conds = Condition::ALL.map(|c| c.name());
+                        let r = |c: Condition| t.rows.iter().find(|r| r.length == l && r.condition == c);
+                        let conds = Condition::ALL;
                         Row {
                             label: format!("L {l}"),
                             values: conds.iter().map(|&c| r(c).map(|r| r.success)).collect(),
@@ -148,10 +148,13 @@ impl Job for BatteryJob {
                 };
                 let spec = social::Spec { behaviours: &[b], control, ..Default::default() };
                 let t = social::run(&self.model, &params, &opt, spec, cancel, report).map_err(err)?;
-                let by = |c: &str| t.rows.iter().find(|r| r.condition == c).expect("four conditions");
+                let by = |front, demonstrator_left| {
+                    let c = Condition { front, demonstrator_left };
+                    t.rows.iter().find(|r| r.condition == c).expect("four conditions")
+                };
                 let mut ours = vec![];
-                for side in ["L", "R"] {
-                    let (f, bk) = (by(&format!("F{side}")), by(&format!("B{side}")));
+                for (side, left) in [("L", true), ("R", false)] {
+                    let (f, bk) = (by(true, left), by(false, left));
                     let ci = |r: &social::Row| r.counts.intervals().map_or(vec![None; 4], |c| c.map(Some).to_vec());
                     ours.push(Row {
                         label: format!("{name} {side}"),
