@@ -7,7 +7,8 @@
 //!
 //! An action named replaces all of its default keys; actions not named keep theirs. A
 //! file that cannot be used (corrupt RON, an unknown action, a key that does not parse,
-//! one key for two actions read in one place: a pane, the global keys, a dialog) is refused with one line naming it,
+//! one key for two actions read in one place: a pane, the global keys, a dialog; quit's
+//! Ctrl-C for any other action, since it quits from anywhere) is refused with one line naming it,
 //! before the terminal is taken over. Key strings are read by `keyname::parse_key`,
 //! the one parser (the defaults in `keys.rs` go through it too).
 
