@@ -6,7 +6,7 @@
 mod tui_support;
 
 use mimic::config::{Config, Kernel};
-use mimic::tui::batteries;
+use mimic::tui::batteries::{self, Battery};
 use mimic::tui::job::JobProgress;
 use mimic::tui::shipped::{self, NamedGenome};
 use mimic::tui::stepper::{build, TrialSpec};
@@ -57,8 +57,10 @@ fn shipped_genomes_carry_the_settings_their_saved_files_resolve_to() {
 fn the_labs_table_1_is_the_clis_for_the_same_genome() {
     let genomes = shipped::genomes();
     let g = &genomes[0];
-    let t =
-        batteries::make(0, g, 20).unwrap().run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false)).unwrap();
+    let t = batteries::make(Battery::Individual, g, 20)
+        .unwrap()
+        .run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false))
+        .unwrap();
     let tmp = tempfile::tempdir().unwrap();
     let csv = tmp.path().join("t1.csv");
     let out = Command::new(env!("CARGO_BIN_EXE_mimic"))
@@ -82,7 +84,7 @@ fn the_labs_table_1_is_the_clis_for_the_same_genome() {
     // repetitions of this agent.)
     let mut other = g.clone();
     other.model = mimic::model::Model::new(Config { goal_cm: 8.0, ..g.model.cfg.clone() }).unwrap();
-    let d = batteries::make(0, &other, 20)
+    let d = batteries::make(Battery::Individual, &other, 20)
         .unwrap()
         .run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false))
         .unwrap();
