@@ -79,6 +79,8 @@ fn the_labs_table_1_is_the_clis_for_the_same_genome() {
         .collect();
     let lab: Vec<f64> = t.ours[0].values.iter().map(|v| v.unwrap()).collect();
     assert_eq!(lab, cli, "S, E1, E2 of F then B, bit for bit");
+    // The table names the settings its numbers were computed under.
+    assert!(t.about.ends_with("· 20 repetitions · seed 1 · kernel=Batched"), "{}", t.about);
     // Under other settings the same genome scores differently: the check can fail. (The
     // kernel alone, batched against the default batched-f32, changes no count at 20
     // repetitions of this agent.)
@@ -89,6 +91,7 @@ fn the_labs_table_1_is_the_clis_for_the_same_genome() {
         .run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false))
         .unwrap();
     assert_ne!(d.ours[0].values, t.ours[0].values);
+    assert!(d.about.ends_with("· seed 1 · goal_cm=8.0, kernel=Batched"), "{}", d.about);
 }
 
 #[test]

@@ -111,7 +111,14 @@ impl Job for BatteryJob {
             e => e.to_string(),
         };
         let name = self.genome.name.clone();
-        let about = format!("{name} · {} repetitions · seed {SEED}", self.reps);
+        // The genome's settings that differ from the defaults are named with its numbers
+        // (as a replication's report names them): at least the kernel, when not the default.
+        let changed = self.model.for_batteries().cfg.differences_from_default();
+        let about = format!(
+            "{name} · {} repetitions · seed {SEED} · {}",
+            self.reps,
+            if changed.is_empty() { "default settings".to_string() } else { changed.join(", ") }
+        );
         match self.battery {
             Battery::Individual => {
                 let t = individual::run(&self.model, &params, &opt, cancel, report).map_err(err)?;
