@@ -91,10 +91,7 @@ fn a_bad_flag_still_exits_2_with_one_line_and_writes_nothing() {
         let o = submit(t.path(), &bin, flag);
         failed(&o, 2, &[says]);
         assert_eq!(String::from_utf8_lossy(&o.stderr).lines().count(), 1);
-        // (`rep/` itself may be made, empty, before the plan is checked.)
-        let rep = t.path().join("rep");
-        let written: Vec<_> =
-            std::fs::read_dir(&rep).map(|d| d.flatten().map(|e| e.path()).collect()).unwrap_or_default();
-        assert!(written.is_empty(), "{flag:?} wrote {written:?}");
+        // Refused before anything is made, not even `rep/`.
+        assert!(!t.path().join("rep").exists(), "{flag:?} made rep/");
     }
 }

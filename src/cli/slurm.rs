@@ -85,8 +85,9 @@ fn replicate(a: ReplicateArgs) -> Result<()> {
         )));
     }
     let fresh = a.plan.plan()?;
+    // A plan the flags get wrong is refused before anything is made, not even --out.
+    fresh.check()?;
     let plan = if a.dry_run {
-        fresh.check()?;
         fresh
     } else {
         std::fs::create_dir_all(&out).map_err(|e| Error::io(&out, e))?;
