@@ -25,3 +25,15 @@ fn condition_names_round_trip_in_either_case() {
     }
     assert_eq!("XX".parse::<Condition>(), Err("FL, FR, BL or BR, not \"XX\"".to_string()));
 }
+
+#[test]
+fn table_1s_conditions_are_written_as_f_and_b() {
+    use mimic::task::Facing;
+    assert_eq!(Facing::ALL.map(|c| format!("{c:<3}|")), ["F  |", "B  |"]);
+    for c in Facing::ALL {
+        let text = ron::to_string(&c).unwrap();
+        assert_eq!(text, format!("\"{}\"", c.name()), "the files' form, as when rows held a String");
+        assert_eq!(ron::from_str::<Facing>(&text).unwrap(), c);
+    }
+    assert!(ron::from_str::<Facing>("\"X\"").unwrap_err().to_string().contains("F or B, not \"X\""));
+}

@@ -40,8 +40,8 @@ fn table1_of_hand_built_controllers() {
     // facing the light (F) and fails facing away (B); phototaxis always fails.
     let t = individual::run(&m, &latch(), &opt(3, 2), &no(), |_, _| {}).unwrap();
     let (f, b) = (&t.rows[0], &t.rows[1]);
-    assert_eq!((f.condition.as_str(), f.s, f.e1, f.e2), ("F", 0.5, 0.0, 0.5));
-    assert_eq!((b.condition.as_str(), b.s, b.e1, b.e2), ("B", 0.0, 0.5, 0.5));
+    assert_eq!((f.condition.name(), f.s, f.e1, f.e2), ("F", 0.5, 0.0, 0.5));
+    assert_eq!((b.condition.name(), b.s, b.e1, b.e2), ("B", 0.0, 0.5, 0.5));
     // Group n has n phototaxis trials before its tone.
     for (n, g) in f.groups.iter().enumerate() {
         assert_eq!((g.e2, g.successes), (3 * n as u64, 3 * (7 - n as u64)));

@@ -13,7 +13,7 @@ use crate::brain::{CtrnnParams, CtrnnState};
 use crate::error::Result;
 use crate::model::Model;
 use crate::task::setup::facing;
-use crate::task::{IndividualTrial, TrialKind};
+use crate::task::{Facing, IndividualTrial, TrialKind};
 use serde::{Deserialize, Serialize};
 use std::ops::Range;
 use std::sync::atomic::AtomicBool;
@@ -79,8 +79,8 @@ impl Counts {
 /// One row of Table 1.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
-    /// "F" or "B".
-    pub condition: String,
+    /// F or B (written "F", "B").
+    pub condition: Facing,
     pub s: f64,
     pub e1: f64,
     pub e2: f64,
@@ -239,14 +239,14 @@ pub fn count(
 
 /// Table 1 from its counts (per condition F, B, per group) over `reps` repetitions.
 pub fn table(reps: u32, seed: u64, counts: &[Vec<Counts>]) -> Table1 {
-    let rows = ["F", "B"]
-        .iter()
+    let rows = Facing::ALL
+        .into_iter()
         .zip(counts)
-        .map(|(name, groups)| {
+        .map(|(condition, groups)| {
             let mut all = Counts::default();
             groups.iter().for_each(|g| all.add(g));
             Row {
-                condition: name.to_string(),
+                condition,
                 s: rate(all.successes, all.scored),
                 e1: rate(all.e1, all.scored),
                 e2: rate(all.e2, all.scored),

@@ -5,7 +5,7 @@ use super::individual::Table1;
 use super::social::Table2;
 use super::sweep::Sweep;
 use crate::task::demo::Condition;
-use crate::task::Behaviour;
+use crate::task::{Behaviour, Facing};
 use std::fmt::Write;
 
 /// Table 1 of the paper: S, E1, E2 in F then B, for I1–I4.
@@ -49,12 +49,12 @@ pub fn table1(t: &Table1) -> String {
     );
     let _ = writeln!(s, "{:<8}{:<23}B (facing away)", "", "F (facing the light)");
     let _ = writeln!(s, "{:<8}{:>6} {:>6} {:>6}   {:>6} {:>6} {:>6}", "", "S", "E1", "E2", "S", "E1", "E2");
-    let cell = |c: &str| t.rows.iter().find(|r| r.condition == c);
-    if let (Some(f), Some(b)) = (cell("F"), cell("B")) {
+    let cell = |c: Facing| t.rows.iter().find(|r| r.condition == c);
+    if let (Some(f), Some(b)) = (cell(Facing::Front), cell(Facing::Behind)) {
         let _ =
             writeln!(s, "{:<8}{} {} {}   {} {} {}", "this", f3(f.s), f3(f.e1), f3(f.e2), f3(b.s), f3(b.e1), f3(b.e2));
     }
-    if let (Some(f), Some(b)) = (cell("F"), cell("B")) {
+    if let (Some(f), Some(b)) = (cell(Facing::Front), cell(Facing::Behind)) {
         for r in [f, b] {
             let c = r.counts.intervals();
             let at = |k: usize| ci3(c.map(|c| c[k]));

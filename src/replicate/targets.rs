@@ -2,7 +2,7 @@
 //! the numbers the report already holds, so the report says plainly which were met.
 
 use crate::posteval::{individual, interval, social};
-use crate::task::{Behaviour, Condition};
+use crate::task::{Behaviour, Condition, Facing};
 use std::fmt::Write;
 
 /// How a measured number stands against its target.
@@ -108,7 +108,7 @@ pub fn checks(phase1_best: &[f64], table1_s: Option<[Cell; 2]>, table2: Option<&
     v.push(match table1_s {
         Some([f, b]) => Check {
             target: "best agent, Table 1: S ≥ 0.99 in F and B",
-            ours: format!("{}, {}", show("F", Some(f)), show("B", Some(b))),
+            ours: format!("{}, {}", show(Facing::Front.name(), Some(f)), show(Facing::Behind.name(), Some(b))),
             met: Some(verdict_all(&[f, b], 0.99)),
         },
         None => Check { target: "best agent, Table 1: S ≥ 0.99 in F and B", ours: "—".into(), met: None },

@@ -56,6 +56,53 @@ impl clap::ValueEnum for Behaviour {
     }
 }
 
+/// Table 1's two conditions: the light in front of the robot (F) or behind it (B).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Facing {
+    Front,
+    Behind,
+}
+
+impl Facing {
+    /// F then B, Table 1's order.
+    pub const ALL: [Facing; 2] = [Facing::Front, Facing::Behind];
+
+    /// "F" or "B": the tables', CSVs' and files' spelling.
+    pub fn name(self) -> &'static str {
+        match self {
+            Facing::Front => "F",
+            Facing::Behind => "B",
+        }
+    }
+}
+
+/// Its name, padded as a `str` is.
+impl std::fmt::Display for Facing {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.name())
+    }
+}
+
+impl std::str::FromStr for Facing {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Facing, String> {
+        Facing::ALL.into_iter().find(|c| c.name() == s).ok_or_else(|| format!("F or B, not {s:?}"))
+    }
+}
+
+/// Written as its name, "F" or "B", as Table 1's rows always were.
+impl Serialize for Facing {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl<'de> Deserialize<'de> for Facing {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Facing, D::Error> {
+        String::deserialize(d)?.parse().map_err(serde::de::Error::custom)
+    }
+}
+
 /// What a trial asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum TrialKind {

@@ -15,6 +15,6 @@ pub mod trial;
 
 pub use copy::{CopySetup, CopyTrial};
 pub use demo::{Condition, DemoEnd, DemoSetup, DemoTrial, DEMONSTRATOR, LEARNER};
-pub use individual::{Behaviour, EndReason, IndividualTrial, TrialKind};
+pub use individual::{Behaviour, EndReason, Facing, IndividualTrial, TrialKind};
 pub use training::Training;
 pub use trial::Trial;

@@ -4,7 +4,7 @@
 
 use super::results::{Row, TableKind, TableView};
 use crate::task::demo::Condition;
-use crate::task::Behaviour;
+use crate::task::{Behaviour, Facing};
 use std::collections::HashMap;
 use std::sync::OnceLock;
 
@@ -72,7 +72,9 @@ fn tables(name: &str, from: &str, t1: &str, t2: &str, sweep: &str) -> Vec<TableV
     let mut out = vec![];
     let t1 = csv(t1);
     let by = |rows: &[HashMap<&str, &str>], k: &str, v: &str| rows.iter().position(|r| r.get(k) == Some(&v));
-    if let (Some(f), Some(b)) = (by(&t1, "condition", "F"), by(&t1, "condition", "B")) {
+    if let (Some(f), Some(b)) =
+        (by(&t1, "condition", Facing::Front.name()), by(&t1, "condition", Facing::Behind.name()))
+    {
         let (values, ci) = cells(&[&t1[f], &t1[b]], &["S", "E1", "E2"]);
         let ours = vec![Row { label: name.to_string(), values, ci }];
         out.push(TableView { kind: TableKind::Individual, about: about.clone(), ours });

@@ -6,6 +6,7 @@
 //! front, so `…agent-1 L` keeps its side).
 
 use super::frame;
+use crate::task::Facing;
 use crate::tui::app::{App, View};
 use crate::tui::keys::Action;
 use crate::tui::results::{legend, paper, paper_note, Row, TableView};
@@ -120,8 +121,8 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let mut lines = vec![];
     lines.push(Line::from(vec![
         Span::raw(" ".repeat(label)),
-        Span::styled(format!("{:<group_w$}", format!("{:>CELL$}", "F")), Style::default()),
-        Span::styled(format!("{:>CELL$}", "B"), Style::default()),
+        Span::styled(format!("{:<group_w$}", format!("{:>CELL$}", Facing::Front.name())), Style::default()),
+        Span::styled(format!("{:>CELL$}", Facing::Behind.name()), Style::default()),
     ]));
     let mut head = vec![Span::raw(" ".repeat(label))];
     for _ in 0..2 {
