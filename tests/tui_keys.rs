@@ -700,6 +700,20 @@ fn help_close_and_filter_cancel_are_rebindable() {
     c.key(k('/'));
     c.key(k('x'));
     assert!(c.runs_view.typing && c.runs_view.filter == "x");
+    c.key(code(KeyCode::Enter));
+    assert!(!c.runs_view.typing && c.runs_view.filter == "x", "Enter (dialog_ok) keeps the typed filter");
+    // dialog_ok rebound: its new key keeps the filter, Enter is no longer it.
+    let p3 = d2.path().join("keys3.ron");
+    std::fs::write(&p3, r#"(bindings: { "dialog_ok": ["f5"] })"#).unwrap();
+    let mut e = mimic::tui::build_app(&mimic::tui::Options { keys: Some(p3), ..Default::default() }).unwrap();
+    e.layout = runs;
+    e.focus = a.focus;
+    e.key(k('/'));
+    e.key(k('y'));
+    e.key(code(KeyCode::Enter));
+    assert!(e.runs_view.typing, "Enter no longer keeps it");
+    e.key(code(KeyCode::F(5)));
+    assert!(!e.runs_view.typing && e.runs_view.filter == "y", "F5 keeps it");
 }
 
 /// (f) Quit's Ctrl-C quits from anywhere, so a dialog's or a pane's action bound to it

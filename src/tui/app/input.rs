@@ -113,6 +113,11 @@ impl App {
                 self.select_shown_run();
                 return true;
             }
+            A::DialogOk if self.runs_view.typing && self.dialog.is_none() => {
+                self.runs_view.typing = false;
+                self.select_shown_run();
+                return true;
+            }
             A::HelpClose | A::FilterCancel => return false,
             _ => {}
         }
@@ -254,13 +259,14 @@ impl App {
         }
     }
 
-    /// The Runs pane's filter: while typing (after `/`) every key edits it, Enter keeps
-    /// it, FilterCancel (Esc) clears it; Close (Esc) clears a kept filter. Returns
-    /// whether the key was used.
+    /// The Runs pane's filter: while typing (after `/`) every key edits it, DialogOk
+    /// (Enter) keeps it, FilterCancel (Esc) clears it; Close (Esc) clears a kept filter.
+    /// Returns whether the key was used.
     fn runs_filter_key(&mut self, k: KeyEvent) -> bool {
         let close = self.keys.is(k, Action::Close);
         // A character typed is text (as in a form's text field), never the cancel key.
-        let cancel = !is_text(k) && self.keys.in_dialog(k, &[DialogKind::Filter]) == Some(Action::FilterCancel);
+        let own = if is_text(k) { None } else { self.keys.in_dialog(k, &[DialogKind::Filter]) };
+        let (cancel, keep) = (own == Some(Action::FilterCancel), own == Some(Action::DialogOk));
         let v = &mut self.runs_view;
         match k.code {
             // Typing, the cancel key is the field's own; a kept filter goes with Close.
@@ -269,7 +275,7 @@ impl App {
                 v.typing = false;
             }
             _ if !v.typing => return false,
-            KeyCode::Enter => v.typing = false,
+            _ if keep => v.typing = false,
             KeyCode::Backspace => {
                 v.filter.pop();
             }
