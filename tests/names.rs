@@ -22,7 +22,9 @@ fn condition_names_round_trip_in_either_case() {
         assert_eq!(c.name().parse::<Condition>(), Ok(c));
         assert_eq!(c.name().to_lowercase().parse::<Condition>(), Ok(c));
         assert_eq!(c.index(), i);
+        assert_eq!(c.to_possible_value().unwrap().get_name(), c.name());
     }
+    assert_eq!(Condition::value_variants(), &Condition::ALL);
     assert_eq!("XX".parse::<Condition>(), Err("FL, FR, BL or BR, not \"XX\"".to_string()));
 }
 

@@ -29,7 +29,7 @@ pub struct Args {
     #[arg(long, value_enum)]
     social: Option<Behaviour>,
     /// With --social: FL, FR, BL or BR (light in front/behind; demonstrator left/right).
-    #[arg(long, default_value = "FL", requires = "social", value_parser = condition)]
+    #[arg(long, value_enum, ignore_case = true, default_value_t = Condition::ALL[0], requires = "social")]
     condition: Condition,
     /// With --social: which repetition of the battery.
     #[arg(long, default_value_t = 0, requires = "social")]
@@ -62,11 +62,6 @@ pub struct Args {
     /// A trial is the same bits as that trial in an evaluation under the same kernel.
     #[arg(long)]
     kernel: Option<mimic::config::Kernel>,
-}
-
-/// `--condition`: FL, FR, BL or BR (`Condition`'s names, in either case).
-fn condition(s: &str) -> std::result::Result<Condition, String> {
-    s.parse()
 }
 
 pub fn main(a: Args) -> Result<()> {
