@@ -358,8 +358,12 @@ fn sigterm_checkpoints_the_labs_own_runs() {
 
 /// Starts the lab of `script` in a new tmux server at `w`×`h`; returns it once the
 /// Arena is drawn.
+/// A tmux server of its own for each start: a loop that starts one after another must
+/// not reach the server the last one's `kill-server` is still taking down.
 fn start(name: &str, w: u16, h: u16, script: &str) -> Tmux {
-    let t = Tmux { sock: format!("mimic-{name}-{}", std::process::id()) };
+    static N: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let t = Tmux { sock: format!("mimic-{name}-{}-{n}", std::process::id()) };
     t.run(&["new-session", "-d", "-s", "lab", "-x", &w.to_string(), "-y", &h.to_string(), "sh", "-c", script]);
     t
 }
