@@ -3,7 +3,7 @@ S="$(cd "$(dirname "$0")" && pwd)"; OLD_TREE=${OLD_TREE:?set OLD_TREE to a check
 # usage: proof-posteval.sh TAG BIN
 set -u
 TAG=$1; BIN=$2; D=/tmp/proof-$TAG/posteval; mkdir -p $D
-G=$OLD_TREE/saved/champions/phase2/agent-0.ron
+G=${PROOF_AGENT:-$OLD_TREE/saved/champions/phase2/agent-0.ron}
 for K in batched scalar; do
   for T in individual social social-control sweep; do
     case $T in
