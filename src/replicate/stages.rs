@@ -7,7 +7,7 @@ use super::plan::Plan;
 use super::Event;
 use crate::error::{Error, Result};
 use crate::evolve::run::{self, RunSpec};
-use crate::evolve::store::{load_genome, GenomeFile, RunDir};
+use crate::evolve::store::{GenomeFile, RunDir};
 use crate::phase::Phase;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
@@ -89,11 +89,4 @@ pub fn evolve_all(
             report(Event::Generation { phase, run: *k, progress: *p })
         })?;
     }
-}
-
-/// The best genome file of each run of a phase, in run order.
-pub fn bests(out: &Path, plan: &Plan, phase: Phase) -> Result<Vec<GenomeFile>> {
-    (0..plan.runs(phase))
-        .map(|k| load_genome(&Plan::dir(out, phase, k).join(crate::evolve::store::BEST_FILE)))
-        .collect()
 }

@@ -6,7 +6,6 @@
 use super::job::{Job, JobProgress};
 use super::results::{Row, TableKind, TableView};
 use super::shipped::NamedGenome;
-use crate::model::Model;
 use crate::posteval::{individual, social, sweep, Options};
 use crate::task::demo::Condition;
 use crate::task::Behaviour;
@@ -70,13 +69,12 @@ struct BatteryJob {
     battery: Battery,
     genome: NamedGenome,
     reps: u32,
-    model: Model,
 }
 
 /// The job for `battery`.
 pub fn make(battery: Battery, genome: &NamedGenome, reps: u64) -> Result<Box<dyn Job>, String> {
     let reps = u32::try_from(reps).map_err(|_| "too many repetitions".to_string())?;
-    Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps, model: genome.model.clone() }))
+    Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps }))
 }
 
 /// A Table-2 row's 8 cells with only the two S columns (F, B) filled.
@@ -100,7 +98,7 @@ impl Job for BatteryJob {
     fn run(&mut self, progress: &Mutex<JobProgress>, cancel: &AtomicBool) -> Result<TableView, String> {
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
         let opt = Options { reps: self.reps, seed: SEED, threads };
-        let params = self.genome.file.genes.decode(self.model.cfg.dt);
+        let params = self.genome.file.genes.decode(self.genome.model.cfg.dt);
         let report = |d: u64, t: u64| {
             let mut p = progress.lock().unwrap();
             p.done = d;
@@ -113,7 +111,7 @@ impl Job for BatteryJob {
         let name = self.genome.name.clone();
         // The genome's settings that differ from the defaults are named with its numbers
         // (as a replication's report names them): at least the kernel, when not the default.
-        let changed = self.model.for_batteries().cfg.differences_from_default();
+        let changed = self.genome.model.for_batteries().cfg.differences_from_default();
         let about = format!(
             "{name} · {} repetitions · seed {SEED} · {}",
             self.reps,
@@ -121,7 +119,7 @@ impl Job for BatteryJob {
         );
         match self.battery {
             Battery::Individual => {
-                let t = individual::run(&self.model, &params, &opt, cancel, report).map_err(err)?;
+                let t = individual::run(&self.genome.model, &params, &opt, cancel, report).map_err(err)?;
                 let (f, b) = (&t.rows[0], &t.rows[1]);
                 let ci = |r: &individual::Row| r.counts.intervals().map_or(vec![None; 3], |c| c.map(Some).to_vec());
                 let row =
@@ -133,7 +131,8 @@ impl Job for BatteryJob {
                     Battery::SweepAnti => (Behaviour::Antiphototaxis, TableKind::SweepAnti),
                     _ => (Behaviour::Phototaxis, TableKind::SweepPhoto),
                 };
-                let t = sweep::run(&self.model, &params, &opt, &[b], SWEEP_MAX_LEN, cancel, report).map_err(err)?;
+                let t =
+                    sweep::run(&self.genome.model, &params, &opt, &[b], SWEEP_MAX_LEN, cancel, report).map_err(err)?;
                 let ours = (1..=SWEEP_MAX_LEN)
                     .map(|l| {
                         let r = |c: Condition| t.rows.iter().find(|r| r.length == l && r.condition == c);
@@ -154,7 +153,7 @@ impl Job for BatteryJob {
                     _ => (Behaviour::Antiphototaxis, TableKind::SocialAnti, false),
                 };
                 let spec = social::Spec { behaviours: &[b], control, ..Default::default() };
-                let t = social::run(&self.model, &params, &opt, spec, cancel, report).map_err(err)?;
+                let t = social::run(&self.genome.model, &params, &opt, spec, cancel, report).map_err(err)?;
                 let by = |front, demonstrator_left| {
                     let c = Condition { front, demonstrator_left };
                     t.rows.iter().find(|r| r.condition == c).expect("four conditions")

@@ -70,19 +70,21 @@ impl NamedGenome {
     }
 }
 
-/// The settings of a shipped genome: its replication's for the phase it records.
-fn shipped_config(file: &GenomeFile, plan: Option<&str>) -> Option<Config> {
-    let plan: Plan = ron::from_str(plan?).ok()?;
-    Some(plan.config_of(file.phase.unwrap_or(Phase::One)).clone())
-}
-
-/// The shipped genomes, parsed (a broken shipped file is a build bug: tests parse them all).
+/// The shipped genomes, parsed (a broken shipped file is a build bug: tests parse them
+/// all), each with its replication's settings for the phase it records.
 pub fn genomes() -> Vec<NamedGenome> {
+    // Each replication's plan parsed once, not once per genome.
+    let plans: Vec<(&str, Plan)> =
+        [PLAN_2026, PLAN_7021].into_iter().filter_map(|t| Some((t, ron::from_str(t).ok()?))).collect();
+    let config = |file: &GenomeFile, plan: Option<&str>| -> Option<Config> {
+        let (_, p) = plans.iter().find(|(t, _)| Some(*t) == plan)?;
+        Some(p.config_of(file.phase.unwrap_or(Phase::One)).clone())
+    };
     GENOMES
         .iter()
         .filter_map(|(name, text, plan)| {
             let file = parse_genome(text).ok()?;
-            let model = Model::new(shipped_config(&file, *plan).unwrap_or_default()).ok()?;
+            let model = Model::new(config(&file, *plan).unwrap_or_default()).ok()?;
             Some(NamedGenome { name: format!("shipped/{name}"), file, model })
         })
         .collect()

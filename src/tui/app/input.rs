@@ -263,19 +263,22 @@ impl App {
     /// (Enter) keeps it, FilterCancel (Esc) clears it; Close (Esc) clears a kept filter.
     /// Returns whether the key was used.
     fn runs_filter_key(&mut self, k: KeyEvent) -> bool {
+        // Typing, the filter's own keys (FilterCancel, DialogOk) are its dialog actions; a
+        // character typed is text (as in a form's text field), never one of them.
+        if self.runs_view.typing && !is_text(k) {
+            if let Some(a) = self.keys.in_dialog(k, &[DialogKind::Filter]) {
+                return self.dialog_action(a);
+            }
+        }
         let close = self.keys.is(k, Action::Close);
-        // A character typed is text (as in a form's text field), never the cancel key.
-        let own = if is_text(k) { None } else { self.keys.in_dialog(k, &[DialogKind::Filter]) };
-        let (cancel, keep) = (own == Some(Action::FilterCancel), own == Some(Action::DialogOk));
         let v = &mut self.runs_view;
         match k.code {
-            // Typing, the cancel key is the field's own; a kept filter goes with Close.
-            _ if (v.typing && cancel) || (!v.typing && close && !v.filter.is_empty()) => {
+            // A kept filter goes with Close.
+            _ if !v.typing && close && !v.filter.is_empty() => {
                 v.filter.clear();
                 v.typing = false;
             }
             _ if !v.typing => return false,
-            _ if keep => v.typing = false,
             KeyCode::Backspace => {
                 v.filter.pop();
             }
