@@ -240,7 +240,7 @@ fn batched_phase2_is_phase2_evaluate() {
 /// and count, bit for bit.
 #[test]
 fn battery_episodes_in_lanes_are_episode_run() {
-    use mimic::posteval::social::{self, RepSource};
+    use mimic::posteval::repetition::{self, RepSource};
     use mimic::task::episode::{Episode, Rules};
     use mimic::task::{Behaviour, Condition};
     fn print(e: &Episode<RepSource>) -> String {
@@ -268,9 +268,9 @@ fn battery_episodes_in_lanes_are_episode_run() {
                         (false, 3) => Demonstrator::StopsAfter(5 + 20 * rep),
                         _ => Demonstrator::Moving,
                     };
-                    eps.push(social::episode(&m, &params, src, who, length));
+                    eps.push(repetition::episode(&m, &params, src, who, length));
                     if rep < 2 {
-                        let tr = social::training(&m, &params, src);
+                        let tr = repetition::training(&m, &params, src);
                         let rules = Rules::battery(&m.cfg, who).cut_after(7);
                         eps.push(Episode::taught(&m, &params, rules, src, tr));
                     }
@@ -377,7 +377,7 @@ fn config_files_get_the_kernel_they_were_written_under() {
 /// the one-trial kernel's, repetition for repetition.
 #[test]
 fn table2_and_sweep_in_lanes_are_the_one_trial_kernels() {
-    use mimic::posteval::social::{rep_outcome, rep_outcomes, Controls, RepSource};
+    use mimic::posteval::repetition::{rep_outcome, rep_outcomes, Controls, RepSource};
     use mimic::posteval::sweep::{lengths, lengths_in_lanes};
     use mimic::task::{Behaviour, Condition};
     let m = model(Kernel::Batched).for_batteries();

@@ -3,7 +3,7 @@
 mod social_common;
 
 use mimic::evolve::ga::random_genome;
-use mimic::posteval::social::{demo_and_copies, training, RepSource};
+use mimic::posteval::repetition::{demo_and_copies, training, RepSource};
 use mimic::posteval::{individual, report, social, sweep, Options};
 use mimic::rng::raw;
 use mimic::task::demo::Demonstrator;

@@ -5,7 +5,7 @@ mod social_common;
 use mimic::brain::{CtrnnState, Genome};
 use mimic::config::{Config, DemoLength};
 use mimic::evolve::ga::random_genome;
-use mimic::posteval::social::{classify, demo_and_copies, Class, DemoOutcome, RepSource};
+use mimic::posteval::repetition::{classify, demo_and_copies, Class, DemoOutcome, RepSource};
 use mimic::rng::{raw, stream, Purpose};
 use mimic::task::copy::{copy_setup, CopySetup};
 use mimic::task::demo::demo_setup;
@@ -221,7 +221,7 @@ fn error_classes_of_hand_built_learners() {
     let f = Condition::ALL[0];
     let moving = moving(&m);
     let ghost = Rules::battery(&m.cfg, Demonstrator::Ghost);
-    let count = |r: &mimic::posteval::social::RepOutcome| {
+    let count = |r: &mimic::posteval::repetition::RepOutcome| {
         let mut v = [0; 4];
         for c in &r.copies {
             v[classify(c.success, &r.demo, follow) as usize] += 1;

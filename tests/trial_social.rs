@@ -3,7 +3,7 @@
 //! CSV holds every step of every segment, with each robot's role.
 
 use mimic::evolve::store::{load_config, load_genome};
-use mimic::posteval::social::{demo_and_copies, training, RepSource};
+use mimic::posteval::repetition::{demo_and_copies, training, RepSource};
 use mimic::task::demo::Demonstrator;
 use mimic::task::episode::Rules;
 use mimic::task::{Behaviour, Condition};

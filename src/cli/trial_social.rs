@@ -7,7 +7,7 @@
 //! light on both robots' rows.
 
 use mimic::io::write_atomic;
-use mimic::posteval::social::{episode, RepSource};
+use mimic::posteval::repetition::{episode, RepSource};
 use mimic::task::demo::Demonstrator;
 use mimic::task::episode::Stage;
 use mimic::task::record::StepRecord;

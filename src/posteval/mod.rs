@@ -1,5 +1,6 @@
 //! Post-evaluation batteries (SPEC §9): binary success, no fitness. Table 1
-//! ([`individual`]), Table 2 and the no-contact control ([`social`]), the demo-length
+//! ([`individual`]), Table 2 and the no-contact control ([`social`], of repetitions run
+//! by [`repetition`]), the demo-length
 //! sweep of Figs. 6/7 ([`sweep`]), Table 2 one repetition at a time ([`per_rep`]), and their printing beside the paper's numbers
 //! ([`report`]).
 //!
@@ -13,6 +14,7 @@ pub mod individual;
 pub mod interval;
 pub mod partial;
 pub mod per_rep;
+pub mod repetition;
 pub mod report;
 pub mod social;
 pub mod sweep;

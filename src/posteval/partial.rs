@@ -4,7 +4,7 @@
 //! printed table and CSV are the same bytes. Trials are keyed by repetition index, never by
 //! machine, thread or slice, so a slice evaluates exactly the trials the whole battery would.
 
-use super::{individual, report, social, sweep, Options};
+use super::{individual, repetition, report, social, sweep, Options};
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::evolve::store::FORMAT_VERSION;
@@ -140,7 +140,7 @@ impl Partial {
             return Err(Error::input(format!("chunks {} outside 1..={} (the reps)", self.chunks, self.reps)));
         }
         let n = (self.end_rep.saturating_sub(self.first_rep)) as u64;
-        let copies = n * social::COPIES as u64;
+        let copies = n * repetition::COPIES as u64;
         match &self.counts {
             Counts::Individual(c) => {
                 if c.len() != 2 || c.iter().any(|g| g.len() != individual::GROUPS) {
@@ -193,7 +193,7 @@ impl Partial {
                                 k.successes + k.e3 + k.e4 + k.e5
                             )));
                         }
-                        let m = social::COPIES as u64;
+                        let m = repetition::COPIES as u64;
                         check_spread(&format!("Table 2 count {i}{what}"), k.reps, want / m, m, &k.classes(), &k.sq)?;
                     }
                 }
@@ -215,7 +215,7 @@ impl Partial {
                     if k.copy_trials != copies || k.successes > k.copy_trials || k.forward + k.backward > k.steps {
                         return Err(Error::input(format!("sweep count {i}: {} copy-trials ({copies} expected), {} successes, forward + backward {} of {} steps", k.copy_trials, k.successes, k.forward + k.backward, k.steps)));
                     }
-                    let m = social::COPIES as u64;
+                    let m = repetition::COPIES as u64;
                     check_spread(&format!("sweep count {i}"), k.reps, n, m, &[k.successes], &[k.sq_successes])?;
                 }
             }

@@ -5,7 +5,8 @@
 //! make a table's E3, E4 or E5, so that `mimic trial --social B --condition C --rep R
 //! --seed S` can trace them.
 
-use super::social::{self, classify, Class, RepOutcome, RepOutcomes, Spec};
+use super::repetition::{classify, Class, RepOutcome, RepOutcomes};
+use super::social::Spec;
 use super::Options;
 use crate::task::Condition;
 use std::fmt::Write;
@@ -47,7 +48,7 @@ pub fn csv(opt: &Options, spec: Spec, out: &[RepOutcomes], follow_cm: f64) -> St
     s.push_str(if spec.control { ",S_control,S_still\n" } else { "\n" });
     let reps = 0..opt.reps;
     for (i, o) in out.iter().enumerate() {
-        let src = social::rep_unit(opt.seed, spec.behaviours, &reps, i);
+        let src = super::repetition::rep_unit(opt.seed, spec.behaviours, &reps, i);
         let d = &o.real.demo;
         let n = classes(&o.real, follow_cm);
         let _ = write!(
@@ -78,7 +79,7 @@ pub fn csv(opt: &Options, spec: Spec, out: &[RepOutcomes], follow_cm: f64) -> St
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::posteval::social::{CopyOutcome, DemoOutcome};
+    use crate::posteval::repetition::{CopyOutcome, DemoOutcome};
 
     fn rep(reached: bool, end_distance: f64, successes: usize) -> RepOutcome {
         let demo = DemoOutcome { trained: true, demonstrator_reached_goal: reached, end_distance, steps: 600 };

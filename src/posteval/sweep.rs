@@ -5,7 +5,7 @@
 //! streams as the Social battery, so the demo of L steps is the first L steps of
 //! Table 2's demo and the curves differ only by the cut.
 
-use super::social::{demo_and_copies, episode, outcome_of, training, RepOutcome, RepSource};
+use super::repetition::{demo_and_copies, episode, outcome_of, training, RepOutcome, RepSource};
 use super::{par_collect, rate, Options};
 use crate::brain::CtrnnParams;
 use crate::error::{Error, Result};
@@ -117,7 +117,7 @@ pub fn count(
     let n = reps.len();
     let per_b = 4 * n;
     let total = behaviours.len() * per_b;
-    let unit = |i: usize| super::social::rep_unit(opt.seed, behaviours, &reps, i);
+    let unit = |i: usize| super::repetition::rep_unit(opt.seed, behaviours, &reps, i);
     // Batches of repetitions, each one run of the batched kernel (`lengths_in_lanes`);
     // the counts are `lengths`', bit for bit.
     let batches = total.div_ceil(SWEEP_BATCH);

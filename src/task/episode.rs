@@ -4,7 +4,7 @@
 //! the TUI all run this one type, so what the TUI shows is what was scored.
 //!
 //! Where the set-ups and noise come from is a [`Source`]: phase 2's
-//! [`super::phase2::PairSource`] or the batteries' `posteval::social::RepSource`.
+//! [`super::phase2::PairSource`] or the batteries' `posteval::repetition::RepSource`.
 
 use super::copy::{CopySetup, CopyTrial};
 use super::demo::{DemoEnd, DemoSetup, DemoTrial, Demonstrator, Pair};

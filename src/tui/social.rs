@@ -1,12 +1,12 @@
 //! A social run to step in the lab: the very `Episode` the Table 2 battery scores
-//! (`posteval::social::episode`). The demonstrator's training trials (C-9), the
+//! (`posteval::repetition::episode`). The demonstrator's training trials (C-9), the
 //! demo-trial and the 8 copy-trials are stepped as segments (`[`/`]` jump between them).
 //! Seed S shows repetition 0 of `mimic post-eval social --seed S`.
 
 use super::trial_run::{Role, Segment, TrialInfo, TrialRun};
 use crate::brain::CtrnnParams;
 use crate::model::Model;
-use crate::posteval::social::{episode, RepSource};
+use crate::posteval::repetition::{episode, RepSource};
 use crate::task::episode::{Episode, Stage};
 use crate::task::record::StepRecord;
 use crate::task::{Behaviour, Condition};
