@@ -55,6 +55,35 @@ pub enum CopyScore {
     MinOfBehaviours,
 }
 
+/// What phase 2's fitness rewards (docs/model.md, "Phase 2's fitness: paper or
+/// controls"). Recorded in every phase-2 run's files and in a replication's summary.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Phase2Fitness {
+    /// The paper's (default): 32 demo/copy pairs with the trained demonstrator, each of
+    /// the 8 (behaviour × light × side) combinations 4 times.
+    #[default]
+    Paper,
+    /// Closes the presence cue: per condition, 4 antiphototaxis pairs, 2 phototaxis pairs
+    /// and 2 pairs whose demonstrator is a probe (1 still, 1 circling, scripts drawn per
+    /// set-up), after which the copy-trial is run and scored as phototaxis, the naive
+    /// default. The random-walk probe is kept out of it (the batteries' held-out probe).
+    Controls,
+}
+
+impl Phase2Fitness {
+    fn is_paper(&self) -> bool {
+        *self == Phase2Fitness::Paper
+    }
+
+    /// "paper" or "controls" (summary.json, reports).
+    pub fn name(self) -> &'static str {
+        match self {
+            Phase2Fitness::Paper => "paper",
+            Phase2Fitness::Controls => "controls",
+        }
+    }
+}
+
 /// Which arithmetic computes the headings and bearings of the world step: the one
 /// setting of the simulation kernel (docs/model.md, "Kernels"). A run records it in
 /// its run.ron and is only ever resumed under it.
@@ -205,6 +234,11 @@ pub struct Config {
     /// `Scalar` for any file that does not name it.
     #[serde(default = "Kernel::unnamed")]
     pub kernel: Kernel,
+    /// What phase 2's fitness rewards: the paper's pairs, or with probe demonstrators
+    /// that close the presence cue ([`Phase2Fitness`]). Files that do not name it are
+    /// the paper's; it is written only when it is not (so every earlier file keeps its bytes).
+    #[serde(default, skip_serializing_if = "Phase2Fitness::is_paper")]
+    pub phase2_fitness: Phase2Fitness,
 }
 
 impl Default for Config {
@@ -250,6 +284,7 @@ impl Default for Config {
             post_heading_noise_deg: 10.0,
             post_demo_retries: false,
             kernel: Kernel::BatchedF32,
+            phase2_fitness: Phase2Fitness::Paper,
         }
     }
 }
@@ -416,6 +451,7 @@ settings!(
     post_heading_noise_deg,
     post_demo_retries,
     kernel,
+    phase2_fitness,
 );
 
 #[cfg(test)]
@@ -453,10 +489,14 @@ mod tests {
             gate: Gate::Successes(20),
             demo_length: DemoLength::Random { min: 300, max: 600 },
             ir_noise: -0.0,
+            phase2_fitness: Phase2Fitness::Controls,
             ..Config::default()
         };
         for c in [Config::default(), c] {
-            let whole: Vec<String> = c.settings().iter().map(|(n, v)| format!("{n}:{v}")).collect();
+            // The paper's phase-2 fitness is not written (files before it keep their bytes).
+            let written = |n: &str| n != "phase2_fitness" || c.phase2_fitness != Phase2Fitness::Paper;
+            let whole: Vec<String> =
+                c.settings().iter().filter(|(n, _)| written(n)).map(|(n, v)| format!("{n}:{v}")).collect();
             assert_eq!(format!("({})", whole.join(",")), ron::to_string(&c).unwrap());
         }
     }

@@ -189,16 +189,20 @@ fn batched_phase2_is_phase2_evaluate() {
     use mimic::batch::phase2 as bphase2;
     use mimic::config::DemoLength;
     use mimic::task::phase2;
-    for (kernel, demo_length) in [
-        (Kernel::Scalar, DemoLength::Full),
-        (Kernel::Batched, DemoLength::Random { min: 300, max: 600 }),
-        (Kernel::Batched, DemoLength::PaperEarlyEnd),
-        (Kernel::BatchedF32, DemoLength::Random { min: 300, max: 600 }),
+    use mimic::config::Phase2Fitness::{Controls, Paper};
+    for (kernel, demo_length, phase2_fitness) in [
+        (Kernel::Scalar, DemoLength::Full, Paper),
+        (Kernel::Batched, DemoLength::Random { min: 300, max: 600 }, Paper),
+        (Kernel::Batched, DemoLength::Random { min: 300, max: 600 }, Controls),
+        (Kernel::Batched, DemoLength::PaperEarlyEnd, Paper),
+        (Kernel::BatchedF32, DemoLength::Random { min: 300, max: 600 }, Paper),
     ] {
         // Every genome passes the gate, so random ones meet failed training and failed
-        // demonstrators too.
+        // demonstrators too. Under `controls` the probes (still, circling) share lanes
+        // with the real demonstrators.
         let gate = mimic::config::Gate::Successes(0);
-        let m = Model::new(mimic::Config { kernel, demo_length, gate, ..Default::default() }).unwrap();
+        let m =
+            Model::new(mimic::Config { kernel, demo_length, gate, phase2_fitness, ..Default::default() }).unwrap();
         let gs = genomes();
         let setups = phase2::Setups::new(&m, 8, 3, 0);
         let jobs: Vec<bphase2::Job> = gs
@@ -262,11 +266,14 @@ fn battery_episodes_in_lanes_are_episode_run() {
                     let length = [None, Some(1), Some(40)][(rep as usize / 2 + n) % 3];
                     // A ghost batch is ghosts only; still demonstrators (a per-lane flag)
                     // share their batch with moving ones.
-                    let who = match (ghost, (rep as usize + n) % 4) {
+                    // So do the probes whose scripts drive their wheels (circle, walk).
+                    let who = match (ghost, (rep as usize + n) % 6) {
                         (true, _) => Demonstrator::Ghost,
                         (false, 2) => Demonstrator::Still,
                         (false, 3) => Demonstrator::StopsAfter(5 + 20 * rep),
-                        _ => Demonstrator::Moving,
+                        (false, 4) => Demonstrator::Circle,
+                        (false, 5) => Demonstrator::Walk,
+                        _ => Demonstrator::Real,
                     };
                     eps.push(repetition::episode(&m, &params, src, who, length));
                     if rep < 2 {

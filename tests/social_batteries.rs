@@ -110,7 +110,7 @@ fn sweep_cuts_the_social_batterys_demo() {
     let (b, c) = (Behaviour::Antiphototaxis, Condition::ALL[2]);
     let src = RepSource { seed: 11, behaviour: b, condition: c, rep: 0 };
     let tr = training(&m, &p, src);
-    let rules = Rules::battery(&m.cfg, Demonstrator::Moving);
+    let rules = Rules::battery(&m.cfg, Demonstrator::Real);
     let full = demo_and_copies(&m, &p, src, &tr, rules);
     assert_eq!(full.demo.steps, 600);
     assert_eq!(full, demo_and_copies(&m, &p, src, &tr, rules.cut_after(600)));

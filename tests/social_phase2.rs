@@ -51,7 +51,7 @@ fn pairs_cover_the_8_combinations_4_times_in_shuffled_order() {
     let a = Setups::new(&m, 1, 0, 0);
     for b in [Behaviour::Phototaxis, Behaviour::Antiphototaxis] {
         for c in Condition::ALL {
-            assert_eq!(a.pairs.iter().filter(|p| **p == Pair { behaviour: b, condition: c }).count(), 4);
+            assert_eq!(a.pairs.iter().filter(|p| **p == Pair::real(b, c)).count(), 4);
         }
     }
     let b = Setups::new(&m, 1, 1, 0);
@@ -61,6 +61,57 @@ fn pairs_cover_the_8_combinations_4_times_in_shuffled_order() {
     assert_eq!(a.demo(&m, 3, 1), Setups::new(&m, 1, 0, 0).demo(&m, 3, 1));
     assert_ne!(a.demo(&m, 3, 1), a.demo(&m, 3, 2), "a new demo set-up per attempt");
     assert_ne!(a.individual, Setups::new(&m, 1, 0, 5).individual, "salt separates unshared set-ups");
+}
+
+/// `phase2_fitness: Controls`: per condition 4 antiphototaxis pairs, 2 phototaxis pairs, a
+/// still and a circling probe (taught antiphototaxis, copied as phototaxis), in the same
+/// shuffled order as the paper's schedule; the walk probe never appears.
+#[test]
+fn controls_fitness_puts_a_still_and_a_circling_probe_in_each_condition() {
+    use mimic::config::Phase2Fitness;
+    use mimic::task::demo::Demonstrator;
+    let paper = Setups::new(&model(Config::default()), 1, 0, 0);
+    let m = model(Config { phase2_fitness: Phase2Fitness::Controls, ..Config::default() });
+    let a = Setups::new(&m, 1, 0, 0);
+    for c in Condition::ALL {
+        let n = |b: Behaviour, d: Demonstrator| {
+            a.pairs.iter().filter(|p| p.condition == c && p.behaviour == b && p.demonstrator == d).count()
+        };
+        assert_eq!(n(Behaviour::Antiphototaxis, Demonstrator::Real), 4, "{c}");
+        assert_eq!(n(Behaviour::Phototaxis, Demonstrator::Real), 2, "{c}");
+        assert_eq!(n(Behaviour::Antiphototaxis, Demonstrator::Still), 1, "{c}");
+        assert_eq!(n(Behaviour::Antiphototaxis, Demonstrator::Circle), 1, "{c}");
+    }
+    let copied_photo = a.pairs.iter().filter(|p| p.copied_as() == Behaviour::Phototaxis).count();
+    assert_eq!(copied_photo, 16, "half the copy-trials are judged as phototaxis");
+    // Where the paper has an antiphototaxis pair, so does `controls` (the same shuffle).
+    for (p, q) in paper.pairs.iter().zip(&a.pairs) {
+        assert_eq!(p.condition, q.condition);
+        if p.behaviour == Behaviour::Antiphototaxis {
+            assert_eq!(p, q);
+        }
+    }
+    // A probe pair runs its copy-trial as phototaxis and its demonstrator is scripted:
+    // a phase-1 champion (which does phototaxis without a tone) scores well on it.
+    let g = mimic::evolve::store::load_genome(std::path::Path::new(
+        "saved/replications/seed-7021/champions/phase1/seed-0.ron",
+    ))
+    .unwrap();
+    let params = g.genes.decode(m.cfg.dt);
+    let probes: Vec<usize> = (0..32).filter(|&p| a.pairs[p].demonstrator != Demonstrator::Real).collect();
+    assert_eq!(probes.len(), 8);
+    let mut good = 0;
+    for &p in &probes {
+        let mut e = phase2::pair_episode(&m, &params, &a, 0, p);
+        e.run();
+        let r = phase2::pair_result(&e);
+        assert_eq!(r.outcome, PairOutcome::Scored, "a probe cannot fail C-10");
+        assert_eq!(r.attempts, 1);
+        let stage_copy = e.copies.len();
+        assert_eq!(stage_copy, 1);
+        good += (r.copy > 0.9) as u32;
+    }
+    assert!(good >= 6, "phototaxis after {good} of 8 probes");
 }
 
 #[test]
@@ -121,7 +172,7 @@ fn fitness_is_the_96_trial_mean_and_c15_takes_the_worse_behaviour() {
     );
     // Hand-worked C-15: photo copies 1, 1; anti 0, 0.5 → sum 2.5, min form 4 × 0.25.
     let pr = |b, copy| PairResult {
-        pair: Pair { behaviour: b, condition: Condition::ALL[0] },
+        pair: Pair::real(b, Condition::ALL[0]),
         outcome: PairOutcome::Scored,
         attempts: 1,
         demo: 0.0,

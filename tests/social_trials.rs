@@ -25,7 +25,7 @@ fn model(cfg: Config) -> Model {
 
 fn demo(m: &Model, p: &mimic::brain::CtrnnParams, b: Behaviour, c: Condition, dem: CtrnnState, seed: u64) -> DemoTrial {
     let s = demo_setup(&m.cfg, c, 0.0, &mut raw(seed));
-    let pair = Pair { demonstrator: dem, learner: CtrnnState::reset(p), who: Demonstrator::Moving };
+    let pair = Pair { demonstrator: dem, learner: CtrnnState::reset(p), who: Demonstrator::Real, probe_key: 0 };
     DemoTrial::new(m, p, b, &s, pair, raw(seed + 1000))
 }
 
@@ -203,7 +203,7 @@ fn rep_of(seed: u64, c: Condition, rep: u32) -> RepSource {
 
 /// The battery's rules with the demonstrator as taught.
 fn moving(m: &Model) -> Rules {
-    Rules::battery(&m.cfg, Demonstrator::Moving)
+    Rules::battery(&m.cfg, Demonstrator::Real)
 }
 
 fn taught(p: &mimic::brain::CtrnnParams, state: CtrnnState) -> Training {
@@ -294,7 +294,14 @@ fn a_still_demonstrator_never_drives_but_is_pushed() {
     let p = follower();
     let trial = |s: &mimic::task::demo::DemoSetup, who| {
         let r = CtrnnState::reset(&p);
-        DemoTrial::new(&m, &p, Behaviour::Antiphototaxis, s, Pair { demonstrator: r, learner: r, who }, raw(9))
+        DemoTrial::new(
+            &m,
+            &p,
+            Behaviour::Antiphototaxis,
+            s,
+            Pair { demonstrator: r, learner: r, who, probe_key: 0 },
+            raw(9),
+        )
     };
     let (mut pushed, mut learner_moved) = (0, 0.0f64);
     for (k, c) in Condition::ALL.into_iter().enumerate() {
@@ -323,7 +330,7 @@ fn a_still_demonstrator_never_drives_but_is_pushed() {
         let l = d.trial.world.bodies[LEARNER];
         learner_moved = learner_moved.max(((l.x - start.x).powi(2) + (l.y - start.y).powi(2)).sqrt());
         // The moving demonstrator of the same set-up does drive.
-        let mut moving = trial(&s, Demonstrator::Moving);
+        let mut moving = trial(&s, Demonstrator::Real);
         moving.step();
         assert_ne!(moving.trial.world.bodies[DEMONSTRATOR].ml, 0.0);
     }

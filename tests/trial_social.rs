@@ -64,10 +64,12 @@ fn check(
     let rep_s = rep.to_string();
     let mut args = vec!["--social", flag, "--condition", c.name(), "--seed", "7", "--rep", &rep_s];
     match who {
-        Demonstrator::Moving => {}
+        Demonstrator::Real => {}
         Demonstrator::Ghost => args.push("--ghost"),
         Demonstrator::Still => args.push("--still"),
         Demonstrator::StopsAfter(_) => args.push("--stop-after"),
+        Demonstrator::Circle => args.extend(["--demonstrator", "circle"]),
+        Demonstrator::Walk => args.extend(["--demonstrator", "WALK"]),
     }
     let k = match who {
         Demonstrator::StopsAfter(k) => k.to_string(),
@@ -135,10 +137,12 @@ fn the_trace_is_the_batterys_repetition() {
     let seed0 = format!("{DIR}/saved/replications/seed-2026/champions/phase1/seed-0.ron");
     for b in [Behaviour::Antiphototaxis, Behaviour::Phototaxis] {
         for (c, rep, who) in [
-            (Condition::ALL[1], 3, Demonstrator::Moving),
+            (Condition::ALL[1], 3, Demonstrator::Real),
             (Condition::ALL[2], 0, Demonstrator::Ghost),
             (Condition::ALL[3], 1, Demonstrator::Still),
             (Condition::ALL[0], 2, Demonstrator::StopsAfter(30)),
+            (Condition::ALL[1], 4, Demonstrator::Circle),
+            (Condition::ALL[2], 5, Demonstrator::Walk),
         ] {
             check(&seed0, None, b, c, rep, who, t.path());
         }
@@ -149,15 +153,8 @@ fn the_trace_is_the_batterys_repetition() {
     let cfg = format!("{DIR}/saved/replications/seed-2026/config-2.ron");
     let mut real = 0;
     for rep in 0..3 {
-        real += check(
-            &agent,
-            Some(&cfg),
-            Behaviour::Antiphototaxis,
-            Condition::ALL[0],
-            rep,
-            Demonstrator::Moving,
-            t.path(),
-        );
+        real +=
+            check(&agent, Some(&cfg), Behaviour::Antiphototaxis, Condition::ALL[0], rep, Demonstrator::Real, t.path());
         assert_eq!(
             check(&agent, Some(&cfg), Behaviour::Antiphototaxis, Condition::ALL[0], rep, Demonstrator::Ghost, t.path()),
             0

@@ -81,7 +81,7 @@ impl<const N: usize> Pool<N> {
             for i in 0..N {
                 self.lanes.set_body(l, i, &t.world.bodies[i]);
                 self.lanes.set_brain(l, i, &t.brains[i]);
-                self.lanes.still[i][l] = t.world.still[i];
+                self.lanes.set_held(l, i, t.world.held[i]);
             }
             let light = t.world.light_xy();
             self.lanes.light_x[l] = light.0;
@@ -119,7 +119,7 @@ const FULL: usize = LANES * 3 / 4;
 /// Runs every episode to its end (as `Episode::run` would, with the same bits). All
 /// must share `model` and the same ghost rule (the ghost control runs in lanes of its
 /// own, since a lane set is ghost or not on all its lanes; a still demonstrator is a
-/// per-lane flag, loaded from the trial's world).
+/// per-lane setting, loaded from the trial's world).
 pub fn run<S: Source>(model: &Model, episodes: &mut [Episode<S>]) {
     let Some(ghost) = one_ghost_rule(episodes) else { return };
     drive(model, ghost, episodes.iter_mut().collect(), &mut || None);
@@ -301,9 +301,9 @@ fn step_twos<S: Source>(pool: &mut Pool<2>, episodes: &mut [&mut Episode<S>], ne
             ep.trial_over();
             next.push(e);
         } else {
-            // The rules may have stopped the demonstrator (`Demonstrator::StopsAfter`).
+            // A probe's script sets its wheels for the next step (`task::probe`).
             for i in 0..2 {
-                pool.lanes.still[i][l] = d.trial.world.still[i];
+                pool.lanes.set_held(l, i, d.trial.world.held[i]);
             }
         }
     }

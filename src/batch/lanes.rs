@@ -61,8 +61,11 @@ pub struct Lanes<const N: usize> {
     pub ir_lookups: [u64; LANES],
     /// §9 no-contact control on every lane.
     pub ghost: bool,
-    /// Robots held still (motors at zero) on each lane (`World::still`).
-    pub still: [[bool; LANES]; N],
+    /// Robots whose motor commands are held on each lane (`World::held`: a probe
+    /// demonstrator), and the commands they are held at.
+    pub held: [[bool; LANES]; N],
+    pub held_ml: [[f64; LANES]; N],
+    pub held_mr: [[f64; LANES]; N],
     sensors: SensorModel,
     dt: f64,
 }
@@ -118,7 +121,9 @@ impl<const N: usize> Lanes<N> {
             collisions: [0; LANES],
             ir_lookups: [0; LANES],
             ghost: false,
-            still: [[false; LANES]; N],
+            held: [[false; LANES]; N],
+            held_ml: [[0.0; LANES]; N],
+            held_mr: [[0.0; LANES]; N],
             sensors,
             dt,
         }
@@ -269,7 +274,7 @@ impl<const N: usize> Lanes<N> {
                 brain::step(&self.params.f64, &mut self.ny[i], &mut self.nr[i], input, &sigma, motors);
             }
         }
-        self.hold_still();
+        self.hold_motors();
         for i in 0..N {
             self.advance::<VM>(i);
         }
@@ -400,20 +405,30 @@ impl<const N: usize> Lanes<N> {
         }
     }
 
-    /// Robots held still drive nowhere: their motor commands are 0 (`Trial::step`).
+    /// Robots whose commands are held drive by them, not by their controller
+    /// (`Trial::step`).
     #[inline(always)]
-    fn hold_still(&mut self) {
+    fn hold_motors(&mut self) {
         for i in 0..N {
-            if !self.still[i].contains(&true) {
+            if !self.held[i].contains(&true) {
                 continue;
             }
             for l in 0..LANES {
-                if self.still[i][l] {
-                    self.ml[i][l] = 0.0;
-                    self.mr[i][l] = 0.0;
+                if self.held[i][l] {
+                    self.ml[i][l] = self.held_ml[i][l];
+                    self.mr[i][l] = self.held_mr[i][l];
                 }
             }
         }
+    }
+
+    /// Lane `l`'s robot `i` drives by `held` (None: by its controller).
+    #[inline]
+    pub fn set_held(&mut self, l: usize, i: usize, held: Option<(f64, f64)>) {
+        self.held[i][l] = held.is_some();
+        let (ml, mr) = held.unwrap_or((0.0, 0.0));
+        self.held_ml[i][l] = ml;
+        self.held_mr[i][l] = mr;
     }
 
     /// Robot i moves on every lane (`Body::advance`): straight lanes in vector code,

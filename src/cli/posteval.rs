@@ -260,7 +260,7 @@ pub fn main(a: Args) -> Result<()> {
             super::check_output("--per-rep", Some(&file))?;
             let l = load(&common)?;
             let bs = behaviours(behaviour);
-            let demonstrator = stop_after.map_or(Demonstrator::Moving, Demonstrator::StopsAfter);
+            let demonstrator = stop_after.map_or(Demonstrator::Real, Demonstrator::StopsAfter);
             let spec = social::Spec { behaviours: &bs, demonstrator, control };
             let pr = progress("social", common.quiet);
             let (t, out) = social::run_with_outcomes(&l.model, &l.params, &l.opt, spec, &stop, pr)?;

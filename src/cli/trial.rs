@@ -45,6 +45,11 @@ pub struct Args {
     /// is still (motors at zero) for the rest.
     #[arg(long, value_name = "K", requires = "social", conflicts_with = "ghost")]
     stop_after: Option<u32>,
+    /// With --social: the demonstrator of the demo-trial: real (as trained), ghost, still,
+    /// circle, walk, or stop-K (drives K steps, then still); docs/model.md, "Probe
+    /// demonstrators". --ghost, --still and --stop-after K are the same as ghost, still, stop-K.
+    #[arg(long, value_name = "KIND", requires = "social", conflicts_with_all = ["ghost", "still", "stop_after"])]
+    demonstrator: Option<Demonstrator>,
     /// With --social: cut the demo-trial after this many steps (as the sweep does).
     #[arg(long, requires = "social")]
     demo_length: Option<u32>,
@@ -85,11 +90,12 @@ pub fn main(a: Args) -> Result<()> {
             condition: a.condition,
             seed: a.seed,
             rep: a.rep,
-            demonstrator: match (a.ghost, a.still, a.stop_after) {
-                (true, _, _) => Demonstrator::Ghost,
-                (_, true, _) => Demonstrator::Still,
-                (_, _, Some(k)) => Demonstrator::StopsAfter(k),
-                _ => Demonstrator::Moving,
+            demonstrator: match (a.demonstrator, a.ghost, a.still, a.stop_after) {
+                (Some(d), ..) => d,
+                (_, true, _, _) => Demonstrator::Ghost,
+                (_, _, true, _) => Demonstrator::Still,
+                (_, _, _, Some(k)) => Demonstrator::StopsAfter(k),
+                _ => Demonstrator::Real,
             },
             demo_length: a.demo_length,
         };

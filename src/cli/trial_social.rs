@@ -73,10 +73,11 @@ pub fn run(model: &Model, params: &mimic::brain::CtrnnParams, q: &Request, csv: 
         q.behaviour.name(),
         c.name(),
         match q.demonstrator {
-            Demonstrator::Moving => String::new(),
+            Demonstrator::Real => String::new(),
             Demonstrator::Ghost => " (ghost demonstrator)".into(),
             Demonstrator::Still => " (still demonstrator)".into(),
             Demonstrator::StopsAfter(k) => format!(" (the demonstrator stops after {k} steps)"),
+            d => format!(" ({})", d.describe()),
         },
         q.seed,
         q.rep,

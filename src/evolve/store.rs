@@ -170,13 +170,13 @@ pub fn load_config(path: &Path) -> Result<Config> {
     let mut cfg: Config = parse_with_config(&text, path, "config")?;
     // A config file lists the settings it changes: one that does not name the kernel gets
     // the default for new runs. A whole config written before the setting existed (every
-    // other setting named: a copy of an old run's,
+    // other setting named but the later phase2_fitness: a copy of an old run's,
     // saved/replications/seed-2026/config-*.ron) was computed under the kernel of that time.
     let parsed = ron::from_str::<ron::Value>(&text).ok();
     if !parsed.as_ref().is_some_and(|v| names_setting(v, "kernel")) {
-        let whole = parsed
-            .as_ref()
-            .is_some_and(|v| Config::FIELDS.iter().filter(|&&f| f != "kernel").all(|f| names_setting(v, f)));
+        let whole = parsed.as_ref().is_some_and(|v| {
+            Config::FIELDS.iter().filter(|&&f| f != "kernel" && f != "phase2_fitness").all(|f| names_setting(v, f))
+        });
         cfg.kernel = if whole { crate::config::Kernel::unnamed() } else { Config::default().kernel };
     }
     cfg.validate().map_err(|e| e.context(path.display()))?;

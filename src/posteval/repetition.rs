@@ -4,7 +4,8 @@
 //! pose and state carried through all 8), on the one-trial kernel ([`rep_outcome`]) or
 //! in lanes ([`rep_outcomes`]), and how each copy-trial is classed ([`classify`]).
 //! Streams: set-up `PostSetup [2, behaviour, group, rep, part, k]`, noise `PostNoise`
-//! with the same keys; part 0 = training trial k, 1 = demo-trial, 2 = copy-trial k.
+//! with the same keys; part 0 = training trial k, 1 = demo-trial, 2 = copy-trial k, 3 = a
+//! probe demonstrator's script (`task::probe`, set-up purpose).
 //! They do not depend on the demo's length, so the sweep's demo of L steps is the first
 //! L steps of this battery's demo.
 
@@ -60,6 +61,10 @@ impl Source for RepSource {
     fn copy(&self, cfg: &Config, k: usize) -> (CopySetup, u64) {
         let key = keys(self.behaviour, self.condition, self.rep, 2, k as u64);
         (copy_setup(cfg, &mut setup_rng(self.seed, &key)), noise_key(self.seed, &key))
+    }
+    fn probe(&self, attempt: u32) -> u64 {
+        let key = with_attempt(keys(self.behaviour, self.condition, self.rep, 3, 0), attempt);
+        crate::rng::key(self.seed, crate::rng::Purpose::PostSetup, &key)
     }
 }
 
@@ -216,7 +221,7 @@ pub fn rep_outcome(model: &Model, params: &CtrnnParams, src: RepSource, controls
     let tr = training(model, params, src);
     let run = |who| demo_and_copies(model, params, src, &tr, Rules::battery(&model.cfg, who));
     RepOutcomes {
-        real: run(Demonstrator::Moving),
+        real: run(Demonstrator::Real),
         ghost: control.then(|| run(Demonstrator::Ghost)),
         still: control.then(|| run(Demonstrator::Still)),
     }
@@ -226,7 +231,7 @@ pub fn rep_outcome(model: &Model, params: &CtrnnParams, src: RepSource, controls
 /// repetitions' episodes (training included) together, then each control from each
 /// one's taught demonstrator (the ghosts in lanes of their own).
 pub fn rep_outcomes(model: &Model, params: &CtrnnParams, units: &[RepSource], controls: Controls) -> Vec<RepOutcomes> {
-    rep_outcomes_with(model, params, units, Demonstrator::Moving, controls)
+    rep_outcomes_with(model, params, units, Demonstrator::Real, controls)
 }
 
 /// [`rep_outcomes`] with demonstrator `who` in the first demo-trial of each repetition

@@ -171,7 +171,7 @@ fn counts_of(r: &RepOutcome) -> Counts {
 /// [`lengths_in_lanes`] gives the same bits.
 pub fn lengths(model: &Model, params: &CtrnnParams, src: RepSource, max_len: u32) -> Vec<Counts> {
     let tr = training(model, params, src);
-    let rules = Rules::battery(&model.cfg, Demonstrator::Moving);
+    let rules = Rules::battery(&model.cfg, Demonstrator::Real);
     (1..=max_len).map(|l| counts_of(&demo_and_copies(model, params, src, &tr, rules.cut_after(l)))).collect()
 }
 
@@ -180,13 +180,13 @@ pub fn lengths(model: &Model, params: &CtrnnParams, src: RepSource, max_len: u32
 /// demonstrator.
 pub fn lengths_in_lanes(model: &Model, params: &CtrnnParams, units: &[RepSource], max_len: u32) -> Vec<Vec<Counts>> {
     let mut first: Vec<Episode<RepSource>> =
-        units.iter().map(|&s| episode(model, params, s, Demonstrator::Moving, Some(1))).collect();
+        units.iter().map(|&s| episode(model, params, s, Demonstrator::Real, Some(1))).collect();
     crate::batch::episodes::run(model, &mut first);
     let mut rest: Vec<Episode<RepSource>> = Vec::with_capacity(units.len() * (max_len as usize - 1));
     for e in &first {
         let tr = e.first_training.as_ref().expect("every battery episode is taught");
         for l in 2..=max_len {
-            let rules = Rules::battery(&model.cfg, Demonstrator::Moving).cut_after(l);
+            let rules = Rules::battery(&model.cfg, Demonstrator::Real).cut_after(l);
             rest.push(Episode::taught(model, params, rules, e.source, tr.clone()));
         }
     }

@@ -15,9 +15,10 @@ pub struct World {
     pub light: nalgebra::Point2<f64>,
     /// §9 no-contact control: robots neither sense each other (IR) nor touch.
     pub ghost: bool,
-    /// Robots whose motors are held at zero (the still-demonstrator control, docs/model.md):
-    /// they sense, think and are pushed in contacts as usual, but never drive.
-    pub still: [bool; MAX_ROBOTS],
+    /// Robots whose motor commands are held (a probe demonstrator, `task::probe`: at
+    /// zero for the still one): they sense, think and are pushed in contacts as usual,
+    /// but their wheels follow these commands, not their controller.
+    pub held: [Option<(f64, f64)>; MAX_ROBOTS],
     /// Pair collisions since the world was set up (one per overlapping pair per step).
     pub collisions: u64,
     /// (robot, other) pairs within IR range, summed over steps.
@@ -35,7 +36,7 @@ impl World {
             n: bodies.len(),
             light: nalgebra::Point2::new(light.0, light.1),
             ghost: false,
-            still: [false; MAX_ROBOTS],
+            held: [None; MAX_ROBOTS],
             collisions: 0,
             ir_lookups: 0,
             sensors,

@@ -6,6 +6,7 @@
 //! [`LEARNER`]); robot 0 senses (and draws its noise) first.
 
 use super::individual::Behaviour;
+use super::probe::Script;
 use super::score;
 use super::trial::Trial;
 use crate::brain::{CtrnnParams, CtrnnState};
@@ -22,13 +23,16 @@ pub const DEMONSTRATOR: usize = 0;
 /// World index of the learner.
 pub const LEARNER: usize = 1;
 
-/// The demonstrator of a demo-trial: as trained, or one of the two controls of the
-/// batteries (docs/model.md, "Controls"). Both controls place and train it as usual.
+/// The demonstrator of a demo-trial: as trained, or a control or probe of the batteries
+/// (docs/model.md, "Controls" and "Probe demonstrators"). Every kind is placed and
+/// trained as usual; the probes' wheels follow a [`Script`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Demonstrator {
-    /// The trained demonstrator, driving.
+    /// The trained demonstrator, driving. (Written "Moving" in files, its name before
+    /// the moving probes existed.)
     #[default]
-    Moving,
+    #[serde(rename = "Moving")]
+    Real,
     /// §9 no-contact control: demonstrator and learner neither sense each other (IR)
     /// nor touch.
     Ghost,
@@ -38,16 +42,73 @@ pub enum Demonstrator {
     /// A probe: it drives as trained for the first K steps, then is still (as `Still`)
     /// for the rest of the demo-trial. `StopsAfter(0)` is `Still`.
     StopsAfter(u32),
+    /// A probe that moves without showing either behaviour: it drives a circle of a
+    /// random radius, speed and direction after a random delay ([`Script`]).
+    Circle,
+    /// A probe that moves without showing either behaviour: a random walk ([`Script`]).
+    /// Never used in training (phase 2's `controls` fitness): the batteries' held-out probe.
+    Walk,
 }
 
 impl Demonstrator {
-    /// The steps it drives before its motors are held at zero (None: it never stops).
+    /// The steps it drives before its motors are held at zero (None: it never stops, or
+    /// it is not its controller that drives).
     pub fn stops_after(self) -> Option<u32> {
         match self {
-            Demonstrator::Moving | Demonstrator::Ghost => None,
             Demonstrator::Still => Some(0),
             Demonstrator::StopsAfter(k) => Some(k),
+            _ => None,
         }
+    }
+
+    /// Its name on the command line and in tables: real, ghost, still, circle, walk,
+    /// stop-K.
+    pub fn name(self) -> String {
+        match self {
+            Demonstrator::Real => "real".into(),
+            Demonstrator::Ghost => "ghost".into(),
+            Demonstrator::Still => "still".into(),
+            Demonstrator::StopsAfter(k) => format!("stop-{k}"),
+            Demonstrator::Circle => "circle".into(),
+            Demonstrator::Walk => "walk".into(),
+        }
+    }
+
+    /// What it is, in words (the lab's arena legend, trial headers).
+    pub fn describe(self) -> String {
+        match self {
+            Demonstrator::Real => "the trained demonstrator".into(),
+            Demonstrator::Ghost => "a ghost demonstrator (not sensed, no contact)".into(),
+            Demonstrator::Still => "a still probe (motors at zero)".into(),
+            Demonstrator::StopsAfter(k) => format!("a probe that stops after {k} steps"),
+            Demonstrator::Circle => "a circling probe (shows neither behaviour)".into(),
+            Demonstrator::Walk => "a random-walk probe (shows neither behaviour)".into(),
+        }
+    }
+}
+
+/// real, ghost, still, circle, walk or stop-K (K steps, then still), in either case.
+impl std::str::FromStr for Demonstrator {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Demonstrator, String> {
+        let l = s.to_ascii_lowercase();
+        Ok(match l.as_str() {
+            "real" => Demonstrator::Real,
+            "ghost" => Demonstrator::Ghost,
+            "still" => Demonstrator::Still,
+            "circle" => Demonstrator::Circle,
+            "walk" => Demonstrator::Walk,
+            _ => match l.strip_prefix("stop-").map(str::parse::<u32>) {
+                Some(Ok(k)) => Demonstrator::StopsAfter(k),
+                _ => return Err(format!("real, ghost, still, circle, walk or stop-K, not {s:?}")),
+            },
+        })
+    }
+}
+
+impl std::fmt::Display for Demonstrator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(&self.name())
     }
 }
 
@@ -220,8 +281,8 @@ pub struct DemoTrial {
     best_dd: f64,
     streak: u32,
     centroid_d0: f64,
-    /// The demonstrator's motors are held at zero once this many steps are done.
-    stops_after: Option<u32>,
+    /// What drives the demonstrator's wheels when it is a probe (None: its controller).
+    script: Option<Script>,
     rules: Rules,
 }
 
@@ -237,12 +298,14 @@ struct Rules {
 }
 
 /// Who is in a demo-trial: the demonstrator's trained state, the learner's start (y = 0
-/// in the model), and what drives the demonstrator's body (as trained, or a control).
+/// in the model), what drives the demonstrator's body (as trained, or a control), and
+/// the key of a probe's own stream (`Source::probe`).
 #[derive(Clone, Copy, Debug)]
 pub struct Pair {
     pub demonstrator: CtrnnState,
     pub learner: CtrnnState,
     pub who: Demonstrator,
+    pub probe_key: u64,
 }
 
 impl DemoTrial {
@@ -259,7 +322,8 @@ impl DemoTrial {
         let bodies = [Body::new(setup.demonstrator), Body::new(setup.learner)];
         let mut world = World::new(model.sensors.clone(), &bodies, setup.light);
         world.ghost = who == Demonstrator::Ghost;
-        world.still[DEMONSTRATOR] = who.stops_after() == Some(0);
+        let mut script = Script::new(who, pair.probe_key);
+        world.held[DEMONSTRATOR] = script.as_mut().and_then(|s| s.motors(0));
         let brains = [pair.demonstrator, pair.learner, pair.learner];
         let dd = world.light_distance((bodies[0].x, bodies[0].y));
         let dl = world.light_distance((bodies[1].x, bodies[1].y));
@@ -281,7 +345,7 @@ impl DemoTrial {
             end: None,
             best_dd: dd,
             streak: 0,
-            stops_after: who.stops_after(),
+            script,
             centroid_d0,
             rules: Rules {
                 wrong_way: cfg.wrong_way,
@@ -333,9 +397,10 @@ impl DemoTrial {
         light: (f64, f64),
         collisions: u64,
     ) -> Option<DemoEnd> {
-        // A demonstrator that stops after K steps is still from step K + 1 on.
-        if self.stops_after.is_some_and(|k| done >= k) {
-            self.trial.world.still[DEMONSTRATOR] = true;
+        // A probe's wheels for the next step (one that stops after K steps is still
+        // from step K + 1 on).
+        if let Some(s) = self.script.as_mut() {
+            self.trial.world.held[DEMONSTRATOR] = s.motors(done);
         }
         let (d, l) = (pos[DEMONSTRATOR], pos[LEARNER]);
         let prev = self.dd;

@@ -28,6 +28,9 @@ pub trait Source {
     fn demo(&self, cfg: &Config, attempt: u32) -> (DemoSetup, u64);
     /// Copy-trial `k`.
     fn copy(&self, cfg: &Config, k: usize) -> (CopySetup, u64);
+    /// The key of a probe demonstrator's own stream in the demo-trial of attempt
+    /// `attempt` (`task::probe::Script`; unused for the real demonstrator).
+    fn probe(&self, attempt: u32) -> u64;
 }
 
 /// How an episode runs.
@@ -49,6 +52,9 @@ pub struct Rules {
     pub demonstrator: Demonstrator,
     /// Cut the demo-trial after this many steps (the sweep).
     pub demo_length: Option<u32>,
+    /// The behaviour the copy-trials are run and scored as, when it is not the one
+    /// taught (phase 2's `controls` fitness: phototaxis after a probe).
+    pub copy_as: Option<Behaviour>,
 }
 
 impl Rules {
@@ -59,8 +65,29 @@ impl Rules {
             copies: 1,
             stop_on_failure: true,
             failures_end: true,
-            demonstrator: Demonstrator::Moving,
+            demonstrator: Demonstrator::Real,
             demo_length: None,
+            copy_as: None,
+        }
+    }
+
+    /// Phase 2's pair with `demonstrator` in its demo-trial: a probe (the `controls`
+    /// fitness) is not a demonstration, so the learner's copy-trial is run and scored as
+    /// what it should do when shown nothing, phototaxis, and a probe cannot fail C-10.
+    pub fn phase2_with(cfg: &Config, demonstrator: Demonstrator) -> Rules {
+        let rules = Rules::phase2(cfg);
+        if demonstrator == Demonstrator::Real {
+            return rules;
+        }
+        Rules { demonstrator, stop_on_failure: false, copy_as: Some(Behaviour::Phototaxis), ..rules }
+    }
+
+    /// What a phase-2 copy-trial after `demonstrator`, taught `taught`, is run as.
+    pub fn phase2_with_behaviour(demonstrator: Demonstrator, taught: Behaviour) -> Behaviour {
+        if demonstrator == Demonstrator::Real {
+            taught
+        } else {
+            Behaviour::Phototaxis
         }
     }
     /// The batteries' repetition: a demo-trial (retried only under
@@ -74,6 +101,7 @@ impl Rules {
             failures_end: false,
             demonstrator,
             demo_length: None,
+            copy_as: None,
         }
     }
 
@@ -234,8 +262,12 @@ impl<S: Source> Episode<S> {
         let (setup, key) = self.source.demo(cfg, self.attempts - 1);
         self.noise_key = key;
         let learner = CtrnnState::reset(&self.params);
-        let pair = Pair { demonstrator: self.training.state, learner, who: self.rules.demonstrator };
-        let mut d = DemoTrial::new(&self.model, &self.params, self.behaviour, &setup, pair, raw(key));
+        // A probe shows no behaviour: its demo-trial's goal (Eq. 5's k) is the one the
+        // copy-trial is judged by.
+        let shown = self.rules.copy_as.unwrap_or(self.behaviour);
+        let probe_key = self.source.probe(self.attempts - 1);
+        let pair = Pair { demonstrator: self.training.state, learner, who: self.rules.demonstrator, probe_key };
+        let mut d = DemoTrial::new(&self.model, &self.params, shown, &setup, pair, raw(key));
         d.stop_on_failure = self.rules.stop_on_failure;
         if let Some(l) = self.rules.demo_length {
             d.length = l;
@@ -278,7 +310,8 @@ impl<S: Source> Episode<S> {
         let cfg = &self.model.cfg;
         let (setup, key) = self.source.copy(cfg, self.copies.len());
         self.noise_key = key;
-        let t = CopyTrial::new(&self.model, &self.params, self.behaviour, (pose, state), &setup, raw(key));
+        let behaviour = self.rules.copy_as.unwrap_or(self.behaviour);
+        let t = CopyTrial::new(&self.model, &self.params, behaviour, (pose, state), &setup, raw(key));
         self.stage = Stage::Copy(t);
     }
 

@@ -7,6 +7,7 @@ pub mod episode;
 pub mod individual;
 pub mod phase1;
 pub mod phase2;
+pub mod probe;
 pub mod record;
 pub mod score;
 pub mod setup;

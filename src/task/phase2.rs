@@ -1,6 +1,8 @@
 //! Phase 2 (SPEC §8): 96 trials per genome — the first 32 trials of phase-1 set 1
 //! (the gate), then 32 demo/copy pairs: each of the 8 combinations (behaviour taught ×
-//! light in front/behind × demonstrator left/right) 4 times, in a shuffled order.
+//! light in front/behind × demonstrator left/right) 4 times, in a shuffled order. Under
+//! `Phase2Fitness::Controls` 8 of the 16 phototaxis pairs are probe pairs instead
+//! ([`Pair::of`]).
 //!
 //! C-13: every set-up (the 32 individual trials, the pair order, every training trial,
 //! demo-trial and copy-trial) comes from a set-up stream keyed by (seed, generation,
@@ -10,13 +12,13 @@
 //! only decides which set-up streams a combination meets.
 
 use super::copy::{copy_setup, CopySetup};
-use super::demo::{demo_setup, Condition, DemoSetup};
+use super::demo::{demo_setup, Condition, DemoSetup, Demonstrator};
 use super::episode::{Episode, Rules, Source};
 use super::individual::Behaviour;
 use super::phase1;
 use super::setup::{self, TrialSetup};
 use crate::brain::{CtrnnParams, Genome};
-use crate::config::{Config, CopyScore, Gate};
+use crate::config::{Config, CopyScore, Gate, Phase2Fitness};
 use crate::model::Model;
 use crate::rng::{int_incl, key, stream, Purpose, Rng};
 use serde::{Deserialize, Serialize};
@@ -37,13 +39,57 @@ pub enum Part {
     Training = 2,
     Demo = 3,
     Copy = 4,
+    /// A probe demonstrator's script (the `controls` fitness; set-up purpose).
+    Probe = 5,
 }
 
 /// One demo/copy pair's combination.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Pair {
+    /// What the demonstrator is taught.
     pub behaviour: Behaviour,
     pub condition: Condition,
+    /// Who drives in the demo-trial: the taught demonstrator (always, under the paper's
+    /// fitness) or a probe (`Phase2Fitness::Controls`).
+    #[serde(default, skip_serializing_if = "is_real")]
+    pub demonstrator: Demonstrator,
+}
+
+fn is_real(d: &Demonstrator) -> bool {
+    *d == Demonstrator::Real
+}
+
+impl Pair {
+    /// A pair with the taught demonstrator.
+    pub fn real(behaviour: Behaviour, condition: Condition) -> Pair {
+        Pair { behaviour, condition, demonstrator: Demonstrator::Real }
+    }
+
+    /// The behaviour its copy-trial is run and scored as: the one taught, or after a
+    /// probe, phototaxis (`Rules::phase2_with`).
+    pub fn copied_as(&self) -> Behaviour {
+        Rules::phase2_with_behaviour(self.demonstrator, self.behaviour)
+    }
+
+    /// Pair `k` of 32 (before the shuffle) under `fitness`. The paper's: behaviour by k's
+    /// parity, condition by (k / 2) mod 4, so each of the 8 combinations 4 times.
+    /// `Controls` keeps the 16 antiphototaxis pairs (odd k) and, of the 4 even k of
+    /// each condition (m = k / 8 = 0..3), keeps m = 0, 1 as phototaxis pairs and gives
+    /// m = 2 a still and m = 3 a circling probe (taught antiphototaxis; copied as
+    /// phototaxis).
+    pub fn of(fitness: Phase2Fitness, k: usize) -> Pair {
+        let behaviour = if k % 2 == 0 { Behaviour::Phototaxis } else { Behaviour::Antiphototaxis };
+        let condition = Condition::ALL[(k / 2) % 4];
+        match (fitness, k % 2, k / 8) {
+            (Phase2Fitness::Controls, 0, 2) => {
+                Pair { behaviour: Behaviour::Antiphototaxis, condition, demonstrator: Demonstrator::Still }
+            }
+            (Phase2Fitness::Controls, 0, 3) => {
+                Pair { behaviour: Behaviour::Antiphototaxis, condition, demonstrator: Demonstrator::Circle }
+            }
+            _ => Pair::real(behaviour, condition),
+        }
+    }
 }
 
 /// The set-ups of one generation (shared by all genomes under C-13).
@@ -65,12 +111,7 @@ impl Setups {
                 setup::individual(&model.cfg, 1, &mut r)
             })
             .collect();
-        let mut pairs: Vec<Pair> = (0..PAIRS)
-            .map(|k| Pair {
-                behaviour: if k % 2 == 0 { Behaviour::Phototaxis } else { Behaviour::Antiphototaxis },
-                condition: Condition::ALL[(k / 2) % 4],
-            })
-            .collect();
+        let mut pairs: Vec<Pair> = (0..PAIRS).map(|k| Pair::of(model.cfg.phase2_fitness, k)).collect();
         // Fisher–Yates from the end with one set-up stream.
         let mut r = stream(seed, Purpose::Setups, &[2, generation, salt, Part::Order as u64]);
         for i in (1..PAIRS).rev() {
@@ -138,6 +179,9 @@ impl Source for PairSource {
         let s = copy_setup(cfg, &mut self.rng(Part::Copy, &keys));
         (s, noise_key(self.seed, self.generation, self.index, Part::Copy, &keys))
     }
+    fn probe(&self, a: u32) -> u64 {
+        key(self.seed, Purpose::Setups, &[2, self.generation, self.salt, Part::Probe as u64, self.p as u64, a as u64])
+    }
 }
 
 /// The key of genome `index`'s sensor-noise stream for one trial of its evaluation
@@ -184,7 +228,8 @@ pub fn gate_passes(gate: Gate, mean: f64, successes: u32) -> bool {
 /// The steppable episode of pair `p` for genome `index` (what [`run_pair`] runs).
 pub fn pair_episode(model: &Model, params: &CtrnnParams, setups: &Setups, index: u64, p: usize) -> Episode<PairSource> {
     let source = setups.pair_source(p, index);
-    Episode::new(model, params, source.pair.behaviour, Rules::phase2(&model.cfg), source)
+    let rules = Rules::phase2_with(&model.cfg, source.pair.demonstrator);
+    Episode::new(model, params, source.pair.behaviour, rules, source)
 }
 
 /// One demo/copy pair: teach (C-9), demo (C-10 attempts), copy.
@@ -289,7 +334,7 @@ pub fn copy_part(rule: CopyScore, pairs: &[PairResult]) -> f64 {
         CopyScore::Sum => pairs.iter().map(|r| r.copy).sum(),
         CopyScore::MinOfBehaviours => {
             let mean = |b: Behaviour| {
-                let v: Vec<f64> = pairs.iter().filter(|r| r.pair.behaviour == b).map(|r| r.copy).collect();
+                let v: Vec<f64> = pairs.iter().filter(|r| r.pair.copied_as() == b).map(|r| r.copy).collect();
                 if v.is_empty() {
                     0.0
                 } else {

@@ -87,7 +87,7 @@ impl Trial {
             } else {
                 brain_step(&mut self.brains[i], &self.params, &self.inputs[i]);
             }
-            let (ml, mr) = if self.world.still[i] { (0.0, 0.0) } else { self.brains[i].motors() };
+            let (ml, mr) = self.world.held[i].unwrap_or_else(|| self.brains[i].motors());
             self.world.bodies[i].ml = ml;
             self.world.bodies[i].mr = mr;
         }

@@ -26,7 +26,7 @@ impl SocialRun {
         // The battery's model, as `mimic trial --social` runs it (full-length demos).
         let model = model.for_batteries();
         let src = RepSource { seed, behaviour: b, condition: c, rep: 0 };
-        let ep = episode(&model, params, src, crate::task::demo::Demonstrator::Moving, None);
+        let ep = episode(&model, params, src, crate::task::demo::Demonstrator::Real, None);
         let mut run = SocialRun {
             model,
             behaviour: b,
