@@ -188,8 +188,8 @@ fn batched_table1_groups_are_group_run() {
 fn batched_phase2_is_phase2_evaluate() {
     use mimic::batch::phase2 as bphase2;
     use mimic::config::DemoLength;
-    use mimic::task::phase2;
     use mimic::config::Phase2Fitness::{Controls, Paper};
+    use mimic::task::phase2;
     for (kernel, demo_length, phase2_fitness) in [
         (Kernel::Scalar, DemoLength::Full, Paper),
         (Kernel::Batched, DemoLength::Random { min: 300, max: 600 }, Paper),
@@ -201,8 +201,7 @@ fn batched_phase2_is_phase2_evaluate() {
         // demonstrators too. Under `controls` the probes (still, circling) share lanes
         // with the real demonstrators.
         let gate = mimic::config::Gate::Successes(0);
-        let m =
-            Model::new(mimic::Config { kernel, demo_length, gate, phase2_fitness, ..Default::default() }).unwrap();
+        let m = Model::new(mimic::Config { kernel, demo_length, gate, phase2_fitness, ..Default::default() }).unwrap();
         let gs = genomes();
         let setups = phase2::Setups::new(&m, 8, 3, 0);
         let jobs: Vec<bphase2::Job> = gs

@@ -69,6 +69,11 @@ pub struct PlanArgs {
     /// Can be set or changed on resume until phase 2 begins.
     #[arg(long)]
     config_2: Option<PathBuf>,
+    /// Reuse a published replication's phase 1 (e.g. saved/replications/seed-7021): start
+    /// from its plan and its seeding genomes, and evolve only phase 2 here (with
+    /// --config-2, under other phase-2 settings). Only when --out is new.
+    #[arg(long, value_name = "DIR")]
+    pub phase1_from: Option<PathBuf>,
 }
 
 impl PlanArgs {
@@ -78,7 +83,19 @@ impl PlanArgs {
             return Err(Error::input(format!("--out {}: is a file, not a replication directory", self.out.display())));
         }
         let base: Plan = if let Some(existing) = Plan::load_current(&self.out)? {
+            if let Some(from) = &self.phase1_from {
+                if existing.phase1_from.as_deref() != Some(&*from.display().to_string()) {
+                    return Err(Error::input(format!(
+                        "--phase1-from {}: {} already holds a replication{}; give --phase1-from only when --out is new",
+                        from.display(),
+                        self.out.display(),
+                        existing.phase1_from.map(|f| format!(" (reusing {f})")).unwrap_or_default()
+                    )));
+                }
+            }
             existing
+        } else if let Some(from) = &self.phase1_from {
+            mimic::replicate::reuse::base_plan(from)?
         } else {
             Plan {
                 format: mimic::evolve::store::FORMAT_VERSION,
@@ -101,6 +118,7 @@ impl PlanArgs {
                 chunk: 50,
                 config: Config::default(),
                 config_2: None,
+                phase1_from: None,
             }
         };
         let config = match &self.config {
@@ -211,6 +229,9 @@ pub fn main(a: Args) -> Result<()> {
     // (After the flags are checked: opening a grown plan moves the old results.)
     let fresh = a.plan.plan()?;
     fresh.check()?;
+    if let (Some(from), false) = (&a.plan.phase1_from, out.join(mimic::replicate::plan::PLAN_FILE).exists()) {
+        mimic::replicate::reuse::adopt(from, &out, &fresh)?;
+    }
     let plan = Plan::open(&out, fresh)?;
     let stop = super::stop_flag();
     let quiet = a.quiet;

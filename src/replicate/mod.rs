@@ -12,6 +12,7 @@ pub mod plan;
 pub mod plots;
 pub mod publish;
 pub mod report;
+pub mod reuse;
 pub mod select;
 pub mod slurm;
 pub mod stages;

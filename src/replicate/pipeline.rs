@@ -72,6 +72,21 @@ pub fn run_stage(
         }
     };
     match stage {
+        Stage::Phase1 | Stage::Select if plan.phase1_from.is_some() => {
+            if stage == Stage::Select && !select::selection_is_current(out, plan) {
+                return Err(Error::input(format!(
+                    "select: this replication reuses the phase 1 of {} but holds no {} and seeding genomes from it",
+                    plan.phase1_from.as_deref().unwrap_or("?"),
+                    select::SELECTION_FILE
+                )));
+            }
+            report(Event::Note(format!(
+                "{}: reused from {}",
+                stage.name(),
+                plan.phase1_from.as_deref().unwrap_or("?")
+            )));
+            Ok(())
+        }
         Stage::Phase1 => stages::evolve_all(out, plan, PhaseRuns::One, task, threads, stop, report),
         Stage::Select => select::seeding(out, plan, threads, stop, report),
         Stage::Phase2 => {

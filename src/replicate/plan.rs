@@ -60,6 +60,11 @@ pub struct Plan {
     /// only phase 2 reads). May be set or changed on resume until phase 2 has begun.
     #[serde(default)]
     pub config_2: Option<Config>,
+    /// Phase 1 was not evolved here: its seeding genomes, selection and histories were
+    /// copied from this published replication (`replicate::reuse`), and stages phase1
+    /// and select are skipped. Not written when None (earlier plans keep their bytes).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub phase1_from: Option<String>,
 }
 
 impl Plan {
@@ -216,6 +221,7 @@ mod tests {
             chunk: 1,
             config: Config::default(),
             config_2: None,
+            phase1_from: None,
         }
     }
 

@@ -251,6 +251,7 @@ mod tests {
             chunk: 5,
             config: Default::default(),
             config_2: None,
+            phase1_from: None,
         }
     }
 }

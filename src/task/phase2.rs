@@ -78,7 +78,7 @@ impl Pair {
     /// m = 2 a still and m = 3 a circling probe (taught antiphototaxis; copied as
     /// phototaxis).
     pub fn of(fitness: Phase2Fitness, k: usize) -> Pair {
-        let behaviour = if k % 2 == 0 { Behaviour::Phototaxis } else { Behaviour::Antiphototaxis };
+        let behaviour = if k.is_multiple_of(2) { Behaviour::Phototaxis } else { Behaviour::Antiphototaxis };
         let condition = Condition::ALL[(k / 2) % 4];
         match (fitness, k % 2, k / 8) {
             (Phase2Fitness::Controls, 0, 2) => {
