@@ -5,7 +5,7 @@ use mimic::config::Kernel;
 use mimic::genome_source::GenomeSource;
 use mimic::io::{load_ron, write_atomic};
 use mimic::posteval::partial::{self, Partial};
-use mimic::posteval::{individual, per_rep, report, social, sweep, Options, MAX_REPS};
+use mimic::posteval::{decision, individual, per_rep, report, social, sweep, Options, MAX_REPS};
 use mimic::task::demo::Demonstrator;
 use mimic::task::Behaviour;
 use mimic::{Error, Model, Result};
@@ -40,15 +40,31 @@ enum Battery {
         control: bool,
         /// A probe instead of the usual demonstrator: it drives for the first K steps of
         /// every demo-trial, then its motors are held at zero (0: still throughout).
-        /// Not with --control, --chunk or --out-partial.
+        /// Not with --control, --chunk or --out-partial. The same as --demonstrator stop-K.
         #[arg(long, value_name = "K", conflicts_with = "control")]
         stop_after: Option<u32>,
+        /// The demonstrator of every demo-trial: real (as trained), ghost, still, circle,
+        /// walk or stop-K (docs/model.md, "Probe demonstrators"). Not with --control
+        /// (which adds ghost and still beside the real one), --chunk or --out-partial.
+        #[arg(long, value_name = "KIND", conflicts_with_all = ["control", "stop_after"])]
+        demonstrator: Option<Demonstrator>,
         /// Also write one CSV row per behaviour × group × repetition here: its demo-trial
         /// (trained, demonstrator reached its goal, end distance) and its 8 copy-trials'
         /// classes (S, E3, E4, E5). The table is the same with or without it. Not with
         /// --chunk or --out-partial.
         #[arg(long, value_name = "FILE")]
         per_rep: Option<PathBuf>,
+    },
+    /// The decision table: after a real phototaxis or antiphototaxis demonstration, a
+    /// ghost, a still, a circling and a random-walk probe, and a demonstrator that stops
+    /// after K steps, the fraction of copy-trials ending in phototaxis, antiphototaxis or
+    /// neither (95 % intervals), per condition, and the learnt rule in one sentence.
+    Decision {
+        #[command(flatten)]
+        common: Common,
+        /// The K of the stop-after-K rows, comma-separated [default: 1,2,5,10,15,20,30,60].
+        #[arg(long, value_name = "K,K,…", value_delimiter = ',')]
+        stops: Option<Vec<u32>>,
     },
     /// Figs. 6/7: copy success and forward/backward fractions per demo length L.
     Sweep {
@@ -59,6 +75,10 @@ enum Battery {
         /// Longest demo-trial, steps (L = 1..=max).
         #[arg(long, default_value = "30", allow_hyphen_values = true)]
         max_len: String,
+        /// The demonstrator of the demo-trials: real (as trained), ghost, still, circle,
+        /// walk or stop-K. Not with --chunk or --out-partial.
+        #[arg(long, value_name = "KIND")]
+        demonstrator: Option<Demonstrator>,
     },
 }
 
@@ -253,7 +273,34 @@ pub fn main(a: Args) -> Result<()> {
                 }
             }
         }
-        Battery::Social { common, behaviour, control, stop_after, per_rep: Some(file) } => {
+        Battery::Decision { common, stops } => {
+            if common.chunk.is_some() || common.out_partial.is_some() {
+                return Err(Error::input("the decision table runs on one machine: no --chunk or --out-partial"));
+            }
+            let l = load(&common)?;
+            let stops = stops.unwrap_or_else(|| decision::STOPS.to_vec());
+            if let Some(k) = stops.iter().find(|&&k| k > l.model.cfg.max_steps) {
+                return Err(Error::input(format!(
+                    "--stops {k}: a demo-trial has at most {} steps",
+                    l.model.cfg.max_steps
+                )));
+            }
+            let pr = progress("decision", common.quiet);
+            let t = decision::run(&l.model, &l.params, &l.opt, &decision::kinds(&stops), &stop, pr)?;
+            finish(&common, decision::text(&t), Some(decision::csv(&t)), &l.label, t0)
+        }
+        Battery::Social { common, behaviour, demonstrator: Some(who), .. } => {
+            if common.chunk.is_some() || common.out_partial.is_some() {
+                return Err(Error::input("--demonstrator runs on one machine: no --chunk or --out-partial"));
+            }
+            let l = load(&common)?;
+            let pr = progress("social", common.quiet);
+            let bs = behaviours(behaviour);
+            let spec = social::Spec { behaviours: &bs, demonstrator: who, control: false };
+            let t = social::run(&l.model, &l.params, &l.opt, spec, &stop, pr)?;
+            finish(&common, report::table2(&t), Some(social::csv(&t)), &l.label, t0)
+        }
+        Battery::Social { common, behaviour, control, stop_after, per_rep: Some(file), .. } => {
             if common.chunk.is_some() || common.out_partial.is_some() {
                 return Err(Error::input("--per-rep runs on one machine: no --chunk or --out-partial"));
             }
@@ -279,7 +326,7 @@ pub fn main(a: Args) -> Result<()> {
             let t = social::run(&l.model, &l.params, &l.opt, spec, &stop, pr)?;
             finish(&common, report::table2(&t), Some(social::csv(&t)), &l.label, t0)
         }
-        Battery::Social { common, behaviour, control, stop_after: None, per_rep: None } => {
+        Battery::Social { common, behaviour, control, stop_after: None, per_rep: None, .. } => {
             let l = load(&common)?;
             let bs = behaviours(behaviour);
             let pr = progress("social", common.quiet);
@@ -298,7 +345,18 @@ pub fn main(a: Args) -> Result<()> {
                 }
             }
         }
-        Battery::Sweep { common, behaviour, max_len } => {
+        Battery::Sweep { common, behaviour, max_len, demonstrator: Some(who) } => {
+            if common.chunk.is_some() || common.out_partial.is_some() {
+                return Err(Error::input("--demonstrator runs on one machine: no --chunk or --out-partial"));
+            }
+            let l = load(&common)?;
+            let max = count("--max-len", &max_len, l.model.cfg.max_steps as u64)? as u32;
+            let bs = behaviours(behaviour);
+            let pr = progress("sweep", common.quiet);
+            let t = sweep::run_with(&l.model, &l.params, &l.opt, &bs, max, who, &stop, pr)?;
+            finish(&common, report::sweep(&t), Some(sweep::csv(&t)), &l.label, t0)
+        }
+        Battery::Sweep { common, behaviour, max_len, demonstrator: None } => {
             let l = load(&common)?;
             let max = count("--max-len", &max_len, l.model.cfg.max_steps as u64)? as u32;
             let bs = behaviours(behaviour);

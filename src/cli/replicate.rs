@@ -178,6 +178,13 @@ pub struct Args {
     /// saved/replications/seed-2026) again from its histories/ and batteries/agent-0.ron.
     #[arg(long, conflicts_with_all = ["stage", "publish"])]
     figures_only: bool,
+    /// Run no stage and read no plan flags: give the published replication in --out
+    /// (`--publish`'s layout) what its imitation results lack — each phase-2 run's probes
+    /// (the phototaxis Table 2 and the antiphototaxis Table 2 after the walk and the circling
+    /// probe, at its own repetitions and seed) and each run's agent as a genome file
+    /// (agents/run-NN.ron) — then write its summary.json again. No evolution is rerun.
+    #[arg(long, conflicts_with_all = ["stage", "publish", "figures_only"])]
+    add_probes: bool,
     #[arg(long)]
     threads: Option<usize>,
     #[arg(long)]
@@ -187,6 +194,29 @@ pub struct Args {
 pub fn main(a: Args) -> Result<()> {
     let threads = super::check_threads(a.threads.unwrap_or_else(super::default_threads))?;
     let out = a.plan.out.clone();
+    if a.add_probes {
+        let stop = super::stop_flag();
+        let quiet = a.quiet;
+        let mut report = |e: Event| {
+            if !quiet {
+                if let Event::Stage(s) | Event::Note(s) = e {
+                    eprintln!("== {s}");
+                }
+            }
+        };
+        let n = mimic::replicate::imitation::add_probes_published(&out, threads, &stop, &mut report)?;
+        let s = mimic::replicate::report::summary_published(&out)?;
+        if !a.quiet {
+            eprintln!(
+                "{}: probes measured for {n} runs; imitating runs {} by the old rule, {} by the causal rule (of {})",
+                out.display(),
+                s.phase2_runs_imitating.map_or("?".into(), |k| k.to_string()),
+                s.phase2_runs_imitating_causal.map_or("?".into(), |k| k.to_string()),
+                s.phase2_runs
+            );
+        }
+        return Ok(());
+    }
     if a.figures_only {
         let written = mimic::replicate::report::redraw_figures(&out)?;
         if !a.quiet {

@@ -10,6 +10,7 @@
 //! chunks, collected in order, and reduced in that order; between chunks the caller's
 //! progress callback runs on the calling thread and the cancel flag is checked.
 
+pub mod decision;
 pub mod individual;
 pub mod interval;
 pub mod partial;

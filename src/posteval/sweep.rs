@@ -93,8 +93,23 @@ pub fn run(
     cancel: &AtomicBool,
     progress: impl FnMut(u64, u64),
 ) -> Result<Sweep> {
+    run_with(model, params, opt, behaviours, max_len, Demonstrator::Real, cancel, progress)
+}
+
+/// [`run`] with demonstrator `who` in every demo-trial (a control or a probe).
+#[allow(clippy::too_many_arguments)]
+pub fn run_with(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    behaviours: &[Behaviour],
+    max_len: u32,
+    who: Demonstrator,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<Sweep> {
     opt.check()?;
-    let counts = count(model, params, opt, Spec { behaviours, max_len }, 0..opt.reps, cancel, progress)?;
+    let counts = count_with(model, params, opt, Spec { behaviours, max_len }, 0..opt.reps, who, cancel, progress)?;
     Ok(table(opt.reps, opt.seed, max_len, behaviours, &counts))
 }
 
@@ -106,6 +121,21 @@ pub fn count(
     opt: &Options,
     spec: Spec,
     reps: Range<u32>,
+    cancel: &AtomicBool,
+    progress: impl FnMut(u64, u64),
+) -> Result<Vec<Vec<Counts>>> {
+    count_with(model, params, opt, spec, reps, Demonstrator::Real, cancel, progress)
+}
+
+/// [`count`] with demonstrator `who`.
+#[allow(clippy::too_many_arguments)]
+pub fn count_with(
+    model: &Model,
+    params: &CtrnnParams,
+    opt: &Options,
+    spec: Spec,
+    reps: Range<u32>,
+    who: Demonstrator,
     cancel: &AtomicBool,
     progress: impl FnMut(u64, u64),
 ) -> Result<Vec<Vec<Counts>>> {
@@ -125,7 +155,7 @@ pub fn count(
     let in_reps = |d: u64, _: u64| progress((d * SWEEP_BATCH as u64).min(total as u64), total as u64);
     let out: Vec<Vec<Counts>> = par_collect(opt.threads, batches, cancel, in_reps, |k| {
         let units: Vec<RepSource> = (k * SWEEP_BATCH..((k + 1) * SWEEP_BATCH).min(total)).map(unit).collect();
-        lengths_in_lanes(model, params, &units, max_len)
+        lengths_in_lanes_with(model, params, &units, max_len, who)
     })?
     .into_iter()
     .flatten()
@@ -179,14 +209,24 @@ pub fn lengths(model: &Model, params: &CtrnnParams, src: RepSource, max_len: u32
 /// L = 1 episodes (training included) first, then every other L from each one's taught
 /// demonstrator.
 pub fn lengths_in_lanes(model: &Model, params: &CtrnnParams, units: &[RepSource], max_len: u32) -> Vec<Vec<Counts>> {
-    let mut first: Vec<Episode<RepSource>> =
-        units.iter().map(|&s| episode(model, params, s, Demonstrator::Real, Some(1))).collect();
+    lengths_in_lanes_with(model, params, units, max_len, Demonstrator::Real)
+}
+
+/// [`lengths_in_lanes`] with demonstrator `who` in every demo-trial.
+pub fn lengths_in_lanes_with(
+    model: &Model,
+    params: &CtrnnParams,
+    units: &[RepSource],
+    max_len: u32,
+    who: Demonstrator,
+) -> Vec<Vec<Counts>> {
+    let mut first: Vec<Episode<RepSource>> = units.iter().map(|&s| episode(model, params, s, who, Some(1))).collect();
     crate::batch::episodes::run(model, &mut first);
     let mut rest: Vec<Episode<RepSource>> = Vec::with_capacity(units.len() * (max_len as usize - 1));
     for e in &first {
         let tr = e.first_training.as_ref().expect("every battery episode is taught");
         for l in 2..=max_len {
-            let rules = Rules::battery(&model.cfg, Demonstrator::Real).cut_after(l);
+            let rules = Rules::battery(&model.cfg, who).cut_after(l);
             rest.push(Episode::taught(model, params, rules, e.source, tr.clone()));
         }
     }

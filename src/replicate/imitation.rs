@@ -1,9 +1,14 @@
-//! Stage "imitation": the shipping rule's count of imitating runs. Every phase-2 run's
-//! chosen agent gets the antiphototaxis Table 2 with both controls at the batteries'
-//! repetitions and seed (the best agents' batteries hold the same table; the other runs
-//! need it too, so that all of them are counted alike). A run imitates when its agent's
-//! S − S_control ≥ [`IMITATING`] in all four conditions FL FR BL BR.
+//! Stage "imitation": the count of imitating runs. Every phase-2 run's chosen agent gets
+//! the antiphototaxis Table 2 with both controls at the batteries' repetitions and seed
+//! (the best agents' batteries hold the same table; the other runs need it too, so that
+//! all of them are counted alike), and the [`Probes`]: the phototaxis Table 2 and the
+//! antiphototaxis Table 2 after the random-walk (held-out) and the circling probe. By
+//! the old rule a run imitates when its agent's S − S_control ≥ [`IMITATING`] in all
+//! four conditions FL FR BL BR; by the causal rule (`criterion`) also S − S_still and
+//! S − S_moving ≥ 0.5. The run's agent is also written as a genome file of its own,
+//! `agents/run-NN.ron`, which `--genome` takes (with the replication's phase-2 settings).
 
+use super::criterion::AntiRates;
 use super::plan::Plan;
 use super::select::{load_agent, Candidate};
 use super::Event;
@@ -30,9 +35,86 @@ pub struct Imitation {
     pub run: u32,
     pub agent: Candidate,
     pub table2: social::Table2,
+    /// The probes' tables (absent in results measured before them; the stage adds them).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub probes: Option<Probes>,
+}
+
+/// The rest of an agent's decision: the phototaxis Table 2 (real demonstrator), and the
+/// antiphototaxis Table 2 after the random-walk probe (S_moving, held out of the
+/// `controls` fitness) and after the circling probe (S_circle, trained on there); the
+/// same repetitions, seed and model as `table2`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Probes {
+    pub photo: social::Table2,
+    pub walk: social::Table2,
+    pub circle: social::Table2,
+}
+
+/// The probes' tables of one agent (`plan`'s final repetitions and battery seed).
+pub fn probes(model: &Model, params: &crate::brain::CtrnnParams, opt: &Options, stop: &AtomicBool) -> Result<Probes> {
+    use crate::task::demo::Demonstrator;
+    let anti = [Behaviour::Antiphototaxis];
+    let table = |behaviours: &[Behaviour], demonstrator| {
+        let spec = social::Spec { behaviours, demonstrator, control: false };
+        social::run(model, params, opt, spec, stop, |_, _| {})
+    };
+    Ok(Probes {
+        photo: table(&[Behaviour::Phototaxis], Demonstrator::Real)?,
+        walk: table(&anti, Demonstrator::Walk)?,
+        circle: table(&anti, Demonstrator::Circle)?,
+    })
+}
+
+/// Where run `run`'s agent is written as a genome file of its own.
+pub fn agent_genome_path(out: &Path, run: u32) -> PathBuf {
+    out.join("agents").join(format!("run-{run:02}.ron"))
+}
+
+/// Writes `r`'s CSVs (run-NN.csv; with the probes run-NN-photo.csv, -walk.csv,
+/// -circle.csv), its result (run-NN.ron) and its agent's genome (agents/run-NN.ron).
+pub fn save(out: &Path, r: &Imitation) -> Result<()> {
+    let dir = out.join(DIR);
+    let run = r.run;
+    write_atomic(&dir.join(format!("run-{run:02}.csv")), social::csv(&r.table2).as_bytes())?;
+    if let Some(p) = &r.probes {
+        for (name, t) in [("photo", &p.photo), ("walk", &p.walk), ("circle", &p.circle)] {
+            write_atomic(&dir.join(format!("run-{run:02}-{name}.csv")), social::csv(t).as_bytes())?;
+        }
+    }
+    save_ron(&agent_genome_path(out, run), &r.agent.genome)?;
+    save_ron(&path(out, run), r)
 }
 
 impl Imitation {
+    /// The antiphototaxis rates the causal criterion reads (None without the still
+    /// control or the probes).
+    pub fn rates(&self) -> Option<AntiRates> {
+        let anti = Behaviour::Antiphototaxis;
+        let p = self.probes.as_ref()?;
+        Some(AntiRates {
+            s: self.table2.four(anti, |r| Some(r.s))?,
+            s_control: self.table2.four(anti, |r| r.s_control)?,
+            s_still: self.table2.four(anti, |r| r.s_still)?,
+            s_moving: p.walk.four(anti, |r| Some(r.s))?,
+        })
+    }
+
+    /// Phototaxis S (real demonstrator), FL FR BL BR.
+    pub fn photo_s(&self) -> Option<[f64; 4]> {
+        self.probes.as_ref()?.photo.four(Behaviour::Phototaxis, |r| Some(r.s))
+    }
+
+    /// Antiphototaxis S after the circling probe (the trained one), FL FR BL BR.
+    pub fn s_circle(&self) -> Option<[f64; 4]> {
+        self.probes.as_ref()?.circle.four(Behaviour::Antiphototaxis, |r| Some(r.s))
+    }
+
+    /// The causal rule in all four conditions (None until the probes are measured).
+    pub fn imitates_causal(&self) -> Option<bool> {
+        self.rates().map(|r| r.imitates())
+    }
+
     /// Antiphototaxis S − S_control per condition FL FR BL BR (None for a table without
     /// its control).
     pub fn gaps(&self) -> Option<[f64; 4]> {
@@ -61,7 +143,8 @@ pub fn all_current(out: &Path, plan: &Plan) -> Vec<Option<Imitation>> {
     (0..plan.runs_2).map(|k| current(out, k)).collect()
 }
 
-/// Measures run `run`'s chosen agent unless its current result exists.
+/// Measures run `run`'s chosen agent unless its current result exists (one without the
+/// probes gets them).
 pub fn run(
     out: &Path,
     plan: &Plan,
@@ -70,7 +153,18 @@ pub fn run(
     stop: &AtomicBool,
     report: &mut dyn FnMut(Event),
 ) -> Result<()> {
-    if current(out, run).is_some() {
+    let model = Model::new(plan.config_of(Phase::Two).clone())?;
+    let opt = Options { reps: plan.final_reps, seed: plan.battery_seed(), threads };
+    if let Some(mut r) = current(out, run) {
+        if r.probes.is_none() {
+            report(Event::Stage(format!(
+                "imitation: phase-2 run {run}'s agent ({}), the probes (phototaxis; walk, circle), {} reps",
+                r.agent.label, plan.final_reps
+            )));
+            let params = r.agent.genome.genes.decode(model.cfg.dt);
+            r.probes = Some(probes(&model, &params, &opt, stop)?);
+            save(out, &r)?;
+        }
         return Ok(());
     }
     let agent = load_agent(out, run)
@@ -78,17 +172,42 @@ pub fn run(
         .best()
         .clone();
     report(Event::Stage(format!(
-        "imitation: phase-2 run {run}'s agent ({}), antiphototaxis Table 2 with controls, {} reps",
+        "imitation: phase-2 run {run}'s agent ({}), antiphototaxis Table 2 with controls and the probes, {} reps",
         agent.label, plan.final_reps
     )));
-    let model = Model::new(plan.config_of(Phase::Two).clone())?;
     let params = agent.genome.genes.decode(model.cfg.dt);
-    let opt = Options { reps: plan.final_reps, seed: plan.battery_seed(), threads };
     let spec = social::Spec { behaviours: &[Behaviour::Antiphototaxis], control: true, ..Default::default() };
     let table2 = social::run(&model, &params, &opt, spec, stop, |_, _| {})?;
-    let r = Imitation { run, agent, table2 };
-    write_atomic(&out.join(DIR).join(format!("run-{run:02}.csv")), social::csv(&r.table2).as_bytes())?;
-    save_ron(&path(out, run), &r)
+    let probes = Some(probes(&model, &params, &opt, stop)?);
+    save(out, &Imitation { run, agent, table2, probes })
+}
+
+/// A published replication (`--publish`'s layout, e.g. saved/replications/seed-2026)
+/// gets what its imitation results lack: each run's probes, at the results' own
+/// repetitions and seed under its phase-2 settings, and each agent's genome file. No
+/// evolution and no table that exists is run again. Returns the runs measured.
+pub fn add_probes_published(
+    dir: &Path,
+    threads: usize,
+    stop: &AtomicBool,
+    report: &mut dyn FnMut(Event),
+) -> Result<u32> {
+    let plan: Plan = load_ron(&dir.join(super::plan::PLAN_FILE), "replication plan")?;
+    let model = Model::new(plan.config_of(Phase::Two).clone())?;
+    let mut done = 0;
+    for run in 0..plan.runs_2 {
+        let p = path(dir, run);
+        let mut r: Imitation = load_ron(&p, "imitation result")?;
+        if r.probes.is_none() {
+            report(Event::Stage(format!("{}: run {run}'s probes, {} reps", dir.display(), r.table2.reps)));
+            let params = r.agent.genome.genes.decode(model.cfg.dt);
+            let opt = Options { reps: r.table2.reps, seed: r.table2.seed, threads };
+            r.probes = Some(probes(&model, &params, &opt, stop)?);
+            done += 1;
+        }
+        save(dir, &r)?;
+    }
+    Ok(done)
 }
 
 /// The report's table: one row per run, and the count.
@@ -162,6 +281,7 @@ mod tests {
             run: 3,
             agent,
             table2: social::Table2 { reps: 1000, seed: 2027, control: true, demonstrator: Default::default(), rows },
+            probes: None,
         }
     }
 

@@ -3,6 +3,7 @@
 //! runs → report.
 pub mod agent_genome;
 pub mod batteries;
+pub mod criterion;
 pub mod earlier;
 pub mod imitation;
 pub mod learnt;

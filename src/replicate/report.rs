@@ -17,7 +17,37 @@ use std::fmt::Write;
 use std::path::Path;
 
 fn histories(out: &Path, plan: &Plan, phase: Phase) -> Result<Vec<Vec<HistoryRow>>> {
+    if phase == Phase::One && plan.phase1_from.is_some() {
+        // Phase 1 reused: the histories copied in from the published replication.
+        let dir = out.join(super::reuse::HISTORIES);
+        return (0..plan.runs_1)
+            .map(|k| crate::evolve::store::read_history_file(&dir.join(format!("phase1-run-{k:02}.csv"))))
+            .collect();
+    }
     (0..plan.runs(phase)).map(|k| RunDir::new(Plan::dir(out, phase, k)).read_history()).collect()
+}
+
+/// summary.json of a published replication (`--publish`'s layout) from its own files:
+/// replicate.ron, histories/phase1-run-NN.csv, imitation/run-NN.ron and
+/// batteries/agent-K.ron; written in place. Returns the summary.
+pub fn summary_published(dir: &Path) -> Result<super::summary::Summary> {
+    let plan: Plan = load_ron(&dir.join(super::plan::PLAN_FILE), "replication plan")?;
+    let p1_best: Vec<f64> = (0..plan.runs_1)
+        .map(|k| {
+            let h =
+                crate::evolve::store::read_history_file(&dir.join("histories").join(format!("phase1-run-{k:02}.csv")))?;
+            Ok(h.iter().map(|r| r.best).fold(0.0, f64::max))
+        })
+        .collect::<Result<_>>()?;
+    let imitation: Vec<_> = (0..plan.runs_2)
+        .map(|k| load_ron::<super::imitation::Imitation>(&super::imitation::path(dir, k), "imitation result").ok())
+        .collect();
+    let agents: Vec<super::batteries::AgentResults> = (0..plan.best_agents)
+        .map_while(|k| load_ron(&super::batteries::results_path(dir, k), "battery results").ok())
+        .collect();
+    let summary = super::summary::summary(&plan, &p1_best, &imitation, &agents);
+    write_atomic(&dir.join("summary.json"), super::summary::json(&summary).as_bytes())?;
+    Ok(summary)
 }
 
 fn first_at(h: &[HistoryRow], level: f64) -> String {

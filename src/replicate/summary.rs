@@ -10,6 +10,8 @@ use serde::Serialize;
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Summary {
     pub seed: u64,
+    /// "paper" or "controls": what phase 2's fitness rewarded (`Config::phase2_fitness`).
+    pub phase2_fitness: &'static str,
     pub phase1_runs: u32,
     pub phase1_runs_over_0_8: u32,
     pub phase2_runs: u32,
@@ -18,7 +20,34 @@ pub struct Summary {
     /// repetitions, `phase2_imitating_reps`, and seed); None until every run is measured.
     pub phase2_runs_imitating: Option<u32>,
     pub phase2_imitating_reps: u32,
+    /// The Wilson 95 % interval of `phase2_runs_imitating` / `phase2_runs`.
+    pub phase2_runs_imitating_ci: Option<[f64; 2]>,
+    /// Phase-2 runs whose agent imitates by the causal rule (`criterion`: also
+    /// S − S_still ≥ 0.5 and S − S_moving ≥ 0.5) in every condition, and its interval;
+    /// None until every run's probes are measured.
+    pub phase2_runs_imitating_causal: Option<u32>,
+    pub phase2_runs_imitating_causal_ci: Option<[f64; 2]>,
+    /// Every phase-2 run's agent, in run order (those measured so far).
+    pub runs: Vec<RunRates>,
     pub best_agent: Option<BestAgent>,
+}
+
+/// One phase-2 run's agent, FL FR BL BR, at `phase2_imitating_reps`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RunRates {
+    pub run: u32,
+    pub anti_s: [f64; 4],
+    pub s_control: [f64; 4],
+    pub s_still: [f64; 4],
+    /// After the random-walk probe (held out of the `controls` fitness).
+    pub s_moving: [f64; 4],
+    /// After the circling probe (trained on under `controls`).
+    pub s_circle: [f64; 4],
+    pub photo_s: [f64; 4],
+    /// The causal rule in all four conditions.
+    pub imitates_anti: bool,
+    /// The old rule (S − S_control ≥ 0.8) in all four conditions.
+    pub imitates_anti_old_rule: bool,
 }
 
 /// The best agent by the shipping rule ([`shipped_best`]), at the batteries'
@@ -39,6 +68,9 @@ pub struct BestAgent {
     pub s_control: [f64; 4],
     /// Antiphototaxis S_still (None in batteries computed before the control existed).
     pub s_still: Option<[f64; 4]>,
+    /// Antiphototaxis S after the random-walk probe, from its run's imitation result (the
+    /// same reps, seed and model); None until measured.
+    pub s_moving: Option<[f64; 4]>,
     /// Antiphototaxis copy success after a 1- and a 2-step demo: the larger of the two.
     pub anti_s_short_demo: [f64; 4],
 }
@@ -84,7 +116,29 @@ fn best_agent(r: &AgentResults, check: bool, imitation: &[Option<Imitation>]) ->
             let m = imitation.get(r.agent.run as usize)?.as_ref().filter(|m| m.agent == r.agent)?;
             m.table2.four(anti, |x| x.s_still)
         }),
+        s_moving: imitation
+            .get(r.agent.run as usize)
+            .and_then(|m| m.as_ref())
+            .filter(|m| m.agent == r.agent)
+            .and_then(|m| m.rates())
+            .map(|x| x.s_moving),
         anti_s_short_demo: short_demo(r),
+    })
+}
+
+/// A run's rates, once its probes are measured.
+pub fn run_rates(m: &Imitation) -> Option<RunRates> {
+    let r = m.rates()?;
+    Some(RunRates {
+        run: m.run,
+        anti_s: r.s,
+        s_control: r.s_control,
+        s_still: r.s_still,
+        s_moving: r.s_moving,
+        s_circle: m.s_circle()?,
+        photo_s: m.photo_s()?,
+        imitates_anti: r.imitates(),
+        imitates_anti_old_rule: r.imitates_old_rule(),
     })
 }
 
@@ -93,13 +147,23 @@ fn best_agent(r: &AgentResults, check: bool, imitation: &[Option<Imitation>]) ->
 /// results in rank order.
 pub fn summary(plan: &Plan, phase1_best: &[f64], imitation: &[Option<Imitation>], agents: &[AgentResults]) -> Summary {
     let all = imitation.len() == plan.runs_2 as usize && imitation.iter().all(Option::is_some);
+    let old = all.then(|| imitation.iter().flatten().filter(|r| r.imitating()).count() as u32);
+    let runs: Vec<RunRates> = imitation.iter().flatten().filter_map(run_rates).collect();
+    let causal =
+        (all && runs.len() == plan.runs_2 as usize).then(|| runs.iter().filter(|r| r.imitates_anti).count() as u32);
+    let ci = |k: Option<u32>| k.and_then(|k| super::criterion::count_ci(k, plan.runs_2));
     Summary {
         seed: plan.seed,
+        phase2_fitness: plan.config_of(crate::phase::Phase::Two).phase2_fitness.name(),
         phase1_runs: plan.runs_1,
         phase1_runs_over_0_8: phase1_best.iter().filter(|&&f| f > 0.8).count() as u32,
         phase2_runs: plan.runs_2,
-        phase2_runs_imitating: all.then(|| imitation.iter().flatten().filter(|r| r.imitating()).count() as u32),
+        phase2_runs_imitating: old,
         phase2_imitating_reps: plan.final_reps,
+        phase2_runs_imitating_ci: ci(old),
+        phase2_runs_imitating_causal: causal,
+        phase2_runs_imitating_causal_ci: ci(causal),
+        runs,
         best_agent: shipped_best(agents).and_then(|(r, check)| best_agent(r, check, imitation)),
     }
 }

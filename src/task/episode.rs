@@ -8,7 +8,7 @@
 
 use super::copy::{CopySetup, CopyTrial};
 use super::demo::{DemoEnd, DemoSetup, DemoTrial, Demonstrator, Pair};
-use super::individual::{Behaviour, IndividualTrial};
+use super::individual::{Behaviour, EndReason, IndividualTrial};
 use super::record::StepRecord;
 use super::setup::TrialSetup;
 use super::training::Training;
@@ -55,6 +55,9 @@ pub struct Rules {
     /// The behaviour the copy-trials are run and scored as, when it is not the one
     /// taught (phase 2's `controls` fitness: phototaxis after a probe).
     pub copy_as: Option<Behaviour>,
+    /// Copy-trials without the wrong-way end rule, so each ends at the light, past
+    /// 1.5·d0, or neither (`TrialState::without_wrong_way`; the decision table).
+    pub neutral_copies: bool,
 }
 
 impl Rules {
@@ -68,6 +71,7 @@ impl Rules {
             demonstrator: Demonstrator::Real,
             demo_length: None,
             copy_as: None,
+            neutral_copies: false,
         }
     }
 
@@ -102,6 +106,7 @@ impl Rules {
             demonstrator,
             demo_length: None,
             copy_as: None,
+            neutral_copies: false,
         }
     }
 
@@ -171,6 +176,8 @@ pub struct DemoSummary {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct CopySummary {
     pub success: bool,
+    /// Why it ended.
+    pub end: Option<EndReason>,
     pub steps: u32,
     pub forward: u32,
     pub backward: u32,
@@ -311,7 +318,10 @@ impl<S: Source> Episode<S> {
         let (setup, key) = self.source.copy(cfg, self.copies.len());
         self.noise_key = key;
         let behaviour = self.rules.copy_as.unwrap_or(self.behaviour);
-        let t = CopyTrial::new(&self.model, &self.params, behaviour, (pose, state), &setup, raw(key));
+        let mut t = CopyTrial::new(&self.model, &self.params, behaviour, (pose, state), &setup, raw(key));
+        if self.rules.neutral_copies {
+            t.inner.state.without_wrong_way();
+        }
         self.stage = Stage::Copy(t);
     }
 
@@ -367,6 +377,7 @@ impl<S: Source> Episode<S> {
             Stage::Copy(c) => {
                 self.copies.push(CopySummary {
                     success: c.success(),
+                    end: c.inner.end,
                     steps: c.steps(),
                     forward: c.forward_steps,
                     backward: c.backward_steps,

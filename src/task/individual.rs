@@ -237,6 +237,13 @@ impl TrialState {
     pub fn anti_goal_factor(&self) -> f64 {
         self.cfg.anti_factor
     }
+    /// No wrong-way end rule (C-8's streak) for this trial: it ends only at a goal
+    /// (either: the light reached, or 1.5·d0 passed), on collisions or at `max_steps`, so
+    /// where it ends tells which behaviour the robot did (the probes' decision table).
+    pub fn without_wrong_way(&mut self) {
+        self.cfg.wrong_way_steps = u32::MAX;
+    }
+
     /// The trial's length limit, steps.
     pub fn max_steps(&self) -> u32 {
         self.cfg.max_steps
