@@ -307,7 +307,7 @@ pub fn rule(t: &DecisionTable) -> String {
     else {
         return "the table lacks the real, ghost or still rows".into();
     };
-    let moving = [Demonstrator::Circle, Demonstrator::Walk].map(|d| anti(d));
+    let moving = [Demonstrator::Circle, Demonstrator::Walk].map(anti);
     let m = moving.iter().flatten().copied().fold(0.0, f64::max);
     let photo = t.mean(Shown { taught: Behaviour::Phototaxis, demonstrator: Demonstrator::Real }, 0);
     let photo = photo
