@@ -5,6 +5,7 @@ use super::individual::Table1;
 use super::social::Table2;
 use super::sweep::Sweep;
 use crate::task::demo::Condition;
+use crate::task::demo::Demonstrator;
 use crate::task::{Behaviour, Facing};
 use std::fmt::Write;
 
@@ -85,9 +86,11 @@ pub fn table2(t: &Table2) -> String {
             b.name(),
             t.reps,
             t.seed,
-            match t.demonstrator.stops_after() {
-                Some(k) => format!("\nprobe: the demonstrator drives for {k} steps, then its motors are held at zero"),
-                None => String::new(),
+            match (t.demonstrator, t.demonstrator.stops_after()) {
+                (_, Some(k)) =>
+                    format!("\nprobe: the demonstrator drives for {k} steps, then its motors are held at zero"),
+                (Demonstrator::Real, None) => String::new(),
+                (d, None) => format!("\ndemonstrator: {}", d.describe()),
             }
         );
         let ctl = if t.control { format!(" {:>9} {:>7}", "S_control", "S_still") } else { String::new() };
