@@ -21,12 +21,21 @@ def row(name, f):
 
 print("| | " + " | ".join(f"seed {c['seed']}" for c in cols) + " |")
 print("|---|" + "---|" * len(cols))
+def count(c, k):
+    n = c.get(k)
+    if n is None:
+        return "not measured"
+    ci = c.get(k + "_ci")
+    ci = f" [{ci[0]:.2f}, {ci[1]:.2f}]" if ci else ""
+    return f"{n} of {c['phase2_runs']}{ci}"
+
+
+row("phase-2 fitness", lambda c: c.get("phase2_fitness", "paper"))
 row("phase 1: runs with best fitness > 0.8", lambda c: f"{c['phase1_runs_over_0_8']} of {c['phase1_runs']}")
+row("phase 2: imitating runs, old rule (S − S_control ≥ 0.8 in FL FR BL BR), 95 % CI", lambda c: count(c, "phase2_runs_imitating"))
 row(
-    "phase 2: imitating runs (S − S_control ≥ 0.8 in FL FR BL BR)",
-    lambda c: f"{c['phase2_runs_imitating']} of {c['phase2_runs']} ({c['phase2_imitating_reps']} reps)"
-    if c["phase2_runs_imitating"] is not None
-    else "not measured",
+    "phase 2: imitating runs, causal rule (also S − S_still ≥ 0.5, S − S_moving ≥ 0.5), 95 % CI",
+    lambda c: count(c, "phase2_runs_imitating_causal"),
 )
 b = lambda c, k: c["best_agent"][k] if c["best_agent"] else None
 row(
@@ -38,4 +47,26 @@ row("antiphototaxis S, FL / FR / BL / BR", lambda c: four(b(c, "anti_s")))
 row("phototaxis S", lambda c: four(b(c, "photo_s")))
 row("antiphototaxis S_control (ghost)", lambda c: four(b(c, "s_control")))
 row("antiphototaxis S_still (still demonstrator)", lambda c: four(b(c, "s_still")))
+row("antiphototaxis S_moving (random-walk probe)", lambda c: four(b(c, "s_moving")))
 row("antiphototaxis after a 1–2-step demo", lambda c: four(b(c, "anti_s_short_demo")))
+
+
+def pooled(k):
+    n = sum(c["phase2_runs"] for c in cols)
+    got = [c.get(k) for c in cols]
+    if any(g is None for g in got):
+        return "not measured"
+    y = sum(got)
+    z = 1.959963984540054
+    p = y / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * (p * (1 - p) / n + z * z / (4 * n * n)) ** 0.5
+    lo = 0.0 if y == 0 else max(0.0, centre - half)
+    hi = 1.0 if y == n else min(1.0, centre + half)
+    return f"{y} of {n} [{lo:.2f}, {hi:.2f}]"
+
+
+if len(cols) > 1:
+    print()
+    print(f"Pooled over the {len(cols)}: imitating runs, old rule {pooled('phase2_runs_imitating')}; "
+          f"causal rule {pooled('phase2_runs_imitating_causal')} (Wilson 95 % intervals).")

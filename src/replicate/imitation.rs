@@ -210,36 +210,60 @@ pub fn add_probes_published(
     Ok(done)
 }
 
-/// The report's table: one row per run, and the count.
+/// The report's table: one row per run, and the counts by both rules with their Wilson
+/// 95 % intervals.
 pub fn markdown(plan: &Plan, results: &[Option<Imitation>]) -> String {
     use std::fmt::Write;
     let mut md = format!(
-        "\n## Imitating runs\n\nThe shipping rule: a phase-2 run imitates when its chosen agent's antiphototaxis S − S_control ≥ {IMITATING} in all four conditions (Table 2 with the controls, {} reps, seed {}).\n\n| run | agent | S − S_control FL | FR | BL | BR | imitating |\n|---|---|---|---|---|---|---|\n",
+        "\n## Imitating runs\n\nEvery phase-2 run's chosen agent, antiphototaxis Table 2 at {} reps, seed {}. The **old rule**: S − S_control ≥ {IMITATING} in all four conditions (a presence cue passes it: the ghost removes the robot as well as what it does). The **causal rule** (`replicate::criterion`): also S − S_still ≥ {p} and S − S_moving ≥ {p} (S_moving: the random-walk probe) in all four.\n\n| run | agent | S FL / FR / BL / BR | S_control | S_still | S_moving | old rule | causal rule (conditions) |\n|---|---|---|---|---|---|---|---|\n",
         plan.final_reps,
-        plan.battery_seed()
+        plan.battery_seed(),
+        p = super::criterion::PROBE_GAP
     );
+    let four = |v: [f64; 4]| v.map(|x| format!("{x:.2}")).join(" / ");
     for (k, r) in results.iter().enumerate() {
         match r.as_ref().and_then(|r| r.gaps().map(|g| (r, g))) {
-            Some((r, g)) => {
-                let _ = writeln!(
-                    md,
-                    "| {k} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {} |",
-                    r.agent.label,
-                    g[0],
-                    g[1],
-                    g[2],
-                    g[3],
-                    if r.imitating() { "yes" } else { "no" }
-                );
+            Some((r, _)) => {
+                let old = if r.imitating() { "yes" } else { "no" };
+                match r.rates() {
+                    Some(x) => {
+                        let causal = if x.imitates() { "yes" } else { "no" };
+                        let _ = writeln!(
+                            md,
+                            "| {k} | {} | {} | {} | {} | {} | {old} | {causal} ({}) |",
+                            r.agent.label,
+                            four(x.s),
+                            four(x.s_control),
+                            four(x.s_still),
+                            four(x.s_moving),
+                            x.causal_conditions()
+                        );
+                    }
+                    None => {
+                        let _ = writeln!(md, "| {k} | {} | | | | | {old} | probes not measured yet |", r.agent.label);
+                    }
+                }
             }
             None => {
-                let _ = writeln!(md, "| {k} | not measured yet | | | | | |");
+                let _ = writeln!(md, "| {k} | not measured yet | | | | | | |");
             }
         }
     }
-    let done = results.iter().flatten().count();
-    let yes = results.iter().flatten().filter(|r| r.imitating()).count();
-    let _ = writeln!(md, "\n**{yes} of {done} runs imitate** ({} runs in the plan).", plan.runs_2);
+    let done = results.iter().flatten().count() as u32;
+    let old = results.iter().flatten().filter(|r| r.imitating()).count() as u32;
+    let with_probes: Vec<_> = results.iter().flatten().filter_map(|r| r.rates()).collect();
+    let causal = with_probes.iter().filter(|x| x.imitates()).count() as u32;
+    let ci = |k: u32, n: u32| {
+        super::criterion::count_ci(k, n).map(|[lo, hi]| format!(" [{lo:.2}, {hi:.2}]")).unwrap_or_default()
+    };
+    let _ = writeln!(
+        md,
+        "\n**Old rule: {old} of {done} runs{}. Causal rule: {causal} of {}{}** (Wilson 95 % intervals; {} runs in the plan).",
+        ci(old, done),
+        with_probes.len(),
+        ci(causal, with_probes.len() as u32),
+        plan.runs_2
+    );
     md
 }
 
