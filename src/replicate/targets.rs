@@ -131,7 +131,7 @@ pub fn checks(phase1_best: &[f64], table1_s: Option<[Cell; 2]>, table2: Option<&
         0.95,
     ));
     v.push(min_check(
-        "it is imitation: antiphototaxis S − S_control ≥ 0.8 in every condition",
+        "old rule (a presence cue passes it): antiphototaxis S − S_control ≥ 0.8 in every condition",
         list(rows, Behaviour::Antiphototaxis, |r| r.imitation()),
         0.8,
     ));

@@ -20,8 +20,9 @@ const PLAN_7021: &str = include_str!("../../saved/replications/seed-7021/replica
 /// the defaults.
 pub const GENOMES: &[(&str, &str, Option<&str>)] = &[
     // The best agent of the two replications by the rule written before seed 7021's
-    // batteries (saved/replications/seed-7021/PLAN.md): seed 7021's battery agent 1, which
-    // learns antiphototaxis from a demonstrator in all four conditions.
+    // batteries (saved/replications/seed-7021/PLAN.md): seed 7021's battery agent 1. By its
+    // decision table it is cued by a robot's presence, not imitating (README, Results);
+    // runs/replicate-7021-controls/PLAN.md says which agent opens once the third is in.
     ("7021/agent-1", include_str!("../../saved/replications/seed-7021/champions/phase2/agent-1.ron"), Some(PLAN_7021)),
     // Each replication's battery agents (best-ranked first) and seeding genomes (phase
     // 1): `mimic replicate --out DIR --publish saved/replications/seed-S`.
