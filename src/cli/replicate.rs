@@ -182,7 +182,9 @@ pub struct Args {
     /// (`--publish`'s layout) what its imitation results lack — each phase-2 run's probes
     /// (the phototaxis Table 2 and the antiphototaxis Table 2 after the walk and the circling
     /// probe, at its own repetitions and seed) and each run's agent as a genome file
-    /// (agents/run-NN.ron) — then write its summary.json again. No evolution is rerun.
+    /// (agents/run-NN.ron), and each battery agent's decision table
+    /// (batteries/decision-agent-K.csv/.txt) — then write its summary.json again. No
+    /// evolution is rerun.
     #[arg(long, conflicts_with_all = ["stage", "publish", "figures_only"])]
     add_probes: bool,
     #[arg(long)]
@@ -205,10 +207,11 @@ pub fn main(a: Args) -> Result<()> {
             }
         };
         let n = mimic::replicate::imitation::add_probes_published(&out, threads, &stop, &mut report)?;
+        let d = mimic::replicate::batteries::add_decisions_published(&out, threads, &stop, &mut report)?;
         let s = mimic::replicate::report::summary_published(&out)?;
         if !a.quiet {
             eprintln!(
-                "{}: probes measured for {n} runs; imitating runs {} by the old rule, {} by the causal rule (of {})",
+                "{}: probes measured for {n} runs, decision tables for {d} battery agents; imitating runs {} by the old rule, {} by the causal rule (of {})",
                 out.display(),
                 s.phase2_runs_imitating.map_or("?".into(), |k| k.to_string()),
                 s.phase2_runs_imitating_causal.map_or("?".into(), |k| k.to_string()),

@@ -8,6 +8,7 @@ use crate::batch;
 use crate::brain::Genome;
 use crate::model::Model;
 use crate::phase::Phase;
+use crate::task::demo::Demonstrator;
 use crate::task::{phase1, phase2};
 use rayon::prelude::*;
 
@@ -18,6 +19,20 @@ pub fn fitness_samples(
     genome: &Genome,
     reps: u32,
     seed: u64,
+    pool: &rayon::ThreadPool,
+) -> Vec<f64> {
+    fitness_samples_with(model, phase, genome, reps, seed, Demonstrator::Real, pool)
+}
+
+/// [`fitness_samples`] with demonstrator `who` in every phase-2 pair
+/// (`phase2::Setups::with_demonstrator`; phase 1 has no demonstrator).
+pub fn fitness_samples_with(
+    model: &Model,
+    phase: Phase,
+    genome: &Genome,
+    reps: u32,
+    seed: u64,
+    who: Demonstrator,
     pool: &rayon::ThreadPool,
 ) -> Vec<f64> {
     // Genome 0's set-ups: shared (salt 0), or its own (salt 1) without C-13.
@@ -41,7 +56,7 @@ pub fn fitness_samples(
         Phase::Two => {
             // The gates in lanes, then each evaluation's demo/copy pairs (as a run does).
             let setups: Vec<phase2::Setups> =
-                (0..reps).into_par_iter().map(|r| phase2::Setups::new(model, seed, r as u64, salt)).collect();
+                (0..reps).into_par_iter().map(|r| phase2::Setups::new(model, seed, r as u64, salt).with_demonstrator(who)).collect();
             let params = genome.decode(model.cfg.dt);
             let jobs: Vec<batch::phase2::Job> = (0..reps as usize)
                 .map(|r| batch::phase2::Job {

@@ -1,6 +1,7 @@
 //! Stage "batteries": the best agents (ranked by their choice score) get the paper's full
 //! batteries — Table 1, Table 2 for both behaviours with the no-contact control, and the
-//! demo-length sweep.
+//! demo-length sweep — and the decision table (what it does after each demonstration
+//! kind, `posteval::decision`).
 
 use super::plan::Plan;
 use super::select::{load_agent, Candidate};
@@ -9,7 +10,7 @@ use crate::error::{Error, Result};
 use crate::io::{load_ron, save_ron, write_atomic};
 use crate::model::Model;
 use crate::phase::Phase;
-use crate::posteval::{individual, social, sweep, Options};
+use crate::posteval::{decision, individual, social, sweep, Options};
 use crate::task::Behaviour;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -24,6 +25,36 @@ pub struct AgentResults {
     pub table2: social::Table2,
     pub sweep: sweep::Sweep,
 }
+
+/// An agent's decision table (`posteval::decision`, the default kinds) at the batteries'
+/// repetitions and seed, in a file of its own (`batteries/decision-agent-K.ron`, with
+/// its CSV and text beside it), so results computed before it keep their bytes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Decision {
+    pub rank: u32,
+    pub agent: Candidate,
+    pub table: decision::DecisionTable,
+}
+
+pub fn decision_path(out: &Path, rank: u32) -> PathBuf {
+    out.join("batteries").join(format!("decision-agent-{rank}.ron"))
+}
+
+/// Rank `rank`'s decision table if it is of `agent`.
+pub fn load_decision(out: &Path, rank: u32, agent: &Candidate) -> Option<Decision> {
+    load_ron::<Decision>(&decision_path(out, rank), "decision table").ok().filter(|d| &d.agent == agent)
+}
+
+/// Measures and writes rank `rank`'s decision table (RON, CSV, text) at `opt`.
+fn write_decision(out: &Path, model: &Model, rank: u32, agent: &Candidate, opt: &Options, stop: &AtomicBool) -> Result<()> {
+    let params = agent.genome.genes.decode(model.cfg.dt);
+    let table = decision::run(model, &params, opt, &decision::kinds(&decision::STOPS), stop, |_, _| {})?;
+    let dir = out.join("batteries");
+    write_atomic(&dir.join(format!("decision-agent-{rank}.csv")), decision::csv(&table).as_bytes())?;
+    write_atomic(&dir.join(format!("decision-agent-{rank}.txt")), decision::text(&table).as_bytes())?;
+    save_ron(&decision_path(out, rank), &Decision { rank, agent: agent.clone(), table })
+}
+
 
 pub fn results_path(out: &Path, rank: u32) -> PathBuf {
     out.join("batteries").join(format!("agent-{rank}.ron"))
@@ -74,8 +105,15 @@ pub fn run(
     }
     let file = results_path(out, rank);
     let agent = ranking(out, plan)?[rank as usize].clone();
-    // Done unless the agent of this rank has changed (a grown phase 2, chosen again).
+    // Done unless the agent of this rank has changed (a grown phase 2, chosen again); an
+    // agent without its decision table gets it.
     if file.exists() && load_results(out, rank)?.agent == agent {
+        if load_decision(out, rank, &agent).is_none() {
+            report(Event::Stage(format!("batteries: agent {rank}'s decision table, {} reps", plan.final_reps)));
+            let model = Model::new(plan.config_of(Phase::Two).clone())?;
+            let opt = Options { reps: plan.final_reps, seed: plan.battery_seed(), threads };
+            write_decision(out, &model, rank, &agent, &opt, stop)?;
+        }
         return Ok(());
     }
     report(Event::Stage(format!(
@@ -96,6 +134,8 @@ pub fn run(
     let table2 = social::run(&model, &params, &opt, spec, stop, |d, t| progress("Table 2 + control", d, t))?;
     let sopt = Options { reps: plan.sweep_reps, ..opt };
     let sweep = sweep::run(&model, &params, &sopt, &both, plan.sweep_max_len, stop, |d, t| progress("sweep", d, t))?;
+    write_decision(out, &model, rank, &agent, &opt, stop)?;
+    progress("decision table", 1, 1);
     let r = AgentResults { rank, agent, table1, table2, sweep };
     write_csvs(&out.join("batteries"), &r)?;
     save_ron(&file, &r)
@@ -107,4 +147,27 @@ pub fn write_csvs(dir: &Path, r: &AgentResults) -> Result<()> {
     write_atomic(&dir.join(format!("table1-agent-{rank}.csv")), individual::csv(&r.table1).as_bytes())?;
     write_atomic(&dir.join(format!("table2-agent-{rank}.csv")), social::csv(&r.table2).as_bytes())?;
     write_atomic(&dir.join(format!("sweep-agent-{rank}.csv")), sweep::csv(&r.sweep).as_bytes())
+}
+
+/// A published replication's battery agents get the decision table where they lack it
+/// (at their Table 2's repetitions and seed, under its phase-2 settings); no other file
+/// is written. Returns the agents measured.
+pub fn add_decisions_published(dir: &Path, threads: usize, stop: &AtomicBool, report: &mut dyn FnMut(Event)) -> Result<u32> {
+    let plan: Plan = load_ron(&dir.join(super::plan::PLAN_FILE), "replication plan")?;
+    let model = Model::new(plan.config_of(Phase::Two).clone())?;
+    let mut done = 0;
+    for rank in 0..plan.best_agents {
+        let file = results_path(dir, rank);
+        if !file.exists() {
+            continue;
+        }
+        let r = load_results(dir, rank)?;
+        if load_decision(dir, rank, &r.agent).is_none() {
+            report(Event::Stage(format!("{}: agent {rank}'s decision table, {} reps", dir.display(), r.table2.reps)));
+            let opt = Options { reps: r.table2.reps, seed: r.table2.seed, threads };
+            write_decision(dir, &model, rank, &r.agent, &opt, stop)?;
+            done += 1;
+        }
+    }
+    Ok(done)
 }

@@ -28,7 +28,7 @@ fn show(v: &[Option<f64>]) -> String {
 }
 
 /// The section, for the agents whose batteries are done.
-pub fn markdown(agents: &[AgentResults]) -> String {
+pub fn markdown(agents: &[AgentResults], decisions: &[Option<super::batteries::Decision>]) -> String {
     let mut md = String::from(
         "## What the learners learnt\n\n\
          S_control: copies after a ghost demonstrator (no IR, no contact). S_still: copies after a still \
@@ -78,6 +78,14 @@ pub fn markdown(agents: &[AgentResults]) -> String {
             "splits after a still demonstrator (antiphototaxis in 2 of 4 conditions)".to_string()
         };
         sentences.push(format!("- Agent {} {reading}; after an antiphototaxis demo it decides (copy success ≥ 0.5) within {} steps (FL FR BL BR).", r.rank, lat(anti)));
+        if let Some(d) = decisions.iter().flatten().find(|d| d.rank == r.rank && d.agent == r.agent) {
+            sentences.push(format!(
+                "  By its decision table (batteries/decision-agent-{}.txt, {} reps): {}",
+                r.rank,
+                d.table.reps,
+                crate::posteval::decision::rule(&d.table)
+            ));
+        }
     }
     md.push('\n');
     for s in sentences {

@@ -121,6 +121,18 @@ impl Setups {
         Setups { individual, pairs, seed, generation, salt }
     }
 
+    /// These set-ups with demonstrator `d` in every pair's demo-trial (`mimic eval
+    /// --demonstrator`): a probe or a ghost everywhere, after which each copy-trial is run
+    /// and scored as phototaxis (`Rules::phase2_with`); `Real` leaves the schedule as it is.
+    pub fn with_demonstrator(mut self, d: Demonstrator) -> Setups {
+        if d != Demonstrator::Real {
+            for p in &mut self.pairs {
+                p.demonstrator = d;
+            }
+        }
+        self
+    }
+
     /// The set-up and noise source of pair `p` for genome `index`.
     pub fn pair_source(&self, p: usize, index: u64) -> PairSource {
         PairSource { seed: self.seed, generation: self.generation, salt: self.salt, index, p, pair: self.pairs[p] }
