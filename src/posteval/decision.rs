@@ -295,42 +295,139 @@ pub fn text(t: &DecisionTable) -> String {
     s
 }
 
-/// The learnt rule in one sentence, from the table's means over the four conditions:
-/// antiphototaxis after a real antiphototaxis demonstration (A), after a ghost (G), a
-/// still probe (St) and the moving probes (the larger of circle and walk, M), and
-/// phototaxis after a real phototaxis demonstration (P). Imitation: A ≥ 0.5 and A − G,
-/// A − St, A − M all ≥ 0.5. A presence cue: A ≥ 0.5, G < 0.5, and St or M ≥ 0.5. No
-/// robot needed: G ≥ 0.5. Not learnt: A < 0.5.
-pub fn rule(t: &DecisionTable) -> String {
-    let anti = |d| t.mean(Shown { taught: Behaviour::Antiphototaxis, demonstrator: d }, 1);
-    let (Some(a), Some(g), Some(st)) = (anti(Demonstrator::Real), anti(Demonstrator::Ghost), anti(Demonstrator::Still))
-    else {
-        return "the table lacks the real, ghost or still rows".into();
-    };
+/// What the learner does in one condition, read off the table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// Antiphototaxis after a real demonstration, not after a ghost (gap ≥ 0.8), a still
+    /// probe or a moving one (gaps ≥ 0.5): the causal rule's thresholds.
+    Imitates,
+    /// Antiphototaxis after a real demonstration, not after a ghost, but also after a
+    /// still or moving probe (≥ 0.5): a robot's presence cues it.
+    Cued,
+    /// Antiphototaxis after a ghost too (≥ 0.5): no robot needed.
+    NoRobotNeeded,
+    /// Antiphototaxis after a real demonstration below 0.5.
+    NotLearnt,
+    /// None of these cleanly.
+    Partly,
+}
+
+/// The antiphototaxis fractions of condition `c` after a real demonstration, a ghost, a
+/// still probe and the moving probes (circle, walk).
+fn anti_of(t: &DecisionTable, c: Condition) -> Option<(f64, f64, f64, [Option<f64>; 2])> {
+    let anti = |d| t.cell(c, Shown { taught: Behaviour::Antiphototaxis, demonstrator: d }).map(|x| x.fractions()[1]);
     let moving = [Demonstrator::Circle, Demonstrator::Walk].map(anti);
+    Some((anti(Demonstrator::Real)?, anti(Demonstrator::Ghost)?, anti(Demonstrator::Still)?, moving))
+}
+
+/// The verdict of condition `c` (None without the real, ghost and still rows).
+pub fn verdict(t: &DecisionTable, c: Condition) -> Option<Verdict> {
+    let (a, g, st, moving) = anti_of(t, c)?;
     let m = moving.iter().flatten().copied().fold(0.0, f64::max);
-    let photo = t.mean(Shown { taught: Behaviour::Phototaxis, demonstrator: Demonstrator::Real }, 0);
-    let photo = photo
-        .map(|p| format!("; after a real phototaxis demonstration it does phototaxis in {p:.2}"))
-        .unwrap_or_default();
-    let walk = moving[1].map(|w| format!(", after a random walk {w:.2}")).unwrap_or_default();
-    let circle = moving[0].map(|c| format!(", after a circling probe {c:.2}")).unwrap_or_default();
-    let sentence = if a < 0.5 {
-        format!("antiphototaxis is not learnt from a demonstrator (after a real antiphototaxis demonstration: {a:.2})")
+    Some(if a < 0.5 {
+        Verdict::NotLearnt
     } else if g >= 0.5 {
-        format!("antiphototaxis needs no robot to sense (after a ghost: {g:.2}; after a real demonstration: {a:.2})")
-    } else if a - g >= 0.5 && a - st >= 0.5 && a - m >= 0.5 {
-        format!(
-            "imitates antiphototaxis: it does it after a real demonstration ({a:.2}), not after a still probe ({st:.2}){circle}{walk}, nor with no robot to sense ({g:.2})"
-        )
+        Verdict::NoRobotNeeded
+    } else if a - g >= 0.8 && a - st >= 0.5 && a - m >= 0.5 {
+        Verdict::Imitates
     } else if st >= 0.5 || m >= 0.5 {
-        format!(
-            "antiphototaxis is cued by a robot's presence (after a still demonstrator: {st:.2}{circle}{walk}; with no robot to sense: {g:.2}; after a real demonstration: {a:.2})"
-        )
+        Verdict::Cued
     } else {
-        format!(
-            "antiphototaxis after a real demonstration ({a:.2}) depends on what is shown only in part (still {st:.2}{circle}{walk}; ghost {g:.2})"
-        )
+        Verdict::Partly
+    })
+}
+
+/// The learnt rule in one sentence, from the per-condition [`verdict`]s and the means
+/// over the four conditions of antiphototaxis after a real antiphototaxis demonstration
+/// (A), a ghost (G), a still probe (St), a circling probe and a random walk, and of
+/// phototaxis after a real phototaxis demonstration. It says "imitates" only for the
+/// conditions whose verdict is `Imitates`.
+pub fn rule(t: &DecisionTable) -> String {
+    let verdicts: Vec<Option<Verdict>> = Condition::ALL.iter().map(|&c| verdict(t, c)).collect();
+    if verdicts.iter().any(Option::is_none) {
+        return "the table lacks the real, ghost or still rows".into();
+    }
+    let verdicts: Vec<Verdict> = verdicts.into_iter().flatten().collect();
+    let anti = |d| t.mean(Shown { taught: Behaviour::Antiphototaxis, demonstrator: d }, 1).unwrap_or(f64::NAN);
+    let (a, g, st) = (anti(Demonstrator::Real), anti(Demonstrator::Ghost), anti(Demonstrator::Still));
+    let opt = |d: Demonstrator, what: &str| {
+        t.mean(Shown { taught: Behaviour::Antiphototaxis, demonstrator: d }, 1).map(|x| format!(", {what} {x:.2}")).unwrap_or_default()
+    };
+    let moving = format!("{}{}", opt(Demonstrator::Circle, "after a circling probe"), opt(Demonstrator::Walk, "after a random walk"));
+    let photo = t.mean(Shown { taught: Behaviour::Phototaxis, demonstrator: Demonstrator::Real }, 0);
+    let photo = photo.map(|p| format!("; after a real phototaxis demonstration it does phototaxis in {p:.2}")).unwrap_or_default();
+    let names = |v: Verdict| -> Vec<&str> {
+        Condition::ALL.iter().zip(&verdicts).filter(|(_, &x)| x == v).map(|(c, _)| c.name()).collect()
+    };
+    let imitating = names(Verdict::Imitates);
+    let means = format!("means over FL FR BL BR: after a real demonstration {a:.2}, a still probe {st:.2}{moving}, no robot to sense {g:.2}");
+    let sentence = match imitating.len() {
+        4 => format!("imitates antiphototaxis in all four conditions ({means})"),
+        n if n > 0 => {
+            let rest: Vec<String> = Condition::ALL
+                .iter()
+                .zip(&verdicts)
+                .filter(|(_, &x)| x != Verdict::Imitates)
+                .map(|(c, &x)| {
+                    let (ca, cg, cst, cm) = anti_of(t, *c).expect("checked");
+                    let m = cm.iter().flatten().copied().fold(0.0, f64::max);
+                    let what = match x {
+                        Verdict::Cued => "cued by a robot's presence",
+                        Verdict::NoRobotNeeded => "done with no robot to sense",
+                        Verdict::NotLearnt => "not learnt",
+                        _ => "only partly tied to what is shown",
+                    };
+                    format!("in {} antiphototaxis is {what} (real {ca:.2}, still {cst:.2}, moving {m:.2}, ghost {cg:.2})", c.name())
+                })
+                .collect();
+            format!("imitates antiphototaxis in {n} of 4 conditions ({}); {} ({means})", imitating.join(", "), rest.join("; "))
+        }
+        _ if a < 0.5 => format!("antiphototaxis is not learnt from a demonstrator ({means})"),
+        _ if g >= 0.5 => format!("antiphototaxis needs no robot to sense ({means})"),
+        _ if !names(Verdict::Cued).is_empty() => format!(
+            "antiphototaxis is cued by a robot's presence in {} of 4 conditions, imitated in none (after a still demonstrator: {st:.2}{moving}; with no robot to sense: {g:.2}; after a real demonstration: {a:.2})",
+            names(Verdict::Cued).len()
+        ),
+        _ => format!("antiphototaxis after a real demonstration depends on what is shown only in part ({means})"),
     };
     format!("{sentence}{photo}.")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A table whose antiphototaxis fractions per condition are given for the real
+    /// demonstrator, the ghost, the still and the walk probe (the circle as the walk).
+    fn table(per: [[f64; 4]; 4]) -> DecisionTable {
+        let mut rows = vec![];
+        for (ci, &condition) in Condition::ALL.iter().enumerate() {
+            for (k, d) in [Demonstrator::Real, Demonstrator::Ghost, Demonstrator::Still, Demonstrator::Walk, Demonstrator::Circle]
+                .into_iter()
+                .enumerate()
+            {
+                let anti = (per[ci][k.min(3)] * 100.0).round() as u64;
+                let cell = Cell { copy_trials: 100, photo: 100 - anti, anti, neither: 0, reps: 100, sq: [0; 3] };
+                rows.push(Row { condition, shown: Shown { taught: Behaviour::Antiphototaxis, demonstrator: d }, cell });
+            }
+        }
+        DecisionTable { reps: 100, seed: 1, rows }
+    }
+
+    #[test]
+    fn the_sentence_says_imitates_only_where_each_condition_does() {
+        let imitator = [0.95, 0.0, 0.1, 0.2];
+        let cue = [0.98, 0.0, 0.97, 0.8];
+        let all = rule(&table([imitator; 4]));
+        assert!(all.starts_with("imitates antiphototaxis in all four conditions"), "{all}");
+        let three = rule(&table([imitator, imitator, cue, imitator]));
+        assert!(three.starts_with("imitates antiphototaxis in 3 of 4 conditions (FL, FR, BR); in BL antiphototaxis is cued"), "{three}");
+        let none = rule(&table([cue; 4]));
+        assert!(none.starts_with("antiphototaxis is cued by a robot's presence in 4 of 4 conditions, imitated in none"), "{none}");
+        let clock = rule(&table([[0.9, 0.8, 0.9, 0.9]; 4]));
+        assert!(clock.starts_with("antiphototaxis needs no robot to sense"), "{clock}");
+        assert!(rule(&table([[0.1, 0.0, 0.0, 0.0]; 4])).starts_with("antiphototaxis is not learnt"));
+        // The ghost gap is the causal rule's 0.8: 0.95 − 0.2 = 0.75 is not imitation.
+        assert_eq!(verdict(&table([[0.95, 0.2, 0.1, 0.1]; 4]), Condition::ALL[0]), Some(Verdict::Partly));
+    }
 }

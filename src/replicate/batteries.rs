@@ -150,8 +150,9 @@ pub fn write_csvs(dir: &Path, r: &AgentResults) -> Result<()> {
 }
 
 /// A published replication's battery agents get the decision table where they lack it
-/// (at their Table 2's repetitions and seed, under its phase-2 settings); no other file
-/// is written. Returns the agents measured.
+/// (at their Table 2's repetitions and seed, under its phase-2 settings), and the text
+/// of those that have it is written again from the table; no other file is written.
+/// Returns the agents measured.
 pub fn add_decisions_published(dir: &Path, threads: usize, stop: &AtomicBool, report: &mut dyn FnMut(Event)) -> Result<u32> {
     let plan: Plan = load_ron(&dir.join(super::plan::PLAN_FILE), "replication plan")?;
     let model = Model::new(plan.config_of(Phase::Two).clone())?;
@@ -162,7 +163,11 @@ pub fn add_decisions_published(dir: &Path, threads: usize, stop: &AtomicBool, re
             continue;
         }
         let r = load_results(dir, rank)?;
-        if load_decision(dir, rank, &r.agent).is_none() {
+        if let Some(d) = load_decision(dir, rank, &r.agent) {
+            // Its text is derived from the table: written again, in today's wording.
+            let txt = dir.join("batteries").join(format!("decision-agent-{rank}.txt"));
+            write_atomic(&txt, decision::text(&d.table).as_bytes())?;
+        } else {
             report(Event::Stage(format!("{}: agent {rank}'s decision table, {} reps", dir.display(), r.table2.reps)));
             let opt = Options { reps: r.table2.reps, seed: r.table2.seed, threads };
             write_decision(dir, &model, rank, &r.agent, &opt, stop)?;
