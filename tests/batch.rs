@@ -331,7 +331,7 @@ fn a_lab_trial_is_the_batched_kernels_trial() {
         for (robots, kind, seed) in
             [(3, TrialKind::Phototaxis, 4u64), (2, TrialKind::Tone, 5), (1, TrialKind::Antiphototaxis, 6)]
         {
-            let spec = TrialSpec { genome: 0, robots, kind, light: LightPlace::Front, seed, social: None };
+            let spec = TrialSpec { genome: 0, robots, kind, light: LightPlace::Front, seed, ..TrialSpec::default() };
             let mut lab = build(&m, &genome, &spec);
             while !lab.step() {}
             let (info, last) = (lab.info(), lab.record());

@@ -138,8 +138,9 @@ fn trial_form_picks_kind_robots_and_seed() {
     a.key(code(KeyCode::Down));
     a.key(code(KeyCode::Right));
     a.key(code(KeyCode::Right)); // tone
-    a.key(code(KeyCode::Down));
-    a.key(code(KeyCode::Down));
+    for _ in 0..4 {
+        a.key(code(KeyCode::Down)); // past light, demonstrator and its K to the seed
+    }
     a.key(code(KeyCode::Backspace));
     a.key(k('4'));
     a.key(k('2'));
@@ -449,7 +450,8 @@ fn lab_in_dialog(kind: DialogKind) -> App {
         DialogKind::Choice | DialogKind::Number => {
             app.act(Action::ChooseTrial);
             if let Some(Dialog::Form(f)) = app.dialog.as_mut() {
-                f.sel = if kind == DialogKind::Choice { 1 } else { 4 };
+                let seed = f.fields.iter().position(|x| x.label() == "seed").unwrap();
+                f.sel = if kind == DialogKind::Choice { 1 } else { seed };
             }
             true
         }

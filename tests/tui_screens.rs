@@ -79,3 +79,24 @@ fn neurons_enlarged_rates_and_a_running_job() {
     app.job = Some(mimic::tui::job::JobProgress { name: "Table 1".into(), done: 250, total: 1000 });
     insta::assert_snapshot!("tables_with_progress_80x24", pane(PaneKind::Tables, &app, 80, 24));
 }
+
+/// A social run with a circling probe, in its demo-trial: the probe is P, the title names
+/// it, and so does the legend (`i`).
+#[test]
+fn a_probe_demonstrator_in_the_arena() {
+    let mut app = lab(false);
+    let social = Some((mimic::task::Behaviour::Antiphototaxis, mimic::task::Condition::ALL[2]));
+    let who = mimic::task::demo::Demonstrator::Circle;
+    app.start_trial(mimic::tui::stepper::TrialSpec { social, demonstrator: who, ..Default::default() });
+    app.stepper.playing = false;
+    app.neurons.robot = 1;
+    while app.stepper.info.segments[app.stepper.segs[app.stepper.cursor]].name != "demo" {
+        app.stepper.next_segment();
+    }
+    for _ in 0..150 {
+        app.stepper.forward();
+    }
+    insta::assert_snapshot!("arena_circle_probe_80x24", screen(&app, 80, 24));
+    app.arena.legend = true;
+    insta::assert_snapshot!("arena_circle_probe_legend_80x24", screen(&app, 80, 24));
+}

@@ -1,18 +1,75 @@
-//! Social runs step through demo and copy segments with the battery's own trials, and
+//! Social runs step through demo and copy segments with the battery's own trials, with
+//! the demonstrator picked in the trial form (the trained one, the ghost or a probe), and
 //! a battery launched from the menu fills the Tables pane.
 
 mod tui_support;
 
+use crossterm::event::{KeyCode, KeyEvent};
+use mimic::posteval::repetition::{episode, RepSource};
+use mimic::task::demo::Demonstrator;
+use mimic::task::episode::Stage;
 use mimic::task::{Behaviour, Condition};
+use mimic::tui::app::App;
 use mimic::tui::batteries;
+use mimic::tui::forms::Dialog;
 use mimic::tui::job::JobProgress;
+use mimic::tui::keys::Action;
 use mimic::tui::layout::PaneKind;
+use mimic::tui::panes::arena;
 use mimic::tui::results::TableKind;
 use mimic::tui::stepper::{build, Stepper, TrialSpec};
 use mimic::tui::trial_run::Role;
 use std::sync::atomic::AtomicBool;
 use std::sync::Mutex;
 use tui_support::{lab, screen};
+
+fn press(app: &mut App, c: KeyCode) {
+    app.key(KeyEvent::from(c));
+}
+
+/// In the open form, as a user does it: ↓ to the field labelled `label`, then → until it
+/// shows `value`.
+fn set(app: &mut App, label: &str, value: &str) {
+    let form = |app: &App| match &app.dialog {
+        Some(Dialog::Form(f)) => f.clone(),
+        d => panic!("no form open: {d:?}"),
+    };
+    for _ in 0..form(app).fields.len() {
+        let f = form(app);
+        if f.fields[f.sel].label() == label {
+            break;
+        }
+        press(app, KeyCode::Down);
+    }
+    for _ in 0..20 {
+        let f = form(app);
+        assert_eq!(f.fields[f.sel].label(), label, "the form has no field {label:?}");
+        if f.fields[f.sel].shown() == format!("< {value} >") {
+            return;
+        }
+        press(app, KeyCode::Right);
+    }
+    panic!("{label} never showed {value:?}");
+}
+
+/// Robot 0's positions in the demo-trial of repetition 0 of seed 1, with `who`: the
+/// library's own episode, as `mimic trial --social anti --condition BL --demonstrator`.
+fn library_demo(app: &App, who: Demonstrator) -> Vec<(f64, f64)> {
+    let g = &app.genomes[app.stepper.spec.genome];
+    let model = g.model.for_batteries();
+    let params = g.file.genes.decode(model.cfg.dt);
+    let src = RepSource { seed: 1, behaviour: Behaviour::Antiphototaxis, condition: Condition::ALL[2], rep: 0 };
+    let mut ep = episode(&model, &params, src, who, None);
+    let mut out = vec![];
+    loop {
+        match &ep.stage {
+            Stage::Demo(_) => out.extend(ep.stage.record().map(|r| (r.robots[0].x, r.robots[0].y))),
+            Stage::Training(_) => {}
+            _ => return out,
+        }
+        ep.step();
+    }
+}
 
 #[test]
 fn a_social_run_steps_training_demo_then_eight_copies_and_back() {
@@ -117,4 +174,106 @@ fn a_battery_job_returns_its_table_in_the_papers_layout() {
     app.set_layout("monitor");
     assert!(app.current_layout().panes().contains(&PaneKind::Tables));
     assert!(screen(&app, 80, 24).contains("2 repetitions"));
+}
+
+#[test]
+fn picking_circle_in_the_trial_form_steps_the_circling_probe() {
+    let mut app = lab(true);
+    app.act(Action::ChooseTrial);
+    set(&mut app, "trial", "social: demo anti + 8 copies");
+    set(&mut app, "light", "social BL");
+    set(&mut app, "demonstrator", "circle");
+    press(&mut app, KeyCode::Enter);
+    assert!(app.dialog.is_none(), "{:?}", app.dialog);
+    let spec = &app.stepper.spec;
+    assert_eq!(
+        (spec.social, spec.demonstrator),
+        (Some((Behaviour::Antiphototaxis, Condition::ALL[2])), Demonstrator::Circle)
+    );
+    app.stepper.playing = false;
+    let seg = |app: &App| app.stepper.info.segments[app.stepper.segs[app.stepper.cursor]].clone();
+    while seg(&app).name != "demo" {
+        app.stepper.next_segment();
+    }
+    let demo = app.stepper.segs[app.stepper.cursor];
+    for _ in 0..200 {
+        app.stepper.forward();
+    }
+    // The lab's demonstrator is the library's circling probe, step for step; the real
+    // demonstrator starts where it does (the same set-up) but goes elsewhere.
+    let lab_path: Vec<(f64, f64)> = (0..app.stepper.records.len())
+        .filter(|&i| app.stepper.segs[i] == demo)
+        .map(|i| (app.stepper.records[i].robots[0].x, app.stepper.records[i].robots[0].y))
+        .collect();
+    assert_eq!(lab_path.len(), 201);
+    let (circle, real) = (library_demo(&app, Demonstrator::Circle), library_demo(&app, Demonstrator::Real));
+    assert_eq!(lab_path[..], circle[..201]);
+    assert_eq!(real[0], circle[0]);
+    let apart = real.iter().zip(&circle).take(201).map(|(a, b)| (a.0 - b.0).hypot(a.1 - b.1)).fold(0.0, f64::max);
+    assert!(apart > 1.0, "the real demonstrator's path is the probe's: {apart} cm apart at most");
+    // The arena marks it: P instead of D, the run's title names it, the legend says what it is.
+    assert_eq!(arena::demonstrator_mark(&app.stepper.info, &seg(&app).roles), "P");
+    let s = screen(&app, 80, 24);
+    assert!(s.contains("anti BL . circle . demo"), "{s}");
+    let labelled =
+        |s: &str, who: char| ['>', '/', '^', '\\', '<', 'v'].iter().any(|a| s.contains(&format!("{who}{a}")));
+    assert!(labelled(&s, 'P') && !labelled(&s, 'D'), "{s}");
+    app.arena.legend = true;
+    let s = screen(&app, 160, 48);
+    assert!(s.contains("P: a circling probe (shows neither behaviour) . L learner"), "{s}");
+    // After the demo the legend still says who the demonstrator was.
+    app.stepper.next_segment();
+    assert_eq!(seg(&app).name, "copy 1");
+    let s = screen(&app, 160, 48);
+    assert!(s.contains("demonstrator in the demo: a circling probe (shows neither behaviour)"), "{s}");
+    // The same seed with the real demonstrator: D, and no word of a probe.
+    app.act(Action::ChooseTrial);
+    set(&mut app, "demonstrator", "real");
+    press(&mut app, KeyCode::Enter);
+    assert_eq!(app.stepper.spec.demonstrator, Demonstrator::Real);
+    while seg(&app).name != "demo" {
+        app.stepper.next_segment();
+    }
+    app.stepper.forward();
+    let s = screen(&app, 160, 48);
+    assert!(labelled(&s, 'D') && !labelled(&s, 'P') && !s.contains("probe"), "{s}");
+}
+
+#[test]
+fn the_ghost_is_marked_and_the_demonstrator_is_refused_for_individual_trials() {
+    let mut app = lab(false);
+    app.act(Action::ChooseTrial);
+    set(&mut app, "demonstrator", "ghost");
+    press(&mut app, KeyCode::Enter);
+    match &app.dialog {
+        Some(Dialog::Form(f)) => assert!(f.error.as_deref().unwrap_or("").contains("for social runs"), "{f:?}"),
+        d => panic!("a phototaxis trial with a ghost was not refused: {d:?}"),
+    }
+    set(&mut app, "trial", "social: demo phototaxis + 8 copies");
+    set(&mut app, "light", "social FR");
+    press(&mut app, KeyCode::Enter);
+    assert_eq!(app.stepper.spec.demonstrator, Demonstrator::Ghost);
+    app.stepper.playing = false;
+    while !app.stepper.info.segments[app.stepper.segs[app.stepper.cursor]].roles.contains(&Role::Learner) {
+        app.stepper.next_segment();
+    }
+    let roles = app.stepper.info.segments[app.stepper.segs[app.stepper.cursor]].roles.clone();
+    assert_eq!(arena::demonstrator_mark(&app.stepper.info, &roles), "G");
+    let legend = arena::legend(&app, &app.stepper.info, &roles).join("\n");
+    assert!(legend.contains("G: a ghost demonstrator (not sensed, no contact) · L learner"), "{legend}");
+    // In its training the demonstrator is the trained one, taught as usual: D.
+    assert_eq!(arena::demonstrator_mark(&app.stepper.info, &[Role::Demonstrator]), "D");
+    // A stop-K probe takes its K from the field below the choice.
+    app.act(Action::ChooseTrial);
+    set(&mut app, "demonstrator", "stop-K (K below)");
+    press(&mut app, KeyCode::Down);
+    for _ in 0..3 {
+        press(&mut app, KeyCode::Backspace);
+    }
+    for c in "40".chars() {
+        press(&mut app, KeyCode::Char(c));
+    }
+    press(&mut app, KeyCode::Enter);
+    assert_eq!(app.stepper.spec.demonstrator, Demonstrator::StopsAfter(40));
+    assert!(app.stepper.info.label.contains("stop-40"), "{}", app.stepper.info.label);
 }

@@ -2,10 +2,13 @@
 
 use super::app::{App, Request};
 use super::batteries::Battery;
-use super::forms::{AttachField, BatteryField, Choices, Dialog, EvolveField, Field, Form, FormKind, TrialField};
+use super::forms::{
+    AttachField, BatteryField, Choices, Dialog, EvolveField, Field, FieldId, Form, FormKind, TrialField,
+};
 use super::shipped::NamedGenome;
 use super::stepper::{LightPlace, TrialSpec};
 use crate::phase::Phase;
+use crate::task::demo::Demonstrator;
 use crate::task::{Behaviour, Condition, TrialKind};
 use std::path::PathBuf;
 
@@ -64,6 +67,65 @@ impl Choices for LightChoice {
     }
 }
 
+/// The trial form's "demonstrator" (of a social run's demo-trial): a kind of
+/// `Demonstrator`, shown by its command-line name (`--demonstrator KIND`); a stop-K
+/// probe's K is a number field of its own, below it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DemonstratorChoice {
+    Is(Demonstrator),
+    StopsAfterK,
+}
+
+/// The K a form offers for stop-K before one is typed.
+pub const STOP_AFTER_DEFAULT: u32 = 100;
+
+impl DemonstratorChoice {
+    /// The choice that shows `d`, and its K if it is stop-K.
+    pub fn of(d: Demonstrator) -> (DemonstratorChoice, Option<u32>) {
+        match d {
+            Demonstrator::StopsAfter(k) => (DemonstratorChoice::StopsAfterK, Some(k)),
+            d => (DemonstratorChoice::Is(d), None),
+        }
+    }
+    /// The demonstrator chosen, `k` the K of stop-K.
+    pub fn with(self, k: u32) -> Demonstrator {
+        match self {
+            DemonstratorChoice::Is(d) => d,
+            DemonstratorChoice::StopsAfterK => Demonstrator::StopsAfter(k),
+        }
+    }
+}
+
+impl Choices for DemonstratorChoice {
+    const ALL: &'static [DemonstratorChoice] = &[
+        DemonstratorChoice::Is(Demonstrator::Real),
+        DemonstratorChoice::Is(Demonstrator::Ghost),
+        DemonstratorChoice::Is(Demonstrator::Still),
+        DemonstratorChoice::Is(Demonstrator::Circle),
+        DemonstratorChoice::Is(Demonstrator::Walk),
+        DemonstratorChoice::StopsAfterK,
+    ];
+    fn label(self) -> String {
+        match self {
+            DemonstratorChoice::Is(d) => d.name(),
+            DemonstratorChoice::StopsAfterK => "stop-K (K below)".into(),
+        }
+    }
+}
+
+/// A form's demonstrator choice showing `d`, and the K field below it.
+fn demonstrator_fields(who: impl Into<FieldId>, k: impl Into<FieldId>, d: Demonstrator) -> [Field; 2] {
+    let (choice, stop) = DemonstratorChoice::of(d);
+    let k = Field::number(k, stop.unwrap_or(STOP_AFTER_DEFAULT) as u64, 0, u32::MAX as u64);
+    [Field::pick(who, choice), k]
+}
+
+/// The demonstrator a form's choice `who` and K field `k` give.
+fn demonstrator_of(f: &Form, who: impl Into<FieldId>, k: impl Into<FieldId>) -> Demonstrator {
+    let k = u32::try_from(f.number(k)).unwrap_or(u32::MAX);
+    f.pick::<DemonstratorChoice>(who).with(k)
+}
+
 /// The trial form's number of robots.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Robots(pub usize);
@@ -114,13 +176,14 @@ impl App {
                     Some((b, c)) => (TrialChoice::Social(b), LightChoice::Social(c)),
                     None => (TrialChoice::Alone(s.kind), LightChoice::Alone(s.light)),
                 };
-                let fields = vec![
+                let mut fields = vec![
                     Field::list(TrialField::Genome, &names, s.genome),
                     Field::pick(TrialField::Robots, Robots(s.robots)),
                     Field::pick(TrialField::Trial, trial),
                     Field::pick(TrialField::Light, light),
-                    Field::number(TrialField::Seed, s.seed, 0, u64::MAX / 16),
                 ];
+                fields.extend(demonstrator_fields(TrialField::Demonstrator, TrialField::StopAfter, s.demonstrator));
+                fields.push(Field::number(TrialField::Seed, s.seed, 0, u64::MAX / 16));
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Trial, "Step a trial", fields)));
             }
             FormKind::Evolve => {
@@ -190,17 +253,22 @@ impl App {
                 let Robots(robots) = f.pick(TrialField::Robots);
                 let genome = f.index(TrialField::Genome).unwrap_or(0);
                 let mut spec = TrialSpec { genome, robots, seed: f.number(TrialField::Seed), ..TrialSpec::default() };
+                let who = demonstrator_of(&f, TrialField::Demonstrator, TrialField::StopAfter);
                 match (f.pick(TrialField::Trial), f.pick(TrialField::Light)) {
                     (TrialChoice::Social(_), LightChoice::Alone(_)) => {
                         return refuse(self, "a social run needs a condition: FL, FR, BL or BR");
                     }
                     (TrialChoice::Social(b), LightChoice::Social(c)) => {
                         spec.social = Some((b, c));
+                        spec.demonstrator = who;
                         spec.robots = 2;
                         self.neurons.robot = 1;
                     }
                     (TrialChoice::Alone(_), LightChoice::Social(_)) => {
                         return refuse(self, "FL/FR/BL/BR are for social runs");
+                    }
+                    (TrialChoice::Alone(_), LightChoice::Alone(_)) if who != Demonstrator::Real => {
+                        return refuse(self, "the demonstrator is for social runs: set it to real");
                     }
                     (TrialChoice::Alone(kind), LightChoice::Alone(light)) => {
                         spec.kind = kind;
@@ -316,6 +384,25 @@ mod tests {
             "Fig. 6a: demo-length sweep, photo",
         ];
         assert_eq!(labels::<Battery>(), batteries);
+    }
+
+    /// The demonstrator choice shows the command line's names (each parses back to its
+    /// kind), and reads back every demonstrator it is opened on, stop-K with its K.
+    #[test]
+    fn the_demonstrator_choice_names_and_reads_back_every_kind() {
+        let shown = labels::<DemonstratorChoice>();
+        assert_eq!(shown, ["real", "ghost", "still", "circle", "walk", "stop-K (K below)"]);
+        for (c, l) in DemonstratorChoice::ALL.iter().zip(&shown) {
+            if let DemonstratorChoice::Is(d) = c {
+                assert_eq!(l.parse::<Demonstrator>(), Ok(*d));
+            }
+        }
+        use Demonstrator::*;
+        for d in [Real, Ghost, Still, Circle, Walk, StopsAfter(0), StopsAfter(250)] {
+            let [who, k] = demonstrator_fields(TrialField::Demonstrator, TrialField::StopAfter, d);
+            let f = Form::new(FormKind::Trial, "t", vec![who, k]);
+            assert_eq!(demonstrator_of(&f, TrialField::Demonstrator, TrialField::StopAfter), d);
+        }
     }
 
     /// A form is read by field name, wherever the field is: the attach form without

@@ -45,6 +45,10 @@ pub enum TrialField {
     Robots,
     Trial,
     Light,
+    /// A social run's demonstrator in the demo-trial (`DemonstratorChoice`),
+    Demonstrator,
+    /// and the K of a stop-K probe.
+    StopAfter,
     Seed,
 }
 
@@ -104,6 +108,8 @@ impl FieldId {
             Trial(TrialField::Robots) => "robots",
             Trial(TrialField::Trial) => "trial",
             Trial(TrialField::Light) => "light",
+            Trial(TrialField::Demonstrator) => "demonstrator",
+            Trial(TrialField::StopAfter) => "stop-K: K (steps)",
             Trial(TrialField::Seed) | Evolve(EvolveField::Seed) => "seed",
             Evolve(EvolveField::Phase) => "phase",
             Evolve(EvolveField::Generations) => "generations",

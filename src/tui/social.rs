@@ -1,12 +1,15 @@
 //! A social run to step in the lab: the very `Episode` the Table 2 battery scores
 //! (`posteval::repetition::episode`). The demonstrator's training trials (C-9), the
 //! demo-trial and the 8 copy-trials are stepped as segments (`[`/`]` jump between them).
-//! Seed S shows repetition 0 of `mimic post-eval social --seed S`.
+//! Seed S shows repetition 0 of `mimic post-eval social --seed S`; with a demonstrator
+//! other than the real one (the ghost or a probe, picked in the trial form), repetition 0
+//! of `mimic trial --social B --demonstrator KIND --seed S`.
 
 use super::trial_run::{Role, Segment, TrialInfo, TrialRun};
 use crate::brain::CtrnnParams;
 use crate::model::Model;
 use crate::posteval::repetition::{episode, RepSource};
+use crate::task::demo::Demonstrator;
 use crate::task::episode::{Episode, Stage};
 use crate::task::record::StepRecord;
 use crate::task::{Behaviour, Condition};
@@ -15,6 +18,7 @@ pub struct SocialRun {
     model: Model,
     behaviour: Behaviour,
     condition: Condition,
+    who: Demonstrator,
     ep: Episode<RepSource>,
     segments: Vec<Segment>,
     /// The last record of a demo- or copy-trial (shown once the episode is over).
@@ -22,15 +26,24 @@ pub struct SocialRun {
 }
 
 impl SocialRun {
-    pub fn new(model: &Model, params: &CtrnnParams, seed: u64, b: Behaviour, c: Condition) -> SocialRun {
+    /// Repetition 0 of seed `seed`, teaching `b` in condition `c`, with `who` in the
+    /// demo-trial.
+    pub fn new(
+        model: &Model,
+        params: &CtrnnParams,
+        seed: u64,
+        (b, c): (Behaviour, Condition),
+        who: Demonstrator,
+    ) -> SocialRun {
         // The battery's model, as `mimic trial --social` runs it (full-length demos).
         let model = model.for_batteries();
         let src = RepSource { seed, behaviour: b, condition: c, rep: 0 };
-        let ep = episode(&model, params, src, crate::task::demo::Demonstrator::Real, None);
+        let ep = episode(&model, params, src, who, None);
         let mut run = SocialRun {
             model,
             behaviour: b,
             condition: c,
+            who,
             last: record_of(&ep).expect("an episode starts with training"),
             ep,
             segments: vec![],
@@ -87,15 +100,18 @@ impl TrialRun for SocialRun {
         };
         let over = matches!(self.ep.stage, Stage::Done);
         let successes = self.ep.copies.iter().filter(|c| c.success).count();
+        // A demonstrator other than the real one is named in the label, all through the run.
+        let who = if self.who == Demonstrator::Real { String::new() } else { format!(" · {}", self.who.name()) };
         TrialInfo {
             // The Arena adds the name of the segment shown (`[`/`]` move between them).
-            label: format!("social {} {}{trained}", self.behaviour.name(), self.condition.name()),
+            label: format!("social {} {}{who}{trained}", self.behaviour.name(), self.condition.name()),
             segments: self.segments.clone(),
             goal_cm: self.model.cfg.goal_cm,
             far_factor: self.model.cfg.anti_goal_factor,
             max_steps: self.model.cfg.max_steps,
             end: over.then(|| format!("{successes}/{} copies succeeded", self.ep.rules.copies)),
             score: None,
+            demonstrator: Some(self.who),
         }
     }
 }

@@ -8,6 +8,7 @@ use crate::brain::CtrnnState;
 use crate::evolve::store::GenomeFile;
 use crate::model::Model;
 use crate::rng::{stream, Purpose};
+use crate::task::demo::Demonstrator;
 use crate::task::record::StepRecord;
 use crate::task::{setup, Behaviour, Condition, IndividualTrial, TrialKind};
 
@@ -56,6 +57,9 @@ pub struct TrialSpec {
     pub seed: u64,
     /// A social run (demonstrator training, demo-trial, 8 copy-trials) instead.
     pub social: Option<(Behaviour, Condition)>,
+    /// A social run's demonstrator in the demo-trial: as trained (`Real`), the ghost, or
+    /// a probe (`mimic trial --social --demonstrator KIND`).
+    pub demonstrator: Demonstrator,
 }
 
 impl Default for TrialSpec {
@@ -67,6 +71,7 @@ impl Default for TrialSpec {
             light: LightPlace::Random,
             seed: 1,
             social: None,
+            demonstrator: Demonstrator::Real,
         }
     }
 }
@@ -76,7 +81,7 @@ impl Default for TrialSpec {
 pub fn build(model: &Model, genome: &GenomeFile, spec: &TrialSpec) -> Box<dyn TrialRun> {
     let params = genome.genes.decode(model.cfg.dt);
     if let Some((b, c)) = spec.social {
-        return Box::new(super::social::SocialRun::new(model, &params, spec.seed, b, c));
+        return Box::new(super::social::SocialRun::new(model, &params, spec.seed, (b, c), spec.demonstrator));
     }
     let n = spec.robots.clamp(1, 3);
     let mut rng = stream(spec.seed, Purpose::SingleTrial, &[n as u64, 0]);

@@ -3,6 +3,7 @@
 //! trial the lab steps implements — `IndividualTrial` here, the social run in
 //! `social.rs`. `stepper.rs` builds one and steps it.
 
+use crate::task::demo::Demonstrator;
 use crate::task::record::StepRecord;
 use crate::task::{IndividualTrial, TrialKind};
 
@@ -39,6 +40,8 @@ pub struct TrialInfo {
     /// How it ended and its score, once over.
     pub end: Option<String>,
     pub score: Option<f64>,
+    /// A social run's demonstrator in the demo-trial (None: a trial without one).
+    pub demonstrator: Option<Demonstrator>,
 }
 
 /// A trial the lab can step. Phase-2 demo and copy trials implement this over the
@@ -76,6 +79,7 @@ impl TrialRun for IndividualTrial {
             max_steps: self.max_steps(),
             end: self.end.map(|e| format!("{e:?}")),
             score: self.end.map(|_| self.score()),
+            demonstrator: None,
         }
     }
 }

@@ -3,10 +3,13 @@
 //! trails, the light with its goal circle (goal_cm) and too-far circle (anti_goal_factor·d0), the tone while it
 //! sounds; zoom and follow. The title names the segment shown (training, demo, copy N),
 //! the bottom line says whose light distance `d` is, and `i` toggles a legend of every
-//! mark; how a trial ended is written inside the arena, wrapped, never cut.
+//! mark; how a trial ended is written inside the arena, wrapped, never cut. In a demo-trial
+//! whose demonstrator is not the trained one, it is labelled G (the ghost) or P (a probe)
+//! instead of D, and the legend says what it is (the run's label names it too).
 
 use super::frame;
 use crate::sim::robot::BODY_RADIUS_CM;
+use crate::task::demo::Demonstrator;
 use crate::tui::app::{App, View};
 use crate::tui::trial_run::{Role, TrialInfo};
 use ratatui::buffer::Buffer;
@@ -81,9 +84,10 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         Role::Learner => t.learner(),
         Role::Clone => t.clone_robot(i),
     };
+    let mark = demonstrator_mark(info, &seg.roles);
     let label = |i: usize, theta: f64| {
         let who = match seg.roles.get(i).copied().unwrap_or(Role::Clone) {
-            Role::Demonstrator => "D".to_string(),
+            Role::Demonstrator => mark.to_string(),
             Role::Learner => "L".to_string(),
             Role::Clone => format!("{}", i + 1),
         };
@@ -153,6 +157,24 @@ pub fn distance_of(roles: &[Role]) -> &'static str {
     }
 }
 
+/// The demonstrator of a demo-trial that is not the trained one: the ghost or a probe,
+/// as the run says (None: the trained one, or no demo-trial shown). Its training trials
+/// are the trained demonstrator's, taught as usual.
+fn stand_in(info: &TrialInfo, roles: &[Role]) -> Option<Demonstrator> {
+    let demo = roles.contains(&Role::Demonstrator) && roles.contains(&Role::Learner);
+    info.demonstrator.filter(|d| demo && *d != Demonstrator::Real)
+}
+
+/// The demonstrator's label in the arena: D as trained, G the ghost, P a probe (its
+/// wheels scripted: still, stop-K, circle, walk).
+pub fn demonstrator_mark(info: &TrialInfo, roles: &[Role]) -> &'static str {
+    match stand_in(info, roles) {
+        None | Some(Demonstrator::Real) => "D",
+        Some(Demonstrator::Ghost) => "G",
+        Some(_) => "P",
+    }
+}
+
 /// The arrow of a heading (radians, counter-clockwise from +x, y up), 8 ways.
 pub fn arrow(theta: f64, ascii: bool) -> &'static str {
     const U: [&str; 8] = ["→", "↗", "↑", "↖", "←", "↙", "↓", "↘"];
@@ -175,11 +197,20 @@ pub fn legend(app: &App, info: &TrialInfo, roles: &[Role]) -> Vec<String> {
         "1" => "robot 1's",
         _ => "the robots' centroid's",
     };
-    let robots =
-        if roles.iter().any(|r| *r != Role::Clone) { "D demonstrator · L learner" } else { "1 2 3 the clones" };
-    vec![
+    let shown = stand_in(info, roles);
+    let robots = match (shown, roles.iter().any(|r| *r != Role::Clone)) {
+        (Some(d), _) => format!("{}: {} · L learner", demonstrator_mark(info, roles), d.describe()),
+        (None, true) => "D demonstrator · L learner".into(),
+        (None, false) => "1 2 3 the clones".into(),
+    };
+    let mut v = vec![
         format!("{sun} light · small ring: the {} cm goal · large ring: {}·d0, too far", info.goal_cm, info.far_factor),
         format!("{dot}{arr} robot and heading · {robots} · dots: trails"),
-        format!("d: {who} distance to the light · i hides this"),
-    ]
+    ];
+    // A run whose demo-trial has another demonstrator says which on its other segments too.
+    if let Some(d) = info.demonstrator.filter(|d| *d != Demonstrator::Real && shown.is_none()) {
+        v.push(format!("demonstrator in the demo: {}", d.describe()));
+    }
+    v.push(format!("d: {who} distance to the light · i hides this"));
+    v
 }
