@@ -200,7 +200,12 @@ fn evolve_and_battery_forms_queue_requests() {
     a.key(code(KeyCode::Enter));
     assert_eq!(
         a.requests.pop(),
-        Some(Request::Battery { kind: mimic::tui::batteries::Battery::Individual, genome: 0, reps: 1000 })
+        Some(Request::Battery {
+            kind: mimic::tui::batteries::Battery::Individual,
+            genome: 0,
+            reps: 1000,
+            demonstrator: mimic::task::demo::Demonstrator::Real,
+        })
     );
     a.job = Some(Default::default());
     a.key(k('C'));

@@ -43,7 +43,12 @@ fn a_battery_progress_and_table_stay_in_view_until_dismissed() {
     a.key(code(KeyCode::Enter));
     assert_eq!(
         a.requests.pop(),
-        Some(Request::Battery { kind: mimic::tui::batteries::Battery::Individual, genome: 0, reps: 1000 })
+        Some(Request::Battery {
+            kind: mimic::tui::batteries::Battery::Individual,
+            genome: 0,
+            reps: 1000,
+            demonstrator: mimic::task::demo::Demonstrator::Real,
+        })
     );
     assert!(a.tables_popup);
     a.job = Some(mimic::tui::job::JobProgress {
@@ -130,7 +135,11 @@ fn plain_words_for_trial_ends_and_batteries() {
     assert_eq!(mimic::tui::stepper::end_text("8/8 copies succeeded"), "8/8 copies succeeded");
     let a = lab(false);
     let names: Vec<String> = (0..6)
-        .map(|i| mimic::tui::batteries::make(mimic::tui::batteries::ALL[i], &a.genomes[0], 10).unwrap().name())
+        .map(|i| {
+            mimic::tui::batteries::make(mimic::tui::batteries::ALL[i], &a.genomes[0], 10, Default::default())
+                .unwrap()
+                .name()
+        })
         .collect();
     for n in &names {
         for internal in ["Individual", "SweepAnti", "SweepPhoto", "SocialAnti", "Control ·"] {

@@ -64,6 +64,9 @@ fn overlays_and_small_screens() {
     app.act(Action::NewRun);
     insta::assert_snapshot!("evolve_form_80x24", screen(&app, 80, 24));
     app.dialog = None;
+    app.act(Action::Battery);
+    insta::assert_snapshot!("battery_form_80x24", screen(&app, 80, 24));
+    app.dialog = None;
     let s = screen(&app, 50, 12);
     assert!(s.contains("enlarge the terminal to at least 60×16"), "{s}");
     insta::assert_snapshot!("too_small_50x12", s);

@@ -57,7 +57,7 @@ fn shipped_genomes_carry_the_settings_their_saved_files_resolve_to() {
 fn the_labs_table_1_is_the_clis_for_the_same_genome() {
     let genomes = shipped::genomes();
     let g = &genomes[0];
-    let t = batteries::make(Battery::Individual, g, 20)
+    let t = batteries::make(Battery::Individual, g, 20, Default::default())
         .unwrap()
         .run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false))
         .unwrap();
@@ -86,7 +86,7 @@ fn the_labs_table_1_is_the_clis_for_the_same_genome() {
     // repetitions of this agent.)
     let mut other = g.clone();
     other.model = mimic::model::Model::new(Config { goal_cm: 8.0, ..g.model.cfg.clone() }).unwrap();
-    let d = batteries::make(Battery::Individual, &other, 20)
+    let d = batteries::make(Battery::Individual, &other, 20, Default::default())
         .unwrap()
         .run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false))
         .unwrap();

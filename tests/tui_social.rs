@@ -6,11 +6,12 @@ mod tui_support;
 
 use crossterm::event::{KeyCode, KeyEvent};
 use mimic::posteval::repetition::{episode, RepSource};
+use mimic::posteval::{social, Options};
 use mimic::task::demo::Demonstrator;
 use mimic::task::episode::Stage;
 use mimic::task::{Behaviour, Condition};
-use mimic::tui::app::App;
-use mimic::tui::batteries;
+use mimic::tui::app::{App, Request};
+use mimic::tui::batteries::{self, Battery};
 use mimic::tui::forms::Dialog;
 use mimic::tui::job::JobProgress;
 use mimic::tui::keys::Action;
@@ -152,7 +153,7 @@ fn social_arena_and_neurons_draw_on_every_segment() {
 fn a_battery_job_returns_its_table_in_the_papers_layout() {
     let app = lab(false);
     for (i, kind) in [(0, TableKind::Individual), (3, TableKind::SocialAnti)] {
-        let mut job = batteries::make(batteries::ALL[i], &app.genomes[0], 2).unwrap();
+        let mut job = batteries::make(batteries::ALL[i], &app.genomes[0], 2, Demonstrator::Real).unwrap();
         let p = Mutex::new(JobProgress::default());
         let t = job.run(&p, &AtomicBool::new(false)).unwrap();
         assert_eq!(t.kind, kind);
@@ -160,11 +161,11 @@ fn a_battery_job_returns_its_table_in_the_papers_layout() {
         let g = p.lock().unwrap().clone();
         assert!(g.total > 0 && g.done == g.total, "{g:?}");
     }
-    let mut job = batteries::make(batteries::ALL[1], &app.genomes[0], 50).unwrap();
+    let mut job = batteries::make(batteries::ALL[1], &app.genomes[0], 50, Demonstrator::Real).unwrap();
     let r = job.run(&Mutex::new(JobProgress::default()), &AtomicBool::new(true));
     assert_eq!(r.unwrap_err(), "cancelled");
     let mut app = app;
-    let t = batteries::make(batteries::ALL[0], &app.genomes[0], 2)
+    let t = batteries::make(batteries::ALL[0], &app.genomes[0], 2, Demonstrator::Real)
         .unwrap()
         .run(&Mutex::new(Default::default()), &AtomicBool::new(false));
     app.on_job_done("Table 1 (individual learning)".into(), t);
@@ -276,4 +277,46 @@ fn the_ghost_is_marked_and_the_demonstrator_is_refused_for_individual_trials() {
     press(&mut app, KeyCode::Enter);
     assert_eq!(app.stepper.spec.demonstrator, Demonstrator::StopsAfter(40));
     assert!(app.stepper.info.label.contains("stop-40"), "{}", app.stepper.info.label);
+}
+
+#[test]
+fn a_table_2_battery_runs_with_the_demonstrator_picked() {
+    let mut app = lab(false);
+    app.act(Action::Battery);
+    set(&mut app, "demonstrator", "circle");
+    press(&mut app, KeyCode::Enter);
+    match &app.dialog {
+        Some(Dialog::Form(f)) => assert!(f.error.as_deref().unwrap_or("").contains("Table 2"), "{f:?}"),
+        d => panic!("Table 1 with a circling probe was not refused: {d:?}"),
+    }
+    set(&mut app, "battery", "Table 2: social, antiphototaxis");
+    press(&mut app, KeyCode::Enter);
+    let asked =
+        Request::Battery { kind: Battery::SocialAnti, genome: 0, reps: 1000, demonstrator: Demonstrator::Circle };
+    assert_eq!(app.requests.pop(), Some(asked));
+    assert!(batteries::make(Battery::Individual, &app.genomes[0], 2, Demonstrator::Circle).is_err());
+    // The job runs the library's Table 2 with that demonstrator, and its header says so
+    // (phototaxis: shown a circling probe, the learner does not go to the light as often).
+    let g = &app.genomes[0];
+    let run = |who| {
+        let mut job = batteries::make(Battery::SocialPhoto, g, 2, who).unwrap();
+        (job.name(), job.run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false)).unwrap())
+    };
+    let (name, t) = run(Demonstrator::Circle);
+    assert!(name.ends_with("· demonstrator circle"), "{name}");
+    assert!(t.about.starts_with("demonstrator circle · shipped/7021/agent-1 · 2 repetitions"), "{}", t.about);
+    let opt = Options { reps: 2, seed: batteries::SEED, threads: 1 };
+    let params = g.file.genes.decode(g.model.cfg.dt);
+    let spec =
+        social::Spec { behaviours: &[Behaviour::Phototaxis], demonstrator: Demonstrator::Circle, control: false };
+    let lib = social::run(&g.model, &params, &opt, spec, &AtomicBool::new(false), |_, _| {}).unwrap();
+    let fl = lib.rows.iter().find(|r| r.condition == Condition::ALL[0]).unwrap();
+    assert_eq!(t.ours[0].values[..4], [Some(fl.s), Some(fl.e3), Some(fl.e4), Some(fl.e5)]);
+    let (real_name, real) = run(Demonstrator::Real);
+    assert!(
+        !real_name.contains("demonstrator") && !real.about.contains("demonstrator"),
+        "{real_name} / {}",
+        real.about
+    );
+    assert_ne!(real.ours, t.ours, "the circling probe's table is the real demonstrator's");
 }

@@ -122,6 +122,8 @@ pub enum Request {
         kind: crate::tui::batteries::Battery,
         genome: usize,
         reps: u64,
+        /// Table 2's demonstrator (`Real` for the other batteries).
+        demonstrator: crate::task::demo::Demonstrator,
     },
     CancelJob,
 }

@@ -1,13 +1,15 @@
 //! The plug between the Battery menu and `posteval`: a menu choice becomes a `Job`
 //! that runs the battery's own `run` (the same as `mimic post-eval`) on a worker, with
 //! progress through the job's lock and the cancel flag (`C`, then `y`), and returns its table
-//! in the paper's layout.
+//! in the paper's layout. Table 2's batteries take a demonstrator (the trained one, the
+//! ghost or a probe, as `social::Spec` does); their name and table say which when it is
+//! not the trained one.
 
 use super::job::{Job, JobProgress};
 use super::results::{Row, TableKind, TableView};
 use super::shipped::NamedGenome;
 use crate::posteval::{individual, social, sweep, Options};
-use crate::task::demo::Condition;
+use crate::task::demo::{Condition, Demonstrator};
 use crate::task::Behaviour;
 use crate::Error;
 use std::sync::atomic::AtomicBool;
@@ -47,6 +49,10 @@ impl Battery {
             Battery::SweepPhoto => "demo-length sweep, phototaxis",
         }
     }
+    /// Whether its demo-trials have a demonstrator to pick (Table 2 and its twins).
+    pub fn demonstrated(self) -> bool {
+        matches!(self, Battery::SocialAnti | Battery::SocialPhoto | Battery::Control)
+    }
     /// The table it fills.
     pub fn table(self) -> TableKind {
         match self {
@@ -69,12 +75,22 @@ struct BatteryJob {
     battery: Battery,
     genome: NamedGenome,
     reps: u32,
+    demonstrator: Demonstrator,
 }
 
-/// The job for `battery`.
-pub fn make(battery: Battery, genome: &NamedGenome, reps: u64) -> Result<Box<dyn Job>, String> {
+/// The job for `battery`, with `demonstrator` in its demo-trials (only `Real` for a
+/// battery without any: `Battery::demonstrated`).
+pub fn make(
+    battery: Battery,
+    genome: &NamedGenome,
+    reps: u64,
+    demonstrator: Demonstrator,
+) -> Result<Box<dyn Job>, String> {
     let reps = u32::try_from(reps).map_err(|_| "too many repetitions".to_string())?;
-    Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps }))
+    if !battery.demonstrated() && demonstrator != Demonstrator::Real {
+        return Err(format!("{} has no demonstrator to replace by {demonstrator}", battery.name()));
+    }
+    Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps, demonstrator }))
 }
 
 /// A Table-2 row's 8 cells with only the two S columns (F, B) filled.
@@ -92,7 +108,10 @@ fn vals(v: &[f64]) -> Vec<Option<f64>> {
 impl Job for BatteryJob {
     fn name(&self) -> String {
         let g = self.genome.name.strip_prefix("shipped/").unwrap_or(&self.genome.name);
-        format!("{} · {g}", self.battery.name())
+        match self.demonstrator {
+            Demonstrator::Real => format!("{} · {g}", self.battery.name()),
+            d => format!("{} · {g} · demonstrator {d}", self.battery.name()),
+        }
     }
 
     fn run(&mut self, progress: &Mutex<JobProgress>, cancel: &AtomicBool) -> Result<TableView, String> {
@@ -112,11 +131,16 @@ impl Job for BatteryJob {
         // The genome's settings that differ from the defaults are named with its numbers
         // (as a replication's report names them): at least the kernel, when not the default.
         let changed = self.genome.model.for_batteries().cfg.differences_from_default();
-        let about = format!(
+        let mut about = format!(
             "{name} · {} repetitions · seed {SEED} · {}",
             self.reps,
             if changed.is_empty() { "default settings".to_string() } else { changed.join(", ") }
         );
+        // The table's header names a demonstrator that is not the trained one, first (a
+        // narrow pane cuts the line's end).
+        if self.demonstrator != Demonstrator::Real {
+            about = format!("demonstrator {} · {about}", self.demonstrator);
+        }
         match self.battery {
             Battery::Individual => {
                 let t = individual::run(&self.genome.model, &params, &opt, cancel, report).map_err(err)?;
@@ -152,7 +176,7 @@ impl Job for BatteryJob {
                     Battery::Control => (Behaviour::Antiphototaxis, TableKind::SocialAnti, true),
                     _ => (Behaviour::Antiphototaxis, TableKind::SocialAnti, false),
                 };
-                let spec = social::Spec { behaviours: &[b], control, ..Default::default() };
+                let spec = social::Spec { behaviours: &[b], demonstrator: self.demonstrator, control };
                 let t = social::run(&self.genome.model, &params, &opt, spec, cancel, report).map_err(err)?;
                 let by = |front, demonstrator_left| {
                     let c = Condition { front, demonstrator_left };

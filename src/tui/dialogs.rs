@@ -67,9 +67,9 @@ impl Choices for LightChoice {
     }
 }
 
-/// The trial form's "demonstrator" (of a social run's demo-trial): a kind of
-/// `Demonstrator`, shown by its command-line name (`--demonstrator KIND`); a stop-K
-/// probe's K is a number field of its own, below it.
+/// The "demonstrator" of the trial form (a social run) and the battery form (Table 2):
+/// a kind of `Demonstrator`, shown by its command-line name (`--demonstrator KIND`); a
+/// stop-K probe's K is a number field of its own, below it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DemonstratorChoice {
     Is(Demonstrator),
@@ -215,11 +215,13 @@ impl App {
             FormKind::Battery => {
                 self.refresh_genomes();
                 let names = self.genome_names();
-                let fields = vec![
+                let mut fields = vec![
                     Field::pick(BatteryField::Battery, Battery::Individual),
                     Field::list(BatteryField::Genome, &names, self.stepper.spec.genome),
-                    Field::number(BatteryField::Repetitions, 1000, 1, 100_000),
                 ];
+                let real = Demonstrator::Real;
+                fields.extend(demonstrator_fields(BatteryField::Demonstrator, BatteryField::StopAfter, real));
+                fields.push(Field::number(BatteryField::Repetitions, 1000, 1, 100_000));
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Battery, "Post-evaluation battery", fields)));
             }
         }
@@ -314,9 +316,13 @@ impl App {
                 self.requests.push(Request::Attach(p));
             }
             FormKind::Battery => {
+                let b: Battery = f.pick(BatteryField::Battery);
+                let demonstrator = demonstrator_of(&f, BatteryField::Demonstrator, BatteryField::StopAfter);
+                if !b.demonstrated() && demonstrator != Demonstrator::Real {
+                    return refuse(self, "the demonstrator is for the Table 2 batteries: set it to real");
+                }
                 self.dialog = None;
                 // Its progress, then its table, in view whatever the layout.
-                let b: Battery = f.pick(BatteryField::Battery);
                 if !self.tables.iter().any(|t| t.kind == b.table()) {
                     self.put_table(super::results::TableView::empty(b.table()));
                 }
@@ -325,6 +331,7 @@ impl App {
                     kind: b,
                     genome: f.index(BatteryField::Genome).unwrap_or(0),
                     reps: f.number(BatteryField::Repetitions),
+                    demonstrator,
                 });
             }
         }

@@ -75,6 +75,9 @@ pub enum AttachField {
 pub enum BatteryField {
     Battery,
     Genome,
+    /// Table 2's demonstrator (`DemonstratorChoice`), and the K of a stop-K probe.
+    Demonstrator,
+    StopAfter,
     Repetitions,
 }
 
@@ -108,8 +111,8 @@ impl FieldId {
             Trial(TrialField::Robots) => "robots",
             Trial(TrialField::Trial) => "trial",
             Trial(TrialField::Light) => "light",
-            Trial(TrialField::Demonstrator) => "demonstrator",
-            Trial(TrialField::StopAfter) => "stop-K: K (steps)",
+            Trial(TrialField::Demonstrator) | Battery(BatteryField::Demonstrator) => "demonstrator",
+            Trial(TrialField::StopAfter) | Battery(BatteryField::StopAfter) => "stop-K: K (steps)",
             Trial(TrialField::Seed) | Evolve(EvolveField::Seed) => "seed",
             Evolve(EvolveField::Phase) => "phase",
             Evolve(EvolveField::Generations) => "generations",

@@ -301,8 +301,9 @@ fn event_loop(
                         Err(e) => app.notice = Some(e.to_string()),
                     }
                 }
-                Request::Battery { kind, genome, reps } => {
-                    match batteries::make(kind, &app.genomes[genome.min(app.genomes.len() - 1)], reps) {
+                Request::Battery { kind, genome, reps, demonstrator } => {
+                    let g = &app.genomes[genome.min(app.genomes.len() - 1)];
+                    match batteries::make(kind, g, reps, demonstrator) {
                         Ok(j) => jobs.spawn(j),
                         Err(e) => app.dialog = Some(Dialog::Message(e)),
                     }
