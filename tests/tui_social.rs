@@ -289,12 +289,19 @@ fn a_table_2_battery_runs_with_the_demonstrator_picked() {
         Some(Dialog::Form(f)) => assert!(f.error.as_deref().unwrap_or("").contains("Table 2"), "{f:?}"),
         d => panic!("Table 1 with a circling probe was not refused: {d:?}"),
     }
+    set(&mut app, "battery", "Table 2 + no-contact control");
+    press(&mut app, KeyCode::Enter);
+    assert!(matches!(&app.dialog, Some(Dialog::Form(f)) if f.error.is_some()), "{:?}", app.dialog);
     set(&mut app, "battery", "Table 2: social, antiphototaxis");
     press(&mut app, KeyCode::Enter);
     let asked =
         Request::Battery { kind: Battery::SocialAnti, genome: 0, reps: 1000, demonstrator: Demonstrator::Circle };
     assert_eq!(app.requests.pop(), Some(asked));
-    assert!(batteries::make(Battery::Individual, &app.genomes[0], 2, Demonstrator::Circle).is_err());
+    // Table 1 has no demonstrator; the controls' battery keeps the trained one.
+    for b in [Battery::Individual, Battery::Control, Battery::SweepAnti] {
+        assert!(batteries::make(b, &app.genomes[0], 2, Demonstrator::Circle).is_err(), "{b:?}");
+    }
+    assert!(batteries::make(Battery::Control, &app.genomes[0], 2, Demonstrator::Real).is_ok());
     // The job runs the library's Table 2 with that demonstrator, and its header says so
     // (phototaxis: shown a circling probe, the learner does not go to the light as often).
     let g = &app.genomes[0];

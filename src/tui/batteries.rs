@@ -1,7 +1,7 @@
 //! The plug between the Battery menu and `posteval`: a menu choice becomes a `Job`
 //! that runs the battery's own `run` (the same as `mimic post-eval`) on a worker, with
 //! progress through the job's lock and the cancel flag (`C`, then `y`), and returns its table
-//! in the paper's layout. Table 2's batteries take a demonstrator (the trained one, the
+//! in the paper's layout. Table 2 and Table 2' take a demonstrator (the trained one, the
 //! ghost or a probe, as `social::Spec` does); their name and table say which when it is
 //! not the trained one.
 
@@ -49,9 +49,11 @@ impl Battery {
             Battery::SweepPhoto => "demo-length sweep, phototaxis",
         }
     }
-    /// Whether its demo-trials have a demonstrator to pick (Table 2 and its twins).
-    pub fn demonstrated(self) -> bool {
-        matches!(self, Battery::SocialAnti | Battery::SocialPhoto | Battery::Control)
+    /// Whether it takes a demonstrator other than the trained one: Table 2 and Table 2'.
+    /// Not the controls' battery, whose S_control and S_still stand beside the trained
+    /// demonstrator's S (as `post-eval social` takes no `--demonstrator` with `--control`).
+    pub fn takes_demonstrator(self) -> bool {
+        matches!(self, Battery::SocialAnti | Battery::SocialPhoto)
     }
     /// The table it fills.
     pub fn table(self) -> TableKind {
@@ -78,8 +80,8 @@ struct BatteryJob {
     demonstrator: Demonstrator,
 }
 
-/// The job for `battery`, with `demonstrator` in its demo-trials (only `Real` for a
-/// battery without any: `Battery::demonstrated`).
+/// The job for `battery`, with `demonstrator` in its demo-trials (only `Real` unless
+/// `Battery::takes_demonstrator`).
 pub fn make(
     battery: Battery,
     genome: &NamedGenome,
@@ -87,8 +89,8 @@ pub fn make(
     demonstrator: Demonstrator,
 ) -> Result<Box<dyn Job>, String> {
     let reps = u32::try_from(reps).map_err(|_| "too many repetitions".to_string())?;
-    if !battery.demonstrated() && demonstrator != Demonstrator::Real {
-        return Err(format!("{} has no demonstrator to replace by {demonstrator}", battery.name()));
+    if !battery.takes_demonstrator() && demonstrator != Demonstrator::Real {
+        return Err(format!("{} runs with the real demonstrator only, not {demonstrator}", battery.name()));
     }
     Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps, demonstrator }))
 }

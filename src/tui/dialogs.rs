@@ -67,7 +67,7 @@ impl Choices for LightChoice {
     }
 }
 
-/// The "demonstrator" of the trial form (a social run) and the battery form (Table 2):
+/// The "demonstrator" of the trial form (a social run) and the battery form (Table 2, 2'):
 /// a kind of `Demonstrator`, shown by its command-line name (`--demonstrator KIND`); a
 /// stop-K probe's K is a number field of its own, below it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -318,8 +318,8 @@ impl App {
             FormKind::Battery => {
                 let b: Battery = f.pick(BatteryField::Battery);
                 let demonstrator = demonstrator_of(&f, BatteryField::Demonstrator, BatteryField::StopAfter);
-                if !b.demonstrated() && demonstrator != Demonstrator::Real {
-                    return refuse(self, "the demonstrator is for the Table 2 batteries: set it to real");
+                if !b.takes_demonstrator() && demonstrator != Demonstrator::Real {
+                    return refuse(self, "only Table 2 and 2' take another demonstrator: set it to real");
                 }
                 self.dialog = None;
                 // Its progress, then its table, in view whatever the layout.
