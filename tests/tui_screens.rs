@@ -64,6 +64,9 @@ fn overlays_and_small_screens() {
     app.act(Action::NewRun);
     insta::assert_snapshot!("evolve_form_80x24", screen(&app, 80, 24));
     app.dialog = None;
+    app.act(Action::Battery);
+    insta::assert_snapshot!("battery_form_80x24", screen(&app, 80, 24));
+    app.dialog = None;
     let s = screen(&app, 50, 12);
     assert!(s.contains("enlarge the terminal to at least 60×16"), "{s}");
     insta::assert_snapshot!("too_small_50x12", s);
@@ -78,4 +81,25 @@ fn neurons_enlarged_rates_and_a_running_job() {
     insta::assert_snapshot!("neurons_enlarged_rates_80x24", pane(PaneKind::Neurons, &app, 80, 24));
     app.job = Some(mimic::tui::job::JobProgress { name: "Table 1".into(), done: 250, total: 1000 });
     insta::assert_snapshot!("tables_with_progress_80x24", pane(PaneKind::Tables, &app, 80, 24));
+}
+
+/// A social run with a circling probe, in its demo-trial: the probe is P, the title names
+/// it, and so does the legend (`i`).
+#[test]
+fn a_probe_demonstrator_in_the_arena() {
+    let mut app = lab(false);
+    let social = Some((mimic::task::Behaviour::Antiphototaxis, mimic::task::Condition::ALL[2]));
+    let who = mimic::task::demo::Demonstrator::Circle;
+    app.start_trial(mimic::tui::stepper::TrialSpec { social, demonstrator: who, ..Default::default() });
+    app.stepper.playing = false;
+    app.neurons.robot = 1;
+    while app.stepper.info.segments[app.stepper.segs[app.stepper.cursor]].name != "demo" {
+        app.stepper.next_segment();
+    }
+    for _ in 0..150 {
+        app.stepper.forward();
+    }
+    insta::assert_snapshot!("arena_circle_probe_80x24", screen(&app, 80, 24));
+    app.arena.legend = true;
+    insta::assert_snapshot!("arena_circle_probe_legend_80x24", screen(&app, 80, 24));
 }

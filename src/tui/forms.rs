@@ -45,6 +45,10 @@ pub enum TrialField {
     Robots,
     Trial,
     Light,
+    /// A social run's demonstrator in the demo-trial (`DemonstratorChoice`),
+    Demonstrator,
+    /// and the K of a stop-K probe.
+    StopAfter,
     Seed,
 }
 
@@ -71,6 +75,9 @@ pub enum AttachField {
 pub enum BatteryField {
     Battery,
     Genome,
+    /// Table 2's demonstrator (`DemonstratorChoice`), and the K of a stop-K probe.
+    Demonstrator,
+    StopAfter,
     Repetitions,
 }
 
@@ -104,6 +111,8 @@ impl FieldId {
             Trial(TrialField::Robots) => "robots",
             Trial(TrialField::Trial) => "trial",
             Trial(TrialField::Light) => "light",
+            Trial(TrialField::Demonstrator) | Battery(BatteryField::Demonstrator) => "demonstrator",
+            Trial(TrialField::StopAfter) | Battery(BatteryField::StopAfter) => "stop-K: K (steps)",
             Trial(TrialField::Seed) | Evolve(EvolveField::Seed) => "seed",
             Evolve(EvolveField::Phase) => "phase",
             Evolve(EvolveField::Generations) => "generations",
