@@ -55,8 +55,10 @@ pub fn fitness_samples_with(
         }
         Phase::Two => {
             // The gates in lanes, then each evaluation's demo/copy pairs (as a run does).
-            let setups: Vec<phase2::Setups> =
-                (0..reps).into_par_iter().map(|r| phase2::Setups::new(model, seed, r as u64, salt).with_demonstrator(who)).collect();
+            let setups: Vec<phase2::Setups> = (0..reps)
+                .into_par_iter()
+                .map(|r| phase2::Setups::new(model, seed, r as u64, salt).with_demonstrator(who))
+                .collect();
             let params = genome.decode(model.cfg.dt);
             let jobs: Vec<batch::phase2::Job> = (0..reps as usize)
                 .map(|r| batch::phase2::Job {

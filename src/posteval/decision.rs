@@ -337,6 +337,23 @@ pub fn verdict(t: &DecisionTable, c: Condition) -> Option<Verdict> {
     })
 }
 
+/// The verdict in a few words, for the lab's status line: "imitating" (all four
+/// conditions), "imitating in N of 4", or else "cued, not imitating" (a robot's presence
+/// cues it somewhere), "no robot needed", "not learnt" or "not imitating".
+pub fn label(t: &DecisionTable) -> String {
+    let v: Vec<Verdict> = Condition::ALL.iter().filter_map(|&c| verdict(t, c)).collect();
+    let n = v.iter().filter(|&&x| x == Verdict::Imitates).count();
+    let any = |x: Verdict| v.contains(&x);
+    match n {
+        4 => "imitating".into(),
+        n if n > 0 => format!("imitating in {n} of 4"),
+        _ if any(Verdict::Cued) => "cued, not imitating".into(),
+        _ if any(Verdict::NoRobotNeeded) => "no robot needed".into(),
+        _ if v.iter().all(|&x| x == Verdict::NotLearnt) => "not learnt".into(),
+        _ => "not imitating".into(),
+    }
+}
+
 /// The learnt rule in one sentence, from the per-condition [`verdict`]s and the means
 /// over the four conditions of antiphototaxis after a real antiphototaxis demonstration
 /// (A), a ghost (G), a still probe (St), a circling probe and a random walk, and of
@@ -351,11 +368,19 @@ pub fn rule(t: &DecisionTable) -> String {
     let anti = |d| t.mean(Shown { taught: Behaviour::Antiphototaxis, demonstrator: d }, 1).unwrap_or(f64::NAN);
     let (a, g, st) = (anti(Demonstrator::Real), anti(Demonstrator::Ghost), anti(Demonstrator::Still));
     let opt = |d: Demonstrator, what: &str| {
-        t.mean(Shown { taught: Behaviour::Antiphototaxis, demonstrator: d }, 1).map(|x| format!(", {what} {x:.2}")).unwrap_or_default()
+        t.mean(Shown { taught: Behaviour::Antiphototaxis, demonstrator: d }, 1)
+            .map(|x| format!(", {what} {x:.2}"))
+            .unwrap_or_default()
     };
-    let moving = format!("{}{}", opt(Demonstrator::Circle, "after a circling probe"), opt(Demonstrator::Walk, "after a random walk"));
+    let moving = format!(
+        "{}{}",
+        opt(Demonstrator::Circle, "after a circling probe"),
+        opt(Demonstrator::Walk, "after a random walk")
+    );
     let photo = t.mean(Shown { taught: Behaviour::Phototaxis, demonstrator: Demonstrator::Real }, 0);
-    let photo = photo.map(|p| format!("; after a real phototaxis demonstration it does phototaxis in {p:.2}")).unwrap_or_default();
+    let photo = photo
+        .map(|p| format!("; after a real phototaxis demonstration it does phototaxis in {p:.2}"))
+        .unwrap_or_default();
     let names = |v: Verdict| -> Vec<&str> {
         Condition::ALL.iter().zip(&verdicts).filter(|(_, &x)| x == v).map(|(c, _)| c.name()).collect()
     };
@@ -402,9 +427,10 @@ mod tests {
     fn table(per: [[f64; 4]; 4]) -> DecisionTable {
         let mut rows = vec![];
         for (ci, &condition) in Condition::ALL.iter().enumerate() {
-            for (k, d) in [Demonstrator::Real, Demonstrator::Ghost, Demonstrator::Still, Demonstrator::Walk, Demonstrator::Circle]
-                .into_iter()
-                .enumerate()
+            for (k, d) in
+                [Demonstrator::Real, Demonstrator::Ghost, Demonstrator::Still, Demonstrator::Walk, Demonstrator::Circle]
+                    .into_iter()
+                    .enumerate()
             {
                 let anti = (per[ci][k.min(3)] * 100.0).round() as u64;
                 let cell = Cell { copy_trials: 100, photo: 100 - anti, anti, neither: 0, reps: 100, sq: [0; 3] };
@@ -421,13 +447,23 @@ mod tests {
         let all = rule(&table([imitator; 4]));
         assert!(all.starts_with("imitates antiphototaxis in all four conditions"), "{all}");
         let three = rule(&table([imitator, imitator, cue, imitator]));
-        assert!(three.starts_with("imitates antiphototaxis in 3 of 4 conditions (FL, FR, BR); in BL antiphototaxis is cued"), "{three}");
+        assert!(
+            three
+                .starts_with("imitates antiphototaxis in 3 of 4 conditions (FL, FR, BR); in BL antiphototaxis is cued"),
+            "{three}"
+        );
         let none = rule(&table([cue; 4]));
-        assert!(none.starts_with("antiphototaxis is cued by a robot's presence in 4 of 4 conditions, imitated in none"), "{none}");
+        assert!(
+            none.starts_with("antiphototaxis is cued by a robot's presence in 4 of 4 conditions, imitated in none"),
+            "{none}"
+        );
         let clock = rule(&table([[0.9, 0.8, 0.9, 0.9]; 4]));
         assert!(clock.starts_with("antiphototaxis needs no robot to sense"), "{clock}");
         assert!(rule(&table([[0.1, 0.0, 0.0, 0.0]; 4])).starts_with("antiphototaxis is not learnt"));
         // The ghost gap is the causal rule's 0.8: 0.95 − 0.2 = 0.75 is not imitation.
         assert_eq!(verdict(&table([[0.95, 0.2, 0.1, 0.1]; 4]), Condition::ALL[0]), Some(Verdict::Partly));
+        assert_eq!(label(&table([imitator; 4])), "imitating");
+        assert_eq!(label(&table([imitator, imitator, cue, imitator])), "imitating in 3 of 4");
+        assert_eq!(label(&table([cue; 4])), "cued, not imitating");
     }
 }

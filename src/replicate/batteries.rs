@@ -46,7 +46,14 @@ pub fn load_decision(out: &Path, rank: u32, agent: &Candidate) -> Option<Decisio
 }
 
 /// Measures and writes rank `rank`'s decision table (RON, CSV, text) at `opt`.
-fn write_decision(out: &Path, model: &Model, rank: u32, agent: &Candidate, opt: &Options, stop: &AtomicBool) -> Result<()> {
+fn write_decision(
+    out: &Path,
+    model: &Model,
+    rank: u32,
+    agent: &Candidate,
+    opt: &Options,
+    stop: &AtomicBool,
+) -> Result<()> {
     let params = agent.genome.genes.decode(model.cfg.dt);
     let table = decision::run(model, &params, opt, &decision::kinds(&decision::STOPS), stop, |_, _| {})?;
     let dir = out.join("batteries");
@@ -54,7 +61,6 @@ fn write_decision(out: &Path, model: &Model, rank: u32, agent: &Candidate, opt: 
     write_atomic(&dir.join(format!("decision-agent-{rank}.txt")), decision::text(&table).as_bytes())?;
     save_ron(&decision_path(out, rank), &Decision { rank, agent: agent.clone(), table })
 }
-
 
 pub fn results_path(out: &Path, rank: u32) -> PathBuf {
     out.join("batteries").join(format!("agent-{rank}.ron"))
@@ -153,7 +159,12 @@ pub fn write_csvs(dir: &Path, r: &AgentResults) -> Result<()> {
 /// (at their Table 2's repetitions and seed, under its phase-2 settings), and the text
 /// of those that have it is written again from the table; no other file is written.
 /// Returns the agents measured.
-pub fn add_decisions_published(dir: &Path, threads: usize, stop: &AtomicBool, report: &mut dyn FnMut(Event)) -> Result<u32> {
+pub fn add_decisions_published(
+    dir: &Path,
+    threads: usize,
+    stop: &AtomicBool,
+    report: &mut dyn FnMut(Event),
+) -> Result<u32> {
     let plan: Plan = load_ron(&dir.join(super::plan::PLAN_FILE), "replication plan")?;
     let model = Model::new(plan.config_of(Phase::Two).clone())?;
     let mut done = 0;

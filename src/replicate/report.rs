@@ -384,8 +384,7 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
     phase_2(&mut md, out, plan, &h2);
     if !agents.is_empty() {
         md.push('\n');
-        let decisions: Vec<_> =
-            agents.iter().map(|r| super::batteries::load_decision(out, r.rank, &r.agent)).collect();
+        let decisions: Vec<_> = agents.iter().map(|r| super::batteries::load_decision(out, r.rank, &r.agent)).collect();
         md.push_str(&super::learnt::markdown(&agents, &decisions));
     }
     batteries(&mut md, out, &dir, plan)?;

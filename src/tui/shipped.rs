@@ -43,6 +43,28 @@ pub const GENOMES: &[(&str, &str, Option<&str>)] = &[
     ("switcher", include_str!("../../saved/switcher.ron"), None),
 ];
 
+/// The battery agents' decision tables (`batteries/decision-agent-K.ron`), by genome
+/// name: what the lab's status line says each one learnt.
+const DECISIONS: &[(&str, &str)] = &[
+    ("7021/agent-0", include_str!("../../saved/replications/seed-7021/batteries/decision-agent-0.ron")),
+    ("7021/agent-1", include_str!("../../saved/replications/seed-7021/batteries/decision-agent-1.ron")),
+    ("7021/agent-2", include_str!("../../saved/replications/seed-7021/batteries/decision-agent-2.ron")),
+    ("7021/agent-3", include_str!("../../saved/replications/seed-7021/batteries/decision-agent-3.ron")),
+    ("2026/agent-0", include_str!("../../saved/replications/seed-2026/batteries/decision-agent-0.ron")),
+    ("2026/agent-1", include_str!("../../saved/replications/seed-2026/batteries/decision-agent-1.ron")),
+    ("2026/agent-2", include_str!("../../saved/replications/seed-2026/batteries/decision-agent-2.ron")),
+    ("2026/agent-3", include_str!("../../saved/replications/seed-2026/batteries/decision-agent-3.ron")),
+];
+
+/// What a shipped agent's decision table says it learnt, in a few words
+/// (`posteval::decision::label`); None for a genome without one.
+pub fn verdict(name: &str) -> Option<String> {
+    let name = name.strip_prefix("shipped/").unwrap_or(name);
+    let (_, text) = DECISIONS.iter().find(|(n, _)| *n == name)?;
+    let d: crate::replicate::batteries::Decision = ron::from_str(text).ok()?;
+    Some(crate::posteval::decision::label(&d.table))
+}
+
 /// Shipped layouts, (name, RON text). "default" must exist.
 pub const LAYOUTS: &[(&str, &str)] = &[
     ("default", include_str!("../../layouts/default.ron")),
@@ -59,6 +81,9 @@ pub struct NamedGenome {
     pub name: String,
     pub file: GenomeFile,
     pub model: Model,
+    /// What its decision table says it learnt (shipped battery agents: "cued, not
+    /// imitating", …), shown on the status line.
+    pub verdict: Option<String>,
 }
 
 impl NamedGenome {
@@ -67,7 +92,7 @@ impl NamedGenome {
     pub fn load(name: String, path: &Path) -> crate::error::Result<NamedGenome> {
         let r = GenomeSource::resolve(path)?;
         let model = Model::new(r.settings(None, None)?)?;
-        Ok(NamedGenome { name, file: r.genome, model })
+        Ok(NamedGenome { name, file: r.genome, model, verdict: None })
     }
 }
 
@@ -86,7 +111,30 @@ pub fn genomes() -> Vec<NamedGenome> {
         .filter_map(|(name, text, plan)| {
             let file = parse_genome(text).ok()?;
             let model = Model::new(config(&file, *plan).unwrap_or_default()).ok()?;
-            Some(NamedGenome { name: format!("shipped/{name}"), file, model })
+            Some(NamedGenome { name: format!("shipped/{name}"), file, model, verdict: verdict(name) })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every battery agent's embedded decision table parses and is of that agent; the
+    /// lab's opening agent is called what its table shows, and so is the one closest
+    /// to imitation.
+    #[test]
+    fn shipped_agents_carry_their_decision_tables_verdict() {
+        let all = genomes();
+        for (name, text) in DECISIONS {
+            let d: crate::replicate::batteries::Decision = ron::from_str(text).unwrap();
+            let g = all.iter().find(|g| g.name == format!("shipped/{name}")).unwrap();
+            assert_eq!(d.agent.genome.genes, g.file.genes, "{name}: the table is of this agent");
+            assert!(g.verdict.is_some(), "{name}");
+        }
+        assert_eq!(all[0].name, "shipped/7021/agent-1");
+        assert_eq!(all[0].verdict.as_deref(), Some("cued, not imitating"));
+        assert_eq!(verdict("2026/agent-1").as_deref(), Some("imitating in 3 of 4"));
+        assert_eq!(verdict("demo"), None);
+    }
 }

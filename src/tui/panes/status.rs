@@ -37,8 +37,11 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     } else {
         play
     };
-    let g = app.genomes.get(s.spec.genome).map_or("?", |g| g.name.as_str());
+    let named = app.genomes.get(s.spec.genome);
+    let g = named.map_or("?", |g| g.name.as_str());
     let g = g.strip_prefix("shipped/").unwrap_or(g);
+    // What its decision table says it learnt (a shipped battery agent).
+    let verdict = named.and_then(|n| n.verdict.as_deref()).map(|v| format!("({v}) "));
     parts.push(Span::raw(format!(
         " {play} {} s{} {}/{} ×{} ",
         super::truncate(g, 14),
@@ -70,6 +73,16 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
                 break;
             }
             parts.pop();
+        }
+    }
+    // The genome's verdict goes after the trial when it leaves room for "│ ?:help" (and a
+    // notice): the first thing to drop at a narrow width.
+    if let Some(v) = verdict {
+        let used: usize = parts.iter().map(|p| p.width()).sum();
+        let need = app.notice.as_ref().map_or(9, |n| n.chars().count() + 2);
+        let at = fixed + 1;
+        if used + v.chars().count() + need <= area.width as usize && parts.len() >= at {
+            parts.insert(at, Span::styled(v, t.dim()));
         }
     }
     let used: usize = parts.iter().map(|p| p.width()).sum();
