@@ -97,7 +97,7 @@ pub fn run(
 }
 
 /// [`run`] with demonstrator `who` in every demo-trial (a control or a probe).
-#[allow(clippy::too_many_arguments)]
+#[allow(clippy::too_many_arguments)] // the battery's inputs, as run and count take them, plus the demonstrator
 pub fn run_with(
     model: &Model,
     params: &CtrnnParams,
@@ -128,7 +128,7 @@ pub fn count(
 }
 
 /// [`count`] with demonstrator `who`.
-#[allow(clippy::too_many_arguments)]
+#[allow(clippy::too_many_arguments)] // the battery's inputs, as run and count take them, plus the demonstrator
 pub fn count_with(
     model: &Model,
     params: &CtrnnParams,

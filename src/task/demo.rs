@@ -74,6 +74,18 @@ impl Demonstrator {
         }
     }
 
+    /// What drives its wheels (None: its own controller, all the way), drawing any
+    /// randomness from the stream keyed `key` (`task::probe`).
+    pub fn script(self, key: u64) -> Option<Script> {
+        match self {
+            Demonstrator::Real | Demonstrator::Ghost => None,
+            Demonstrator::Still => Some(Script::stops_after(0)),
+            Demonstrator::StopsAfter(k) => Some(Script::stops_after(k)),
+            Demonstrator::Circle => Some(Script::circle(key)),
+            Demonstrator::Walk => Some(Script::walk(key)),
+        }
+    }
+
     /// What it is, in words (the lab's arena legend, trial headers).
     pub fn describe(self) -> String {
         match self {
@@ -322,7 +334,7 @@ impl DemoTrial {
         let bodies = [Body::new(setup.demonstrator), Body::new(setup.learner)];
         let mut world = World::new(model.sensors.clone(), &bodies, setup.light);
         world.ghost = who == Demonstrator::Ghost;
-        let mut script = Script::new(who, pair.probe_key);
+        let mut script = who.script(pair.probe_key);
         world.held[DEMONSTRATOR] = script.as_mut().and_then(|s| s.motors(0));
         let brains = [pair.demonstrator, pair.learner, pair.learner];
         let dd = world.light_distance((bodies[0].x, bodies[0].y));

@@ -17,7 +17,6 @@
 //! [`super::episode::Source`]), so the demo-trial's set-up and sensor noise are those of
 //! the same repetition with the real demonstrator.
 
-use super::demo::Demonstrator;
 use crate::rng::{int_incl, raw, uniform, Rng};
 use crate::sim::robot::AXLE_CM;
 
@@ -44,26 +43,26 @@ pub const WALK_SPEED: (f64, f64) = (0.0, 600.0);
 pub const WALK_TURN: f64 = 400.0;
 
 impl Script {
-    /// The script of `who` (None: its own controller drives all the way), drawing any
-    /// randomness from the stream keyed `key`. Circle draws, in order: delay, radius,
-    /// speed, direction.
-    pub fn new(who: Demonstrator, key: u64) -> Option<Script> {
-        match who {
-            Demonstrator::Real | Demonstrator::Ghost => None,
-            Demonstrator::Still => Some(Script::StopsAfter(0)),
-            Demonstrator::StopsAfter(k) => Some(Script::StopsAfter(k)),
-            Demonstrator::Circle => {
-                let mut r = raw(key);
-                let delay = int_incl(&mut r, CIRCLE_DELAY.0, CIRCLE_DELAY.1);
-                let radius = uniform(&mut r, CIRCLE_RADIUS_CM.0, CIRCLE_RADIUS_CM.1);
-                let v = uniform(&mut r, CIRCLE_SPEED.0, CIRCLE_SPEED.1);
-                let ccw = uniform(&mut r, 0.0, 1.0) < 0.5;
-                let (slow, fast) = (v * (1.0 - AXLE_CM / (2.0 * radius)), v * (1.0 + AXLE_CM / (2.0 * radius)));
-                let (ml, mr) = if ccw { (slow, fast) } else { (fast, slow) };
-                Some(Script::Circle { delay, ml, mr })
-            }
-            Demonstrator::Walk => Some(Script::Walk { rng: raw(key), left: 0, ml: 0.0, mr: 0.0 }),
-        }
+    /// Still from step `k` on (its controller drives steps 0..k; `k` = 0: still throughout).
+    pub fn stops_after(k: u32) -> Script {
+        Script::StopsAfter(k)
+    }
+
+    /// A circle drawn from the stream keyed `key`, in order: delay, radius, speed, direction.
+    pub fn circle(key: u64) -> Script {
+        let mut r = raw(key);
+        let delay = int_incl(&mut r, CIRCLE_DELAY.0, CIRCLE_DELAY.1);
+        let radius = uniform(&mut r, CIRCLE_RADIUS_CM.0, CIRCLE_RADIUS_CM.1);
+        let v = uniform(&mut r, CIRCLE_SPEED.0, CIRCLE_SPEED.1);
+        let ccw = uniform(&mut r, 0.0, 1.0) < 0.5;
+        let (slow, fast) = (v * (1.0 - AXLE_CM / (2.0 * radius)), v * (1.0 + AXLE_CM / (2.0 * radius)));
+        let (ml, mr) = if ccw { (slow, fast) } else { (fast, slow) };
+        Script::Circle { delay, ml, mr }
+    }
+
+    /// A random walk on the stream keyed `key` (each segment: length, speed, turn).
+    pub fn walk(key: u64) -> Script {
+        Script::Walk { rng: raw(key), left: 0, ml: 0.0, mr: 0.0 }
     }
 
     /// The motor commands of step `step` (0-based: the step about to run); None: its
@@ -97,7 +96,7 @@ mod tests {
     #[test]
     fn a_circle_probe_drives_a_circle_of_its_radius() {
         for key in 0..20u64 {
-            let mut s = Script::new(Demonstrator::Circle, key).unwrap();
+            let mut s = Script::circle(key);
             let Script::Circle { delay, ml, mr } = s.clone() else { panic!() };
             assert!(delay <= CIRCLE_DELAY.1);
             let (vl, vr) = (ml * crate::sim::robot::CM_PER_MOTOR_STEP, mr * crate::sim::robot::CM_PER_MOTOR_STEP);
@@ -124,7 +123,7 @@ mod tests {
     /// A walk changes its wheel speeds only at segment ends, every 10 to 40 steps.
     #[test]
     fn a_walk_probe_holds_each_segment_10_to_40_steps() {
-        let mut s = Script::new(Demonstrator::Walk, 7).unwrap();
+        let mut s = Script::walk(7);
         let mut last = s.motors(0).unwrap();
         let (mut run, mut runs) = (1, vec![]);
         for step in 1..2000 {
@@ -144,10 +143,9 @@ mod tests {
 
     #[test]
     fn stops_after_k_drives_k_steps() {
-        let mut s = Script::new(Demonstrator::StopsAfter(3), 0).unwrap();
+        let mut s = Script::stops_after(3);
         let m: Vec<_> = (0..5).map(|k| s.motors(k)).collect();
         assert_eq!(m, [None, None, None, Some((0.0, 0.0)), Some((0.0, 0.0))]);
-        assert!(Script::new(Demonstrator::Real, 0).is_none());
-        assert_eq!(Script::new(Demonstrator::Still, 0).unwrap().motors(0), Some((0.0, 0.0)));
+        assert_eq!(Script::stops_after(0).motors(0), Some((0.0, 0.0)));
     }
 }
