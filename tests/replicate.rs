@@ -199,7 +199,12 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
         t.rows.iter().filter(|x| x.behaviour == anti).map(|x| (x.s, x.s_control)).collect::<Vec<_>>()
     };
     assert_eq!(anti_rows(&mine.table2), anti_rows(&r.table2), "the same trials as the batteries'");
-    assert!(report.contains(&format!("**{imitating} of {} runs imitate**", plan.runs_2)), "the report counts them");
+    assert!(report.contains(&format!("**Old rule: {imitating} of {} runs", plan.runs_2)), "the report counts them");
+    // …and by the causal rule, from every run's probes (summary.json's runs[]).
+    let causal = imitation.iter().flatten().filter(|r| r.imitates_causal() == Some(true)).count();
+    assert_eq!(j["phase2_runs_imitating_causal"], causal as u64);
+    assert_eq!(j["runs"].as_array().map(|r| r.len()), Some(plan.runs_2 as usize));
+    assert!(report.contains(&format!("Causal rule: {causal} of {}", plan.runs_2)), "{report}");
     let b = &j["best_agent"];
     // The shipping rule's best agent: the first in rank order passing the short-demo check.
     let ranked: Vec<mimic::replicate::batteries::AgentResults> = (0..plan.best_agents)
