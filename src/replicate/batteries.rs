@@ -165,8 +165,7 @@ pub fn add_decisions_published(
     stop: &AtomicBool,
     report: &mut dyn FnMut(Event),
 ) -> Result<u32> {
-    let plan: Plan = load_ron(&dir.join(super::plan::PLAN_FILE), "replication plan")?;
-    let model = Model::new(plan.config_of(Phase::Two).clone())?;
+    let (plan, model) = super::publish::plan_and_phase2_model(dir)?;
     let mut done = 0;
     for rank in 0..plan.best_agents {
         let file = results_path(dir, rank);
