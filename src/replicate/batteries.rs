@@ -165,7 +165,7 @@ pub fn add_decisions_published(
     stop: &AtomicBool,
     report: &mut dyn FnMut(Event),
 ) -> Result<u32> {
-    let (plan, model) = super::publish::plan_and_phase2_model(dir)?;
+    let (plan, model) = super::plan::plan_and_phase2_model(dir)?;
     let mut done = 0;
     for rank in 0..plan.best_agents {
         let file = results_path(dir, rank);

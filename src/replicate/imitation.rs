@@ -192,7 +192,7 @@ pub fn add_probes_published(
     stop: &AtomicBool,
     report: &mut dyn FnMut(Event),
 ) -> Result<u32> {
-    let (plan, model) = super::publish::plan_and_phase2_model(dir)?;
+    let (plan, model) = super::plan::plan_and_phase2_model(dir)?;
     let mut done = 0;
     for run in 0..plan.runs_2 {
         let p = path(dir, run);

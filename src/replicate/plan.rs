@@ -173,6 +173,14 @@ impl Plan {
     }
 }
 
+/// The plan of the published replication `dir` (its replicate.ron) and the model of its
+/// phase 2, what `--add-probes` measures under.
+pub fn plan_and_phase2_model(dir: &Path) -> Result<(Plan, crate::model::Model)> {
+    let plan: Plan = crate::io::load_ron(&dir.join(PLAN_FILE), "replication plan")?;
+    let model = crate::model::Model::new(plan.config_of(Phase::Two).clone())?;
+    Ok((plan, model))
+}
+
 /// The lock of a whole-pipeline `mimic replicate` on its plan directory (`OUT/lock`,
 /// marked with host and pid), held while it runs: a second pipeline on the same plan is
 /// refused, and `mimic status` tells the runs it will evolve in turn (`queued`) from

@@ -124,11 +124,3 @@ pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)
     )));
     Ok(done)
 }
-
-/// The plan of the published replication `dir` (its replicate.ron) and the model of its
-/// phase 2, what `--add-probes` measures under.
-pub fn plan_and_phase2_model(dir: &Path) -> Result<(Plan, crate::model::Model)> {
-    let plan: Plan = crate::io::load_ron(&dir.join(PLAN_FILE), "replication plan")?;
-    let model = crate::model::Model::new(plan.config_of(Phase::Two).clone())?;
-    Ok((plan, model))
-}
