@@ -259,8 +259,19 @@ fn published(out: &Path, to: &Path) {
         "config-1.ron",
         "config-2.ron",
         "selection.ron",
+        "batteries/decision-agent-0.ron",
+        "batteries/decision-agent-1.txt",
+        "agents/run-00.ron",
+        "agents/run-01.ron",
     ] {
         assert!(to.join(f).exists(), "missing published {f}");
+    }
+    for k in 0..2 {
+        // Each run's agent, as a genome file, is the one its imitation result measured.
+        let g = load_genome(&to.join(format!("agents/run-{k:02}.ron"))).unwrap();
+        let i: mimic::replicate::imitation::Imitation =
+            load_ron(&to.join(format!("imitation/run-{k:02}.ron")), "imitation").unwrap();
+        assert_eq!(g.genes, i.agent.genome.genes);
     }
     assert_eq!(std::fs::read(to.join("report.md")).unwrap(), std::fs::read(out.join("report/report.md")).unwrap());
     // A file as the target, or where one of its subdirectories goes, is refused before
@@ -310,7 +321,27 @@ fn published(out: &Path, to: &Path) {
         v.sort();
         v
     };
+    // --report-only writes report.md and summary.json again from the published files
+    // alone: the same bytes as the replication's own report, nothing else touched.
     let before = snapshot();
+    std::fs::write(to.join("report.md"), "stale").unwrap();
+    std::fs::remove_file(to.join("summary.json")).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["replicate", "--report-only", "--quiet", "--out"])
+        .arg(to)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        snapshot() == before,
+        "--report-only: not the replication's report and summary again, or other files changed"
+    );
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["replicate", "--report-only", "--out"])
+        .arg(out)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "a replication's own directory is not a published one");
     let figs = ["fig5a", "fig5b", "fig6a", "fig6b", "fig7a", "fig7b"];
     for f in figs {
         for e in ["svg", "png"] {

@@ -183,10 +183,16 @@ pub struct Args {
     /// (the phototaxis Table 2 and the antiphototaxis Table 2 after the walk and the circling
     /// probe, at its own repetitions and seed) and each run's agent as a genome file
     /// (agents/run-NN.ron), and each battery agent's decision table
-    /// (batteries/decision-agent-K.csv/.txt) — then write its summary.json again. No
-    /// evolution is rerun.
+    /// (batteries/decision-agent-K.csv/.txt); battery tables written before S_still and
+    /// the intervals are measured again and must give back every published number — then
+    /// write its report.md and summary.json again (as --report-only). No evolution is rerun.
     #[arg(long, conflicts_with_all = ["stage", "publish", "figures_only"])]
     add_probes: bool,
+    /// Run no stage and read no plan flags: write report.md and summary.json of the
+    /// published replication in --out (`--publish`'s layout) again from its own files, in
+    /// today's format; nothing is measured and nothing else is written.
+    #[arg(long, conflicts_with_all = ["stage", "publish", "figures_only", "add_probes"])]
+    report_only: bool,
     #[arg(long)]
     threads: Option<usize>,
     #[arg(long)]
@@ -206,13 +212,27 @@ pub fn main(a: Args) -> Result<()> {
                 }
             }
         };
+        let t = mimic::replicate::refresh::refresh_published(&out, threads, &stop, &mut report)?;
         let n = mimic::replicate::imitation::add_probes_published(&out, threads, &stop, &mut report)?;
         let d = mimic::replicate::batteries::add_decisions_published(&out, threads, &stop, &mut report)?;
-        let s = mimic::replicate::report::summary_published(&out)?;
+        let s = mimic::replicate::report::write_published(&out)?;
         if !a.quiet {
             eprintln!(
-                "{}: probes measured for {n} runs, decision tables for {d} battery agents; imitating runs {} by the old rule, {} by the causal rule (of {})",
+                "{}: probes measured for {n} runs, decision tables for {d} battery agents, tables measured again for {t}; imitating runs {} by the old rule, {} by the causal rule (of {})",
                 out.display(),
+                s.phase2_runs_imitating.map_or("?".into(), |k| k.to_string()),
+                s.phase2_runs_imitating_causal.map_or("?".into(), |k| k.to_string()),
+                s.phase2_runs
+            );
+        }
+        return Ok(());
+    }
+    if a.report_only {
+        let s = mimic::replicate::report::write_published(&out)?;
+        if !a.quiet {
+            eprintln!(
+                "wrote {} and summary.json: imitating runs {} by the old rule, {} by the causal rule (of {})",
+                out.join("report.md").display(),
                 s.phase2_runs_imitating.map_or("?".into(), |k| k.to_string()),
                 s.phase2_runs_imitating_causal.map_or("?".into(), |k| k.to_string()),
                 s.phase2_runs

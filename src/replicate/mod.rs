@@ -12,6 +12,7 @@ pub mod pipeline;
 pub mod plan;
 pub mod plots;
 pub mod publish;
+pub mod refresh;
 pub mod report;
 pub mod reuse;
 pub mod select;

@@ -1,6 +1,7 @@
 //! `mimic replicate --publish TO`: copy what a replication has finished into one
 //! replication's directory, laid out like the repo's `saved/replications/seed-S/` — the
 //! seeding genomes (`champions/phase1/`), the best phase-2 agents (`champions/phase2/`),
+//! every phase-2 run's agent (`agents/`), the decision tables (`batteries/`),
 //! and, directly in `TO`, the report with its figures, fitness histories, batteries,
 //! configs, plan, selection and earlier settings. Only what is done is copied; the rest
 //! is named as missing. A maintainer's act: no normal run writes `saved/`.
@@ -57,6 +58,7 @@ pub fn check_target(to: &Path) -> Result<()> {
         "histories",
         super::earlier::EARLIER_DIR,
         super::imitation::DIR,
+        "agents",
     ];
     for d in std::iter::once(to.to_path_buf()).chain(subdirs.iter().map(|d| to.join(d))) {
         if d.exists() && !d.is_dir() {
@@ -94,6 +96,14 @@ pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)
         write_csvs(&bat, &r)?;
         save_ron(&bat.join(format!("agent-{rank}.ron")), &r)?;
         done.report_files += 4;
+        // Its decision table, if it is of this agent (RON, CSV and text).
+        if super::batteries::load_decision(out, rank, &r.agent).is_some() {
+            for ext in ["ron", "csv", "txt"] {
+                let name = format!("decision-agent-{rank}.{ext}");
+                write_atomic(&bat.join(&name), &read(&out.join("batteries").join(&name))?)?;
+                done.report_files += 1;
+            }
+        }
         let mut g = r.agent.genome.clone();
         g.note = format!(
             "phase-2 agent {rank} of replication seed {}: run {}, {} (choice score {:.4})",
@@ -105,6 +115,8 @@ pub fn publish(out: &Path, plan: &Plan, to: &Path, report: &mut dyn FnMut(Event)
     copy_tree(&out.join("report"), to, &mut done.report_files)?;
     copy_tree(&out.join(super::earlier::EARLIER_DIR), &to.join(super::earlier::EARLIER_DIR), &mut done.report_files)?;
     copy_tree(&out.join(super::imitation::DIR), &to.join(super::imitation::DIR), &mut done.report_files)?;
+    // Every phase-2 run's agent as a genome file (agents/run-NN.ron).
+    copy_tree(&out.join("agents"), &to.join("agents"), &mut done.report_files)?;
     for phase in Phase::ALL {
         save_ron(&to.join(format!("config-{phase}.ron")), plan.config_of(phase))?;
         done.report_files += 1;

@@ -5,7 +5,7 @@
 use super::batteries::current_results;
 use super::plan::Plan;
 use super::plots::{lines, Series};
-use super::select::{four_cells, load_agent, Selection, SELECTION_FILE};
+use super::select::{four_cells, load_agent, Candidate, Selection, SELECTION_FILE};
 use super::Event;
 use crate::error::Result;
 use crate::evolve::store::{HistoryRow, RunDir};
@@ -25,29 +25,6 @@ fn histories(out: &Path, plan: &Plan, phase: Phase) -> Result<Vec<Vec<HistoryRow
             .collect();
     }
     (0..plan.runs(phase)).map(|k| RunDir::new(Plan::dir(out, phase, k)).read_history()).collect()
-}
-
-/// summary.json of a published replication (`--publish`'s layout) from its own files:
-/// replicate.ron, histories/phase1-run-NN.csv, imitation/run-NN.ron and
-/// batteries/agent-K.ron; written in place. Returns the summary.
-pub fn summary_published(dir: &Path) -> Result<super::summary::Summary> {
-    let plan: Plan = load_ron(&dir.join(super::plan::PLAN_FILE), "replication plan")?;
-    let p1_best: Vec<f64> = (0..plan.runs_1)
-        .map(|k| {
-            let h =
-                crate::evolve::store::read_history_file(&dir.join("histories").join(format!("phase1-run-{k:02}.csv")))?;
-            Ok(h.iter().map(|r| r.best).fold(0.0, f64::max))
-        })
-        .collect::<Result<_>>()?;
-    let imitation: Vec<_> = (0..plan.runs_2)
-        .map(|k| load_ron::<super::imitation::Imitation>(&super::imitation::path(dir, k), "imitation result").ok())
-        .collect();
-    let agents: Vec<super::batteries::AgentResults> = (0..plan.best_agents)
-        .map_while(|k| load_ron(&super::batteries::results_path(dir, k), "battery results").ok())
-        .collect();
-    let summary = super::summary::summary(&plan, &p1_best, &imitation, &agents);
-    write_atomic(&dir.join("summary.json"), super::summary::json(&summary).as_bytes())?;
-    Ok(summary)
 }
 
 fn first_at(h: &[HistoryRow], level: f64) -> String {
@@ -259,7 +236,7 @@ fn targets<'a>(
 }
 
 /// "## Phase 1": each run's best fitness (Fig. 5a), and the seeding genomes chosen.
-fn phase_1(md: &mut String, out: &Path, plan: &Plan, h1: &[Vec<HistoryRow>]) {
+fn phase_1(md: &mut String, plan: &Plan, h1: &[Vec<HistoryRow>], selection: Option<&Selection>) {
     let _ = writeln!(md, "## Phase 1\n\n![Fig. 5a](fig5a.svg)\n\n| run | best fitness | generation of best | first > 0.5 | first > 0.8 |\n|---|---|---|---|---|");
     for (k, rows) in h1.iter().enumerate() {
         let best =
@@ -275,7 +252,7 @@ fn phase_1(md: &mut String, out: &Path, plan: &Plan, h1: &[Vec<HistoryRow>]) {
             );
         }
     }
-    if let Ok(sel) = load_ron::<Selection>(&out.join(SELECTION_FILE), "selection") {
+    if let Some(sel) = selection {
         let _ = writeln!(
             md,
             "\nSeeding genomes (fitness ≥ {}, Table 1 S ≥ {} in F and B at {} reps):",
@@ -296,7 +273,7 @@ fn phase_1(md: &mut String, out: &Path, plan: &Plan, h1: &[Vec<HistoryRow>]) {
 }
 
 /// "## Phase 2": each run's seeding genome, best fitness and chosen agent with its scores (Fig. 5b).
-fn phase_2(md: &mut String, out: &Path, plan: &Plan, h2: &[Vec<HistoryRow>]) {
+fn phase_2(md: &mut String, plan: &Plan, h2: &[Vec<HistoryRow>], chosen: &[Option<Candidate>]) {
     let _ = writeln!(
         md,
         "\n## Phase 2\n\n![Fig. 5b](fig5b.svg)\n\nEach run's agent at {} reps: Table 2 S per condition FL FR BL BR, and the no-contact control's S_control where the choice ran it (S_control ≈ S: a cue, not imitation).\n\n| run | seeding genome | best fitness | chosen agent | T1 S F/B | photo S | anti S | anti S_control | score |\n|---|---|---|---|---|---|---|---|---|",
@@ -304,8 +281,7 @@ fn phase_2(md: &mut String, out: &Path, plan: &Plan, h2: &[Vec<HistoryRow>]) {
     );
     for (k, rows) in h2.iter().enumerate() {
         let best = rows.iter().map(|r| r.best).fold(0.0, f64::max);
-        if let Ok(a) = load_agent(out, k as u32) {
-            let c = a.best();
+        if let Some(c) = chosen.get(k).and_then(Option::as_ref) {
             let _ = writeln!(
                 md,
                 "| {k} | {} | {best:.4} | {} | {:.3}/{:.3} | {} | {} | {} | {:.3} |",
@@ -323,11 +299,11 @@ fn phase_2(md: &mut String, out: &Path, plan: &Plan, h2: &[Vec<HistoryRow>]) {
 }
 
 /// "## Batteries of the best N agents": each agent's tables, its reproduce commands, and
-/// for agent 0 the sweep and its figures (drawn into `dir`).
-fn batteries(md: &mut String, out: &Path, dir: &Path, plan: &Plan) -> Result<()> {
+/// for agent 0 the sweep (its figures are drawn by the caller).
+fn batteries(md: &mut String, plan: &Plan, agents: &[super::batteries::AgentResults]) {
     let _ = writeln!(md, "\n## Batteries of the best {} agents\n", plan.best_agents);
-    for rank in 0..plan.best_agents {
-        let Some(r) = current_results(out, plan, rank) else { continue };
+    for r in agents {
+        let rank = r.rank;
         let _ = writeln!(md, "### Agent {rank}: phase-2 run {}, {}\n", r.agent.run, r.agent.label);
         let _ = writeln!(md, "```\n{}\n{}```\n", report::table1(&r.table1), report::table2(&r.table2));
         let gaps: Vec<String> = r
@@ -353,11 +329,50 @@ fn batteries(md: &mut String, out: &Path, dir: &Path, plan: &Plan) -> Result<()>
             seed = plan.seed
         );
         if rank == 0 {
-            sweep_figures(dir, &r.sweep, rank)?;
             let _ = writeln!(md, "```\n{}```\n\n![Fig. 6a](fig6a.svg) ![Fig. 6b](fig6b.svg)\n\n![Fig. 7a](fig7a.svg) ![Fig. 7b](fig7b.svg)\n", report::sweep(&r.sweep));
         }
     }
-    Ok(())
+}
+
+/// What report.md is made of, gathered from a replication's own directory (`write`) or
+/// from a published one (`write_published`): the same sections from the same records.
+struct Inputs {
+    h1: Vec<Vec<HistoryRow>>,
+    h2: Vec<Vec<HistoryRow>>,
+    selection: Option<Selection>,
+    /// Each phase-2 run's chosen agent (None: not chosen yet).
+    chosen: Vec<Option<Candidate>>,
+    /// The battery agents in rank order, each with its decision table where measured.
+    agents: Vec<super::batteries::AgentResults>,
+    decisions: Vec<Option<super::batteries::Decision>>,
+    imitation: Vec<Option<super::imitation::Imitation>>,
+    earlier: (Vec<super::earlier::Earlier>, Vec<String>),
+}
+
+impl Inputs {
+    fn p1_best(&self) -> Vec<f64> {
+        self.h1.iter().map(|rows| rows.iter().map(|r| r.best).fold(0.0, f64::max)).collect()
+    }
+}
+
+/// report.md's text. `base`: the directory `earlier/` paths are named relative to.
+fn compose(base: &Path, plan: &Plan, x: &Inputs) -> String {
+    let mut md = String::new();
+    header(&mut md, plan, &x.h1, &x.h2);
+    let p1_best = x.p1_best();
+    let best = targets(&mut md, plan, &p1_best, &x.agents);
+    md.push_str(&super::earlier::markdown(base, (&x.earlier.0, &x.earlier.1), plan, best));
+    phase_1(&mut md, plan, &x.h1, x.selection.as_ref());
+    phase_2(&mut md, plan, &x.h2, &x.chosen);
+    if !x.agents.is_empty() {
+        md.push('\n');
+        md.push_str(&super::learnt::markdown(&x.agents, &x.decisions));
+    }
+    batteries(&mut md, plan, &x.agents);
+    if x.imitation.iter().any(Option::is_some) {
+        md.push_str(&super::imitation::markdown(plan, &x.imitation));
+    }
+    md
 }
 
 pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> Result<()> {
@@ -372,29 +387,81 @@ pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> R
             write_atomic(&dir.join("histories").join(format!("phase{phase}-run-{k:02}.csv")), s.as_bytes())?;
         }
     }
-    let mut md = String::new();
-    header(&mut md, plan, &h1, &h2);
-    let p1_best: Vec<f64> = h1.iter().map(|rows| rows.iter().map(|r| r.best).fold(0.0, f64::max)).collect();
     // The battery agents in rank order (the ones now at their rank).
     let agents: Vec<_> = (0..plan.best_agents).map_while(|rank| current_results(out, plan, rank)).collect();
-    let best = targets(&mut md, plan, &p1_best, &agents);
-    let (earlier, problems) = super::earlier::load_all(out);
-    md.push_str(&super::earlier::markdown(out, (&earlier, &problems), plan, best));
-    phase_1(&mut md, out, plan, &h1);
-    phase_2(&mut md, out, plan, &h2);
-    if !agents.is_empty() {
-        md.push('\n');
-        let decisions: Vec<_> = agents.iter().map(|r| super::batteries::load_decision(out, r.rank, &r.agent)).collect();
-        md.push_str(&super::learnt::markdown(&agents, &decisions));
+    let x = Inputs {
+        h1,
+        h2,
+        selection: load_ron::<Selection>(&out.join(SELECTION_FILE), "selection").ok(),
+        chosen: (0..plan.runs_2).map(|k| load_agent(out, k).ok().map(|a| a.best().clone())).collect(),
+        decisions: agents.iter().map(|r| super::batteries::load_decision(out, r.rank, &r.agent)).collect(),
+        agents,
+        imitation: super::imitation::all_current(out, plan),
+        earlier: super::earlier::load_all(out),
+    };
+    if let Some(r) = x.agents.first().filter(|r| r.rank == 0) {
+        sweep_figures(&dir, &r.sweep, 0)?;
     }
-    batteries(&mut md, out, &dir, plan)?;
-    let imitation = super::imitation::all_current(out, plan);
-    if imitation.iter().any(Option::is_some) {
-        md.push_str(&super::imitation::markdown(plan, &imitation));
-    }
-    let summary = super::summary::summary(plan, &p1_best, &imitation, &agents);
+    let md = compose(out, plan, &x);
+    let summary = super::summary::summary(plan, &x.p1_best(), &x.imitation, &x.agents);
     write_atomic(&dir.join("summary.json"), super::summary::json(&summary).as_bytes())?;
     write_atomic(&dir.join("report.md"), md.as_bytes())?;
     report_events(Event::Note(format!("wrote {}", dir.join("report.md").display())));
     Ok(())
+}
+
+/// `mimic replicate --out DIR --report-only`: report.md and summary.json of a published
+/// replication (`--publish`'s layout) written again from its own files — histories/,
+/// selection.ron, imitation/run-NN.ron (each run's chosen agent and its tables),
+/// batteries/agent-K.ron and decision-agent-K.ron, earlier/ — running nothing. The text is
+/// the one `--stage report` writes from the replication's own directory (a test checks
+/// they are the same bytes); only report.md and summary.json are written. Returns the
+/// summary.
+pub fn write_published(dir: &Path) -> Result<super::summary::Summary> {
+    if !dir.join(super::plan::PLAN_FILE).is_file() || !dir.join("histories").is_dir() {
+        return Err(crate::Error::input(format!(
+            "--report-only {}: not a published replication (replicate.ron and histories/ in it); \
+             a replication's own report is written by --stage report",
+            dir.display()
+        )));
+    }
+    let (plan, x) = gather_published(dir)?;
+    let md = compose(dir, &plan, &x);
+    let summary = super::summary::summary(&plan, &x.p1_best(), &x.imitation, &x.agents);
+    write_atomic(&dir.join("summary.json"), super::summary::json(&summary).as_bytes())?;
+    write_atomic(&dir.join("report.md"), md.as_bytes())?;
+    Ok(summary)
+}
+
+/// The report's inputs from a published replication's files.
+fn gather_published(dir: &Path) -> Result<(Plan, Inputs)> {
+    let plan: Plan = load_ron(&dir.join(super::plan::PLAN_FILE), "replication plan")?;
+    let hist = |phase: Phase, n: u32| -> Result<Vec<Vec<HistoryRow>>> {
+        (0..n)
+            .map(|k| {
+                let p = dir.join("histories").join(format!("phase{phase}-run-{k:02}.csv"));
+                if p.exists() {
+                    crate::evolve::store::read_history_file(&p)
+                } else {
+                    Ok(vec![])
+                }
+            })
+            .collect()
+    };
+    let imitation: Vec<Option<super::imitation::Imitation>> =
+        (0..plan.runs_2).map(|k| load_ron(&super::imitation::path(dir, k), "imitation result").ok()).collect();
+    let agents: Vec<super::batteries::AgentResults> = (0..plan.best_agents)
+        .map_while(|k| load_ron(&super::batteries::results_path(dir, k), "battery results").ok())
+        .collect();
+    let x = Inputs {
+        h1: hist(Phase::One, plan.runs_1)?,
+        h2: hist(Phase::Two, plan.runs_2)?,
+        selection: load_ron::<Selection>(&dir.join(SELECTION_FILE), "selection").ok(),
+        chosen: imitation.iter().map(|i| i.as_ref().map(|i| i.agent.clone())).collect(),
+        decisions: agents.iter().map(|r| super::batteries::load_decision(dir, r.rank, &r.agent)).collect(),
+        agents,
+        imitation,
+        earlier: super::earlier::load_all(dir),
+    };
+    Ok((plan, x))
 }
