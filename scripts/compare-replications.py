@@ -1,5 +1,9 @@
 #!/usr/bin/env python3
-"""The replications side by side, from their summary.json files (a Markdown table).
+"""The replications side by side, from their summary.json files (a Markdown table), and
+the agent the lab opens on by the shipping rule of runs/replicate-7021-controls/PLAN.md:
+across the replications, the phase-2 run whose agent passes the causal criterion in the
+most conditions, ties broken by the largest minimum over the four conditions of
+min(S - S_control, S - S_still, S - S_moving).
 
     scripts/compare-replications.py saved/replications/seed-*/summary.json
 """
@@ -70,3 +74,28 @@ if len(cols) > 1:
     print()
     print(f"Pooled over the {len(cols)}: imitating runs, old rule {pooled('phase2_runs_imitating')}; "
           f"causal rule {pooled('phase2_runs_imitating_causal')} (Wilson 95 % intervals).")
+
+
+def passes(r, i):
+    s = r["anti_s"][i]
+    return s - r["s_control"][i] >= 0.8 and s - r["s_still"][i] >= 0.5 and s - r["s_moving"][i] >= 0.5
+
+
+def margin(r):
+    return min(min(r["anti_s"][i] - r[k][i] for k in ("s_control", "s_still", "s_moving")) for i in range(4))
+
+
+ranked = []
+for c in cols:
+    for r in c.get("runs") or []:
+        if all(r.get(k) is not None for k in ("anti_s", "s_control", "s_still", "s_moving")):
+            ranked.append((sum(passes(r, i) for i in range(4)), margin(r), c, r))
+if ranked:
+    ranked.sort(key=lambda x: (-x[0], -x[1]))
+    print()
+    print("By the shipping rule (causal criterion, conditions passed, then the worst margin):")
+    for n, m, c, r in ranked[:3]:
+        which = [cd for i, cd in enumerate(["FL", "FR", "BL", "BR"]) if passes(r, i)]
+        fit = c.get("phase2_fitness", "paper")
+        print(f"- seed {c['seed']} ({fit}) run {r['run']}: passes in {n} of 4 ({' '.join(which) or 'none'}), "
+              f"worst margin {m:.3f}")

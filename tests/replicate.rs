@@ -321,6 +321,53 @@ fn published(out: &Path, to: &Path) {
         v.sort();
         v
     };
+    // --add-probes gives a battery agent published before S_still and the interval sums
+    // (tables without them) today's tables back, the same values, and refuses one whose
+    // numbers it cannot reproduce, writing nothing.
+    let file = to.join("batteries/agent-0.ron");
+    let r0: mimic::replicate::batteries::AgentResults = load_ron(&file, "results").unwrap();
+    assert!(!mimic::replicate::refresh::stale(&r0));
+    let mut aged = r0.clone();
+    for x in &mut aged.table1.rows {
+        x.counts.runs = 0;
+        x.counts.sq = [0; 3];
+        for g in &mut x.groups {
+            g.runs = 0;
+            g.sq = [0; 3];
+        }
+    }
+    for x in &mut aged.table2.rows {
+        x.counts.reps = 0;
+        x.counts.sq = [0; 4];
+        if let Some(c) = &mut x.control {
+            c.reps = 0;
+            c.sq = [0; 4];
+        }
+        (x.s_still, x.still) = (None, None);
+    }
+    for x in &mut aged.sweep.rows {
+        (x.counts.reps, x.counts.sq_successes) = (0, 0);
+    }
+    assert!(mimic::replicate::refresh::stale(&aged));
+    let add_probes = || {
+        Command::new(env!("CARGO_BIN_EXE_mimic"))
+            .args(["replicate", "--add-probes", "--quiet", "--threads", "2", "--out"])
+            .arg(to)
+            .output()
+            .unwrap()
+    };
+    let mut bad = aged.clone();
+    bad.table2.rows[0].counts.successes += 1;
+    mimic::io::save_ron(&file, &bad).unwrap();
+    let o = add_probes();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("agent 0's Table 2 measured again differs"), "{err}");
+    assert_eq!(load_ron::<mimic::replicate::batteries::AgentResults>(&file, "results").unwrap(), bad);
+    mimic::io::save_ron(&file, &aged).unwrap();
+    let o = add_probes();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(load_ron::<mimic::replicate::batteries::AgentResults>(&file, "results").unwrap(), r0);
     // --report-only writes report.md and summary.json again from the published files
     // alone: the same bytes as the replication's own report, nothing else touched.
     let before = snapshot();

@@ -1,15 +1,15 @@
 //! Battery tables of a published replication that were measured before the still
 //! demonstrator and the intervals existed (no S_still, no per-cluster sums) are measured
-//! again at their own repetitions, seed and phase-2 settings. The new tables must give
-//! back every number the published ones hold — S, the error rates, the counts, S_control
-//! — or nothing is written; what they add is S_still and the sums the 95 % intervals need.
-//! No evolution is rerun, and the sweep is kept as it is.
+//! again at their own repetitions, seed and phase-2 settings: Table 1, Table 2 and the
+//! sweep. The new tables must give back every number the published ones hold — S, the
+//! error rates, the counts, S_control — or nothing is written; what they add is S_still
+//! and the sums the 95 % intervals need. No evolution is rerun.
 
 use super::batteries::{load_results, results_path, write_csvs, AgentResults};
 use super::Event;
 use crate::error::{Error, Result};
 use crate::io::save_ron;
-use crate::posteval::{individual, social, Options};
+use crate::posteval::{individual, social, sweep, Options};
 use crate::task::Behaviour;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
@@ -18,6 +18,16 @@ use std::sync::atomic::AtomicBool;
 pub fn stale(r: &AgentResults) -> bool {
     r.table1.rows.iter().any(|x| x.counts.runs == 0)
         || r.table2.rows.iter().any(|x| x.s_still.is_none() || x.counts.reps == 0)
+        || r.sweep.rows.iter().any(|x| x.counts.reps == 0)
+}
+
+/// The sweep as one written before its interval sums.
+fn sweep_old_fields(s: &sweep::Sweep) -> sweep::Sweep {
+    let mut s = s.clone();
+    for r in &mut s.rows {
+        r.counts = sweep::Counts { reps: 0, sq_successes: 0, ..r.counts };
+    }
+    s
 }
 
 /// Table 1 as a table written before the interval sums held it.
@@ -59,7 +69,7 @@ pub fn refresh_published(dir: &Path, threads: usize, stop: &AtomicBool, report: 
             continue;
         }
         report(Event::Stage(format!(
-            "{}: agent {rank}'s Table 1 and Table 2 again at {} reps, seed {} (for S_still and the intervals)",
+            "{}: agent {rank}'s Table 1, Table 2 and sweep again at {} reps, seed {} (for S_still and the intervals)",
             dir.display(),
             old.table2.reps,
             old.table2.seed
@@ -90,7 +100,19 @@ pub fn refresh_published(dir: &Path, threads: usize, stop: &AtomicBool, report: 
                 dir.display()
             )));
         }
-        let r = AgentResults { table1, table2, ..old };
+        let bs: Vec<Behaviour> = [Behaviour::Phototaxis, Behaviour::Antiphototaxis]
+            .into_iter()
+            .filter(|b| old.sweep.rows.iter().any(|r| r.behaviour == *b))
+            .collect();
+        let opt3 = Options { reps: old.sweep.reps, seed: old.sweep.seed, threads };
+        let sweep = sweep::run(&model, &params, &opt3, &bs, old.sweep.max_len, stop, |_, _| {})?;
+        if sweep_old_fields(&sweep) != sweep_old_fields(&old.sweep) {
+            return Err(Error::input(format!(
+                "{}: agent {rank}'s sweep measured again differs from the published one (not written)",
+                dir.display()
+            )));
+        }
+        let r = AgentResults { table1, table2, sweep, ..old };
         write_csvs(&dir.join("batteries"), &r)?;
         save_ron(&results_path(dir, rank), &r)?;
         done += 1;
