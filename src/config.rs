@@ -121,11 +121,6 @@ impl Kernel {
         }
     }
 
-    /// Whether headings and bearings use `sim::vmath`'s `sincos`/`atan2` (not libm's).
-    pub fn vector_trig(self) -> bool {
-        self != Kernel::Scalar
-    }
-
     /// Whether the controller runs in f32 (`CtrnnState::step_f32`).
     pub fn f32_brain(self) -> bool {
         self == Kernel::BatchedF32

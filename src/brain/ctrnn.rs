@@ -44,16 +44,6 @@ impl CtrnnParams {
     pub fn w_out(&self, j: usize, i: usize) -> f64 {
         self.w_inter[j][MOTOR_LANE + i]
     }
-    pub fn set_w_in(&mut self, j: usize, i: usize, w: f64) {
-        if j < SENSORY {
-            self.w_sens[j][i] = w;
-        } else {
-            self.w_inter[j - SENSORY][i] = w;
-        }
-    }
-    pub fn set_w_out(&mut self, j: usize, i: usize, w: f64) {
-        self.w_inter[j][MOTOR_LANE + i] = w;
-    }
 }
 
 /// Cell potentials and the firing rates σ(y+β) of the current potentials.

@@ -91,9 +91,6 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
         (Phase::One, Some(_)) => {
             return Err(Error::input("--seed-genome is for phase 2; phase 1 starts from random genomes"))
         }
-        (Phase::Two, Some(_)) if !phase2::IMPLEMENTED => {
-            return Err(Error::input("phase 2 is not implemented yet in this build"))
-        }
         _ => {}
     }
     let model = Model::new(spec.config.clone())?;

@@ -23,8 +23,6 @@ use crate::model::Model;
 use crate::rng::{int_incl, key, stream, Purpose, Rng};
 use serde::{Deserialize, Serialize};
 
-/// The phase-2 evaluation exists; `evolve::run::create` accepts phase 2.
-pub const IMPLEMENTED: bool = true;
 /// Individual trials (the gate), demo/copy pairs, and all trials.
 pub const INDIVIDUAL: usize = 32;
 pub const PAIRS: usize = 32;
