@@ -4,12 +4,8 @@
 //! Data flows one way: `sim` ← `brain` ← `task` ← `evolve` ← faces (CLI, TUI, tests).
 //! Nothing lower imports anything higher; the core never imports the TUI (`tui`).
 
-// Lints allowed crate-wide, each with its reason (CI runs `cargo clippy --all-targets --
-// -D warnings`). The last four are single sites in files other work is changing now.
-#![allow(clippy::needless_range_loop)] // structure-of-arrays lane loops index several arrays by one lane
-#![allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a < b)` on purpose: it is true for NaN, `a >= b` is not
-#![allow(clippy::excessive_precision)] // published coefficients and reference values, typed as printed
-#![allow(clippy::identity_op)] // brain/genome.rs, a test: gene indices as the table writes them (`+ 0`, `1 *`)
+// No lint is allowed crate-wide: each `#[allow]` sits on the item it is for, with its
+// reason on its line (CI runs `cargo clippy --all-targets -- -D warnings`).
 
 pub mod batch;
 pub mod bench;

@@ -100,6 +100,7 @@ pub fn normal(r: &mut Rng) -> f64 {
 mod tests {
     use super::*;
     #[test]
+    #[allow(clippy::excessive_precision)] // reference values typed as the reference printed them
     fn w1_gene_stream_matches_reference() {
         // bench/README.md: seed 1, gene[0] and gene[68].
         let mut r = raw(1);

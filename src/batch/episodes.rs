@@ -221,6 +221,7 @@ fn drive<'a, S: Source>(
 
 /// One step of the one-robot lanes (training and copy-trials); episodes whose trial
 /// ended move on and are pushed to `next`.
+#[allow(clippy::needless_range_loop)] // lane loops index several structure-of-arrays by one lane
 fn step_ones<S: Source>(pool: &mut Pool<1>, episodes: &mut [&mut Episode<S>], next: &mut Vec<usize>) {
     for l in 0..LANES {
         if let Some(s) = pool.slots[l] {

@@ -285,6 +285,7 @@ impl<const N: usize> Lanes<N> {
 
     /// Robot i's 11 inputs on every lane (`World::sense_into`).
     #[inline(always)]
+    #[allow(clippy::needless_range_loop)] // lane loops index several structure-of-arrays by one lane
     fn sense<const VM: bool>(&mut self, i: usize, u: &[F; DRAWS_PER_STEP], out: &mut [F; SENSOR_COUNT]) {
         let mut ir = [[0.0; IR_COUNT]; LANES];
         if !self.ghost && VM {
@@ -434,6 +435,7 @@ impl<const N: usize> Lanes<N> {
     /// Robot i moves on every lane (`Body::advance`): straight lanes in vector code,
     /// turning lanes through libm's `sincos`.
     #[inline(always)]
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a < b)` on purpose: true for NaN, where `a >= b` is not
     fn advance<const VM: bool>(&mut self, i: usize) {
         let dt = self.dt;
         let mut turn = [false; LANES];
@@ -480,6 +482,7 @@ impl<const N: usize> Lanes<N> {
 
     /// C-1 on every lane (`World::collide`).
     #[inline(always)]
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a < b)` on purpose: true for NaN, where `a >= b` is not
     fn collide(&mut self) {
         let dmin = 2.0 * BODY_RADIUS_CM;
         for i in 0..N {

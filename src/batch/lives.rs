@@ -101,6 +101,7 @@ pub fn run_shared<const N: usize, L: Lives + ?Sized>(model: &Model, lives: &L) -
 /// The lanes of one thread: each takes a life from `next`, runs its trials in order
 /// (the brain carried from one to the next), gives its outcomes to `finish`, and takes
 /// the next life, until `next` has none. A life with no trials is finished at once.
+#[allow(clippy::needless_range_loop)] // lane loops index several structure-of-arrays by one lane
 fn drive<const N: usize, L: Lives + ?Sized>(
     model: &Model,
     lives: &L,

@@ -149,6 +149,7 @@ fn run_lanes<const K: usize>(model: &Model, trials: u64) -> CheckSums {
 }
 
 /// The C reference's check sums (strict build, 100 trials per k; bench/README.md).
+#[allow(clippy::excessive_precision)] // reference values typed as the reference printed them
 pub const REFERENCE: [(f64, f64, f64, u64); 3] = [
     (295.44579925788821, 525.06674707819877, 2750.8304131105351, 0),
     (-2662.9984556659783, -2427.1939993102965, 5769.8342913454853, 2749),

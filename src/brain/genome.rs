@@ -133,6 +133,7 @@ mod tests {
         }
     }
     #[test]
+    #[allow(clippy::identity_op)] // gene indices as the table writes them (`+ 0`, `1 *`)
     fn gene_indices_follow_the_table() {
         let mut genes = vec![0.5; GENES];
         genes[2 * 3 + 1] = 1.0; // sensory 2 → inter 12

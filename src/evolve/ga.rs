@@ -13,6 +13,7 @@ pub fn ranking(fitness: &[f64]) -> Vec<usize> {
 }
 
 /// Fitness-proportional pick; uniform when every fitness is 0.
+#[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a < b)` on purpose: true for NaN, where `a >= b` is not
 pub fn roulette(fitness: &[f64], rng: &mut Rng) -> usize {
     let total: f64 = fitness.iter().sum();
     let u = u01(rng);

@@ -75,6 +75,7 @@ pub struct Cell {
 }
 
 impl Cell {
+    #[allow(clippy::needless_range_loop)] // lane loops index several structure-of-arrays by one lane
     fn add(&mut self, e: &Episode<RepSource>) {
         let mut one = [0u64; 3];
         for c in &e.copies {

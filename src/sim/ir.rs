@@ -183,6 +183,7 @@ impl IrTable {
 mod tests {
     use super::*;
     #[test]
+    #[allow(clippy::excessive_precision)] // reference values typed as the reference printed them
     fn golden_values_match_the_reference() {
         if !crate::libm_bits::pinned_test_can_run("the IR table's golden values (made with libm's sin, cos and atan2)")
         {

@@ -76,6 +76,7 @@ impl SensorModel {
 
     /// Whether a robot at squared centre distance `d2` is within IR range.
     #[inline(always)]
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a < b)` on purpose: true for NaN, where `a >= b` is not
     pub fn in_ir_range(&self, d2: f64) -> bool {
         !(d2 > self.ir_reach * self.ir_reach)
     }

@@ -11,6 +11,7 @@
 //! 2 ulp (`sincos`) and 4 ulp (`atan2`) of libm over the arguments the model uses
 //! (tested below; libm is within 1 ulp of the exact value): the `Scalar` kernel and this
 //! one differ in the last bits of a heading or a bearing, never in the model.
+#![allow(clippy::excessive_precision)] // the polynomials' coefficients as published, digit for digit
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 

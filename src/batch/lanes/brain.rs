@@ -77,6 +77,7 @@ impl LaneParams {
 /// `CtrnnState::step_f32` in `f32`): potentials `y` and rates `r` from the previous
 /// rates and `input`, then its motor commands `ml`, `mr` in f64.
 #[inline(always)]
+#[allow(clippy::needless_range_loop)] // lane loops index several structure-of-arrays by one lane
 pub fn step<T: Real>(
     p: &Weights<T>,
     y: &mut [[T; LANES]; NEURONS],
