@@ -7,6 +7,8 @@
 //! put it: beside a run.ron (a run's best.ron), or inside a replication (a published
 //! replication's champions/phase1/seed-K.ron and champions/phase2/agent-K.ron), with the
 //! replication's settings of the phase the file records. Elsewhere it comes with none.
+//! A controller exported as JSON (`mimic export --format json`) comes with the settings it
+//! records: the same genome file and settings, bit for bit, as the genome it was made from.
 
 use crate::config::{Config, Kernel};
 use crate::error::{Error, Result};
@@ -23,6 +25,20 @@ pub enum GenomeSource {
     RunDir { phase: Phase },
     /// A replication's agent file (inside a replication or not).
     Agent,
+    /// A JSON export (`export::json`), with the settings it records.
+    Exported,
+}
+
+impl GenomeSource {
+    /// What the form is called (an export records it).
+    pub fn name(self) -> &'static str {
+        match self {
+            GenomeSource::File => "genome file",
+            GenomeSource::RunDir { .. } => "run directory",
+            GenomeSource::Agent => "agent file",
+            GenomeSource::Exported => "exported controller",
+        }
+    }
 }
 
 /// A resolved `--genome`: the genome, the settings that came with it (None for a genome
@@ -50,6 +66,11 @@ impl GenomeSource {
                 config: Some(info.config),
                 source: GenomeSource::RunDir { phase: info.phase },
             });
+        }
+        let text = crate::io::read_text(path, "genome")?;
+        if crate::export::json::looks_like(&text) {
+            let (genome, config) = crate::export::json::read(&text).map_err(|e| e.context(path.display()))?;
+            return Ok(Resolved { genome, config: Some(config), source: GenomeSource::Exported });
         }
         let (genome, config, agent) = crate::replicate::agent_genome::load(path)?;
         if agent {

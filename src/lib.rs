@@ -17,6 +17,7 @@ pub mod brain;
 pub mod config;
 pub mod error;
 pub mod evolve;
+pub mod export;
 pub mod genome_source;
 pub mod io;
 pub mod libm_bits;

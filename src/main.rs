@@ -27,6 +27,8 @@ enum Command {
     Evolve(cli::evolve::Args),
     /// Record one trial, one CSV row per step per robot.
     Trial(cli::trial::Args),
+    /// Export a genome's controller: JSON, NPZ (numpy) or a C99 controller for robot firmware.
+    Export(cli::export::Args),
     /// Run the paper's whole experiment: both phases, selection, batteries, report.
     Replicate(cli::replicate::Args),
     /// Run the speed workloads (W1 and one phase-1 generation).
@@ -71,6 +73,7 @@ fn main() -> ExitCode {
         None => cli::tui::main(cli.tui),
         Some(Command::Evolve(a)) => cli::evolve::main(a),
         Some(Command::Trial(a)) => cli::trial::main(a),
+        Some(Command::Export(a)) => cli::export::main(a),
         Some(Command::Bench(a)) => cli::bench::main(a),
         Some(Command::Replicate(a)) => cli::replicate::main(a),
         Some(Command::PostEval(a)) => cli::posteval::main(a),

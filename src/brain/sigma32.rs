@@ -13,13 +13,13 @@
 //! 10^-7 of the f64 σ: far below the sensor noise (±0.05 on every IR reading) and the
 //! rounding of the f32 state itself.
 
-const LO: f32 = -87.0;
-const HI: f32 = 88.0;
-const LOG2E: f32 = std::f32::consts::LOG2_E;
-const LN2_HI: f32 = 0.693_145_75; // 0x3f317200, 8 significant bits free for n·LN2_HI
-const LN2_LO: f32 = 1.428_606_8e-6;
+pub const LO: f32 = -87.0;
+pub const HI: f32 = 88.0;
+pub const LOG2E: f32 = std::f32::consts::LOG2_E;
+pub const LN2_HI: f32 = 0.693_145_75; // 0x3f317200, 8 significant bits free for n·LN2_HI
+pub const LN2_LO: f32 = 1.428_606_8e-6;
 /// 1/k! for k = 6, 5, …, 0, the Horner order.
-const C: [f32; 7] = [1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0];
+pub const C: [f32; 7] = [1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0];
 
 /// σ(x) in f32.
 #[inline(always)]

@@ -3,6 +3,7 @@ pub mod bench;
 pub mod choose;
 pub mod eval;
 pub mod evolve;
+pub mod export;
 pub mod merge;
 pub mod posteval;
 pub mod replicate;

@@ -2,7 +2,7 @@
 //! repetition of the Social battery: `trial_social.rs`).
 
 use mimic::brain::CtrnnState;
-use mimic::io::write_atomic;
+use mimic::export::trace::Trace;
 use mimic::rng::{stream, Purpose};
 use mimic::task::demo::Demonstrator;
 use mimic::task::record::StepRecord;
@@ -56,8 +56,12 @@ pub struct Args {
     #[arg(long, default_value_t = 1)]
     seed: u64,
     /// Where to write the CSV.
+    #[arg(long, required_unless_present = "npz")]
+    csv: Option<PathBuf>,
+    /// Where to write the same columns as NumPy arrays (NPZ: pose, ir, light, sound,
+    /// neurons, motors, … and the verdict; docs/export.md).
     #[arg(long)]
-    csv: PathBuf,
+    npz: Option<PathBuf>,
     /// Model settings (RON `Config`, e.g. the `config` of the run the genome came from:
     /// for a shipped phase-2 agent, saved/replications/seed-2026/config-2.ron); default:
     /// the run's or the agent's, else the SPEC's.
@@ -73,11 +77,13 @@ pub fn main(a: Args) -> Result<()> {
     if !(1..=3).contains(&a.robots) {
         return Err(Error::input(format!("--robots must be 1, 2 or 3, not {}", a.robots)));
     }
-    if a.csv.is_dir() {
-        return Err(Error::input(format!("--csv {}: is a directory; name the CSV file to write", a.csv.display())));
+    if let Some(csv) = a.csv.as_ref().filter(|c| c.is_dir()) {
+        return Err(Error::input(format!("--csv {}: is a directory; name the CSV file to write", csv.display())));
     }
     // Under a file (`keep.csv/t.csv`): refused now, not after the trial has run.
-    super::check_output("--csv", Some(&a.csv))?;
+    super::check_output("--csv", a.csv.as_deref())?;
+    super::check_output("--npz", a.npz.as_deref())?;
+    let out = super::trial_social::Outputs { csv: a.csv.as_deref(), npz: a.npz.as_deref() };
     let resolved = mimic::genome_source::GenomeSource::resolve(&a.genome)?;
     // A model error (an IR table that cannot be read) names the file whose settings asked for it.
     let model = Model::new(resolved.settings(a.config.as_deref(), a.kernel)?)
@@ -99,7 +105,7 @@ pub fn main(a: Args) -> Result<()> {
             },
             demo_length: a.demo_length,
         };
-        eprintln!("{}", super::trial_social::run(&model, &params, &q, &a.csv)?);
+        eprintln!("{}", super::trial_social::run(&model, &params, &q, out)?);
         return Ok(());
     }
     let kind = match (a.tone, a.behaviour) {
@@ -119,13 +125,16 @@ pub fn main(a: Args) -> Result<()> {
         &params,
         noise,
     );
-    let mut out = StepRecord::csv_header();
-    out.push('\n');
+    let mut csv = StepRecord::csv_header();
+    csv.push('\n');
+    let mut trace = Trace::new();
     let mut push = |t: &IndividualTrial| {
-        for row in StepRecord::of(&t.trial, t.d).csv_rows() {
-            out.push_str(&row);
-            out.push('\n');
+        let r = StepRecord::of(&t.trial, t.d);
+        for row in r.csv_rows() {
+            csv.push_str(&row);
+            csv.push('\n');
         }
+        trace.push("", &[], &r);
     };
     push(&t);
     let end = loop {
@@ -135,16 +144,17 @@ pub fn main(a: Args) -> Result<()> {
             break e;
         }
     };
-    write_atomic(&a.csv, out.as_bytes())?;
-    eprintln!(
-        "{kind:?} trial, {} robot(s), seed {}: {} steps, ended {end:?}, score {:.4}, d0 {:.2} → {:.2} cm, wrote {}",
+    let verdict = format!(
+        "{kind:?} trial, {} robot(s), seed {}: {} steps, ended {end:?}, score {:.4}, d0 {:.2} → {:.2} cm",
         a.robots,
         a.seed,
         t.trial.steps,
         t.score(),
         t.d0,
         t.d,
-        a.csv.display()
     );
+    let scalars = [("score", t.score()), ("d0", t.d0)];
+    let wrote = out.write(&csv, || trace.npz(&verdict, &scalars))?;
+    eprintln!("{verdict}, wrote {wrote}");
     Ok(())
 }

@@ -6,6 +6,7 @@
 //! column is the trial's own (`Stage::record`): in the demo rows, the learner's to the
 //! light on both robots' rows.
 
+use mimic::export::trace::Trace;
 use mimic::io::write_atomic;
 use mimic::posteval::repetition::{episode, RepSource};
 use mimic::task::demo::Demonstrator;
@@ -26,16 +27,42 @@ pub struct Request {
     pub demo_length: Option<u32>,
 }
 
-fn push(out: &mut String, trial: &str, stage: &Stage) {
-    if let Some(r) = stage.record() {
-        for (row, role) in r.csv_rows().iter().zip(stage.roles()) {
-            let _ = writeln!(out, "{trial},{role},{row}");
+/// Where a trial goes: a CSV, an NPZ (`export::trace`), or both.
+#[derive(Clone, Copy)]
+pub struct Outputs<'a> {
+    pub csv: Option<&'a Path>,
+    pub npz: Option<&'a Path>,
+}
+
+impl Outputs<'_> {
+    /// Writes the CSV text `csv` and the NPZ `npz` makes (each only if asked for);
+    /// returns the files written, for the summary line.
+    pub fn write(&self, csv: &str, npz: impl FnOnce() -> Result<Vec<u8>>) -> Result<String> {
+        let mut wrote = vec![];
+        if let Some(p) = self.csv {
+            write_atomic(p, csv.as_bytes())?;
+            wrote.push(p.display().to_string());
         }
+        if let Some(p) = self.npz {
+            write_atomic(p, &npz()?)?;
+            wrote.push(p.display().to_string());
+        }
+        Ok(wrote.join(" and "))
     }
 }
 
-/// Records the episode to `csv`; returns the summary printed to stderr.
-pub fn run(model: &Model, params: &mimic::brain::CtrnnParams, q: &Request, csv: &Path) -> Result<String> {
+fn push(out: &mut String, trace: &mut Trace, trial: &str, stage: &Stage) {
+    if let Some(r) = stage.record() {
+        let roles = stage.roles();
+        for (row, role) in r.csv_rows().iter().zip(roles) {
+            let _ = writeln!(out, "{trial},{role},{row}");
+        }
+        trace.push(trial, &roles, &r);
+    }
+}
+
+/// Records the episode to `out`; returns the summary printed to stderr.
+pub fn run(model: &Model, params: &mimic::brain::CtrnnParams, q: &Request, out: Outputs) -> Result<String> {
     let c = q.condition;
     let model = model.for_batteries();
     if let Some(l) = q.demo_length {
@@ -45,14 +72,15 @@ pub fn run(model: &Model, params: &mimic::brain::CtrnnParams, q: &Request, csv: 
     }
     let src = RepSource { seed: q.seed, behaviour: q.behaviour, condition: c, rep: q.rep };
     let mut ep = episode(&model, params, src, q.demonstrator, q.demo_length);
-    let mut out = format!("segment,role,{}\n", StepRecord::csv_header());
+    let mut csv = format!("segment,role,{}\n", StepRecord::csv_header());
+    let mut trace = Trace::new();
     let mut name = ep.trial_name().expect("an episode starts with training");
-    push(&mut out, &name, &ep.stage);
+    push(&mut csv, &mut trace, &name, &ep.stage);
     let mut trainings = 1;
     // Each copy-trial's initial and final learner–light distances.
     let mut copy_light = vec![];
     while ep.step_seen(|st| {
-        push(&mut out, &name, st);
+        push(&mut csv, &mut trace, &name, st);
         if let Stage::Copy(t) = st {
             if t.inner.end.is_some() {
                 copy_light.push((t.dll0, t.inner.d));
@@ -64,10 +92,9 @@ pub fn run(model: &Model, params: &mimic::brain::CtrnnParams, q: &Request, csv: 
         if now != name {
             name = now;
             trainings += matches!(ep.stage, Stage::Training(_)) as u32;
-            push(&mut out, &name, &ep.stage);
+            push(&mut csv, &mut trace, &name, &ep.stage);
         }
     }
-    write_atomic(csv, out.as_bytes())?;
     let mut s = format!(
         "social {} {}{}, seed {} rep {}: demonstrator {} after {trainings} training trial(s)\n",
         q.behaviour.name(),
@@ -108,5 +135,7 @@ pub fn run(model: &Model, params: &mimic::brain::CtrnnParams, q: &Request, csv: 
         );
     }
     let ok = ep.copies.iter().filter(|c| c.success).count();
-    Ok(format!("{s}{ok}/{} copy-trials succeeded; wrote {}", ep.copies.len(), csv.display()))
+    let s = format!("{s}{ok}/{} copy-trials succeeded", ep.copies.len());
+    let wrote = out.write(&csv, || trace.npz(&s, &[]))?;
+    Ok(format!("{s}; wrote {wrote}"))
 }
