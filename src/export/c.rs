@@ -170,7 +170,8 @@ fn source(c: &Controller, header_name: &str, origin: &str) -> String {
     for row in &w[FIRST_INTER..FIRST_MOTOR] {
         let _ = writeln!(s, "    {{{}}},", list(row[..FIRST_MOTOR].iter().copied(), p));
     }
-    let _ = writeln!(s, "}};\n/* W_MOTOR[i][j]: weight from inter-neuron 11+j to motor neuron 14+i (0 left, 1 right). */");
+    let _ =
+        writeln!(s, "}};\n/* W_MOTOR[i][j]: weight from inter-neuron 11+j to motor neuron 14+i (0 left, 1 right). */");
     let _ = writeln!(s, "static const {t} W_MOTOR[2][{INTER}] = {{");
     for row in &w[FIRST_MOTOR..] {
         let _ = writeln!(s, "    {{{}}},", list(row[FIRST_INTER..FIRST_MOTOR].iter().copied(), p));
@@ -178,11 +179,7 @@ fn source(c: &Controller, header_name: &str, origin: &str) -> String {
     let _ = writeln!(s, "}};\n/* The firing rates at reset, sigma(bias), as mimic computes them. */");
     let _ = writeln!(s, "static const {t} RESET_RATE[{NEURONS}] = {{{}}};", list(reset, p));
     let names: Vec<String> = (0..NEURONS).map(neuron_name).collect();
-    let _ = write!(
-        s,
-        "/* Neurons: {}. */\nstatic {t} y[{NEURONS}];\nstatic {t} o[{NEURONS}];\n\n",
-        names.join(", ")
-    );
+    let _ = write!(s, "/* Neurons: {}. */\nstatic {t} y[{NEURONS}];\nstatic {t} o[{NEURONS}];\n\n", names.join(", "));
     s.push_str(&sigma(p));
     let motor = match p {
         // mimic turns the f32 rate into a wheel command in f64, then rounds it once.

@@ -249,9 +249,8 @@ pub fn looks_like(text: &str) -> bool {
 /// a controller that is not what its genes decode to (an edited weight: mimic runs the
 /// genes, so it says so rather than run something else).
 pub fn read(text: &str) -> Result<(GenomeFile, Config)> {
-    let v: serde_json::Value = serde_json::from_str(text).map_err(|e| {
-        Error::input(format!("not valid JSON (line {}, column {}: {e})", e.line(), e.column()))
-    })?;
+    let v: serde_json::Value = serde_json::from_str(text)
+        .map_err(|e| Error::input(format!("not valid JSON (line {}, column {}: {e})", e.line(), e.column())))?;
     if v.get("format").and_then(|f| f.as_str()) != Some(FORMAT) {
         return Err(Error::input(format!("not a mimic controller export (no \"format\": \"{FORMAT}\")")));
     }

@@ -76,11 +76,8 @@ impl Trace {
         if self.rows.iter().any(|w| !w.segment.is_empty()) {
             let segments: Vec<&str> = self.rows.iter().map(|w| w.segment.as_str()).collect();
             z.strs("segment", &[t64], &segments)?;
-            let roles: Vec<&str> = self
-                .rows
-                .iter()
-                .flat_map(|w| (0..r).map(move |k| w.roles.get(k).map_or("", |s| s.as_str())))
-                .collect();
+            let roles: Vec<&str> =
+                self.rows.iter().flat_map(|w| (0..r).map(move |k| w.roles.get(k).map_or("", |s| s.as_str()))).collect();
             z.strs("role", &[t64, r64], &roles)?;
         }
         z.str("verdict", verdict)?;
