@@ -126,6 +126,8 @@ pub enum Request {
         demonstrator: crate::task::demo::Demonstrator,
     },
     CancelJob,
+    /// Export this genome (an index into `genomes`) as JSON, NPZ and C (`tui::export`).
+    Export(usize),
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -19,6 +19,7 @@ pub mod batteries;
 pub mod dialogs;
 pub mod event;
 pub mod evolution;
+pub mod export;
 pub mod forms;
 pub mod job;
 pub mod keyfile;
@@ -309,6 +310,13 @@ fn event_loop(
                     }
                 }
                 Request::CancelJob => jobs.cancel(),
+                Request::Export(i) => {
+                    let g = &app.genomes[i.min(app.genomes.len() - 1)];
+                    app.notice = Some(match export::write(&data_base(opts).join("exports"), g) {
+                        Ok(said) => said,
+                        Err(e) => format!("could not export {}: {e}", g.name),
+                    });
+                }
             }
         }
         if app.quit {

@@ -389,6 +389,7 @@ impl App {
             Action::NewRun => self.open_form(FormKind::Evolve),
             Action::Attach => self.open_form(FormKind::Attach),
             Action::Battery => self.open_form(FormKind::Battery),
+            Action::Export => self.requests.push(Request::Export(self.stepper.spec.genome)),
             Action::Play => {
                 if self.stepper.at_end() {
                     self.restart(self.stepper.spec.seed + 1);
