@@ -88,10 +88,10 @@ fn compare(driver: &Path, a: &BTreeMap<String, Array>, plan: &Plan, f32: bool) -
     for (line, &(_, rec, robot)) in lines.iter().zip(plan) {
         let got: Vec<f64> = line.split_whitespace().map(|v| v.parse().unwrap()).collect();
         let base = rec * r + robot;
-        for i in 0..16 {
+        for (i, &c) in got[..16].iter().enumerate() {
             let want = a["neurons"].numbers()[base * 16 + i];
-            worst_y = worst_y.max(rel(got[i], want));
-            assert_eq!(got[i].to_bits(), want.to_bits(), "y{i} at record {rec}: C {} mimic {want}", got[i]);
+            worst_y = worst_y.max(rel(c, want));
+            assert_eq!(c.to_bits(), want.to_bits(), "y{i} at record {rec}: C {c} mimic {want}");
         }
         for k in 0..2 {
             let want = a["motors"].numbers()[base * 2 + k];

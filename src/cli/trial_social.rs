@@ -57,7 +57,7 @@ fn push(out: &mut String, trace: &mut Trace, trial: &str, stage: &Stage) {
         for (row, role) in r.csv_rows().iter().zip(roles) {
             let _ = writeln!(out, "{trial},{role},{row}");
         }
-        trace.push(trial, &roles, &r);
+        trace.push(trial, roles, &r);
     }
 }
 
