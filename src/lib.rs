@@ -14,6 +14,7 @@
 pub mod batch;
 pub mod bench;
 pub mod brain;
+pub mod clock;
 pub mod config;
 pub mod error;
 pub mod evolve;
@@ -21,6 +22,7 @@ pub mod genome_source;
 pub mod io;
 pub mod libm_bits;
 pub mod model;
+pub mod natural;
 pub mod phase;
 pub mod posteval;
 pub mod replicate;

@@ -1,5 +1,6 @@
 //! `mimic status`: a finished run is `done`, one a process is evolving is `running`, one
-//! stopped by SIGTERM is `stopped`, an unreadable one is `error`; no run found is exit 2.
+//! stopped by SIGTERM is `stopped`, one SIGKILLed `killed`, an unreadable one is `error`;
+//! no run found is exit 2.
 
 use std::path::Path;
 use std::process::{Command, Stdio};
@@ -59,12 +60,17 @@ fn running_stopped_done_and_error() {
     assert_eq!(state_of(&json, "stopped"), "stopped");
     assert_eq!(state_of(&json, "broken"), "error");
     assert!(json.contains("\"generations\": 2") && json.contains("\"seconds_per_generation\": "), "{json}");
-    // After the SIGKILL nothing holds the lock: stopped. The table names every run.
+    // After the SIGKILL nothing holds the lock and no clean stop was recorded: killed,
+    // with how to resume it. The table names every run; a done one, when it finished.
     let out = Command::new(M).arg("status").arg(root).output().unwrap();
     let text = String::from_utf8(out.stdout).unwrap();
     let line = text.lines().find(|l| l.starts_with("running ")).unwrap();
-    assert!(line.ends_with("stopped"), "{text}");
-    assert!(text.lines().any(|l| l.starts_with("done ") && l.contains("2/2") && l.ends_with("done")), "{text}");
+    assert!(line.contains("killed: resume with mimic evolve --resume ") && line.ends_with("running"), "{text}");
+    assert!(text.lines().any(|l| l.starts_with("stopped ") && l.ends_with("stopped")), "{text}");
+    assert!(
+        text.lines().any(|l| l.starts_with("done ") && l.contains("2/2") && l.contains("done: finished ")),
+        "{text}"
+    );
 }
 
 #[test]

@@ -284,9 +284,12 @@ fn mouse_clicks_focus_and_pick_runs_and_the_wheel_scrolls() {
     assert!(click(&mut a, 60, 5, left));
     assert_eq!(a.focused(), PaneKind::Neurons);
     // The Runs pane's rows: header at y 16, runs from y 17 in name order.
-    let row_of =
-        |name: &str| s.lines().position(|l| l.chars().take(44).collect::<String>().contains(name)).unwrap() as u16;
-    let y = row_of("cate/run-03");
+    let row_of = |name: &str| {
+        s.lines()
+            .position(|l| l.chars().take(44).collect::<String>().contains(name))
+            .unwrap_or_else(|| panic!("{name} in\n{s}")) as u16
+    };
+    let y = row_of("-03");
     assert!(click(&mut a, 10, y, left));
     assert_eq!(a.focused(), PaneKind::Runs);
     assert_eq!(a.runs[a.run_sel].label, "replicate/run-03");

@@ -57,6 +57,15 @@ fn make_run(dir: &Path, phase: u8, done: u32, generations: u32, seconds: f64) {
         })
         .collect();
     rd.save_history(&rows).unwrap();
+    if done == generations {
+        // A done run shows when it finished (its last write): a fixed moment, 2026-01-01
+        // 12:00 UTC (`01-01` in any time zone within ±11 h), so its row is the same any day.
+        let when = std::time::UNIX_EPOCH + std::time::Duration::from_secs(1_767_268_800);
+        for e in std::fs::read_dir(dir).unwrap() {
+            let f = std::fs::File::options().write(true).open(e.unwrap().path()).unwrap();
+            f.set_modified(when).unwrap();
+        }
+    }
 }
 
 struct Fixture {
@@ -219,7 +228,7 @@ fn sort_keys_cycle_the_columns() {
     assert_eq!(names(&app)[0], "phase1/run-02");
     app.key(k('>'));
     assert_eq!(app.runs_view.sort, RunSort::Eta);
-    // Soonest first: done (0 s), running (80 s); stopped and broken have none.
+    // Soonest first: done (finished), running (80 s); stopped and broken have none.
     assert_eq!(&names(&app)[..2], ["phase1/run-02", "phase1/run-00"]);
     let s = text(&pane(PaneKind::Runs, &app, 160, 12));
     assert!(s.contains("ETA▾") && s.contains("sort ETA"), "{s}");
@@ -485,13 +494,13 @@ fn r_resumes_only_a_stopped_run() {
     select(&mut app, "phase1/run-00");
     app.key(k('R'));
     assert!(app.requests.is_empty());
-    assert_eq!(app.notice.as_deref(), Some("phase1/run-00 is running: only a stopped run can be resumed"));
+    assert_eq!(app.notice.as_deref(), Some("phase1/run-00 is running: only a stopped or killed run can be resumed"));
     let s = screen(&app, 80, 24);
     assert!(s.contains("phase1/run-00 is running: only a stopped"), "the status line says why:\n{s}");
     select(&mut app, "phase1/run-02");
     app.key(k('R'));
     assert!(app.requests.is_empty());
-    assert!(app.notice.as_deref().unwrap().contains("is done: only a stopped run"), "{:?}", app.notice);
+    assert!(app.notice.as_deref().unwrap().contains("is done: only a stopped or killed run"), "{:?}", app.notice);
     select(&mut app, "phase1/run-01");
     app.key(k('R'));
     assert_eq!(app.requests, vec![mimic::tui::app::Request::ResumeRun(f.root.join("phase1/run-01"))]);

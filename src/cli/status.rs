@@ -1,8 +1,11 @@
 //! `mimic status DIR…`: one line per run found at or below each DIR — what the lab's
-//! runs table shows, printed once for cron, Slurm logs and scripts.
+//! runs table shows, printed once for cron, Slurm logs and scripts: running, stalled (with
+//! when it last wrote), queued, stopped, killed (with how to resume it), done (with when it
+//! finished), error (with why); `--json` adds `last_write_seconds`.
 
-use mimic::evolve::status::{find_runs, pipeline_etas, status, RunStatus, State};
+use mimic::evolve::status::{find_runs, pipeline_etas, resume_hint, status, RunStatus, State};
 use mimic::{Error, Result};
+use std::path::Path;
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -42,7 +45,7 @@ pub fn main(a: Args) -> Result<()> {
         return Err(Error::input(format!("no run found in {} (a run directory holds run.ron)", names.join(", "))));
     }
     if a.json {
-        let items: Vec<String> = rows.iter().map(json).collect();
+        let items: Vec<String> = rows.iter().zip(&run_dirs).map(|(r, d)| json(r, d)).collect();
         println!("[{}]", items.join(",\n "));
         return Ok(());
     }
@@ -51,10 +54,11 @@ pub fn main(a: Args) -> Result<()> {
         "{:<w$}  phase  {:>11}  {:>7}  {:>7}  {:>6}  {:>8}  state",
         "run", "generation", "best", "mean", "s/gen", "ETA"
     );
-    for r in &rows {
-        let state = match &r.state {
-            State::Error(e) => format!("error: {e}"),
-            s => s.name().to_string(),
+    for (r, d) in rows.iter().zip(&run_dirs) {
+        let state = match (&r.state, r.detail()) {
+            (State::Killed, _) => format!("killed: resume with {}", resume_hint(d)),
+            (s, Some(why)) => format!("{}: {why}", s.name()),
+            (s, None) => s.name().to_string(),
         };
         let [phase, generation, best, mean, per, eta] = r.cells(4);
         println!("{:<w$}  {phase:>5}  {generation:>11}  {best:>7}  {mean:>7}  {per:>6}  {eta:>8}  {state}", r.run);
@@ -62,18 +66,25 @@ pub fn main(a: Args) -> Result<()> {
     Ok(())
 }
 
-fn json(r: &RunStatus) -> String {
+fn json(r: &RunStatus, dir: &Path) -> String {
     let num = |v: Option<f64>| match v {
         Some(x) if x.is_finite() => format!("{x}"),
         _ => "null".into(),
     };
     let esc = |s: &str| s.replace('\\', "\\\\").replace('"', "\\\"").replace('\n', " ");
-    let error = match &r.state {
-        State::Error(e) => format!(", \"error\": \"{}\"", esc(e)),
-        _ => String::new(),
-    };
+    let mut extra = String::new();
+    match &r.state {
+        State::Error(e) => extra.push_str(&format!(", \"error\": \"{}\"", esc(e))),
+        State::Done => {
+            if let Some(t) = r.last_write {
+                extra.push_str(&format!(", \"finished_at\": \"{}\"", mimic::clock::utc_iso(mimic::clock::unix(t))))
+            }
+        }
+        s if s.resumable() => extra.push_str(&format!(", \"resume\": \"{}\"", esc(&resume_hint(dir)))),
+        _ => {}
+    }
     format!(
-        "{{\"run\": \"{}\", \"phase\": {}, \"generation\": {}, \"generations\": {}, \"best\": {}, \"mean\": {}, \"seconds_per_generation\": {}, \"eta_seconds\": {}, \"state\": \"{}\"{error}}}",
+        "{{\"run\": \"{}\", \"phase\": {}, \"generation\": {}, \"generations\": {}, \"best\": {}, \"mean\": {}, \"seconds_per_generation\": {}, \"eta_seconds\": {}, \"last_write_seconds\": {}, \"state\": \"{}\"{extra}}}",
         esc(&r.run),
         r.record.phase.map_or("null".into(), |p| p.to_string()),
         r.record.generation,
@@ -82,6 +93,7 @@ fn json(r: &RunStatus) -> String {
         num(r.record.mean),
         num(r.record.seconds_per_generation),
         num(r.eta_seconds),
+        num(r.last_write_seconds().map(|s| s.floor())),
         r.state.name()
     )
 }

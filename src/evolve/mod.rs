@@ -3,4 +3,5 @@ pub mod ga;
 pub mod reevaluate;
 pub mod run;
 pub mod status;
+pub mod stop;
 pub mod store;

@@ -289,7 +289,7 @@ pub fn run_partial(
     let mut info = dir.load_info()?;
     let mut lock = dir.lock()?;
     let model = Model::new(info.config.clone()).map_err(|e| e.context(dir.file(RUN_FILE).display()))?;
-    let mut cp = dir.load_checkpoint(&info)?;
+    let cp = dir.load_checkpoint(&info)?;
     let go_on = std::env::var(ALLOW_OTHER_BITS).is_ok_and(|v| v == "1");
     if let Some(what) = cp.tampering(&info).filter(|_| !go_on) {
         return Err(Error::input(format!(
@@ -298,12 +298,44 @@ pub fn run_partial(
         )));
     }
     check_same_bits(dir, &model, &info, &cp)?;
-    let mut history = dir.load_history(cp.generations_done)?;
+    let history = dir.load_history(cp.generations_done)?;
     crate::io::mark_lock_owner(&mut lock);
+    let r = evolve(dir, &mut info, until, pause_at, cp, history, &model, threads, stop, &mut report);
+    // The clean-stop record `mimic status` reads (a run gone without one was killed).
+    match &r {
+        Ok(cp) if cp.generations_done >= info.generations => crate::io::mark_lock_end(&mut lock, "done"),
+        Ok(_) => crate::io::mark_lock_end(&mut lock, "paused"),
+        Err(Error::Stopped) => crate::io::mark_lock_end(&mut lock, "stopped"),
+        Err(_) => {}
+    }
+    r.map_err(|e| match e {
+        // A write that failed (a full disk): the file the user knows, and how to go on.
+        e @ Error::Io { .. } => Error::system(format!(
+            "{e}; the last checkpoint stands: once that is fixed, resume with `mimic evolve --resume {}`",
+            dir.path.display()
+        )),
+        e => e,
+    })
+}
+
+/// The generations of `run_partial`, once the run's lock is taken and marked.
+#[allow(clippy::too_many_arguments)] // run_partial's own state, handed over once
+fn evolve(
+    dir: &RunDir,
+    info: &mut RunInfo,
+    until: Option<u32>,
+    pause_at: Option<u32>,
+    mut cp: Checkpoint,
+    mut history: Vec<HistoryRow>,
+    model: &Model,
+    threads: usize,
+    stop: &AtomicBool,
+    report: &mut impl FnMut(&Progress),
+) -> Result<Checkpoint> {
     if let Some(u) = until {
         if u != info.generations {
             info.generations = u;
-            crate::io::save_ron(&dir.file(RUN_FILE), &info)?;
+            crate::io::save_ron(&dir.file(RUN_FILE), &*info)?;
         }
     }
     let pool = pool(threads)?;
@@ -315,7 +347,7 @@ pub fn run_partial(
         }
         let t0 = Instant::now();
         let g = cp.generations_done;
-        let fitness = evaluate_generation(&model, &info, &cp.population, g, &pool);
+        let fitness = evaluate_generation(model, info, &cp.population, g, &pool);
         let order = ga::ranking(&fitness);
         let (best, worst) = (fitness[order[0]], fitness[*order.last().unwrap()]);
         let mean = fitness.iter().sum::<f64>() / fitness.len() as f64;

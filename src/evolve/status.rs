@@ -1,12 +1,25 @@
 //! What a run directory is doing, read from its files without touching them (`mimic
-//! status`): generation, the best fitness so far and the last generation's mean, recent seconds per
-//! generation, ETA, and a state — `running` (a process holds the run's lock, or its
-//! history grows at its own pace: a run on another cluster node, whose lock this machine
-//! cannot see), `queued` (a live `mimic replicate` pipeline holds the plan the run belongs
-//! to and evolves its runs in turn), `stopped` (nobody writes it and it is not finished),
-//! `done`, or `error` (a file cannot be read; the reason is kept).
+//! status`, the lab's Runs pane): generation, the best fitness so far and the last
+//! generation's mean, recent seconds per generation, ETA, when it last wrote, and a state
+//! judged from evidence ([`state`]; the rules are docs/lab.md's):
+//!
+//! - `running`: a process holds the run's lock and the run wrote within its stall bound
+//!   (max(60 s, 5 × its median s/gen), [`stall_bound`]); or, last evolved on another host
+//!   whose lock this machine cannot see, its files were written within that bound;
+//! - `stalled`: the lock is held (or the other host's process never let go) but nothing
+//!   was written past the bound — SIGSTOPped, a full disk, a dead NFS mount;
+//! - `queued`: a live whole-pipeline `mimic replicate` holds the plan the run belongs to
+//!   and evolves its runs in turn;
+//! - `stopped`: its last process let go cleanly (SIGTERM, SIGINT, the lab's quit, a
+//!   pipeline's turn), recorded in its lock file — or no process ever evolved it, or an
+//!   older mimic did, which kept no record;
+//! - `killed`: the process that evolved it is gone without that record, and the run is
+//!   not finished;
+//! - `done`: it reached its generations (shown with the time it finished);
+//! - `error`: a file cannot be read (the reason is kept).
 
-use super::store::{HistoryRow, RunDir, HISTORY_FILE, RUN_FILE};
+use super::store::{HistoryRow, RunDir, BEST_FILE, CHECKPOINT_FILE, HISTORY_FILE, RUN_FILE};
+use crate::io::LockNote;
 use crate::phase::Phase;
 use std::path::{Path, PathBuf};
 use std::time::SystemTime;
@@ -14,10 +27,14 @@ use std::time::SystemTime;
 #[derive(Clone, Debug, PartialEq)]
 pub enum State {
     Running,
+    /// Its lock is held but nothing was written past the stall bound.
+    Stalled,
     /// Not evolving this moment, but a live whole-pipeline `mimic replicate` holds the
     /// plan it belongs to and will evolve it in turn.
     Queued,
     Stopped,
+    /// Its process is gone without a clean stop, unfinished.
+    Killed,
     Done,
     Error(String),
 }
@@ -26,12 +43,50 @@ impl State {
     pub fn name(&self) -> &'static str {
         match self {
             State::Running => "running",
+            State::Stalled => "stalled",
             State::Queued => "queued",
             State::Stopped => "stopped",
+            State::Killed => "killed",
             State::Done => "done",
             State::Error(_) => "error",
         }
     }
+
+    /// The state's mark beside its name, in Unicode and in ASCII (`--ascii`): a state
+    /// reads apart without colour too.
+    pub fn symbol(&self, ascii: bool) -> &'static str {
+        match (self, ascii) {
+            (State::Running, false) => "●",
+            (State::Running, true) => ">",
+            (State::Stalled, false) => "‖",
+            (State::Stalled, true) => "?",
+            (State::Queued, false) => "○",
+            (State::Queued, true) => ".",
+            (State::Stopped, false) => "■",
+            (State::Stopped, true) => "=",
+            (State::Killed, false) => "✗",
+            (State::Killed, true) => "x",
+            (State::Done, false) => "✓",
+            (State::Done, true) => "+",
+            (State::Error(_), _) => "!",
+        }
+    }
+
+    /// Whether `mimic evolve --resume` (the lab's resume key) can continue it.
+    pub fn resumable(&self) -> bool {
+        matches!(self, State::Stopped | State::Killed)
+    }
+}
+
+/// The environment variable that replaces the stall bound's 60-second floor (seconds),
+/// for tests that SIGSTOP a run and cannot wait a minute.
+pub const STALL_FLOOR_ENV: &str = "MIMIC_STALL_SECONDS";
+
+/// How long a run may go without writing before it reads `stalled`: max(60 s, 5 × the
+/// median of its recent seconds per generation) (the floor: `MIMIC_STALL_SECONDS`).
+pub fn stall_bound(median_seconds: Option<f64>) -> f64 {
+    let floor = std::env::var(STALL_FLOOR_ENV).ok().and_then(|v| v.parse::<f64>().ok()).filter(|f| *f >= 0.0);
+    floor.unwrap_or(60.0).max(5.0 * median_seconds.unwrap_or(0.0))
 }
 
 /// One run's row: what its files say, and what it is doing.
@@ -43,27 +98,55 @@ pub struct RunStatus {
     pub record: Record,
     pub eta_seconds: Option<f64>,
     pub state: State,
+    /// When the run last wrote any of its files (its lock's note included); for a `done`
+    /// run, when it finished.
+    pub last_write: Option<SystemTime>,
 }
 
 impl RunStatus {
     /// The row's numbers as text — phase, generation/target, best, mean, s/gen, ETA ("-"
-    /// where unknown) — with `digits` decimals of fitness: one formatter for `mimic
-    /// status` and the lab's Runs pane.
+    /// where unknown; a done run's finish time, local: `18:40` today, else `12-23`) —
+    /// with `digits` decimals of fitness: one formatter for `mimic status` and the lab's
+    /// Runs pane.
     pub fn cells(&self, digits: usize) -> [String; 6] {
         let f = |v: Option<f64>, p: usize| v.map_or("-".to_string(), |x| format!("{x:.p$}"));
         let r = &self.record;
+        let eta = match (&self.state, self.last_write) {
+            (State::Done, Some(t)) => crate::clock::local_short(crate::clock::unix(t)),
+            _ => self.eta_seconds.map_or("-".into(), crate::evolve::run::human_duration),
+        };
         [
             r.phase.map_or("-".into(), |p| p.to_string()),
             format!("{}/{}", r.generation, r.generations),
             f(r.best, digits),
             f(r.mean, digits),
             f(r.seconds_per_generation, 2),
-            self.eta_seconds.map_or("-".into(), crate::evolve::run::human_duration),
+            eta,
         ]
+    }
+
+    /// Seconds since the run last wrote (none if it never did).
+    pub fn last_write_seconds(&self) -> Option<f64> {
+        self.last_write.map(crate::clock::age_seconds)
+    }
+
+    /// What the state column says beyond the state's name: `last write 4m12s ago` for a
+    /// stalled run, `finished 2026-12-23 18:40` for a done one, the error's reason.
+    pub fn detail(&self) -> Option<String> {
+        match &self.state {
+            State::Stalled => {
+                self.last_write_seconds().map(|s| format!("last write {} ago", crate::evolve::run::human_duration(s)))
+            }
+            State::Done => {
+                self.last_write.map(|t| format!("finished {}", crate::clock::local_minute(crate::clock::unix(t))))
+            }
+            State::Error(e) => Some(e.clone()),
+            _ => None,
+        }
     }
 }
 
-/// The run directories at or below `root` (depth ≤ 4, sorted by path): `root` itself if it
+/// The run directories at or below `root` (depth ≤ 4, in natural order: run-2 before run-10): `root` itself if it
 /// holds a run.ron, else every directory below it that does (not descending into runs).
 pub fn find_runs(root: &Path) -> Vec<PathBuf> {
     fn walk(d: &Path, depth: u32, out: &mut Vec<PathBuf>) {
@@ -81,7 +164,7 @@ pub fn find_runs(root: &Path) -> Vec<PathBuf> {
             .map(|e| e.path())
             .filter(|p| !p.file_name().is_some_and(|n| n.to_string_lossy().starts_with('.')))
             .collect();
-        subs.sort();
+        subs.sort_by(|a, b| crate::natural::cmp(&a.to_string_lossy(), &b.to_string_lossy()));
         for s in subs {
             walk(&s, depth - 1, out);
         }
@@ -94,22 +177,29 @@ pub fn find_runs(root: &Path) -> Vec<PathBuf> {
 /// Whether a process on this machine holds the run's lock (read from /proc/locks, so
 /// probing never gets in an evolving process's way; false where that is not readable).
 pub fn lock_held(dir: &Path) -> bool {
+    lock_holder(dir).is_some()
+}
+
+/// The process on this machine that holds the lock file in `dir` (its pid, as
+/// /proc/locks gives it; `Some(0)` if the kernel does not say whose it is).
+pub fn lock_holder(dir: &Path) -> Option<u32> {
     #[cfg(target_os = "linux")]
     {
         use std::os::unix::fs::MetadataExt;
-        let Ok(m) = std::fs::metadata(dir.join("lock")) else { return false };
-        let Ok(locks) = std::fs::read_to_string("/proc/locks") else { return false };
+        let m = std::fs::metadata(dir.join("lock")).ok()?;
+        let locks = std::fs::read_to_string("/proc/locks").ok()?;
         let ino = m.ino();
-        // "1: FLOCK  ADVISORY  WRITE 1234 00:2f:123456 0 EOF": major:minor:inode.
-        locks.lines().any(|l| {
-            l.split_whitespace().nth(5).and_then(|f| f.rsplit(':').next()).and_then(|i| i.parse::<u64>().ok())
-                == Some(ino)
+        // "1: FLOCK  ADVISORY  WRITE 1234 00:2f:123456 0 EOF": pid, major:minor:inode.
+        locks.lines().find_map(|l| {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            let inode = f.get(5).and_then(|f| f.rsplit(':').next()).and_then(|i| i.parse::<u64>().ok());
+            (inode == Some(ino)).then(|| f.get(4).and_then(|p| p.parse::<u32>().ok()).unwrap_or(0))
         })
     }
     #[cfg(not(target_os = "linux"))]
     {
         let _ = dir;
-        false
+        None
     }
 }
 
@@ -127,6 +217,8 @@ pub struct Record {
     pub mean: Option<f64>,
     /// Mean seconds of the last (up to) 10 generations.
     pub seconds_per_generation: Option<f64>,
+    /// Their median (the stall bound's measure: one slow generation does not move it).
+    pub median_seconds: Option<f64>,
     /// Why the files cannot be read, if they cannot.
     pub error: Option<String>,
 }
@@ -144,6 +236,7 @@ impl Record {
             best: history.iter().map(|h| h.best).reduce(f64::max),
             mean: history.last().map(|l| l.mean),
             seconds_per_generation: (!recent.is_empty()).then(|| recent.iter().sum::<f64>() / recent.len() as f64),
+            median_seconds: median(&recent),
             error: None,
         }
     }
@@ -158,6 +251,7 @@ impl Record {
             best: None,
             mean: None,
             seconds_per_generation: None,
+            median_seconds: None,
             error: None,
         };
         let rd = RunDir::new(dir);
@@ -187,41 +281,104 @@ impl Record {
     }
 }
 
-/// What the run in `dir`, whose files say `r`, is doing: `error` if they cannot be read,
-/// `done` at its target, `running` if a process here holds its lock (or, last evolved on
-/// another host, its history grows at its pace), `queued` in a live pipeline, else `stopped`.
+fn median(xs: &[f64]) -> Option<f64> {
+    let mut v = xs.to_vec();
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    match n {
+        0 => None,
+        _ if n % 2 == 1 => Some(v[n / 2]),
+        _ => Some((v[n / 2 - 1] + v[n / 2]) / 2.0),
+    }
+}
+
+/// When the run in `dir` last wrote any of its files: its history, checkpoint, best
+/// genome, settings, or its lock's note (taken at a start, a resume and a clean stop).
+pub fn last_write(dir: &Path) -> Option<SystemTime> {
+    [HISTORY_FILE, CHECKPOINT_FILE, BEST_FILE, RUN_FILE, "lock"]
+        .iter()
+        .filter_map(|f| std::fs::metadata(dir.join(f)).and_then(|m| m.modified()).ok())
+        .max()
+}
+
+/// What the run in `dir`, whose files say `r`, is doing (the rules: the module's head).
 pub fn state(dir: &Path, r: &Record) -> State {
+    judge(dir, r, last_write(dir))
+}
+
+fn judge(dir: &Path, r: &Record, written: Option<SystemTime>) -> State {
     if let Some(e) = &r.error {
-        State::Error(e.clone())
-    } else if r.generation >= r.generations {
-        State::Done
-    } else if lock_held(dir) || (elsewhere(dir) && growing(&dir.join(HISTORY_FILE), r.seconds_per_generation)) {
-        State::Running
-    } else if in_live_plan(dir) {
+        return State::Error(e.clone());
+    }
+    if r.generation >= r.generations {
+        return State::Done;
+    }
+    let fresh = written.is_some_and(|t| crate::clock::age_seconds(t) <= stall_bound(r.median_seconds));
+    if lock_held(dir) {
+        return if fresh { State::Running } else { State::Stalled };
+    }
+    let note = LockNote::read(&dir.join("lock"));
+    if elsewhere(&note) && note.end.is_none() {
+        // Its process ran on another host: this one cannot see it, only its writes.
+        if fresh {
+            return State::Running;
+        }
+        if note.started.is_some() {
+            return State::Stalled;
+        }
+    }
+    if in_live_plan(dir) {
         State::Queued
+    } else if note.end.is_none() && note.started.is_some() {
+        State::Killed
     } else {
         State::Stopped
     }
 }
 
 /// The row of a run named `name`: its files' numbers, its state, and an ETA at its recent
-/// pace while it is running or queued (0 when done, none when stopped or broken).
+/// pace while it is running or queued (none otherwise: a done run shows when it finished).
 pub fn row(name: String, r: &Record, state: State) -> RunStatus {
     let eta_seconds = match state {
         State::Running | State::Queued => {
             r.seconds_per_generation.map(|per| per * r.generations.saturating_sub(r.generation) as f64)
         }
-        State::Done => Some(0.0),
-        State::Stopped | State::Error(_) => None,
+        _ => None,
     };
-    RunStatus { run: name, record: r.clone(), eta_seconds, state }
+    RunStatus { run: name, record: r.clone(), eta_seconds, state, last_write: None }
+}
+
+/// The row of the run in `dir`, named `name`, whose files say `r`: its state judged now,
+/// with when it last wrote (a done run: when it finished, its lock's `done` note if any).
+pub fn observe(dir: &Path, name: String, r: &Record) -> RunStatus {
+    let written = last_write(dir);
+    let mut row = row(name, r, judge(dir, r, written));
+    row.last_write = match row.state {
+        State::Done => LockNote::read(&dir.join("lock"))
+            .end
+            .filter(|(how, _)| how == "done")
+            .map(|(_, t)| SystemTime::UNIX_EPOCH + std::time::Duration::from_secs(t))
+            .or(written),
+        _ => written,
+    };
+    row
 }
 
 /// The status of the run in `dir`, named `name`.
 pub fn status(dir: &Path, name: String) -> RunStatus {
-    let r = Record::read(dir);
-    let s = state(dir, &r);
-    row(name, &r, s)
+    observe(dir, name, &Record::read(dir))
+}
+
+/// How to continue a stopped or killed run in `dir`: its own resume, or (a run of a
+/// replication plan) the plan's command again.
+pub fn resume_hint(dir: &Path) -> String {
+    let plan = dir.ancestors().skip(1).take(2).find(|d| d.join("replicate.ron").is_file());
+    match plan {
+        Some(p) => {
+            format!("mimic evolve --resume {} (or rerun `mimic replicate --out {}`)", dir.display(), p.display())
+        }
+        None => format!("mimic evolve --resume {}", dir.display()),
+    }
 }
 
 /// A live pipeline evolves its runs one at a time, in turns that keep them level, so a
@@ -252,22 +409,13 @@ fn in_live_plan(dir: &Path) -> bool {
     dir.ancestors().skip(1).take(2).any(|d| d.join("replicate.ron").is_file() && lock_held(d))
 }
 
-/// Whether the run's lock file names another host than this one (its last evolving
-/// process ran there: its lock cannot be seen from here).
-fn elsewhere(dir: &Path) -> bool {
-    let Ok(text) = std::fs::read_to_string(dir.join("lock")) else { return false };
-    match (text.split_whitespace().next(), crate::io::hostname()) {
-        (Some(h), Some(me)) => h != me,
+/// Whether the run's lock names another host than this one (its last evolving process
+/// ran there: its lock cannot be seen from here).
+fn elsewhere(note: &LockNote) -> bool {
+    match (&note.host, crate::io::hostname()) {
+        (Some(h), Some(me)) => *h != me,
         _ => false,
     }
-}
-
-/// Whether history.csv was written within three of its generations (and a minute).
-fn growing(history: &Path, per: Option<f64>) -> bool {
-    let Some(per) = per else { return false };
-    let Ok(m) = std::fs::metadata(history).and_then(|m| m.modified()) else { return false };
-    let age = SystemTime::now().duration_since(m).map(|d| d.as_secs_f64()).unwrap_or(0.0);
-    age <= 3.0 * per + 60.0
 }
 
 #[cfg(test)]
@@ -287,6 +435,7 @@ mod tests {
         assert_eq!((r.generation, r.best, r.mean, r.seconds_per_generation), (3, Some(0.8), Some(0.4), Some(2.0)));
         assert_eq!(row("x".into(), &r, State::Running).eta_seconds, Some(14.0));
         assert_eq!(row("x".into(), &r, State::Stopped).eta_seconds, None);
+        assert_eq!(row("x".into(), &r, State::Done).eta_seconds, None, "a done run has no ETA");
         assert_eq!(Record::from_history(None, 10, &[]).best, None);
     }
 

@@ -116,6 +116,11 @@ pub enum Request {
     },
     Attach(PathBuf),
     StopRun(usize),
+    /// SIGTERM to `pid`, the process evolving the run in `dir` (if it still holds its lock).
+    SignalRun {
+        dir: PathBuf,
+        pid: u32,
+    },
     /// Resume the stopped run in this directory in the lab (as `mimic evolve --resume`).
     ResumeRun(PathBuf),
     Battery {

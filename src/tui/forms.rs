@@ -301,6 +301,9 @@ pub enum Ask {
     Quit(Vec<String>),
     /// Cancel the running battery? `y` / `n` (or Esc).
     CancelJob(String),
+    /// Stop a run another process evolves (`x` in Runs)? `y` sends SIGTERM to the pid
+    /// holding its lock; `n` or Esc leaves it.
+    StopRun { label: String, dir: std::path::PathBuf, pid: u32, command: String },
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -319,7 +322,7 @@ impl Dialog {
             Dialog::Form(f) => f.kinds(),
             Dialog::Message(_) => &[DialogKind::Note],
             Dialog::Ask(Ask::Quit(_)) => &[DialogKind::QuitQuestion],
-            Dialog::Ask(Ask::CancelJob(_)) => &[DialogKind::CancelQuestion],
+            Dialog::Ask(Ask::CancelJob(_) | Ask::StopRun { .. }) => &[DialogKind::CancelQuestion],
         }
     }
 }

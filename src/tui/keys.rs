@@ -215,7 +215,7 @@ pub const ACTIONS: &[Info] = &[
     // Works in any pane, though it is the Fitness and Runs panes it changes.
     info(A::Aggregate, "aggregate", &["g"], G),
     info(A::Dots, "dots", &["d"], Scope::Panes(&[Fitness])),
-    info(A::StopRun, "stop_run", &["x"], Scope::Panes(&[Fitness])),
+    info(A::StopRun, "stop_run", &["x"], Scope::Panes(&[Fitness, Runs])),
     info(A::ScrollDown, "scroll_down", &["pgdn", "J"], Scope::Panes(&[Tables])),
     info(A::ScrollUp, "scroll_up", &["pgup", "K"], Scope::Panes(&[Tables])),
     info(A::DialogOk, "dialog_ok", &["enter"], Scope::Dialogs(&[D::Menu, D::Form, D::Filter])),
@@ -272,10 +272,10 @@ pub const ROWS: &[(&[Action], &str, &str)] = &[
     (&[A::Open], "enlarge neuron / curves", "neurons / runs"),
     (&[A::SortPrev, A::SortNext], "sort runs: other column", "runs"),
     (&[A::Filter, A::FilterCancel], "filter runs / clear filter", "runs / the typed filter"),
-    (&[A::Resume], "resume the stopped run", "runs"),
+    (&[A::Resume], "resume stopped/killed run", "runs"),
     (&[A::Aggregate], "median + min–max per phase", "fitness, runs"),
     (&[A::Dots], "dots instead of braille", "fitness"),
-    (&[A::StopRun], "stop the selected own run", "fitness"),
+    (&[A::StopRun], "stop the run (asks)", "runs, fitness"),
     (&[A::ScrollDown], "scroll a long table down", "tables (or wheel)"),
     (&[A::ScrollUp], "scroll a long table up", "tables (or wheel)"),
     (&[A::DialogOk], "do the item / send form", "menu, forms, typed filter"),
@@ -284,7 +284,7 @@ pub const ROWS: &[(&[Action], &str, &str)] = &[
     (&[A::ChoicePrev, A::ChoiceNext], "change a choice", "forms: a choice"),
     (&[A::NumberDown, A::NumberUp], "number down / up", "forms: a number (or digits)"),
     (&[A::QuitStop, A::QuitDetach], "quit: stop / detach runs", "the quit question"),
-    (&[A::AskYes, A::AskNo], "cancel battery: yes / no", "the cancel question"),
+    (&[A::AskYes, A::AskNo], "cancel / stop: yes / no", "the cancel, stop question"),
     (&[A::NoteDown, A::NoteUp, A::NotePageDown, A::NotePageUp], "scroll a note", "a long note"),
 ];
 
@@ -332,6 +332,7 @@ pub fn pane_hints(kind: PaneKind) -> &'static [Hint] {
             (&[A::SortPrev, A::SortNext], "", "sort"),
             (&[A::Filter], "", "filter"),
             (&[A::Open], "", "curves"),
+            (&[A::StopRun], "", "stop"),
             (&[A::Resume], "", "resume"),
         ],
         Tables => &[(JK, "/", "table"), (&[A::ScrollDown, A::ScrollUp], "/", "scroll"), (&[A::Battery], "", "battery")],

@@ -285,6 +285,12 @@ fn event_loop(
                         r.stop();
                     }
                 }
+                Request::SignalRun { dir, pid } => {
+                    app.notice = Some(match crate::evolve::stop::stop(&dir, pid) {
+                        Ok(()) => format!("sent SIGTERM to pid {pid}: {} stops after this generation", dir.display()),
+                        Err(e) => e.to_string(),
+                    });
+                }
                 Request::ResumeRun(dir) => {
                     let id = own.len();
                     let txe = tx.clone();

@@ -176,13 +176,15 @@ impl Theme {
     pub fn dimmed_run(&self) -> Color {
         self.c(Color::DarkGray)
     }
-    /// A run's state in the Runs pane (the word says it without colour).
+    /// A run's state in the Runs pane (its symbol and word say it without colour).
     pub fn state(&self, s: &crate::evolve::status::State) -> Style {
         use crate::evolve::status::State;
         match s {
             State::Running => self.fg(Color::Green),
+            State::Stalled => self.fg(Color::Magenta).add_modifier(Modifier::BOLD),
             State::Queued => self.fg(Color::Cyan),
             State::Stopped => self.fg(Color::Yellow),
+            State::Killed => self.fg(Color::Red),
             State::Error(_) => self.fg(Color::Red).add_modifier(Modifier::BOLD),
             State::Done => Style::default(),
         }

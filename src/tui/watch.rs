@@ -7,8 +7,9 @@
 //!
 //! Each poll also asks `evolve::status` what every run is doing (the rows of `mimic
 //! status`, for the Runs pane): a run's files are parsed again only when one of them
-//! changes; its state (the lock, a live pipeline, its pace) is asked every poll; a row is
-//! sent only when it changed, so an idle lab stays idle.
+//! changes; its state (the lock, its note, a live pipeline, when it last wrote) is judged
+//! every poll; a row is sent only when it changed (a stalled one every poll, its "last
+//! write … ago" counting on), so an idle lab stays idle.
 
 use crate::evolve::status::{self, Record, RunStatus};
 use crate::evolve::store::{HistoryRow, RunDir, CHECKPOINT_FILE, HISTORY_FILE, RUN_FILE};
@@ -172,13 +173,14 @@ impl Watcher {
                 t.record = Some((now, Record::read(&t.dir)));
             }
             let r = &t.record.as_ref().expect("just read").1;
-            rows.push(status::row(t.name.clone(), r, status::state(&t.dir, r)));
+            rows.push(status::observe(&t.dir, t.name.clone(), r));
             dirs.push(t.dir.clone());
         }
         status::pipeline_etas(&dirs, &mut rows);
         let mut out = vec![];
         for (t, row) in self.tails.iter_mut().zip(rows) {
-            if t.sent.as_ref() != Some(&row) {
+            // A stalled row is sent every poll: its "last write … ago" counts on.
+            if t.sent.as_ref() != Some(&row) || row.state == status::State::Stalled {
                 t.sent = Some(row.clone());
                 out.push(StatusUpdate { dir: t.dir.clone(), status: row });
             }

@@ -147,6 +147,15 @@ impl App {
                 self.requests.push(Request::CancelJob);
                 self.dialog = None;
             }
+            (Dialog::Ask(Ask::StopRun { label, dir, pid, .. }), A::AskYes) => {
+                self.notice = Some(format!("{label}: asking pid {pid} to stop after this generation"));
+                self.requests.push(Request::SignalRun { dir: dir.clone(), pid: *pid });
+                self.dialog = None;
+            }
+            (Dialog::Ask(Ask::StopRun { label, .. }), A::AskNo | A::Close) => {
+                self.notice = Some(format!("{label} goes on"));
+                self.dialog = None;
+            }
             (Dialog::Ask(Ask::CancelJob(name)), A::AskNo | A::Close) => {
                 self.notice = Some(format!("{name} goes on"));
                 self.dialog = None;
@@ -323,12 +332,44 @@ impl App {
         };
         let row = super::row(r);
         match (&r.dir, &row.state) {
-            (Some(dir), crate::evolve::status::State::Stopped) if r.own.is_none() || r.state != RunState::Running => {
+            (Some(dir), s) if s.resumable() && (r.own.is_none() || r.state != RunState::Running) => {
                 self.notice = Some(format!("{}: resuming", row.run));
                 self.requests.push(Request::ResumeRun(dir.clone()));
             }
             (None, _) => self.notice = Some(format!("{}: no run directory to resume", row.run)),
-            (_, s) => self.notice = Some(format!("{} is {}: only a stopped run can be resumed", row.run, s.name())),
+            (_, s) => {
+                self.notice = Some(format!("{} is {}: only a stopped or killed run can be resumed", row.run, s.name()))
+            }
+        }
+    }
+
+    /// `x` in Runs or Fitness: stops the selected run — one this lab evolves at once (at
+    /// its next checkpoint), one another process on this machine evolves after asking
+    /// (SIGTERM to the pid holding its lock).
+    fn stop_selected(&mut self) {
+        let Some(r) = self.runs.get(self.run_sel) else {
+            self.notice = Some(format!("no run selected ({})", self.select_keys()));
+            return;
+        };
+        if let (Some(id), RunState::Running) = (r.own, &r.state) {
+            self.notice = Some(format!("{}: stopping after this generation", r.label));
+            self.requests.push(Request::StopRun(id));
+            return;
+        }
+        let row = super::row(r);
+        let Some(dir) = r.dir.clone() else {
+            self.notice = Some(format!("{}: no run directory", row.run));
+            return;
+        };
+        match crate::evolve::stop::holder(&dir) {
+            Ok((pid, command)) => {
+                self.help = false;
+                self.dialog = Some(Dialog::Ask(Ask::StopRun { label: row.run, dir, pid, command }));
+            }
+            Err(_) => {
+                self.notice =
+                    Some(format!("{} is {}: no process on this machine evolves it", row.run, row.state.name()))
+            }
         }
     }
 
@@ -472,17 +513,7 @@ impl App {
             (PaneKind::Arena, A::Follow) => self.arena.follow = !self.arena.follow,
             (PaneKind::Arena, A::Legend) => self.arena.legend = !self.arena.legend,
             (PaneKind::Fitness, A::Dots) => self.fitness_dots = !self.fitness_dots,
-            (PaneKind::Fitness, A::StopRun) => match self.runs.get(self.run_sel) {
-                Some(RunCurve { own: Some(id), state: RunState::Running, label, .. }) => {
-                    self.notice = Some(format!("{label}: stopping after this generation"));
-                    self.requests.push(Request::StopRun(*id));
-                }
-                _ => {
-                    let x = self.keys.name(A::StopRun);
-                    self.notice =
-                        Some(format!("{x} stops a run this lab started (select it with {})", self.select_keys()))
-                }
-            },
+            (PaneKind::Fitness | PaneKind::Runs, A::StopRun) => self.stop_selected(),
             (PaneKind::Fitness, A::SelectDown) if !self.runs.is_empty() => {
                 self.run_sel = (self.run_sel + 1) % self.runs.len()
             }

@@ -16,6 +16,7 @@ use super::frame;
 use crate::evolve::store::HistoryRow;
 use crate::phase::Phase;
 use crate::tui::app::{row, App, RunCurve, RunState, View};
+use crate::tui::keys::Action;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Alignment, Constraint, Rect};
 use ratatui::style::{Modifier, Style};
@@ -116,7 +117,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
             // found in the history is named as it found it.
             let state = match &r.state {
                 RunState::Failed(why) => format!("failed: {why}"),
-                _ => super::runs::state_text(&row(r).state),
+                _ => super::runs::state_text(&row(r), app.ascii, &app.keys.name(Action::Resume), 40),
             };
             // The whole title if it fits; else shorter ones that keep the numbers
             // (generation, best) before the names.

@@ -97,6 +97,18 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
             ],
             format!("{} yes · {} or {} no", key_of(A::AskYes), key_of(A::AskNo), key_of(A::Close)),
         ),
+        Dialog::Ask(Ask::StopRun { label, pid, command, .. }) => (
+            "Stop this run?".into(),
+            vec![
+                Line::from(format!(" Stop {label}?")),
+                Line::from(format!(" pid {pid}: {}", super::truncate(command, 50))),
+                Line::from(" SIGTERM: it finishes this generation, checkpoints and exits;"),
+                Line::from(format!(" {} resumes it later.", key_of(A::Resume))),
+                Line::from(""),
+                Line::from(format!(" {}  stop it · {}  let it go on", key_of(A::AskYes), key_of(A::AskNo))),
+            ],
+            format!("{} yes · {} or {} no", key_of(A::AskYes), key_of(A::AskNo), key_of(A::Close)),
+        ),
     };
     let wide = if matches!(d, Dialog::Message(_)) { 76 } else { 64 };
     let w = wide.min(area.width);

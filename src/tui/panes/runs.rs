@@ -28,10 +28,12 @@ use std::cmp::Ordering;
 fn state_rank(s: &State) -> u8 {
     match s {
         State::Running => 0,
-        State::Queued => 1,
-        State::Stopped => 2,
-        State::Error(_) => 3,
-        State::Done => 4,
+        State::Stalled => 1,
+        State::Queued => 2,
+        State::Killed => 3,
+        State::Stopped => 4,
+        State::Error(_) => 5,
+        State::Done => 6,
     }
 }
 
@@ -47,8 +49,9 @@ fn some_first(a: Option<f64>, b: Option<f64>, desc: bool) -> Ordering {
 }
 
 /// The runs listed, as indices into `runs`: those whose name contains the filter (any
-/// case), sorted by the chosen column — name A→Z, state (running, queued, stopped, error,
-/// done), best and generation highest first, ETA soonest first — then by name.
+/// case), sorted by the chosen column — name in natural order (run-2 before run-10),
+/// state (running, stalled, queued, killed, stopped, error, done), best and generation
+/// highest first, ETA soonest first — then by name.
 pub fn order(runs: &[RunCurve], v: &RunsView) -> Vec<usize> {
     let rows: Vec<RunStatus> = runs.iter().map(row).collect();
     let needle = v.filter.to_lowercase();
@@ -60,18 +63,56 @@ pub fn order(runs: &[RunCurve], v: &RunsView) -> Vec<usize> {
             RunSort::State => state_rank(&x.state).cmp(&state_rank(&y.state)),
             RunSort::Best => some_first(x.record.best, y.record.best, true),
             RunSort::Generation => y.record.generation.cmp(&x.record.generation),
-            RunSort::Eta => some_first(x.eta_seconds, y.eta_seconds, false),
+            // A done run has finished: before any still to finish.
+            RunSort::Eta => some_first(eta_key(x), eta_key(y), false),
         };
-        first.then_with(|| x.run.cmp(&y.run)).then(a.cmp(&b))
+        first.then_with(|| crate::natural::cmp(&x.run, &y.run)).then(a.cmp(&b))
     });
     idx
 }
 
-/// A state as the pane and the Fitness title write it.
-pub fn state_text(s: &State) -> String {
-    match s {
-        State::Error(e) => format!("error: {e}"),
-        s => s.name().to_string(),
+fn eta_key(r: &RunStatus) -> Option<f64> {
+    if r.state == State::Done {
+        Some(0.0)
+    } else {
+        r.eta_seconds
+    }
+}
+
+/// A row's state as the pane and the Fitness title write it, in at most `w` columns: its
+/// symbol (ASCII with `--ascii`), its name, and what else fits of its detail — a stalled
+/// run's last write (`‖ stalled · last write 4m12s ago`, else `‖ stalled 4m12s`), how to
+/// resume a killed or stopped one (`R: resume`), an error's reason.
+pub fn state_text(r: &RunStatus, ascii: bool, resume_key: &str, w: usize) -> String {
+    let s = &r.state;
+    let head = format!("{} {}", s.symbol(ascii), s.name());
+    let ago = r.last_write_seconds().map(crate::evolve::run::human_duration);
+    let forms: Vec<String> = match s {
+        State::Stalled => match &ago {
+            Some(a) => vec![format!("{head} · last write {a} ago"), format!("{head} {a}")],
+            None => vec![],
+        },
+        State::Killed | State::Stopped => vec![format!("{head} · {resume_key}: resume")],
+        State::Error(e) => vec![format!("{head}: {e}")],
+        _ => vec![],
+    };
+    match forms.iter().find(|f| f.chars().count() <= w) {
+        Some(f) => f.clone(),
+        None if head.chars().count() <= w && !matches!(s, State::Error(_)) => head,
+        // An error's reason is cut, never dropped: it is the one thing to read.
+        None => super::truncate(forms.first().unwrap_or(&head), w),
+    }
+}
+
+/// The selected run's state in words for the pane's foot: `‖ last write 4m12s ago · x
+/// stops`, `✗ killed · R resumes`, `✓ finished 2026-12-23 18:40`.
+fn selected_detail(r: &RunStatus, ascii: bool, resume_key: &str, stop_key: &str) -> Option<String> {
+    let sym = r.state.symbol(ascii);
+    match &r.state {
+        State::Stalled => r.detail().map(|d| format!("{sym} {d} · {stop_key} stops")),
+        State::Killed | State::Stopped => Some(format!("{sym} {} · {resume_key} resumes", r.state.name())),
+        State::Done => r.detail().map(|d| format!("{sym} {d}")),
+        _ => None,
     }
 }
 
@@ -84,13 +125,16 @@ const COLS: [(&str, Option<RunSort>); 6] = [
     ("s/gen", None),
     ("ETA", Some(RunSort::Eta)),
 ];
-/// Which optional columns stay when the pane is narrow, most wanted first.
-const KEEP: [usize; 6] = [1, 2, 5, 0, 3, 4];
+/// The columns kept before a name is shortened below its comfortable width: generation,
+/// best, s/gen, ETA (with the state, always there); then phase and mean if room is left.
+const KEEP: [usize; 4] = [1, 2, 4, 5];
+const SPARE: [usize; 2] = [0, 3];
+/// A name is cut (in the middle) to no fewer than this before a kept column goes.
+const NAME_HARD_MIN: usize = 8;
 const NAME_MIN: usize = 12;
-const STATE_MIN: usize = 7;
+const STATE_MIN: usize = 9;
 
-/// A run's name in `w` columns: whole if it fits, else with `phaseN/` written `pN/`, else
-/// its end (`…run-03`): the end is what tells the runs of a replication apart.
+/// A run's name in its short form: `phaseN/` written `pN/`.
 fn short(name: &str) -> String {
     name.replace("phase1/", "p1/").replace("phase2/", "p2/")
 }
@@ -99,17 +143,14 @@ fn short_len(name: &str) -> usize {
     short(name).chars().count()
 }
 
+/// A run's name in `w` columns: whole if it fits, else its short form, else that cut in
+/// the middle (`phase1-s…d7-g100`): its start and its end (what tells the runs of a
+/// replication apart) both stay.
 fn fit_name(name: &str, w: usize) -> String {
     if name.chars().count() <= w {
         return name.to_string();
     }
-    let short = short(name);
-    let n = short.chars().count();
-    if n <= w {
-        return short;
-    }
-    let tail: String = short.chars().skip(n + 1 - w.max(1)).collect();
-    format!("…{tail}")
+    super::truncate_middle(&short(name), w)
 }
 
 /// The first row of the list shown when the pane's body holds `body` rows: the
@@ -139,8 +180,34 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     if v.typing || !v.filter.is_empty() {
         extra.push_str(&format!(" · /{}{}", v.filter, if v.typing { "_" } else { "" }));
     }
-    let block = frame(app, "Runs", extra, area, focused);
+    let mut block = frame(app, "Runs", extra, area, focused);
     let inner = block.inner(area);
+    // Rows out of view are counted on the bottom border: `↑3 · +7 more ↓`.
+    let body = (inner.height as usize).saturating_sub(1);
+    let skip = first_shown(shown.iter().position(|&i| i == app.run_sel), body);
+    let below = shown.len().saturating_sub(skip + body);
+    let (up, down) = if app.ascii { ("^", "v") } else { ("↑", "↓") };
+    let mut marks = vec![];
+    if skip > 0 {
+        marks.push(format!("{up}{skip}"));
+    }
+    if below > 0 {
+        marks.push(format!("+{below} more {down}"));
+    }
+    if !marks.is_empty() && body > 0 {
+        block = block.title_bottom(Line::from(format!(" {} ", marks.join(" · "))).right_aligned());
+    }
+    // What the selected run's state says beyond its name, on the bottom-left border, where
+    // a narrow table has no room for it.
+    if let Some(d) = view.runs.get(app.run_sel).filter(|_| shown.contains(&app.run_sel)).and_then(|r| {
+        selected_detail(&row(r), app.ascii, &app.keys.name(Action::Resume), &app.keys.name(Action::StopRun))
+    }) {
+        let marked = if marks.is_empty() { 0 } else { marks.join(" · ").chars().count() + 2 };
+        let room = (area.width as usize).saturating_sub(marked + 5);
+        // The key hint goes first when room is short.
+        let d = if d.chars().count() > room { d.split(" · ").next().unwrap_or(&d).to_string() } else { d };
+        block = block.title_bottom(Line::from(format!(" {} ", super::truncate(&d, room))).left_aligned());
+    }
     block.render(area, buf);
     if inner.height == 0 || inner.width < 20 {
         return;
@@ -158,8 +225,9 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
         return;
     }
     let rows: Vec<RunStatus> = shown.iter().map(|&i| row(&view.runs[i])).collect();
-    let texts: Vec<[String; 6]> = rows.iter().map(|s| s.cells(3)).collect();
+    let mut texts: Vec<[String; 6]> = rows.iter().map(|s| s.cells(3)).collect();
     let sort_mark = if app.ascii { "*" } else { "▾" };
+    let mut heads: [&str; 6] = COLS.map(|c| c.0);
     let head = |h: &str, c: Option<RunSort>| {
         if c == Some(v.sort) {
             format!("{h}{sort_mark}")
@@ -167,12 +235,25 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
             h.to_string()
         }
     };
-    let widths: Vec<usize> = (0..COLS.len())
-        .map(|c| {
-            let h = head(COLS[c].0, COLS[c].1).chars().count();
-            texts.iter().map(|x| x[c].chars().count()).max().unwrap_or(0).max(h)
-        })
-        .collect();
+    let widths_of = |texts: &[[String; 6]], heads: &[&str; 6]| -> Vec<usize> {
+        (0..COLS.len())
+            .map(|c| {
+                let h = head(heads[c], COLS[c].1).chars().count();
+                texts.iter().map(|x| x[c].chars().count()).max().unwrap_or(0).max(h)
+            })
+            .collect()
+    };
+    let mut widths = widths_of(&texts, &heads);
+    // Too narrow for the kept columns beside a name cut to its least: their compact forms
+    // (the generation without its target, `s/g`), rather than losing one.
+    let kept: usize = KEEP.iter().map(|&c| widths[c] + 1).sum();
+    if 2 + NAME_HARD_MIN + 1 + STATE_MIN + kept >= inner.width as usize {
+        for (x, r) in texts.iter_mut().zip(&rows) {
+            x[1] = r.record.generation.to_string();
+        }
+        heads[4] = "s/g";
+        widths = widths_of(&texts, &heads);
+    }
     let name_head = head("name", Some(RunSort::Name));
     let state_head = head("state", Some(RunSort::State));
     let name_full = rows.iter().map(|r| r.run.chars().count()).max().unwrap_or(0).max(name_head.chars().count());
@@ -180,9 +261,11 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     // optional column.
     let short = rows.iter().map(|r| short_len(&r.run)).max().unwrap_or(0);
     let name_min = name_full.min(short.clamp(4, NAME_MIN));
+    let name_hard = name_min.min(NAME_HARD_MIN);
     let avail = inner.width as usize;
-    // The marker column, the name, and the state; then the columns that fit.
-    let mut used = 2 + name_min + 1 + STATE_MIN;
+    // The marker column, the name at its hardest cut, and the state; then the kept
+    // columns that fit, the name's comfortable width, and the spare columns.
+    let mut used = 2 + name_hard + 1 + STATE_MIN;
     let mut keep = [false; 6];
     for c in KEEP {
         if used + widths[c] < avail {
@@ -190,20 +273,32 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
             used += widths[c] + 1;
         }
     }
-    let name_w = name_min + (name_full - name_min).min(avail.saturating_sub(used));
-    let state_w = avail.saturating_sub(used - name_min + name_w - STATE_MIN);
+    // The state's short forms (`‖ stalled 4m12s`) before the name grows.
+    let resume_key = app.keys.name(Action::Resume);
+    let state_pref = rows.iter().map(|r| state_text(r, app.ascii, &resume_key, 16).chars().count()).max().unwrap_or(0);
+    let state_extra = state_pref.saturating_sub(STATE_MIN).min(avail.saturating_sub(used + 1));
+    used += state_extra;
+    let grow = (name_min - name_hard).min(avail.saturating_sub(used + 1));
+    used += grow;
+    for c in SPARE {
+        if used + widths[c] < avail {
+            keep[c] = true;
+            used += widths[c] + 1;
+        }
+    }
+    let name_now = name_hard + grow;
+    let name_w = name_now + (name_full - name_now).min(avail.saturating_sub(used));
+    let state_w = avail.saturating_sub(used - name_now + name_w - STATE_MIN - state_extra);
     let mut lines = vec![];
     let mut h = format!("  {:<name_w$} ", super::truncate(&name_head, name_w));
     for c in 0..COLS.len() {
         if keep[c] {
-            h.push_str(&format!("{:>w$} ", head(COLS[c].0, COLS[c].1), w = widths[c]));
+            h.push_str(&format!("{:>w$} ", head(heads[c], COLS[c].1), w = widths[c]));
         }
     }
     h.push_str(&state_head);
     lines.push(Line::from(Span::styled(h, t.title(false))));
-    let body = inner.height as usize - 1;
     let at = shown.iter().position(|&i| i == app.run_sel);
-    let skip = first_shown(at, body);
     for (k, (&i, (r, x))) in shown.iter().zip(rows.iter().zip(&texts)).enumerate().skip(skip).take(body) {
         let sel = at == Some(k);
         let mark = match (sel, app.ascii) {
@@ -224,7 +319,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
             }
         }
         spans.push(Span::styled(nums, base));
-        let st = super::truncate(&state_text(&r.state), state_w);
+        let st = state_text(r, app.ascii, &resume_key, state_w);
         spans.push(Span::styled(format!("{st:<state_w$}"), base.patch(t.state(&r.state))));
         lines.push(Line::from(spans));
     }
