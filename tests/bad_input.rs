@@ -872,3 +872,34 @@ fn trial_and_seed_genome_take_a_run_dir_and_an_agent_file() {
     let args = seeded(agent, "p3");
     refused(p, &args.iter().map(String::as_str).collect::<Vec<_>>(), &["agent-0.ron", "phase-2 agent"]);
 }
+
+/// `--layout NAME` naming a user layout file that is there but does not parse says so —
+/// the file and its RON error — not "no layout named" (issue #27, item 6).
+#[test]
+fn a_layout_file_that_does_not_parse_is_named_as_such() {
+    let t = tempfile::tempdir().unwrap();
+    let dir = t.path().join("cfg/mimic/layouts");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("broken.ron"), "(root: Row([").unwrap();
+    let o = mimic()
+        .env("XDG_CONFIG_HOME", t.path().join("cfg"))
+        .env("XDG_DATA_HOME", t.path().join("data"))
+        .env("TERM", "xterm")
+        .args(["tui", "--layout", "broken"])
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("broken.ron does not parse (line 1, column"), "{err}");
+    assert!(!err.contains("no layout named"), "{err}");
+    let o = mimic()
+        .env("XDG_CONFIG_HOME", t.path().join("cfg"))
+        .env("TERM", "xterm")
+        .args(["tui", "--layout", "nothere"])
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&o.stderr).contains("no layout named \"nothere\""));
+}

@@ -329,7 +329,7 @@ fn neuron_and_arena_keys() {
     a.key(k('s'));
     assert!(a.neurons.rates);
     a.key(k('k'));
-    assert_eq!(a.neurons.sel, 13);
+    assert_eq!(a.neurons.sel, 15, "k from IR0, the first neuron, wraps to MR");
     a.key(code(KeyCode::Enter));
     assert!(a.neurons.enlarged);
 }

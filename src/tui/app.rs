@@ -252,7 +252,8 @@ impl App {
             notice: None,
             note_scroll: 0,
             note_scroll_max: std::cell::Cell::new(0),
-            neurons: NeuronView { rates: false, sel: 14, enlarged: false, robot: 0 },
+            // IR0 selected: the pane opens at its top, IR0–3 in view.
+            neurons: NeuronView { rates: false, sel: 0, enlarged: false, robot: 0 },
             arena: ArenaView { zoom: 1.0, follow: false, legend: false },
             runs_view: RunsView { sort: RunSort::Name, filter: String::new(), typing: false },
             fitness_dots: false,

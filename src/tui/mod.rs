@@ -108,6 +108,14 @@ pub fn build_app(opts: &Options) -> Result<App> {
     }
     if let Some(l) = &opts.layout {
         if !app.set_layout(l) {
+            // A user layout file of that name that is there but cannot be used: say why.
+            let file = user_layouts.as_deref().map(|d| d.join(format!("{l}.ron")));
+            if let Some(f) = file.filter(|f| f.exists()) {
+                let at = f.display().to_string();
+                let why = errors.iter().find_map(|e| e.strip_prefix(&at)).unwrap_or("").to_string();
+                let why = why.trim_end_matches("; using the shipped layouts").trim_start_matches(": ");
+                return Err(Error::input(format!("--layout {l}: {at} does not parse ({why})")));
+            }
             let names: Vec<_> = app.layouts.iter().map(|l| l.name.as_str()).collect();
             return Err(Error::input(format!("no layout named {l:?}; there are: {}", names.join(", "))));
         }
