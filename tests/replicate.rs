@@ -259,8 +259,19 @@ fn published(out: &Path, to: &Path) {
         "config-1.ron",
         "config-2.ron",
         "selection.ron",
+        "batteries/decision-agent-0.ron",
+        "batteries/decision-agent-1.txt",
+        "agents/run-00.ron",
+        "agents/run-01.ron",
     ] {
         assert!(to.join(f).exists(), "missing published {f}");
+    }
+    for k in 0..2 {
+        // Each run's agent, as a genome file, is the one its imitation result measured.
+        let g = load_genome(&to.join(format!("agents/run-{k:02}.ron"))).unwrap();
+        let i: mimic::replicate::imitation::Imitation =
+            load_ron(&to.join(format!("imitation/run-{k:02}.ron")), "imitation").unwrap();
+        assert_eq!(g.genes, i.agent.genome.genes);
     }
     assert_eq!(std::fs::read(to.join("report.md")).unwrap(), std::fs::read(out.join("report/report.md")).unwrap());
     // A file as the target, or where one of its subdirectories goes, is refused before
@@ -310,7 +321,74 @@ fn published(out: &Path, to: &Path) {
         v.sort();
         v
     };
+    // --add-probes gives a battery agent published before S_still and the interval sums
+    // (tables without them) today's tables back, the same values, and refuses one whose
+    // numbers it cannot reproduce, writing nothing.
+    let file = to.join("batteries/agent-0.ron");
+    let r0: mimic::replicate::batteries::AgentResults = load_ron(&file, "results").unwrap();
+    assert!(!mimic::replicate::refresh::stale(&r0));
+    let mut aged = r0.clone();
+    for x in &mut aged.table1.rows {
+        x.counts.runs = 0;
+        x.counts.sq = [0; 3];
+        for g in &mut x.groups {
+            g.runs = 0;
+            g.sq = [0; 3];
+        }
+    }
+    for x in &mut aged.table2.rows {
+        x.counts.reps = 0;
+        x.counts.sq = [0; 4];
+        if let Some(c) = &mut x.control {
+            c.reps = 0;
+            c.sq = [0; 4];
+        }
+        (x.s_still, x.still) = (None, None);
+    }
+    for x in &mut aged.sweep.rows {
+        (x.counts.reps, x.counts.sq_successes) = (0, 0);
+    }
+    assert!(mimic::replicate::refresh::stale(&aged));
+    let add_probes = || {
+        Command::new(env!("CARGO_BIN_EXE_mimic"))
+            .args(["replicate", "--add-probes", "--quiet", "--threads", "2", "--out"])
+            .arg(to)
+            .output()
+            .unwrap()
+    };
+    let mut bad = aged.clone();
+    bad.table2.rows[0].counts.successes += 1;
+    mimic::io::save_ron(&file, &bad).unwrap();
+    let o = add_probes();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("agent 0's Table 2 measured again differs"), "{err}");
+    assert_eq!(load_ron::<mimic::replicate::batteries::AgentResults>(&file, "results").unwrap(), bad);
+    mimic::io::save_ron(&file, &aged).unwrap();
+    let o = add_probes();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(load_ron::<mimic::replicate::batteries::AgentResults>(&file, "results").unwrap(), r0);
+    // --report-only writes report.md and summary.json again from the published files
+    // alone: the same bytes as the replication's own report, nothing else touched.
     let before = snapshot();
+    std::fs::write(to.join("report.md"), "stale").unwrap();
+    std::fs::remove_file(to.join("summary.json")).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["replicate", "--report-only", "--quiet", "--out"])
+        .arg(to)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        snapshot() == before,
+        "--report-only: not the replication's report and summary again, or other files changed"
+    );
+    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["replicate", "--report-only", "--out"])
+        .arg(out)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "a replication's own directory is not a published one");
     let figs = ["fig5a", "fig5b", "fig6a", "fig6b", "fig7a", "fig7b"];
     for f in figs {
         for e in ["svg", "png"] {
