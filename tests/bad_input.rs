@@ -881,25 +881,22 @@ fn a_layout_file_that_does_not_parse_is_named_as_such() {
     let dir = t.path().join("cfg/mimic/layouts");
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("broken.ron"), "(root: Row([").unwrap();
-    let o = mimic()
-        .env("XDG_CONFIG_HOME", t.path().join("cfg"))
-        .env("XDG_DATA_HOME", t.path().join("data"))
-        .env("TERM", "xterm")
-        .args(["tui", "--layout", "broken"])
-        .stdin(Stdio::null())
-        .output()
-        .unwrap();
+    let lab = |layout: &str| {
+        mimic()
+            .env("XDG_CONFIG_HOME", t.path().join("cfg"))
+            .env("XDG_DATA_HOME", t.path().join("data"))
+            .env("TERM", "xterm")
+            .args(["tui", "--layout", layout])
+            .stdin(Stdio::null())
+            .output()
+            .unwrap()
+    };
+    let o = lab("broken");
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert_eq!(err.trim().lines().count(), 1, "{err}");
     assert!(err.contains("broken.ron does not parse (line 1, column"), "{err}");
     assert!(!err.contains("no layout named"), "{err}");
-    let o = mimic()
-        .env("XDG_CONFIG_HOME", t.path().join("cfg"))
-        .env("TERM", "xterm")
-        .args(["tui", "--layout", "nothere"])
-        .stdin(Stdio::null())
-        .output()
-        .unwrap();
+    let o = lab("nothere");
     assert!(String::from_utf8_lossy(&o.stderr).contains("no layout named \"nothere\""));
 }

@@ -55,20 +55,19 @@ impl State {
     /// The state's mark beside its name, in Unicode and in ASCII (`--ascii`): a state
     /// reads apart without colour too.
     pub fn symbol(&self, ascii: bool) -> &'static str {
-        match (self, ascii) {
-            (State::Running, false) => "●",
-            (State::Running, true) => ">",
-            (State::Stalled, false) => "‖",
-            (State::Stalled, true) => "?",
-            (State::Queued, false) => "○",
-            (State::Queued, true) => ".",
-            (State::Stopped, false) => "■",
-            (State::Stopped, true) => "=",
-            (State::Killed, false) => "✗",
-            (State::Killed, true) => "x",
-            (State::Done, false) => "✓",
-            (State::Done, true) => "+",
-            (State::Error(_), _) => "!",
+        let (unicode, plain) = match self {
+            State::Running => ("●", ">"),
+            State::Stalled => ("‖", "?"),
+            State::Queued => ("○", "."),
+            State::Stopped => ("■", "="),
+            State::Killed => ("✗", "x"),
+            State::Done => ("✓", "+"),
+            State::Error(_) => ("!", "!"),
+        };
+        if ascii {
+            plain
+        } else {
+            unicode
         }
     }
 
