@@ -116,6 +116,11 @@ pub enum Request {
     },
     Attach(PathBuf),
     StopRun(usize),
+    /// SIGTERM to `pid`, the process evolving the run in `dir` (if it still holds its lock).
+    SignalRun {
+        dir: PathBuf,
+        pid: u32,
+    },
     /// Resume the stopped run in this directory in the lab (as `mimic evolve --resume`).
     ResumeRun(PathBuf),
     Battery {
@@ -249,7 +254,8 @@ impl App {
             notice: None,
             note_scroll: 0,
             note_scroll_max: std::cell::Cell::new(0),
-            neurons: NeuronView { rates: false, sel: 14, enlarged: false, robot: 0 },
+            // IR0 selected: the pane opens at its top, IR0–3 in view.
+            neurons: NeuronView { rates: false, sel: 0, enlarged: false, robot: 0 },
             arena: ArenaView { zoom: 1.0, follow: false, legend: false },
             runs_view: RunsView { sort: RunSort::Name, filter: String::new(), typing: false },
             fitness_dots: false,
