@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Phototaxis S and E3 of every agent the two replications chose (issue #17 item 6;
-# docs/replication.md, "Why phototaxis fails: the E3 repetitions"):
+# docs/notebook.md, "Why phototaxis fails: the E3 repetitions"):
 #   - seed 2026, at each phase-2 length (1,000, 2,000, 3,000 = shipped, 4,000 generations):
 #     the 12 runs' chosen agents and the 4 battery agents, from commit ed322bc's
 #     runs/replicate/ (earlier/generations-2000-G/{agents,batteries}/ and, for 4,000,

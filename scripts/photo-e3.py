@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Why the learner loses a phototaxis demonstrator: the E3 repetitions of Table 2.
 
-One command (issue #17 item 6; docs/replication.md, "Why phototaxis fails"):
+One command (issue #17 item 6; docs/notebook.md, "Why phototaxis fails"):
 
     python3 scripts/photo-e3.py --genome saved/replications/seed-2026/batteries/agent-0.ron \\
         --config saved/replications/seed-2026/config-2.ron --seed 2027
