@@ -102,7 +102,8 @@ pub enum Kernel {
     /// and sums in single precision and σ by `brain::sigma32` (within 2·10^-7 of the f64
     /// σ), twice the lanes per vector. Everything else — sensing, noise, motion, contacts,
     /// the rules — is `Batched`'s f64. The same model within sampling error
-    /// (docs/speed.md, "The f32 controller"); not the same bits.
+    /// (docs/speed.md, "Adopting a new kernel"; the comparison in docs/notebook.md); not
+    /// the same bits.
     BatchedF32,
 }
 
