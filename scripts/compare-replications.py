@@ -3,7 +3,10 @@
 the agent the lab opens on by the shipping rule of runs/replicate-7021-controls/PLAN.md:
 across the replications, the phase-2 run whose agent passes the causal criterion in the
 most conditions, ties broken by the largest minimum over the four conditions of
-min(S - S_control, S - S_still, S - S_moving).
+min(S - S_control, S - S_still, S - S_moving). Then the PLAN's loophole checks for every
+run that passes in any condition: in a passed condition, phototaxis S below 0.5, or S_circle
+(the probe trained against under `controls`) "much lower" than S_moving, which this script
+reads as lower by 0.3 or more (fixed 2026-12-23, before the third replication's batteries ran).
 
     scripts/compare-replications.py saved/replications/seed-*/summary.json
 """
@@ -23,7 +26,12 @@ def row(name, f):
     print(f"| {name} | " + " | ".join(f(c) for c in cols) + " |")
 
 
-print("| | " + " | ".join(f"seed {c['seed']}" for c in cols) + " |")
+def head(c):
+    fit = c.get("phase2_fitness", "paper")
+    return f"seed {c['seed']}" + ("" if fit == "paper" else f" ({fit})")
+
+
+print("| | " + " | ".join(head(c) for c in cols) + " |")
 print("|---|" + "---|" * len(cols))
 def count(c, k):
     n = c.get(k)
@@ -99,3 +107,28 @@ if ranked:
         fit = c.get("phase2_fitness", "paper")
         print(f"- seed {c['seed']} ({fit}) run {r['run']}: passes in {n} of 4 ({' '.join(which) or 'none'}), "
               f"worst margin {m:.3f}")
+
+
+# The PLAN's loophole checks, on every run that passes in at least one condition.
+flagged = []
+for n, m, c, r in ranked:
+    if n == 0:
+        continue
+    for i, cd in enumerate(["FL", "FR", "BL", "BR"]):
+        if not passes(r, i):
+            continue
+        why = []
+        photo = (r.get("photo_s") or [None] * 4)[i]
+        if photo is not None and photo < 0.5:
+            why.append(f"phototaxis S {photo:.3f} < 0.5")
+        circle = (r.get("s_circle") or [None] * 4)[i]
+        if circle is not None and r["s_moving"][i] - circle >= 0.3:
+            trained = c.get("phase2_fitness", "paper") != "paper"
+            note = "recognises the trained probe?" if trained else "no probe in its training: a baseline, not a loophole"
+            why.append(f"S_circle {circle:.3f} vs S_moving {r['s_moving'][i]:.3f} ({note})")
+        if why:
+            flagged.append(f"- {head(c)} run {r['run']} {cd}: " + "; ".join(why))
+if ranked:
+    print()
+    print("Loophole checks (passed conditions with phototaxis S < 0.5, or S_circle ≥ 0.3 below S_moving):")
+    print("\n".join(flagged) if flagged else "- none")
