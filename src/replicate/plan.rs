@@ -86,6 +86,15 @@ impl Plan {
             Phase::Two => self.generations_2,
         }
     }
+    /// The directory a publication of this replication is given under saved/replications/:
+    /// `seed-7021`, or `seed-7021-controls` when phase 2 does not use the paper's fitness
+    /// (the report's reproduce commands name it).
+    pub fn published_name(&self) -> String {
+        match self.config_of(Phase::Two).phase2_fitness {
+            crate::config::Phase2Fitness::Paper => format!("seed-{}", self.seed),
+            f => format!("seed-{}-{}", self.seed, f.name()),
+        }
+    }
     /// The settings of phase `phase`'s runs (and of the post-evaluation of their agents).
     pub fn config_of(&self, phase: Phase) -> &Config {
         match (phase, &self.config_2) {

@@ -316,17 +316,18 @@ fn batteries(md: &mut String, plan: &Plan, agents: &[super::batteries::AgentResu
         let _ = writeln!(md, "Antiphototaxis S − S_control: {}\n", gaps.join(", "));
         let _ = writeln!(
             md,
-            "Reproduce (files as `--publish saved/replications/seed-{seed}` lays them out):\n\n```\n\
-             G=saved/replications/seed-{seed}/champions/phase2/agent-{rank}.ron \
-             C=saved/replications/seed-{seed}/config-2.ron\n\
+            "Reproduce (files as `--publish saved/replications/{d}` lays them out):\n\n```\n\
+             G=saved/replications/{d}/champions/phase2/agent-{rank}.ron \
+             C=saved/replications/{d}/config-2.ron\n\
              mimic post-eval individual --genome $G --config $C --reps {n} --seed {s}\n\
              mimic post-eval social --genome $G --config $C --reps {n} --seed {s} --behaviour both --control\n\
+             mimic post-eval decision --genome $G --config $C --reps {n} --seed {s}\n\
              mimic post-eval sweep --genome $G --config $C --reps {sr} --seed {s} --max-len {l}\n```\n",
             n = plan.final_reps,
             s = plan.battery_seed(),
             sr = plan.sweep_reps,
             l = plan.sweep_max_len,
-            seed = plan.seed
+            d = plan.published_name()
         );
         if rank == 0 {
             let _ = writeln!(md, "```\n{}```\n\n![Fig. 6a](fig6a.svg) ![Fig. 6b](fig6b.svg)\n\n![Fig. 7a](fig7a.svg) ![Fig. 7b](fig7b.svg)\n", report::sweep(&r.sweep));
