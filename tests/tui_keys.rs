@@ -205,6 +205,7 @@ fn evolve_and_battery_forms_queue_requests() {
             genome: 0,
             reps: 1000,
             demonstrator: mimic::task::demo::Demonstrator::Real,
+            seed: 1,
         })
     );
     a.job = Some(Default::default());
@@ -273,10 +274,62 @@ fn s_stops_and_quits_d_detaches_and_quits() {
     assert!(a.quit && a.dialog.is_none());
 }
 
+/// `q` while a battery runs asks first (its work lives in this process only): `n` or Esc
+/// stays with the battery going on, `y` quits; Ctrl-C in the question quits. The
+/// question names the battery and says its work is lost.
+#[test]
+fn q_during_a_battery_asks_before_losing_it() {
+    let job = || mimic::tui::job::JobProgress {
+        name: "Table 2 · 7021/agent-1".into(),
+        done: 3,
+        total: 10,
+        ..Default::default()
+    };
+    let mut a = lab(false);
+    a.job = Some(job());
+    a.key(k('q'));
+    assert!(!a.quit && matches!(&a.dialog, Some(Dialog::Ask(Ask::QuitBattery(n))) if n == "Table 2 · 7021/agent-1"));
+    let s = screen(&a, 80, 24);
+    assert!(s.contains("Table 2 · 7021/agent-1 is still running") && s.contains("work is lost"), "{s}");
+    a.key(k('n'));
+    assert!(!a.quit && a.dialog.is_none() && a.requests.is_empty(), "n stays, the battery goes on");
+    a.key(k('q'));
+    a.key(code(KeyCode::Esc));
+    assert!(!a.quit && a.dialog.is_none(), "Esc stays");
+    a.key(k('q'));
+    a.key(k('y'));
+    assert!(a.quit, "y quits");
+    let mut a = lab(false);
+    a.job = Some(job());
+    a.key(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL));
+    assert!(!a.quit, "the first Ctrl-C asks too");
+    a.key(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL));
+    assert!(a.quit, "a second Ctrl-C quits");
+    // No battery: q quits at once, as before.
+    let mut a = lab(false);
+    a.key(k('q'));
+    assert!(a.quit);
+}
+
+/// A battery's progress says how long is left once it has a pace: `done/total · ETA`.
+#[test]
+fn battery_progress_gives_an_eta_once_it_has_a_pace() {
+    let t0 = std::time::Instant::now() - std::time::Duration::from_secs(10);
+    let p = |done| mimic::tui::job::JobProgress { name: "T".into(), done, total: 100, started: Some(t0) };
+    assert_eq!(p(0).eta_seconds(), None);
+    assert_eq!(p(0).counts_text(), "0/100");
+    let e = p(25).eta_seconds().unwrap();
+    assert!((29.0..40.0).contains(&e), "10 s for a quarter: about 30 s left, got {e}");
+    assert!(p(25).counts_text().starts_with("25/100 · ETA "), "{}", p(25).counts_text());
+    assert_eq!(p(100).eta_seconds(), Some(0.0));
+    let none = mimic::tui::job::JobProgress { name: "T".into(), done: 5, total: 9, ..Default::default() };
+    assert_eq!(none.eta_seconds(), None);
+}
+
 #[test]
 fn esc_no_longer_cancels_a_battery_c_asks_first() {
     let mut a = lab(false);
-    a.job = Some(mimic::tui::job::JobProgress { name: "Table 1".into(), done: 3, total: 10 });
+    a.job = Some(mimic::tui::job::JobProgress { name: "Table 1".into(), done: 3, total: 10, ..Default::default() });
     a.key(code(KeyCode::Esc));
     assert!(a.requests.is_empty(), "Esc cancelled the battery");
     assert!(a.notice.as_deref().unwrap().contains("C cancels"), "{:?}", a.notice);
@@ -431,7 +484,9 @@ fn lab_for(a: Action, pane: PaneKind) -> App {
             let spec = mimic::tui::stepper::TrialSpec { robots: 2, ..app.stepper.spec.clone() };
             app.start_trial(spec);
         }
-        Action::CancelBattery => app.job = Some(mimic::tui::job::JobProgress { name: "T1".into(), done: 1, total: 9 }),
+        Action::CancelBattery => {
+            app.job = Some(mimic::tui::job::JobProgress { name: "T1".into(), done: 1, total: 9, ..Default::default() })
+        }
         Action::ScrollDown => app.table_scroll_max.set(10),
         Action::ScrollUp => app.table_scroll = 5,
         Action::StepBack | Action::PrevSegment => app.stepper.cursor = 40,
@@ -462,7 +517,7 @@ fn lab_in_dialog(kind: DialogKind) -> App {
         }
         DialogKind::QuitQuestion => app.act(Action::Quit),
         DialogKind::CancelQuestion => {
-            app.job = Some(mimic::tui::job::JobProgress { name: "T1".into(), done: 1, total: 9 });
+            app.job = Some(mimic::tui::job::JobProgress { name: "T1".into(), done: 1, total: 9, ..Default::default() });
             app.act(Action::CancelBattery)
         }
         DialogKind::Note => {

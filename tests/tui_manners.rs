@@ -48,6 +48,7 @@ fn a_battery_progress_and_table_stay_in_view_until_dismissed() {
             genome: 0,
             reps: 1000,
             demonstrator: mimic::task::demo::Demonstrator::Real,
+            seed: 1,
         })
     );
     assert!(a.tables_popup);
@@ -55,6 +56,7 @@ fn a_battery_progress_and_table_stay_in_view_until_dismissed() {
         name: "Table 1 (individual learning) · 7021/agent-1".into(),
         done: 300,
         total: 1000,
+        ..Default::default()
     });
     let s = screen(&a, 80, 24);
     assert!(
@@ -111,10 +113,10 @@ fn the_shipped_agents_tables_and_what_the_columns_mean() {
     for what in [
         "7021/agent-1 L",
         "7021/agent-1 R",
-        "L S_control",
-        "R S_still",
+        "L S ghost",
+        "R S still",
         "E3: learner lost",
-        "S_control: S with a ghost",
+        "S ghost (S_control): S after a ghost",
         "L / R: demonstrator on its left / right",
     ] {
         assert!(s.contains(what), "no {what:?}:\n{s}");
@@ -136,7 +138,7 @@ fn plain_words_for_trial_ends_and_batteries() {
     let a = lab(false);
     let names: Vec<String> = (0..6)
         .map(|i| {
-            mimic::tui::batteries::make(mimic::tui::batteries::ALL[i], &a.genomes[0], 10, Default::default())
+            mimic::tui::batteries::make(mimic::tui::batteries::ALL[i], &a.genomes[0], 10, Default::default(), 1)
                 .unwrap()
                 .name()
         })

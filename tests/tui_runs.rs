@@ -208,6 +208,11 @@ fn layouts_with_runs_at_80x24() {
         let s = screen(&app, 80, 24);
         insta::assert_snapshot!(format!("attached_{l}_80x24"), s);
     }
+    // The monitor's Runs pane (half of 80 columns) keeps the ETA, the one number a
+    // watcher waits for, before s/gen.
+    let b = pane(PaneKind::Runs, &app, 40, 12);
+    let head = text(&b).lines().nth(1).unwrap().to_string();
+    assert!(head.contains("ETA") && head.contains("best") && head.contains("gen"), "{}", text(&b));
 }
 
 #[test]
@@ -422,8 +427,8 @@ fn braille(s: &str) -> bool {
 }
 
 /// `g` (from the Runs pane and from Fitness) toggles the aggregate: the median in
-/// braille, min and max in `·`, the selected run's best in half blocks — three markers,
-/// so under NO_COLOR the three are told apart — and no run's mean.
+/// braille, the quartiles in `·`, the top run's best in `•`, the selected run's best in
+/// half blocks — four markers, so under NO_COLOR they are told apart — and no run's mean.
 #[test]
 fn g_toggles_the_aggregate_of_the_phase() {
     let f = two_phases();
@@ -434,16 +439,17 @@ fn g_toggles_the_aggregate_of_the_phase() {
     let runs = pane(PaneKind::Fitness, &app, 160, 48);
     assert_eq!(count(&runs, |s| s == "·"), 0);
     app.key(k('g'));
-    assert!(app.fitness_aggregate);
+    assert_eq!(app.fitness_aggregate, Some(true));
     let b = pane(PaneKind::Fitness, &app, 160, 48);
     let s = text(&b);
     assert!(s.contains("phase 1 · median of 3 runs · p1/run-01"), "{s}");
-    for name in ["median best", "max of runs", "min of runs", "▶ p1/run-01 best"] {
+    for name in ["median best", "top of runs", "3rd quartile", "1st quartile", "▶ p1/run-01 best"] {
         assert!(s.contains(name), "{name} in\n{s}");
     }
     let body: String = s.lines().skip(1).collect();
     assert!(!body.contains(" mean") && !body.contains("p1/run-00"), "{s}");
     assert!(count(&b, |s| s == "·") > 20, "{s}");
+    assert!(count(&b, |s| s == "•") > 20, "{s}");
     assert!(count(&b, braille) > 20, "{s}");
     assert!(count(&b, |s| matches!(s, "▀" | "▄" | "█")) > 20, "{s}");
     assert_eq!(title_and_x_labels(&b).1, title_and_x_labels(&runs).1, "the same axis");
@@ -456,9 +462,9 @@ fn g_toggles_the_aggregate_of_the_phase() {
     // From the Fitness pane too; and back.
     focus(&mut app, PaneKind::Fitness);
     app.key(k('g'));
-    assert!(!app.fitness_aggregate);
+    assert_eq!(app.fitness_aggregate, Some(false));
     app.key(k('g'));
-    assert!(app.fitness_aggregate);
+    assert_eq!(app.fitness_aggregate, Some(true));
 }
 
 /// The curves of a phase, one by one and in aggregate, at 80×24 and 160×48, with and
@@ -469,7 +475,7 @@ fn curve_snapshots_by_phase() {
     let (mut app, _w) = attached(&f);
     select(&mut app, "phase1/run-01");
     for aggregate in [false, true] {
-        app.fitness_aggregate = aggregate;
+        app.fitness_aggregate = Some(aggregate);
         for (w, h) in [(80, 24), (160, 48)] {
             for color in [false, true] {
                 app.theme = Theme::new(color);
@@ -530,4 +536,128 @@ fn a_replaced_history_is_read_again_and_the_lab_says_so() {
     assert_eq!(r.rows, app.runs[longer].rows, "the new file's rows, in order");
     let notice = app.notice.clone().unwrap_or_default();
     assert!(notice.contains("history.csv was replaced") && notice.contains(&r.label), "{notice}");
+}
+
+// ---- Curves that scale (#27 item 3) ----
+
+/// `n` phase-2 runs of 3,000 generations, run-NN with 40 + 10·NN done: young runs, as
+/// in the first hour of a replication. No lock is held.
+fn young(n: u32) -> Fixture {
+    let tmp = tempfile::tempdir().unwrap();
+    let root = tmp.path().to_path_buf();
+    for i in 0..n {
+        make_run(&root.join(format!("phase2/run-{i:02}")), 2, 40 + 10 * i, 3000, 1.0);
+    }
+    Fixture { _tmp: tmp, root, lock: None }
+}
+
+/// The rightmost column of the pane's inside that holds any curve cell (braille, half
+/// block, `·` or `•`), left of the border.
+fn rightmost_curve(b: &Buffer) -> u16 {
+    let mut right = 0;
+    for y in 1..b.area.height - 2 {
+        for x in 1..b.area.width - 1 {
+            let s = b[(x, y)].symbol();
+            if braille(s) || matches!(s, "▀" | "▄" | "█" | "•") {
+                right = right.max(x);
+            }
+        }
+    }
+    right
+}
+
+/// The x axis spans the data, not the target: two runs at 40 and 50 of 3,000 generations
+/// fill the pane's width, and the end label names the target beside the data's end.
+#[test]
+fn the_x_axis_spans_the_data_and_names_the_target() {
+    let f = young(2);
+    let (mut app, _w) = attached(&f);
+    assert!(app.set_layout("monitor"));
+    select(&mut app, "phase2/run-01");
+    for (w, h) in [(80, 24), (160, 48)] {
+        let b = pane(PaneKind::Fitness, &app, w, h);
+        let (_, x) = title_and_x_labels(&b);
+        assert!(x.trim_end_matches('│').trim_end().ends_with("50/3000"), "{}", text(&b));
+        assert!(rightmost_curve(&b) >= w - 4, "the curves reach the right edge:\n{}", text(&b));
+    }
+    // Once a run is done, the axis ends at the target itself.
+    let f = two_phases();
+    let (mut app, _w) = attached(&f);
+    select(&mut app, "phase2/run-01");
+    let (_, x) = title_and_x_labels(&pane(PaneKind::Fitness, &app, 160, 48));
+    assert!(x.contains("250") && !x.contains("/250"), "{x}");
+}
+
+/// The Runs pane's filter reaches the plot: only the listed runs are drawn and counted.
+#[test]
+fn the_runs_filter_reaches_the_fitness_pane() {
+    let f = young(3);
+    let (mut app, _w) = attached(&f);
+    focus(&mut app, PaneKind::Runs);
+    app.key(k('/'));
+    for c in "run-01".chars() {
+        app.key(k(c));
+    }
+    app.key(code(KeyCode::Enter));
+    let s = text(&pane(PaneKind::Fitness, &app, 160, 48));
+    assert!(s.contains("phase 2 · 1 run ·"), "{s}");
+    assert!(s.contains("p2/run-01 best") && !s.contains("p2/run-00") && !s.contains("p2/run-02"), "{s}");
+    app.key(code(KeyCode::Esc));
+    assert!(text(&pane(PaneKind::Fitness, &app, 160, 48)).contains("phase 2 · 3 runs"));
+}
+
+/// Past AGGREGATE_PAST runs the aggregate is drawn without asking; `g` then shows every
+/// run, and `g` again the aggregate. At 80×24, where no legend fits, the foot says what
+/// each line is, and it names the selected run.
+#[test]
+fn many_runs_are_drawn_in_aggregate_with_a_key_at_80x24() {
+    let n = panes::fitness::AGGREGATE_PAST as u32 + 4;
+    let f = young(n);
+    let (mut app, _w) = attached(&f);
+    select(&mut app, "phase2/run-03");
+    assert_eq!(app.fitness_aggregate, None);
+    let s = text(&pane(PaneKind::Fitness, &app, 160, 48));
+    assert!(s.contains(&format!("phase 2 · median of {n} runs")), "{s}");
+    for name in ["median best", "top of runs", "3rd quartile", "1st quartile", "▶ p2/run-03 best"] {
+        assert!(s.contains(name), "{name} in\n{s}");
+    }
+    app.key(k('g'));
+    assert_eq!(app.fitness_aggregate, Some(false));
+    let s = text(&pane(PaneKind::Fitness, &app, 160, 48));
+    assert!(s.contains(&format!("phase 2 · {n} runs")), "{s}");
+    app.key(k('g'));
+    assert_eq!(app.fitness_aggregate, Some(true));
+    // 80x24, the default layout's Fitness pane (36×8 with its frame): the key on the foot.
+    let b = pane(PaneKind::Fitness, &app, 36, 8);
+    let foot = text(&b).lines().last().unwrap().to_string();
+    assert!(foot.contains("median") && foot.contains("IQR") && foot.contains("top"), "{}", text(&b));
+    app.fitness_aggregate = Some(false);
+    let b = pane(PaneKind::Fitness, &app, 36, 8);
+    let foot = text(&b).lines().last().unwrap().to_string();
+    assert!(foot.contains("▀ p2/run-03"), "{}", text(&b));
+    insta::assert_snapshot!(
+        "curves_12_runs_aggregate_80x24",
+        screen(
+            &{
+                app.fitness_aggregate = None;
+                app
+            },
+            80,
+            24
+        )
+    );
+}
+
+/// "best" in the Fitness title is the Runs pane's: the best so far, not the last
+/// generation's (make_run's last generation is 0.05 below the best so far).
+#[test]
+fn best_in_the_title_is_the_best_so_far() {
+    let f = young(1);
+    let (app, _w) = attached(&f);
+    let r = row(&app.runs[0]);
+    let best = r.record.best.unwrap();
+    let last = app.runs[0].rows.last().unwrap().best;
+    assert!(best > last + 0.04);
+    let s = text(&pane(PaneKind::Fitness, &app, 160, 48));
+    assert!(s.contains(&format!("best {best:.3}")) && !s.contains(&format!("best {last:.3}")), "{s}");
 }

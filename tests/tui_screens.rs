@@ -79,7 +79,8 @@ fn neurons_enlarged_rates_and_a_running_job() {
     app.neurons.rates = true;
     app.neurons.sel = 15;
     insta::assert_snapshot!("neurons_enlarged_rates_80x24", pane(PaneKind::Neurons, &app, 80, 24));
-    app.job = Some(mimic::tui::job::JobProgress { name: "Table 1".into(), done: 250, total: 1000 });
+    app.job =
+        Some(mimic::tui::job::JobProgress { name: "Table 1".into(), done: 250, total: 1000, ..Default::default() });
     insta::assert_snapshot!("tables_with_progress_80x24", pane(PaneKind::Tables, &app, 80, 24));
 }
 

@@ -57,7 +57,7 @@ fn shipped_genomes_carry_the_settings_their_saved_files_resolve_to() {
 fn the_labs_table_1_is_the_clis_for_the_same_genome() {
     let genomes = shipped::genomes();
     let g = &genomes[0];
-    let t = batteries::make(Battery::Individual, g, 20, Default::default())
+    let t = batteries::make(Battery::Individual, g, 20, Default::default(), 1)
         .unwrap()
         .run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false))
         .unwrap();
@@ -86,12 +86,47 @@ fn the_labs_table_1_is_the_clis_for_the_same_genome() {
     // repetitions of this agent.)
     let mut other = g.clone();
     other.model = mimic::model::Model::new(Config { goal_cm: 8.0, ..g.model.cfg.clone() }).unwrap();
-    let d = batteries::make(Battery::Individual, &other, 20, Default::default())
+    let d = batteries::make(Battery::Individual, &other, 20, Default::default(), 1)
         .unwrap()
         .run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false))
         .unwrap();
     assert_ne!(d.ours[0].values, t.ours[0].values);
     assert!(d.about.ends_with("· seed 1 · goal_cm=8.0, kernel=Batched"), "{}", d.about);
+}
+
+/// The battery form's seed reaches the battery: the lab's Table 1 at seed 7022 is the
+/// CLI's `--seed 7022`, bit for bit, not seed 1's, and its header names the seed.
+#[test]
+fn the_battery_seed_is_the_clis_seed() {
+    let genomes = shipped::genomes();
+    let g = &genomes[0];
+    let lab = |seed| {
+        batteries::make(Battery::Individual, g, 20, Default::default(), seed)
+            .unwrap()
+            .run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false))
+            .unwrap()
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let csv = tmp.path().join("t1.csv");
+    let out = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        .args(["post-eval", "individual", "--reps", "20", "--seed", "7022", "--quiet", "--threads", "1", "--genome"])
+        .arg(saved_path(&g.name))
+        .arg("--csv")
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let cli: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .flat_map(|l| l.split(',').skip(1).take(3).map(|v| v.parse::<f64>().unwrap()).collect::<Vec<_>>())
+        .collect();
+    let t = lab(7022);
+    assert_eq!(t.ours[0].values.iter().map(|v| v.unwrap()).collect::<Vec<_>>(), cli);
+    assert!(t.about.contains("· 20 repetitions · seed 7022 ·"), "{}", t.about);
+    let first = |t: &mimic::tui::results::TableView| t.ours[0].values.clone();
+    assert_ne!(first(&t), first(&lab(1)), "another seed, other trials");
 }
 
 #[test]

@@ -153,7 +153,7 @@ fn social_arena_and_neurons_draw_on_every_segment() {
 fn a_battery_job_returns_its_table_in_the_papers_layout() {
     let app = lab(false);
     for (i, kind) in [(0, TableKind::Individual), (3, TableKind::SocialAnti)] {
-        let mut job = batteries::make(batteries::ALL[i], &app.genomes[0], 2, Demonstrator::Real).unwrap();
+        let mut job = batteries::make(batteries::ALL[i], &app.genomes[0], 2, Demonstrator::Real, 1).unwrap();
         let p = Mutex::new(JobProgress::default());
         let t = job.run(&p, &AtomicBool::new(false)).unwrap();
         assert_eq!(t.kind, kind);
@@ -161,11 +161,11 @@ fn a_battery_job_returns_its_table_in_the_papers_layout() {
         let g = p.lock().unwrap().clone();
         assert!(g.total > 0 && g.done == g.total, "{g:?}");
     }
-    let mut job = batteries::make(batteries::ALL[1], &app.genomes[0], 50, Demonstrator::Real).unwrap();
+    let mut job = batteries::make(batteries::ALL[1], &app.genomes[0], 50, Demonstrator::Real, 1).unwrap();
     let r = job.run(&Mutex::new(JobProgress::default()), &AtomicBool::new(true));
     assert_eq!(r.unwrap_err(), "cancelled");
     let mut app = app;
-    let t = batteries::make(batteries::ALL[0], &app.genomes[0], 2, Demonstrator::Real)
+    let t = batteries::make(batteries::ALL[0], &app.genomes[0], 2, Demonstrator::Real, 1)
         .unwrap()
         .run(&Mutex::new(Default::default()), &AtomicBool::new(false));
     app.on_job_done("Table 1 (individual learning)".into(), t);
@@ -240,6 +240,42 @@ fn picking_circle_in_the_trial_form_steps_the_circling_probe() {
     assert!(labelled(&s, 'D') && !labelled(&s, 'P') && !s.contains("probe"), "{s}");
 }
 
+/// The trial form's light follows its trial: choosing a social run moves the light to a
+/// condition, and cycling it then offers the four conditions only ("in front (F, 1
+/// robot)" is not a social run's); back to a trial alone, only the three light fields.
+#[test]
+fn the_light_field_offers_only_what_the_trial_takes() {
+    let mut app = lab(false);
+    app.act(Action::ChooseTrial);
+    let light = |app: &App| match &app.dialog {
+        Some(Dialog::Form(f)) => f.fields.iter().find(|x| x.label() == "light").unwrap().shown(),
+        d => panic!("no form: {d:?}"),
+    };
+    set(&mut app, "trial", "phototaxis");
+    assert!(!light(&app).contains("social"), "{}", light(&app));
+    set(&mut app, "trial", "social: demo phototaxis + 8 copies");
+    assert!(light(&app).contains("social F"), "moved to a condition: {}", light(&app));
+    set(&mut app, "light", "social FL");
+    let mut seen = vec![];
+    for key in [KeyCode::Right, KeyCode::Left] {
+        for _ in 0..8 {
+            press(&mut app, key);
+            seen.push(light(&app));
+        }
+    }
+    assert!(seen.iter().all(|l| l.contains("social ")), "{seen:?}");
+    for c in ["FL", "FR", "BL", "BR"] {
+        assert!(seen.iter().any(|l| l.contains(&format!("social {c}"))), "{c} in {seen:?}");
+    }
+    press(&mut app, KeyCode::Up);
+    press(&mut app, KeyCode::Left); // the trial: back to tone, a trial alone
+    assert!(!light(&app).contains("social"), "{}", light(&app));
+    press(&mut app, KeyCode::Enter);
+    if let Some(Dialog::Form(f)) = &app.dialog {
+        assert!(!f.error.as_deref().unwrap_or("").contains("condition"), "a fitting light refused: {f:?}");
+    }
+}
+
 #[test]
 fn the_ghost_is_marked_and_the_demonstrator_is_refused_for_individual_trials() {
     let mut app = lab(false);
@@ -294,19 +330,24 @@ fn a_table_2_battery_runs_with_the_demonstrator_picked() {
     assert!(matches!(&app.dialog, Some(Dialog::Form(f)) if f.error.is_some()), "{:?}", app.dialog);
     set(&mut app, "battery", "Table 2: social, antiphototaxis");
     press(&mut app, KeyCode::Enter);
-    let asked =
-        Request::Battery { kind: Battery::SocialAnti, genome: 0, reps: 1000, demonstrator: Demonstrator::Circle };
+    let asked = Request::Battery {
+        kind: Battery::SocialAnti,
+        genome: 0,
+        reps: 1000,
+        demonstrator: Demonstrator::Circle,
+        seed: 1,
+    };
     assert_eq!(app.requests.pop(), Some(asked));
     // Table 1 has no demonstrator; the controls' battery keeps the trained one.
     for b in [Battery::Individual, Battery::Control, Battery::SweepAnti] {
-        assert!(batteries::make(b, &app.genomes[0], 2, Demonstrator::Circle).is_err(), "{b:?}");
+        assert!(batteries::make(b, &app.genomes[0], 2, Demonstrator::Circle, 1).is_err(), "{b:?}");
     }
-    assert!(batteries::make(Battery::Control, &app.genomes[0], 2, Demonstrator::Real).is_ok());
+    assert!(batteries::make(Battery::Control, &app.genomes[0], 2, Demonstrator::Real, 1).is_ok());
     // The job runs the library's Table 2 with that demonstrator, and its header says so
     // (phototaxis: shown a circling probe, the learner does not go to the light as often).
     let g = &app.genomes[0];
     let run = |who| {
-        let mut job = batteries::make(Battery::SocialPhoto, g, 2, who).unwrap();
+        let mut job = batteries::make(Battery::SocialPhoto, g, 2, who, 1).unwrap();
         (job.name(), job.run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false)).unwrap())
     };
     let (name, t) = run(Demonstrator::Circle);

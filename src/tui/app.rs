@@ -129,6 +129,8 @@ pub enum Request {
         reps: u64,
         /// Table 2's demonstrator (`Real` for the other batteries).
         demonstrator: crate::task::demo::Demonstrator,
+        /// The battery's seed (the form's; `batteries::SEED` unless changed).
+        seed: u64,
     },
     CancelJob,
     /// Export this genome (an index into `genomes`) as JSON, NPZ and C (`tui::export`).
@@ -201,9 +203,10 @@ pub struct App {
     pub runs_view: RunsView,
     /// Fitness curves with dot markers instead of braille.
     pub fitness_dots: bool,
-    /// Fitness shows its phase in aggregate (median and min–max of best, the selected
-    /// run on top) instead of every run's curves.
-    pub fitness_aggregate: bool,
+    /// Fitness shows its phase in aggregate (median, quartiles and top of the runs' best,
+    /// the selected run on top) instead of every run's curves: `g`'s choice, or `None`
+    /// before any, when past `panes::fitness::AGGREGATE_PAST` runs it does.
+    pub fitness_aggregate: Option<bool>,
     pub quit: bool,
     /// With `quit`: the user chose to detach the lab's own runs (each goes on as a
     /// headless `mimic evolve --resume`) instead of stopping them.
@@ -259,7 +262,7 @@ impl App {
             arena: ArenaView { zoom: 1.0, follow: false, legend: false },
             runs_view: RunsView { sort: RunSort::Name, filter: String::new(), typing: false },
             fitness_dots: false,
-            fitness_aggregate: false,
+            fitness_aggregate: None,
             quit: false,
             detach: false,
             requests: vec![],
@@ -383,7 +386,12 @@ impl App {
     /// lab's own runs if any is still evolving.
     pub fn ask_quit(&mut self) {
         let alive = self.own_alive();
-        if alive.is_empty() {
+        if let (true, Some(j)) = (alive.is_empty(), &self.job) {
+            // A battery's work is in this process only: quitting loses it, so ask.
+            self.help = false;
+            let name = if j.name.is_empty() { "the battery".to_string() } else { j.name.clone() };
+            self.dialog = Some(super::forms::Dialog::Ask(super::forms::Ask::QuitBattery(name)));
+        } else if alive.is_empty() {
             self.quit = true;
         } else {
             self.help = false;

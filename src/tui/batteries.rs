@@ -70,7 +70,7 @@ impl Battery {
 /// Demo lengths of the menu's sweep (the paper's 1..30, as `mimic post-eval sweep`).
 pub const SWEEP_MAX_LEN: u32 = 30;
 
-/// The battery seed: the same as `mimic post-eval`'s default.
+/// The battery form's default seed: the same as `mimic post-eval`'s default.
 pub const SEED: u64 = 1;
 
 struct BatteryJob {
@@ -78,21 +78,23 @@ struct BatteryJob {
     genome: NamedGenome,
     reps: u32,
     demonstrator: Demonstrator,
+    seed: u64,
 }
 
-/// The job for `battery`, with `demonstrator` in its demo-trials (only `Real` unless
-/// `Battery::takes_demonstrator`).
+/// The job for `battery` at `reps` repetitions and `seed`, with `demonstrator` in its
+/// demo-trials (only `Real` unless `Battery::takes_demonstrator`).
 pub fn make(
     battery: Battery,
     genome: &NamedGenome,
     reps: u64,
     demonstrator: Demonstrator,
+    seed: u64,
 ) -> Result<Box<dyn Job>, String> {
     let reps = u32::try_from(reps).map_err(|_| "too many repetitions".to_string())?;
     if !battery.takes_demonstrator() && demonstrator != Demonstrator::Real {
         return Err(format!("{} runs with the real demonstrator only, not {demonstrator}", battery.name()));
     }
-    Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps, demonstrator }))
+    Ok(Box::new(BatteryJob { battery, genome: genome.clone(), reps, demonstrator, seed }))
 }
 
 /// A Table-2 row's 8 cells with only the two S columns (F, B) filled.
@@ -118,7 +120,7 @@ impl Job for BatteryJob {
 
     fn run(&mut self, progress: &Mutex<JobProgress>, cancel: &AtomicBool) -> Result<TableView, String> {
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let opt = Options { reps: self.reps, seed: SEED, threads };
+        let opt = Options { reps: self.reps, seed: self.seed, threads };
         let params = self.genome.file.genes.decode(self.genome.model.cfg.dt);
         let report = |d: u64, t: u64| {
             let mut p = progress.lock().unwrap();
@@ -134,8 +136,9 @@ impl Job for BatteryJob {
         // (as a replication's report names them): at least the kernel, when not the default.
         let changed = self.genome.model.for_batteries().cfg.differences_from_default();
         let mut about = format!(
-            "{name} · {} repetitions · seed {SEED} · {}",
+            "{name} · {} repetitions · seed {} · {}",
             self.reps,
+            self.seed,
             if changed.is_empty() { "default settings".to_string() } else { changed.join(", ") }
         );
         // The table's header names a demonstrator that is not the trained one, first (a
@@ -197,12 +200,12 @@ impl Job for BatteryJob {
                         // The control's S in the S columns of F and B.
                         let first = |c: &Option<social::Counts>| c.and_then(|c| c.intervals()).map(|c| c[0]);
                         ours.push(Row {
-                            label: format!("{side} S_control"),
+                            label: format!("{side} S ghost"),
                             values: in_s_columns(f.s_control, bk.s_control),
                             ci: in_s_columns(first(&f.control), first(&bk.control)),
                         });
                         ours.push(Row {
-                            label: format!("{side} S_still"),
+                            label: format!("{side} S still"),
                             values: in_s_columns(f.s_still, bk.s_still),
                             ci: in_s_columns(first(&f.still), first(&bk.still)),
                         });

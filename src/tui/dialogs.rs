@@ -67,6 +67,27 @@ impl Choices for LightChoice {
     }
 }
 
+/// The trial form offers only a light its trial can take: a social run one of the four
+/// conditions, a trial alone one of the three light fields. After a change of trial the
+/// light moves on (`forward`, else back) to the first that fits; cycling the light skips
+/// the others, so "in front (F, 1 robot)" is never a social run's choice.
+pub fn keep_light_fitting(f: &mut Form, forward: bool) {
+    if f.kind != FormKind::Trial {
+        return;
+    }
+    let social = matches!(f.pick::<TrialChoice>(TrialField::Trial), TrialChoice::Social(_));
+    let Some(field) = f.fields.iter_mut().find(|x| x.id == FieldId::Trial(TrialField::Light)) else { return };
+    if let super::forms::Value::Choice { sel, .. } = &mut field.value {
+        let n = LightChoice::ALL.len();
+        for _ in 0..n {
+            if matches!(LightChoice::ALL[*sel], LightChoice::Social(_)) == social {
+                break;
+            }
+            *sel = if forward { (*sel + 1) % n } else { (*sel + n - 1) % n };
+        }
+    }
+}
+
 /// The "demonstrator" of the trial form (a social run) and the battery form (Table 2, 2'):
 /// a kind of `Demonstrator`, shown by its command-line name (`--demonstrator KIND`); a
 /// stop-K probe's K is a number field of its own, below it.
@@ -222,6 +243,7 @@ impl App {
                 let real = Demonstrator::Real;
                 fields.extend(demonstrator_fields(BatteryField::Demonstrator, BatteryField::StopAfter, real));
                 fields.push(Field::number(BatteryField::Repetitions, 1000, 1, 100_000));
+                fields.push(Field::number(BatteryField::Seed, super::batteries::SEED, 0, u64::MAX / 16));
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Battery, "Post-evaluation battery", fields)));
             }
         }
@@ -332,6 +354,7 @@ impl App {
                     genome: f.index(BatteryField::Genome).unwrap_or(0),
                     reps: f.number(BatteryField::Repetitions),
                     demonstrator,
+                    seed: f.number(BatteryField::Seed),
                 });
             }
         }

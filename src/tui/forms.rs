@@ -79,6 +79,9 @@ pub enum BatteryField {
     Demonstrator,
     StopAfter,
     Repetitions,
+    /// The battery's seed (`mimic post-eval --seed`): a published table's own seed gives
+    /// its numbers back.
+    Seed,
 }
 
 impl From<TrialField> for FieldId {
@@ -122,6 +125,7 @@ impl FieldId {
             Attach(AttachField::Typed) => "or type a run dir",
             Battery(BatteryField::Battery) => "battery",
             Battery(BatteryField::Repetitions) => "repetitions",
+            Battery(BatteryField::Seed) => "seed",
         }
     }
 }
@@ -301,6 +305,9 @@ pub enum Ask {
     Quit(Vec<String>),
     /// Cancel the running battery? `y` / `n` (or Esc).
     CancelJob(String),
+    /// `q` while a battery runs (its name) and no run of the lab's evolves: `y` quits and
+    /// loses the battery's work, `n` or Esc stays.
+    QuitBattery(String),
     /// Stop a run another process evolves (`x` in Runs)? `y` sends SIGTERM to the pid
     /// holding its lock; `n` or Esc leaves it.
     StopRun { label: String, dir: std::path::PathBuf, pid: u32, command: String },
@@ -322,7 +329,7 @@ impl Dialog {
             Dialog::Form(f) => f.kinds(),
             Dialog::Message(_) => &[DialogKind::Note],
             Dialog::Ask(Ask::Quit(_)) => &[DialogKind::QuitQuestion],
-            Dialog::Ask(Ask::CancelJob(_) | Ask::StopRun { .. }) => &[DialogKind::CancelQuestion],
+            Dialog::Ask(Ask::CancelJob(_) | Ask::StopRun { .. } | Ask::QuitBattery(_)) => &[DialogKind::CancelQuestion],
         }
     }
 }

@@ -13,9 +13,27 @@ pub struct JobProgress {
     pub name: String,
     pub done: u64,
     pub total: u64,
+    /// When the job began (set by [`SingleJob::spawn`]): what its ETA is reckoned from.
+    pub started: Option<std::time::Instant>,
 }
 
 impl JobProgress {
+    /// Seconds left at the pace so far, once anything is done (`None` before, or when
+    /// nothing says when it began).
+    pub fn eta_seconds(&self) -> Option<f64> {
+        let t0 = self.started?;
+        (self.done > 0 && self.total >= self.done)
+            .then(|| t0.elapsed().as_secs_f64() * (self.total - self.done) as f64 / self.done as f64)
+    }
+
+    /// `1480/4000 · ETA 6s` (without the ETA until one is known).
+    pub fn counts_text(&self) -> String {
+        match self.eta_seconds() {
+            Some(e) => format!("{}/{} · ETA {}", self.done, self.total, crate::evolve::run::human_duration(e)),
+            None => format!("{}/{}", self.done, self.total),
+        }
+    }
+
     pub fn ratio(&self) -> f64 {
         if self.total == 0 {
             0.0
@@ -95,7 +113,8 @@ impl SingleJob {
                     return;
                 };
                 let name = job.name();
-                *progress.lock().unwrap() = JobProgress { name: name.clone(), done: 0, total: 0 };
+                *progress.lock().unwrap() =
+                    JobProgress { name: name.clone(), done: 0, total: 0, started: Some(std::time::Instant::now()) };
                 let r = job.run(&progress, &cancel);
                 done(name, r);
             })

@@ -276,7 +276,7 @@ pub const ROWS: &[(&[Action], &str, &str)] = &[
     (&[A::SortPrev, A::SortNext], "sort runs: other column", "runs"),
     (&[A::Filter, A::FilterCancel], "filter runs / clear filter", "runs / the typed filter"),
     (&[A::Resume], "resume stopped/killed run", "runs"),
-    (&[A::Aggregate], "median + min–max per phase", "fitness, runs"),
+    (&[A::Aggregate], "runs or median, IQR, top", "fitness, runs"),
     (&[A::Dots], "dots instead of braille", "fitness"),
     (&[A::StopRun], "stop the run (asks)", "runs, fitness"),
     (&[A::ScrollDown, A::ScrollUp], "scroll a long table", "tables (or wheel)"),

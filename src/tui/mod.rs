@@ -316,9 +316,9 @@ fn event_loop(
                         Err(e) => app.notice = Some(e.to_string()),
                     }
                 }
-                Request::Battery { kind, genome, reps, demonstrator } => {
+                Request::Battery { kind, genome, reps, demonstrator, seed } => {
                     let g = &app.genomes[genome.min(app.genomes.len() - 1)];
-                    match batteries::make(kind, g, reps, demonstrator) {
+                    match batteries::make(kind, g, reps, demonstrator, seed) {
                         Ok(j) => jobs.spawn(j),
                         Err(e) => app.dialog = Some(Dialog::Message(e)),
                     }

@@ -49,7 +49,7 @@ pub fn legend(kind: TableKind) -> &'static [&'static str] {
             "F / B: light ahead of / behind the learner · L / R: demonstrator on its left / right",
             "S: share of copy-trials succeeded · E3: learner lost its demonstrator in the demo",
             "E4: demonstrator never reached its goal · E5: any other failed copy-trial",
-            "S_control: S with a ghost demonstrator (no contact) · S_still: with a still one",
+            "S ghost (S_control): S after a ghost demonstrator, no contact · S still (S_still): after a still one",
             "±95%: the 95 % interval's half-width (8 copies of a repetition count as one)",
         ],
         TableKind::SweepAnti | TableKind::SweepPhoto => &[

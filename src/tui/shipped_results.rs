@@ -89,7 +89,8 @@ fn tables(name: &str, from: &str, t1: &str, t2: &str, sweep: &str) -> Vec<TableV
             let (Some(f), Some(bk)) = (row(&format!("F{side}")), row(&format!("B{side}"))) else { continue };
             let (values, cis) = cells(&[f, bk], &["S", "E3", "E4", "E5"]);
             ours.push(Row { label: format!("{name} {side}"), values, ci: cis });
-            for c in ["S_control", "S_still"] {
+            // Which control, in the row's name: S after a ghost, S after a still one.
+            for (c, said) in [("S_control", "S ghost"), ("S_still", "S still")] {
                 if num(f, c).is_none() {
                     continue;
                 }
@@ -97,7 +98,7 @@ fn tables(name: &str, from: &str, t1: &str, t2: &str, sweep: &str) -> Vec<TableV
                 let mut cis = vec![None; 8];
                 (values[0], values[4]) = (num(f, c), num(bk, c));
                 (cis[0], cis[4]) = (ci(f, c), ci(bk, c));
-                ours.push(Row { label: format!("{side} {c}"), values, ci: cis });
+                ours.push(Row { label: format!("{side} {said}"), values, ci: cis });
             }
         }
         if !ours.is_empty() {
@@ -169,10 +170,7 @@ mod tests {
         assert!((t1.ours[0].values[0].unwrap() - 0.8943928571428571).abs() < 1e-12);
         let t2 = table("7021/agent-1", TableKind::SocialAnti).unwrap();
         let labels: Vec<&str> = t2.ours.iter().map(|r| r.label.as_str()).collect();
-        assert_eq!(
-            labels,
-            ["7021/agent-1 L", "L S_control", "L S_still", "7021/agent-1 R", "R S_control", "R S_still"]
-        );
+        assert_eq!(labels, ["7021/agent-1 L", "L S ghost", "L S still", "7021/agent-1 R", "R S ghost", "R S still"]);
         assert_eq!(t2.ours[0].values[0], Some(1.0));
         assert_eq!(t2.ours[1].values[0], Some(0.0));
         let sw = table("7021/agent-1", TableKind::SweepAnti).unwrap();

@@ -29,7 +29,7 @@ impl App {
             // Ctrl-C (a quit key that is not text) quits from anywhere, a text field too;
             // a second one in the quit question stops the runs and quits.
             match self.dialog {
-                Some(Dialog::Ask(Ask::Quit(_))) => self.quit = true,
+                Some(Dialog::Ask(Ask::Quit(_) | Ask::QuitBattery(_))) => self.quit = true,
                 _ => self.ask_quit(),
             }
             return true;
@@ -135,13 +135,22 @@ impl App {
                 let f = f.clone();
                 self.submit(f);
             }
-            (Dialog::Form(f), a) => return f.act(a),
+            (Dialog::Form(f), a) => {
+                let changed = f.act(a);
+                crate::tui::dialogs::keep_light_fitting(f, a != A::ChoicePrev);
+                return changed;
+            }
             (Dialog::Ask(Ask::Quit(_)), A::QuitStop) => self.quit = true,
             (Dialog::Ask(Ask::Quit(_)), A::QuitDetach) => {
                 self.quit = true;
                 self.detach = true;
             }
             (Dialog::Ask(Ask::Quit(_)), A::Close) => self.dialog = None,
+            (Dialog::Ask(Ask::QuitBattery(_)), A::AskYes) => self.quit = true,
+            (Dialog::Ask(Ask::QuitBattery(name)), A::AskNo | A::Close) => {
+                self.notice = Some(format!("{name} goes on"));
+                self.dialog = None;
+            }
             (Dialog::Ask(Ask::CancelJob(name)), A::AskYes) => {
                 self.notice = Some(format!("cancelling {name}…"));
                 self.requests.push(Request::CancelJob);
@@ -419,7 +428,11 @@ impl App {
                 Some(i) => self.focus = i,
                 None => self.tables_popup = true,
             },
-            Action::Aggregate => self.fitness_aggregate = !self.fitness_aggregate,
+            Action::Aggregate => {
+                let (_, drawn) = crate::tui::panes::fitness::drawn_runs(&self.runs, self.run_sel, &self.runs_view);
+                let now = crate::tui::panes::fitness::aggregate_shown(self.fitness_aggregate, drawn.len());
+                self.fitness_aggregate = Some(!now);
+            }
             Action::NextLayout => {
                 self.layout = (self.layout + 1) % self.layouts.len();
                 self.focus = 0;

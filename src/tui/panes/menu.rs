@@ -88,6 +88,16 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
             v.push(key(&esc, "stay in the lab".into()));
             ("Quit the lab?".into(), v, format!("{s} stop · {d} detach · {esc} stay"))
         }
+        Dialog::Ask(Ask::QuitBattery(name)) => (
+            "Quit the lab?".into(),
+            vec![
+                Line::from(format!(" {name} is still running.")),
+                Line::from(" Its work is lost if the lab quits now."),
+                Line::from(""),
+                Line::from(format!(" {}  quit anyway · {}  stay", key_of(A::AskYes), key_of(A::AskNo))),
+            ],
+            format!("{} quit · {} or {} stay", key_of(A::AskYes), key_of(A::AskNo), key_of(A::Close)),
+        ),
         Dialog::Ask(Ask::CancelJob(name)) => (
             "Cancel?".into(),
             vec![

@@ -125,9 +125,11 @@ const COLS: [(&str, Option<RunSort>); 6] = [
     ("s/gen", None),
     ("ETA", Some(RunSort::Eta)),
 ];
-/// The columns kept before a name is shortened below its comfortable width: generation,
-/// best, s/gen, ETA (with the state, always there); then phase and mean if room is left.
-const KEEP: [usize; 4] = [1, 2, 4, 5];
+/// The columns kept before a name is shortened below its comfortable width, in the order
+/// they are kept when not all fit (the monitor layout's half of 80 columns): generation,
+/// best, ETA, then s/gen (with the state, always there); then phase and mean if room is
+/// left. Drawn in column order whatever this order.
+const KEEP: [usize; 4] = [1, 2, 5, 4];
 const SPARE: [usize; 2] = [0, 3];
 /// A name is cut (in the middle) to no fewer than this before a kept column goes.
 const NAME_HARD_MIN: usize = 8;

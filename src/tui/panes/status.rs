@@ -61,7 +61,8 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         parts.push(Span::raw(format!("│ {} run(s) ", app.runs.len())));
     }
     if let Some(j) = &app.job {
-        parts.push(Span::styled(format!("│ {} {:.0}% ", j.name, 100.0 * j.ratio()), t.warn()));
+        let eta = j.eta_seconds().map_or(String::new(), |e| format!(" ETA {}", human_duration(e)));
+        parts.push(Span::styled(format!("│ {} {:.0}%{eta} ", j.name, 100.0 * j.ratio()), t.warn()));
     }
     // A notice too long for what is left takes the room of the runs and the battery,
     // then of the trial (FROZEN stays): it is the answer to the key just pressed.

@@ -100,7 +100,8 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     }
     if let Some(j) = &app.job {
         let g = Rect { y: inner.y + inner.height - 1, height: 1, ..inner };
-        let label = format!("{} {}/{} (C cancels) ", j.name, j.done, j.total);
+        let c = app.keys.name(Action::CancelBattery);
+        let label = format!("{} {} ({c} cancels) ", j.name, j.counts_text());
         LineGauge::default().ratio(j.ratio()).label(label).filled_style(t.warn()).render(g, buf);
         inner.height -= 1;
     }
