@@ -13,7 +13,10 @@ reads as lower by 0.3 or more (fixed 2026-12-23, before the third replication's 
 import json
 import sys
 
-cols = [json.load(open(p)) for p in sys.argv[1:]]
+# In the order of their directories' names (seed-7021 before seed-7021-controls), whatever
+# order the shell's glob gives.
+from pathlib import Path
+cols = [json.load(open(p)) for p in sorted(sys.argv[1:], key=lambda p: Path(p).parent.name)]
 if not cols:
     sys.exit("usage: compare-replications.py SUMMARY.json...")
 

@@ -103,16 +103,21 @@ fn the_shipped_agents_tables_and_what_the_columns_mean() {
     a.tables = [TableKind::Individual, TableKind::SocialAnti].into_iter().map(TableView::empty).collect();
     a.key(k('T'));
     let s = screen(&a, 80, 24);
-    for what in
-        ["shipped 7021/agent-1", "0.894", "0.875", "this lab: not run yet", "E1: failed an antiphototaxis", "E2:"]
-    {
+    for what in [
+        "shipped 7021-controls/agent-3",
+        "0.994",
+        "1.000",
+        "this lab: not run yet",
+        "E1: failed an antiphototaxis",
+        "E2:",
+    ] {
         assert!(s.contains(what), "no {what:?}:\n{s}");
     }
     a.key(k('j'));
     let s = screen(&a, 160, 48);
     for what in [
-        "7021/agent-1 L",
-        "7021/agent-1 R",
+        "7021-controls/agent-3 L",
+        "7021-controls/agent-3 R",
         "L S ghost",
         "R S still",
         "E3: learner lost",
@@ -148,8 +153,8 @@ fn plain_words_for_trial_ends_and_batteries() {
             assert!(!n.contains(internal), "{n}");
         }
     }
-    assert_eq!(names[0], "Table 1 (individual learning) · 7021/agent-1");
-    assert_eq!(names[4], "demo-length sweep, antiphototaxis · 7021/agent-1");
+    assert_eq!(names[0], "Table 1 (individual learning) · 7021-controls/agent-3");
+    assert_eq!(names[4], "demo-length sweep, antiphototaxis · 7021-controls/agent-3");
     // A trial played to its end says how, in words, with its score, inside the arena.
     let mut a = lab(false);
     while !a.stepper.at_end() {
@@ -157,7 +162,8 @@ fn plain_words_for_trial_ends_and_batteries() {
     }
     let s = screen(&a, 80, 24);
     let over = s.lines().find(|l| l.contains("over: ")).unwrap_or_else(|| panic!("{s}"));
-    assert!(over.contains("score 0.") && !over.contains("F'"), "{over}");
+    let score = over.split("score ").nth(1).and_then(|r| r.get(..5)).and_then(|v| v.parse::<f64>().ok());
+    assert!(score.is_some_and(|x| (0.0..=1.0).contains(&x)) && !over.contains("F'"), "{over}");
     for internal in ["Time", "ReachedLight", "LeftLight", "WrongWay", "ToneEnded", "Collisions"] {
         assert!(!s.contains(internal), "{s}");
     }

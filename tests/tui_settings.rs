@@ -47,10 +47,12 @@ fn shipped_genomes_carry_the_settings_their_saved_files_resolve_to() {
     assert_eq!(kernel("shipped/2026/agent-0"), Kernel::Scalar);
     assert_eq!(kernel("shipped/demo"), Config::default().kernel);
     assert_ne!(Config::default().kernel, Kernel::Batched, "else the 7021 check above proves nothing");
-    // The lab opens on 7021/agent-1, stepped under its replication's phase-2 settings.
+    // The lab opens on 7021-controls/agent-3, stepped under its replication's phase-2
+    // settings: the batched kernel and the controls fitness.
     let app = tui_support::lab(false);
-    assert_eq!(app.genomes[0].name, "shipped/7021/agent-1");
+    assert_eq!(app.genomes[0].name, "shipped/7021-controls/agent-3");
     assert_eq!(app.genomes[0].model.cfg.kernel, Kernel::Batched);
+    assert_eq!(app.genomes[0].model.cfg.phase2_fitness, mimic::config::Phase2Fitness::Controls);
 }
 
 #[test]
@@ -80,7 +82,7 @@ fn the_labs_table_1_is_the_clis_for_the_same_genome() {
     let lab: Vec<f64> = t.ours[0].values.iter().map(|v| v.unwrap()).collect();
     assert_eq!(lab, cli, "S, E1, E2 of F then B, bit for bit");
     // The table names the settings its numbers were computed under.
-    assert!(t.about.ends_with("· 20 repetitions · seed 1 · kernel=Batched"), "{}", t.about);
+    assert!(t.about.ends_with("· 20 repetitions · seed 1 · kernel=Batched, phase2_fitness=Controls"), "{}", t.about);
     // Under other settings the same genome scores differently: the check can fail. (The
     // kernel alone, batched against the default batched-f32, changes no count at 20
     // repetitions of this agent.)
@@ -91,7 +93,7 @@ fn the_labs_table_1_is_the_clis_for_the_same_genome() {
         .run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false))
         .unwrap();
     assert_ne!(d.ours[0].values, t.ours[0].values);
-    assert!(d.about.ends_with("· seed 1 · goal_cm=8.0, kernel=Batched"), "{}", d.about);
+    assert!(d.about.ends_with("· seed 1 · goal_cm=8.0, kernel=Batched, phase2_fitness=Controls"), "{}", d.about);
 }
 
 /// The battery form's seed reaches the battery: the lab's Table 1 at seed 7022 is the

@@ -352,7 +352,7 @@ fn a_table_2_battery_runs_with_the_demonstrator_picked() {
     };
     let (name, t) = run(Demonstrator::Circle);
     assert!(name.ends_with("· demonstrator circle"), "{name}");
-    assert!(t.about.starts_with("demonstrator circle · shipped/7021/agent-1 · 2 repetitions"), "{}", t.about);
+    assert!(t.about.starts_with("demonstrator circle · shipped/7021-controls/agent-3 · 2 repetitions"), "{}", t.about);
     let opt = Options { reps: 2, seed: batteries::SEED, threads: 1 };
     let params = g.file.genes.decode(g.model.cfg.dt);
     let spec =

@@ -55,18 +55,19 @@ mod tests {
         let g = &crate::tui::shipped::genomes()[0];
         let said = write(tmp.path(), g).unwrap();
         assert!(
-            said.contains("shipped/7021/agent-1") && said.contains("shipped-7021-agent-1.{json,npz,c,h}"),
+            said.contains("shipped/7021-controls/agent-3")
+                && said.contains("shipped-7021-controls-agent-3.{json,npz,c,h}"),
             "{said}"
         );
         for x in ["json", "npz", "c", "h"] {
-            assert!(tmp.path().join(format!("shipped-7021-agent-1.{x}")).exists(), "{x}");
+            assert!(tmp.path().join(format!("shipped-7021-controls-agent-3.{x}")).exists(), "{x}");
         }
-        let json = std::fs::read_to_string(tmp.path().join("shipped-7021-agent-1.json")).unwrap();
+        let json = std::fs::read_to_string(tmp.path().join("shipped-7021-controls-agent-3.json")).unwrap();
         let (genome, cfg) = crate::export::json::read(&json).unwrap();
         assert_eq!(genome, g.file);
         assert_eq!(cfg, g.model.cfg);
         let again = write(tmp.path(), g).unwrap();
-        assert!(again.contains("shipped-7021-agent-1-2.{json,npz,c,h}"), "{again}");
-        assert_eq!(std::fs::read_to_string(tmp.path().join("shipped-7021-agent-1.json")).unwrap(), json);
+        assert!(again.contains("shipped-7021-controls-agent-3-2.{json,npz,c,h}"), "{again}");
+        assert_eq!(std::fs::read_to_string(tmp.path().join("shipped-7021-controls-agent-3.json")).unwrap(), json);
     }
 }

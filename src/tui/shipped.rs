@@ -12,6 +12,7 @@ use std::path::Path;
 
 const PLAN_2026: &str = include_str!("../../saved/replications/seed-2026/replicate.ron");
 const PLAN_7021: &str = include_str!("../../saved/replications/seed-7021/replicate.ron");
+const PLAN_7021C: &str = include_str!("../../saved/replications/seed-7021-controls/replicate.ron");
 
 /// Shipped genomes, (name, RON text, the replicate.ron of the replication it comes from).
 /// The first is the one the lab opens on. A replication's genome runs under that
@@ -19,13 +20,35 @@ const PLAN_7021: &str = include_str!("../../saved/replications/seed-7021/replica
 /// file in saved/ (`GenomeSource::resolve`); the others (outside any replication) under
 /// the defaults.
 pub const GENOMES: &[(&str, &str, Option<&str>)] = &[
-    // The best agent of the two replications by the rule written before seed 7021's
-    // batteries (saved/replications/seed-7021/PLAN.md): seed 7021's battery agent 1. By its
-    // decision table it is cued by a robot's presence, not imitating (README, Results);
-    // runs/replicate-7021-controls/PLAN.md says which agent opens once the third is in.
-    ("7021/agent-1", include_str!("../../saved/replications/seed-7021/champions/phase2/agent-1.ron"), Some(PLAN_7021)),
+    // The best agent of the three replications by the shipping rule written before the
+    // third's batteries (saved/replications/seed-7021-controls/PLAN.md): the causal rule
+    // passed in the most conditions, then the largest worst margin. It is the controls
+    // replication's phase-2 run 5, battery agent 3: imitating in all four conditions by its
+    // decision table (README, Results; docs/replication.md).
+    (
+        "7021-controls/agent-3",
+        include_str!("../../saved/replications/seed-7021-controls/champions/phase2/agent-3.ron"),
+        Some(PLAN_7021C),
+    ),
     // Each replication's battery agents (best-ranked first) and seeding genomes (phase
-    // 1): `mimic replicate --out DIR --publish saved/replications/seed-S`.
+    // 1): `mimic replicate --out DIR --publish saved/replications/seed-S`. Seed 7021's
+    // agent 1 opened the lab until the third replication: cued by a robot's presence.
+    ("7021/agent-1", include_str!("../../saved/replications/seed-7021/champions/phase2/agent-1.ron"), Some(PLAN_7021)),
+    (
+        "7021-controls/agent-0",
+        include_str!("../../saved/replications/seed-7021-controls/champions/phase2/agent-0.ron"),
+        Some(PLAN_7021C),
+    ),
+    (
+        "7021-controls/agent-1",
+        include_str!("../../saved/replications/seed-7021-controls/champions/phase2/agent-1.ron"),
+        Some(PLAN_7021C),
+    ),
+    (
+        "7021-controls/agent-2",
+        include_str!("../../saved/replications/seed-7021-controls/champions/phase2/agent-2.ron"),
+        Some(PLAN_7021C),
+    ),
     ("2026/agent-0", include_str!("../../saved/replications/seed-2026/champions/phase2/agent-0.ron"), Some(PLAN_2026)),
     ("2026/agent-1", include_str!("../../saved/replications/seed-2026/champions/phase2/agent-1.ron"), Some(PLAN_2026)),
     ("2026/agent-2", include_str!("../../saved/replications/seed-2026/champions/phase2/agent-2.ron"), Some(PLAN_2026)),
@@ -46,6 +69,22 @@ pub const GENOMES: &[(&str, &str, Option<&str>)] = &[
 /// The battery agents' decision tables (`batteries/decision-agent-K.ron`), by genome
 /// name: what the lab's status line says each one learnt.
 const DECISIONS: &[(&str, &str)] = &[
+    (
+        "7021-controls/agent-0",
+        include_str!("../../saved/replications/seed-7021-controls/batteries/decision-agent-0.ron"),
+    ),
+    (
+        "7021-controls/agent-1",
+        include_str!("../../saved/replications/seed-7021-controls/batteries/decision-agent-1.ron"),
+    ),
+    (
+        "7021-controls/agent-2",
+        include_str!("../../saved/replications/seed-7021-controls/batteries/decision-agent-2.ron"),
+    ),
+    (
+        "7021-controls/agent-3",
+        include_str!("../../saved/replications/seed-7021-controls/batteries/decision-agent-3.ron"),
+    ),
     ("7021/agent-0", include_str!("../../saved/replications/seed-7021/batteries/decision-agent-0.ron")),
     ("7021/agent-1", include_str!("../../saved/replications/seed-7021/batteries/decision-agent-1.ron")),
     ("7021/agent-2", include_str!("../../saved/replications/seed-7021/batteries/decision-agent-2.ron")),
@@ -101,7 +140,7 @@ impl NamedGenome {
 pub fn genomes() -> Vec<NamedGenome> {
     // Each replication's plan parsed once, not once per genome.
     let plans: Vec<(&str, Plan)> =
-        [PLAN_2026, PLAN_7021].into_iter().filter_map(|t| Some((t, ron::from_str(t).ok()?))).collect();
+        [PLAN_2026, PLAN_7021, PLAN_7021C].into_iter().filter_map(|t| Some((t, ron::from_str(t).ok()?))).collect();
     let config = |file: &GenomeFile, plan: Option<&str>| -> Option<Config> {
         let (_, p) = plans.iter().find(|(t, _)| Some(*t) == plan)?;
         Some(p.config_of(file.phase.unwrap_or(Phase::One)).clone())
@@ -132,8 +171,9 @@ mod tests {
             assert_eq!(d.agent.genome.genes, g.file.genes, "{name}: the table is of this agent");
             assert!(g.verdict.is_some(), "{name}");
         }
-        assert_eq!(all[0].name, "shipped/7021/agent-1");
-        assert_eq!(all[0].verdict.as_deref(), Some("cued, not imitating"));
+        assert_eq!(all[0].name, "shipped/7021-controls/agent-3");
+        assert_eq!(all[0].verdict.as_deref(), Some("imitating"));
+        assert_eq!(verdict("7021/agent-1").as_deref(), Some("cued, not imitating"));
         assert_eq!(verdict("2026/agent-1").as_deref(), Some("imitating in 3 of 4"));
         assert_eq!(verdict("demo"), None);
     }

@@ -22,6 +22,10 @@ macro_rules! agent {
 
 /// (agent name as in `shipped::GENOMES`, where it was published, Table 1, Table 2, sweep).
 const AGENTS: &[(&str, &str, &str, &str, &str)] = &[
+    agent!("7021-controls", "0"),
+    agent!("7021-controls", "1"),
+    agent!("7021-controls", "2"),
+    agent!("7021-controls", "3"),
     agent!("7021", "0"),
     agent!("7021", "1"),
     agent!("7021", "2"),
@@ -147,7 +151,8 @@ fn all() -> &'static Vec<(&'static str, Vec<TableView>)> {
 }
 
 /// The shipped table of `kind` for the shipped agent `genome` (`shipped/7021/agent-1` or
-/// `7021/agent-1`); for any other genome, the lab's opening agent's.
+/// `7021/agent-1`); for any other genome, the lab's opening agent's
+/// (`7021-controls/agent-3`).
 pub fn table(genome: &str, kind: TableKind) -> Option<&'static TableView> {
     let g = genome.strip_prefix("shipped/").unwrap_or(genome);
     let first = super::shipped::GENOMES[0].0;
@@ -175,8 +180,11 @@ mod tests {
         assert_eq!(t2.ours[1].values[0], Some(0.0));
         let sw = table("7021/agent-1", TableKind::SweepAnti).unwrap();
         assert_eq!(sw.ours.len(), 30);
-        // A genome with no published batteries shows the opening agent's.
-        assert_eq!(table("shipped/demo", TableKind::Individual), Some(t1));
-        assert_ne!(table("2026/agent-0", TableKind::Individual), Some(t1));
+        // A genome with no published batteries shows the opening agent's (the controls
+        // replication's agent 3: Table 1 S = 0.994 in F).
+        let opening = table("shipped/7021-controls/agent-3", TableKind::Individual).unwrap();
+        assert!((opening.ours[0].values[0].unwrap() - 0.994).abs() < 5e-4);
+        assert_eq!(table("shipped/demo", TableKind::Individual), Some(opening));
+        assert_ne!(table("2026/agent-0", TableKind::Individual), Some(opening));
     }
 }

@@ -42,9 +42,12 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
     let g = g.strip_prefix("shipped/").unwrap_or(g);
     // What its decision table says it learnt (a shipped battery agent).
     let verdict = named.and_then(|n| n.verdict.as_deref()).map(|v| format!("({v}) "));
+    // A long name keeps its end (the agent's number) when shortened; a wide line has
+    // room for the whole of a shipped name (`7021-controls/agent-3`).
+    let name_room = if area.width >= 100 { 24 } else { 16 };
     parts.push(Span::raw(format!(
         " {play} {} s{} {}/{} ×{} ",
-        super::truncate(g, 14),
+        super::truncate_middle(g, name_room),
         s.spec.seed,
         s.shown().step,
         s.info.max_steps,
