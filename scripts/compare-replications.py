@@ -11,12 +11,16 @@ reads as lower by 0.3 or more (fixed 2026-12-23, before the third replication's 
     scripts/compare-replications.py saved/replications/seed-*/summary.json
 """
 import json
+import re
 import sys
+from pathlib import Path
 
 # In the order of their directories' names (seed-7021 before seed-7021-controls), whatever
 # order the shell's glob gives.
-from pathlib import Path
-cols = [json.load(open(p)) for p in sorted(sys.argv[1:], key=lambda p: Path(p).parent.name)]
+paths = sorted(sys.argv[1:], key=lambda p: Path(p).parent.name)
+cols = [json.load(open(p)) for p in paths]
+for c, p in zip(cols, paths):
+    c["_dir"] = Path(p).parent
 if not cols:
     sys.exit("usage: compare-replications.py SUMMARY.json...")
 
@@ -54,7 +58,7 @@ row(
 )
 b = lambda c, k: c["best_agent"][k] if c["best_agent"] else None
 row(
-    "best agent (shipping rule): phase-2 run, battery rank",
+    "best agent (first of the batteries' ranking to pass the short-demo check, else rank 0): phase-2 run, battery rank",
     lambda c: f"run {b(c, 'run')}, rank {b(c, 'rank')}" if c["best_agent"] and "rank" in c["best_agent"] else f"run {b(c, 'run')}",
 )
 row("Table 1 S, F / B", lambda c: four(b(c, "table1_s")))
@@ -110,6 +114,44 @@ if ranked:
         fit = c.get("phase2_fitness", "paper")
         print(f"- seed {c['seed']} ({fit}) run {r['run']}: passes in {n} of 4 ({' '.join(which) or 'none'}), "
               f"worst margin {m:.3f}")
+
+
+
+
+def learnt(c, rank):
+    """The "What it learnt" sentence of battery agent `rank`'s decision table, if shipped."""
+    f = c["_dir"] / "batteries" / f"decision-agent-{rank}.txt"
+    if not f.is_file():
+        return None
+    for line in f.read_text().splitlines():
+        if line.startswith("What it learnt: "):
+            return line[len("What it learnt: "):]
+    return None
+
+
+def battery_rank(c, run):
+    """The battery rank of phase-2 run `run`'s agent, if it is one of the battery agents."""
+    for k in range(8):
+        f = c["_dir"] / "batteries" / f"agent-{k}.ron"
+        if f.is_file() and re.search(r"agent: \(\s*run: (\d+),", f.read_text()).group(1) == str(run):
+            return k
+    return None
+
+
+lines = []
+for c in cols:
+    b = c.get("best_agent") or {}
+    if "rank" in b and (t := learnt(c, b["rank"])):
+        lines.append(f"- {head(c)}, best agent (run {b['run']}, battery rank {b['rank']}): {t}")
+if ranked:
+    n, m, c, r = ranked[0]
+    k = battery_rank(c, r["run"])
+    if k is not None and (t := learnt(c, k)):
+        lines.append(f"- {head(c)}, the shipping rule's agent (run {r['run']}, battery rank {k}): {t}")
+if lines:
+    print()
+    print("What the decision tables say (batteries/decision-agent-K.txt, 1,000 reps):")
+    print("\n".join(lines))
 
 
 # The PLAN's loophole checks, on every run that passes in at least one condition.
