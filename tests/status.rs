@@ -140,3 +140,34 @@ fn runs_of_a_live_replication_are_queued() {
     assert_eq!(state_of(&json, "phase1/run-00"), "stopped", "{json}");
     assert_eq!(state_of(&json, "phase1/run-01"), "stopped", "{json}");
 }
+
+/// A hangup (the SSH link or the terminal went away) stops a run as SIGTERM does: the
+/// generation under way is checkpointed, the stop is recorded, and the run is `stopped`,
+/// not `killed`. Under `nohup` (SIGHUP ignored) the hangup is not a stop: the run goes on.
+#[test]
+fn a_hangup_stops_cleanly_unless_nohup() {
+    let t = tempfile::tempdir().unwrap();
+    let root = t.path();
+    std::fs::write(root.join("small.ron"), "(population: 10, elite: 1, max_steps: 120, tone_latest_onset: 60)")
+        .unwrap();
+    let mut hup = evolve(root, "hup", 4, 1_000_000).stdout(Stdio::null()).spawn().unwrap();
+    let mut nohup = Command::new("nohup");
+    nohup.arg(M).args(evolve(root, "nohup", 5, 1_000_000).get_args());
+    let mut nohup = nohup.stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
+    rows_after(&root.join("hup"), 1);
+    rows_after(&root.join("nohup"), 1);
+    for child in [&hup, &nohup] {
+        assert!(Command::new("kill").args(["-HUP", &child.id().to_string()]).status().unwrap().success());
+    }
+    assert_eq!(hup.wait().unwrap().code(), Some(75), "SIGHUP checkpoints and exits 75");
+    // The nohup run keeps writing generations after its hangup.
+    let before = std::fs::read_to_string(root.join("nohup/history.csv")).unwrap().lines().count();
+    rows_after(&root.join("nohup"), before + 2);
+    assert!(nohup.try_wait().unwrap().is_none(), "nohup: a hangup must not stop the run");
+    let out = Command::new(M).arg("status").arg(root).arg("--json").output().unwrap();
+    let json = String::from_utf8(out.stdout).unwrap();
+    let _ = nohup.kill();
+    let _ = nohup.wait();
+    assert_eq!(state_of(&json, "hup"), "stopped", "{json}");
+    assert_eq!(state_of(&json, "nohup"), "running", "{json}");
+}

@@ -67,14 +67,27 @@ pub fn check_threads(t: usize) -> Result<usize> {
     Ok(t)
 }
 
-/// A flag set by SIGTERM or SIGINT: long commands finish the generation (or chunk) under
-/// way, checkpoint, and exit with code 75 so a scheduler knows the work is not done.
+/// A flag set by SIGTERM or SIGINT, or by SIGHUP (the terminal or the SSH link went away)
+/// unless the process was started to ignore it (`nohup`): long commands finish the
+/// generation (or chunk) under way, checkpoint, record a clean stop and exit with code 75
+/// so a scheduler knows the work is not done.
 pub fn stop_flag() -> std::sync::Arc<std::sync::atomic::AtomicBool> {
     let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
-    for sig in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGINT] {
+    let hup = (!ignored(signal_hook::consts::SIGHUP)).then_some(signal_hook::consts::SIGHUP);
+    for sig in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGINT].into_iter().chain(hup) {
         // A second signal kills at once (files are atomic, so nothing is half-written).
         let _ = signal_hook::flag::register_conditional_shutdown(sig, 130, flag.clone());
         let _ = signal_hook::flag::register(sig, flag.clone());
     }
     flag
+}
+
+/// Whether `sig` is ignored in this process (`nohup` ignores SIGHUP): a handler installed
+/// over it would undo what the user asked for.
+fn ignored(sig: libc::c_int) -> bool {
+    // SAFETY: sigaction with a null new action only reads the current one into `old`.
+    unsafe {
+        let mut old: libc::sigaction = std::mem::zeroed();
+        libc::sigaction(sig, std::ptr::null(), &mut old) == 0 && old.sa_sigaction == libc::SIG_IGN
+    }
 }

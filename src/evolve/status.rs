@@ -10,7 +10,7 @@
 //!   was written past the bound — SIGSTOPped, a full disk, a dead NFS mount;
 //! - `queued`: a live whole-pipeline `mimic replicate` holds the plan the run belongs to
 //!   and evolves its runs in turn;
-//! - `stopped`: its last process let go cleanly (SIGTERM, SIGINT, the lab's quit, a
+//! - `stopped`: its last process let go cleanly (SIGTERM, SIGINT, SIGHUP, the lab's quit, a
 //!   pipeline's turn), recorded in its lock file — or no process ever evolved it, or an
 //!   older mimic did, which kept no record;
 //! - `killed`: the process that evolved it is gone without that record, and the run is
