@@ -275,8 +275,9 @@ fn s_stops_and_quits_d_detaches_and_quits() {
 }
 
 /// `q` while a battery runs asks first (its work lives in this process only): `n` or Esc
-/// stays with the battery going on, `y` quits; Ctrl-C in the question quits. The
-/// question names the battery and says its work is lost.
+/// stays with the battery going on, `d` quits and hands the battery to the background,
+/// `y` quits; Ctrl-C in the question quits. The question names the battery and says
+/// what each choice does with it.
 #[test]
 fn q_during_a_battery_asks_before_losing_it() {
     let job = || mimic::tui::job::JobProgress {
@@ -291,6 +292,7 @@ fn q_during_a_battery_asks_before_losing_it() {
     assert!(!a.quit && matches!(&a.dialog, Some(Dialog::Ask(Ask::QuitBattery(n))) if n == "Table 2 · 7021/agent-1"));
     let s = screen(&a, 80, 24);
     assert!(s.contains("Table 2 · 7021/agent-1 is still running") && s.contains("work is lost"), "{s}");
+    assert!(s.contains("d  finish it in the background"), "{s}");
     a.key(k('n'));
     assert!(!a.quit && a.dialog.is_none() && a.requests.is_empty(), "n stays, the battery goes on");
     a.key(k('q'));
@@ -298,7 +300,12 @@ fn q_during_a_battery_asks_before_losing_it() {
     assert!(!a.quit && a.dialog.is_none(), "Esc stays");
     a.key(k('q'));
     a.key(k('y'));
-    assert!(a.quit, "y quits");
+    assert!(a.quit && !a.detach, "y quits");
+    let mut a = lab(false);
+    a.job = Some(job());
+    a.key(k('q'));
+    a.key(k('d'));
+    assert!(a.quit && a.detach, "d quits, the battery goes to the background");
     let mut a = lab(false);
     a.job = Some(job());
     a.key(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL));

@@ -22,9 +22,19 @@ pub struct Args {
     /// The key map to use instead of ~/.config/mimic/keys.ron (see docs/lab.md).
     #[arg(long, value_name = "FILE")]
     keys: Option<PathBuf>,
+    /// Run, with no screen, the battery the lab handed to the background on quitting
+    /// (`results/background-SECS.ron`), save its table where the lab keeps results, and
+    /// remove FILE. The lab starts this itself; rerun it by hand if it was stopped.
+    #[arg(long, value_name = "FILE", hide = true)]
+    finish_battery: Option<PathBuf>,
 }
 
 pub fn main(a: Args) -> mimic::Result<()> {
+    if let Some(file) = a.finish_battery {
+        let stop = super::stop_flag();
+        mimic::tui::background::finish(&file, &stop)?;
+        return Ok(());
+    }
     mimic::tui::run(mimic::tui::Options {
         attach: a.attach,
         ascii: a.ascii,

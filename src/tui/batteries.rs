@@ -16,7 +16,7 @@ use std::sync::atomic::AtomicBool;
 use std::sync::Mutex;
 
 /// The batteries the menu offers (the battery form lists them in `ALL` order).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Battery {
     Individual,
     SocialAnti,

@@ -329,7 +329,9 @@ impl Dialog {
             Dialog::Form(f) => f.kinds(),
             Dialog::Message(_) => &[DialogKind::Note],
             Dialog::Ask(Ask::Quit(_)) => &[DialogKind::QuitQuestion],
-            Dialog::Ask(Ask::CancelJob(_) | Ask::StopRun { .. } | Ask::QuitBattery(_)) => &[DialogKind::CancelQuestion],
+            Dialog::Ask(Ask::CancelJob(_) | Ask::StopRun { .. }) => &[DialogKind::CancelQuestion],
+            // y / n as a question, d (detach: the battery to the background) as the quit one.
+            Dialog::Ask(Ask::QuitBattery(_)) => &[DialogKind::CancelQuestion, DialogKind::QuitQuestion],
         }
     }
 }

@@ -15,6 +15,7 @@
 //! ```
 
 pub mod app;
+pub mod background;
 pub mod batteries;
 pub mod dialogs;
 pub mod event;
@@ -204,6 +205,8 @@ fn event_loop(
         let _ = txj.send(Event::JobDone(n, r));
     }));
     let mut own: Vec<OwnRun> = vec![];
+    // The last battery started, as a background process would run it (quit, then `d`).
+    let mut battery: Option<background::Handoff> = None;
     let mut stats = std::env::var_os("MIMIC_TTY_STATS").and_then(|p| std::fs::File::create(p).ok());
     let t0 = Instant::now();
     let mut ticks = 0u64;
@@ -319,7 +322,10 @@ fn event_loop(
                 Request::Battery { kind, genome, reps, demonstrator, seed } => {
                     let g = &app.genomes[genome.min(app.genomes.len() - 1)];
                     match batteries::make(kind, g, reps, demonstrator, seed) {
-                        Ok(j) => jobs.spawn(j),
+                        Ok(j) => {
+                            jobs.spawn(j);
+                            battery = Some(background::Handoff::new(kind, g, reps, demonstrator, seed));
+                        }
                         Err(e) => app.dialog = Some(Dialog::Message(e)),
                     }
                 }
@@ -376,6 +382,20 @@ fn event_loop(
         }
     }
     jobs.cancel();
+    // A battery still running when the user chose to detach goes on in its own process,
+    // from its first repetition (the lab's partial counts go with the lab).
+    if let (true, Some(_), Some(h)) = (detach, &app.job, battery) {
+        let base = data_base(opts);
+        notes.push(match background::write(&base, &h).and_then(|f| background::spawn(&f).map(|p| (f, p))) {
+            Ok((f, (pid, log))) => format!(
+                "{}: finishes in the background (pid {pid}, log {}); the next lab shows its table (or: mimic tui --finish-battery {})",
+                h.battery.name(),
+                log.display(),
+                f.display()
+            ),
+            Err(e) => format!("{}: could not go on in the background: {e}", h.battery.name()),
+        });
+    }
     // Ended by a signal: the caller restores the terminal, and the exit says so (75).
     match signalled {
         Some(_) => Err(Error::Stopped),

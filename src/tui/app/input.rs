@@ -147,6 +147,11 @@ impl App {
             }
             (Dialog::Ask(Ask::Quit(_)), A::Close) => self.dialog = None,
             (Dialog::Ask(Ask::QuitBattery(_)), A::AskYes) => self.quit = true,
+            // The battery goes on in a detached process that saves its table (`background`).
+            (Dialog::Ask(Ask::QuitBattery(_)), A::QuitDetach) => {
+                self.quit = true;
+                self.detach = true;
+            }
             (Dialog::Ask(Ask::QuitBattery(name)), A::AskNo | A::Close) => {
                 self.notice = Some(format!("{name} goes on"));
                 self.dialog = None;

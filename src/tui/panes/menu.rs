@@ -77,6 +77,9 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
                 let more = if n > 3 { format!(", +{}", n - 3) } else { String::new() };
                 v.push(Line::from(format!("   {shown}{more}")));
             }
+            if let Some(j) = &app.job {
+                v.push(Line::from(format!(" and {}: in the background with them on d, lost on s", j.name)));
+            }
             v.push(Line::from(""));
             let key = |k: &str, what: String| {
                 Line::from(vec![Span::styled(format!(" {k:<4}"), t.title(false)), Span::raw(what)])
@@ -92,11 +95,19 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
             "Quit the lab?".into(),
             vec![
                 Line::from(format!(" {name} is still running.")),
-                Line::from(" Its work is lost if the lab quits now."),
                 Line::from(""),
-                Line::from(format!(" {}  quit anyway · {}  stay", key_of(A::AskYes), key_of(A::AskNo))),
+                Line::from(format!(" {}  finish it in the background: the next lab", key_of(A::QuitDetach))),
+                Line::from("    shows its table (started again from rep 1)"),
+                Line::from(format!(" {}  quit anyway: its work is lost", key_of(A::AskYes))),
+                Line::from(format!(" {}  stay", key_of(A::AskNo))),
             ],
-            format!("{} quit · {} or {} stay", key_of(A::AskYes), key_of(A::AskNo), key_of(A::Close)),
+            format!(
+                "{} background · {} quit · {} or {} stay",
+                key_of(A::QuitDetach),
+                key_of(A::AskYes),
+                key_of(A::AskNo),
+                key_of(A::Close)
+            ),
         ),
         Dialog::Ask(Ask::CancelJob(name)) => (
             "Cancel?".into(),
