@@ -648,6 +648,25 @@ fn many_runs_are_drawn_in_aggregate_with_a_key_at_80x24() {
     );
 }
 
+/// A whole replication's phase 2 attached (24 runs) in the monitor layout at 80×24: the
+/// curves are drawn in aggregate with their key, the selected run is named, and the Runs
+/// table keeps state, generation, best, s/gen and ETA and says how many rows it hides.
+#[test]
+fn twenty_four_runs_at_80x24_in_the_monitor_layout() {
+    let f = young(24);
+    let (mut app, _w) = attached(&f);
+    assert!(app.set_layout("monitor"));
+    select(&mut app, "phase2/run-05");
+    let s = screen(&app, 80, 24);
+    assert!(s.contains("p2/run-05"), "{s}");
+    assert!(s.contains("median") && s.contains("IQR") && s.contains("top"), "{s}");
+    for col in ["gen", "best", "s/g", "ETA", "state"] {
+        assert!(s.contains(col), "{col} in\n{s}");
+    }
+    assert!(s.contains("more ↓"), "{s}");
+    insta::assert_snapshot!("curves_24_runs_monitor_80x24", s);
+}
+
 /// "best" in the Fitness title is the Runs pane's: the best so far, not the last
 /// generation's (make_run's last generation is 0.05 below the best so far).
 #[test]
