@@ -597,6 +597,83 @@ fn kill_at_each_rename_of_run_creation() {
     refused(p, &a, &["whole", "checkpoint.ron", "no run.ron"]);
 }
 
+/// A full disk at each fsync and at each rename of a short run (strace's fault injection,
+/// ENOSPC): the run stops with one line naming the run's own file (never the temp file),
+/// saying there is no space and how to go on; once there is room, `--resume` (or, if it
+/// stopped before its run.ron was in place, the same command) ends on the bits of an
+/// uninterrupted run. Every call is struck in turn until a run no longer meets one.
+#[test]
+fn disk_full_at_each_fsync_and_rename() {
+    if std::process::Command::new("strace").arg("-V").output().is_err() {
+        eprintln!("note: strace is not installed; the disk-full cases are not run (.ci/run installs it)");
+        return;
+    }
+    let t = tempfile::tempdir().unwrap();
+    let p = t.path();
+    std::fs::write(p.join("small.ron"), "(population: 4, elite: 1)\n").unwrap();
+    let args = |out: &str| -> Vec<String> {
+        ["evolve", "--phase", "1", "--seed", "6", "--generations", "3", "--config", "small.ron", "--quiet"]
+            .iter()
+            .map(|s| s.to_string())
+            .chain(["--threads".into(), "1".into(), "--out".into(), out.into()])
+            .collect()
+    };
+    let o = mimic().args(args("whole")).current_dir(p).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let result = |d: &str| {
+        let h = std::fs::read_to_string(p.join(d).join("history.csv")).unwrap();
+        let fit: Vec<String> = h.lines().map(|l| l.rsplit_once(',').unwrap().0.to_string()).collect();
+        (
+            std::fs::read(p.join(d).join("checkpoint.ron")).unwrap(),
+            std::fs::read(p.join(d).join("best.ron")).unwrap(),
+            fit,
+        )
+    };
+    let want = result("whole");
+    let mut struck = 0;
+    for calls in ["fsync,fdatasync", "rename,renameat,renameat2"] {
+        for k in 1..=200 {
+            let d = format!("{}-{k}", &calls[..5]);
+            let o = std::process::Command::new("strace")
+                .args(["-f", "-o", "/dev/null", "-e"])
+                .arg(format!("trace={calls}"))
+                .arg("-e")
+                .arg(format!("inject={calls}:error=ENOSPC:when={k}"))
+                .arg(env!("CARGO_BIN_EXE_mimic"))
+                .args(args(&d))
+                .current_dir(p)
+                .output()
+                .unwrap();
+            if o.status.success() {
+                // No k-th call to strike: every one before it was.
+                assert!(k > 3, "{calls}: only {} calls", k - 1);
+                assert!(result(&d) == want, "{calls} {k}: no error, yet not the uninterrupted run's bits");
+                break;
+            }
+            struck += 1;
+            let err = String::from_utf8_lossy(&o.stderr);
+            let line = err.trim();
+            assert_eq!(line.lines().count(), 1, "{calls} {k}: one line:\n{err}");
+            assert!(line.contains("No space left on device"), "{calls} {k}: {line}");
+            assert!(!line.contains(".tmp"), "{calls} {k}: names the temp file: {line}");
+            let how =
+                line.contains("resume with `mimic evolve --resume") || line.contains("give the same command again");
+            assert!(line.contains(&d) && how, "{calls} {k}: names the run and how to go on: {line}");
+            let again = if p.join(&d).join("run.ron").exists() {
+                vec!["evolve".to_string(), "--resume".into(), d.clone(), "--quiet".into()]
+            } else {
+                args(&d)
+            };
+            let o = mimic().args(&again).current_dir(p).output().unwrap();
+            assert!(o.status.success(), "{calls} {k}: {again:?}: {}", String::from_utf8_lossy(&o.stderr));
+            assert!(result(&d) == want, "{calls} {k}: disk full, then finished: not the uninterrupted run's bits");
+            assert!(k < 200, "{calls}: still striking at call 200");
+        }
+    }
+    eprintln!("disk full: {struck} fsync and rename calls struck, each resumed to the same bits");
+    assert!(struck >= 10, "only {struck} calls struck");
+}
+
 /// An output path that is a directory, or lies under a file, is refused before any work
 /// (post-eval --csv and --out-partial, choose --out, merge --csv).
 #[test]

@@ -122,10 +122,21 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
     };
     let mut cp = cp;
     cp.seal(&spec.config);
-    std::fs::create_dir_all(&dir.path).map_err(|e| Error::io(&dir.path, e))?;
-    crate::io::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
-    dir.save_history(&[])?;
-    crate::io::save_ron(&dir.file(RUN_FILE), &info)
+    let write = || -> Result<()> {
+        std::fs::create_dir_all(&dir.path).map_err(|e| Error::io(&dir.path, e))?;
+        crate::io::save_ron(&dir.file(CHECKPOINT_FILE), &cp)?;
+        dir.save_history(&[])?;
+        crate::io::save_ron(&dir.file(RUN_FILE), &info)
+    };
+    write().map_err(|e| match e {
+        // A write that failed (a full disk): the file the user knows, and how to go on. An
+        // interrupted creation is started again by the same command.
+        e @ Error::Io { .. } => Error::system(format!(
+            "{e}; the run {} was not created yet: once that is fixed, give the same command again",
+            dir.path.display()
+        )),
+        e => e,
+    })
 }
 
 /// Whether the run files in `dir` (it has no `run.ron`) are an interrupted creation's: no
