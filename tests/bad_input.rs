@@ -976,4 +976,13 @@ fn a_layout_file_that_does_not_parse_is_named_as_such() {
     assert!(!err.contains("no layout named"), "{err}");
     let o = lab("nothere");
     assert!(String::from_utf8_lossy(&o.stderr).contains("no layout named \"nothere\""));
+    // A path to a layout file is read as it is: broken, it is named with its RON error;
+    // missing, it is named as such.
+    let o = lab(&dir.join("broken.ron").to_string_lossy());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("broken.ron: does not parse (line 1, column"), "{err}");
+    let o = lab("gone/wide.ron");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.code() == Some(2) && err.contains("--layout gone/wide.ron: cannot read it"), "{err}");
 }

@@ -109,7 +109,19 @@ pub fn build_app(opts: &Options) -> Result<App> {
         app.remember_attached(d.clone());
     }
     if let Some(l) = &opts.layout {
-        if !app.set_layout(l) {
+        // A path to a layout file (`--layout my.ron`, `--layout ~/x/wide.ron`) is read as
+        // it is, named after its file, beside the shipped and the user's layouts.
+        let file = std::path::Path::new(l);
+        if l.ends_with(".ron") || l.contains('/') {
+            let text = std::fs::read_to_string(file)
+                .map_err(|e| Error::input(format!("--layout {l}: cannot read it: {e}")))?;
+            let name = file.file_stem().and_then(|s| s.to_str()).unwrap_or(l).to_string();
+            let parsed = layout::PaneLayout::parse(&name, &text)
+                .map_err(|e| Error::input(format!("--layout {l}: does not parse ({e})")))?;
+            app.layouts.retain(|x| x.name != name);
+            app.layouts.push(parsed);
+            app.set_layout(&name);
+        } else if !app.set_layout(l) {
             // A user layout file of that name that is there but cannot be used: say why.
             let file = user_layouts.as_deref().map(|d| d.join(format!("{l}.ron")));
             if let Some(f) = file.filter(|f| f.exists()) {
