@@ -52,6 +52,7 @@ fn ascii_mode_has_no_braille_or_block_glyphs() {
 fn overlays_and_small_screens() {
     let mut app = lab(false);
     app.help = true;
+    assert!(screen(&app, 80, 24).contains("best: a run's best fitness so far"), "the help says what best means");
     insta::assert_snapshot!("help_80x24", screen(&app, 80, 24));
     insta::assert_snapshot!("help_160x48", screen(&app, 160, 48));
     app.help = false;

@@ -46,6 +46,9 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         })
         .collect();
     let closes = format!(" Keys · {} or {} closes ", app.keys.name(Action::Close), app.keys.name(Action::Help));
-    let block = Block::bordered().title(Line::from(closes).style(t.title(true)));
+    // What "best" means wherever it is shown (Runs, Fitness, status): one meaning.
+    let best = " best: a run's best fitness so far, in every pane ";
+    let block =
+        Block::bordered().title(Line::from(closes).style(t.title(true))).title_bottom(Line::from(best).style(t.dim()));
     Paragraph::new(lines).block(block).render(r, buf);
 }
