@@ -223,7 +223,18 @@ fn trial_writes_one_row_per_step_per_robot() {
 
 #[test]
 fn bench_json_prints_one_object_with_the_five_keys() {
-    let out = run_ok(&["bench", "--json", "--seconds", "0.05", "--reps", "1", "--generation-reps", "1"]);
+    let out = run_ok(&[
+        "bench",
+        "--json",
+        "--seconds",
+        "0.05",
+        "--reps",
+        "1",
+        "--generation-reps",
+        "1",
+        "--battery-reps",
+        "4",
+    ]);
     let stdout = String::from_utf8(out.stdout).unwrap();
     let lines: Vec<&str> = stdout.lines().collect();
     assert_eq!(lines.len(), 1, "{stdout:?}");
@@ -253,6 +264,26 @@ fn bench_json_prints_one_object_with_the_five_keys() {
         "generation_evolved_s_threads_1",
         "generation_evolved_s_threads_2",
         "eval_seed0_s_threads_1",
+        "eval_seed0_ns_per_robot_step",
+        "eval_seed0_lane_occupancy",
+        "phase2_generation_s_threads_1",
+        "phase2_generation_s_threads_2",
+        "phase2_evals_100_s_threads_2",
+        "phase2_lane_occupancy",
+        "decision_s_threads_1",
+        "decision_s_threads_2",
+        "decision_ns_per_robot_step",
+        "decision_lane_occupancy",
+        "table2_control_s_threads_1",
+        "table2_control_s_threads_2",
+        "table2_control_ns_per_robot_step",
+        "table2_control_lane_occupancy",
+        "table1_s_threads_1",
+        "table1_s_threads_2",
+        "table1_ns_per_robot_step",
+        "table1_lane_occupancy",
+        "battery_reps",
+        "replication_hours_estimate",
         "kernel",
     ];
     assert_eq!(keys, want);

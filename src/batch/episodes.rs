@@ -180,6 +180,7 @@ fn drive<'a, S: Source>(
         queue(i, &e.stage, &mut q1, &mut q2);
     }
     let mut next = Vec::new();
+    let mut counts = super::occupancy::Counts::default();
     loop {
         while q1.len() + q2.len() < LOW {
             let Some(piece) = more() else { break };
@@ -202,11 +203,13 @@ fn drive<'a, S: Source>(
         for p in ones.iter_mut() {
             if go(live(&p.lanes.live)) {
                 any = true;
+                counts.step(1, live(&p.lanes.live));
                 step_ones(p, &mut episodes, &mut next);
             }
         }
         if go(live(&twos.lanes.live)) {
             any = true;
+            counts.step(2, live(&twos.lanes.live));
             step_twos(&mut twos, &mut episodes, &mut next);
         }
         if !any {
@@ -216,6 +219,7 @@ fn drive<'a, S: Source>(
             queue(e, &episodes[e].stage, &mut q1, &mut q2);
         }
     }
+    counts.publish();
     debug_assert!(episodes.iter().all(|e| e.outcome.is_some()));
 }
 

@@ -135,7 +135,9 @@ fn drive<const N: usize, L: Lives + ?Sized>(
         *slot = start_life(&mut lanes, l, next, finish);
         lanes.live[l] = slot.is_some();
     }
+    let mut counts = super::occupancy::Counts::default();
     while lanes.live.iter().any(|&b| b) {
+        counts.step(N, lanes.live.iter().filter(|&&b| b).count());
         for (l, slot) in slots.iter().enumerate() {
             if let Some(s) = slot {
                 lanes.tone[l] = if s.state.tone_at(s.steps) { 1.0 } else { 0.0 };
@@ -188,6 +190,7 @@ fn drive<const N: usize, L: Lives + ?Sized>(
             lanes.live[l] = slots[l].is_some();
         }
     }
+    counts.publish();
 }
 
 /// Lane `l` starts trial `k` of `life` (bodies, light, noise, rules; the brains stay).

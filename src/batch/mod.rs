@@ -7,6 +7,7 @@
 pub mod episodes;
 pub mod lanes;
 pub mod lives;
+pub mod occupancy;
 pub mod phase1;
 pub mod phase2;
 pub mod rng;

@@ -1,5 +1,7 @@
-//! `mimic bench`: workload W1 (the speed anchor of `bench/README.md`) and the time of
-//! one phase-1 generation at 1 and 2 threads.
+//! `mimic bench`'s workloads: W1 (the speed anchor of the C reference), phase-1
+//! generations and evaluations (`generation`, `evolved`), and the batteries and phase 2
+//! on the lab's opening agent (`batteries`).
+pub mod batteries;
 pub mod evolved;
 pub mod generation;
 pub mod w1;
