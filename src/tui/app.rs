@@ -278,11 +278,6 @@ impl App {
         self.current_layout().panes().iter().any(|p| matches!(p, PaneKind::Arena | PaneKind::Neurons))
     }
 
-    /// Whether the Tables pane is on screen (in the layout or as the pop-up).
-    pub fn tables_shown(&self) -> bool {
-        self.tables_popup || self.current_layout().panes().contains(&PaneKind::Tables)
-    }
-
     /// `dir` was attached: first among the recent directories (as an absolute path, so
     /// that a lab started elsewhere finds it again).
     pub fn remember_attached(&mut self, dir: PathBuf) {

@@ -425,12 +425,6 @@ impl KeyMap {
         self.find(k, |s| s == Scope::Global)
     }
 
-    /// What `k` does with `focused` focused: the pane's own action first, then a global
-    /// one.
-    pub fn action_for(&self, k: KeyEvent, focused: PaneKind) -> Option<Action> {
-        self.in_pane(k, focused).or_else(|| self.global(k))
-    }
-
     /// The panes that read `k` as their own key, in the order of its actions' scopes.
     pub fn owners(&self, k: KeyEvent) -> Vec<PaneKind> {
         let mut out = vec![];
