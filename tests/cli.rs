@@ -274,3 +274,33 @@ fn bare_mimic_takes_the_labs_flags() {
     let (code, err) = run(&["--ascii", "evolve"]);
     assert_eq!(code, Some(2), "{err}");
 }
+
+/// `--threads` is one flag: every command that takes it refuses the same bad values with
+/// the same line, exit 2, before any work (nothing written to the `--out` given).
+#[test]
+fn threads_is_one_flag_with_one_message() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("out");
+    let (o, g) = (out.to_str().unwrap(), concat!(env!("CARGO_MANIFEST_DIR"), "/saved/demo.ron"));
+    let commands: [&[&str]; 6] = [
+        &["evolve", "--phase", "1", "--out", o],
+        &["replicate", "--out", o],
+        &["eval", "--phase", "1", "--genome", g],
+        &["post-eval", "individual", "--genome", g],
+        &["post-eval", "social", "--genome", g],
+        &["choose", "--run", o],
+    ];
+    for (value, line) in [
+        ("0", "mimic: error: --threads must be in 1..=1024, not 0"),
+        ("-1", "mimic: error: --threads must be in 1..=1024, not -1"),
+        ("1025", "mimic: error: --threads must be in 1..=1024, not 1025"),
+        ("two", "mimic: error: --threads must be a whole number in 1..=1024, not \"two\""),
+    ] {
+        for c in commands {
+            let o = mimic().args(c).args(["--threads", value]).stdin(Stdio::null()).output().unwrap();
+            let err = String::from_utf8(o.stderr).unwrap();
+            assert_eq!((o.status.code(), err.trim_end()), (Some(2), line), "mimic {c:?} --threads {value}");
+        }
+    }
+    assert!(!out.exists());
+}

@@ -28,9 +28,8 @@ pub struct Args {
     /// The rule: imitation (antiphototaxis S − S_control) or mean-s (plain S).
     #[arg(long, default_value = "imitation", value_parser = ["imitation", "mean-s"])]
     by: String,
-    /// Worker threads (results do not depend on it).
-    #[arg(long, allow_hyphen_values = true)]
-    threads: Option<String>,
+    #[command(flatten)]
+    threads: super::Threads,
     /// Model settings (RON `Config`); default: the run's own.
     #[arg(long)]
     config: Option<PathBuf>,
@@ -78,7 +77,7 @@ pub fn main(a: Args) -> Result<()> {
     super::check_output("--out", a.out.as_deref())?;
     let stop = super::stop_flag();
     let reps = count("--reps", &a.reps, MAX_REPS as u64)? as u32;
-    let threads = super::threads_flag(a.threads.as_deref())?;
+    let threads = a.threads.get()?;
     let by = if a.by == "mean-s" { ChooseBy::MeanS } else { ChooseBy::Imitation };
     let dir = RunDir::new(&a.run);
     let info = dir.load_info()?;

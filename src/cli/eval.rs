@@ -22,9 +22,8 @@ pub struct Args {
     /// gives genome 0 at generation r).
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Worker threads (results do not depend on it).
-    #[arg(long, allow_hyphen_values = true)]
-    threads: Option<String>,
+    #[command(flatten)]
+    threads: super::Threads,
     /// Model settings (RON `Config`); default: the run's, or the defaults.
     #[arg(long)]
     config: Option<PathBuf>,
@@ -52,7 +51,7 @@ pub fn main(a: Args) -> Result<()> {
         return Err(Error::input("--demonstrator: phase 1 has no demonstrator (use --phase 2)"));
     }
     let who = a.demonstrator.unwrap_or_default();
-    let threads = super::threads_flag(a.threads.as_deref())?;
+    let threads = a.threads.get()?;
     let genome = mimic::genome_source::GenomeSource::resolve(&a.genome)?;
     let model = Model::new(genome.settings(a.config.as_deref(), a.kernel)?)?;
     let genome = genome.genome;

@@ -42,9 +42,8 @@ pub struct Args {
     /// Continue the run in this directory where it stopped.
     #[arg(long)]
     resume: Option<PathBuf>,
-    /// Worker threads (results do not depend on it).
-    #[arg(long)]
-    threads: Option<usize>,
+    #[command(flatten)]
+    threads: super::Threads,
     /// No progress lines.
     #[arg(long)]
     quiet: bool,
@@ -72,7 +71,7 @@ fn seed_genome_file(p: &std::path::Path) -> Result<mimic::evolve::store::GenomeF
 }
 
 pub fn main(a: Args) -> Result<()> {
-    let threads = super::check_threads(a.threads.unwrap_or_else(super::default_threads))?;
+    let threads = a.threads.get()?;
     let dir = match &a.resume {
         Some(d) => {
             // Check everything the run will read before anything is rewritten (`run`

@@ -15,11 +15,6 @@ pub mod tui;
 
 use mimic::{Error, Result};
 
-/// Default worker threads: all cores.
-pub fn default_threads() -> usize {
-    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
-}
-
 /// A whole number for `flag` in 1..=max, one clear line otherwise.
 pub fn count(flag: &str, text: &str, max: u64) -> Result<u64> {
     match text.trim().parse::<i128>() {
@@ -29,11 +24,23 @@ pub fn count(flag: &str, text: &str, max: u64) -> Result<u64> {
     }
 }
 
-/// `--threads`: a whole number in 1..=1024, or all cores when not given.
-pub fn threads_flag(t: Option<&str>) -> Result<usize> {
-    match t {
-        Some(t) => Ok(count("--threads", t, 1024)? as usize),
-        None => Ok(default_threads()),
+/// `--threads`, the one flag of every command that works in parallel (flattened into
+/// its arguments): read as text, so that a bad value, negative or not a number, gets
+/// `count`'s line like any other count.
+#[derive(clap::Args)]
+pub struct Threads {
+    /// Worker threads (results do not depend on it); default: all cores.
+    #[arg(long, allow_hyphen_values = true)]
+    threads: Option<String>,
+}
+
+impl Threads {
+    /// The thread count: a whole number in 1..=1024, or all cores when not given.
+    pub fn get(&self) -> Result<usize> {
+        match &self.threads {
+            Some(t) => Ok(count("--threads", t, 1024)? as usize),
+            None => Ok(std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)),
+        }
     }
 }
 
@@ -58,13 +65,6 @@ pub fn check_output(flag: &str, path: Option<&std::path::Path>) -> Result<()> {
         }
     }
     Ok(())
-}
-
-pub fn check_threads(t: usize) -> Result<usize> {
-    if t == 0 || t > 1024 {
-        return Err(Error::input(format!("--threads must be in 1..=1024, not {t}")));
-    }
-    Ok(t)
 }
 
 /// A flag set by SIGTERM or SIGINT, or by SIGHUP (the terminal or the SSH link went away)

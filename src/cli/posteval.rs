@@ -92,9 +92,8 @@ struct Common {
     /// Seed of every trial condition (the same for any genome).
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Worker threads (results do not depend on it).
-    #[arg(long, allow_hyphen_values = true)]
-    threads: Option<String>,
+    #[command(flatten)]
+    threads: super::Threads,
     /// Model settings (RON `Config`); default: the run's, or the SPEC defaults.
     #[arg(long)]
     config: Option<PathBuf>,
@@ -148,7 +147,7 @@ fn load(c: &Common) -> Result<Loaded> {
     super::check_output("--csv", c.csv.as_deref())?;
     super::check_output("--out-partial", c.out_partial.as_deref())?;
     let reps = count("--reps", &c.reps, MAX_REPS as u64)? as u32;
-    let threads = super::threads_flag(c.threads.as_deref())?;
+    let threads = c.threads.get()?;
     let genome = GenomeSource::resolve(&c.genome)?;
     let model = Model::new(genome.settings(c.config.as_deref(), c.kernel)?)?;
     let genome = genome.genome;

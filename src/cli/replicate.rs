@@ -193,14 +193,14 @@ pub struct Args {
     /// today's format; nothing is measured and nothing else is written.
     #[arg(long, conflicts_with_all = ["stage", "publish", "figures_only", "add_probes"])]
     report_only: bool,
-    #[arg(long)]
-    threads: Option<usize>,
+    #[command(flatten)]
+    threads: super::Threads,
     #[arg(long)]
     quiet: bool,
 }
 
 pub fn main(a: Args) -> Result<()> {
-    let threads = super::check_threads(a.threads.unwrap_or_else(super::default_threads))?;
+    let threads = a.threads.get()?;
     let out = a.plan.out.clone();
     if a.add_probes {
         let stop = super::stop_flag();
