@@ -1,6 +1,6 @@
 //! Hand-built controllers for the phase-2 and battery tests (SPEC §4 parameters set
 //! directly, every rate dt/τ = 1 so a neuron follows its input in one step).
-#![allow(dead_code)]
+#![allow(dead_code)] // each test file uses part of it
 
 use mimic::brain::ctrnn::MOTOR_LANE;
 use mimic::brain::{CtrnnParams, CtrnnState};

@@ -1,6 +1,6 @@
 //! A deterministic lab for screen and key tests: the shipped genome paused at step 80,
 //! two watched runs with made-up curves, one finished table. No clocks anywhere.
-#![allow(dead_code)]
+#![allow(dead_code)] // each test file uses part of it
 
 use mimic::evolve::store::HistoryRow;
 use mimic::tui::app::{App, RunCurve, RunState};
