@@ -2,12 +2,13 @@
 //! detached `mimic tui --finish-battery FILE` runs it and saves the table the lab would
 //! have shown, bit for bit, where the next lab finds it; FILE is then removed.
 
+mod common;
+
 use mimic::task::demo::Demonstrator;
 use mimic::tui::background::{self, Handoff};
 use mimic::tui::batteries::{self, Battery};
 use mimic::tui::job::JobProgress;
 use mimic::tui::{saved_results, shipped};
-use std::process::Command;
 use std::sync::atomic::AtomicBool;
 use std::sync::Mutex;
 
@@ -18,7 +19,7 @@ fn a_background_battery_saves_the_labs_table_for_the_next_lab() {
     let h = Handoff::new(Battery::SocialAnti, g, 3, Demonstrator::Still, 7022);
     let file = background::write(tmp.path(), &h).unwrap();
     assert!(file.starts_with(tmp.path().join("results")), "{}", file.display());
-    let out = Command::new(env!("CARGO_BIN_EXE_mimic")).arg("tui").arg("--finish-battery").arg(&file).output().unwrap();
+    let out = common::mimic().arg("tui").arg("--finish-battery").arg(&file).output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{err}");
     assert!(err.contains("done, table in"), "{err}");
@@ -33,7 +34,7 @@ fn a_background_battery_saves_the_labs_table_for_the_next_lab() {
     assert_eq!(saved, vec![lab], "the next lab shows the table the lab would have shown");
     // A broken request is one line naming the file, and nothing is written.
     std::fs::write(&file, "(battery: Nonsense").unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_mimic")).arg("tui").arg("--finish-battery").arg(&file).output().unwrap();
+    let out = common::mimic().arg("tui").arg("--finish-battery").arg(&file).output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.trim().lines().count() == 1 && err.contains(&*file.to_string_lossy()), "{err}");

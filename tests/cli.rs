@@ -1,21 +1,14 @@
 //! The real `mimic` binary: evolve determinism across thread counts, resume after a
 //! SIGKILL and extension, `mimic trial --csv`, `mimic bench --json`.
 
+mod common;
+
+use common::{mimic, run_ok};
 use mimic::evolve::store::{RunDir, BEST_FILE, CHECKPOINT_FILE, HISTORY_FILE, RUN_FILE};
 use mimic::task::record::StepRecord;
 use std::path::Path;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-
-fn mimic() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_mimic"))
-}
-
-fn run_ok(args: &[&str]) -> Output {
-    let out = mimic().args(args).stdin(Stdio::null()).output().expect("mimic runs");
-    assert!(out.status.success(), "mimic {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
-    out
-}
 
 fn evolve_new(dir: &Path, seed: u64, generations: u32, threads: u32) {
     evolve_new_with(dir, seed, generations, threads, &[]);
@@ -262,9 +255,8 @@ fn bench_json_prints_one_object_with_the_five_keys() {
 /// `mimic tui --attach DIR` does (here before any terminal is touched).
 #[test]
 fn bare_mimic_takes_the_labs_flags() {
-    let bin = env!("CARGO_BIN_EXE_mimic");
     let run = |args: &[&str]| {
-        let o = std::process::Command::new(bin).args(args).stdin(std::process::Stdio::null()).output().unwrap();
+        let o = mimic().args(args).stdin(Stdio::null()).output().unwrap();
         (o.status.code(), String::from_utf8(o.stderr).unwrap())
     };
     let bare = run(&["--attach", "/nonexistent-mimic-dir"]);

@@ -2,19 +2,12 @@
 //! one-machine table byte for byte; a finished chunk is not redone; SIGTERM stops a chunk
 //! with exit 75; `mimic slurm replicate` writes the plan and valid sbatch scripts.
 
+mod common;
+
+use common::{mimic, run_ok};
 use std::path::Path;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::time::Duration;
-
-fn mimic() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_mimic"))
-}
-
-fn run_ok(args: &[&str]) -> Output {
-    let out = mimic().args(args).stdin(Stdio::null()).output().expect("mimic runs");
-    assert!(out.status.success(), "mimic {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
-    out
-}
 
 const GENOME: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/saved/demo.ron");
 
@@ -104,7 +97,7 @@ fn slurm_replicate_writes_the_plan_and_chained_array_scripts() {
     );
     let s = out.join("slurm");
     let p1 = has(&s, "1-phase1.sbatch");
-    let exe = std::fs::canonicalize(env!("CARGO_BIN_EXE_mimic")).unwrap();
+    let exe = std::fs::canonicalize(common::MIMIC).unwrap();
     for line in [
         "#SBATCH --array=0-2%2",
         "#SBATCH --cpus-per-task=4",

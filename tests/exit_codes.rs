@@ -3,12 +3,11 @@
 //! with code 1 and one error line; a user's mistake (a bad flag) still exits with code 2
 //! and one line, having written nothing.
 
-use std::path::Path;
-use std::process::{Command, Output, Stdio};
+mod common;
 
-fn mimic() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_mimic"))
-}
+use common::mimic;
+use std::path::Path;
+use std::process::{Output, Stdio};
 
 /// `mimic slurm replicate --submit` of a small plan into `dir/rep`, with `PATH` only `bin`
 /// (so `sbatch` is whatever `bin` holds, or not found).

@@ -3,9 +3,11 @@
 //! evaluation's numbers); the NPZ exports hold the JSON's and the CSV's values; bad input
 //! gets one line and exit code 2, and no output is overwritten without --force.
 
+mod common;
 mod export_common;
 
-use export_common::{agent_2026, agent_7021, mimic, ok, read_npz, DIR};
+use common::output;
+use export_common::{agent_2026, agent_7021, ok, read_npz, DIR};
 use mimic::genome_source::GenomeSource;
 use std::path::Path;
 
@@ -137,7 +139,7 @@ fn an_export_runs_as_its_genome_in_every_command() {
             if g == genome {
                 v.extend(extra);
             }
-            let out = mimic(&v);
+            let out = output(&v);
             assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
             let mut j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
             j.as_object_mut().unwrap().remove("seconds"); // the time it took
@@ -153,7 +155,7 @@ fn an_export_runs_as_its_genome_in_every_command() {
 fn bad_input_is_one_line_and_nothing_is_overwritten() {
     let tmp = tempfile::tempdir().unwrap();
     let fail = |args: &[&str], says: &str| {
-        let out = mimic(args);
+        let out = output(args);
         let err = String::from_utf8_lossy(&out.stderr).to_string();
         assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
         assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: one line, not {err}");

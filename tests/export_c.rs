@@ -9,6 +9,7 @@
 //! the wheel command in f64, the C rounds that same f64 to float once (≤ 6e-8 relative;
 //! the bound is 1e-5).
 
+mod common;
 mod export_common;
 
 use export_common::{agent_2026, agent_7021, ok, read_npz, Array};

@@ -2,12 +2,11 @@
 //! (issue #26): what the shipped agents do after each kind of demonstration, the
 //! `--demonstrator` flag on the batteries, and the shipped summaries' causal counts.
 
-use std::path::Path;
-use std::process::{Command, Output};
+mod common;
 
-fn mimic(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mimic")).args(args).output().unwrap()
-}
+use common::output;
+use std::path::Path;
+use std::process::Output;
 
 fn ok(out: &Output) -> String {
     assert!(out.status.success(), "stderr: {}", String::from_utf8_lossy(&out.stderr));
@@ -24,7 +23,7 @@ fn the_decision_table_shows_the_shipped_agents_presence_cue() {
     let t = tempfile::tempdir().unwrap();
     let csv = t.path().join("d.csv");
     let args = ["post-eval", "decision", "--genome", AGENT_7021, "--reps", "40", "--seed", "7022"];
-    let text = ok(&mimic(&[&args[..], &["--csv", csv.to_str().unwrap(), "--stops", "2,30", "--quiet"]].concat()));
+    let text = ok(&output(&[&args[..], &["--csv", csv.to_str().unwrap(), "--stops", "2,30", "--quiet"]].concat()));
     assert!(text.contains("What it learnt: antiphototaxis is cued by a robot's presence"), "{text}");
     let body = std::fs::read_to_string(&csv).unwrap();
     let mut lines = body.lines();
@@ -58,23 +57,23 @@ fn the_decision_table_shows_the_shipped_agents_presence_cue() {
 #[test]
 fn the_batteries_take_every_demonstrator_kind() {
     let base = ["post-eval", "social", "--genome", AGENT_7021, "--behaviour", "anti", "--reps", "20", "--quiet"];
-    let real = ok(&mimic(&base));
+    let real = ok(&output(&base));
     for kind in ["ghost", "still", "circle", "walk", "stop-5"] {
-        let one = ok(&mimic(&[&base[..], &["--demonstrator", kind, "--threads", "1"]].concat()));
-        let two = ok(&mimic(&[&base[..], &["--demonstrator", kind, "--threads", "2"]].concat()));
+        let one = ok(&output(&[&base[..], &["--demonstrator", kind, "--threads", "1"]].concat()));
+        let two = ok(&output(&[&base[..], &["--demonstrator", kind, "--threads", "2"]].concat()));
         assert_eq!(one, two, "{kind}: thread-independent");
         assert_ne!(one, real, "{kind}: another demonstrator, other copies");
     }
-    let walk = ok(&mimic(&[&base[..], &["--demonstrator", "walk"]].concat()));
+    let walk = ok(&output(&[&base[..], &["--demonstrator", "walk"]].concat()));
     assert!(walk.contains("random-walk"), "the table names its demonstrator: {walk}");
-    let refused = mimic(&[&base[..], &["--demonstrator", "walk", "--control"]].concat());
+    let refused = output(&[&base[..], &["--demonstrator", "walk", "--control"]].concat());
     assert_eq!(refused.status.code(), Some(2));
-    let bad = mimic(&[&base[..], &["--demonstrator", "dancing"]].concat());
+    let bad = output(&[&base[..], &["--demonstrator", "dancing"]].concat());
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("real, ghost, still, circle, walk or stop-K"));
     let sweep = ["post-eval", "sweep", "--genome", AGENT_7021, "--behaviour", "anti", "--reps", "4", "--max-len", "40"];
-    let s_real = ok(&mimic(&[&sweep[..], &["--quiet"]].concat()));
-    let s_walk = ok(&mimic(&[&sweep[..], &["--quiet", "--demonstrator", "walk"]].concat()));
+    let s_real = ok(&output(&[&sweep[..], &["--quiet"]].concat()));
+    let s_walk = ok(&output(&[&sweep[..], &["--quiet", "--demonstrator", "walk"]].concat()));
     assert_ne!(s_real, s_walk);
 }
 
@@ -118,7 +117,7 @@ fn the_shipped_summaries_count_by_both_rules() {
     let t = tempfile::tempdir().unwrap();
     let csv = t.path().join("t.csv");
     let g = "saved/replications/seed-7021/agents/run-07.ron";
-    ok(&mimic(&[
+    ok(&output(&[
         "trial",
         "--genome",
         g,

@@ -2,8 +2,10 @@
 //! replication done in pieces (stage by stage, task by task, with a rerun) ends with the
 //! same files, byte for byte, as one done in one go.
 
+mod common;
+
+use common::mimic;
 use std::path::Path;
-use std::process::Command;
 
 const PLAN: &[&str] = &[
     "--runs",
@@ -44,14 +46,7 @@ fn replicate(out: &Path, extra: &[&str]) {
 }
 
 fn replicate_with(out: &Path, plan: &[&str], extra: &[&str]) {
-    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
-        .arg("replicate")
-        .arg("--out")
-        .arg(out)
-        .args(plan)
-        .args(extra)
-        .output()
-        .unwrap();
+    let o = mimic().arg("replicate").arg("--out").arg(out).args(plan).args(extra).output().unwrap();
     assert!(o.status.success(), "replicate {extra:?}: {}", String::from_utf8_lossy(&o.stderr));
 }
 
@@ -129,7 +124,7 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
     // An agent file of the replication is a genome to post-evaluate or trace: the battery
     // result's own genome, seed and reps give its Table 1 again, byte for byte.
     let t1 = t.path().join("t1.csv");
-    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+    let o = mimic()
         .args(["post-eval", "individual", "--reps", "3", "--seed", "2027", "--threads", "2", "--genome"])
         .arg(a.join("batteries/agent-0.ron"))
         .arg("--csv")
@@ -139,7 +134,7 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(std::fs::read(&t1).unwrap(), std::fs::read(a.join("batteries/table1-agent-0.csv")).unwrap());
     for f in ["phase2/run-01/agent.ron", "batteries/agent-1.ron"] {
-        let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+        let o = mimic()
             .args(["trial", "--seed", "1", "--genome"])
             .arg(a.join(f))
             .arg("--csv")
@@ -284,14 +279,7 @@ fn published(out: &Path, to: &Path) {
     let report = std::fs::read(out.join("report/report.md")).unwrap();
     let when = std::fs::metadata(out.join("report/report.md")).unwrap().modified().unwrap();
     for (target, bad) in [(&file, &file), (&half, &half.join("champions/phase2"))] {
-        let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
-            .args(["replicate", "--out"])
-            .arg(out)
-            .args(PLAN)
-            .arg("--publish")
-            .arg(target)
-            .output()
-            .unwrap();
+        let o = mimic().args(["replicate", "--out"]).arg(out).args(PLAN).arg("--publish").arg(target).output().unwrap();
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{err}");
         assert!(err.contains(&format!("{} is not a directory", bad.display())), "{err}");
@@ -305,22 +293,7 @@ fn published(out: &Path, to: &Path) {
     std::fs::remove_dir_all(&half).unwrap();
     // --figures-only draws the published figures again from the published histories and
     // batteries, to the same bytes, and touches nothing else.
-    let snapshot = || -> Vec<(std::path::PathBuf, Vec<u8>)> {
-        let mut v = vec![];
-        let mut todo = vec![to.to_path_buf()];
-        while let Some(d) = todo.pop() {
-            for e in std::fs::read_dir(&d).unwrap() {
-                let p = e.unwrap().path();
-                if p.is_dir() {
-                    todo.push(p);
-                } else {
-                    v.push((p.clone(), std::fs::read(&p).unwrap()));
-                }
-            }
-        }
-        v.sort();
-        v
-    };
+    let snapshot = || common::files(to);
     // --add-probes gives a battery agent published before S_still and the interval sums
     // (tables without them) today's tables back, the same values, and refuses one whose
     // numbers it cannot reproduce, writing nothing.
@@ -349,13 +322,8 @@ fn published(out: &Path, to: &Path) {
         (x.counts.reps, x.counts.sq_successes) = (0, 0);
     }
     assert!(mimic::replicate::refresh::stale(&aged));
-    let add_probes = || {
-        Command::new(env!("CARGO_BIN_EXE_mimic"))
-            .args(["replicate", "--add-probes", "--quiet", "--threads", "2", "--out"])
-            .arg(to)
-            .output()
-            .unwrap()
-    };
+    let add_probes =
+        || mimic().args(["replicate", "--add-probes", "--quiet", "--threads", "2", "--out"]).arg(to).output().unwrap();
     let mut bad = aged.clone();
     bad.table2.rows[0].counts.successes += 1;
     mimic::io::save_ron(&file, &bad).unwrap();
@@ -373,21 +341,13 @@ fn published(out: &Path, to: &Path) {
     let before = snapshot();
     std::fs::write(to.join("report.md"), "stale").unwrap();
     std::fs::remove_file(to.join("summary.json")).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
-        .args(["replicate", "--report-only", "--quiet", "--out"])
-        .arg(to)
-        .output()
-        .unwrap();
+    let o = mimic().args(["replicate", "--report-only", "--quiet", "--out"]).arg(to).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(
         snapshot() == before,
         "--report-only: not the replication's report and summary again, or other files changed"
     );
-    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
-        .args(["replicate", "--report-only", "--out"])
-        .arg(out)
-        .output()
-        .unwrap();
+    let o = mimic().args(["replicate", "--report-only", "--out"]).arg(out).output().unwrap();
     assert_eq!(o.status.code(), Some(2), "a replication's own directory is not a published one");
     let figs = ["fig5a", "fig5b", "fig6a", "fig6b", "fig7a", "fig7b"];
     for f in figs {
@@ -395,18 +355,10 @@ fn published(out: &Path, to: &Path) {
             std::fs::remove_file(to.join(format!("{f}.{e}"))).unwrap();
         }
     }
-    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
-        .args(["replicate", "--figures-only", "--quiet", "--out"])
-        .arg(to)
-        .output()
-        .unwrap();
+    let o = mimic().args(["replicate", "--figures-only", "--quiet", "--out"]).arg(to).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(snapshot() == before, "--figures-only: not the published figures again, or other files changed");
-    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
-        .args(["replicate", "--figures-only", "--out"])
-        .arg(out)
-        .output()
-        .unwrap();
+    let o = mimic().args(["replicate", "--figures-only", "--out"]).arg(out).output().unwrap();
     assert_eq!(o.status.code(), Some(2), "a replication's own directory is not a published one");
 }
 
@@ -429,11 +381,7 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
     let plan: mimic::replicate::plan::Plan = mimic::io::load_ron(&a.join("replicate.ron"), "plan").unwrap();
     let grown = mimic::replicate::plan::Plan { generations_2: 3, ..plan };
     mimic::io::save_ron(&a.join(mimic::replicate::earlier::GROWING_FILE), &grown).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
-        .args(["replicate", "--quiet", "--threads", "2", "--out"])
-        .arg(&a)
-        .output()
-        .unwrap();
+    let o = mimic().args(["replicate", "--quiet", "--threads", "2", "--out"]).arg(&a).output().unwrap();
     assert!(o.status.success(), "resume: {}", String::from_utf8_lossy(&o.stderr));
     assert!(!a.join(mimic::replicate::earlier::GROWING_FILE).exists());
     replicate_with(&a, &longer, &[]); // the grown plan's flags now agree with the directory
@@ -459,7 +407,7 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
     // Its agents can be post-evaluated from there: the kept battery result's genome and
     // config give its Table 1 again.
     let t1 = t.path().join("t1.csv");
-    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
+    let o = mimic()
         .args(["post-eval", "individual", "--reps", "3", "--seed", "2027", "--genome"])
         .arg(earlier.join("batteries/agent-0.ron"))
         .arg("--csv")
@@ -491,14 +439,7 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
 }
 
 fn replicate_fails(out: &Path, extra: &[&str]) -> String {
-    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
-        .arg("replicate")
-        .arg("--out")
-        .arg(out)
-        .args(PLAN)
-        .args(extra)
-        .output()
-        .unwrap();
+    let o = mimic().arg("replicate").arg("--out").arg(out).args(PLAN).args(extra).output().unwrap();
     assert_eq!(o.status.code(), Some(2), "replicate {extra:?} should fail");
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
@@ -534,7 +475,7 @@ fn choose_on_a_run_directory_is_the_pipelines_choice() {
     replicate(&a, &[]);
     let plan: mimic::replicate::plan::Plan = mimic::io::load_ron(&a.join("replicate.ron"), "plan").unwrap();
     let mine = t.path().join("choice.ron");
-    let run = |args: &[&str]| Command::new(env!("CARGO_BIN_EXE_mimic")).arg("choose").args(args).output().unwrap();
+    let run = |args: &[&str]| mimic().arg("choose").args(args).output().unwrap();
     let seed = plan.seed.to_string();
     let dir = a.join("phase2/run-00");
     let o = run(&[
@@ -557,11 +498,8 @@ fn choose_on_a_run_directory_is_the_pipelines_choice() {
     assert!(table.contains(&format!("* {:<15}", choice.best().label)), "{table}");
     assert_eq!(table.lines().count(), 2 + choice.candidates.len(), "{table}");
     // The written choice is a genome for the batteries.
-    let o = Command::new(env!("CARGO_BIN_EXE_mimic"))
-        .args(["post-eval", "individual", "--reps", "1", "--quiet", "--genome"])
-        .arg(&mine)
-        .output()
-        .unwrap();
+    let o =
+        mimic().args(["post-eval", "individual", "--reps", "1", "--quiet", "--genome"]).arg(&mine).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     // Not a phase-2 run, or not a run at all.
     for (d, want) in [(a.join("phase1/run-00"), "a phase-1 run"), (t.path().join("none"), "not a run directory")] {

@@ -4,7 +4,7 @@
 //! record `phase2_fitness: Controls`, and the summary says "controls" and counts by both
 //! rules.
 
-use std::process::Command;
+mod common;
 
 #[test]
 fn a_replication_reuses_a_published_phase_1() {
@@ -20,7 +20,7 @@ fn a_replication_reuses_a_published_phase_1() {
     let run = |extra: &[&str]| {
         let mut args = vec!["replicate", "--out", out.to_str().unwrap(), "--threads", "2", "--quiet"];
         args.extend_from_slice(extra);
-        Command::new(env!("CARGO_BIN_EXE_mimic")).args(&args).output().unwrap()
+        common::mimic().args(&args).output().unwrap()
     };
     let o = run(&[
         "--phase1-from",

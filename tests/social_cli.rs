@@ -1,12 +1,11 @@
 //! `mimic post-eval …` and phase-2 `mimic evolve` from the outside: CSV headers,
 //! thread-independent output, and one clear line with exit code 2 for bad input.
 
-use std::path::Path;
-use std::process::{Command, Output};
+mod common;
 
-fn mimic(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mimic")).args(args).output().unwrap()
-}
+use common::output;
+use std::path::Path;
+use std::process::Output;
 
 fn genome_file(dir: &Path, name: &str, genes: &[f64]) -> String {
     let p = dir.join(name);
@@ -33,28 +32,28 @@ fn bad_input_gets_one_line_and_exit_2() {
     let mut over = vec![0.5; 69];
     over[7] = 1.5;
     let over = genome_file(t.path(), "over.ron", &over);
-    bad(mimic(&["post-eval", "individual", "--genome", &short]), &["short.ron", "69"]);
-    bad(mimic(&["post-eval", "social", "--genome", &over]), &["over.ron", "gene 7"]);
-    bad(mimic(&["post-eval", "individual", "--genome", "/nonexistent/g.ron"]), &["/nonexistent/g.ron"]);
+    bad(output(&["post-eval", "individual", "--genome", &short]), &["short.ron", "69"]);
+    bad(output(&["post-eval", "social", "--genome", &over]), &["over.ron", "gene 7"]);
+    bad(output(&["post-eval", "individual", "--genome", "/nonexistent/g.ron"]), &["/nonexistent/g.ron"]);
     for reps in ["0", "-5", "99999999999", "many"] {
-        bad(mimic(&["post-eval", "individual", "--genome", &good, "--reps", reps]), &["--reps", reps]);
+        bad(output(&["post-eval", "individual", "--genome", &good, "--reps", reps]), &["--reps", reps]);
     }
-    bad(mimic(&["post-eval", "social", "--genome", &good, "--reps", "0"]), &["--reps"]);
-    bad(mimic(&["post-eval", "sweep", "--genome", &good, "--max-len", "0"]), &["--max-len"]);
-    bad(mimic(&["post-eval", "sweep", "--genome", &good, "--max-len", "601"]), &["--max-len"]);
-    bad(mimic(&["post-eval", "individual", "--genome", &good, "--threads", "0"]), &["--threads"]);
+    bad(output(&["post-eval", "social", "--genome", &good, "--reps", "0"]), &["--reps"]);
+    bad(output(&["post-eval", "sweep", "--genome", &good, "--max-len", "0"]), &["--max-len"]);
+    bad(output(&["post-eval", "sweep", "--genome", &good, "--max-len", "601"]), &["--max-len"]);
+    bad(output(&["post-eval", "individual", "--genome", &good, "--threads", "0"]), &["--threads"]);
     // A phase-1 run directory is not a phase-2 run, and a phase-2 run seeds nothing.
     let p1 = t.path().join("p1").display().to_string();
-    let out = mimic(&["evolve", "--phase", "1", "--seed", "1", "--generations", "1", "--out", &p1, "--quiet"]);
+    let out = output(&["evolve", "--phase", "1", "--seed", "1", "--generations", "1", "--out", &p1, "--quiet"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    bad(mimic(&["evolve", "--resume", &p1, "--phase", "2"]), &["--phase 2", "--resume", "phase-1"]);
-    bad(mimic(&["evolve", "--resume", &p1, "--seed-genome", &good]), &["--seed-genome", "--resume"]);
+    bad(output(&["evolve", "--resume", &p1, "--phase", "2"]), &["--phase 2", "--resume", "phase-1"]);
+    bad(output(&["evolve", "--resume", &p1, "--seed-genome", &good]), &["--seed-genome", "--resume"]);
     let p1_empty = t.path().join("p1e");
     std::fs::create_dir(&p1_empty).unwrap();
     std::fs::copy(t.path().join("p1/run.ron"), p1_empty.join("run.ron")).unwrap();
     let p1e = p1_empty.display().to_string();
     bad(
-        mimic(&[
+        output(&[
             "evolve",
             "--phase",
             "2",
@@ -70,7 +69,7 @@ fn bad_input_gets_one_line_and_exit_2() {
         &["--seed-genome", "best.ron"],
     );
     let p2 = t.path().join("p2").display().to_string();
-    let out = mimic(&[
+    let out = output(&[
         "evolve",
         "--phase",
         "2",
@@ -87,7 +86,7 @@ fn bad_input_gets_one_line_and_exit_2() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let p3 = t.path().join("p3").display().to_string();
     bad(
-        mimic(&["evolve", "--phase", "2", "--seed-genome", &p2, "--seed", "1", "--generations", "1", "--out", &p3]),
+        output(&["evolve", "--phase", "2", "--seed-genome", &p2, "--seed", "1", "--generations", "1", "--out", &p3]),
         &["phase-2 run"],
     );
 }
@@ -101,7 +100,7 @@ fn csv_headers_and_thread_independent_output() {
     let run = |args: &[&str], threads: &str| {
         let mut a = args.to_vec();
         a.extend_from_slice(&["--genome", &g, "--reps", "2", "--threads", threads, "--csv", &csv, "--quiet"]);
-        let out = mimic(&a);
+        let out = output(&a);
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         (String::from_utf8(out.stdout).unwrap(), std::fs::read_to_string(&csv).unwrap())
     };
@@ -154,7 +153,7 @@ fn per_rep_keeps_the_table_and_names_the_e3_repetitions() {
         "--quiet",
     ];
     let run = |extra: &[&str]| {
-        let out = mimic(&[&base[..], extra].concat());
+        let out = output(&[&base[..], extra].concat());
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         (String::from_utf8(out.stdout).unwrap(), std::fs::read_to_string(&csv).unwrap())
     };
@@ -168,6 +167,6 @@ fn per_rep_keeps_the_table_and_names_the_e3_repetitions() {
         lines.iter().filter(|l| l.starts_with("photo,FL,") && l.ends_with(",0,8,0,0,E3")).copied().collect();
     assert_eq!(e3.len(), 2, "{e3:?}");
     assert!(e3[0].starts_with("photo,FL,7,1,1,") && e3[1].starts_with("photo,FL,35,1,1,"), "{e3:?}");
-    let chunked = mimic(&[&base[..12], &["--chunk", "0/2", "--out-partial", &csv, "--per-rep", &reps]].concat());
+    let chunked = output(&[&base[..12], &["--chunk", "0/2", "--out-partial", &csv, "--per-rep", &reps]].concat());
     bad(chunked, &["--per-rep", "--chunk"]);
 }

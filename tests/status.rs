@@ -2,22 +2,12 @@
 //! stopped by SIGTERM is `stopped`, one SIGKILLed `killed`, an unreadable one is `error`;
 //! no run found is exit 2.
 
+mod common;
+
+use common::{evolve, mimic, write_small, MIMIC};
 use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-
-const M: &str = env!("CARGO_BIN_EXE_mimic");
-
-fn evolve(root: &Path, name: &str, seed: u32, generations: u32) -> Command {
-    let mut c = Command::new(M);
-    c.args(["evolve", "--phase", "1", "--quiet", "--threads", "1"])
-        .args(["--seed", &seed.to_string(), "--generations", &generations.to_string()])
-        .arg("--config")
-        .arg(root.join("small.ron"))
-        .arg("--out")
-        .arg(root.join(name));
-    c
-}
 
 fn rows_after(dir: &Path, n: usize) {
     let t0 = Instant::now();
@@ -38,8 +28,7 @@ fn state_of<'a>(json: &'a str, run: &str) -> &'a str {
 fn running_stopped_done_and_error() {
     let t = tempfile::tempdir().unwrap();
     let root = t.path();
-    std::fs::write(root.join("small.ron"), "(population: 10, elite: 1, max_steps: 120, tone_latest_onset: 60)")
-        .unwrap();
+    write_small(root);
     assert!(evolve(root, "done", 1, 2).status().unwrap().success());
     let mut running = evolve(root, "running", 2, 1_000_000).stdout(Stdio::null()).spawn().unwrap();
     let mut stopped = evolve(root, "stopped", 3, 1_000_000).stdout(Stdio::null()).spawn().unwrap();
@@ -50,7 +39,7 @@ fn running_stopped_done_and_error() {
     assert_eq!(stopped.wait().unwrap().code(), Some(75), "SIGTERM checkpoints and exits 75");
     std::fs::create_dir(root.join("broken")).unwrap();
     std::fs::write(root.join("broken/run.ron"), "(not a run").unwrap();
-    let out = Command::new(M).arg("status").arg(root).arg("--json").output().unwrap();
+    let out = mimic().arg("status").arg(root).arg("--json").output().unwrap();
     let json = String::from_utf8(out.stdout).unwrap();
     assert!(out.status.success(), "{json}");
     let _ = running.kill();
@@ -62,7 +51,7 @@ fn running_stopped_done_and_error() {
     assert!(json.contains("\"generations\": 2") && json.contains("\"seconds_per_generation\": "), "{json}");
     // After the SIGKILL nothing holds the lock and no clean stop was recorded: killed,
     // with how to resume it. The table names every run; a done one, when it finished.
-    let out = Command::new(M).arg("status").arg(root).output().unwrap();
+    let out = mimic().arg("status").arg(root).output().unwrap();
     let text = String::from_utf8(out.stdout).unwrap();
     let line = text.lines().find(|l| l.starts_with("running ")).unwrap();
     assert!(line.contains("killed: resume with mimic evolve --resume ") && line.ends_with("running"), "{text}");
@@ -76,7 +65,7 @@ fn running_stopped_done_and_error() {
 #[test]
 fn no_run_is_one_line_and_exit_2() {
     let t = tempfile::tempdir().unwrap();
-    let out = Command::new(M).arg("status").arg(t.path()).output().unwrap();
+    let out = mimic().arg("status").arg(t.path()).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8(out.stderr).unwrap();
     assert_eq!(err.trim().lines().count(), 1, "{err}");
@@ -90,8 +79,7 @@ fn no_run_is_one_line_and_exit_2() {
 fn runs_of_a_live_replication_are_queued() {
     let t = tempfile::tempdir().unwrap();
     let root = t.path();
-    std::fs::write(root.join("small.ron"), "(population: 10, elite: 1, max_steps: 120, tone_latest_onset: 60)")
-        .unwrap();
+    write_small(root);
     let plan = |c: &mut Command| {
         c.args(["replicate", "--quiet", "--threads", "1", "--runs", "2", "--runs-2", "1", "--seeding", "1"])
             .args(["--best-agents", "1", "--generations-1", "100000", "--generations-2", "2", "--chunk", "1"])
@@ -100,13 +88,13 @@ fn runs_of_a_live_replication_are_queued() {
             .arg("--out")
             .arg(root.join("rep"));
     };
-    let mut c = Command::new(M);
+    let mut c = mimic();
     plan(&mut c);
     let mut rep = c.stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
     rows_after(&root.join("rep/phase1/run-01"), 2);
     let mut seen = std::collections::BTreeSet::new();
     for _ in 0..20 {
-        let out = Command::new(M).arg("status").arg(root.join("rep")).arg("--json").output().unwrap();
+        let out = mimic().arg("status").arg(root.join("rep")).arg("--json").output().unwrap();
         let json = String::from_utf8(out.stdout).unwrap();
         for run in ["phase1/run-00", "phase1/run-01"] {
             let s = state_of(&json, run).to_string();
@@ -117,7 +105,7 @@ fn runs_of_a_live_replication_are_queued() {
     }
     assert!(seen.contains("queued"), "{seen:?}");
     // The runs take turns, so each finishes when the phase does: one ETA for both.
-    let out = Command::new(M).arg("status").arg(root.join("rep")).arg("--json").output().unwrap();
+    let out = mimic().arg("status").arg(root.join("rep")).arg("--json").output().unwrap();
     let json = String::from_utf8(out.stdout).unwrap();
     let eta = |run: &str| {
         let line = json.lines().find(|l| l.contains(&format!("\"run\": \"{run}\""))).unwrap();
@@ -126,7 +114,7 @@ fn runs_of_a_live_replication_are_queued() {
     };
     assert_eq!(eta("phase1/run-00"), eta("phase1/run-01"), "{json}");
     assert_ne!(eta("phase1/run-00"), "null", "{json}");
-    let mut second = Command::new(M);
+    let mut second = mimic();
     plan(&mut second);
     let o = second.output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
@@ -135,7 +123,7 @@ fn runs_of_a_live_replication_are_queued() {
     let kill = Command::new("sh").args(["-c", &format!("kill -TERM {}", rep.id())]).status().unwrap();
     assert!(kill.success());
     let _ = rep.wait();
-    let out = Command::new(M).arg("status").arg(root.join("rep")).arg("--json").output().unwrap();
+    let out = mimic().arg("status").arg(root.join("rep")).arg("--json").output().unwrap();
     let json = String::from_utf8(out.stdout).unwrap();
     assert_eq!(state_of(&json, "phase1/run-00"), "stopped", "{json}");
     assert_eq!(state_of(&json, "phase1/run-01"), "stopped", "{json}");
@@ -148,11 +136,10 @@ fn runs_of_a_live_replication_are_queued() {
 fn a_hangup_stops_cleanly_unless_nohup() {
     let t = tempfile::tempdir().unwrap();
     let root = t.path();
-    std::fs::write(root.join("small.ron"), "(population: 10, elite: 1, max_steps: 120, tone_latest_onset: 60)")
-        .unwrap();
+    write_small(root);
     let mut hup = evolve(root, "hup", 4, 1_000_000).stdout(Stdio::null()).spawn().unwrap();
     let mut nohup = Command::new("nohup");
-    nohup.arg(M).args(evolve(root, "nohup", 5, 1_000_000).get_args());
+    nohup.arg(MIMIC).args(evolve(root, "nohup", 5, 1_000_000).get_args());
     let mut nohup = nohup.stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
     rows_after(&root.join("hup"), 1);
     rows_after(&root.join("nohup"), 1);
@@ -164,7 +151,7 @@ fn a_hangup_stops_cleanly_unless_nohup() {
     let before = std::fs::read_to_string(root.join("nohup/history.csv")).unwrap().lines().count();
     rows_after(&root.join("nohup"), before + 2);
     assert!(nohup.try_wait().unwrap().is_none(), "nohup: a hangup must not stop the run");
-    let out = Command::new(M).arg("status").arg(root).arg("--json").output().unwrap();
+    let out = mimic().arg("status").arg(root).arg("--json").output().unwrap();
     let json = String::from_utf8(out.stdout).unwrap();
     let _ = nohup.kill();
     let _ = nohup.wait();

@@ -2,6 +2,8 @@
 //! trace's copy-trials succeed exactly where `posteval::social` says they do, and the
 //! CSV holds every step of every segment, with each robot's role.
 
+mod common;
+
 use mimic::evolve::store::{load_config, load_genome};
 use mimic::posteval::repetition::{demo_and_copies, training, RepSource};
 use mimic::task::demo::Demonstrator;
@@ -9,12 +11,11 @@ use mimic::task::episode::Rules;
 use mimic::task::{Behaviour, Condition};
 use mimic::Model;
 use std::path::Path;
-use std::process::Command;
 
 const DIR: &str = env!("CARGO_MANIFEST_DIR");
 
 fn record(genome: &str, args: &[&str], csv: &Path) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_mimic"))
+    let out = common::mimic()
         .args(["trial", "--genome", genome, "--csv", csv.to_str().unwrap()])
         .args(args)
         .output()
@@ -169,7 +170,7 @@ fn social_flags_are_checked() {
     let csv = t.path().join("x.csv");
     let genome = format!("{DIR}/saved/replications/seed-2026/champions/phase1/seed-0.ron");
     let run = |args: &[&str]| {
-        Command::new(env!("CARGO_BIN_EXE_mimic"))
+        common::mimic()
             .args(["trial", "--genome", &genome, "--csv", csv.to_str().unwrap()])
             .args(args)
             .output()

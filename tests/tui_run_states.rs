@@ -6,11 +6,13 @@
 //! resumed. The stall bound's floor is 2 s here (`MIMIC_STALL_SECONDS`). Skipped, with a
 //! message, where tmux is not installed.
 
+mod common;
+
+use common::{mimic, MIMIC};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-const M: &str = env!("CARGO_BIN_EXE_mimic");
 const STALL: &str = "2";
 
 struct Tmux {
@@ -60,16 +62,10 @@ impl Drop for Children {
     }
 }
 
+/// `common::evolve`, silent.
 fn evolve(root: &Path, name: &str, seed: u32, generations: u32) -> Command {
-    let mut c = Command::new(M);
-    c.args(["evolve", "--phase", "1", "--quiet", "--threads", "1"])
-        .args(["--seed", &seed.to_string(), "--generations", &generations.to_string()])
-        .arg("--config")
-        .arg(root.join("small.ron"))
-        .arg("--out")
-        .arg(root.join(name))
-        .stdout(Stdio::null())
-        .stderr(Stdio::null());
+    let mut c = common::evolve(root, name, seed, generations);
+    c.stdout(Stdio::null()).stderr(Stdio::null());
     c
 }
 
@@ -86,7 +82,7 @@ fn signal(sig: &str, pid: u32) {
 }
 
 fn status_json(root: &Path) -> String {
-    let out = Command::new(M).env("MIMIC_STALL_SECONDS", STALL).arg("status").arg(root).arg("--json").output().unwrap();
+    let out = mimic().env("MIMIC_STALL_SECONDS", STALL).arg("status").arg(root).arg("--json").output().unwrap();
     assert!(out.status.success());
     String::from_utf8(out.stdout).unwrap()
 }
@@ -113,8 +109,7 @@ fn each_state_from_its_evidence_in_status_and_in_the_lab() {
     let t = tempfile::tempdir().unwrap();
     let root: PathBuf = t.path().join("runs");
     std::fs::create_dir_all(&root).unwrap();
-    std::fs::write(root.join("small.ron"), "(population: 10, elite: 1, max_steps: 120, tone_latest_onset: 60)")
-        .unwrap();
+    common::write_small(&root);
     assert!(evolve(&root, "done", 1, 2).status().unwrap().success());
     let mut kids = Children(vec![]);
     for (k, name) in ["running", "stalled", "killed", "stopped"].iter().enumerate() {
@@ -145,7 +140,7 @@ fn each_state_from_its_evidence_in_status_and_in_the_lab() {
     assert!(field(line_of(&json, "killed"), "resume").starts_with("mimic evolve --resume "), "{json}");
     assert!(field(line_of(&json, "done"), "finished_at").ends_with('Z'), "{json}");
     assert_eq!(field(line_of(&json, "done"), "eta_seconds"), "null", "a done run has no ETA: {json}");
-    let text = Command::new(M).env("MIMIC_STALL_SECONDS", STALL).arg("status").arg(&root).output().unwrap();
+    let text = mimic().env("MIMIC_STALL_SECONDS", STALL).arg("status").arg(&root).output().unwrap();
     let text = String::from_utf8(text.stdout).unwrap();
     let row = |run: &str| text.lines().find(|l| l.starts_with(&format!("{run} "))).unwrap_or_else(|| panic!("{text}"));
     assert!(row("stalled").contains("stalled: last write ") && row("stalled").ends_with(" ago"), "{text}");
@@ -156,7 +151,7 @@ fn each_state_from_its_evidence_in_status_and_in_the_lab() {
     let d = t.path();
     let p = |n: &str| d.join(n).display().to_string();
     let script = format!(
-        "MIMIC_STALL_SECONDS={STALL} XDG_CONFIG_HOME={} XDG_DATA_HOME={} {M} tui --out {} --attach {}; echo EXIT=$? > {}; sleep 60",
+        "MIMIC_STALL_SECONDS={STALL} XDG_CONFIG_HOME={} XDG_DATA_HOME={} {MIMIC} tui --out {} --attach {}; echo EXIT=$? > {}; sleep 60",
         p("cfg"),
         p("data"),
         p("labruns"),

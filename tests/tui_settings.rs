@@ -5,13 +5,14 @@
 
 mod tui_support;
 
+mod common;
+
 use mimic::config::{Config, Kernel};
 use mimic::tui::batteries::{self, Battery};
 use mimic::tui::job::JobProgress;
 use mimic::tui::shipped::{self, NamedGenome};
 use mimic::tui::stepper::{build, TrialSpec};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::sync::atomic::AtomicBool;
 use std::sync::Mutex;
 
@@ -65,7 +66,7 @@ fn the_labs_table_1_is_the_clis_for_the_same_genome() {
         .unwrap();
     let tmp = tempfile::tempdir().unwrap();
     let csv = tmp.path().join("t1.csv");
-    let out = Command::new(env!("CARGO_BIN_EXE_mimic"))
+    let out = common::mimic()
         .args(["post-eval", "individual", "--reps", "20", "--quiet", "--threads", "1", "--genome"])
         .arg(saved_path(&g.name))
         .arg("--csv")
@@ -110,7 +111,7 @@ fn the_battery_seed_is_the_clis_seed() {
     };
     let tmp = tempfile::tempdir().unwrap();
     let csv = tmp.path().join("t1.csv");
-    let out = Command::new(env!("CARGO_BIN_EXE_mimic"))
+    let out = common::mimic()
         .args(["post-eval", "individual", "--reps", "20", "--seed", "7022", "--quiet", "--threads", "1", "--genome"])
         .arg(saved_path(&g.name))
         .arg("--csv")
@@ -137,7 +138,7 @@ fn a_watched_runs_genome_carries_its_run_ron_settings() {
     let cfg = tmp.path().join("cfg.ron");
     std::fs::write(&cfg, "(population: 6, elite: 1, max_steps: 120, tone_latest_onset: 60, goal_cm: 7.0)").unwrap();
     let run = tmp.path().join("run");
-    let out = Command::new(env!("CARGO_BIN_EXE_mimic"))
+    let out = common::mimic()
         .args(["evolve", "--phase", "1", "--seed", "3", "--generations", "1", "--threads", "1", "--quiet", "--config"])
         .arg(&cfg)
         .arg("--out")

@@ -2,6 +2,8 @@
 //! then check the exit code and that the terminal was restored (cooked mode, main
 //! screen). Skipped, with a message, where tmux is not installed.
 
+mod common;
+
 use std::path::Path;
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -75,7 +77,7 @@ fn lab_script(d: &Path, pid: bool) -> String {
 /// arguments `args` (`tui`, `--ascii`…).
 fn lab_script_with(d: &Path, pid: bool, env: &str, args: &str) -> String {
     let p = |n: &str| d.join(n).display().to_string();
-    let bin = env!("CARGO_BIN_EXE_mimic");
+    let bin = common::MIMIC;
     let run =
         format!("{env} XDG_CONFIG_HOME={} XDG_DATA_HOME={} {bin} {args} --out {}", p("cfg"), p("data"), p("runs"));
     let wait = if pid { format!(" & echo $! > {}; wait $!", p("pid")) } else { String::new() };
@@ -264,7 +266,7 @@ fn quit_with_a_run_alive_detaches_it_and_the_next_lab_lists_it() {
     assert!(after.contains("goes on in the background"), "the lab says where the run went:\n{after}");
 
     // A detached `mimic evolve` holds the run now.
-    let bin = env!("CARGO_BIN_EXE_mimic");
+    let bin = common::MIMIC;
     let t0 = Instant::now();
     let status = loop {
         let o = Command::new(bin).arg("status").arg(&runs).arg("--json").output().unwrap();
@@ -343,7 +345,7 @@ fn sigterm_checkpoints_the_labs_own_runs() {
     assert_eq!(wait_file(&d.path().join("done")).trim(), "EXIT=75");
     let stty = wait_file(&d.path().join("stty"));
     assert!(stty.contains(" icanon") && stty.contains(" echo"), "terminal left in raw mode: {stty}");
-    let o = Command::new(env!("CARGO_BIN_EXE_mimic")).arg("status").arg(&runs).arg("--json").output().unwrap();
+    let o = common::mimic().arg("status").arg(&runs).arg("--json").output().unwrap();
     let status = String::from_utf8_lossy(&o.stdout).into_owned();
     assert!(status.contains("\"state\": \"stopped\""), "the run is stopped at a checkpoint: {status}");
     let cp: mimic::evolve::store::Checkpoint =

@@ -1,10 +1,10 @@
-//! What the export tests share: running `mimic`, the shipped agents they export, and
-//! reading an NPZ back with the crates mimic writes it with (zip + npyz).
+//! What the export tests share: running `mimic` to success (with `common`, which each
+//! test file declares too), the shipped agents they export, and reading an NPZ back with
+//! the crates mimic writes it with (zip + npyz).
 #![allow(dead_code)] // each test file uses part of it
 
 use std::collections::BTreeMap;
 use std::path::Path;
-use std::process::{Command, Output};
 
 pub const DIR: &str = env!("CARGO_MANIFEST_DIR");
 
@@ -16,13 +16,9 @@ pub fn agent_2026() -> String {
     format!("{DIR}/saved/replications/seed-2026/champions/phase2/agent-0.ron")
 }
 
-pub fn mimic(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mimic")).args(args).output().unwrap()
-}
-
 /// Runs `mimic args`, which must succeed; its stderr.
 pub fn ok(args: &[&str]) -> String {
-    let out = mimic(args);
+    let out = crate::common::output(args);
     let err = String::from_utf8_lossy(&out.stderr).to_string();
     assert!(out.status.success(), "mimic {args:?}: {err}");
     err
