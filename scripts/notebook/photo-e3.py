@@ -3,7 +3,7 @@
 
 One command (issue #17 item 6; docs/notebook.md, "Why phototaxis fails"):
 
-    python3 scripts/photo-e3.py --genome saved/replications/seed-2026/batteries/agent-0.ron \\
+    python3 scripts/notebook/photo-e3.py --genome saved/replications/seed-2026/batteries/agent-0.ron \\
         --config saved/replications/seed-2026/config-2.ron --seed 2027
 
 1. runs the phototaxis battery with `--per-rep` (which repetitions are E3);

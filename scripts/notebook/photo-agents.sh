@@ -8,11 +8,11 @@
 #   - seed 7021: the runs' agents of imitation/run-NN.ron and batteries/agent-K.ron, at
 #     its seed 7022.
 # One line per agent: label, photo S FL FR BL BR, E3 FL FR BL BR, mean S, mean E3.
-# Usage: scripts/photo-agents.sh [REPS (default 1000)] [what: all|2026|7021 (default all)]
+# Usage: scripts/notebook/photo-agents.sh [REPS (default 1000)] [what: all|2026|7021 (default all)]
 # Runs `mimic post-eval social --behaviour photo` under nice -n 10 with --threads 1
 # (about 3 s per agent at 1,000 reps).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 REPS=${1:-1000}
 WHAT=${2:-all}
 MIMIC=${MIMIC:-target/release/mimic}
