@@ -53,27 +53,16 @@ fn replicate_with(out: &Path, plan: &[&str], extra: &[&str]) {
 /// The files whose bytes must agree (timings excluded: history seconds, report wall time).
 fn results(out: &Path) -> Vec<(String, Vec<u8>)> {
     let mut files = vec![];
-    let mut stack = vec![out.to_path_buf()];
-    while let Some(d) = stack.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                stack.push(p);
-                continue;
-            }
-            let name = p.strip_prefix(out).unwrap().display().to_string();
-            if name.ends_with("lock") || name.ends_with(".svg") || name.ends_with(".png") || name.ends_with("report.md")
-            {
-                continue;
-            }
-            let mut bytes = std::fs::read(&p).unwrap();
-            if name.ends_with(".csv") && bytes.starts_with(b"generation,") {
-                let text = String::from_utf8(bytes).unwrap();
-                bytes =
-                    text.lines().map(|l| l.rsplit_once(',').unwrap().0.to_string() + "\n").collect::<String>().into();
-            }
-            files.push((name, bytes));
+    for (p, mut bytes) in common::files(out) {
+        let name = p.strip_prefix(out).unwrap().display().to_string();
+        if name.ends_with("lock") || name.ends_with(".svg") || name.ends_with(".png") || name.ends_with("report.md") {
+            continue;
         }
+        if name.ends_with(".csv") && bytes.starts_with(b"generation,") {
+            let text = String::from_utf8(bytes).unwrap();
+            bytes = text.lines().map(|l| l.rsplit_once(',').unwrap().0.to_string() + "\n").collect::<String>().into();
+        }
+        files.push((name, bytes));
     }
     files.sort();
     files
