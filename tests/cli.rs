@@ -1,21 +1,14 @@
 //! The real `mimic` binary: evolve determinism across thread counts, resume after a
 //! SIGKILL and extension, `mimic trial --csv`, `mimic bench --json`.
 
+mod common;
+
+use common::{mimic, run_ok};
 use mimic::evolve::store::{RunDir, BEST_FILE, CHECKPOINT_FILE, HISTORY_FILE, RUN_FILE};
 use mimic::task::record::StepRecord;
 use std::path::Path;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-
-fn mimic() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_mimic"))
-}
-
-fn run_ok(args: &[&str]) -> Output {
-    let out = mimic().args(args).stdin(Stdio::null()).output().expect("mimic runs");
-    assert!(out.status.success(), "mimic {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
-    out
-}
 
 fn evolve_new(dir: &Path, seed: u64, generations: u32, threads: u32) {
     evolve_new_with(dir, seed, generations, threads, &[]);
@@ -293,9 +286,8 @@ fn bench_json_prints_one_object_with_the_five_keys() {
 /// `mimic tui --attach DIR` does (here before any terminal is touched).
 #[test]
 fn bare_mimic_takes_the_labs_flags() {
-    let bin = env!("CARGO_BIN_EXE_mimic");
     let run = |args: &[&str]| {
-        let o = std::process::Command::new(bin).args(args).stdin(std::process::Stdio::null()).output().unwrap();
+        let o = mimic().args(args).stdin(Stdio::null()).output().unwrap();
         (o.status.code(), String::from_utf8(o.stderr).unwrap())
     };
     let bare = run(&["--attach", "/nonexistent-mimic-dir"]);
@@ -304,4 +296,34 @@ fn bare_mimic_takes_the_labs_flags() {
     assert!(bare.1.contains("/nonexistent-mimic-dir: not a run directory"), "{}", bare.1);
     let (code, err) = run(&["--ascii", "evolve"]);
     assert_eq!(code, Some(2), "{err}");
+}
+
+/// `--threads` is one flag: every command that takes it refuses the same bad values with
+/// the same line, exit 2, before any work (nothing written to the `--out` given).
+#[test]
+fn threads_is_one_flag_with_one_message() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("out");
+    let (o, g) = (out.to_str().unwrap(), concat!(env!("CARGO_MANIFEST_DIR"), "/saved/demo.ron"));
+    let commands: [&[&str]; 6] = [
+        &["evolve", "--phase", "1", "--out", o],
+        &["replicate", "--out", o],
+        &["eval", "--phase", "1", "--genome", g],
+        &["post-eval", "individual", "--genome", g],
+        &["post-eval", "social", "--genome", g],
+        &["choose", "--run", o],
+    ];
+    for (value, line) in [
+        ("0", "mimic: error: --threads must be in 1..=1024, not 0"),
+        ("-1", "mimic: error: --threads must be in 1..=1024, not -1"),
+        ("1025", "mimic: error: --threads must be in 1..=1024, not 1025"),
+        ("two", "mimic: error: --threads must be a whole number in 1..=1024, not \"two\""),
+    ] {
+        for c in commands {
+            let o = mimic().args(c).args(["--threads", value]).stdin(Stdio::null()).output().unwrap();
+            let err = String::from_utf8(o.stderr).unwrap();
+            assert_eq!((o.status.code(), err.trim_end()), (Some(2), line), "mimic {c:?} --threads {value}");
+        }
+    }
+    assert!(!out.exists());
 }
