@@ -137,7 +137,18 @@ fn a_hangup_stops_cleanly_unless_nohup() {
     let t = tempfile::tempdir().unwrap();
     let root = t.path();
     write_small(root);
-    let mut hup = evolve(root, "hup", 4, 1_000_000).stdout(Stdio::null()).spawn().unwrap();
+    // SIGHUP as a terminal leaves it, whatever this test runs under (nohup, CI): a
+    // disposition of SIG_IGN would be inherited through exec.
+    let mut hup = evolve(root, "hup", 4, 1_000_000);
+    // SAFETY: only async-signal-safe calls between fork and exec.
+    unsafe {
+        use std::os::unix::process::CommandExt;
+        hup.pre_exec(|| {
+            libc::signal(libc::SIGHUP, libc::SIG_DFL);
+            Ok(())
+        });
+    }
+    let mut hup = hup.stdout(Stdio::null()).spawn().unwrap();
     let mut nohup = Command::new("nohup");
     nohup.arg(MIMIC).args(evolve(root, "nohup", 5, 1_000_000).get_args());
     let mut nohup = nohup.stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
@@ -146,7 +157,19 @@ fn a_hangup_stops_cleanly_unless_nohup() {
     for child in [&hup, &nohup] {
         assert!(Command::new("kill").args(["-HUP", &child.id().to_string()]).status().unwrap().success());
     }
-    assert_eq!(hup.wait().unwrap().code(), Some(75), "SIGHUP checkpoints and exits 75");
+    let t0 = Instant::now();
+    let code = loop {
+        if let Some(s) = hup.try_wait().unwrap() {
+            break s.code();
+        }
+        if t0.elapsed() > Duration::from_secs(60) {
+            let _ = hup.kill();
+            let _ = nohup.kill();
+            panic!("SIGHUP did not stop the run within 60 s");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert_eq!(code, Some(75), "SIGHUP checkpoints and exits 75");
     // The nohup run keeps writing generations after its hangup.
     let before = std::fs::read_to_string(root.join("nohup/history.csv")).unwrap().lines().count();
     rows_after(&root.join("nohup"), before + 2);
