@@ -1,7 +1,6 @@
 //! Behaviours and conditions have one spelling each — the CLI's, the tables', the CSVs'
 //! and the reports' — read and written by the types themselves.
 
-use clap::ValueEnum;
 use mimic::task::{Behaviour, Condition};
 
 #[test]
@@ -9,9 +8,7 @@ fn behaviour_names_round_trip_and_are_the_clis() {
     assert_eq!(Behaviour::ALL.map(|b| b.to_string()), ["photo", "anti"]);
     for b in Behaviour::ALL {
         assert_eq!(b.to_string().parse::<Behaviour>(), Ok(b));
-        assert_eq!(b.to_possible_value().unwrap().get_name(), b.name());
     }
-    assert_eq!(Behaviour::value_variants(), &Behaviour::ALL);
     assert!("Photo".parse::<Behaviour>().is_err() && "both".parse::<Behaviour>().is_err());
 }
 
@@ -22,9 +19,7 @@ fn condition_names_round_trip_in_either_case() {
         assert_eq!(c.name().parse::<Condition>(), Ok(c));
         assert_eq!(c.name().to_lowercase().parse::<Condition>(), Ok(c));
         assert_eq!(c.index(), i);
-        assert_eq!(c.to_possible_value().unwrap().get_name(), c.name());
     }
-    assert_eq!(Condition::value_variants(), &Condition::ALL);
     assert_eq!("XX".parse::<Condition>(), Err("FL, FR, BL or BR, not \"XX\"".to_string()));
 }
 

@@ -13,7 +13,29 @@ pub mod trial;
 pub mod trial_social;
 pub mod tui;
 
+use clap::builder::{PossibleValuesParser, TypedValueParser};
+use mimic::task::{Behaviour, Condition};
 use mimic::{Error, Result};
+
+/// A core enum read by its `FromStr` from one of its `names`, which clap lists as the
+/// possible values in `--help` and in the error for any other value.
+fn by_name<T>(names: impl IntoIterator<Item = &'static str>) -> impl TypedValueParser<Value = T>
+where
+    T: std::str::FromStr + Clone + Send + Sync + 'static,
+    T::Err: std::fmt::Debug,
+{
+    PossibleValuesParser::new(names).map(|name| name.parse::<T>().expect("a possible value parses"))
+}
+
+/// `--behaviour`, `--social`: photo or anti ([`Behaviour::name`]).
+pub fn behaviour() -> impl TypedValueParser<Value = Behaviour> {
+    by_name(Behaviour::ALL.map(Behaviour::name))
+}
+
+/// `--condition`: FL, FR, BL or BR ([`Condition::name`]; with `ignore_case`, either case).
+pub fn condition() -> impl TypedValueParser<Value = Condition> {
+    by_name(Condition::ALL.map(|c| c.name()))
+}
 
 /// A whole number for `flag` in 1..=max, one clear line otherwise.
 pub fn count(flag: &str, text: &str, max: u64) -> Result<u64> {
@@ -89,5 +111,33 @@ fn ignored(sig: libc::c_int) -> bool {
     unsafe {
         let mut old: libc::sigaction = std::mem::zeroed();
         libc::sigaction(sig, std::ptr::null(), &mut old) == 0 && old.sa_sigaction == libc::SIG_IGN
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::builder::TypedValueParser;
+    use mimic::task::{Behaviour, Condition};
+
+    fn parse<T>(p: impl TypedValueParser<Value = T>, text: &str) -> Option<T> {
+        let arg = clap::Arg::new("x").ignore_case(true);
+        p.parse_ref(&clap::Command::new("t"), Some(&arg), std::ffi::OsStr::new(text)).ok()
+    }
+
+    fn names<T>(p: impl TypedValueParser<Value = T>) -> Vec<String> {
+        p.possible_values().unwrap().map(|v| v.get_name().to_string()).collect()
+    }
+
+    #[test]
+    fn the_clis_names_are_the_types_names() {
+        assert_eq!(names(super::behaviour()), Behaviour::ALL.map(|b| b.name().to_string()));
+        assert_eq!(names(super::condition()), Condition::ALL.map(|c| c.name().to_string()));
+        for b in Behaviour::ALL {
+            assert_eq!(parse(super::behaviour(), b.name()), Some(b));
+        }
+        for c in Condition::ALL {
+            assert_eq!(parse(super::condition(), &c.name().to_lowercase()), Some(c));
+        }
+        assert_eq!(parse(super::behaviour(), "both"), None);
     }
 }

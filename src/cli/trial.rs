@@ -21,15 +21,15 @@ pub struct Args {
     #[arg(long, conflicts_with_all = ["behaviour", "social"])]
     tone: bool,
     /// What the trial rewards when there is no tone: photo or anti.
-    #[arg(long, value_enum, conflicts_with = "social")]
+    #[arg(long, value_parser = super::behaviour(), conflicts_with = "social")]
     behaviour: Option<Behaviour>,
     /// Record one repetition of the Social battery instead: the demonstrator is taught
     /// photo or anti, then the demo-trial and the 8 copy-trials (the episode `mimic
     /// post-eval social --seed S` scores as repetition --rep).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = super::behaviour())]
     social: Option<Behaviour>,
     /// With --social: FL, FR, BL or BR (light in front/behind; demonstrator left/right).
-    #[arg(long, value_enum, ignore_case = true, default_value_t = Condition::ALL[0], requires = "social")]
+    #[arg(long, value_parser = super::condition(), ignore_case = true, default_value_t = Condition::ALL[0], requires = "social")]
     condition: Condition,
     /// With --social: which repetition of the battery.
     #[arg(long, default_value_t = 0, requires = "social")]

@@ -183,17 +183,7 @@ pub mod by_name {
     }
 }
 
-/// `--condition FL|FR|BL|BR`: the names of [`Condition::name`].
-impl clap::ValueEnum for Condition {
-    fn value_variants<'a>() -> &'a [Self] {
-        &Condition::ALL
-    }
-    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
-        Some(clap::builder::PossibleValue::new(self.name()))
-    }
-}
-
-/// FL, FR, BL or BR, in either case.
+/// FL, FR, BL or BR, in either case (the CLI's `--condition` reads it so).
 impl std::str::FromStr for Condition {
     type Err = String;
     fn from_str(s: &str) -> Result<Condition, String> {

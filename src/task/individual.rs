@@ -39,20 +39,11 @@ impl std::fmt::Display for Behaviour {
     }
 }
 
+/// "photo" or "anti" (the CLI's `--behaviour` and `--social` read it so).
 impl std::str::FromStr for Behaviour {
     type Err = String;
     fn from_str(s: &str) -> Result<Behaviour, String> {
         Behaviour::ALL.into_iter().find(|b| b.name() == s).ok_or_else(|| format!("photo or anti, not {s:?}"))
-    }
-}
-
-/// `--behaviour photo|anti` (and `--social`): the names of [`Behaviour::name`].
-impl clap::ValueEnum for Behaviour {
-    fn value_variants<'a>() -> &'a [Self] {
-        &Behaviour::ALL
-    }
-    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
-        Some(clap::builder::PossibleValue::new(self.name()))
     }
 }
 
