@@ -2,7 +2,8 @@
 //! simulated e-puck robots controlled by 16-neuron CTRNNs.
 //!
 //! Data flows one way: `sim` ← `brain` ← `task` ← `evolve` ← faces (CLI, TUI, tests).
-//! Nothing lower imports anything higher; the core never imports the TUI (`tui`).
+//! Nothing lower imports anything higher. The faces (the lab, `src/tui`, and the CLI,
+//! `src/cli`) are modules of the binary (`src/main.rs`), which this library cannot name.
 
 // No lint is allowed crate-wide: each `#[allow]` sits on the item it is for, with its
 // reason on its line (CI runs `cargo clippy --all-targets -- -D warnings`).
@@ -26,7 +27,6 @@ pub mod replicate;
 pub mod rng;
 pub mod sim;
 pub mod task;
-pub mod tui;
 
 pub use config::Config;
 pub use error::{Error, Result};

@@ -2,6 +2,7 @@
 //! With no arguments it opens the lab (the TUI).
 
 mod cli;
+mod tui;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

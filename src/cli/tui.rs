@@ -32,16 +32,16 @@ pub struct Args {
 pub fn main(a: Args) -> mimic::Result<()> {
     if let Some(file) = a.finish_battery {
         let stop = super::stop_flag();
-        mimic::tui::background::finish(&file, &stop)?;
+        crate::tui::background::finish(&file, &stop)?;
         return Ok(());
     }
-    mimic::tui::run(mimic::tui::Options {
+    crate::tui::run(crate::tui::Options {
         attach: a.attach,
         ascii: a.ascii,
         layout: a.layout,
         out: a.out,
         no_mouse: a.no_mouse,
-        remember: mimic::tui::remember::path(),
-        keys: a.keys.or_else(|| mimic::tui::keyfile::path().filter(|p| p.exists())),
+        remember: crate::tui::remember::path(),
+        keys: a.keys.or_else(|| crate::tui::keyfile::path().filter(|p| p.exists())),
     })
 }

@@ -12,12 +12,12 @@ use super::stepper::{self, Stepper, TrialSpec};
 use super::theme::Theme;
 use super::trial_run::TrialInfo;
 use super::watch::{HistoryUpdate, StatusUpdate};
-use crate::evolve::run::Progress;
-use crate::evolve::status::{self, Record, RunStatus, State};
-use crate::evolve::store::HistoryRow;
-use crate::phase::Phase;
-use crate::task::record::StepRecord;
 use crossterm::event::{KeyCode, KeyEvent};
+use mimic::evolve::run::Progress;
+use mimic::evolve::status::{self, Record, RunStatus, State};
+use mimic::evolve::store::HistoryRow;
+use mimic::phase::Phase;
+use mimic::task::record::StepRecord;
 use std::path::PathBuf;
 
 mod input;
@@ -128,7 +128,7 @@ pub enum Request {
         genome: usize,
         reps: u64,
         /// Table 2's demonstrator (`Real` for the other batteries).
-        demonstrator: crate::task::demo::Demonstrator,
+        demonstrator: mimic::task::demo::Demonstrator,
         /// The battery's seed (the form's; `batteries::SEED` unless changed).
         seed: u64,
     },

@@ -10,12 +10,12 @@
 use super::batteries::{self, Battery};
 use super::job::JobProgress;
 use super::shipped::NamedGenome;
-use crate::config::Config;
-use crate::evolve::store::GenomeFile;
-use crate::io::{load_ron, save_ron};
-use crate::model::Model;
-use crate::task::demo::Demonstrator;
-use crate::{Error, Result};
+use mimic::config::Config;
+use mimic::evolve::store::GenomeFile;
+use mimic::io::{load_ron, save_ron};
+use mimic::model::Model;
+use mimic::task::demo::Demonstrator;
+use mimic::{Error, Result};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;

@@ -8,10 +8,10 @@
 use super::job::{Job, JobProgress};
 use super::results::{Row, TableKind, TableView};
 use super::shipped::NamedGenome;
-use crate::posteval::{individual, social, sweep, Options};
-use crate::task::demo::{Condition, Demonstrator};
-use crate::task::Behaviour;
-use crate::Error;
+use mimic::posteval::{individual, social, sweep, Options};
+use mimic::task::demo::{Condition, Demonstrator};
+use mimic::task::Behaviour;
+use mimic::Error;
 use std::sync::atomic::AtomicBool;
 use std::sync::Mutex;
 

@@ -7,9 +7,9 @@ use super::forms::{
 };
 use super::shipped::NamedGenome;
 use super::stepper::{LightPlace, TrialSpec};
-use crate::phase::Phase;
-use crate::task::demo::Demonstrator;
-use crate::task::{Behaviour, Condition, TrialKind};
+use mimic::phase::Phase;
+use mimic::task::demo::Demonstrator;
+use mimic::task::{Behaviour, Condition, TrialKind};
 use std::path::PathBuf;
 
 /// The trial form's "trial": one robot's trial kind, or a social run teaching a behaviour.

@@ -5,9 +5,9 @@
 //! Runs pane), and quitting with `d` hands each live run to a detached `mimic evolve
 //! --resume` ([`detach`]).
 
-use crate::evolve::run::{self, Progress, RunSpec};
-use crate::evolve::store::RunDir;
-use crate::Error;
+use mimic::evolve::run::{self, Progress, RunSpec};
+use mimic::evolve::store::RunDir;
+use mimic::Error;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -57,7 +57,7 @@ impl OwnRun {
         spec: &RunSpec,
         threads: usize,
         send: impl Fn(EvoMsg) + Send + 'static,
-    ) -> crate::Result<OwnRun> {
+    ) -> mimic::Result<OwnRun> {
         run::create(&RunDir::new(&dir), spec)?;
         OwnRun::spawn(dir, threads, send)
     }
@@ -66,7 +66,7 @@ impl OwnRun {
     /// DIR` does: the same checks first (its run.ron, checkpoint and history are read
     /// before anything is written), then `run::run`, which takes the run's lock — a run
     /// another process is evolving is refused here, as the CLI refuses it.
-    pub fn resume(dir: PathBuf, threads: usize, send: impl Fn(EvoMsg) + Send + 'static) -> crate::Result<OwnRun> {
+    pub fn resume(dir: PathBuf, threads: usize, send: impl Fn(EvoMsg) + Send + 'static) -> mimic::Result<OwnRun> {
         let rd = RunDir::new(&dir);
         let info = rd.load_info()?;
         let cp = rd.load_checkpoint(&info)?;
@@ -74,13 +74,13 @@ impl OwnRun {
         if cp.generations_done >= info.generations {
             return Err(Error::input(format!("{}: finished already (nothing to resume)", dir.display())));
         }
-        if crate::evolve::status::lock_held(&dir) {
+        if mimic::evolve::status::lock_held(&dir) {
             return Err(Error::input(format!("{}: another mimic process is evolving this run", dir.display())));
         }
         OwnRun::spawn(dir, threads, send)
     }
 
-    fn spawn(dir: PathBuf, threads: usize, send: impl Fn(EvoMsg) + Send + 'static) -> crate::Result<OwnRun> {
+    fn spawn(dir: PathBuf, threads: usize, send: impl Fn(EvoMsg) + Send + 'static) -> mimic::Result<OwnRun> {
         let rd = RunDir::new(&dir);
         let stop = Arc::new(AtomicBool::new(false));
         let s = stop.clone();
@@ -144,7 +144,7 @@ impl OwnRun {
 /// `DIR/evolve.log`. Call it only once the lab's thread has released the run's lock
 /// (`stopped_at_checkpoint`): the new process takes it, and `mimic status` and the next
 /// lab see the run as `running`. Returns the process id.
-pub fn detach(dir: &Path, threads: usize) -> crate::Result<u32> {
+pub fn detach(dir: &Path, threads: usize) -> mimic::Result<u32> {
     use std::os::unix::process::CommandExt;
     use std::process::{Command, Stdio};
     let exe = std::env::current_exe().map_err(|e| Error::system(format!("cannot find the mimic executable: {e}")))?;

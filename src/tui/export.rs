@@ -3,8 +3,8 @@
 //! export took (nothing is overwritten); the one line it returns says where they went.
 
 use super::shipped::NamedGenome;
-use crate::error::Result;
-use crate::export::{write_new, Export, Format};
+use mimic::error::Result;
+use mimic::export::{write_new, Export, Format};
 use std::path::{Path, PathBuf};
 
 /// The file stem of genome `name` (`shipped/7021/agent-1` → `shipped-7021-agent-1`).
@@ -38,7 +38,7 @@ pub fn write(dir: &Path, g: &NamedGenome) -> Result<String> {
     Ok(format!(
         "exported {} ({}) to {}",
         g.name,
-        crate::export::controller::Precision::of(&g.model.cfg).name(),
+        mimic::export::controller::Precision::of(&g.model.cfg).name(),
         at.display()
     ))
 }
@@ -63,7 +63,7 @@ mod tests {
             assert!(tmp.path().join(format!("shipped-7021-controls-agent-3.{x}")).exists(), "{x}");
         }
         let json = std::fs::read_to_string(tmp.path().join("shipped-7021-controls-agent-3.json")).unwrap();
-        let (genome, cfg) = crate::export::json::read(&json).unwrap();
+        let (genome, cfg) = mimic::export::json::read(&json).unwrap();
         assert_eq!(genome, g.file);
         assert_eq!(cfg, g.model.cfg);
         let again = write(tmp.path(), g).unwrap();

@@ -29,7 +29,7 @@ impl JobProgress {
     /// `1480/4000 · ETA 6s` (without the ETA until one is known).
     pub fn counts_text(&self) -> String {
         match self.eta_seconds() {
-            Some(e) => format!("{}/{} · ETA {}", self.done, self.total, crate::evolve::run::human_duration(e)),
+            Some(e) => format!("{}/{} · ETA {}", self.done, self.total, mimic::evolve::run::human_duration(e)),
             None => format!("{}/{}", self.done, self.total),
         }
     }

@@ -31,8 +31,8 @@ pub fn path() -> Option<PathBuf> {
 
 /// The key map of `text` (the file `p`'s): the defaults with its rebindings, or the one
 /// line that says what is wrong.
-pub fn parse(p: &Path, text: &str) -> crate::Result<KeyMap> {
-    let bad = |why: String| crate::Error::input(format!("{}: {why}", p.display()));
+pub fn parse(p: &Path, text: &str) -> mimic::Result<KeyMap> {
+    let bad = |why: String| mimic::Error::input(format!("{}: {why}", p.display()));
     let f: KeysFile = ron::from_str(text).map_err(|e| {
         bad(format!(
             "not a valid key map (line {}, column {}: {}); the format is (bindings: {{ \"play\": [\"space\"] }})",
@@ -97,8 +97,8 @@ fn scope_words(s: Scope) -> String {
 }
 
 /// The key map of the file `p` (a missing or unreadable file is an error too).
-pub fn load(p: &Path) -> crate::Result<KeyMap> {
-    let text = crate::io::read_text(p, "key map")?;
+pub fn load(p: &Path) -> mimic::Result<KeyMap> {
+    let text = mimic::io::read_text(p, "key map")?;
     parse(p, &text)
 }
 

@@ -351,7 +351,8 @@ impl Action {
     pub fn scope(self) -> Scope {
         self.info().scope
     }
-    /// What the help says it does (its row's description).
+    /// What the help says it does (its row's description; the key tests check each has one).
+    #[cfg(test)]
     pub fn description(self) -> &'static str {
         ROWS.iter().find(|r| r.0.contains(&self)).map_or("", |r| r.1)
     }

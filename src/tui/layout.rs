@@ -158,7 +158,7 @@ pub fn load_all(user_dir: Option<&Path>) -> (Vec<PaneLayout>, Vec<String>) {
         let name = p.file_stem().and_then(|s| s.to_str()).unwrap_or("layout").to_string();
         // Through `read_text`: a FIFO or device named *.ron is refused, not read (it would block).
         // Its message names the file already; a parse error gets the file's name here.
-        let text = match crate::io::read_text(&p, "layout") {
+        let text = match mimic::io::read_text(&p, "layout") {
             Ok(t) => t,
             Err(e) => {
                 errors.push(format!("{e}; using the shipped layouts"));

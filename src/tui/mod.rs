@@ -41,12 +41,15 @@ pub mod theme;
 pub mod trial_run;
 pub mod watch;
 
-use crate::evolve::run::RunSpec;
-use crate::{Config, Error, Result};
+#[cfg(test)]
+mod tests;
+
 use app::{App, Request, RunCurve, RunState};
 use event::Event;
 use evolution::OwnRun;
 use forms::Dialog;
+use mimic::evolve::run::RunSpec;
+use mimic::{Config, Error, Result};
 use std::io::Write;
 use std::path::PathBuf;
 use std::sync::mpsc;
@@ -310,7 +313,7 @@ fn event_loop(
                     }
                 }
                 Request::SignalRun { dir, pid } => {
-                    app.notice = Some(match crate::evolve::stop::stop(&dir, pid) {
+                    app.notice = Some(match mimic::evolve::stop::stop(&dir, pid) {
                         Ok(()) => format!("sent SIGTERM to pid {pid}: {} stops after this generation", dir.display()),
                         Err(e) => e.to_string(),
                     });

@@ -36,7 +36,7 @@ pub fn load(p: &Path) -> (Remembered, Option<String>) {
         );
         (Remembered::default(), Some(note))
     };
-    match crate::io::read_text(p, "remembered settings") {
+    match mimic::io::read_text(p, "remembered settings") {
         Ok(text) => match ron::from_str::<Remembered>(&text) {
             Ok(r) => (r, None),
             Err(e) => bad(format!("line {}, column {}: {}", e.span.start.line, e.span.start.col, e.code)),
@@ -46,8 +46,8 @@ pub fn load(p: &Path) -> (Remembered, Option<String>) {
 }
 
 /// Writes `r` to `p` (atomically: temp file and rename).
-pub fn save(p: &Path, r: &Remembered) -> crate::Result<()> {
-    crate::io::save_ron(p, r)
+pub fn save(p: &Path, r: &Remembered) -> mimic::Result<()> {
+    mimic::io::save_ron(p, r)
 }
 
 #[cfg(test)]

@@ -4,8 +4,8 @@
 //! quitting.
 
 use super::results::TableView;
-use crate::io::{load_ron, save_ron};
-use crate::Result;
+use mimic::io::{load_ron, save_ron};
+use mimic::Result;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 

@@ -2,12 +2,12 @@
 //! under, and pane layouts, embedded with `include_str!` so the lab opens on something
 //! alive with no files around it.
 
-use crate::config::Config;
-use crate::evolve::store::{parse_genome, GenomeFile};
-use crate::genome_source::GenomeSource;
-use crate::model::Model;
-use crate::phase::Phase;
-use crate::replicate::plan::Plan;
+use mimic::config::Config;
+use mimic::evolve::store::{parse_genome, GenomeFile};
+use mimic::genome_source::GenomeSource;
+use mimic::model::Model;
+use mimic::phase::Phase;
+use mimic::replicate::plan::Plan;
 use std::path::Path;
 
 const PLAN_2026: &str = include_str!("../../saved/replications/seed-2026/replicate.ron");
@@ -100,8 +100,8 @@ const DECISIONS: &[(&str, &str)] = &[
 pub fn verdict(name: &str) -> Option<String> {
     let name = name.strip_prefix("shipped/").unwrap_or(name);
     let (_, text) = DECISIONS.iter().find(|(n, _)| *n == name)?;
-    let d: crate::replicate::batteries::Decision = ron::from_str(text).ok()?;
-    Some(crate::posteval::decision::label(&d.table))
+    let d: mimic::replicate::batteries::Decision = ron::from_str(text).ok()?;
+    Some(mimic::posteval::decision::label(&d.table))
 }
 
 /// Shipped layouts, (name, RON text). "default" must exist.
@@ -128,7 +128,7 @@ pub struct NamedGenome {
 impl NamedGenome {
     /// A genome as `--genome PATH` names it (a genome file, a run directory or an agent
     /// file), with the settings that came with it (`GenomeSource::resolve`).
-    pub fn load(name: String, path: &Path) -> crate::error::Result<NamedGenome> {
+    pub fn load(name: String, path: &Path) -> mimic::error::Result<NamedGenome> {
         let r = GenomeSource::resolve(path)?;
         let model = Model::new(r.settings(None, None)?)?;
         Ok(NamedGenome { name, file: r.genome, model, verdict: None })
@@ -166,7 +166,7 @@ mod tests {
     fn shipped_agents_carry_their_decision_tables_verdict() {
         let all = genomes();
         for (name, text) in DECISIONS {
-            let d: crate::replicate::batteries::Decision = ron::from_str(text).unwrap();
+            let d: mimic::replicate::batteries::Decision = ron::from_str(text).unwrap();
             let g = all.iter().find(|g| g.name == format!("shipped/{name}")).unwrap();
             assert_eq!(d.agent.genome.genes, g.file.genes, "{name}: the table is of this agent");
             assert!(g.verdict.is_some(), "{name}");

@@ -3,8 +3,8 @@
 //! Tables pane shows what each shipped agent scored without running a battery again.
 
 use super::results::{Row, TableKind, TableView};
-use crate::task::demo::Condition;
-use crate::task::{Behaviour, Facing};
+use mimic::task::demo::Condition;
+use mimic::task::{Behaviour, Facing};
 use std::collections::HashMap;
 use std::sync::OnceLock;
 

@@ -6,13 +6,13 @@
 //! of `mimic trial --social B --demonstrator KIND --seed S`.
 
 use super::trial_run::{Role, Segment, TrialInfo, TrialRun};
-use crate::brain::CtrnnParams;
-use crate::model::Model;
-use crate::posteval::repetition::{episode, RepSource};
-use crate::task::demo::Demonstrator;
-use crate::task::episode::{Episode, Stage};
-use crate::task::record::StepRecord;
-use crate::task::{Behaviour, Condition};
+use mimic::brain::CtrnnParams;
+use mimic::model::Model;
+use mimic::posteval::repetition::{episode, RepSource};
+use mimic::task::demo::Demonstrator;
+use mimic::task::episode::{Episode, Stage};
+use mimic::task::record::StepRecord;
+use mimic::task::{Behaviour, Condition};
 
 pub struct SocialRun {
     model: Model,

@@ -4,17 +4,17 @@
 //! back is instant and both panes read the same step.
 
 use super::trial_run::{TrialInfo, TrialRun};
-use crate::brain::CtrnnState;
-use crate::evolve::store::GenomeFile;
-use crate::model::Model;
-use crate::rng::{stream, Purpose};
-use crate::task::demo::Demonstrator;
-use crate::task::record::StepRecord;
-use crate::task::{setup, Behaviour, Condition, IndividualTrial, TrialKind};
+use mimic::brain::CtrnnState;
+use mimic::evolve::store::GenomeFile;
+use mimic::model::Model;
+use mimic::rng::{stream, Purpose};
+use mimic::task::demo::Demonstrator;
+use mimic::task::record::StepRecord;
+use mimic::task::{setup, Behaviour, Condition, IndividualTrial, TrialKind};
 
 /// Why an individual trial ended, in plain words.
-pub fn end_words(e: crate::task::individual::EndReason) -> String {
-    use crate::task::individual::EndReason as E;
+pub fn end_words(e: mimic::task::individual::EndReason) -> String {
+    use mimic::task::individual::EndReason as E;
     match e {
         E::Time => "time up",
         E::ReachedLight => "reached the light",
@@ -30,7 +30,7 @@ pub fn end_words(e: crate::task::individual::EndReason) -> String {
 /// kernels' tests compare it) becomes its words; anything else (`8/8 copies succeeded`)
 /// is already words.
 pub fn end_text(end: &str) -> String {
-    use crate::task::individual::EndReason as E;
+    use mimic::task::individual::EndReason as E;
     let all = [E::Time, E::ReachedLight, E::LeftLight, E::Collisions, E::WrongWay, E::ToneEnded];
     all.into_iter().find(|e| format!("{e:?}") == end).map_or_else(|| end.to_string(), end_words)
 }

@@ -42,15 +42,6 @@ impl Depth {
         }
         Depth::Ansi8
     }
-    pub fn name(self) -> &'static str {
-        match self {
-            Depth::None => "no colour",
-            Depth::Ansi8 => "8 colours",
-            Depth::Ansi16 => "16 colours",
-            Depth::Ansi256 => "256 colours",
-            Depth::TrueColor => "truecolour",
-        }
-    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -109,9 +100,11 @@ impl Theme {
         Theme { color: depth != Depth::None, depth }
     }
     /// Colour (256 colours) or none: the screen tests' two themes.
+    #[cfg(test)]
     pub fn new(color: bool) -> Theme {
         Theme::with_depth(if color { Depth::Ansi256 } else { Depth::None })
     }
+    #[cfg(test)]
     pub fn plain() -> Theme {
         Theme::new(false)
     }
@@ -177,8 +170,8 @@ impl Theme {
         self.c(Color::DarkGray)
     }
     /// A run's state in the Runs pane (its symbol and word say it without colour).
-    pub fn state(&self, s: &crate::evolve::status::State) -> Style {
-        use crate::evolve::status::State;
+    pub fn state(&self, s: &mimic::evolve::status::State) -> Style {
+        use mimic::evolve::status::State;
         match s {
             State::Running => self.fg(Color::Green),
             State::Stalled => self.fg(Color::Magenta).add_modifier(Modifier::BOLD),

@@ -3,9 +3,9 @@
 //! trial the lab steps implements — `IndividualTrial` here, the social run in
 //! `social.rs`. `stepper.rs` builds one and steps it.
 
-use crate::task::demo::Demonstrator;
-use crate::task::record::StepRecord;
-use crate::task::{IndividualTrial, TrialKind};
+use mimic::task::demo::Demonstrator;
+use mimic::task::record::StepRecord;
+use mimic::task::{IndividualTrial, TrialKind};
 
 /// What a robot is in the trial (drawn differently).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -11,9 +11,9 @@
 //! every poll; a row is sent only when it changed (a stalled one every poll, its "last
 //! write … ago" counting on), so an idle lab stays idle.
 
-use crate::evolve::status::{self, Record, RunStatus};
-use crate::evolve::store::{HistoryRow, RunDir, CHECKPOINT_FILE, HISTORY_FILE, RUN_FILE};
-use crate::phase::Phase;
+use mimic::evolve::status::{self, Record, RunStatus};
+use mimic::evolve::store::{HistoryRow, RunDir, CHECKPOINT_FILE, HISTORY_FILE, RUN_FILE};
+use mimic::phase::Phase;
 use std::io::{Read, Seek, SeekFrom};
 use std::path::{Path, PathBuf};
 use std::time::SystemTime;
@@ -51,7 +51,7 @@ pub fn expand(root: &Path) -> Vec<PathBuf> {
         let Ok(rd) = std::fs::read_dir(d) else { return vec![] };
         rd.filter_map(|e| e.ok().map(|e| e.path())).filter(|p| p.is_dir()).collect()
     };
-    let top = if root.join(crate::replicate::plan::PLAN_FILE).exists() {
+    let top = if root.join(mimic::replicate::plan::PLAN_FILE).exists() {
         vec![root.join("phase1"), root.join("phase2")]
     } else {
         subdirs(root)
@@ -71,7 +71,7 @@ pub fn expand(root: &Path) -> Vec<PathBuf> {
 /// Whether `root` can be watched: it holds runs, or it is a replicate whose runs have not
 /// started yet (its `replicate.ron` is there).
 pub fn watchable(root: &Path) -> bool {
-    root.join(crate::replicate::plan::PLAN_FILE).exists() || !expand(root).is_empty()
+    root.join(mimic::replicate::plan::PLAN_FILE).exists() || !expand(root).is_empty()
 }
 
 /// A curve's name: the directory's name, with its phase directory in a replicate
@@ -317,7 +317,7 @@ pub fn spawn(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::evolve::store::HISTORY_HEADER;
+    use mimic::evolve::store::HISTORY_HEADER;
     #[test]
     fn reads_only_new_whole_lines_and_expands_replicates() {
         let d = tempfile::tempdir().unwrap();
@@ -343,7 +343,7 @@ mod tests {
     #[test]
     fn a_replicate_is_watched_two_levels_down_before_and_after_its_runs_appear() {
         let d = tempfile::tempdir().unwrap();
-        std::fs::write(d.path().join(crate::replicate::plan::PLAN_FILE), "()").unwrap();
+        std::fs::write(d.path().join(mimic::replicate::plan::PLAN_FILE), "()").unwrap();
         let mut w = Watcher::default();
         assert!(w.add(d.path().to_path_buf()), "a replicate without runs yet");
         assert!(w.poll().is_empty());

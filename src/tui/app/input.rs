@@ -375,7 +375,7 @@ impl App {
             self.notice = Some(format!("{}: no run directory", row.run));
             return;
         };
-        match crate::evolve::stop::holder(&dir) {
+        match mimic::evolve::stop::holder(&dir) {
             Ok((pid, command)) => {
                 self.help = false;
                 self.dialog = Some(Dialog::Ask(Ask::StopRun { label: row.run, dir, pid, command }));
@@ -523,9 +523,9 @@ impl App {
                 let n = self.stepper.records.iter().map(|r| r.robots.len()).max().unwrap_or(1);
                 self.neurons.robot = (self.neurons.robot + 1) % n
             }
-            (PaneKind::Neurons, A::SelectDown) => self.neurons.sel = (self.neurons.sel + 1) % crate::brain::NEURONS,
+            (PaneKind::Neurons, A::SelectDown) => self.neurons.sel = (self.neurons.sel + 1) % mimic::brain::NEURONS,
             (PaneKind::Neurons, A::SelectUp) => {
-                self.neurons.sel = (self.neurons.sel + crate::brain::NEURONS - 1) % crate::brain::NEURONS
+                self.neurons.sel = (self.neurons.sel + mimic::brain::NEURONS - 1) % mimic::brain::NEURONS
             }
             (PaneKind::Arena, A::ZoomIn) => self.arena.zoom = (self.arena.zoom * 1.5).min(8.0),
             (PaneKind::Arena, A::ZoomOut) => self.arena.zoom = (self.arena.zoom / 1.5).max(0.25),

@@ -8,10 +8,10 @@
 //! instead of D, and the legend says what it is (the run's label names it too).
 
 use super::frame;
-use crate::sim::robot::BODY_RADIUS_CM;
-use crate::task::demo::Demonstrator;
 use crate::tui::app::{App, View};
 use crate::tui::trial_run::{Role, TrialInfo};
+use mimic::sim::robot::BODY_RADIUS_CM;
+use mimic::task::demo::Demonstrator;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
@@ -57,7 +57,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let first = view.segs[..=view.cursor].iter().rposition(|s| *s != seg_id).map_or(0, |i| i + 1);
     let start = &view.records[first];
     let n = rec.robots.len() as f64;
-    let centroid = |r: &crate::task::record::StepRecord| {
+    let centroid = |r: &mimic::task::record::StepRecord| {
         let (sx, sy) = r.robots.iter().fold((0.0, 0.0), |a, b| (a.0 + b.x, a.1 + b.y));
         (sx / n, sy / n)
     };

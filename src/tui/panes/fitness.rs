@@ -21,10 +21,10 @@
 //! quartiles · • top run · ▀ run-03 · max 0.97`), in what room there is.
 
 use super::frame;
-use crate::evolve::store::HistoryRow;
-use crate::phase::Phase;
 use crate::tui::app::{row, App, RunCurve, RunState, RunsView, View};
 use crate::tui::keys::Action;
+use mimic::evolve::store::HistoryRow;
+use mimic::phase::Phase;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Alignment, Constraint, Rect};
 use ratatui::style::{Modifier, Style};

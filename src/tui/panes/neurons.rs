@@ -3,9 +3,9 @@
 //! into a chart. Rows scroll to keep the selection visible in a small pane.
 
 use super::frame;
-use crate::brain::NEURONS;
 use crate::tui::app::{App, View};
 use crate::tui::keys::Action;
+use mimic::brain::NEURONS;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::symbols::bar;
@@ -28,7 +28,7 @@ const ASCII_BARS: bar::Set = bar::Set {
     empty: " ",
 };
 
-fn value(app: &App, r: &crate::task::record::StepRecord, robot: usize, n: usize) -> f64 {
+fn value(app: &App, r: &mimic::task::record::StepRecord, robot: usize, n: usize) -> f64 {
     let rr = &r.robots[robot.min(r.robots.len() - 1)];
     if app.neurons.rates {
         rr.rate[n]

@@ -15,9 +15,9 @@
 //! ```
 
 use super::frame;
-use crate::evolve::status::{RunStatus, State};
 use crate::tui::app::{row, App, RunCurve, RunSort, RunsView, View};
 use crate::tui::keys::Action;
+use mimic::evolve::status::{RunStatus, State};
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Alignment, Rect};
 use ratatui::style::{Modifier, Style};
@@ -66,7 +66,7 @@ pub fn order(runs: &[RunCurve], v: &RunsView) -> Vec<usize> {
             // A done run has finished: before any still to finish.
             RunSort::Eta => some_first(eta_key(x), eta_key(y), false),
         };
-        first.then_with(|| crate::natural::cmp(&x.run, &y.run)).then(a.cmp(&b))
+        first.then_with(|| mimic::natural::cmp(&x.run, &y.run)).then(a.cmp(&b))
     });
     idx
 }
@@ -86,7 +86,7 @@ fn eta_key(r: &RunStatus) -> Option<f64> {
 pub fn state_text(r: &RunStatus, ascii: bool, resume_key: &str, w: usize) -> String {
     let s = &r.state;
     let head = format!("{} {}", s.symbol(ascii), s.name());
-    let ago = r.last_write_seconds().map(crate::evolve::run::human_duration);
+    let ago = r.last_write_seconds().map(mimic::evolve::run::human_duration);
     let forms: Vec<String> = match s {
         State::Stalled => match &ago {
             Some(a) => vec![format!("{head} · last write {a} ago"), format!("{head} {a}")],

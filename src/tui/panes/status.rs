@@ -3,10 +3,10 @@
 //! the global ones, dropped from the right when narrow; a notice (the answer to the last
 //! key) is kept whole if the line can hold it.
 
-use crate::evolve::run::human_duration;
 use crate::tui::app::{App, RunState};
 use crate::tui::keys::{pane_hints, HINTS};
 use crate::tui::stepper::SPEEDS;
+use mimic::evolve::run::human_duration;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};

@@ -6,10 +6,10 @@
 //! front, so `…agent-1 L` keeps its side).
 
 use super::frame;
-use crate::task::Facing;
 use crate::tui::app::{App, View};
 use crate::tui::keys::Action;
 use crate::tui::results::{legend, paper, paper_note, Row, TableView};
+use mimic::task::Facing;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
