@@ -1,6 +1,5 @@
 //! A deterministic lab for screen and key tests: the shipped genome paused at step 80,
 //! two watched runs with made-up curves, one finished table. No clocks anywhere.
-#![allow(dead_code)] // each test file uses part of it
 
 use crate::tui::app::{App, RunCurve, RunState};
 use crate::tui::layout::load_all;
