@@ -153,7 +153,7 @@ pub struct Config {
     /// §3 (C-2): IR look-up table: `None` = generated from Enki's response; `Some(path)`
     /// = a sampled table in evorobotpy2's `.sample` format.
     pub ir_table_file: Option<String>,
-    /// §3: IR noise half-width, added uniformly then clamped to [0,1] [§4: 20%].
+    /// §3: IR noise half-width, added uniformly then clamped to \[0,1\] \[§4: 20%\].
     pub ir_noise: f64,
     /// §3: IR range used by the dispersal penalty, cm surface to surface.
     pub ir_range_cm: f64,
@@ -187,7 +187,7 @@ pub struct Config {
     pub wrong_way: WrongWayRule,
     /// §7: more consecutive wrong-way steps than this end a trial.
     pub wrong_way_steps: u32,
-    /// §7 [c_max]: collisions allowed per robot.
+    /// §7 \[c_max\]: collisions allowed per robot.
     pub c_max: f64,
     /// §6: population size.
     pub population: usize,

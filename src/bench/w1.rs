@@ -25,7 +25,7 @@ pub struct CheckSums {
     pub ir_lookups: u64,
 }
 
-/// The W1 genotype: gene[i] = u01 of seed 1, in order.
+/// The W1 genotype: `gene[i]` = u01 of seed 1, in order.
 pub fn genome() -> Genome {
     let mut r = raw(GENE_SEED);
     Genome::new((0..GENES).map(|_| u01(&mut r)).collect()).expect("u01 draws are in [0,1]")

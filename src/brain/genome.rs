@@ -1,4 +1,4 @@
-//! 69 genes in [0,1] ↔ CTRNN parameters: the SPEC §5 table, in one place.
+//! 69 genes in \[0,1\] ↔ CTRNN parameters: the SPEC §5 table, in one place.
 //! The gene order is part of every saved file.
 
 use super::ctrnn::{CtrnnParams, INTER, MOTOR_LANE, NEURONS, SENSORY};
@@ -14,7 +14,7 @@ pub const SENSORY_BIAS: usize = 64;
 pub const INTER_BIAS: usize = 65;
 pub const GAIN: usize = 68;
 
-/// 69 genes, each in [0,1]: built only through [`Genome::new`]'s check (deserializing
+/// 69 genes, each in \[0,1\]: built only through [`Genome::new`]'s check (deserializing
 /// one runs it too), so every `Genome` decodes. On disk it is the bare list of genes.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
 #[serde(try_from = "Vec<f64>")]

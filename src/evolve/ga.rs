@@ -1,5 +1,5 @@
 //! The generational GA of SPEC §6: elitism, roulette-wheel selection, one-point
-//! crossover (C-6), Gaussian mutation, clamping to [0,1].
+//! crossover (C-6), Gaussian mutation, clamping to \[0,1\].
 
 use crate::brain::{Genome, GENES};
 use crate::config::Config;
@@ -31,7 +31,7 @@ pub fn roulette(fitness: &[f64], rng: &mut Rng) -> usize {
     fitness.iter().rposition(|&f| f > 0.0).unwrap_or(fitness.len() - 1)
 }
 
-/// Each gene with probability p gets N(0, σ); then every gene is clamped to [0,1].
+/// Each gene with probability p gets N(0, σ); then every gene is clamped to \[0,1\].
 pub fn mutate(genes: &mut [f64], p: f64, sigma: f64, rng: &mut Rng) {
     for g in genes.iter_mut() {
         if u01(rng) < p {

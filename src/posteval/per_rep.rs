@@ -1,5 +1,5 @@
 //! Table 2 one repetition at a time (`mimic post-eval social --per-rep FILE`): beside
-//! the table of [`social::run_with_outcomes`] (the same as [`social::run`]'s, bit for
+//! the table of [`super::social::run_with_outcomes`] (the same as [`super::social::run`]'s, bit for
 //! bit), one CSV row per behaviour × group × repetition with that repetition's
 //! demo-trial and the class of each of its 8 copy-trials. It tells which repetitions
 //! make a table's E3, E4 or E5, so that `mimic trial --social B --condition C --rep R
@@ -37,7 +37,7 @@ fn failure_class(n: &[u32; 4]) -> &'static str {
     }
 }
 
-/// CSV of [`run`]'s outcomes `out` (of `opt`'s repetitions of `spec`): one row per
+/// CSV of [`super::social::run_with_outcomes`]'s outcomes `out` (of `opt`'s repetitions of `spec`): one row per
 /// behaviour × group × repetition, `behaviour,condition,rep,trained,
 /// demonstrator_reached_goal,end_distance,S,E3,E4,E5,class` (S … E5 count that
 /// repetition's 8 copy-trials; `class` is its failures' class, or `none`), and with the

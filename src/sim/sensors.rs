@@ -118,7 +118,7 @@ impl SensorModel {
         }
     }
 
-    /// IR readings after the sum over robots: clamp to 1, add noise, clamp to [0,1].
+    /// IR readings after the sum over robots: clamp to 1, add noise, clamp to \[0,1\].
     #[inline(always)]
     pub fn finish_ir(&self, ir: &[f64; IR_COUNT], u: &[f64; DRAWS_PER_STEP], out: &mut [f64; SENSOR_COUNT]) {
         for s in 0..IR_COUNT {

@@ -49,12 +49,12 @@ pub fn collision_factor(c: f64, c_max: f64) -> f64 {
     1.0 - c / (2.0 * c_max)
 }
 
-/// Eq. 2: F' = c_p · Σ f_t (1 − tanh s_t), clamped to [0,1].
+/// Eq. 2: F' = c_p · Σ f_t (1 − tanh s_t), clamped to \[0,1\].
 pub fn trial_score(cp: f64, sum: f64) -> f64 {
     (cp * sum).clamp(0.0, 1.0)
 }
 
-/// Eq. 5: F'' = c_p · (0.9 − min(ddl_max, cap)/cap + k), clamped to [0,1];
+/// Eq. 5: F'' = c_p · (0.9 − min(ddl_max, cap)/cap + k), clamped to \[0,1\];
 /// k = 0.1 if the learner reached its goal.
 pub fn demo_score(cp: f64, ddl_max: f64, cap: f64, learner_reached_goal: bool) -> f64 {
     let k = if learner_reached_goal { 0.1 } else { 0.0 };

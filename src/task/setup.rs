@@ -27,7 +27,7 @@ impl TrialSetup {
 
 /// SPEC §7: `n` robots around the origin with every pair's body gap below
 /// `group_gap_max_cm` (two: side by side on a random axis; three: an equilateral
-/// triangle of random orientation), random headings, the light at d0 ∈ U[55,65] from the
+/// triangle of random orientation), random headings, the light at d0 ∈ U\[55,65\] from the
 /// centroid at a uniformly random bearing, and a tone length U{30..40}.
 pub fn individual(cfg: &Config, n: usize, rng: &mut Rng) -> TrialSetup {
     let mut poses = [Pose::default(); MAX_ROBOTS];
