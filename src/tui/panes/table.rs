@@ -20,14 +20,23 @@ const CELL: usize = 7;
 /// The narrowest label column.
 const LABEL_MIN: usize = 8;
 
-/// `s` in `w` columns, cut at the front (the end tells rows apart: `… L`, `… R`).
+/// `s` in `w` columns, cut in its first part: the end tells rows apart (`agent-3 L`,
+/// `agent-3 R`) and keeps most of the room, the start names the replication
+/// (`7021…agent-3 L`); at 8 columns or fewer, only the end.
 fn fit_label(s: &str, w: usize) -> String {
     let n = s.chars().count();
     if n <= w {
         return format!("{s:<w$}");
     }
-    let tail: String = s.chars().skip(n + 1 - w.max(1)).collect();
-    format!("…{tail}")
+    // A shipped genome's prefix says least: it goes first.
+    if let Some(rest) = s.strip_prefix("shipped/") {
+        return fit_label(rest, w);
+    }
+    let head = if w > LABEL_MIN { (w - 1) / 3 } else { 0 };
+    let tail = w.max(1) - 1 - head;
+    let start: String = s.chars().take(head).collect();
+    let end: String = s.chars().skip(n - tail).collect();
+    format!("{start}…{end}")
 }
 
 struct Cols {
@@ -176,4 +185,20 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     frame(app, "Tables", title(&more), area, focused).render(area, buf);
     lines.drain(fixed..fixed + from);
     Paragraph::new(lines).render(inner, buf);
+}
+
+#[cfg(test)]
+mod label_tests {
+    use super::fit_label;
+
+    /// A long label keeps its end (the row's side) and the start of its name.
+    #[test]
+    fn a_long_label_is_cut_in_its_first_part() {
+        assert_eq!(fit_label("7021-controls/agent-3 L", 14), "7021…agent-3 L");
+        assert_eq!(fit_label("2026/agent-0 L", 14), "2026/agent-0 L");
+        assert_eq!(fit_label("shipped/7021-controls/agent-3 L", 14), "7021…agent-3 L");
+        assert_eq!(fit_label("short", 8), "short   ");
+        assert_eq!(fit_label("7021-controls/agent-3 R", 8), "…ent-3 R");
+        assert_eq!(fit_label("7021-controls/agent-3 R", 8).chars().count(), 8);
+    }
 }
