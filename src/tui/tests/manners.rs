@@ -4,20 +4,14 @@
 //! mouse) and terminal manners (pure ASCII, colours by TERM, a hidden trial holds,
 //! remembered settings).
 
-use super::support::{curve, lab, screen};
+use super::support::{code, curve, k, lab, screen};
 use crate::tui::app::{Request, RunState};
 use crate::tui::forms::Dialog;
 use crate::tui::layout::PaneKind;
 use crate::tui::results::{Row, TableKind, TableView};
 use crate::tui::theme::Depth;
-use crossterm::event::{KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
+use crossterm::event::{KeyCode, KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
 
-fn k(c: char) -> KeyEvent {
-    KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE)
-}
-fn code(c: KeyCode) -> KeyEvent {
-    KeyEvent::new(c, KeyModifiers::NONE)
-}
 fn status(s: &str) -> &str {
     s.lines().last().unwrap()
 }

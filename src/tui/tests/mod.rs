@@ -4,6 +4,7 @@
 
 mod background;
 mod evolution;
+mod keymap;
 mod keys;
 mod lab_trial;
 mod manners;

@@ -7,13 +7,13 @@
 //! `evolve::run::create`, the checkpoint moved on to generation N, history.csv with N
 //! rows of made-up numbers and fixed seconds), read by the lab's own watcher.
 
-use super::support::{lab, screen, text};
+use super::support::{code, k, lab, screen, text};
 use crate::tui::app::{row, App, RunSort};
 use crate::tui::layout::PaneKind;
 use crate::tui::panes;
 use crate::tui::theme::Theme;
 use crate::tui::watch::Watcher;
-use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use crossterm::event::KeyCode;
 use mimic::evolve::run::{create, RunSpec};
 use mimic::evolve::status::State;
 use mimic::evolve::store::{Checkpoint, HistoryRow, RunDir, CHECKPOINT_FILE, HISTORY_FILE};
@@ -23,13 +23,6 @@ use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 use ratatui::Terminal;
 use std::path::{Path, PathBuf};
-
-fn k(c: char) -> KeyEvent {
-    KeyEvent::new(KeyCode::Char(c), KeyModifiers::NONE)
-}
-fn code(c: KeyCode) -> KeyEvent {
-    KeyEvent::new(c, KeyModifiers::NONE)
-}
 
 /// A run of `done` of `generations` generations in `dir`, each taking `seconds`.
 fn make_run(dir: &Path, phase: u8, done: u32, generations: u32, seconds: f64) {

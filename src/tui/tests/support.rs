@@ -81,3 +81,22 @@ pub fn screen(app: &App, w: u16, h: u16) -> String {
     t.draw(|f| crate::tui::render::draw(app, f.area(), f.buffer_mut())).unwrap();
     text(t.backend().buffer())
 }
+
+/// A lab with one run it started itself, still evolving.
+pub fn lab_with_own_run() -> App {
+    let mut a = lab(false);
+    let mut own = curve("phase1-seed1-g200", 1, 3, 200, RunState::Running);
+    own.own = Some(0);
+    a.runs.push(own);
+    a
+}
+
+/// A key press with no modifier.
+pub fn k(c: char) -> crossterm::event::KeyEvent {
+    code(crossterm::event::KeyCode::Char(c))
+}
+
+/// A key press of `c` with no modifier.
+pub fn code(c: crossterm::event::KeyCode) -> crossterm::event::KeyEvent {
+    crossterm::event::KeyEvent::new(c, crossterm::event::KeyModifiers::NONE)
+}
