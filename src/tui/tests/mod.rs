@@ -4,10 +4,12 @@
 
 mod background;
 mod evolution;
+mod fitness;
 mod keymap;
 mod keys;
 mod lab_trial;
 mod manners;
+mod run_dirs;
 mod runs;
 mod screens;
 mod settings;
