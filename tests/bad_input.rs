@@ -3,36 +3,17 @@
 //! settings, wrong or contradictory flags → exit code 2, ONE line on stderr naming the
 //! file or flag and what is wrong, and nothing overwritten.
 
-use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+mod common;
 
-fn mimic() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_mimic"))
-}
-
-/// Every file under `dir` (hidden ones too) with its bytes.
-fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
-    let mut out = BTreeMap::new();
-    let mut todo = vec![dir.to_path_buf()];
-    while let Some(d) = todo.pop() {
-        for e in std::fs::read_dir(&d).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                todo.push(p);
-            } else {
-                out.insert(p.clone(), std::fs::read(&p).unwrap_or_default());
-            }
-        }
-    }
-    out
-}
+use common::{files, mimic};
+use std::path::Path;
+use std::process::Stdio;
 
 /// Runs mimic in `cwd` and checks: exit code 2, one stderr line starting `mimic: error: `
 /// that contains every string of `names`, nothing written to stdout, and no file under
 /// `cwd` created, changed or removed.
 fn refused(cwd: &Path, args: &[&str], names: &[&str]) -> String {
-    let before = snapshot(cwd);
+    let before = files(cwd);
     let out = mimic().args(args).current_dir(cwd).stdin(Stdio::null()).output().unwrap();
     let err = String::from_utf8(out.stderr).unwrap();
     assert_eq!(out.status.code(), Some(2), "mimic {args:?}: {err}");
@@ -43,7 +24,7 @@ fn refused(cwd: &Path, args: &[&str], names: &[&str]) -> String {
         assert!(lines[0].contains(n), "mimic {args:?}: {err:?} does not name {n:?}");
     }
     assert!(out.stdout.is_empty(), "mimic {args:?} printed {:?}", String::from_utf8_lossy(&out.stdout));
-    let after = snapshot(cwd);
+    let after = files(cwd);
     let changed: Vec<_> = before.keys().chain(after.keys()).filter(|k| before.get(*k) != after.get(*k)).collect();
     assert!(changed.is_empty(), "mimic {args:?} touched {changed:?}");
     lines[0].to_string()
@@ -532,6 +513,24 @@ fn outputs_that_are_files_and_empty_runs() {
     );
 }
 
+/// `mimic evolve` of a short phase-1 run under small.ron (in the current directory) into
+/// `out`: the run the fault-injection tests strike.
+fn small_run(seed: &str, generations: &str, out: &str) -> Vec<String> {
+    ["evolve", "--phase", "1", "--seed", seed, "--generations", generations, "--config", "small.ron", "--quiet"]
+        .iter()
+        .map(|s| s.to_string())
+        .chain(["--threads".into(), "1".into(), "--out".into(), out.into()])
+        .collect()
+}
+
+/// What must come out the same of an interrupted run and an uninterrupted one: the
+/// checkpoint, the best genome and the history without its seconds column.
+fn run_bits(dir: &Path) -> (Vec<u8>, Vec<u8>, Vec<String>) {
+    let h = std::fs::read_to_string(dir.join("history.csv")).unwrap();
+    let fit: Vec<String> = h.lines().map(|l| l.rsplit_once(',').unwrap().0.to_string()).collect();
+    (std::fs::read(dir.join("checkpoint.ron")).unwrap(), std::fs::read(dir.join("best.ron")).unwrap(), fit)
+}
+
 /// A SIGKILL at each rename of a new run (strace's fault injection) never leaves a
 /// directory that can get stuck: killed before run.ron is in place, the same command
 /// starts the run again; killed later, `--resume` finishes it. Either way the run ends on
@@ -546,29 +545,13 @@ fn kill_at_each_rename_of_run_creation() {
     let t = tempfile::tempdir().unwrap();
     let p = t.path();
     std::fs::write(p.join("small.ron"), "(population: 4, elite: 1)\n").unwrap();
-    let args = |out: &str| {
-        let mut v: Vec<String> =
-            ["evolve", "--phase", "1", "--seed", "5", "--generations", "2", "--config", "small.ron", "--quiet"]
-                .iter()
-                .map(|s| s.to_string())
-                .collect();
-        v.extend(["--threads".into(), "1".into(), "--out".into(), out.into()]);
-        v
-    };
+    let args = |out: &str| small_run("5", "2", out);
     let ok = |a: &[String]| {
         let o = mimic().args(a).current_dir(p).output().unwrap();
         assert!(o.status.success(), "{a:?}: {}", String::from_utf8_lossy(&o.stderr));
     };
     ok(&args("whole"));
-    let result = |d: &str| {
-        let h = std::fs::read_to_string(p.join(d).join("history.csv")).unwrap();
-        let fit: Vec<String> = h.lines().map(|l| l.rsplit_once(',').unwrap().0.to_string()).collect();
-        (
-            std::fs::read(p.join(d).join("checkpoint.ron")).unwrap(),
-            std::fs::read(p.join(d).join("best.ron")).unwrap(),
-            fit,
-        )
-    };
+    let result = |d: &str| run_bits(&p.join(d));
     let want = result("whole");
     for k in 1..=5 {
         let d = format!("k{k}");
@@ -611,24 +594,10 @@ fn disk_full_at_each_fsync_and_rename() {
     let t = tempfile::tempdir().unwrap();
     let p = t.path();
     std::fs::write(p.join("small.ron"), "(population: 4, elite: 1)\n").unwrap();
-    let args = |out: &str| -> Vec<String> {
-        ["evolve", "--phase", "1", "--seed", "6", "--generations", "3", "--config", "small.ron", "--quiet"]
-            .iter()
-            .map(|s| s.to_string())
-            .chain(["--threads".into(), "1".into(), "--out".into(), out.into()])
-            .collect()
-    };
+    let args = |out: &str| small_run("6", "3", out);
     let o = mimic().args(args("whole")).current_dir(p).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let result = |d: &str| {
-        let h = std::fs::read_to_string(p.join(d).join("history.csv")).unwrap();
-        let fit: Vec<String> = h.lines().map(|l| l.rsplit_once(',').unwrap().0.to_string()).collect();
-        (
-            std::fs::read(p.join(d).join("checkpoint.ron")).unwrap(),
-            std::fs::read(p.join(d).join("best.ron")).unwrap(),
-            fit,
-        )
-    };
+    let result = |d: &str| run_bits(&p.join(d));
     let want = result("whole");
     let mut struck = 0;
     for calls in ["fsync,fdatasync", "rename,renameat,renameat2"] {

@@ -57,7 +57,8 @@ pub fn files(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
             if p.is_dir() {
                 todo.push(p);
             } else {
-                out.insert(p.clone(), std::fs::read(&p).unwrap());
+                // A file that cannot be read (its mode changed by a test) counts as empty.
+                out.insert(p.clone(), std::fs::read(&p).unwrap_or_default());
             }
         }
     }
