@@ -55,7 +55,7 @@ impl Handoff {
 /// number if that file exists) and returns its path.
 pub fn write(base: &Path, h: &Handoff) -> Result<PathBuf> {
     let dir = super::saved_results::dir(base);
-    let mut secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    let mut secs = mimic::io::unix_now();
     let mut path = dir.join(format!("background-{secs}.ron"));
     while path.exists() {
         secs += 1;
@@ -108,7 +108,7 @@ pub fn finish(file: &Path, stop: &AtomicBool) -> Result<PathBuf> {
     // `results/` is the base's; the table is saved as the lab saves a finished battery.
     let results = file.parent().unwrap_or(Path::new("."));
     let base = results.parent().unwrap_or(Path::new("."));
-    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    let secs = mimic::io::unix_now();
     let saved = super::saved_results::save(base, &t, secs)?;
     std::fs::remove_file(file).map_err(|e| Error::io(file, e))?;
     eprintln!("{name}: done, table in {}", saved.display());

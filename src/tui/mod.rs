@@ -427,7 +427,7 @@ fn data_base(opts: &Options) -> PathBuf {
 }
 
 fn save_result(opts: &Options, t: &results::TableView, app: &mut App) {
-    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    let secs = mimic::io::unix_now();
     if let Err(e) = saved_results::save(&data_base(opts), t, secs) {
         app.notice = Some(format!("could not save the result: {e}"));
     }

@@ -27,6 +27,28 @@ fn saved_path(name: &str) -> PathBuf {
     }
 }
 
+/// S, E1, E2 of F then B from the CLI's Table 1 CSV of shipped genome `name` at 20
+/// repetitions on one thread, with `more` flags.
+fn cli_table1(name: &str, more: &[&str]) -> Vec<f64> {
+    let tmp = tempfile::tempdir().unwrap();
+    let csv = tmp.path().join("t1.csv");
+    let out = super::support::mimic()
+        .args(["post-eval", "individual", "--reps", "20", "--quiet", "--threads", "1"])
+        .args(more)
+        .arg("--genome")
+        .arg(saved_path(name))
+        .arg("--csv")
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    text.lines()
+        .skip(1)
+        .flat_map(|l| l.split(',').skip(1).take(3).map(|v| v.parse::<f64>().unwrap()).collect::<Vec<_>>())
+        .collect()
+}
+
 #[test]
 fn shipped_genomes_carry_the_settings_their_saved_files_resolve_to() {
     let genomes = shipped::genomes();
@@ -60,22 +82,7 @@ fn the_labs_table_1_is_the_clis_for_the_same_genome() {
         .unwrap()
         .run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false))
         .unwrap();
-    let tmp = tempfile::tempdir().unwrap();
-    let csv = tmp.path().join("t1.csv");
-    let out = super::support::mimic()
-        .args(["post-eval", "individual", "--reps", "20", "--quiet", "--threads", "1", "--genome"])
-        .arg(saved_path(&g.name))
-        .arg("--csv")
-        .arg(&csv)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let cli: Vec<f64> = text
-        .lines()
-        .skip(1)
-        .flat_map(|l| l.split(',').skip(1).take(3).map(|v| v.parse::<f64>().unwrap()).collect::<Vec<_>>())
-        .collect();
+    let cli = cli_table1(&g.name, &[]);
     let lab: Vec<f64> = t.ours[0].values.iter().map(|v| v.unwrap()).collect();
     assert_eq!(lab, cli, "S, E1, E2 of F then B, bit for bit");
     // The table names the settings its numbers were computed under.
@@ -105,22 +112,7 @@ fn the_battery_seed_is_the_clis_seed() {
             .run(&Mutex::new(JobProgress::default()), &AtomicBool::new(false))
             .unwrap()
     };
-    let tmp = tempfile::tempdir().unwrap();
-    let csv = tmp.path().join("t1.csv");
-    let out = super::support::mimic()
-        .args(["post-eval", "individual", "--reps", "20", "--seed", "7022", "--quiet", "--threads", "1", "--genome"])
-        .arg(saved_path(&g.name))
-        .arg("--csv")
-        .arg(&csv)
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let cli: Vec<f64> = text
-        .lines()
-        .skip(1)
-        .flat_map(|l| l.split(',').skip(1).take(3).map(|v| v.parse::<f64>().unwrap()).collect::<Vec<_>>())
-        .collect();
+    let cli = cli_table1(&g.name, &["--seed", "7022"]);
     let t = lab(7022);
     assert_eq!(t.ours[0].values.iter().map(|v| v.unwrap()).collect::<Vec<_>>(), cli);
     assert!(t.about.contains("· 20 repetitions · seed 7022 ·"), "{}", t.about);
