@@ -2,8 +2,8 @@
 //! runtime must carry out (start a run, attach, launch a battery) are queued in
 //! `requests`, so every key can be tested on an `App` without a terminal.
 
+use super::dialog::{Dialog, Menu};
 use super::evolution::EvoMsg;
-use super::forms::{Dialog, Menu};
 use super::job::JobProgress;
 use super::layout::{PaneKind, PaneLayout};
 use super::results::{TableKind, TableView};
@@ -385,12 +385,12 @@ impl App {
             // A battery's work is in this process only: quitting loses it, so ask.
             self.help = false;
             let name = if j.name.is_empty() { "the battery".to_string() } else { j.name.clone() };
-            self.dialog = Some(super::forms::Dialog::Ask(super::forms::Ask::QuitBattery(name)));
+            self.dialog = Some(super::dialog::Dialog::Ask(super::dialog::Ask::QuitBattery(name)));
         } else if alive.is_empty() {
             self.quit = true;
         } else {
             self.help = false;
-            self.dialog = Some(super::forms::Dialog::Ask(super::forms::Ask::Quit(alive)));
+            self.dialog = Some(super::dialog::Dialog::Ask(super::dialog::Ask::Quit(alive)));
         }
     }
 

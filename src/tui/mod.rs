@@ -17,15 +17,15 @@
 pub mod app;
 pub mod background;
 pub mod batteries;
-pub mod dialogs;
+pub mod dialog;
 pub mod event;
 pub mod evolution;
 pub mod export;
-pub mod forms;
 pub mod job;
 pub mod keyfile;
 pub mod keyname;
 pub mod keys;
+pub mod lab_forms;
 pub mod layout;
 pub mod panes;
 pub mod remember;
@@ -45,9 +45,9 @@ pub mod watch;
 mod tests;
 
 use app::{App, Request, RunCurve, RunState};
+use dialog::Dialog;
 use event::Event;
 use evolution::OwnRun;
-use forms::Dialog;
 use mimic::evolve::run::RunSpec;
 use mimic::{Config, Error, Result};
 use std::io::Write;

@@ -2,7 +2,7 @@
 //! changes and queued requests; nothing here draws or starts threads.
 
 use super::*;
-use crate::tui::forms::{Ask, FormKind};
+use crate::tui::dialog::{Ask, FormKind};
 use crate::tui::keyname::key_name;
 use crate::tui::keys::{is_text, Action, DialogKind};
 
@@ -137,7 +137,7 @@ impl App {
             }
             (Dialog::Form(f), a) => {
                 let changed = f.act(a);
-                crate::tui::dialogs::keep_light_fitting(f, a != A::ChoicePrev);
+                crate::tui::lab_forms::keep_light_fitting(f, a != A::ChoicePrev);
                 return changed;
             }
             (Dialog::Ask(Ask::Quit(_)), A::QuitStop) => self.quit = true,

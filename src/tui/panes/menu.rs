@@ -1,7 +1,7 @@
 //! Dialogs drawn over the panes: the menu, forms (selected field REVERSED) and messages.
 
 use crate::tui::app::App;
-use crate::tui::forms::{Ask, Dialog};
+use crate::tui::dialog::{Ask, Dialog};
 use crate::tui::keys::Action as A;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;

@@ -4,7 +4,7 @@
 
 use super::support::{code, k, lab, lab_with_own_run, screen};
 use crate::tui::app::App;
-use crate::tui::forms::Dialog;
+use crate::tui::dialog::Dialog;
 use crate::tui::keyname::{key_name, normal};
 use crate::tui::keys::{Action, DialogKind, KeyMap, Scope, ACTIONS, ROWS};
 use crate::tui::layout::PaneKind;

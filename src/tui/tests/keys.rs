@@ -2,7 +2,7 @@
 
 use super::support::{code, curve, k, lab, lab_with_own_run, screen};
 use crate::tui::app::{Request, RunState};
-use crate::tui::forms::{Ask, Dialog};
+use crate::tui::dialog::{Ask, Dialog};
 use crate::tui::layout::PaneKind;
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 

@@ -6,7 +6,7 @@
 
 use super::support::{code, curve, k, lab, screen};
 use crate::tui::app::{Request, RunState};
-use crate::tui::forms::Dialog;
+use crate::tui::dialog::Dialog;
 use crate::tui::layout::PaneKind;
 use crate::tui::results::{Row, TableKind, TableView};
 use crate::tui::theme::Depth;

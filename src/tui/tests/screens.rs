@@ -1,7 +1,7 @@
 //! Screen snapshots of every pane and every shipped layout at 80×24 and 160×48.
 
 use super::support::{lab, screen, text};
-use crate::tui::forms::{Dialog, Menu};
+use crate::tui::dialog::{Dialog, Menu};
 use crate::tui::keys::Action;
 use crate::tui::layout::PaneKind;
 use crate::tui::panes;

@@ -5,7 +5,7 @@
 use super::support::{lab, screen};
 use crate::tui::app::{App, Request};
 use crate::tui::batteries::{self, Battery};
-use crate::tui::forms::Dialog;
+use crate::tui::dialog::Dialog;
 use crate::tui::job::JobProgress;
 use crate::tui::keys::Action;
 use crate::tui::layout::PaneKind;

@@ -1,5 +1,7 @@
-//! Dialogs: menus (pick one action), forms (choices and numbers, edited with ←→ and
-//! digits; text for paths) and messages. They only collect answers; `app.rs` acts.
+//! What a dialog is: menus (pick one action), forms (choices and numbers, edited with ←→
+//! and digits; text for paths), questions and messages, and how each edits under a key.
+//! They only collect answers; which forms the lab has, and what it does with their
+//! answers, is `lab_forms.rs`.
 
 use super::keys::{Action, DialogKind, KeyMap};
 use crossterm::event::{KeyCode, KeyEvent};

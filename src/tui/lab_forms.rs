@@ -1,8 +1,9 @@
-//! The lab's forms: what each asks, and what the app does with the answers.
+//! The lab's forms: what each asks (its fields and their defaults), and what the app does
+//! with the answers. The form widget itself is `dialog.rs`.
 
 use super::app::{App, Request};
 use super::batteries::Battery;
-use super::forms::{
+use super::dialog::{
     AttachField, BatteryField, Choices, Dialog, EvolveField, Field, FieldId, Form, FormKind, TrialField,
 };
 use super::shipped::NamedGenome;
@@ -77,7 +78,7 @@ pub fn keep_light_fitting(f: &mut Form, forward: bool) {
     }
     let social = matches!(f.pick::<TrialChoice>(TrialField::Trial), TrialChoice::Social(_));
     let Some(field) = f.fields.iter_mut().find(|x| x.id == FieldId::Trial(TrialField::Light)) else { return };
-    if let super::forms::Value::Choice { sel, .. } = &mut field.value {
+    if let super::dialog::Value::Choice { sel, .. } = &mut field.value {
         let n = LightChoice::ALL.len();
         for _ in 0..n {
             if matches!(LightChoice::ALL[*sel], LightChoice::Social(_)) == social {
