@@ -1,7 +1,8 @@
 //! The lab: `mimic` with no arguments. The core computes; this module asks and draws.
 //!
 //! Threads (after bottom): input, tick, the history watcher, evolution runs and one
-//! battery job all send one `Event` enum down one channel; the loop below blocks on it,
+//! battery job all send one `Event` enum down one channel; `event_loop` below blocks on it
+//! (its steps are `session.rs`, the requests it serves `requests.rs`),
 //! updates the `App` and redraws only when something changed, at most ~10 frames a
 //! second, each inside a synchronized update.
 //!
@@ -30,8 +31,10 @@ pub mod layout;
 pub mod panes;
 pub mod remember;
 pub mod render;
+pub mod requests;
 pub mod results;
 pub mod saved_results;
+pub mod session;
 pub mod shipped;
 pub mod shipped_results;
 pub mod social;
@@ -44,16 +47,10 @@ pub mod watch;
 #[cfg(test)]
 mod tests;
 
-use app::{App, Request, RunCurve, RunState};
+use app::App;
 use dialog::Dialog;
-use event::Event;
-use evolution::OwnRun;
-use mimic::evolve::run::RunSpec;
-use mimic::{Config, Error, Result};
-use std::io::Write;
+use mimic::{Error, Result};
 use std::path::PathBuf;
-use std::sync::mpsc;
-use std::time::{Duration, Instant};
 
 #[derive(Clone, Debug, Default)]
 pub struct Options {
@@ -186,6 +183,8 @@ pub fn run(opts: Options) -> Result<()> {
     r
 }
 
+/// The lab's event loop: each turn draws when due, waits for one event, applies it to the
+/// `App` and serves what the app asked for; a quit (or a signal) winds the session down.
 fn event_loop(
     term: &mut terminal::Term,
     app: &mut App,
@@ -193,240 +192,28 @@ fn event_loop(
     bytes: std::sync::Arc<std::sync::atomic::AtomicU64>,
     notes: &mut Vec<String>,
 ) -> Result<()> {
-    let (tx, rx) = mpsc::channel::<Event>();
-    event::spawn_input(tx.clone());
-    event::spawn_tick(tx.clone());
-    event::spawn_signals(tx.clone()).map_err(|e| Error::system(format!("cannot watch for signals: {e}")))?;
-    let mut signalled = None;
-    let (watch_tx, watch_rx) = mpsc::channel::<PathBuf>();
-    let txw = tx.clone();
-    watch::spawn(watch_rx, move |u, st| {
-        (u.is_empty() || txw.send(Event::History(u)).is_ok()) && (st.is_empty() || txw.send(Event::Status(st)).is_ok())
-    });
-    for d in &opts.attach {
-        let _ = watch_tx.send(d.clone());
-    }
-    // The lab's own runs dir is watched from the start: the runs of earlier sessions are
-    // listed with their state (running if a process holds its lock — a detached run —,
-    // stopped, done, error), so the directory itself is the lab's index of its runs and
-    // no other index file is kept. (A dir with no run yet is not watched; each run
-    // started here is added as it is made.)
-    let runs_base = opts.out.clone().unwrap_or_else(evolution::default_runs_dir);
-    if runs_base.is_dir() {
-        let _ = watch_tx.send(runs_base.clone());
-    }
-    let txj = tx.clone();
-    let jobs = job::SingleJob::new(Box::new(move |n, r| {
-        let _ = txj.send(Event::JobDone(n, r));
-    }));
-    let mut own: Vec<OwnRun> = vec![];
-    // The last battery started, as a background process would run it (quit, then `d`).
-    let mut battery: Option<background::Handoff> = None;
-    let mut stats = std::env::var_os("MIMIC_TTY_STATS").and_then(|p| std::fs::File::create(p).ok());
-    let t0 = Instant::now();
-    let mut ticks = 0u64;
-    let mut dirty = true;
-    let mut last_draw: Option<Instant> = None;
-    let io = |e: std::io::Error| Error::system(format!("terminal: {e}"));
+    let mut s = session::Session::start(opts, bytes)?;
     loop {
-        if dirty && last_draw.is_none_or(|t| t.elapsed() >= event::TICK.mul_f64(0.9)) {
-            terminal::frame(term, |f| render::draw(app, f.area(), f.buffer_mut())).map_err(io)?;
-            dirty = false;
-            last_draw = Some(Instant::now());
-        }
-        let Ok(ev) = rx.recv() else { break };
-        dirty |= match ev {
-            Event::Key(k) => app.key(k),
-            Event::Mouse(m) => app.mouse(m),
-            Event::Resize => true,
-            Event::Signal(s) => {
-                signalled = Some(s);
-                app.quit = true;
-                false
-            }
-            Event::Tick => {
-                ticks += 1;
-                if let (Some(f), true) = (stats.as_mut(), ticks.is_multiple_of(10)) {
-                    let b = bytes.load(std::sync::atomic::Ordering::Relaxed);
-                    let _ = writeln!(f, "{:.1} {b}", t0.elapsed().as_secs_f64());
-                }
-                let p = jobs.is_running().then(|| jobs.progress.lock().unwrap().clone());
-                app.tick() | app.set_job(p)
-            }
-            Event::Evolution(id, m) => app.on_evolution(id, m),
-            Event::History(u) => app.on_history(u),
-            Event::Status(s) => app.on_status(s),
-            Event::JobDone(n, r) => {
-                if let Ok(t) = &r {
-                    save_result(opts, t, app);
-                }
-                app.on_job_done(n, r)
-            }
-        };
-        let reqs: Vec<Request> = app.requests.drain(..).collect();
-        for req in reqs {
-            dirty = true;
-            match req {
-                Request::StartRun { phase, seed, generations, threads, seed_genome } => {
-                    let spec = RunSpec {
-                        phase,
-                        seed,
-                        generations,
-                        config: Config::default(),
-                        seed_genome: seed_genome.map(|i| app.genomes[i].file.clone()),
-                    };
-                    let dir = evolution::fresh_dir(&runs_base, &spec);
-                    let id = own.len();
-                    let txe = tx.clone();
-                    match OwnRun::start(dir.clone(), &spec, threads, move |m| {
-                        let _ = txe.send(Event::Evolution(id, m));
-                    }) {
-                        Ok(r) => {
-                            own.push(r);
-                            let label = dir.file_name().map_or("run".into(), |n| n.to_string_lossy().into_owned());
-                            app.runs.push(RunCurve {
-                                label,
-                                dir: Some(dir.clone()),
-                                phase,
-                                generations,
-                                rows: vec![],
-                                state: RunState::Running,
-                                eta_seconds: None,
-                                own: Some(id),
-                                status: None,
-                            });
-                            app.run_sel = app.runs.len() - 1;
-                            // Its Runs row: the same status as an attached run's.
-                            let _ = watch_tx.send(dir.clone());
-                            app.notice = Some(format!("evolving in {}", dir.display()));
-                        }
-                        Err(e) => app.dialog = Some(Dialog::Message(e.to_string())),
-                    }
-                }
-                Request::Attach(p) => {
-                    app.notice = Some(format!("watching {}", p.display()));
-                    let _ = watch_tx.send(p);
-                }
-                Request::StopRun(id) => {
-                    if let Some(r) = own.get(id) {
-                        r.stop();
-                    }
-                }
-                Request::SignalRun { dir, pid } => {
-                    app.notice = Some(match mimic::evolve::stop::stop(&dir, pid) {
-                        Ok(()) => format!("sent SIGTERM to pid {pid}: {} stops after this generation", dir.display()),
-                        Err(e) => e.to_string(),
-                    });
-                }
-                Request::ResumeRun(dir) => {
-                    let id = own.len();
-                    let txe = tx.clone();
-                    // One thread, as the `e` form's default (results do not depend on it).
-                    match OwnRun::resume(dir.clone(), 1, move |m| {
-                        let _ = txe.send(Event::Evolution(id, m));
-                    }) {
-                        Ok(r) => {
-                            own.push(r);
-                            app.mark_own(&dir, id);
-                            let _ = watch_tx.send(dir.clone());
-                            app.notice = Some(format!("resumed {}", dir.display()));
-                        }
-                        Err(e) => app.notice = Some(e.to_string()),
-                    }
-                }
-                Request::Battery { kind, genome, reps, demonstrator, seed } => {
-                    let g = &app.genomes[genome.min(app.genomes.len() - 1)];
-                    match batteries::make(kind, g, reps, demonstrator, seed) {
-                        Ok(j) => {
-                            jobs.spawn(j);
-                            battery = Some(background::Handoff::new(kind, g, reps, demonstrator, seed));
-                        }
-                        Err(e) => app.dialog = Some(Dialog::Message(e)),
-                    }
-                }
-                Request::CancelJob => jobs.cancel(),
-                Request::Export(i) => {
-                    let g = &app.genomes[i.min(app.genomes.len() - 1)];
-                    app.notice = Some(match export::write(&data_base(opts).join("exports"), g) {
-                        Ok(said) => said,
-                        Err(e) => format!("could not export {}: {e}", g.name),
-                    });
-                }
-            }
-        }
+        s.draw_if_due(term, app)?;
+        let Some(ev) = s.next_event() else { break };
+        s.apply(app, ev);
+        s.serve_requests(app);
         if app.quit {
             break;
         }
     }
-    // Quitting loses nothing: each run stops at its next generation boundary (or, on `s`
-    // or a signal, is left mid-generation after 3 s, its last checkpoint intact) and
-    // resumes with `R` in the lab or `mimic evolve --resume`. On `d` (detach) the lab
-    // waits for each live run's checkpoint, so that its lock is free, and hands it to a
-    // detached `mimic evolve --resume DIR`.
-    let detach = app.detach && signalled.is_none();
-    let alive: Vec<usize> = (0..own.len()).filter(|&i| !own[i].finished() && !own[i].stopping()).collect();
-    for r in &own {
-        r.stop();
-    }
-    if detach && !alive.is_empty() {
-        app.dialog = None;
-        app.help = false;
-        app.notice = Some(format!("detaching: waiting for {} run(s) to reach a checkpoint…", alive.len()));
-        let _ = terminal::frame(term, |f| render::draw(app, f.area(), f.buffer_mut()));
-    }
-    let wait = Duration::from_secs(if detach { 600 } else { 3 });
-    let deadline = Instant::now() + wait;
-    for r in &mut own {
-        r.stop_and_wait(deadline.saturating_duration_since(Instant::now()));
-    }
-    for &i in &alive {
-        let r = &own[i];
-        let d = r.dir.display();
-        if !r.stopped_at_checkpoint() {
-            if !r.finished() {
-                notes.push(format!("{d}: left mid-generation, its last checkpoint intact: mimic evolve --resume {d}"));
-            }
-        } else if detach {
-            match evolution::detach(&r.dir, r.threads) {
-                Ok(pid) => notes
-                    .push(format!("{d}: goes on in the background (pid {pid}, log in evolve.log): mimic status {d}")),
-                Err(e) => notes.push(format!("{e}; resume it with mimic evolve --resume {d}")),
-            }
-        } else {
-            notes.push(format!("{d}: stopped at a checkpoint: R in the lab's Runs pane or mimic evolve --resume {d}"));
-        }
-    }
-    jobs.cancel();
-    // A battery still running when the user chose to detach goes on in its own process,
-    // from its first repetition (the lab's partial counts go with the lab).
-    if let (true, Some(_), Some(h)) = (detach, &app.job, battery) {
-        let base = data_base(opts);
-        notes.push(match background::write(&base, &h).and_then(|f| background::spawn(&f).map(|p| (f, p))) {
-            Ok((f, (pid, log))) => format!(
-                "{}: finishes in the background (pid {pid}, log {}); the next lab shows its table (or: mimic tui --finish-battery {})",
-                h.battery.name(),
-                log.display(),
-                f.display()
-            ),
-            Err(e) => format!("{}: could not go on in the background: {e}", h.battery.name()),
-        });
-    }
-    // Ended by a signal: the caller restores the terminal, and the exit says so (75).
-    match signalled {
-        Some(_) => Err(Error::Stopped),
-        None => Ok(()),
-    }
+    s.wind_down(term, app, notes)
 }
 
 /// Where the lab keeps what it makes: `--out`, else the user's data dir.
-fn data_base(opts: &Options) -> PathBuf {
+pub(crate) fn data_base(opts: &Options) -> PathBuf {
     opts.out
         .clone()
         .or_else(|| project_dirs().map(|d| d.data_dir().to_path_buf()))
         .unwrap_or_else(|| PathBuf::from("."))
 }
 
-fn save_result(opts: &Options, t: &results::TableView, app: &mut App) {
+pub(crate) fn save_result(opts: &Options, t: &results::TableView, app: &mut App) {
     let secs = mimic::io::unix_now();
     if let Err(e) = saved_results::save(&data_base(opts), t, secs) {
         app.notice = Some(format!("could not save the result: {e}"));
