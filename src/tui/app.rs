@@ -6,6 +6,7 @@ use super::dialog::{Dialog, Menu};
 use super::evolution::EvoMsg;
 use super::job::JobProgress;
 use super::layout::{PaneKind, PaneLayout};
+use super::panes::table::TablesView;
 use super::results::{TableKind, TableView};
 use super::shipped::NamedGenome;
 use super::stepper::{self, Stepper, TrialSpec};
@@ -179,12 +180,8 @@ pub struct App {
     pub stepper: Stepper,
     pub runs: Vec<RunCurve>,
     pub run_sel: usize,
-    pub tables: Vec<TableView>,
-    pub table_sel: usize,
-    /// First body line of the selected table shown (long tables: the sweeps' 30 rows).
-    pub table_scroll: usize,
-    /// The largest useful `table_scroll`, as the last frame found it (the keys clamp to it).
-    pub table_scroll_max: std::cell::Cell<usize>,
+    /// The Tables pane (or pop-up): the tables and which is shown.
+    pub tables: TablesView,
     pub job: Option<JobProgress>,
     pub layouts: Vec<PaneLayout>,
     pub layout: usize,
@@ -212,9 +209,6 @@ pub struct App {
     /// headless `mimic evolve --resume`) instead of stopping them.
     pub detach: bool,
     pub requests: Vec<Request>,
-    /// The Tables pane as a pop-up over any layout (`T`; opened by a battery when the
-    /// layout has no Tables pane, and kept until dismissed).
-    pub tables_popup: bool,
     /// The screen the last frame was drawn on (the mouse finds panes in it).
     pub screen: std::cell::Cell<ratatui::layout::Rect>,
     /// Directories attached before, newest first (remembered from one lab to the next);
@@ -240,13 +234,7 @@ impl App {
             stepper: s,
             runs: vec![],
             run_sel: 0,
-            tables: [TableKind::Individual, TableKind::SocialAnti, TableKind::SocialPhoto]
-                .into_iter()
-                .map(TableView::empty)
-                .collect(),
-            table_sel: 0,
-            table_scroll: 0,
-            table_scroll_max: std::cell::Cell::new(0),
+            tables: TablesView::new(),
             job: None,
             layouts,
             layout: 0,
@@ -266,7 +254,6 @@ impl App {
             quit: false,
             detach: false,
             requests: vec![],
-            tables_popup: false,
             screen: std::cell::Cell::new(ratatui::layout::Rect::default()),
             recent: vec![],
             keys: Default::default(),
@@ -289,12 +276,9 @@ impl App {
 
     /// Shows the table of `kind` (the Tables pane, or the pop-up when the layout has none).
     pub fn show_table(&mut self, kind: TableKind) {
-        if let Some(i) = self.tables.iter().position(|t| t.kind == kind) {
-            self.table_sel = i;
-            self.table_scroll = 0;
-        }
+        self.tables.select(kind);
         if !self.current_layout().panes().contains(&PaneKind::Tables) {
-            self.tables_popup = true;
+            self.tables.popup = true;
         }
     }
 
@@ -310,7 +294,7 @@ impl App {
             },
             None => View {
                 runs: &self.runs,
-                tables: &self.tables,
+                tables: &self.tables.all,
                 records: &self.stepper.records,
                 segs: &self.stepper.segs,
                 cursor: self.stepper.cursor,
@@ -493,26 +477,12 @@ impl App {
         self.frozen.is_none()
     }
 
-    /// Shows `t` in the table of its kind (a kind not shown yet, like the sweeps, gets
-    /// its own); returns that table's index.
-    pub fn put_table(&mut self, t: TableView) -> usize {
-        let i = match self.tables.iter().position(|x| x.kind == t.kind) {
-            Some(i) => i,
-            None => {
-                self.tables.push(TableView::empty(t.kind));
-                self.tables.len() - 1
-            }
-        };
-        self.tables[i] = t;
-        i
-    }
-
     pub fn on_job_done(&mut self, name: String, r: Result<TableView, String>) -> bool {
         self.job = None;
         match r {
             Ok(t) => {
                 let kind = t.kind;
-                self.put_table(t);
+                self.tables.put(t);
                 self.show_table(kind);
                 self.notice = Some(format!("{name}: done"));
             }

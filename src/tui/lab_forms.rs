@@ -346,8 +346,8 @@ impl App {
                 }
                 self.dialog = None;
                 // Its progress, then its table, in view whatever the layout.
-                if !self.tables.iter().any(|t| t.kind == b.table()) {
-                    self.put_table(super::results::TableView::empty(b.table()));
+                if !self.tables.all.iter().any(|t| t.kind == b.table()) {
+                    self.tables.put(super::results::TableView::empty(b.table()));
                 }
                 self.show_table(b.table());
                 self.requests.push(Request::Battery {

@@ -90,7 +90,7 @@ pub fn build_app(opts: &Options) -> Result<App> {
     app.keys = keys;
     let (saved, bad) = saved_results::load_latest(&data_base(opts));
     for t in saved {
-        app.put_table(t);
+        app.tables.put(t);
     }
     errors.extend(bad);
     if let Some(p) = &opts.remember {

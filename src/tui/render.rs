@@ -45,10 +45,10 @@ fn draw_all(app: &App, area: Rect, buf: &mut Buffer) {
     let view = app.view();
     let focus = app.focus.min(app.current_layout().panes().len() - 1);
     for (i, (kind, r)) in app.current_layout().split(main).into_iter().enumerate() {
-        panes::draw(kind, app, &view, r, buf, i == focus && !app.tables_popup);
+        panes::draw(kind, app, &view, r, buf, i == focus && !app.tables.popup);
     }
     panes::status::draw(app, status, buf);
-    if app.tables_popup {
+    if app.tables.popup {
         let r = popup_area(main);
         Clear.render(r, buf);
         panes::draw(PaneKind::Tables, app, &view, r, buf, true);

@@ -12,7 +12,7 @@ impl App {
             Some(_) => None,
             None => Some(Frozen {
                 runs: self.runs.clone(),
-                tables: self.tables.clone(),
+                tables: self.tables.all.clone(),
                 records: self.stepper.records[..=self.stepper.cursor].to_vec(),
                 segs: self.stepper.segs[..=self.stepper.cursor].to_vec(),
                 info: self.stepper.info.clone(),
@@ -75,9 +75,9 @@ impl App {
             return true;
         }
         // The tables pop-up takes the Tables pane's keys; Close (Esc) or Tables (T) closes it.
-        if self.tables_popup {
+        if self.tables.popup {
             if self.keys.is(k, Action::Close) || self.keys.is(k, Action::Tables) {
-                self.tables_popup = false;
+                self.tables.popup = false;
                 return true;
             }
             if let Some(a) = self.keys.in_pane(k, PaneKind::Tables) {
@@ -199,7 +199,7 @@ impl App {
         let key = key_name(k);
         let panes = self.current_layout().panes();
         if let [p] = owners[..] {
-            if panes.contains(&p) || (p == PaneKind::Tables && self.tables_popup) {
+            if panes.contains(&p) || (p == PaneKind::Tables && self.tables.popup) {
                 let Some(a) = self.keys.in_pane(k, p) else { return false };
                 if a == Action::Filter {
                     // The filter takes the keys typed next, in its own pane.
@@ -239,11 +239,11 @@ impl App {
         if self.help || self.dialog.is_some() {
             return false;
         }
-        if self.tables_popup {
+        if self.tables.popup {
             let r = crate::tui::render::popup_area(main);
             return match m.kind {
                 MouseEventKind::Down(MouseButton::Left) if !inside(r) => {
-                    self.tables_popup = false;
+                    self.tables.popup = false;
                     true
                 }
                 MouseEventKind::ScrollDown => self.pane_action(PaneKind::Tables, Action::ScrollDown),
@@ -431,7 +431,7 @@ impl App {
             Action::Menu => self.dialog = Some(Dialog::Menu(Menu::main(&self.keys))),
             Action::Tables => match self.current_layout().panes().iter().position(|&p| p == PaneKind::Tables) {
                 Some(i) => self.focus = i,
-                None => self.tables_popup = true,
+                None => self.tables.popup = true,
             },
             Action::Aggregate => {
                 let (_, drawn) = crate::tui::panes::fitness::drawn_runs(&self.runs, self.run_sel, &self.runs_view);
@@ -550,18 +550,7 @@ impl App {
             (PaneKind::Runs, A::Resume) => self.resume_selected(),
             (PaneKind::Runs, A::SelectDown) => self.move_in_runs(1),
             (PaneKind::Runs, A::SelectUp) => self.move_in_runs(-1),
-            (PaneKind::Tables, A::ScrollDown) => {
-                self.table_scroll = (self.table_scroll + 5).min(self.table_scroll_max.get())
-            }
-            (PaneKind::Tables, A::ScrollUp) => self.table_scroll = self.table_scroll.saturating_sub(5),
-            (PaneKind::Tables, A::SelectDown) => {
-                self.table_sel = (self.table_sel + 1) % self.tables.len();
-                self.table_scroll = 0;
-            }
-            (PaneKind::Tables, A::SelectUp) => {
-                self.table_sel = (self.table_sel + self.tables.len() - 1) % self.tables.len();
-                self.table_scroll = 0;
-            }
+            (PaneKind::Tables, a) => return self.tables.act(a),
             _ => return false,
         }
         true

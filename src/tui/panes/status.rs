@@ -97,7 +97,7 @@ pub fn draw(app: &App, area: Rect, buf: &mut Buffer) {
         }
         None => {
             let mut hints = format!("│ {}:help", app.keys.hint_keys(&HINTS[0]));
-            let pane = if app.tables_popup { crate::tui::layout::PaneKind::Tables } else { app.focused() };
+            let pane = if app.tables.popup { crate::tui::layout::PaneKind::Tables } else { app.focused() };
             let own = pane_hints(pane);
             let head = format!(" {}:", pane.title());
             if hints.chars().count() + head.chars().count() <= room {

@@ -8,13 +8,88 @@
 use super::frame;
 use crate::tui::app::{App, View};
 use crate::tui::keys::Action;
-use crate::tui::results::{legend, paper, paper_note, Row, TableView};
+use crate::tui::results::{legend, paper, paper_note, Row, TableKind, TableView};
 use mimic::task::Facing;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{LineGauge, Paragraph, Widget, Wrap};
+
+/// The Tables pane's state: every table (one per kind, the empty ones too), which is
+/// shown, how far it is scrolled, and whether it floats over a layout without the pane.
+pub struct TablesView {
+    pub all: Vec<TableView>,
+    pub sel: usize,
+    /// First body line of the selected table shown (long tables: the sweeps' 30 rows).
+    pub scroll: usize,
+    /// The largest useful `scroll`, as the last frame found it (the keys clamp to it).
+    pub scroll_max: std::cell::Cell<usize>,
+    /// The pane as a pop-up over any layout (`T`; opened by a battery when the layout has
+    /// no Tables pane, and kept until dismissed).
+    pub popup: bool,
+}
+
+impl TablesView {
+    /// The three tables of the paper, empty until a battery fills them.
+    pub fn new() -> TablesView {
+        TablesView {
+            all: [TableKind::Individual, TableKind::SocialAnti, TableKind::SocialPhoto]
+                .into_iter()
+                .map(TableView::empty)
+                .collect(),
+            sel: 0,
+            scroll: 0,
+            scroll_max: std::cell::Cell::new(0),
+            popup: false,
+        }
+    }
+
+    /// Selects the table of `kind`, at its top; false if there is none.
+    pub fn select(&mut self, kind: TableKind) -> bool {
+        match self.all.iter().position(|t| t.kind == kind) {
+            Some(i) => {
+                self.sel = i;
+                self.scroll = 0;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Shows `t` in the table of its kind (a kind not shown yet, like the sweeps, gets
+    /// its own); returns that table's index.
+    pub fn put(&mut self, t: TableView) -> usize {
+        let i = match self.all.iter().position(|x| x.kind == t.kind) {
+            Some(i) => i,
+            None => {
+                self.all.push(TableView::empty(t.kind));
+                self.all.len() - 1
+            }
+        };
+        self.all[i] = t;
+        i
+    }
+
+    /// The pane's own action `a` (scroll by 5 lines, pick the next or previous table);
+    /// false if it has no use for it.
+    pub fn act(&mut self, a: Action) -> bool {
+        match a {
+            Action::ScrollDown => self.scroll = (self.scroll + 5).min(self.scroll_max.get()),
+            Action::ScrollUp => self.scroll = self.scroll.saturating_sub(5),
+            Action::SelectDown => {
+                self.sel = (self.sel + 1) % self.all.len();
+                self.scroll = 0;
+            }
+            Action::SelectUp => {
+                self.sel = (self.sel + self.all.len() - 1) % self.all.len();
+                self.scroll = 0;
+            }
+            _ => return false,
+        }
+        true
+    }
+}
 
 const CELL: usize = 7;
 /// The narrowest label column.
@@ -98,10 +173,10 @@ fn section(lines: &mut Vec<Line<'static>>, t: &TableView, c: &Cols, width: usize
 
 pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool) {
     let t = app.theme;
-    let tv = &view.tables[app.table_sel.min(view.tables.len() - 1)];
+    let tv = &view.tables[app.tables.sel.min(view.tables.len() - 1)];
     let k = |a| app.keys.name(a);
     let jk = format!("{}/{}", k(Action::SelectDown), k(Action::SelectUp));
-    let title = |more: &str| format!("{more}{}  ({}/{} {jk})", tv.kind.title(), app.table_sel + 1, view.tables.len());
+    let title = |more: &str| format!("{more}{}  ({}/{} {jk})", tv.kind.title(), app.tables.sel + 1, view.tables.len());
     let mut inner = frame(app, "Tables", title(""), area, focused).inner(area);
     if inner.height == 0 {
         frame(app, "Tables", title(""), area, focused).render(area, buf);
@@ -173,8 +248,8 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     // The two header lines stay; the body scrolls when it does not fit.
     let room = (inner.height as usize).saturating_sub(fixed);
     let max = (lines.len() - fixed).saturating_sub(room);
-    app.table_scroll_max.set(max);
-    let from = app.table_scroll.min(max);
+    app.tables.scroll_max.set(max);
+    let from = app.tables.scroll.min(max);
     let (up, down) = if app.ascii { ("^", "v") } else { ("▲", "▼") };
     let more = match (from > 0, from < max) {
         (false, false) => String::new(),

@@ -18,7 +18,7 @@ fn state(a: &App) -> String {
             (a.help, &a.dialog, a.focus, a.layout, a.quit, a.detach, &a.notice, &a.requests),
             (a.stepper.cursor, a.stepper.playing, a.stepper.speed, &a.stepper.spec, a.stepper.records.len()),
             (&a.arena, &a.neurons, &a.runs_view, a.fitness_dots, a.fitness_aggregate, a.run_sel),
-            (a.table_sel, a.table_scroll, a.frozen.is_some(), a.tables_popup, a.note_scroll),
+            (a.tables.sel, a.tables.scroll, a.frozen.is_some(), a.tables.popup, a.note_scroll),
         )
     )
 }
@@ -41,8 +41,8 @@ fn lab_for(a: Action, pane: PaneKind) -> App {
         Action::CancelBattery => {
             app.job = Some(crate::tui::job::JobProgress { name: "T1".into(), done: 1, total: 9, ..Default::default() })
         }
-        Action::ScrollDown => app.table_scroll_max.set(10),
-        Action::ScrollUp => app.table_scroll = 5,
+        Action::ScrollDown => app.tables.scroll_max.set(10),
+        Action::ScrollUp => app.tables.scroll = 5,
         Action::StepBack | Action::PrevSegment => app.stepper.cursor = 40,
         Action::Slower => app.stepper.speed = 2,
         _ => {}

@@ -383,7 +383,7 @@ fn a_long_table_scrolls_with_pgdn_and_stops_at_its_end() {
     let rows = (1..=30)
         .map(|l| Row { label: format!("L {l}"), values: vec![Some(l as f64 / 30.0); 4], ..Default::default() })
         .collect();
-    a.table_sel = a.put_table(TableView { kind: TableKind::SweepAnti, about: "sweep".into(), ours: rows });
+    a.tables.sel = a.tables.put(TableView { kind: TableKind::SweepAnti, about: "sweep".into(), ours: rows });
     a.key(k('l')); // the monitor layout: the Tables pane along the bottom
     while a.focused() != PaneKind::Tables {
         a.key(code(KeyCode::Tab));
@@ -394,15 +394,15 @@ fn a_long_table_scrolls_with_pgdn_and_stops_at_its_end() {
         a.key(code(KeyCode::PageDown));
         screen(&a, 80, 24);
     }
-    let max = a.table_scroll_max.get();
-    assert!(max > 0 && a.table_scroll == max, "scroll {} of {max}", a.table_scroll);
+    let max = a.tables.scroll_max.get();
+    assert!(max > 0 && a.tables.scroll == max, "scroll {} of {max}", a.tables.scroll);
     let s = screen(&a, 80, 24);
     assert!(s.contains("▲PgUp") && !s.contains("▼") && s.contains("L 30"), "{s}");
     a.key(code(KeyCode::PageUp));
-    assert_eq!(a.table_scroll, max - 5);
+    assert_eq!(a.tables.scroll, max - 5);
     // Another table starts at its top.
     a.key(k('j'));
-    assert_eq!(a.table_scroll, 0);
+    assert_eq!(a.tables.scroll, 0);
 }
 
 /// Several problems at start-up (broken layout files, say) are each shown whole in the

@@ -43,7 +43,7 @@ fn a_battery_progress_and_table_stay_in_view_until_dismissed() {
             seed: 1,
         })
     );
-    assert!(a.tables_popup);
+    assert!(a.tables.popup);
     a.job = Some(crate::tui::job::JobProgress {
         name: "Table 1 (individual learning) · 7021/agent-1".into(),
         done: 300,
@@ -64,26 +64,26 @@ fn a_battery_progress_and_table_stay_in_view_until_dismissed() {
             ..Default::default()
         }],
     };
-    a.tables_popup = false; // dismissed while it ran: the result opens it again
+    a.tables.popup = false; // dismissed while it ran: the result opens it again
     a.on_job_done("Table 1 (individual learning) · 7021/agent-1".into(), Ok(t.clone()));
-    assert!(a.tables_popup);
+    assert!(a.tables.popup);
     for c in [' ', 'n', '.', 'z'] {
         a.key(k(c));
     }
     let s = screen(&a, 80, 24);
-    assert!(a.tables_popup && s.contains("0.123"), "{s}");
+    assert!(a.tables.popup && s.contains("0.123"), "{s}");
     a.key(code(KeyCode::Esc));
-    assert!(!a.tables_popup && !screen(&a, 80, 24).contains("0.123"));
+    assert!(!a.tables.popup && !screen(&a, 80, 24).contains("0.123"));
     a.key(k('T'));
-    assert!(a.tables_popup && screen(&a, 80, 24).contains("0.123"), "T opens it again");
+    assert!(a.tables.popup && screen(&a, 80, 24).contains("0.123"), "T opens it again");
     a.key(k('T'));
-    assert!(!a.tables_popup);
+    assert!(!a.tables.popup);
     // The monitor layout has a Tables pane: T focuses it, a result needs no pop-up.
     a.key(k('l'));
     a.key(k('T'));
     assert_eq!(a.focused(), PaneKind::Tables);
     a.on_job_done("x".into(), Ok(t));
-    assert!(!a.tables_popup);
+    assert!(!a.tables.popup);
 }
 
 /// Item 5: the shipped agent's published tables are shown without running anything —
@@ -92,7 +92,7 @@ fn a_battery_progress_and_table_stay_in_view_until_dismissed() {
 #[test]
 fn the_shipped_agents_tables_and_what_the_columns_mean() {
     let mut a = lab(false);
-    a.tables = [TableKind::Individual, TableKind::SocialAnti].into_iter().map(TableView::empty).collect();
+    a.tables.all = [TableKind::Individual, TableKind::SocialAnti].into_iter().map(TableView::empty).collect();
     a.key(k('T'));
     let s = screen(&a, 80, 24);
     for what in [
@@ -306,7 +306,7 @@ fn mouse_clicks_focus_and_pick_runs_and_the_wheel_scrolls() {
     click(&mut a, 10, 5, MouseEventKind::ScrollUp);
     assert!(a.arena.zoom > z);
     // The tables pop-up: the wheel scrolls it, a click outside closes it.
-    a.table_sel = a.put_table(TableView {
+    a.tables.sel = a.tables.put(TableView {
         kind: TableKind::SweepAnti,
         about: "sweep".into(),
         ours: (1..=30)
@@ -316,9 +316,9 @@ fn mouse_clicks_focus_and_pick_runs_and_the_wheel_scrolls() {
     a.key(k('T'));
     screen(&a, 80, 24);
     click(&mut a, 40, 10, MouseEventKind::ScrollDown);
-    assert!(a.table_scroll > 0);
+    assert!(a.tables.scroll > 0);
     click(&mut a, 0, 0, left);
-    assert!(!a.tables_popup);
+    assert!(!a.tables.popup);
 }
 
 /// Item 7: `--ascii` draws nothing but ASCII — box lines, arrows, `·`, `×`, the sun, the

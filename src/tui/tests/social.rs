@@ -167,7 +167,7 @@ fn a_battery_job_returns_its_table_in_the_papers_layout() {
         .unwrap()
         .run(&Mutex::new(Default::default()), &AtomicBool::new(false));
     app.on_job_done("Table 1 (individual learning)".into(), t);
-    assert!(app.tables_popup, "default layout has no Tables pane: the table opens as a pop-up");
+    assert!(app.tables.popup, "default layout has no Tables pane: the table opens as a pop-up");
     assert!(screen(&app, 80, 24).contains("2 repetitions"));
     app.key(crossterm::event::KeyEvent::from(crossterm::event::KeyCode::Esc));
     app.set_layout("monitor");

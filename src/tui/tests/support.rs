@@ -52,7 +52,7 @@ pub fn lab(ascii: bool) -> App {
     }
     app.runs.push(curve("phase1-seed7", 1, 60, 100, RunState::Running));
     app.runs.push(curve("replicate/run-03", 1, 100, 100, RunState::Done));
-    app.tables[0] = TableView {
+    app.tables.all[0] = TableView {
         kind: TableKind::Individual,
         about: "shipped/demo · 1000 repetitions".into(),
         ours: vec![Row {
