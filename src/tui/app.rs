@@ -6,6 +6,8 @@ use super::dialog::{Dialog, Menu};
 use super::evolution::EvoMsg;
 use super::job::JobProgress;
 use super::layout::{PaneKind, PaneLayout};
+use super::panes::arena::ArenaView;
+use super::panes::neurons::NeuronView;
 use super::panes::table::TablesView;
 use super::results::{TableKind, TableView};
 use super::shipped::NamedGenome;
@@ -136,23 +138,6 @@ pub enum Request {
     CancelJob,
     /// Export this genome (an index into `genomes`) as JSON, NPZ and C (`tui::export`).
     Export(usize),
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub struct NeuronView {
-    /// Firing rates σ(y+β) instead of cell potentials y.
-    pub rates: bool,
-    pub sel: usize,
-    pub enlarged: bool,
-    pub robot: usize,
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub struct ArenaView {
-    pub zoom: f64,
-    pub follow: bool,
-    /// The legend of the arena's marks (`i`).
-    pub legend: bool,
 }
 
 /// What the panes draw: the live state, or the snapshot `f` froze.

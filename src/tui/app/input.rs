@@ -517,20 +517,11 @@ impl App {
     fn pane_action(&mut self, pane: PaneKind, a: Action) -> bool {
         use Action as A;
         match (pane, a) {
-            (PaneKind::Neurons, A::Rates) => self.neurons.rates = !self.neurons.rates,
-            (PaneKind::Neurons, A::Open) => self.neurons.enlarged = !self.neurons.enlarged,
-            (PaneKind::Neurons, A::NextRobot) => {
-                let n = self.stepper.records.iter().map(|r| r.robots.len()).max().unwrap_or(1);
-                self.neurons.robot = (self.neurons.robot + 1) % n
+            (PaneKind::Neurons, a) => {
+                let robots = self.stepper.records.iter().map(|r| r.robots.len()).max().unwrap_or(1);
+                return self.neurons.act(a, robots);
             }
-            (PaneKind::Neurons, A::SelectDown) => self.neurons.sel = (self.neurons.sel + 1) % mimic::brain::NEURONS,
-            (PaneKind::Neurons, A::SelectUp) => {
-                self.neurons.sel = (self.neurons.sel + mimic::brain::NEURONS - 1) % mimic::brain::NEURONS
-            }
-            (PaneKind::Arena, A::ZoomIn) => self.arena.zoom = (self.arena.zoom * 1.5).min(8.0),
-            (PaneKind::Arena, A::ZoomOut) => self.arena.zoom = (self.arena.zoom / 1.5).max(0.25),
-            (PaneKind::Arena, A::Follow) => self.arena.follow = !self.arena.follow,
-            (PaneKind::Arena, A::Legend) => self.arena.legend = !self.arena.legend,
+            (PaneKind::Arena, a) => return self.arena.act(a),
             (PaneKind::Fitness, A::Dots) => self.fitness_dots = !self.fitness_dots,
             (PaneKind::Fitness | PaneKind::Runs, A::StopRun) => self.stop_selected(),
             (PaneKind::Fitness, A::SelectDown) if !self.runs.is_empty() => {
