@@ -7,7 +7,9 @@ use super::evolution::EvoMsg;
 use super::job::JobProgress;
 use super::layout::{PaneKind, PaneLayout};
 use super::panes::arena::ArenaView;
+use super::panes::fitness::FitnessView;
 use super::panes::neurons::NeuronView;
+use super::panes::runs::RunsView;
 use super::panes::table::TablesView;
 use super::results::{TableKind, TableView};
 use super::shipped::NamedGenome;
@@ -75,38 +77,6 @@ pub fn row(r: &RunCurve) -> RunStatus {
     s
 }
 
-/// The Runs pane's sort columns, in `<` `>` order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum RunSort {
-    Name,
-    State,
-    Best,
-    Generation,
-    Eta,
-}
-
-impl RunSort {
-    pub const ALL: [RunSort; 5] = [RunSort::Name, RunSort::State, RunSort::Best, RunSort::Generation, RunSort::Eta];
-    pub fn name(self) -> &'static str {
-        match self {
-            RunSort::Name => "name",
-            RunSort::State => "state",
-            RunSort::Best => "best",
-            RunSort::Generation => "generation",
-            RunSort::Eta => "ETA",
-        }
-    }
-}
-
-#[derive(Clone, Debug, PartialEq)]
-pub struct RunsView {
-    pub sort: RunSort,
-    /// Only runs whose name contains this are listed.
-    pub filter: String,
-    /// `/` was pressed: keys go to the filter until Enter or Esc.
-    pub typing: bool,
-}
-
 /// What the runtime must do for the app.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Request {
@@ -164,7 +134,6 @@ pub struct App {
     pub genomes: Vec<NamedGenome>,
     pub stepper: Stepper,
     pub runs: Vec<RunCurve>,
-    pub run_sel: usize,
     /// The Tables pane (or pop-up): the tables and which is shown.
     pub tables: TablesView,
     pub job: Option<JobProgress>,
@@ -182,13 +151,10 @@ pub struct App {
     pub notice: Option<String>,
     pub neurons: NeuronView,
     pub arena: ArenaView,
+    /// The Runs pane's sort, filter and selected run (which Fitness highlights too).
     pub runs_view: RunsView,
-    /// Fitness curves with dot markers instead of braille.
-    pub fitness_dots: bool,
-    /// Fitness shows its phase in aggregate (median, quartiles and top of the runs' best,
-    /// the selected run on top) instead of every run's curves: `g`'s choice, or `None`
-    /// before any, when past `panes::fitness::AGGREGATE_PAST` runs it does.
-    pub fitness_aggregate: Option<bool>,
+    /// The Fitness pane's markers and aggregate choice.
+    pub fitness: FitnessView,
     pub quit: bool,
     /// With `quit`: the user chose to detach the lab's own runs (each goes on as a
     /// headless `mimic evolve --resume`) instead of stopping them.
@@ -218,7 +184,6 @@ impl App {
             genomes,
             stepper: s,
             runs: vec![],
-            run_sel: 0,
             tables: TablesView::new(),
             job: None,
             layouts,
@@ -233,9 +198,8 @@ impl App {
             // IR0 selected: the pane opens at its top, IR0–3 in view.
             neurons: NeuronView { rates: false, sel: 0, enlarged: false, robot: 0 },
             arena: ArenaView { zoom: 1.0, follow: false, legend: false },
-            runs_view: RunsView { sort: RunSort::Name, filter: String::new(), typing: false },
-            fitness_dots: false,
-            fitness_aggregate: None,
+            runs_view: RunsView::new(),
+            fitness: FitnessView::default(),
             quit: false,
             detach: false,
             requests: vec![],

@@ -43,7 +43,7 @@ impl Session<'_> {
                             own: Some(id),
                             status: None,
                         });
-                        app.run_sel = app.runs.len() - 1;
+                        app.runs_view.sel = app.runs.len() - 1;
                         // Its Runs row: the same status as an attached run's.
                         let _ = self.watch_tx.send(dir.clone());
                         app.notice = Some(format!("evolving in {}", dir.display()));

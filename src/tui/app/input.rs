@@ -110,12 +110,12 @@ impl App {
             A::FilterCancel if self.runs_view.typing => {
                 self.runs_view.filter.clear();
                 self.runs_view.typing = false;
-                self.select_shown_run();
+                self.runs_view.select_shown(&self.runs);
                 return true;
             }
             A::DialogOk if self.runs_view.typing && self.dialog.is_none() => {
                 self.runs_view.typing = false;
-                self.select_shown_run();
+                self.runs_view.select_shown(&self.runs);
                 return true;
             }
             A::HelpClose | A::FilterCancel => return false,
@@ -260,8 +260,8 @@ impl App {
                 self.notice = None;
                 if kind == PaneKind::Runs {
                     let shown = crate::tui::panes::runs::order(&self.runs, &self.runs_view);
-                    if let Some(p) = crate::tui::panes::runs::row_at(&shown, self.run_sel, r, y) {
-                        self.run_sel = shown[p];
+                    if let Some(p) = crate::tui::panes::runs::row_at(&shown, self.runs_view.sel, r, y) {
+                        self.runs_view.sel = shown[p];
                     }
                 }
                 true
@@ -308,39 +308,15 @@ impl App {
             KeyCode::Char(c) => v.filter.push(c),
             _ => return true,
         }
-        self.select_shown_run();
+        self.runs_view.select_shown(&self.runs);
         true
-    }
-
-    /// Keeps the selection on a listed run (the first, if the filter hid the selected one).
-    fn select_shown_run(&mut self) {
-        let shown = crate::tui::panes::runs::order(&self.runs, &self.runs_view);
-        if !shown.contains(&self.run_sel) {
-            if let Some(&i) = shown.first() {
-                self.run_sel = i;
-            }
-        }
-    }
-
-    /// Moves the selection `by` rows in the Runs pane's order (wrapping).
-    fn move_in_runs(&mut self, by: isize) {
-        let shown = crate::tui::panes::runs::order(&self.runs, &self.runs_view);
-        if shown.is_empty() {
-            return;
-        }
-        let n = shown.len() as isize;
-        let next = match shown.iter().position(|&i| i == self.run_sel) {
-            Some(p) => (p as isize + by).rem_euclid(n),
-            None => 0,
-        };
-        self.run_sel = shown[next as usize];
     }
 
     /// `R` in the Runs pane: resume the selected run in the lab if it is stopped, else
     /// say why not.
     fn resume_selected(&mut self) {
         let shown = crate::tui::panes::runs::order(&self.runs, &self.runs_view);
-        let Some(r) = self.runs.get(self.run_sel).filter(|_| shown.contains(&self.run_sel)) else {
+        let Some(r) = self.runs.get(self.runs_view.sel).filter(|_| shown.contains(&self.runs_view.sel)) else {
             self.notice = Some(format!("no run selected ({})", self.select_keys()));
             return;
         };
@@ -361,7 +337,7 @@ impl App {
     /// its next checkpoint), one another process on this machine evolves after asking
     /// (SIGTERM to the pid holding its lock).
     fn stop_selected(&mut self) {
-        let Some(r) = self.runs.get(self.run_sel) else {
+        let Some(r) = self.runs.get(self.runs_view.sel) else {
             self.notice = Some(format!("no run selected ({})", self.select_keys()));
             return;
         };
@@ -433,11 +409,7 @@ impl App {
                 Some(i) => self.focus = i,
                 None => self.tables.popup = true,
             },
-            Action::Aggregate => {
-                let (_, drawn) = crate::tui::panes::fitness::drawn_runs(&self.runs, self.run_sel, &self.runs_view);
-                let now = crate::tui::panes::fitness::aggregate_shown(self.fitness_aggregate, drawn.len());
-                self.fitness_aggregate = Some(!now);
-            }
+            Action::Aggregate => self.fitness.toggle_aggregate(&self.runs, &self.runs_view),
             Action::NextLayout => {
                 self.layout = (self.layout + 1) % self.layouts.len();
                 self.focus = 0;
@@ -513,36 +485,22 @@ impl App {
         true
     }
 
-    /// Pane action `a` as pane `pane` does it; false if the pane has no use for it.
+    /// Pane action `a` as pane `pane` does it; false if the pane has no use for it. The
+    /// router: each pane's view does what only changes it; what acts on the selected run
+    /// (stop, resume, open its curves) is the app's.
     fn pane_action(&mut self, pane: PaneKind, a: Action) -> bool {
-        use Action as A;
         match (pane, a) {
+            (PaneKind::Fitness | PaneKind::Runs, Action::StopRun) => self.stop_selected(),
+            (PaneKind::Runs, Action::Open) => self.open_run_curves(),
+            (PaneKind::Runs, Action::Resume) => self.resume_selected(),
             (PaneKind::Neurons, a) => {
                 let robots = self.stepper.records.iter().map(|r| r.robots.len()).max().unwrap_or(1);
                 return self.neurons.act(a, robots);
             }
             (PaneKind::Arena, a) => return self.arena.act(a),
-            (PaneKind::Fitness, A::Dots) => self.fitness_dots = !self.fitness_dots,
-            (PaneKind::Fitness | PaneKind::Runs, A::StopRun) => self.stop_selected(),
-            (PaneKind::Fitness, A::SelectDown) if !self.runs.is_empty() => {
-                self.run_sel = (self.run_sel + 1) % self.runs.len()
-            }
-            (PaneKind::Fitness, A::SelectUp) if !self.runs.is_empty() => {
-                self.run_sel = (self.run_sel + self.runs.len() - 1) % self.runs.len()
-            }
-            (PaneKind::Runs, A::Filter) => self.runs_view.typing = true,
-            (PaneKind::Runs, A::SortPrev | A::SortNext) => {
-                let all = RunSort::ALL;
-                let at = all.iter().position(|&s| s == self.runs_view.sort).unwrap_or(0);
-                let by = if a == A::SortNext { 1 } else { all.len() - 1 };
-                self.runs_view.sort = all[(at + by) % all.len()];
-            }
-            (PaneKind::Runs, A::Open) => self.open_run_curves(),
-            (PaneKind::Runs, A::Resume) => self.resume_selected(),
-            (PaneKind::Runs, A::SelectDown) => self.move_in_runs(1),
-            (PaneKind::Runs, A::SelectUp) => self.move_in_runs(-1),
+            (PaneKind::Fitness, a) => return self.fitness.act(a, &self.runs, &mut self.runs_view),
+            (PaneKind::Runs, a) => return self.runs_view.act(a, &self.runs),
             (PaneKind::Tables, a) => return self.tables.act(a),
-            _ => return false,
         }
         true
     }

@@ -21,8 +21,9 @@
 //! quartiles · • top run · ▀ run-03 · max 0.97`), in what room there is.
 
 use super::frame;
-use crate::tui::app::{row, App, RunCurve, RunState, RunsView, View};
+use crate::tui::app::{row, App, RunCurve, RunState, View};
 use crate::tui::keys::Action;
+use crate::tui::panes::runs::RunsView;
 use mimic::evolve::store::HistoryRow;
 use mimic::phase::Phase;
 use ratatui::buffer::Buffer;
@@ -50,6 +51,35 @@ pub fn phase_runs(runs: &[RunCurve], sel: usize) -> (Option<Phase>, Vec<usize>) 
 /// Past this many drawn runs the pane shows the aggregate unless `g` said otherwise: at
 /// 80×24 more curves than this are a grey mass in which no run can be followed.
 pub const AGGREGATE_PAST: usize = 8;
+
+/// The Fitness pane's state: dot markers instead of braille (`d`), and the aggregate view's
+/// choice (`g`; `None` before any, when past [`AGGREGATE_PAST`] runs it is shown).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FitnessView {
+    pub dots: bool,
+    pub aggregate: Option<bool>,
+}
+
+impl FitnessView {
+    /// The pane's own action `a`: `d` dots, `j`/`k` select the next or previous run (in the
+    /// order runs were added, all of them) in `runs_view`; false if it has no use for it.
+    pub fn act(&mut self, a: Action, runs: &[RunCurve], runs_view: &mut RunsView) -> bool {
+        let n = runs.len();
+        match a {
+            Action::Dots => self.dots = !self.dots,
+            Action::SelectDown if n > 0 => runs_view.sel = (runs_view.sel + 1) % n,
+            Action::SelectUp if n > 0 => runs_view.sel = (runs_view.sel + n - 1) % n,
+            _ => return false,
+        }
+        true
+    }
+
+    /// `g`: the other of the two views than the one shown now.
+    pub fn toggle_aggregate(&mut self, runs: &[RunCurve], runs_view: &RunsView) {
+        let (_, drawn) = drawn_runs(runs, runs_view.sel, runs_view);
+        self.aggregate = Some(!aggregate_shown(self.aggregate, drawn.len()));
+    }
+}
 
 /// The runs the pane draws: those of the selected run's phase that the Runs pane lists
 /// (its filter), in index order; the selected run is always among them when it is listed.
@@ -143,7 +173,7 @@ pub fn phase_title(phase: Option<Phase>, n: usize, aggregate: bool) -> String {
 pub fn marker(app: &App, dots: bool) -> Marker {
     if app.ascii {
         Marker::Custom(if dots { '.' } else { '*' })
-    } else if dots || app.fitness_dots {
+    } else if dots || app.fitness.dots {
         Marker::Dot
     } else {
         Marker::Braille
@@ -190,9 +220,9 @@ fn ds_names_width(names: &[String]) -> u16 {
 
 pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool) {
     let t = app.theme;
-    let sel = app.run_sel.min(view.runs.len().saturating_sub(1));
+    let sel = app.runs_view.sel.min(view.runs.len().saturating_sub(1));
     let (phase, shown) = drawn_runs(view.runs, sel, &app.runs_view);
-    let aggregate_view = aggregate_shown(app.fitness_aggregate, shown.len());
+    let aggregate_view = aggregate_shown(app.fitness.aggregate, shown.len());
     let extra = match view.runs.get(sel) {
         Some(r) => {
             // The state the Runs pane shows (`evolve::status`'s); a problem the watcher

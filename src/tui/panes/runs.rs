@@ -15,7 +15,7 @@
 //! ```
 
 use super::frame;
-use crate::tui::app::{row, App, RunCurve, RunSort, RunsView, View};
+use crate::tui::app::{row, App, RunCurve, View};
 use crate::tui::keys::Action;
 use mimic::evolve::status::{RunStatus, State};
 use ratatui::buffer::Buffer;
@@ -45,6 +45,91 @@ fn some_first(a: Option<f64>, b: Option<f64>, desc: bool) -> Ordering {
         (Some(_), None) => Ordering::Less,
         (None, Some(_)) => Ordering::Greater,
         (None, None) => Ordering::Equal,
+    }
+}
+
+/// The Runs pane's sort columns, in `<` `>` order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RunSort {
+    Name,
+    State,
+    Best,
+    Generation,
+    Eta,
+}
+
+impl RunSort {
+    pub const ALL: [RunSort; 5] = [RunSort::Name, RunSort::State, RunSort::Best, RunSort::Generation, RunSort::Eta];
+    pub fn name(self) -> &'static str {
+        match self {
+            RunSort::Name => "name",
+            RunSort::State => "state",
+            RunSort::Best => "best",
+            RunSort::Generation => "generation",
+            RunSort::Eta => "ETA",
+        }
+    }
+}
+
+/// The Runs pane's state: its order, its filter, and the selected run (an index into the
+/// app's runs; the Fitness pane highlights it too).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunsView {
+    pub sel: usize,
+    pub sort: RunSort,
+    /// Only runs whose name contains this are listed.
+    pub filter: String,
+    /// `/` was pressed: keys go to the filter until Enter or Esc.
+    pub typing: bool,
+}
+
+impl RunsView {
+    /// Sorted by name, unfiltered, the first run selected.
+    pub fn new() -> RunsView {
+        RunsView { sel: 0, sort: RunSort::Name, filter: String::new(), typing: false }
+    }
+
+    /// Keeps the selection on a listed run (the first, if the filter hid the selected one).
+    pub fn select_shown(&mut self, runs: &[RunCurve]) {
+        let shown = order(runs, self);
+        if !shown.contains(&self.sel) {
+            if let Some(&i) = shown.first() {
+                self.sel = i;
+            }
+        }
+    }
+
+    /// Moves the selection `by` rows in the pane's order (wrapping).
+    pub fn move_in(&mut self, runs: &[RunCurve], by: isize) {
+        let shown = order(runs, self);
+        if shown.is_empty() {
+            return;
+        }
+        let n = shown.len() as isize;
+        let next = match shown.iter().position(|&i| i == self.sel) {
+            Some(p) => (p as isize + by).rem_euclid(n),
+            None => 0,
+        };
+        self.sel = shown[next as usize];
+    }
+
+    /// The pane's own action `a` that only changes the view (`/` starts the filter, `<` `>`
+    /// sort, `j`/`k` select); false for the others (those that act on the selected run
+    /// are the app's).
+    pub fn act(&mut self, a: Action, runs: &[RunCurve]) -> bool {
+        match a {
+            Action::Filter => self.typing = true,
+            Action::SortPrev | Action::SortNext => {
+                let all = RunSort::ALL;
+                let at = all.iter().position(|&s| s == self.sort).unwrap_or(0);
+                let by = if a == Action::SortNext { 1 } else { all.len() - 1 };
+                self.sort = all[(at + by) % all.len()];
+            }
+            Action::SelectDown => self.move_in(runs, 1),
+            Action::SelectUp => self.move_in(runs, -1),
+            _ => return false,
+        }
+        true
     }
 }
 
@@ -186,7 +271,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     let inner = block.inner(area);
     // Rows out of view are counted on the bottom border: `↑3 · +7 more ↓`.
     let body = (inner.height as usize).saturating_sub(1);
-    let skip = first_shown(shown.iter().position(|&i| i == app.run_sel), body);
+    let skip = first_shown(shown.iter().position(|&i| i == app.runs_view.sel), body);
     let below = shown.len().saturating_sub(skip + body);
     let (up, down) = if app.ascii { ("^", "v") } else { ("↑", "↓") };
     let mut marks = vec![];
@@ -201,7 +286,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     }
     // What the selected run's state says beyond its name, on the bottom-left border, where
     // a narrow table has no room for it.
-    if let Some(d) = view.runs.get(app.run_sel).filter(|_| shown.contains(&app.run_sel)).and_then(|r| {
+    if let Some(d) = view.runs.get(app.runs_view.sel).filter(|_| shown.contains(&app.runs_view.sel)).and_then(|r| {
         selected_detail(&row(r), app.ascii, &app.keys.name(Action::Resume), &app.keys.name(Action::StopRun))
     }) {
         let marked = if marks.is_empty() { 0 } else { marks.join(" · ").chars().count() + 2 };
@@ -300,7 +385,7 @@ pub fn draw(app: &App, view: &View, area: Rect, buf: &mut Buffer, focused: bool)
     }
     h.push_str(&state_head);
     lines.push(Line::from(Span::styled(h, t.title(false))));
-    let at = shown.iter().position(|&i| i == app.run_sel);
+    let at = shown.iter().position(|&i| i == app.runs_view.sel);
     for (k, (&i, (r, x))) in shown.iter().zip(rows.iter().zip(&texts)).enumerate().skip(skip).take(body) {
         let sel = at == Some(k);
         let mark = match (sel, app.ascii) {

@@ -34,19 +34,19 @@ fn selection_moves_the_highlighted_curve() {
     assert!(app.set_layout("monitor"));
     focus(&mut app, PaneKind::Runs);
     app.key(k('>')); // by state: run-00, run-01, phase2/run-00, run-02
-    app.run_sel = 0;
+    app.runs_view.sel = 0;
     let before = pane(PaneKind::Fitness, &app, 160, 40);
     let hb = highlighted(&before);
     assert!(!hb.is_empty(), "{}", text(&before));
     assert!(text(&before).contains("▶ p1/run-00 best"), "{}", text(&before));
     app.key(k('j'));
-    assert_eq!(row(&app.runs[app.run_sel]).run, "phase1/run-01");
+    assert_eq!(row(&app.runs[app.runs_view.sel]).run, "phase1/run-01");
     app.key(code(KeyCode::Down));
-    assert_eq!(row(&app.runs[app.run_sel]).run, "phase2/run-00");
+    assert_eq!(row(&app.runs[app.runs_view.sel]).run, "phase2/run-00");
     app.key(k('k'));
     app.key(code(KeyCode::Up));
     app.key(code(KeyCode::Up));
-    assert_eq!(row(&app.runs[app.run_sel]).run, "phase1/run-02", "wraps");
+    assert_eq!(row(&app.runs[app.runs_view.sel]).run, "phase1/run-02", "wraps");
     app.key(k('j'));
     app.key(k('j'));
     let after = pane(PaneKind::Fitness, &app, 160, 40);
@@ -56,7 +56,7 @@ fn selection_moves_the_highlighted_curve() {
     // In colour, the half blocks are the selected run's colours, the others grey.
     app.theme = Theme::new(true);
     let b = pane(PaneKind::Fitness, &app, 160, 40);
-    let (cb, cm) = app.theme.run(app.run_sel);
+    let (cb, cm) = app.theme.run(app.runs_view.sel);
     assert!(highlighted(&b).iter().all(|&(x, y)| [cb, cm].contains(&b[(x, y)].fg)));
     let grey = (0..40).flat_map(|y| (0..160).map(move |x| (x, y))).filter(|&(x, y)| {
         let c = &b[(x, y)];
@@ -65,7 +65,7 @@ fn selection_moves_the_highlighted_curve() {
     assert!(grey.count() > 0, "the other runs in grey braille");
     app.key(code(KeyCode::Enter));
     assert_eq!(app.focused(), PaneKind::Fitness);
-    assert_eq!(row(&app.runs[app.run_sel]).run, "phase1/run-01");
+    assert_eq!(row(&app.runs[app.runs_view.sel]).run, "phase1/run-01");
 }
 
 /// The Fitness pane's title and its x axis's labels (the line under the axis).
@@ -99,7 +99,7 @@ fn the_fitness_pane_shows_the_selected_runs_phase_only() {
     app.key(k('k'));
     assert!(text(&pane(PaneKind::Fitness, &app, 80, 24)).contains("phase 2 · 2 runs"));
     app.key(k('k'));
-    assert_eq!(row(&app.runs[app.run_sel]).run, "phase1/run-02");
+    assert_eq!(row(&app.runs[app.runs_view.sel]).run, "phase1/run-02");
     for (w, h) in [(80, 24), (160, 48)] {
         let b = pane(PaneKind::Fitness, &app, w, h);
         let (title, x) = title_and_x_labels(&b);
@@ -141,7 +141,7 @@ fn g_toggles_the_aggregate_of_the_phase() {
     let runs = pane(PaneKind::Fitness, &app, 160, 48);
     assert_eq!(count(&runs, |s| s == "·"), 0);
     app.key(k('g'));
-    assert_eq!(app.fitness_aggregate, Some(true));
+    assert_eq!(app.fitness.aggregate, Some(true));
     let b = pane(PaneKind::Fitness, &app, 160, 48);
     let s = text(&b);
     assert!(s.contains("phase 1 · median of 3 runs · p1/run-01"), "{s}");
@@ -164,9 +164,9 @@ fn g_toggles_the_aggregate_of_the_phase() {
     // From the Fitness pane too; and back.
     focus(&mut app, PaneKind::Fitness);
     app.key(k('g'));
-    assert_eq!(app.fitness_aggregate, Some(false));
+    assert_eq!(app.fitness.aggregate, Some(false));
     app.key(k('g'));
-    assert_eq!(app.fitness_aggregate, Some(true));
+    assert_eq!(app.fitness.aggregate, Some(true));
 }
 
 /// The curves of a phase, one by one and in aggregate, at 80×24 and 160×48, with and
@@ -177,7 +177,7 @@ fn curve_snapshots_by_phase() {
     let (mut app, _w) = attached(&f);
     select(&mut app, "phase1/run-01");
     for aggregate in [false, true] {
-        app.fitness_aggregate = Some(aggregate);
+        app.fitness.aggregate = Some(aggregate);
         for (w, h) in [(80, 24), (160, 48)] {
             for color in [false, true] {
                 app.theme = Theme::new(color);
@@ -257,23 +257,23 @@ fn many_runs_are_drawn_in_aggregate_with_a_key_at_80x24() {
     let f = young(n);
     let (mut app, _w) = attached(&f);
     select(&mut app, "phase2/run-03");
-    assert_eq!(app.fitness_aggregate, None);
+    assert_eq!(app.fitness.aggregate, None);
     let s = text(&pane(PaneKind::Fitness, &app, 160, 48));
     assert!(s.contains(&format!("phase 2 · median of {n} runs")), "{s}");
     for name in ["median best", "top of runs", "3rd quartile", "1st quartile", "▶ p2/run-03 best"] {
         assert!(s.contains(name), "{name} in\n{s}");
     }
     app.key(k('g'));
-    assert_eq!(app.fitness_aggregate, Some(false));
+    assert_eq!(app.fitness.aggregate, Some(false));
     let s = text(&pane(PaneKind::Fitness, &app, 160, 48));
     assert!(s.contains(&format!("phase 2 · {n} runs")), "{s}");
     app.key(k('g'));
-    assert_eq!(app.fitness_aggregate, Some(true));
+    assert_eq!(app.fitness.aggregate, Some(true));
     // 80x24, the default layout's Fitness pane (36×8 with its frame): the key on the foot.
     let b = pane(PaneKind::Fitness, &app, 36, 8);
     let foot = text(&b).lines().last().unwrap().to_string();
     assert!(foot.contains("median") && foot.contains("IQR") && foot.contains("top"), "{}", text(&b));
-    app.fitness_aggregate = Some(false);
+    app.fitness.aggregate = Some(false);
     let b = pane(PaneKind::Fitness, &app, 36, 8);
     let foot = text(&b).lines().last().unwrap().to_string();
     assert!(foot.contains("▀ p2/run-03"), "{}", text(&b));
@@ -281,7 +281,7 @@ fn many_runs_are_drawn_in_aggregate_with_a_key_at_80x24() {
         "curves_12_runs_aggregate_80x24",
         screen(
             &{
-                app.fitness_aggregate = None;
+                app.fitness.aggregate = None;
                 app
             },
             80,

@@ -17,7 +17,7 @@ fn state(a: &App) -> String {
         (
             (a.help, &a.dialog, a.focus, a.layout, a.quit, a.detach, &a.notice, &a.requests),
             (a.stepper.cursor, a.stepper.playing, a.stepper.speed, &a.stepper.spec, a.stepper.records.len()),
-            (&a.arena, &a.neurons, &a.runs_view, a.fitness_dots, a.fitness_aggregate, a.run_sel),
+            (&a.arena, &a.neurons, &a.runs_view, a.fitness.dots, a.fitness.aggregate, a.runs_view.sel),
             (a.tables.sel, a.tables.scroll, a.frozen.is_some(), a.tables.popup, a.note_scroll),
         )
     )

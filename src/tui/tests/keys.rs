@@ -353,7 +353,7 @@ fn x_stops_only_own_running_runs() {
     a.runs.push(own);
     a.key(k('j'));
     a.key(k('j'));
-    assert_eq!(a.run_sel, 2);
+    assert_eq!(a.runs_view.sel, 2);
     a.key(k('x'));
     assert_eq!(a.requests, vec![Request::StopRun(0)]);
 }

@@ -224,7 +224,7 @@ fn pane_keys_work_from_any_pane_or_say_which_pane() {
     a.key(k('s'));
     assert!(a.neurons.rates, "s from the Arena switches the Neurons pane to rates");
     a.key(k('d'));
-    assert!(a.fitness_dots, "d from the Arena");
+    assert!(a.fitness.dots, "d from the Arena");
     focus(&mut a, PaneKind::Runs);
     a.key(k('z'));
     assert!(a.arena.zoom > 1.0, "z from Runs");
@@ -292,12 +292,12 @@ fn mouse_clicks_focus_and_pick_runs_and_the_wheel_scrolls() {
     let y = row_of("-03");
     assert!(click(&mut a, 10, y, left));
     assert_eq!(a.focused(), PaneKind::Runs);
-    assert_eq!(a.runs[a.run_sel].label, "replicate/run-03");
+    assert_eq!(a.runs[a.runs_view.sel].label, "replicate/run-03");
     let y3 = row_of("third-run");
     click(&mut a, 10, y3, left);
-    assert_eq!(a.runs[a.run_sel].label, "third-run");
+    assert_eq!(a.runs[a.runs_view.sel].label, "third-run");
     click(&mut a, 10, y3 - 1, MouseEventKind::ScrollUp);
-    assert_eq!(a.runs[a.run_sel].label, "replicate/run-03");
+    assert_eq!(a.runs[a.runs_view.sel].label, "replicate/run-03");
     let sel = a.neurons.sel;
     click(&mut a, 60, 5, MouseEventKind::ScrollDown);
     assert_eq!(a.neurons.sel, (sel + 1) % 16);

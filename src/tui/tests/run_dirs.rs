@@ -148,7 +148,7 @@ pub fn two_phases() -> Fixture {
 pub fn select(app: &mut App, name: &str) {
     focus(app, PaneKind::Runs);
     for _ in 0..app.runs.len() {
-        if row(&app.runs[app.run_sel]).run == name {
+        if row(&app.runs[app.runs_view.sel]).run == name {
             return;
         }
         app.key(k('j'));

@@ -9,9 +9,10 @@
 
 use super::run_dirs::{attached, fixture, focus, pane, select, styles};
 use super::support::{code, k, screen, text};
-use crate::tui::app::{row, App, RunSort};
+use crate::tui::app::{row, App};
 use crate::tui::layout::PaneKind;
 use crate::tui::panes;
+use crate::tui::panes::runs::RunSort;
 use crate::tui::theme::Theme;
 use crossterm::event::KeyCode;
 use mimic::evolve::store::HISTORY_FILE;
@@ -52,7 +53,7 @@ fn running_stopped_done_and_error_rows() {
 fn runs_pane_snapshots() {
     let f = fixture();
     let (mut app, _w) = attached(&f);
-    app.run_sel = 0;
+    app.runs_view.sel = 0;
     for (w, h) in [(80, 24), (160, 48)] {
         for color in [false, true] {
             app.theme = Theme::new(color);
@@ -123,7 +124,7 @@ fn slash_filters_by_name_and_esc_clears() {
         app.key(k(c));
     }
     assert_eq!(names(&app), ["phase2/run-00"]);
-    assert_eq!(row(&app.runs[app.run_sel]).run, "phase2/run-00", "the selection follows the filter");
+    assert_eq!(row(&app.runs[app.runs_view.sel]).run, "phase2/run-00", "the selection follows the filter");
     app.key(k('q'));
     assert!(!app.quit, "q types into the filter");
     app.key(code(KeyCode::Backspace));
