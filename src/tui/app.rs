@@ -2,7 +2,7 @@
 //! runtime must carry out (start a run, attach, launch a battery) are queued in
 //! `requests`, so every key can be tested on an `App` without a terminal.
 
-use super::dialog::{Dialog, Menu};
+use super::dialog::{Dialog, Menu, NoteScroll};
 use super::evolution::EvoMsg;
 use super::job::JobProgress;
 use super::layout::{PaneKind, PaneLayout};
@@ -141,10 +141,8 @@ pub struct App {
     pub layout: usize,
     pub focus: usize,
     pub dialog: Option<Dialog>,
-    /// How far a Note longer than the screen is scrolled (rows), and how far it can be
-    /// at the size it was last drawn (the drawing sets it).
-    pub note_scroll: usize,
-    pub note_scroll_max: std::cell::Cell<usize>,
+    /// How far the open Note is scrolled.
+    pub note: NoteScroll,
     pub help: bool,
     pub frozen: Option<Frozen>,
     /// One line for the status bar (errors, confirmations); cleared by the next key.
@@ -193,8 +191,7 @@ impl App {
             help: false,
             frozen: None,
             notice: None,
-            note_scroll: 0,
-            note_scroll_max: std::cell::Cell::new(0),
+            note: NoteScroll::default(),
             // IR0 selected: the pane opens at its top, IR0–3 in view.
             neurons: NeuronView { rates: false, sel: 0, enlarged: false, robot: 0 },
             arena: ArenaView { zoom: 1.0, follow: false, legend: false },

@@ -337,3 +337,26 @@ impl Dialog {
         }
     }
 }
+
+/// How far a Note longer than the screen is scrolled (rows), and how far it can be at the
+/// size it was last drawn (the drawing sets `max`).
+#[derive(Debug, Default)]
+pub struct NoteScroll {
+    pub at: usize,
+    pub max: std::cell::Cell<usize>,
+}
+
+impl NoteScroll {
+    /// A Note's own action `a`: a row or ten down or up; false for the others (any other
+    /// key closes the note).
+    pub fn act(&mut self, a: Action) -> bool {
+        match a {
+            Action::NoteDown => self.at = (self.at + 1).min(self.max.get()),
+            Action::NotePageDown => self.at = (self.at + 10).min(self.max.get()),
+            Action::NoteUp => self.at = self.at.saturating_sub(1),
+            Action::NotePageUp => self.at = self.at.saturating_sub(10),
+            _ => return false,
+        }
+        true
+    }
+}

@@ -65,7 +65,7 @@ impl App {
                 // Any key that does not scroll a note closes it.
                 Some(Dialog::Message(_)) => {
                     self.dialog = None;
-                    self.note_scroll = 0;
+                    self.note.at = 0;
                 }
                 _ => {}
             }
@@ -175,14 +175,7 @@ impl App {
                 self.dialog = None;
             }
             // A Note longer than the screen scrolls.
-            (Dialog::Message(_), A::NoteDown) => {
-                self.note_scroll = (self.note_scroll + 1).min(self.note_scroll_max.get())
-            }
-            (Dialog::Message(_), A::NotePageDown) => {
-                self.note_scroll = (self.note_scroll + 10).min(self.note_scroll_max.get())
-            }
-            (Dialog::Message(_), A::NoteUp) => self.note_scroll = self.note_scroll.saturating_sub(1),
-            (Dialog::Message(_), A::NotePageUp) => self.note_scroll = self.note_scroll.saturating_sub(10),
+            (Dialog::Message(_), a) => return self.note.act(a),
             _ => return false,
         }
         true

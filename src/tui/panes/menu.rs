@@ -140,8 +140,8 @@ pub fn draw(app: &App, d: &Dialog, area: Rect, buf: &mut Buffer) {
     // A Note taller than the screen scrolls (↑↓), and its foot says which rows show.
     let visible = h.saturating_sub(2) as usize;
     let (scroll, foot) = if matches!(d, Dialog::Message(_)) && rows > visible {
-        app.note_scroll_max.set(rows - visible);
-        let top = app.note_scroll.min(rows - visible);
+        app.note.max.set(rows - visible);
+        let top = app.note.at.min(rows - visible);
         let keys = format!("{}{}", key_of(A::NoteUp), key_of(A::NoteDown));
         (top, format!("rows {}-{} of {rows} · {keys} scroll · any other key closes", top + 1, top + visible))
     } else {

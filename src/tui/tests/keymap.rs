@@ -18,7 +18,7 @@ fn state(a: &App) -> String {
             (a.help, &a.dialog, a.focus, a.layout, a.quit, a.detach, &a.notice, &a.requests),
             (a.stepper.cursor, a.stepper.playing, a.stepper.speed, &a.stepper.spec, a.stepper.records.len()),
             (&a.arena, &a.neurons, &a.runs_view, a.fitness.dots, a.fitness.aggregate, a.runs_view.sel),
-            (a.tables.sel, a.tables.scroll, a.frozen.is_some(), a.tables.popup, a.note_scroll),
+            (a.tables.sel, a.tables.scroll, a.frozen.is_some(), a.tables.popup, a.note.at),
         )
     )
 }
@@ -76,8 +76,8 @@ fn lab_in_dialog(kind: DialogKind) -> App {
         }
         DialogKind::Note => {
             app.dialog = Some(Dialog::Message("a\nlong\nnote".into()));
-            app.note_scroll_max.set(20);
-            app.note_scroll = 12;
+            app.note.max.set(20);
+            app.note.at = 12;
             true
         }
         DialogKind::Help => app.act(Action::Help),

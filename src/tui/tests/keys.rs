@@ -436,5 +436,5 @@ fn a_note_longer_than_the_screen_scrolls() {
     app.key(code(KeyCode::Up));
     assert!(screen(&app, 80, 24).contains("rows 9-29 of 30"));
     app.key(k('x'));
-    assert!(app.dialog.is_none() && app.note_scroll == 0);
+    assert!(app.dialog.is_none() && app.note.at == 0);
 }
