@@ -1,6 +1,11 @@
-//! The lab's state and its key handling — no drawing, no threads. Side effects the
-//! runtime must carry out (start a run, attach, launch a battery) are queued in
-//! `requests`, so every key can be tested on an `App` without a terminal.
+//! The lab's state and its events — no drawing, no threads. Each pane's own state is a
+//! view in its pane file (`panes::table::TablesView`, `panes::runs::RunsView`,
+//! `panes::fitness::FitnessView`, `panes::neurons::NeuronView`, `panes::arena::ArenaView`),
+//! with the keys that only change it; `App` holds them beside what several panes share
+//! (the stepped trial, the watched runs, the battery's progress, the open dialog), and
+//! routes keys to them (`app/input.rs`). Side effects the session must carry out (start a
+//! run, attach, launch a battery) are queued in `requests`, so every key can be tested on
+//! an `App` without a terminal.
 
 use super::dialog::{Dialog, Menu, NoteScroll};
 use super::evolution::EvoMsg;

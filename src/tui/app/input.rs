@@ -1,5 +1,6 @@
-//! Key handling of the lab: global keys, then the focused pane's keys. Only state
-//! changes and queued requests; nothing here draws or starts threads.
+//! Key handling of the lab, the router: global keys, then the open dialog's, then the
+//! focused pane's, each pane's handed to its view (`pane_action`). Only state changes and
+//! queued requests; nothing here draws or starts threads.
 
 use super::*;
 use crate::tui::dialog::{Ask, FormKind};
