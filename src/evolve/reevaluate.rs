@@ -4,13 +4,11 @@
 //! `seed` would give genome index 0 at generation r (shared set-ups, C-13), so every
 //! number is reproducible and the same at any thread count.
 
-use crate::batch;
+use super::jobs::{self, Evaluation};
 use crate::brain::Genome;
 use crate::model::Model;
 use crate::phase::Phase;
 use crate::task::demo::Demonstrator;
-use crate::task::{phase1, phase2};
-use rayon::prelude::*;
 
 /// The fitness of `genome` in `reps` fresh phase-`phase` evaluations, in order.
 pub fn fitness_samples(
@@ -37,41 +35,9 @@ pub fn fitness_samples_with(
 ) -> Vec<f64> {
     // Genome 0's set-ups: shared (salt 0), or its own (salt 1) without C-13.
     let salt = if model.cfg.shared_setups { 0 } else { 1 };
-    pool.install(|| match phase {
-        Phase::One => {
-            let setups: Vec<Vec<_>> =
-                (0..reps).into_par_iter().map(|r| phase1::setups(model, seed, r as u64, salt)).collect();
-            let params = genome.decode(model.cfg.dt);
-            let jobs: Vec<batch::phase1::Job> = (0..reps as usize)
-                .map(|r| batch::phase1::Job {
-                    params: params.clone(),
-                    setups: &setups[r],
-                    seed,
-                    generation: r as u64,
-                    index: 0,
-                })
-                .collect();
-            batch::phase1::evaluate(model, &jobs)
-        }
-        Phase::Two => {
-            // The gates in lanes, then each evaluation's demo/copy pairs (as a run does).
-            let setups: Vec<phase2::Setups> = (0..reps)
-                .into_par_iter()
-                .map(|r| phase2::Setups::new(model, seed, r as u64, salt).with_demonstrator(who))
-                .collect();
-            let params = genome.decode(model.cfg.dt);
-            let jobs: Vec<batch::phase2::Job> = (0..reps as usize)
-                .map(|r| batch::phase2::Job {
-                    params: params.clone(),
-                    setups: &setups[r],
-                    seed,
-                    generation: r as u64,
-                    index: 0,
-                })
-                .collect();
-            batch::phase2::evaluate(model, &jobs).iter().map(|e| e.fitness).collect()
-        }
-    })
+    let evals: Vec<Evaluation> =
+        (0..reps as u64).map(|r| Evaluation { genome, generation: r, index: 0, salt }).collect();
+    pool.install(|| jobs::fitnesses(model, phase, seed, &evals, who))
 }
 
 /// Mean, sample standard deviation and standard error of the mean.

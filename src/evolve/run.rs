@@ -3,18 +3,18 @@
 //! background runs both call this.
 
 use super::ga;
+use super::jobs::{self, Evaluation};
 use super::store::{
     Checkpoint, GenomeFile, HistoryRow, RunDir, RunInfo, BEST_FILE, CHECKPOINT_FILE, FORMAT_VERSION, RUN_FILE,
 };
-use crate::batch;
 use crate::brain::Genome;
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::model::Model;
 use crate::phase::Phase;
 use crate::rng::{stream, Purpose};
+use crate::task::demo::Demonstrator;
 use crate::task::{phase1, phase2};
-use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
@@ -211,57 +211,18 @@ pub fn evaluate_generation(
     generation: u32,
     pool: &rayon::ThreadPool,
 ) -> Vec<f64> {
-    let (seed, g) = (info.seed, generation as u64);
     let shared = model.cfg.shared_setups;
-    pool.install(|| match info.phase {
-        Phase::One => {
-            let common = shared.then(|| phase1::setups(model, seed, g, 0));
-            let own: Vec<Vec<_>> = match &common {
-                Some(_) => vec![],
-                None => (0..pop.len()).map(|i| phase1::setups(model, seed, g, i as u64 + 1)).collect(),
-            };
-            // All genomes go to the batched kernel at once; every thread's lanes take
-            // lives from one queue. Each genome's fitness is its own bits, whatever the
-            // lane or thread its lives ran in.
-            let jobs: Vec<batch::phase1::Job> = pop
-                .iter()
-                .enumerate()
-                .map(|(i, genome)| batch::phase1::Job {
-                    params: genome.decode(model.cfg.dt),
-                    setups: match &common {
-                        Some(s) => s,
-                        None => &own[i],
-                    },
-                    seed,
-                    generation: g,
-                    index: i as u64,
-                })
-                .collect();
-            batch::phase1::evaluate(model, &jobs)
-        }
-        Phase::Two => {
-            let setups: Vec<phase2::Setups> = match shared {
-                true => vec![phase2::Setups::new(model, seed, g, 0)],
-                false => {
-                    (0..pop.len()).into_par_iter().map(|i| phase2::Setups::new(model, seed, g, i as u64 + 1)).collect()
-                }
-            };
-            let setups_of = |i: usize| if shared { &setups[0] } else { &setups[i] };
-            let jobs: Vec<batch::phase2::Job> = pop
-                .iter()
-                .enumerate()
-                .map(|(i, genome)| batch::phase2::Job {
-                    params: genome.decode(model.cfg.dt),
-                    setups: setups_of(i),
-                    seed,
-                    generation: g,
-                    index: i as u64,
-                })
-                .collect();
-            // The gates in lanes, then the demo/copy pairs of the genomes that passed.
-            batch::phase2::evaluate(model, &jobs).iter().map(|e| e.fitness).collect()
-        }
-    })
+    let evals: Vec<Evaluation> = pop
+        .iter()
+        .enumerate()
+        .map(|(i, genome)| Evaluation {
+            genome,
+            generation: generation as u64,
+            index: i as u64,
+            salt: if shared { 0 } else { i as u64 + 1 },
+        })
+        .collect();
+    pool.install(|| jobs::fitnesses(model, info.phase, info.seed, &evals, Demonstrator::Real))
 }
 
 pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
