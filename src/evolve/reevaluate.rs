@@ -53,6 +53,7 @@ pub fn summary(v: &[f64]) -> (f64, f64, f64) {
 mod tests {
     use super::*;
     use crate::evolve::ga;
+    use crate::task::{phase1, phase2};
     use crate::rng::{stream, Purpose};
 
     /// Evaluation r is generation r's fitness of genome 0 in a run of the same seed.
