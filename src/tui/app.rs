@@ -1,6 +1,5 @@
 //! The lab's state and its events — no drawing, no threads. Each pane's own state is a
-//! view in its pane file (`panes::table::TablesView`, `panes::runs::RunsView`,
-//! `panes::fitness::FitnessView`, `panes::neurons::NeuronView`, `panes::arena::ArenaView`),
+//! view (`views/`: `TablesView`, `RunsView`, `FitnessView`, `NeuronView`, `ArenaView`),
 //! with the keys that only change it; `App` holds them beside what several panes share
 //! (the stepped trial, the watched runs, the battery's progress, the open dialog), and
 //! routes keys to them (`app/input.rs`). Side effects the session must carry out (start a
@@ -11,20 +10,15 @@ use super::dialog::{Dialog, Menu, NoteScroll};
 use super::evolution::EvoMsg;
 use super::job::JobProgress;
 use super::layout::{PaneKind, PaneLayout};
-use super::panes::arena::ArenaView;
-use super::panes::fitness::FitnessView;
-use super::panes::neurons::NeuronView;
-use super::panes::runs::RunsView;
-use super::panes::table::TablesView;
 use super::results::{TableKind, TableView};
 use super::shipped::NamedGenome;
 use super::stepper::{self, Stepper, TrialSpec};
 use super::theme::Theme;
 use super::trial_run::TrialInfo;
+use super::views::{ArenaView, FitnessView, NeuronView, RunsView, TablesView};
 use super::watch::{HistoryUpdate, StatusUpdate};
 use crossterm::event::{KeyCode, KeyEvent};
 use mimic::evolve::run::Progress;
-use mimic::evolve::status::{self, Record, RunStatus, State};
 use mimic::evolve::store::HistoryRow;
 use mimic::phase::Phase;
 use mimic::task::record::StepRecord;
@@ -32,55 +26,7 @@ use std::path::PathBuf;
 
 mod input;
 
-#[derive(Clone, Debug, PartialEq)]
-pub enum RunState {
-    Running,
-    Watching,
-    Done,
-    Stopped,
-    Failed(String),
-}
-
-/// One watched run: its curves and what it is doing.
-#[derive(Clone, Debug, PartialEq)]
-pub struct RunCurve {
-    pub label: String,
-    pub dir: Option<PathBuf>,
-    pub phase: Phase,
-    pub generations: u32,
-    pub rows: Vec<HistoryRow>,
-    pub state: RunState,
-    pub eta_seconds: Option<f64>,
-    /// Id of the lab's own run, if it started it.
-    pub own: Option<usize>,
-    /// What `evolve::status` says of its directory (the Runs pane's row), once the watcher
-    /// has looked.
-    pub status: Option<RunStatus>,
-}
-
-/// The Runs pane's row of one run: what `evolve::status` said of its directory; for a run
-/// it has not looked at yet (or one without a directory), the same function over the
-/// curve's history and the lab's own word on it. An own run that failed shows its error.
-pub fn row(r: &RunCurve) -> RunStatus {
-    let mut s = match &r.status {
-        Some(s) => s.clone(),
-        None => {
-            let rec = Record::from_history(Some(r.phase), r.generations, &r.rows);
-            let state = match &r.state {
-                RunState::Running | RunState::Watching => State::Running,
-                RunState::Done => State::Done,
-                RunState::Stopped => State::Stopped,
-                RunState::Failed(why) => State::Error(why.clone()),
-            };
-            status::row(r.label.clone(), &rec, state)
-        }
-    };
-    if let (Some(_), RunState::Failed(why)) = (r.own, &r.state) {
-        s.state = State::Error(why.clone());
-        s.eta_seconds = None;
-    }
-    s
-}
+pub use super::run_curve::{row, RunCurve, RunState};
 
 /// What the runtime must do for the app.
 #[derive(Clone, Debug, PartialEq)]

@@ -33,6 +33,7 @@ pub mod remember;
 pub mod render;
 pub mod requests;
 pub mod results;
+pub mod run_curve;
 pub mod saved_results;
 pub mod session;
 pub mod shipped;
@@ -42,6 +43,7 @@ pub mod stepper;
 pub mod terminal;
 pub mod theme;
 pub mod trial_run;
+pub mod views;
 pub mod watch;
 
 #[cfg(test)]

@@ -253,7 +253,7 @@ impl App {
                 self.focus = i;
                 self.notice = None;
                 if kind == PaneKind::Runs {
-                    let shown = crate::tui::panes::runs::order(&self.runs, &self.runs_view);
+                    let shown = crate::tui::views::runs::order(&self.runs, &self.runs_view);
                     if let Some(p) = crate::tui::panes::runs::row_at(&shown, self.runs_view.sel, r, y) {
                         self.runs_view.sel = shown[p];
                     }
@@ -309,7 +309,7 @@ impl App {
     /// `R` in the Runs pane: resume the selected run in the lab if it is stopped, else
     /// say why not.
     fn resume_selected(&mut self) {
-        let shown = crate::tui::panes::runs::order(&self.runs, &self.runs_view);
+        let shown = crate::tui::views::runs::order(&self.runs, &self.runs_view);
         let Some(r) = self.runs.get(self.runs_view.sel).filter(|_| shown.contains(&self.runs_view.sel)) else {
             self.notice = Some(format!("no run selected ({})", self.select_keys()));
             return;

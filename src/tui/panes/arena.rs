@@ -9,7 +9,6 @@
 
 use super::frame;
 use crate::tui::app::{App, View};
-use crate::tui::keys::Action;
 use crate::tui::trial_run::{Role, TrialInfo};
 use mimic::sim::robot::BODY_RADIUS_CM;
 use mimic::task::demo::Demonstrator;
@@ -20,30 +19,6 @@ use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::canvas::{Canvas, Circle, Line as Seg, Points};
 use ratatui::widgets::{Paragraph, Widget, Wrap};
-
-#[derive(Clone, Debug, PartialEq)]
-/// The Arena pane's state: zoom, whether it follows the learner, and the legend.
-pub struct ArenaView {
-    pub zoom: f64,
-    pub follow: bool,
-    /// The legend of the arena's marks (`i`).
-    pub legend: bool,
-}
-
-impl ArenaView {
-    /// The pane's own action `a` (zoom in and out by 1.5 within ¼–8×, follow, legend);
-    /// false if it has no use for it.
-    pub fn act(&mut self, a: Action) -> bool {
-        match a {
-            Action::ZoomIn => self.zoom = (self.zoom * 1.5).min(8.0),
-            Action::ZoomOut => self.zoom = (self.zoom / 1.5).max(0.25),
-            Action::Follow => self.follow = !self.follow,
-            Action::Legend => self.legend = !self.legend,
-            _ => return false,
-        }
-        true
-    }
-}
 
 /// The world window [x0, x1] × [y0, y1] for a pane of `w`×`h` cells, keeping circles
 /// round (a cell is about twice as tall as wide).

@@ -12,33 +12,6 @@ use ratatui::symbols::bar;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Sparkline, Widget};
 
-#[derive(Clone, Debug, PartialEq)]
-/// The Neurons pane's state: what it plots, for which robot, and which trace is selected.
-pub struct NeuronView {
-    /// Firing rates σ(y+β) instead of cell potentials y.
-    pub rates: bool,
-    pub sel: usize,
-    pub enlarged: bool,
-    pub robot: usize,
-}
-
-impl NeuronView {
-    /// The pane's own action `a` with `robots` robots in the trial (`r` rates or potentials,
-    /// Enter enlarges the selected trace, `n` the next robot, `j`/`k` select); false if it
-    /// has no use for it.
-    pub fn act(&mut self, a: Action, robots: usize) -> bool {
-        match a {
-            Action::Rates => self.rates = !self.rates,
-            Action::Open => self.enlarged = !self.enlarged,
-            Action::NextRobot => self.robot = (self.robot + 1) % robots.max(1),
-            Action::SelectDown => self.sel = (self.sel + 1) % NEURONS,
-            Action::SelectUp => self.sel = (self.sel + NEURONS - 1) % NEURONS,
-            _ => return false,
-        }
-        true
-    }
-}
-
 pub const NAMES: [&str; NEURONS] =
     ["IR0", "IR1", "IR2", "IR3", "IR4", "IR5", "IR6", "IR7", "AL0", "AL1", "SS", "I11", "I12", "I13", "ML", "MR"];
 const GROUPS: [(&str, usize); 3] = [("sensory", 0), ("inter", 11), ("motor", 14)];

@@ -7,7 +7,6 @@ use super::run_dirs::{attached, fixture, focus, pane, select, styles, two_phases
 use super::support::{code, k, screen, text};
 use crate::tui::app::row;
 use crate::tui::layout::PaneKind;
-use crate::tui::panes;
 use crate::tui::theme::Theme;
 use crossterm::event::KeyCode;
 use ratatui::buffer::Buffer;
@@ -253,7 +252,7 @@ fn the_runs_filter_reaches_the_fitness_pane() {
 /// each line is, and it names the selected run.
 #[test]
 fn many_runs_are_drawn_in_aggregate_with_a_key_at_80x24() {
-    let n = panes::fitness::AGGREGATE_PAST as u32 + 4;
+    let n = crate::tui::views::fitness::AGGREGATE_PAST as u32 + 4;
     let f = young(n);
     let (mut app, _w) = attached(&f);
     select(&mut app, "phase2/run-03");

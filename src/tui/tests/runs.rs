@@ -11,14 +11,13 @@ use super::run_dirs::{attached, fixture, focus, pane, select, styles};
 use super::support::{code, k, screen, text};
 use crate::tui::app::{row, App};
 use crate::tui::layout::PaneKind;
-use crate::tui::panes;
-use crate::tui::panes::runs::RunSort;
 use crate::tui::theme::Theme;
+use crate::tui::views::runs::RunSort;
 use crossterm::event::KeyCode;
 use mimic::evolve::store::HISTORY_FILE;
 
 fn names(app: &App) -> Vec<String> {
-    panes::runs::order(&app.runs, &app.runs_view).iter().map(|&i| row(&app.runs[i]).run).collect()
+    crate::tui::views::runs::order(&app.runs, &app.runs_view).iter().map(|&i| row(&app.runs[i]).run).collect()
 }
 
 /// The four states, each on its run's line, with the columns of `mimic status`; nothing
