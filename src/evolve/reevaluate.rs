@@ -53,8 +53,8 @@ pub fn summary(v: &[f64]) -> (f64, f64, f64) {
 mod tests {
     use super::*;
     use crate::evolve::ga;
-    use crate::task::{phase1, phase2};
     use crate::rng::{stream, Purpose};
+    use crate::task::{phase1, phase2};
 
     /// Evaluation r is generation r's fitness of genome 0 in a run of the same seed.
     #[test]
