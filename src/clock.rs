@@ -10,7 +10,7 @@ pub fn unix(t: SystemTime) -> u64 {
 }
 
 /// Seconds from `t` to now (0 if `t` is in the future: a clock skewed between hosts).
-pub fn age_seconds(t: SystemTime) -> f64 {
+pub(crate) fn age_seconds(t: SystemTime) -> f64 {
     SystemTime::now().duration_since(t).map_or(0.0, |d| d.as_secs_f64())
 }
 
@@ -61,13 +61,13 @@ pub fn utc_iso(t: u64) -> String {
 }
 
 /// `2026-12-23 18:40` in local time.
-pub fn local_minute(t: u64) -> String {
+pub(crate) fn local_minute(t: u64) -> String {
     let (y, mo, d, h, mi, _) = local_parts(t);
     format!("{y:04}-{mo:02}-{d:02} {h:02}:{mi:02}")
 }
 
 /// In at most 5 columns, local time: `18:40` if `t` is today, else `12-23`.
-pub fn local_short(t: u64) -> String {
+pub(crate) fn local_short(t: u64) -> String {
     let (y, mo, d, h, mi, _) = local_parts(t);
     let (ny, nm, nd, ..) = local_parts(unix(SystemTime::now()));
     if (y, mo, d) == (ny, nm, nd) {

@@ -109,7 +109,7 @@ pub enum Kernel {
 
 impl Kernel {
     /// What a file that does not name the kernel was written under.
-    pub fn unnamed() -> Kernel {
+    pub(crate) fn unnamed() -> Kernel {
         Kernel::Scalar
     }
 
@@ -287,7 +287,7 @@ impl Default for Config {
 
 impl Config {
     /// Checks ranges a user could break in a hand-edited `run.ron`.
-    pub fn validate(&self) -> crate::Result<()> {
+    pub(crate) fn validate(&self) -> crate::Result<()> {
         let bad = |w: &str| Err(crate::Error::input(format!("config: {w}")));
         // Every number in a range, named in the message (NaN fails every range).
         let reals: [(&str, f64, f64, f64); 22] = [
@@ -378,7 +378,7 @@ impl Config {
     /// The settings of `self` that differ from `base`, as `name=value` strings, in
     /// [`Config::FIELDS`] order; a value is its RON text with every `:` read as `=`
     /// (`demo_length=Random(min=300,max=600)`).
-    pub fn differences_from(&self, base: &Config) -> Vec<String> {
+    pub(crate) fn differences_from(&self, base: &Config) -> Vec<String> {
         self.settings()
             .into_iter()
             .zip(base.settings())
@@ -393,7 +393,7 @@ macro_rules! settings {
     ($($f:ident),* $(,)?) => {
         impl Config {
             /// The settings' names, in the struct's (and a run.ron's) order.
-            pub const FIELDS: &'static [&'static str] = &[$(stringify!($f)),*];
+            pub(crate) const FIELDS: &'static [&'static str] = &[$(stringify!($f)),*];
 
             /// Each setting's name and its value as RON text (as in the RON of the whole
             /// struct), in [`Config::FIELDS`] order.

@@ -46,7 +46,7 @@ impl GenomeSource {
 #[derive(Clone, Debug)]
 pub struct Resolved {
     pub genome: GenomeFile,
-    pub config: Option<Config>,
+    pub(crate) config: Option<Config>,
     pub source: GenomeSource,
 }
 

@@ -40,7 +40,7 @@ fn sync_dir(dir: &Path) -> std::io::Result<()> {
     std::fs::File::open(dir)?.sync_all()
 }
 
-pub fn to_ron<T: Serialize>(v: &T) -> String {
+pub(crate) fn to_ron<T: Serialize>(v: &T) -> String {
     let pretty = ron::ser::PrettyConfig::new().depth_limit(3).indentor("  ".to_string());
     let mut s = ron::ser::to_string_pretty(v, pretty).expect("mimic types serialise");
     s.push('\n');
@@ -53,7 +53,7 @@ pub fn save_ron<T: Serialize>(path: &Path, v: &T) -> Result<()> {
 
 /// Refuses a path that exists but is not a regular file: reading a FIFO would wait for
 /// a writer forever, a device or a directory is no input file.
-pub fn check_regular(path: &Path, what: &str) -> Result<()> {
+pub(crate) fn check_regular(path: &Path, what: &str) -> Result<()> {
     match std::fs::metadata(path) {
         Ok(m) if !m.is_file() => Err(Error::input(format!(
             "{}: not a regular file (a directory, FIFO or device), so not a {what} file",
@@ -79,7 +79,7 @@ pub fn load_ron<T: DeserializeOwned>(path: &Path, what: &str) -> Result<T> {
 }
 
 /// The one line for a RON file `path` (a `what`) that does not parse.
-pub fn ron_error(path: &Path, what: &str, e: &ron::error::SpannedError) -> Error {
+pub(crate) fn ron_error(path: &Path, what: &str, e: &ron::error::SpannedError) -> Error {
     Error::input(format!(
         "{}: not a valid {what} (line {}, column {}: {})",
         path.display(),
@@ -92,7 +92,7 @@ pub fn ron_error(path: &Path, what: &str, e: &ron::error::SpannedError) -> Error
 /// An exclusive advisory lock on the file `p` (created if missing), released by the OS
 /// when the process dies; held by another process, it is refused with `busy()` and the
 /// lock's path.
-pub fn lock_file(p: &Path, busy: impl FnOnce() -> String) -> Result<std::fs::File> {
+pub(crate) fn lock_file(p: &Path, busy: impl FnOnce() -> String) -> Result<std::fs::File> {
     let f =
         std::fs::OpenOptions::new().create(true).truncate(false).write(true).open(p).map_err(|e| Error::io(p, e))?;
     match f.try_lock() {
@@ -106,7 +106,7 @@ pub fn lock_file(p: &Path, busy: impl FnOnce() -> String) -> Result<std::fs::Fil
 /// (on another machine of a cluster too); done once a run really evolves (a refused resume
 /// changes no byte). The `started` line is the evidence that a process evolved it: one
 /// that is gone without an end line ([`mark_lock_end`]) was killed.
-pub fn mark_lock_owner(f: &mut std::fs::File) {
+pub(crate) fn mark_lock_owner(f: &mut std::fs::File) {
     use std::io::Seek;
     let _ = f.set_len(0);
     let _ = f.rewind();
@@ -118,7 +118,7 @@ pub fn mark_lock_owner(f: &mut std::fs::File) {
 /// Appends how the holder of the lock `f` let it go — `stopped` (SIGTERM, SIGINT, the lab's
 /// quit), `paused` (a pipeline's turn ended), `done` — with the time, before the lock is
 /// released: the clean-stop record `mimic status` reads ([`LockNote`]).
-pub fn mark_lock_end(f: &mut std::fs::File, how: &str) {
+pub(crate) fn mark_lock_end(f: &mut std::fs::File, how: &str) {
     use std::io::Seek;
     let _ = f.seek(std::io::SeekFrom::End(0));
     let _ = writeln!(f, "{how} {}", unix_now());
@@ -134,20 +134,20 @@ pub fn unix_now() -> u64 {
 /// `stopped|paused|done T` if it let go cleanly (T: seconds since 1970). A lock written
 /// before run states were judged from evidence has the first line only.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct LockNote {
-    pub host: Option<String>,
-    pub pid: Option<u32>,
-    pub started: Option<u64>,
+pub(crate) struct LockNote {
+    pub(crate) host: Option<String>,
+    pub(crate) pid: Option<u32>,
+    pub(crate) started: Option<u64>,
     /// How it ended and when (seconds since 1970).
-    pub end: Option<(String, u64)>,
+    pub(crate) end: Option<(String, u64)>,
 }
 
 impl LockNote {
     /// The note in the lock file `p` (empty if there is none).
-    pub fn read(p: &Path) -> LockNote {
+    pub(crate) fn read(p: &Path) -> LockNote {
         std::fs::read_to_string(p).map(|t| LockNote::parse(&t)).unwrap_or_default()
     }
-    pub fn parse(text: &str) -> LockNote {
+    pub(crate) fn parse(text: &str) -> LockNote {
         let mut n = LockNote::default();
         let mut lines = text.lines();
         if let Some(first) = lines.next() {
@@ -169,7 +169,7 @@ impl LockNote {
 }
 
 /// This machine's host name (Linux: /proc/sys/kernel/hostname).
-pub fn hostname() -> Option<String> {
+pub(crate) fn hostname() -> Option<String> {
     std::fs::read_to_string("/proc/sys/kernel/hostname").ok().map(|s| s.trim().to_string()).filter(|s| !s.is_empty())
 }
 

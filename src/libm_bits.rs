@@ -7,7 +7,7 @@
 //! trial is chaotic enough that one such bit changes its end. So a run is resumed only
 //! under the bits it was made with (`evolve/run.rs`'s guard), and a test that pins a value
 //! made here — the W1 check sums of the C reference, a shipped battery table, a snapshot
-//! of a trial — cannot hold on another libm. Those tests ask [`matches_reference`] and skip
+//! of a trial — cannot hold on another libm. Those tests ask `matches_reference` and skip
 //! with the reason where it says no; the rest of the suite (the rules, determinism across
 //! thread counts, one kernel against the other, resume) holds on any libm.
 
@@ -18,7 +18,7 @@ const REFERENCE: u64 = 0x6652_2137_51c5_20bf;
 
 /// An FNV-1a digest of the bits libm gives for 4,096 inputs of each function the model
 /// calls, over the ranges the model uses them in.
-pub fn probe() -> u64 {
+pub(crate) fn probe() -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     let mut mix = |x: f64| {
         for b in x.to_bits().to_le_bytes() {
@@ -50,7 +50,7 @@ pub fn probe() -> u64 {
 }
 
 /// Whether this libm gives the reference bits (computed once).
-pub fn matches_reference() -> bool {
+pub(crate) fn matches_reference() -> bool {
     static M: OnceLock<bool> = OnceLock::new();
     *M.get_or_init(|| probe() == REFERENCE)
 }

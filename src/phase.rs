@@ -21,7 +21,7 @@ impl Phase {
     pub const ALL: [Phase; 2] = [Phase::One, Phase::Two];
 
     /// The phase's number, as files and messages write it.
-    pub fn number(self) -> u8 {
+    pub(crate) fn number(self) -> u8 {
         match self {
             Phase::One => 1,
             Phase::Two => 2,

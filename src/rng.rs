@@ -35,7 +35,7 @@ pub enum Purpose {
 
 /// One splitmix64 step (Steele, Lea, Flood 2014).
 #[inline]
-pub fn splitmix64(x: &mut u64) -> u64 {
+pub(crate) fn splitmix64(x: &mut u64) -> u64 {
     *x = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
     let mut z = *x;
     z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
@@ -71,7 +71,7 @@ pub fn raw(seed: u64) -> Rng {
 
 /// Uniform in [0,1): top 53 bits.
 #[inline(always)]
-pub fn u01(r: &mut Rng) -> f64 {
+pub(crate) fn u01(r: &mut Rng) -> f64 {
     (r.next_u64() >> 11) as f64 * (1.0 / 9_007_199_254_740_992.0)
 }
 
@@ -83,14 +83,14 @@ pub fn uniform(r: &mut Rng, a: f64, b: f64) -> f64 {
 
 /// Uniform integer in lo..=hi (by multiplication; fine for the small ranges used here).
 #[inline]
-pub fn int_incl(r: &mut Rng, lo: u32, hi: u32) -> u32 {
+pub(crate) fn int_incl(r: &mut Rng, lo: u32, hi: u32) -> u32 {
     let n = (hi - lo + 1) as f64;
     lo + ((u01(r) * n) as u32).min(hi - lo)
 }
 
 /// Standard normal by Box–Muller (portable: only ln, sqrt, cos of glibc/Rust std).
 #[inline]
-pub fn normal(r: &mut Rng) -> f64 {
+pub(crate) fn normal(r: &mut Rng) -> f64 {
     let u1 = 1.0 - u01(r); // (0,1]
     let u2 = u01(r);
     (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()

@@ -133,7 +133,7 @@ const PIECE: usize = 8;
 /// the lanes stay full until the last episodes of the whole batch (instead of each task
 /// of a cut-up batch draining its lanes on its own). The same bits as [`run`]: an
 /// episode's outcome does not depend on its lane, its thread or its neighbours.
-pub fn run_shared<S: Source + Send>(model: &Model, episodes: &mut [Episode<S>]) {
+pub(crate) fn run_shared<S: Source + Send>(model: &Model, episodes: &mut [Episode<S>]) {
     use rayon::prelude::*;
     let Some(ghost) = one_ghost_rule(episodes) else { return };
     let threads = rayon::current_num_threads();

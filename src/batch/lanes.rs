@@ -25,7 +25,7 @@ use crate::sim::bearing::{A, BEARING_MARGIN};
 use crate::sim::ir::IR_COUNT;
 use crate::sim::robot::{sincos, Body, AXLE_CM, BODY_RADIUS_CM, CM_PER_MOTOR_STEP, OMEGA_EPS};
 use crate::sim::sensors::{SensorModel, DRAWS_PER_STEP, SENSOR_COUNT};
-pub use brain::LaneParams;
+pub(crate) use brain::LaneParams;
 #[cfg(target_arch = "x86_64")]
 use brain::{sigma32_avx2, sigma_exp4, sigma_exp8};
 use brain::{sigma32_lanes, sigma_libm, F32};
@@ -34,9 +34,9 @@ use std::f64::consts::{FRAC_PI_2, PI};
 /// [`LANES`] worlds of `N` robots.
 #[derive(Clone, Debug)]
 pub struct Lanes<const N: usize> {
-    pub x: [F; N],
-    pub y: [F; N],
-    pub theta: [F; N],
+    pub(crate) x: [F; N],
+    pub(crate) y: [F; N],
+    pub(crate) theta: [F; N],
     sn: [F; N],
     cs: [F; N],
     ml: [F; N],
@@ -60,12 +60,12 @@ pub struct Lanes<const N: usize> {
     pub collisions: [u64; LANES],
     pub ir_lookups: [u64; LANES],
     /// §9 no-contact control on every lane.
-    pub ghost: bool,
+    pub(crate) ghost: bool,
     /// Robots whose motor commands are held on each lane (`World::held`: a probe
     /// demonstrator), and the commands they are held at.
-    pub held: [[bool; LANES]; N],
-    pub held_ml: [[f64; LANES]; N],
-    pub held_mr: [[f64; LANES]; N],
+    pub(crate) held: [[bool; LANES]; N],
+    pub(crate) held_ml: [[f64; LANES]; N],
+    pub(crate) held_mr: [[f64; LANES]; N],
     sensors: SensorModel,
     dt: f64,
 }
@@ -154,7 +154,7 @@ impl<const N: usize> Lanes<N> {
     }
 
     /// Lane `l`'s robot `i`'s motor commands of the last step.
-    pub fn motors(&self, l: usize, i: usize) -> (f64, f64) {
+    pub(crate) fn motors(&self, l: usize, i: usize) -> (f64, f64) {
         (self.ml[i][l], self.mr[i][l])
     }
 
@@ -180,7 +180,7 @@ impl<const N: usize> Lanes<N> {
     /// One world step on every lane (SPEC §2, as `Trial::step`). Adds each lane's pair
     /// collisions to `collisions`.
     #[inline]
-    pub fn step(&mut self) {
+    pub(crate) fn step(&mut self) {
         use std::sync::OnceLock;
         static V: OnceLock<Variant> = OnceLock::new();
         let v = *V.get_or_init(variant);
@@ -425,7 +425,7 @@ impl<const N: usize> Lanes<N> {
 
     /// Lane `l`'s robot `i` drives by `held` (None: by its controller).
     #[inline]
-    pub fn set_held(&mut self, l: usize, i: usize, held: Option<(f64, f64)>) {
+    pub(crate) fn set_held(&mut self, l: usize, i: usize, held: Option<(f64, f64)>) {
         self.held[i][l] = held.is_some();
         let (ml, mr) = held.unwrap_or((0.0, 0.0));
         self.held_ml[i][l] = ml;

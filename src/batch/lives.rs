@@ -38,13 +38,13 @@ pub trait Lives: Sync {
 /// How one trial ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outcome {
-    pub kind: TrialKind,
+    pub(crate) kind: TrialKind,
     /// F' (Eq. 2; 0 for tone trials).
     pub score: f64,
-    pub success: bool,
+    pub(crate) success: bool,
     pub end: EndReason,
     pub steps: u32,
-    pub collisions: u64,
+    pub(crate) collisions: u64,
 }
 
 struct Slot {
@@ -70,7 +70,7 @@ pub fn run<const N: usize, L: Lives + ?Sized>(model: &Model, lives: &L) -> Vec<V
 /// of the whole batch (with the batch cut into a task per few genomes instead, a
 /// phase-1 generation's lanes were 90 % busy; with one queue 98 %). The same bits as
 /// [`run`]: a life's outcomes do not depend on its lane, its thread or its neighbours.
-pub fn run_shared<const N: usize, L: Lives + ?Sized>(model: &Model, lives: &L) -> Vec<Vec<Outcome>> {
+pub(crate) fn run_shared<const N: usize, L: Lives + ?Sized>(model: &Model, lives: &L) -> Vec<Vec<Outcome>> {
     use rayon::prelude::*;
     use std::sync::atomic::{AtomicUsize, Ordering};
     let threads = rayon::current_num_threads();

@@ -16,7 +16,7 @@ pub mod rng;
 pub const LANES: usize = 8;
 
 /// One f64 per lane.
-pub type F = [f64; LANES];
+pub(crate) type F = [f64; LANES];
 
 /// One genome to evaluate: its decoded controller, its generation's set-ups (`S`: phase
 /// 1's trial set-ups, phase 2's `task::phase2::Setups`) and the keys of its noise streams

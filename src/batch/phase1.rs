@@ -44,7 +44,7 @@ impl Lives for SetLives<'_, '_> {
 
 /// The 120 trial scores of every job, in trial order (set-major), on every thread of the
 /// current rayon pool (`lives::run_shared`).
-pub fn scores(model: &Model, jobs: &[Job]) -> Vec<[f64; TRIALS]> {
+pub(crate) fn scores(model: &Model, jobs: &[Job]) -> Vec<[f64; TRIALS]> {
     let mut out = vec![[0.0; TRIALS]; jobs.len()];
     for set in 0..3 {
         let lives = SetLives { jobs, set };

@@ -63,7 +63,7 @@ pub fn gate(model: &Model, jobs: &[Job]) -> Vec<(Vec<f64>, u32)> {
 
 /// The demo/copy pairs `units` (job, pair) in lanes, on every thread of the current
 /// rayon pool (`episodes::run_shared`): their results in order.
-pub fn pairs(model: &Model, jobs: &[Job], units: &[(usize, usize)]) -> Vec<PairResult> {
+pub(crate) fn pairs(model: &Model, jobs: &[Job], units: &[(usize, usize)]) -> Vec<PairResult> {
     let mut episodes: Vec<_> = units
         .par_iter()
         .map(|&(j, p)| {

@@ -16,7 +16,7 @@ pub fn seed_state(seed: u64) -> [u64; 4] {
 
 /// One scalar xoshiro256++ step; returns the output and advances `s`.
 #[inline(always)]
-pub fn next(s: &mut [u64; 4]) -> u64 {
+pub(crate) fn next(s: &mut [u64; 4]) -> u64 {
     let out = s[0].wrapping_add(s[3]).rotate_left(23).wrapping_add(s[0]);
     let t = s[1] << 17;
     s[2] ^= s[0];
@@ -30,7 +30,7 @@ pub fn next(s: &mut [u64; 4]) -> u64 {
 
 /// u01 of one scalar stream (top 53 bits), as `rng::u01`.
 #[inline(always)]
-pub fn u01(s: &mut [u64; 4]) -> f64 {
+pub(crate) fn u01(s: &mut [u64; 4]) -> f64 {
     (next(s) >> 11) as f64 * (1.0 / 9_007_199_254_740_992.0)
 }
 
@@ -39,7 +39,7 @@ pub fn u01(s: &mut [u64; 4]) -> f64 {
 /// instead of `d` steps. W1's trials share one stream, so a lane starting trial t jumps
 /// over the draws of trials 0..t.
 #[derive(Clone)]
-pub struct Jump {
+pub(crate) struct Jump {
     cols: Vec<[u64; 4]>,
 }
 
@@ -49,7 +49,7 @@ impl Jump {
     }
 
     /// The matrix of `d` steps.
-    pub fn new(d: u64) -> Jump {
+    pub(crate) fn new(d: u64) -> Jump {
         let one = Jump { cols: (0..256).map(|c| step_linear(unit(c))).collect() };
         let (mut acc, mut pow, mut d) = (Jump::identity(), one, d);
         while d > 0 {
@@ -68,7 +68,7 @@ impl Jump {
     }
 
     /// The state `d` steps after `s`.
-    pub fn apply(&self, s: [u64; 4]) -> [u64; 4] {
+    pub(crate) fn apply(&self, s: [u64; 4]) -> [u64; 4] {
         let mut out = [0u64; 4];
         for (c, col) in self.cols.iter().enumerate() {
             if (s[c / 64] >> (c % 64)) & 1 == 1 {
@@ -104,7 +104,7 @@ const EXP_LO: u64 = 0x4330_0000_0000_0000;
 /// mantissas of 2^84 + hi·2^32 and 2^52 + lo, and (2^84 + hi·2^32 − (2^84 + 2^52)) +
 /// (2^52 + lo) = hi·2^32 + lo = x, each step exact.
 #[inline(always)]
-pub fn exact_f64(x: u64) -> f64 {
+pub(crate) fn exact_f64(x: u64) -> f64 {
     let hi = f64::from_bits(EXP_HI | (x >> 32)) - f64::from_bits(EXP_HI | (1 << 20));
     hi + f64::from_bits(EXP_LO | (x & 0xffff_ffff))
 }
@@ -138,7 +138,7 @@ impl LaneRng {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     #[inline]
-    pub unsafe fn u01_avx2(&mut self) -> F {
+    pub(crate) unsafe fn u01_avx2(&mut self) -> F {
         use std::arch::x86_64::*;
         const _: () = assert!(LANES.is_multiple_of(4));
         let mut out = [0.0; LANES];
@@ -185,7 +185,7 @@ impl LaneRng {
 
     /// One u01 draw on every lane.
     #[inline(always)]
-    pub fn u01(&mut self) -> F {
+    pub(crate) fn u01(&mut self) -> F {
         let s = &mut self.s;
         let mut out = [0.0; LANES];
         for l in 0..LANES {

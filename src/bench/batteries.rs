@@ -25,7 +25,7 @@ const AGENT: &str = include_str!("../../saved/replications/seed-7021-controls/ch
 const CONFIG: &str = include_str!("../../saved/replications/seed-7021-controls/config-2.ron");
 
 /// The agent's genes.
-pub fn agent() -> Genome {
+pub(crate) fn agent() -> Genome {
     crate::evolve::store::parse_genome(AGENT).expect("the embedded agent parses").genes
 }
 

@@ -27,14 +27,14 @@ pub fn eval_seed0(model: &Model, evals: u32, threads: usize) -> crate::Result<f6
 }
 
 /// seed-0 and 79 of its mutants.
-pub fn population(model: &Model) -> Vec<Genome> {
+pub(crate) fn population(model: &Model) -> Vec<Genome> {
     let g = seed0();
     let mut pop = vec![g.clone()];
     pop.extend(ga::mutants(&model.cfg, &g, model.cfg.population - 1, &mut stream(1, Purpose::SeedMutants, &[])));
     pop
 }
 
-/// Seconds for one phase-1 generation of [`population`] at `threads` threads: the median
+/// Seconds for one phase-1 generation of `population` at `threads` threads: the median
 /// of `reps` runs.
 pub fn generation(model: &Model, threads: usize, reps: usize) -> crate::Result<f64> {
     super::generation::time_population(model, &population(model), threads, reps)

@@ -15,13 +15,18 @@ pub fn time(model: &Model, threads: usize, reps: usize) -> crate::Result<f64> {
 
 /// Seconds for one phase-1 generation of `pop` at `threads` threads: the median of
 /// `reps` runs.
-pub fn time_population(model: &Model, pop: &[crate::brain::Genome], threads: usize, reps: usize) -> crate::Result<f64> {
+pub(crate) fn time_population(
+    model: &Model,
+    pop: &[crate::brain::Genome],
+    threads: usize,
+    reps: usize,
+) -> crate::Result<f64> {
     time_generation(model, crate::phase::Phase::One, pop, threads, reps)
 }
 
 /// Seconds for one generation of phase `phase` of `pop` at `threads` threads: the median
 /// of `reps` runs.
-pub fn time_generation(
+pub(crate) fn time_generation(
     model: &Model,
     phase: crate::phase::Phase,
     pop: &[crate::brain::Genome],

@@ -12,9 +12,9 @@ use crate::task::Trial;
 use std::f64::consts::PI;
 use std::time::Instant;
 
-pub const GENE_SEED: u64 = 1;
-pub const NOISE_SEED: u64 = 2;
-pub const STEPS: u32 = 600;
+pub(crate) const GENE_SEED: u64 = 1;
+pub(crate) const NOISE_SEED: u64 = 2;
+pub(crate) const STEPS: u32 = 600;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct CheckSums {
@@ -163,7 +163,13 @@ pub fn time(model: &Model, k: usize, target_s: f64, reps: usize) -> f64 {
 }
 
 /// As [`time`], with `run` doing the trials (the one-trial kernel: [`run`]).
-pub fn time_with(model: &Model, k: usize, target_s: f64, reps: usize, run: fn(&Model, usize, u64) -> CheckSums) -> f64 {
+pub(crate) fn time_with(
+    model: &Model,
+    k: usize,
+    target_s: f64,
+    reps: usize,
+    run: fn(&Model, usize, u64) -> CheckSums,
+) -> f64 {
     let mut n = 20u64;
     let mut el = 0.0;
     while el < 0.3 {

@@ -7,8 +7,8 @@ use serde::{Deserialize, Serialize};
 pub const NEURONS: usize = 16;
 pub const SENSORY: usize = 11;
 pub const INTER: usize = 3;
-pub const FIRST_INTER: usize = 11;
-pub const FIRST_MOTOR: usize = 14;
+pub(crate) const FIRST_INTER: usize = 11;
+pub(crate) const FIRST_MOTOR: usize = 14;
 
 /// Lane of the first motor in an inter-neuron's weight row (lanes 0..3 feed the
 /// inter-neurons, 3 is padding, 4..6 feed the motors, 6..8 padding).
@@ -33,7 +33,7 @@ pub struct CtrnnParams {
 
 impl CtrnnParams {
     /// Weight from neuron j (0..14) to inter-neuron 11+i.
-    pub fn w_in(&self, j: usize, i: usize) -> f64 {
+    pub(crate) fn w_in(&self, j: usize, i: usize) -> f64 {
         if j < SENSORY {
             self.w_sens[j][i]
         } else {
@@ -41,7 +41,7 @@ impl CtrnnParams {
         }
     }
     /// Weight from inter-neuron 11+j to motor 14+i.
-    pub fn w_out(&self, j: usize, i: usize) -> f64 {
+    pub(crate) fn w_out(&self, j: usize, i: usize) -> f64 {
         self.w_inter[j][MOTOR_LANE + i]
     }
 }
@@ -54,7 +54,7 @@ pub struct CtrnnState {
 }
 
 #[inline(always)]
-pub fn sigma(x: f64) -> f64 {
+pub(crate) fn sigma(x: f64) -> f64 {
     1.0 / (1.0 + (-x).exp())
 }
 
@@ -71,7 +71,7 @@ impl CtrnnState {
 
     /// One synchronous Euler step with sensory input `input` (11 values).
     #[inline(always)]
-    pub fn step(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
+    pub(crate) fn step(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
         self.integrate::<f64>(p, input);
         for ((f, &y), &b) in self.rate.iter_mut().zip(self.y.iter()).zip(p.bias.iter()) {
             *f = sigma(y + b);
@@ -85,7 +85,7 @@ impl CtrnnState {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    pub unsafe fn step_avx2_fma(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
+    pub(crate) unsafe fn step_avx2_fma(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
         use std::arch::x86_64::*;
         self.integrate::<f64>(p, input);
         let one = _mm256_set1_pd(1.0);
@@ -102,7 +102,7 @@ impl CtrnnState {
     /// σ by `sigma32` — with the state kept as the f64 values of its f32 results. The
     /// lanes of `batch::Lanes` compute exactly these operations.
     #[inline(always)]
-    pub fn step_f32(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
+    pub(crate) fn step_f32(&mut self, p: &CtrnnParams, input: &[f64; SENSORY]) {
         let y = self.integrate::<f32>(p, input);
         for ((f, &y), &b) in self.rate.iter_mut().zip(y.iter()).zip(p.bias.iter()) {
             *f = super::sigma32::sigma32(y + b as f32) as f64;
@@ -154,7 +154,7 @@ impl CtrnnState {
 
     /// Motor commands (steps/s): m = 2000·σ(y) − 1000.
     #[inline(always)]
-    pub fn motors(&self) -> (f64, f64) {
+    pub(crate) fn motors(&self) -> (f64, f64) {
         (2000.0 * self.rate[FIRST_MOTOR] - 1000.0, 2000.0 * self.rate[FIRST_MOTOR + 1] - 1000.0)
     }
 }

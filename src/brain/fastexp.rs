@@ -184,7 +184,7 @@ static TAB: [u64; 256] = [
 /// The CPU must support AVX2 and FMA.
 #[target_feature(enable = "avx2,fma")]
 #[inline]
-pub unsafe fn exp4(x: __m256d) -> __m256d {
+pub(crate) unsafe fn exp4(x: __m256d) -> __m256d {
     let kd = _mm256_fmadd_pd(x, _mm256_set1_pd(INV_LN2_N), _mm256_set1_pd(SHIFT));
     let ki = _mm256_castpd_si256(kd);
     let kd = _mm256_sub_pd(kd, _mm256_set1_pd(SHIFT));
@@ -236,7 +236,7 @@ pub unsafe fn exp4(x: __m256d) -> __m256d {
 /// The CPU must support AVX-512F (and AVX2, FMA), and `usable()` must be true.
 #[target_feature(enable = "avx512f,avx2,fma")]
 #[inline]
-pub unsafe fn exp8(x: __m512d) -> __m512d {
+pub(crate) unsafe fn exp8(x: __m512d) -> __m512d {
     let kd = _mm512_fmadd_pd(x, _mm512_set1_pd(INV_LN2_N), _mm512_set1_pd(SHIFT));
     let ki = _mm512_castpd_si512(kd);
     let kd = _mm512_sub_pd(kd, _mm512_set1_pd(SHIFT));
@@ -300,7 +300,7 @@ fn slow_lanes(xs: &[f64; 4], ys: &mut [f64; 4], fast: i32) {
 /// Whether `exp4` may stand in for `f64::exp`: the CPU has AVX2 and FMA, and on a
 /// fixed set of probes (the edges of the fast path, near-ties of the k rounding, and a
 /// pseudo-random sweep) `exp4` matches this process's libm bit for bit. Checked once.
-pub fn usable() -> bool {
+pub(crate) fn usable() -> bool {
     static OK: OnceLock<bool> = OnceLock::new();
     *OK.get_or_init(|| {
         if !(is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")) {
@@ -315,7 +315,7 @@ pub fn usable() -> bool {
 /// The self-check inputs: edge cases, values within a few ulps of k·ln2/128 and of
 /// (k+½)·ln2/128 (where the rounding of k could go either way) for |k| ≤ 128·40, and
 /// 2^14 pseudo-random values in [−60, 60].
-pub fn probes() -> Vec<f64> {
+pub(crate) fn probes() -> Vec<f64> {
     let mut v = vec![
         0.0,
         -0.0,
@@ -369,7 +369,7 @@ pub fn probes() -> Vec<f64> {
 /// # Safety
 /// The CPU must support AVX2 and FMA.
 #[target_feature(enable = "avx2,fma")]
-pub unsafe fn first_mismatch(xs: &[f64]) -> Option<f64> {
+pub(crate) unsafe fn first_mismatch(xs: &[f64]) -> Option<f64> {
     for c in xs.chunks(4) {
         let mut x = [0.0; 4];
         x[..c.len()].copy_from_slice(c);

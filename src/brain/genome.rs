@@ -6,13 +6,13 @@ use serde::{Deserialize, Serialize};
 
 pub const GENES: usize = 69;
 /// First gene of each block (SPEC §5).
-pub const SENS_TO_INTER: usize = 0;
-pub const INTER_TO_INTER: usize = 33;
-pub const INTER_TO_MOTOR: usize = 42;
-pub const TAU: usize = 48;
-pub const SENSORY_BIAS: usize = 64;
-pub const INTER_BIAS: usize = 65;
-pub const GAIN: usize = 68;
+pub(crate) const SENS_TO_INTER: usize = 0;
+pub(crate) const INTER_TO_INTER: usize = 33;
+pub(crate) const INTER_TO_MOTOR: usize = 42;
+pub(crate) const TAU: usize = 48;
+pub(crate) const SENSORY_BIAS: usize = 64;
+pub(crate) const INTER_BIAS: usize = 65;
+pub(crate) const GAIN: usize = 68;
 
 /// 69 genes, each in \[0,1\]: built only through [`Genome::new`]'s check (deserializing
 /// one runs it too), so every `Genome` decodes. On disk it is the bare list of genes.
@@ -105,7 +105,7 @@ impl Genome {
 }
 
 /// τ = 10^(−1 + 2.6x) ∈ [0.1, 10^1.6].
-pub fn tau(x: f64) -> f64 {
+pub(crate) fn tau(x: f64) -> f64 {
     10f64.powf(-1.0 + 2.6 * x)
 }
 

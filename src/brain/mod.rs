@@ -8,4 +8,4 @@ pub mod sigma32;
 
 pub use ctrnn::{CtrnnParams, CtrnnState, NEURONS};
 pub use genome::{Genome, GENES};
-pub use real::Real;
+pub(crate) use real::Real;

@@ -6,7 +6,9 @@
 use std::ops::{Add, AddAssign, Mul, Sub};
 
 /// The controller's number type: `f64`, or `f32` under `BatchedF32`.
-pub trait Real: Copy + Default + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + AddAssign {
+pub(crate) trait Real:
+    Copy + Default + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + AddAssign
+{
     /// A parameter, an input or a stored state in this precision (`f32`: rounded; a
     /// state stored as the `f64` of an `f32` comes back exactly).
     fn of(x: f64) -> Self;

@@ -1,7 +1,7 @@
 //! σ(x) = 1/(1 + e^(−x)) in f32, for the `BatchedF32` kernel's controller
 //! (docs/model.md, "Kernels"): one fixed sequence of IEEE single-precision operations,
-//! written twice — once per value ([`sigma32`], the lab, `mimic trial` and the portable
-//! lanes) and once eight lanes at a time in AVX2 ([`sigma32x8`]) — so both give the same
+//! written twice — once per value (`sigma32`, the lab, `mimic trial` and the portable
+//! lanes) and once eight lanes at a time in AVX2 (`sigma32x8`) — so both give the same
 //! bits on every input (tested below).
 //!
 //! The sequence: z = −x clamped to [−87, 88]; n = round-half-even(z·log2 e); the
@@ -13,17 +13,17 @@
 //! 10^-7 of the f64 σ: far below the sensor noise (±0.05 on every IR reading) and the
 //! rounding of the f32 state itself.
 
-pub const LO: f32 = -87.0;
-pub const HI: f32 = 88.0;
-pub const LOG2E: f32 = std::f32::consts::LOG2_E;
-pub const LN2_HI: f32 = 0.693_145_75; // 0x3f317200, 8 significant bits free for n·LN2_HI
-pub const LN2_LO: f32 = 1.428_606_8e-6;
+pub(crate) const LO: f32 = -87.0;
+pub(crate) const HI: f32 = 88.0;
+pub(crate) const LOG2E: f32 = std::f32::consts::LOG2_E;
+pub(crate) const LN2_HI: f32 = 0.693_145_75; // 0x3f317200, 8 significant bits free for n·LN2_HI
+pub(crate) const LN2_LO: f32 = 1.428_606_8e-6;
 /// 1/k! for k = 6, 5, …, 0, the Horner order.
-pub const C: [f32; 7] = [1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0];
+pub(crate) const C: [f32; 7] = [1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0];
 
 /// σ(x) in f32.
 #[inline(always)]
-pub fn sigma32(x: f32) -> f32 {
+pub(crate) fn sigma32(x: f32) -> f32 {
     // `max`/`min` as the AVX2 `maxps`/`minps` compute them: the second operand when the
     // comparison fails (NaN included).
     let z = 0.0 - x;
@@ -46,7 +46,7 @@ pub fn sigma32(x: f32) -> f32 {
 /// Only inside a function with AVX2 and FMA enabled.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-pub unsafe fn sigma32x8(x: std::arch::x86_64::__m256) -> std::arch::x86_64::__m256 {
+pub(crate) unsafe fn sigma32x8(x: std::arch::x86_64::__m256) -> std::arch::x86_64::__m256 {
     use std::arch::x86_64::*;
     // SAFETY: the caller has AVX2 and FMA.
     unsafe {

@@ -14,7 +14,7 @@ pub fn ranking(fitness: &[f64]) -> Vec<usize> {
 
 /// Fitness-proportional pick; uniform when every fitness is 0.
 #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a < b)` on purpose: true for NaN, where `a >= b` is not
-pub fn roulette(fitness: &[f64], rng: &mut Rng) -> usize {
+pub(crate) fn roulette(fitness: &[f64], rng: &mut Rng) -> usize {
     let total: f64 = fitness.iter().sum();
     let u = u01(rng);
     if !(total > 0.0) {
@@ -32,7 +32,7 @@ pub fn roulette(fitness: &[f64], rng: &mut Rng) -> usize {
 }
 
 /// Each gene with probability p gets N(0, σ); then every gene is clamped to \[0,1\].
-pub fn mutate(genes: &mut [f64], p: f64, sigma: f64, rng: &mut Rng) {
+pub(crate) fn mutate(genes: &mut [f64], p: f64, sigma: f64, rng: &mut Rng) {
     for g in genes.iter_mut() {
         if u01(rng) < p {
             *g += sigma * normal(rng);
@@ -42,13 +42,13 @@ pub fn mutate(genes: &mut [f64], p: f64, sigma: f64, rng: &mut Rng) {
 }
 
 /// One-point crossover: genes from the cut on come from `b`.
-pub fn crossover(a: &[f64], b: &[f64], rng: &mut Rng) -> Vec<f64> {
+pub(crate) fn crossover(a: &[f64], b: &[f64], rng: &mut Rng) -> Vec<f64> {
     let cut = 1 + ((u01(rng) * (GENES - 1) as f64) as usize).min(GENES - 2);
     a[..cut].iter().chain(b[cut..].iter()).copied().collect()
 }
 
 /// The next population: the elite unchanged (best first), then children.
-pub fn next_generation(cfg: &Config, pop: &[Genome], fitness: &[f64], rng: &mut Rng) -> Vec<Genome> {
+pub(crate) fn next_generation(cfg: &Config, pop: &[Genome], fitness: &[f64], rng: &mut Rng) -> Vec<Genome> {
     let order = ranking(fitness);
     let mut next: Vec<Genome> = order.iter().take(cfg.elite).map(|&i| pop[i].clone()).collect();
     while next.len() < cfg.population {
@@ -66,7 +66,7 @@ pub fn next_generation(cfg: &Config, pop: &[Genome], fitness: &[f64], rng: &mut 
 }
 
 /// `count` mutants of one genome (phase 2's generation 0).
-pub fn mutants(cfg: &Config, seed: &Genome, count: usize, rng: &mut Rng) -> Vec<Genome> {
+pub(crate) fn mutants(cfg: &Config, seed: &Genome, count: usize, rng: &mut Rng) -> Vec<Genome> {
     (0..count)
         .map(|_| {
             let mut g = seed.genes().to_vec();

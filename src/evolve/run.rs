@@ -164,7 +164,7 @@ fn interrupted_creation(dir: &RunDir) -> bool {
 
 /// The fitness genome `index` of generation `generation` was given (the same as its entry
 /// in `evaluate_generation`).
-pub fn fitness_of(model: &Model, info: &RunInfo, genome: &Genome, generation: u32, index: usize) -> f64 {
+pub(crate) fn fitness_of(model: &Model, info: &RunInfo, genome: &Genome, generation: u32, index: usize) -> f64 {
     let (seed, g, i) = (info.seed, generation as u64, index as u64);
     let salt = if model.cfg.shared_setups { 0 } else { i + 1 };
     match info.phase {
@@ -175,14 +175,14 @@ pub fn fitness_of(model: &Model, info: &RunInfo, genome: &Genome, generation: u3
 
 /// The environment variable that lets a run resume although this build gives its last
 /// elite another fitness than the run recorded (see `check_same_bits`).
-pub const ALLOW_OTHER_BITS: &str = "MIMIC_ALLOW_OTHER_BITS";
+pub(crate) const ALLOW_OTHER_BITS: &str = "MIMIC_ALLOW_OTHER_BITS";
 
 /// Before a resume: the best genome of the last generation is carried unchanged into the
 /// checkpoint's population (the elite), so evaluating it again must give the fitness the
 /// run recorded for it, bit for bit. If it does not, this build (or this machine's libm)
 /// evaluates differently from the one that wrote the run, and going on would mix two
 /// models in one run — refused with a message naming the run, unless `ALLOW_OTHER_BITS=1`.
-pub fn check_same_bits(dir: &RunDir, model: &Model, info: &RunInfo, cp: &Checkpoint) -> Result<()> {
+pub(crate) fn check_same_bits(dir: &RunDir, model: &Model, info: &RunInfo, cp: &Checkpoint) -> Result<()> {
     if cp.generations_done == 0 || model.cfg.elite == 0 || cp.last_fitness.is_empty() || cp.population.is_empty() {
         return Ok(());
     }
@@ -204,7 +204,7 @@ pub fn check_same_bits(dir: &RunDir, model: &Model, info: &RunInfo, cp: &Checkpo
 
 /// Fitness of every genome of one generation, in population order. Streams are keyed
 /// by (seed, generation, genome index, trial), so the result is the same for any pool.
-pub fn evaluate_generation(
+pub(crate) fn evaluate_generation(
     model: &Model,
     info: &RunInfo,
     pop: &[Genome],
@@ -286,7 +286,7 @@ pub fn run(
 
 /// As `run`, but also pauses (returns Ok) once `pause_at` generations are done, without
 /// changing the run's target: pipelines use it to advance many runs in turn.
-pub fn run_partial(
+pub(crate) fn run_partial(
     dir: &RunDir,
     threads: usize,
     until: Option<u32>,

@@ -1,10 +1,10 @@
 //! What a run directory is doing, read from its files without touching them (`mimic
 //! status`, the lab's Runs pane): generation, the best fitness so far and the last
 //! generation's mean, recent seconds per generation, ETA, when it last wrote, and a state
-//! judged from evidence ([`state`]; the rules are docs/lab.md's):
+//! judged from evidence ([`observe`]; the rules are docs/lab.md's):
 //!
 //! - `running`: a process holds the run's lock and the run wrote within its stall bound
-//!   (max(60 s, 5 × its median s/gen), [`stall_bound`]); or, last evolved on another host
+//!   (max(60 s, 5 × its median s/gen), `stall_bound`); or, last evolved on another host
 //!   whose lock this machine cannot see, its files were written within that bound;
 //! - `stalled`: the lock is held (or the other host's process never let go) but nothing
 //!   was written past the bound — SIGSTOPped, a full disk, a dead NFS mount;
@@ -79,11 +79,11 @@ impl State {
 
 /// The environment variable that replaces the stall bound's 60-second floor (seconds),
 /// for tests that SIGSTOP a run and cannot wait a minute.
-pub const STALL_FLOOR_ENV: &str = "MIMIC_STALL_SECONDS";
+pub(crate) const STALL_FLOOR_ENV: &str = "MIMIC_STALL_SECONDS";
 
 /// How long a run may go without writing before it reads `stalled`: max(60 s, 5 × the
 /// median of its recent seconds per generation) (the floor: `MIMIC_STALL_SECONDS`).
-pub fn stall_bound(median_seconds: Option<f64>) -> f64 {
+pub(crate) fn stall_bound(median_seconds: Option<f64>) -> f64 {
     let floor = std::env::var(STALL_FLOOR_ENV).ok().and_then(|v| v.parse::<f64>().ok()).filter(|f| *f >= 0.0);
     floor.unwrap_or(60.0).max(5.0 * median_seconds.unwrap_or(0.0))
 }
@@ -181,7 +181,7 @@ pub fn lock_held(dir: &Path) -> bool {
 
 /// The process on this machine that holds the lock file in `dir` (its pid, as
 /// /proc/locks gives it; `Some(0)` if the kernel does not say whose it is).
-pub fn lock_holder(dir: &Path) -> Option<u32> {
+pub(crate) fn lock_holder(dir: &Path) -> Option<u32> {
     #[cfg(target_os = "linux")]
     {
         use std::os::unix::fs::MetadataExt;
@@ -205,7 +205,7 @@ pub fn lock_holder(dir: &Path) -> Option<u32> {
 /// What a run's files say, read and checked (the costly part of a status: run.ron and
 /// history.csv and checkpoint.ron are parsed: `RunDir::checkpoint_generation`).
 /// The lab keeps one per watched run and reads it again only when a file changes;
-/// [`state`] is cheap and asked every poll.
+/// [`observe`] is cheap and asked every poll.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Record {
     pub phase: Option<Phase>,
@@ -217,9 +217,9 @@ pub struct Record {
     /// Mean seconds of the last (up to) 10 generations.
     pub seconds_per_generation: Option<f64>,
     /// Their median (the stall bound's measure: one slow generation does not move it).
-    pub median_seconds: Option<f64>,
+    pub(crate) median_seconds: Option<f64>,
     /// Why the files cannot be read, if they cannot.
-    pub error: Option<String>,
+    pub(crate) error: Option<String>,
 }
 
 impl Record {
@@ -293,16 +293,11 @@ fn median(xs: &[f64]) -> Option<f64> {
 
 /// When the run in `dir` last wrote any of its files: its history, checkpoint, best
 /// genome, settings, or its lock's note (taken at a start, a resume and a clean stop).
-pub fn last_write(dir: &Path) -> Option<SystemTime> {
+pub(crate) fn last_write(dir: &Path) -> Option<SystemTime> {
     [HISTORY_FILE, CHECKPOINT_FILE, BEST_FILE, RUN_FILE, "lock"]
         .iter()
         .filter_map(|f| std::fs::metadata(dir.join(f)).and_then(|m| m.modified()).ok())
         .max()
-}
-
-/// What the run in `dir`, whose files say `r`, is doing (the rules: the module's head).
-pub fn state(dir: &Path, r: &Record) -> State {
-    judge(dir, r, last_write(dir))
 }
 
 fn judge(dir: &Path, r: &Record, written: Option<SystemTime>) -> State {
@@ -486,7 +481,10 @@ mod tests {
             let e = same(why).unwrap_err();
             assert!(e.contains(says), "{why}: {e}");
             let r = Record::read(&dir.path);
-            assert!(matches!(state(&dir.path, &r), State::Error(ref m) if m.contains(says)), "{why}: {r:?}");
+            assert!(
+                matches!(observe(&dir.path, String::new(), &r).state, State::Error(ref m) if m.contains(says)),
+                "{why}: {r:?}"
+            );
         }
         std::fs::remove_file(&file).unwrap();
         assert!(same("gone").is_err());

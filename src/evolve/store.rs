@@ -38,23 +38,23 @@ pub struct GenomeFile {
 /// `run.ron`: what the run is, written once at its start.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunInfo {
-    pub format: u32,
-    pub mimic_version: String,
+    pub(crate) format: u32,
+    pub(crate) mimic_version: String,
     pub phase: Phase,
-    pub seed: u64,
+    pub(crate) seed: u64,
     /// Generations to evaluate in total.
     pub generations: u32,
     /// Phase 2: the genome whose mutants form generation 0.
-    pub seed_genome: Option<GenomeFile>,
+    pub(crate) seed_genome: Option<GenomeFile>,
     pub config: Config,
 }
 
 /// `checkpoint.ron`: the state after a completed generation.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Checkpoint {
-    pub format: u32,
-    pub phase: Phase,
-    pub seed: u64,
+    pub(crate) format: u32,
+    pub(crate) phase: Phase,
+    pub(crate) seed: u64,
     /// Generations evaluated so far; `population` is the one to evaluate next.
     pub generations_done: u32,
     pub population: Vec<Genome>,
@@ -71,9 +71,9 @@ pub struct Checkpoint {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Seal {
     /// FNV-1a of the bits of every gene, in population order.
-    pub population: String,
+    pub(crate) population: String,
     /// FNV-1a of the bits of `last_fitness`.
-    pub last_fitness: String,
+    pub(crate) last_fitness: String,
     /// run.ron's settings when this checkpoint was written.
     pub config: Config,
 }
@@ -101,7 +101,7 @@ impl Checkpoint {
     /// What was changed after mimic wrote this checkpoint (of the run `info`): a field of
     /// checkpoint.ron, or a setting in run.ron. `None` if nothing was, or if the checkpoint
     /// is too old to tell.
-    pub fn tampering(&self, info: &RunInfo) -> Option<String> {
+    pub(crate) fn tampering(&self, info: &RunInfo) -> Option<String> {
         let s = self.seal.as_ref()?;
         if digest(self.population.iter().flat_map(|g| g.genes().iter())) != s.population {
             return Some(format!("{CHECKPOINT_FILE}: the population was edited after mimic wrote it"));
@@ -276,7 +276,7 @@ impl RunDir {
     pub fn file(&self, name: &str) -> PathBuf {
         self.path.join(name)
     }
-    pub fn exists(&self) -> bool {
+    pub(crate) fn exists(&self) -> bool {
         self.file(RUN_FILE).exists()
     }
 
@@ -371,7 +371,7 @@ impl RunDir {
     /// of the run's files changed size or mtime (its watcher keeps the last reading).
     ///
     /// [`load_checkpoint`]: RunDir::load_checkpoint
-    pub fn checkpoint_generation(&self, info: &RunInfo) -> Result<u32> {
+    pub(crate) fn checkpoint_generation(&self, info: &RunInfo) -> Result<u32> {
         self.load_checkpoint(info).map(|c| c.generations_done)
     }
 
@@ -386,7 +386,7 @@ impl RunDir {
 
 /// `rows` as history.csv holds them: the header, then one line per generation (the one
 /// writer of the format; [`HistoryRow::parse`] reads a line back).
-pub fn history_text(rows: &[HistoryRow]) -> String {
+pub(crate) fn history_text(rows: &[HistoryRow]) -> String {
     let mut s = String::from(HISTORY_HEADER);
     s.push('\n');
     for r in rows {
@@ -397,7 +397,7 @@ pub fn history_text(rows: &[HistoryRow]) -> String {
 
 /// [`RunDir::read_history`] of any file in history.csv's format (a published
 /// replication's `histories/phaseP-run-KK.csv`).
-pub fn read_history_file(p: &Path) -> Result<Vec<HistoryRow>> {
+pub(crate) fn read_history_file(p: &Path) -> Result<Vec<HistoryRow>> {
     let bytes = match std::fs::read(p) {
         Ok(b) => b,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(vec![]),

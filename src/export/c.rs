@@ -30,7 +30,7 @@ fn list(xs: impl IntoIterator<Item = f64>, p: Precision) -> String {
 
 /// The header (`header_name`, e.g. `agent-1.h`) and source file of controller `c`;
 /// `origin` says where the genome came from (one line).
-pub fn files(c: &Controller, cfg: &Config, header_name: &str, origin: &str) -> (String, String) {
+pub(crate) fn files(c: &Controller, cfg: &Config, header_name: &str, origin: &str) -> (String, String) {
     (header(c, cfg, header_name, origin), source(c, header_name, origin))
 }
 

@@ -36,7 +36,7 @@ impl Precision {
         }
     }
     /// The C type the exported controller computes in.
-    pub fn c_type(self) -> &'static str {
+    pub(crate) fn c_type(self) -> &'static str {
         match self {
             Precision::F32 => "float",
             Precision::F64 => "double",
@@ -46,14 +46,14 @@ impl Precision {
 
 /// A neuron's role (SPEC §4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Role {
+pub(crate) enum Role {
     Sensory,
     Inter,
     Motor,
 }
 
 impl Role {
-    pub fn of(i: usize) -> Role {
+    pub(crate) fn of(i: usize) -> Role {
         if i < FIRST_INTER {
             Role::Sensory
         } else if i < FIRST_MOTOR {
@@ -62,7 +62,7 @@ impl Role {
             Role::Motor
         }
     }
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Role::Sensory => "sensory",
             Role::Inter => "inter",
@@ -73,7 +73,7 @@ impl Role {
 
 /// The name of neuron `i`: its sensor (IR0…IR7, AL0, AL1, SS), inter0…inter2, or
 /// motor_left, motor_right.
-pub fn neuron_name(i: usize) -> String {
+pub(crate) fn neuron_name(i: usize) -> String {
     match Role::of(i) {
         Role::Sensory => input_name(i).to_string(),
         Role::Inter => format!("inter{}", i - FIRST_INTER),
@@ -83,13 +83,13 @@ pub fn neuron_name(i: usize) -> String {
 
 /// The name of sensory input `k` (0..11), as docs/model.md §3 and the trial CSV's
 /// columns (in capitals) name it.
-pub fn input_name(k: usize) -> &'static str {
+pub(crate) fn input_name(k: usize) -> &'static str {
     ["IR0", "IR1", "IR2", "IR3", "IR4", "IR5", "IR6", "IR7", "AL0", "AL1", "SS"][k]
 }
 
 /// What sensory input `k` reads and how it is scaled, in one sentence (the JSON's
 /// `inputs[k].scaling` and the C header's comment block).
-pub fn input_reading(k: usize, cfg: &Config) -> String {
+pub(crate) fn input_reading(k: usize, cfg: &Config) -> String {
     if k < IR_COUNT {
         format!(
             "IR proximity sensor at {:+} deg on the body (0 deg = forward, counter-clockwise positive): \
@@ -113,19 +113,19 @@ pub fn input_reading(k: usize, cfg: &Config) -> String {
 
 /// A genome's controller, decoded under its settings.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Controller {
+pub(crate) struct Controller {
     /// `Genome::decode(cfg.dt)`: what mimic steps (rates dt/τ, biases, gain, weights).
-    pub params: CtrnnParams,
-    pub genes: Vec<f64>,
+    pub(crate) params: CtrnnParams,
+    pub(crate) genes: Vec<f64>,
     /// τ_i in seconds (`genome::tau` of the gene).
-    pub tau: [f64; NEURONS],
-    pub dt: f64,
-    pub precision: Precision,
-    pub kernel: &'static str,
+    pub(crate) tau: [f64; NEURONS],
+    pub(crate) dt: f64,
+    pub(crate) precision: Precision,
+    pub(crate) kernel: &'static str,
 }
 
 impl Controller {
-    pub fn new(genome: &Genome, cfg: &Config) -> Controller {
+    pub(crate) fn new(genome: &Genome, cfg: &Config) -> Controller {
         let genes = genome.genes().to_vec();
         Controller {
             params: genome.decode(cfg.dt),
@@ -139,7 +139,7 @@ impl Controller {
 
     /// `W[i][j]`: the weight from neuron j (source) to neuron i (target); 0 where there is
     /// no connection (`connected`).
-    pub fn weights(&self) -> [[f64; NEURONS]; NEURONS] {
+    pub(crate) fn weights(&self) -> [[f64; NEURONS]; NEURONS] {
         let mut w = [[0.0; NEURONS]; NEURONS];
         for (i, row) in w.iter_mut().enumerate() {
             for (j, v) in row.iter_mut().enumerate() {
@@ -156,13 +156,13 @@ impl Controller {
 
     /// The multiplier of each neuron's external input: g for the sensory neurons; 1 for
     /// inter and motor neurons, which have none.
-    pub fn gain(&self) -> [f64; NEURONS] {
+    pub(crate) fn gain(&self) -> [f64; NEURONS] {
         std::array::from_fn(|i| if i < SENSORY { self.params.gain } else { 1.0 })
     }
 }
 
 /// Whether neuron j feeds neuron i (SPEC §4): sensory and inter → inter, inter → motor.
-pub fn connected(i: usize, j: usize) -> bool {
+pub(crate) fn connected(i: usize, j: usize) -> bool {
     let from_inter = (FIRST_INTER..FIRST_MOTOR).contains(&j);
     match Role::of(i) {
         Role::Sensory => false,
@@ -172,13 +172,13 @@ pub fn connected(i: usize, j: usize) -> bool {
 }
 
 /// A wheel command of a motor neuron: m = `MOTOR_SCALE`·σ(y) + `MOTOR_OFFSET` steps/s.
-pub const MOTOR_SCALE: f64 = 2.0 * MOTOR_MAX;
-pub const MOTOR_OFFSET: f64 = -MOTOR_MAX;
+pub(crate) const MOTOR_SCALE: f64 = 2.0 * MOTOR_MAX;
+pub(crate) const MOTOR_OFFSET: f64 = -MOTOR_MAX;
 /// cm/s of wheel rim per motor step/s (2π·2.05/1000).
-pub const WHEEL_CM_PER_STEP: f64 = CM_PER_MOTOR_STEP;
+pub(crate) const WHEEL_CM_PER_STEP: f64 = CM_PER_MOTOR_STEP;
 
 /// The SPEC §5 decoding, one line per gene block: (first gene, count, meaning, mapping).
-pub const DECODING: &[(usize, usize, &str, &str)] = &[
+pub(crate) const DECODING: &[(usize, usize, &str, &str)] = &[
     (genome::SENS_TO_INTER, 33, "weight sensory j -> inter i, gene j*3 + (i-11)", "w = -8 + 16x"),
     (genome::INTER_TO_INTER, 9, "weight inter j -> inter i, gene 33 + (j-11)*3 + (i-11)", "w = -8 + 16x"),
     (genome::INTER_TO_MOTOR, 6, "weight inter j -> motor i, gene 42 + (j-11)*2 + (i-14)", "w = -10 + 20x"),
@@ -189,14 +189,15 @@ pub const DECODING: &[(usize, usize, &str, &str)] = &[
 ];
 
 /// The Euler step, as the exports state it (docs/model.md §4).
-pub const UPDATE: &str = "o_j = sigma(y_j + b_j) (motors: b = 0, C-4); each step, from the previous step's \
+pub(crate) const UPDATE: &str = "o_j = sigma(y_j + b_j) (motors: b = 0, C-4); each step, from the previous step's \
      rates: drive_i = gain_i * in_i (sensory i = 0..10) or sum over j = 0..15 in increasing order of W[i][j] * o_j \
      (inter, motor); y_i <- y_i + rate_i * (drive_i - y_i) with rate_i = dt/tau_i, all 16 at once; then all 16 \
      rates o = sigma(y + b); wheels m = 2000*o_14 - 1000 (left), 2000*o_15 - 1000 (right), steps/s";
 /// σ, as the exports state it.
-pub const ACTIVATION: &str = "sigma(x) = 1/(1 + exp(-x))";
+pub(crate) const ACTIVATION: &str = "sigma(x) = 1/(1 + exp(-x))";
 /// The reset, as the exports state it.
-pub const RESET: &str = "y = 0 for all 16 neurons at the start of a life (o = sigma(b)); state carries over between \
+pub(crate) const RESET: &str =
+    "y = 0 for all 16 neurons at the start of a life (o = sigma(b)); state carries over between \
      the trials of a life";
 
 #[cfg(test)]

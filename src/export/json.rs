@@ -19,115 +19,115 @@ use crate::phase::Phase;
 use serde::{Deserialize, Serialize};
 
 /// What `format` says in every export.
-pub const FORMAT: &str = "mimic-ctrnn-controller";
+pub(crate) const FORMAT: &str = "mimic-ctrnn-controller";
 
 /// The whole JSON export.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Document {
-    pub format: String,
-    pub format_version: u32,
-    pub mimic_version: String,
-    pub source: Source,
-    pub controller: ControllerDoc,
-    pub genome: GenomeDoc,
+pub(crate) struct Document {
+    pub(crate) format: String,
+    pub(crate) format_version: u32,
+    pub(crate) mimic_version: String,
+    pub(crate) source: Source,
+    pub(crate) controller: ControllerDoc,
+    pub(crate) genome: GenomeDoc,
     /// Every model setting the genome runs under (docs/model.md), the kernel included.
-    pub config: Config,
+    pub(crate) config: Config,
 }
 
 /// Where the genome came from, and its genome file's record.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Source {
+pub(crate) struct Source {
     /// The `--genome` path as given.
-    pub path: String,
+    pub(crate) path: String,
     /// What it was: genome file, run directory, agent file, exported controller, shipped.
-    pub form: String,
-    pub fitness: Option<f64>,
-    pub generation: Option<u32>,
-    pub phase: Option<Phase>,
-    pub note: String,
+    pub(crate) form: String,
+    pub(crate) fitness: Option<f64>,
+    pub(crate) generation: Option<u32>,
+    pub(crate) phase: Option<Phase>,
+    pub(crate) note: String,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ControllerDoc {
-    pub kind: String,
-    pub neurons: usize,
+pub(crate) struct ControllerDoc {
+    pub(crate) kind: String,
+    pub(crate) neurons: usize,
     /// "f32" (kernel batched-f32) or "f64".
-    pub precision: String,
-    pub kernel: String,
-    pub dt_s: f64,
-    pub activation: String,
-    pub update: String,
-    pub reset: String,
-    pub neuron: Vec<NeuronDoc>,
-    pub weights: WeightsDoc,
-    pub inputs: Vec<InputDoc>,
-    pub outputs: Vec<OutputDoc>,
+    pub(crate) precision: String,
+    pub(crate) kernel: String,
+    pub(crate) dt_s: f64,
+    pub(crate) activation: String,
+    pub(crate) update: String,
+    pub(crate) reset: String,
+    pub(crate) neuron: Vec<NeuronDoc>,
+    pub(crate) weights: WeightsDoc,
+    pub(crate) inputs: Vec<InputDoc>,
+    pub(crate) outputs: Vec<OutputDoc>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct NeuronDoc {
-    pub index: usize,
-    pub name: String,
-    pub role: String,
-    pub tau_s: f64,
+pub(crate) struct NeuronDoc {
+    pub(crate) index: usize,
+    pub(crate) name: String,
+    pub(crate) role: String,
+    pub(crate) tau_s: f64,
     /// dt/τ, the Euler factor (computed in f64 as dt / τ).
-    pub rate: f64,
-    pub bias: f64,
-    pub gain: f64,
+    pub(crate) rate: f64,
+    pub(crate) bias: f64,
+    pub(crate) gain: f64,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct WeightsDoc {
-    pub layout: String,
+pub(crate) struct WeightsDoc {
+    pub(crate) layout: String,
     /// `matrix[i][j]`: from neuron j to neuron i.
-    pub matrix: Vec<Vec<f64>>,
+    pub(crate) matrix: Vec<Vec<f64>>,
     /// 1 where neuron j feeds neuron i, else 0.
-    pub connected: Vec<Vec<u8>>,
+    pub(crate) connected: Vec<Vec<u8>>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct InputDoc {
-    pub index: usize,
-    pub name: String,
-    pub neuron: usize,
-    pub range: [f64; 2],
-    pub reading: String,
+pub(crate) struct InputDoc {
+    pub(crate) index: usize,
+    pub(crate) name: String,
+    pub(crate) neuron: usize,
+    pub(crate) range: [f64; 2],
+    pub(crate) reading: String,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct OutputDoc {
-    pub neuron: usize,
-    pub wheel: String,
-    pub command: String,
-    pub unit: String,
-    pub range: [f64; 2],
-    pub motor_scale: f64,
-    pub motor_offset: f64,
-    pub wheel_cm_per_s_per_step: f64,
+pub(crate) struct OutputDoc {
+    pub(crate) neuron: usize,
+    pub(crate) wheel: String,
+    pub(crate) command: String,
+    pub(crate) unit: String,
+    pub(crate) range: [f64; 2],
+    pub(crate) motor_scale: f64,
+    pub(crate) motor_offset: f64,
+    pub(crate) wheel_cm_per_s_per_step: f64,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct GenomeDoc {
+pub(crate) struct GenomeDoc {
     /// The 69 genes in [0, 1], SPEC §5 order.
-    pub genes: Vec<f64>,
-    pub decoding: Vec<DecodingDoc>,
+    pub(crate) genes: Vec<f64>,
+    pub(crate) decoding: Vec<DecodingDoc>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct DecodingDoc {
-    pub first_gene: usize,
-    pub count: usize,
-    pub meaning: String,
-    pub mapping: String,
+pub(crate) struct DecodingDoc {
+    pub(crate) first_gene: usize,
+    pub(crate) count: usize,
+    pub(crate) meaning: String,
+    pub(crate) mapping: String,
 }
 
 const LAYOUT: &str = "matrix[i][j] is the weight from neuron j (source, column) to neuron i (target, row); 16 x 16, \
@@ -135,7 +135,7 @@ const LAYOUT: &str = "matrix[i][j] is the weight from neuron j (source, column) 
 
 impl Document {
     /// The export of `genome` under `cfg`; `path` and `form` say where it came from.
-    pub fn new(genome: &GenomeFile, cfg: &Config, path: &str, form: &str) -> Document {
+    pub(crate) fn new(genome: &GenomeFile, cfg: &Config, path: &str, form: &str) -> Document {
         let c = Controller::new(&genome.genes, cfg);
         Document {
             format: FORMAT.into(),
@@ -167,14 +167,14 @@ impl Document {
     }
 
     /// Pretty JSON with a final newline.
-    pub fn to_json(&self) -> String {
+    pub(crate) fn to_json(&self) -> String {
         let mut s = serde_json::to_string_pretty(self).expect("an export serialises");
         s.push('\n');
         s
     }
 
     /// The genome file it records (genes and record, bit for bit) and its settings.
-    pub fn genome_file(&self) -> Result<GenomeFile> {
+    pub(crate) fn genome_file(&self) -> Result<GenomeFile> {
         Ok(GenomeFile {
             genes: Genome::new(self.genome.genes.clone())?,
             fitness: self.source.fitness,
@@ -240,7 +240,7 @@ fn controller_doc(c: &Controller, cfg: &Config) -> ControllerDoc {
 
 /// Whether `text` is JSON rather than RON (a genome file is a RON struct or list; a
 /// JSON export is an object).
-pub fn looks_like(text: &str) -> bool {
+pub(crate) fn looks_like(text: &str) -> bool {
     text.trim_start().starts_with('{')
 }
 

@@ -17,7 +17,7 @@ use std::path::{Path, PathBuf};
 
 /// The version of the export formats (JSON `format_version`, NPZ `format_version`); a
 /// reader refuses another.
-pub const FORMAT_VERSION: u32 = 1;
+pub(crate) const FORMAT_VERSION: u32 = 1;
 
 /// What `mimic export --format` takes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,7 +60,7 @@ pub struct Export<'a> {
 }
 
 impl Export<'_> {
-    pub fn document(&self) -> json::Document {
+    pub(crate) fn document(&self) -> json::Document {
         json::Document::new(self.genome, self.config, self.path, self.form)
     }
 

@@ -1,7 +1,7 @@
 //! NPZ files (what `numpy.savez` writes and `numpy.load` reads): a zip archive of `.npy`
 //! arrays, each written by `npyz`, stored uncompressed by `zip`, with the 1980 timestamp
-//! `zip` writes by default (so the same arrays give the same bytes). [`Npz`] builds one
-//! in memory; [`controller`] is the controller export's arrays (docs/export.md).
+//! `zip` writes by default (so the same arrays give the same bytes). `Npz` builds one
+//! in memory; `controller` is the controller export's arrays (docs/export.md).
 
 use super::controller::{
     connected, input_name, neuron_name, Controller, Role, MOTOR_OFFSET, MOTOR_SCALE, WHEEL_CM_PER_STEP,
@@ -14,7 +14,7 @@ use npyz::WriterBuilder;
 use std::io::{Cursor, Write};
 
 /// An NPZ archive being built in memory.
-pub struct Npz {
+pub(crate) struct Npz {
     zip: zip::ZipWriter<Cursor<Vec<u8>>>,
 }
 
@@ -30,7 +30,7 @@ fn bug(e: impl std::fmt::Display) -> Error {
 }
 
 impl Npz {
-    pub fn new() -> Npz {
+    pub(crate) fn new() -> Npz {
         Npz { zip: zip::ZipWriter::new(Cursor::new(Vec::new())) }
     }
 
@@ -57,37 +57,37 @@ impl Npz {
         self.zip.write_all(&bytes).map_err(bug)
     }
 
-    pub fn f64s(&mut self, name: &str, shape: &[u64], data: &[f64]) -> Result<()> {
+    pub(crate) fn f64s(&mut self, name: &str, shape: &[u64], data: &[f64]) -> Result<()> {
         self.add(name, npyz::DType::Plain("<f8".parse().expect("a dtype")), shape, data.iter())
     }
 
-    pub fn i64s(&mut self, name: &str, shape: &[u64], data: &[i64]) -> Result<()> {
+    pub(crate) fn i64s(&mut self, name: &str, shape: &[u64], data: &[i64]) -> Result<()> {
         self.add(name, npyz::DType::Plain("<i8".parse().expect("a dtype")), shape, data.iter())
     }
 
-    pub fn u8s(&mut self, name: &str, shape: &[u64], data: &[u8]) -> Result<()> {
+    pub(crate) fn u8s(&mut self, name: &str, shape: &[u64], data: &[u8]) -> Result<()> {
         self.add(name, npyz::DType::Plain("|u1".parse().expect("a dtype")), shape, data.iter())
     }
 
     /// Unicode strings (numpy's `<U` dtype, as wide as the longest).
-    pub fn strs<S: AsRef<str>>(&mut self, name: &str, shape: &[u64], data: &[S]) -> Result<()> {
+    pub(crate) fn strs<S: AsRef<str>>(&mut self, name: &str, shape: &[u64], data: &[S]) -> Result<()> {
         let width = data.iter().map(|s| s.as_ref().chars().count()).max().unwrap_or(0).max(1);
         let dtype = npyz::DType::Plain(format!("<U{width}").parse().expect("a dtype"));
         self.add(name, dtype, shape, data.iter().map(|s| s.as_ref()))
     }
 
-    pub fn str(&mut self, name: &str, s: &str) -> Result<()> {
+    pub(crate) fn str(&mut self, name: &str, s: &str) -> Result<()> {
         self.strs(name, &[], &[s])
     }
 
-    pub fn finish(self) -> Result<Vec<u8>> {
+    pub(crate) fn finish(self) -> Result<Vec<u8>> {
         Ok(self.zip.finish().map_err(bug)?.into_inner())
     }
 }
 
 /// The controller export's arrays: the decoded controller (docs/export.md, "NPZ") and, in
 /// `controller_json`, the whole JSON export.
-pub fn controller(c: &Controller, doc: &Document) -> Result<Vec<u8>> {
+pub(crate) fn controller(c: &Controller, doc: &Document) -> Result<Vec<u8>> {
     let mut z = Npz::new();
     let n = NEURONS as u64;
     z.i64s("format_version", &[], &[FORMAT_VERSION as i64])?;

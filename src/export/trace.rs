@@ -31,14 +31,6 @@ impl Trace {
         self.rows.push(Row { segment: segment.to_string(), roles, record: record.clone() });
     }
 
-    pub fn len(&self) -> usize {
-        self.rows.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.rows.is_empty()
-    }
-
     /// The NPZ: the arrays of docs/export.md, `verdict` (what the trial ended with, as
     /// `mimic trial` prints it) and the named scalars `scalars`.
     pub fn npz(&self, verdict: &str, scalars: &[(&str, f64)]) -> Result<Vec<u8>> {

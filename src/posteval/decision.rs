@@ -13,7 +13,7 @@
 //! in either behaviour: under the §9 rules an antiphototaxis copy-trial of a learner that
 //! heads for the light ends as "wrong way" before it gets there. So the antiphototaxis
 //! fraction after a real antiphototaxis demonstration is close to, not equal to,
-//! Table 2's S. From the table, [`rule`] states the learnt rule in one sentence.
+//! Table 2's S. From the table, `rule` states the learnt rule in one sentence.
 
 use super::interval::rate_interval;
 use super::repetition::{episode, RepSource};
@@ -30,13 +30,13 @@ use std::sync::atomic::AtomicBool;
 /// What a demo-trial shows: the behaviour the demonstrator was taught and who drives.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Shown {
-    pub taught: Behaviour,
-    pub demonstrator: Demonstrator,
+    pub(crate) taught: Behaviour,
+    pub(crate) demonstrator: Demonstrator,
 }
 
 impl Shown {
     /// "real photo", "real anti", "ghost", "still", "circle", "walk", "stop-K".
-    pub fn name(&self) -> String {
+    pub(crate) fn name(&self) -> String {
         match (self.demonstrator, self.taught) {
             (Demonstrator::Real, Behaviour::Phototaxis) => "real photo".into(),
             (Demonstrator::Real, Behaviour::Antiphototaxis) => "real anti".into(),
@@ -65,13 +65,13 @@ pub fn kinds(stops: &[u32]) -> Vec<Shown> {
 
 /// Copy-trial counts of one cell, with per-repetition sums of squares (photo, anti, neither).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Cell {
-    pub copy_trials: u64,
-    pub photo: u64,
-    pub anti: u64,
-    pub neither: u64,
-    pub reps: u64,
-    pub sq: [u64; 3],
+pub(crate) struct Cell {
+    pub(crate) copy_trials: u64,
+    pub(crate) photo: u64,
+    pub(crate) anti: u64,
+    pub(crate) neither: u64,
+    pub(crate) reps: u64,
+    pub(crate) sq: [u64; 3],
 }
 
 impl Cell {
@@ -108,31 +108,31 @@ impl Cell {
     }
 
     /// Photo, anti, neither as fractions of the copy-trials.
-    pub fn fractions(&self) -> [f64; 3] {
+    pub(crate) fn fractions(&self) -> [f64; 3] {
         [self.photo, self.anti, self.neither].map(|k| rate(k, self.copy_trials))
     }
 
     /// Their 95 % intervals.
-    pub fn intervals(&self) -> [(f64, f64); 3] {
+    pub(crate) fn intervals(&self) -> [(f64, f64); 3] {
         let y = [self.photo, self.anti, self.neither];
         std::array::from_fn(|k| rate_interval(y[k], self.copy_trials, self.sq[k], self.reps).unwrap_or((0.0, 1.0)))
     }
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Row {
+pub(crate) struct Row {
     #[serde(with = "crate::task::demo::by_name")]
-    pub condition: Condition,
-    pub shown: Shown,
-    pub cell: Cell,
+    pub(crate) condition: Condition,
+    pub(crate) shown: Shown,
+    pub(crate) cell: Cell,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DecisionTable {
-    pub reps: u32,
-    pub seed: u64,
+    pub(crate) reps: u32,
+    pub(crate) seed: u64,
     /// Per condition FL FR BL BR, every kind in [`kinds`]' order.
-    pub rows: Vec<Row>,
+    pub(crate) rows: Vec<Row>,
 }
 
 /// Repetitions per work item (each one run of the batched kernel per demonstrator rule).
@@ -238,13 +238,13 @@ fn batch(
 
 impl DecisionTable {
     /// The cell of `shown` in condition `c`.
-    pub fn cell(&self, c: Condition, shown: Shown) -> Option<&Cell> {
+    pub(crate) fn cell(&self, c: Condition, shown: Shown) -> Option<&Cell> {
         self.rows.iter().find(|r| r.condition == c && r.shown == shown).map(|r| &r.cell)
     }
 
     /// The mean over the four conditions of fraction `k` (0 photo, 1 anti, 2 neither)
     /// after `shown`.
-    pub fn mean(&self, shown: Shown, k: usize) -> Option<f64> {
+    pub(crate) fn mean(&self, shown: Shown, k: usize) -> Option<f64> {
         let v: Vec<f64> =
             Condition::ALL.iter().filter_map(|&c| self.cell(c, shown)).map(|x| x.fractions()[k]).collect();
         (v.len() == 4).then(|| v.iter().sum::<f64>() / 4.0)
@@ -298,7 +298,7 @@ pub fn text(t: &DecisionTable) -> String {
 
 /// What the learner does in one condition, read off the table.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Verdict {
+pub(crate) enum Verdict {
     /// Antiphototaxis after a real demonstration, not after a ghost (gap ≥ 0.8), a still
     /// probe or a moving one (gaps ≥ 0.5): the causal rule's thresholds.
     Imitates,
@@ -322,7 +322,7 @@ fn anti_of(t: &DecisionTable, c: Condition) -> Option<(f64, f64, f64, [Option<f6
 }
 
 /// The verdict of condition `c` (None without the real, ghost and still rows).
-pub fn verdict(t: &DecisionTable, c: Condition) -> Option<Verdict> {
+pub(crate) fn verdict(t: &DecisionTable, c: Condition) -> Option<Verdict> {
     let (a, g, st, moving) = anti_of(t, c)?;
     let m = moving.iter().flatten().copied().fold(0.0, f64::max);
     Some(if a < 0.5 {
@@ -360,7 +360,7 @@ pub fn label(t: &DecisionTable) -> String {
 /// (A), a ghost (G), a still probe (St), a circling probe and a random walk, and of
 /// phototaxis after a real phototaxis demonstration. It says "imitates" only for the
 /// conditions whose verdict is `Imitates`.
-pub fn rule(t: &DecisionTable) -> String {
+pub(crate) fn rule(t: &DecisionTable) -> String {
     let verdicts: Vec<Option<Verdict>> = Condition::ALL.iter().map(|&c| verdict(t, c)).collect();
     if verdicts.iter().any(Option::is_none) {
         return "the table lacks the real, ghost or still rows".into();

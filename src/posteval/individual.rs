@@ -18,8 +18,8 @@ use serde::{Deserialize, Serialize};
 use std::ops::Range;
 use std::sync::atomic::AtomicBool;
 
-pub const GROUPS: usize = 8;
-pub const GROUP_TRIALS: usize = 8;
+pub(crate) const GROUPS: usize = 8;
+pub(crate) const GROUP_TRIALS: usize = 8;
 const BATTERY: u64 = 1;
 
 /// Counts over scored trials, with the per-group-run sums of their intervals (zero in
@@ -29,7 +29,7 @@ pub struct Counts {
     pub scored: u64,
     pub successes: u64,
     /// Failed antiphototaxis trials (did phototaxis instead).
-    pub e1: u64,
+    pub(crate) e1: u64,
     /// Failed phototaxis trials.
     pub e2: u64,
     /// Group runs counted (one controller carried through 8 trials: a cluster).
@@ -41,7 +41,7 @@ pub struct Counts {
 }
 
 impl Counts {
-    pub fn add(&mut self, o: &Counts) {
+    pub(crate) fn add(&mut self, o: &Counts) {
         self.scored += o.scored;
         self.successes += o.successes;
         self.e1 += o.e1;
@@ -60,7 +60,7 @@ impl Counts {
     }
 
     /// S, E1, E2 as counts.
-    pub fn classes(&self) -> [u64; 3] {
+    pub(crate) fn classes(&self) -> [u64; 3] {
         [self.successes, self.e1, self.e2]
     }
 
@@ -91,14 +91,14 @@ pub struct Row {
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Table1 {
-    pub reps: u32,
+    pub(crate) reps: u32,
     pub seed: u64,
     /// F then B.
     pub rows: Vec<Row>,
 }
 
 /// What trial `t` of group `g` asks for.
-pub fn kind_of(group: usize, t: usize) -> TrialKind {
+pub(crate) fn kind_of(group: usize, t: usize) -> TrialKind {
     use std::cmp::Ordering::*;
     match t.cmp(&group) {
         Less => TrialKind::Phototaxis,
@@ -238,7 +238,7 @@ pub fn count(
 }
 
 /// Table 1 from its counts (per condition F, B, per group) over `reps` repetitions.
-pub fn table(reps: u32, seed: u64, counts: &[Vec<Counts>]) -> Table1 {
+pub(crate) fn table(reps: u32, seed: u64, counts: &[Vec<Counts>]) -> Table1 {
     let rows = Facing::ALL
         .into_iter()
         .zip(counts)

@@ -15,11 +15,11 @@
 //! the number of clusters. Slices of a battery therefore merge exactly.
 
 /// z of a two-sided 95 % interval.
-pub const Z95: f64 = 1.959_963_984_540_054;
+pub(crate) const Z95: f64 = 1.959_963_984_540_054;
 
 /// The 95 % interval of the rate `y / trials` observed over `clusters` clusters of equal
 /// size, with `sq` = Σ y_i². `None` without clusters (a table written before intervals).
-pub fn rate_interval(y: u64, trials: u64, sq: u64, clusters: u64) -> Option<(f64, f64)> {
+pub(crate) fn rate_interval(y: u64, trials: u64, sq: u64, clusters: u64) -> Option<(f64, f64)> {
     if clusters == 0 || trials == 0 {
         return None;
     }
@@ -51,7 +51,7 @@ pub fn wilson(p: f64, n: f64) -> (f64, f64) {
 
 /// `,lo,hi` for each interval, or `,,` for each missing one (a table written before
 /// intervals), so every CSV row has its header's columns.
-pub fn csv_cells(out: &mut String, cis: Option<&[(f64, f64)]>, count: usize) {
+pub(crate) fn csv_cells(out: &mut String, cis: Option<&[(f64, f64)]>, count: usize) {
     for k in 0..count {
         match cis {
             Some(c) => out.push_str(&format!(",{},{}", c[k].0, c[k].1)),
@@ -63,7 +63,7 @@ pub fn csv_cells(out: &mut String, cis: Option<&[(f64, f64)]>, count: usize) {
 /// Whether a measured rate meets a target `≥ want` (`at_least`) or `≤ want`: "met",
 /// "within the interval" (missed by the point, but the interval reaches the target), or
 /// "missed".
-pub fn verdict(value: f64, ci: Option<(f64, f64)>, want: f64, at_least: bool) -> &'static str {
+pub(crate) fn verdict(value: f64, ci: Option<(f64, f64)>, want: f64, at_least: bool) -> &'static str {
     let met = if at_least { value >= want } else { value <= want };
     if met {
         return "met";

@@ -40,7 +40,7 @@ pub struct Options {
 }
 
 impl Options {
-    pub fn check(&self) -> Result<()> {
+    pub(crate) fn check(&self) -> Result<()> {
         if self.reps == 0 || self.reps > MAX_REPS {
             return Err(Error::input(format!("--reps must be in 1..={MAX_REPS}, not {}", self.reps)));
         }
@@ -52,17 +52,17 @@ impl Options {
 }
 
 /// Set-up stream of one battery trial.
-pub fn setup_rng(seed: u64, keys: &[u64]) -> Rng {
+pub(crate) fn setup_rng(seed: u64, keys: &[u64]) -> Rng {
     stream(seed, Purpose::PostSetup, keys)
 }
 
 /// Sensor-noise stream of one battery trial.
-pub fn noise_rng(seed: u64, keys: &[u64]) -> Rng {
+pub(crate) fn noise_rng(seed: u64, keys: &[u64]) -> Rng {
     stream(seed, Purpose::PostNoise, keys)
 }
 
 /// The key of [`noise_rng`]`(seed, keys)` (`rng::raw` of it is that stream).
-pub fn noise_key(seed: u64, keys: &[u64]) -> u64 {
+pub(crate) fn noise_key(seed: u64, keys: &[u64]) -> u64 {
     crate::rng::key(seed, Purpose::PostNoise, keys)
 }
 
@@ -72,7 +72,7 @@ pub fn noise_key(seed: u64, keys: &[u64]) -> u64 {
 /// skipped. The items are one parallel iterator, not rounds of chunks, so the progress
 /// moves item by item and no worker waits for a round's slowest item; what each item
 /// computes does not depend on it (the results come back in index order).
-pub fn par_collect<T: Send>(
+pub(crate) fn par_collect<T: Send>(
     threads: usize,
     total: usize,
     cancel: &AtomicBool,
@@ -123,7 +123,7 @@ pub fn par_collect<T: Send>(
 }
 
 /// A rate, 0 when nothing was counted.
-pub fn rate(k: u64, n: u64) -> f64 {
+pub(crate) fn rate(k: u64, n: u64) -> f64 {
     if n == 0 {
         0.0
     } else {

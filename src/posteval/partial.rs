@@ -121,7 +121,7 @@ impl Partial {
     /// counts that add up: every trial a success or one failure class, `reps_in_slice × 8`
     /// copy-trials per Table-2 group (0 for an absent control) and per sweep length.
     /// `Err` says what is wrong, for the caller to name the file.
-    pub fn check(&self) -> Result<()> {
+    pub(crate) fn check(&self) -> Result<()> {
         if self.format != FORMAT_VERSION {
             return Err(Error::input(format!(
                 "format {} (written by mimic {}); this mimic {} reads format {FORMAT_VERSION}",

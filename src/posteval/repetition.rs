@@ -23,7 +23,7 @@ use serde::Serialize;
 use std::ops::Range;
 
 /// Copy-trials after each demo-trial.
-pub const COPIES: usize = 8;
+pub(crate) const COPIES: usize = 8;
 const BATTERY: u64 = 2;
 
 fn keys(b: Behaviour, c: Condition, rep: u32, part: u64, k: u64) -> [u64; 6] {
@@ -105,8 +105,8 @@ pub struct DemoOutcome {
 pub struct CopyOutcome {
     pub success: bool,
     pub steps: u32,
-    pub forward: u32,
-    pub backward: u32,
+    pub(crate) forward: u32,
+    pub(crate) backward: u32,
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -156,7 +156,7 @@ pub fn demo_and_copies(
 }
 
 /// A finished battery episode's outcome.
-pub fn outcome_of(e: &Episode<RepSource>) -> RepOutcome {
+pub(crate) fn outcome_of(e: &Episode<RepSource>) -> RepOutcome {
     let d = e.demo.unwrap_or_default();
     let demo = DemoOutcome {
         trained: d.trained,
@@ -176,12 +176,12 @@ pub fn outcome_of(e: &Episode<RepSource>) -> RepOutcome {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct RepOutcomes {
     pub real: RepOutcome,
-    pub ghost: Option<RepOutcome>,
-    pub still: Option<RepOutcome>,
+    pub(crate) ghost: Option<RepOutcome>,
+    pub(crate) still: Option<RepOutcome>,
 }
 
 /// Work item `i` of a battery over `behaviours` × FL FR BL BR × `reps`, in that order.
-pub fn rep_unit(seed: u64, behaviours: &[Behaviour], reps: &Range<u32>, i: usize) -> RepSource {
+pub(crate) fn rep_unit(seed: u64, behaviours: &[Behaviour], reps: &Range<u32>, i: usize) -> RepSource {
     let n = reps.len();
     RepSource {
         seed,
@@ -201,7 +201,7 @@ pub enum Controls {
 
 impl Controls {
     /// As a `social::Spec`'s `control` asks.
-    pub fn of(control: bool) -> Controls {
+    pub(crate) fn of(control: bool) -> Controls {
         if control {
             Controls::GhostAndStill
         } else {
@@ -236,7 +236,7 @@ pub fn rep_outcomes(model: &Model, params: &CtrnnParams, units: &[RepSource], co
 
 /// [`rep_outcomes`] with demonstrator `who` in the first demo-trial of each repetition
 /// (its `real` outcome).
-pub fn rep_outcomes_with(
+pub(crate) fn rep_outcomes_with(
     model: &Model,
     params: &CtrnnParams,
     units: &[RepSource],

@@ -10,7 +10,7 @@ use crate::task::{Behaviour, Facing};
 use std::fmt::Write;
 
 /// Table 1 of the paper: S, E1, E2 in F then B, for I1–I4.
-pub const PAPER_TABLE1: [(&str, [f64; 6]); 4] = [
+pub(crate) const PAPER_TABLE1: [(&str, [f64; 6]); 4] = [
     ("I1", [1.00, 0.00, 0.00, 1.00, 0.00, 0.00]),
     ("I2", [0.965, 0.00, 0.035, 0.965, 0.00, 0.035]),
     ("I3", [1.00, 0.00, 0.00, 1.00, 0.00, 0.00]),
@@ -19,7 +19,7 @@ pub const PAPER_TABLE1: [(&str, [f64; 6]); 4] = [
 
 /// Table 2 of the paper (antiphototaxis): per learner, rows L then R, columns
 /// F (S E3 E4 E5) then B (S E3 E4 E5).
-pub const PAPER_TABLE2: [(&str, [[f64; 8]; 2]); 4] = [
+pub(crate) const PAPER_TABLE2: [(&str, [[f64; 8]; 2]); 4] = [
     ("I1", [[0.99, 0.01, 0.00, 0.00, 0.70, 0.30, 0.00, 0.00], [0.88, 0.12, 0.00, 0.00, 0.89, 0.11, 0.00, 0.00]]),
     ("I2", [[1.00, 0.00, 0.00, 0.00, 0.99, 0.01, 0.00, 0.00], [0.95, 0.05, 0.00, 0.00, 0.98, 0.02, 0.00, 0.00]]),
     ("I3", [[0.65, 0.35, 0.00, 0.00, 0.70, 0.30, 0.00, 0.00], [0.83, 0.17, 0.00, 0.00, 0.48, 0.52, 0.00, 0.00]]),

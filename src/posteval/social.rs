@@ -32,9 +32,9 @@ use std::sync::atomic::AtomicBool;
 pub struct Counts {
     pub copy_trials: u64,
     pub successes: u64,
-    pub e3: u64,
+    pub(crate) e3: u64,
     pub e4: u64,
-    pub e5: u64,
+    pub(crate) e5: u64,
     /// Repetitions counted.
     #[serde(default)]
     pub reps: u64,
@@ -45,7 +45,7 @@ pub struct Counts {
 
 impl Counts {
     /// Counts one repetition's copy-trials.
-    pub fn add(&mut self, r: &RepOutcome, follow_cm: f64) {
+    pub(crate) fn add(&mut self, r: &RepOutcome, follow_cm: f64) {
         let mut one = Counts { reps: 1, ..Counts::default() };
         for c in &r.copies {
             one.copy_trials += 1;
@@ -102,27 +102,19 @@ pub struct Row {
 /// with a ghost and with a still demonstrator (the last two zero without `control`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct GroupCounts {
-    pub real: Counts,
-    pub ghost: Counts,
-    pub still: Counts,
-}
-
-impl GroupCounts {
-    pub fn merge(&mut self, o: &GroupCounts) {
-        self.real.merge(&o.real);
-        self.ghost.merge(&o.ghost);
-        self.still.merge(&o.still);
-    }
+    pub(crate) real: Counts,
+    pub(crate) ghost: Counts,
+    pub(crate) still: Counts,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Table2 {
-    pub reps: u32,
+    pub(crate) reps: u32,
     pub seed: u64,
-    pub control: bool,
+    pub(crate) control: bool,
     /// The demonstrator of the demo-trials: as trained, or a probe (`--stop-after`).
     #[serde(default)]
-    pub demonstrator: Demonstrator,
+    pub(crate) demonstrator: Demonstrator,
     /// Per behaviour asked, FL FR BL BR.
     pub rows: Vec<Row>,
 }
@@ -152,7 +144,7 @@ pub fn run(
     run_with_outcomes(model, params, opt, spec, cancel, progress).map(|(t, _)| t)
 }
 
-/// [`run`], and beside the table the outcome of every repetition, in [`rep_unit`]'s
+/// [`run`], and beside the table the outcome of every repetition, in `rep_unit`'s
 /// order (what `mimic post-eval social --per-rep` writes: `posteval::per_rep`).
 pub fn run_with_outcomes(
     model: &Model,
@@ -185,7 +177,7 @@ pub fn count(
 
 /// The outcome of every repetition `reps` of what `spec` asks, in [`rep_unit`]'s order
 /// (behaviour, then group FL FR BL BR, then repetition): what [`count`] counts.
-pub fn outcomes(
+pub(crate) fn outcomes(
     model: &Model,
     params: &CtrnnParams,
     opt: &Options,
@@ -214,7 +206,7 @@ pub fn outcomes(
 
 /// The counts per behaviour and group of `out` ([`outcomes`] of `behaviours` behaviours
 /// × 4 groups × `n` repetitions), each copy-trial classed with `follow_cm` (C-11).
-pub fn tally(out: &[RepOutcomes], behaviours: usize, n: usize, follow_cm: f64) -> Vec<GroupCounts> {
+pub(crate) fn tally(out: &[RepOutcomes], behaviours: usize, n: usize, follow_cm: f64) -> Vec<GroupCounts> {
     let mut counts = vec![];
     for bi in 0..behaviours {
         for ci in 0..Condition::ALL.len() {
@@ -240,7 +232,7 @@ pub fn tally(out: &[RepOutcomes], behaviours: usize, n: usize, follow_cm: f64) -
 const REP_BATCH: usize = 96;
 
 /// Table 2 of `spec` from its counts (as [`count`] gives them) over `reps` repetitions.
-pub fn table(reps: u32, seed: u64, spec: Spec, counts: &[GroupCounts]) -> Table2 {
+pub(crate) fn table(reps: u32, seed: u64, spec: Spec, counts: &[GroupCounts]) -> Table2 {
     let Spec { behaviours, demonstrator, control } = spec;
     let mut rows = vec![];
     let mut it = counts.iter();
@@ -268,7 +260,7 @@ pub fn table(reps: u32, seed: u64, spec: Spec, counts: &[GroupCounts]) -> Table2
 
 /// Adds `o` into `self` (merging slices of a battery).
 impl Counts {
-    pub fn merge(&mut self, o: &Counts) {
+    pub(crate) fn merge(&mut self, o: &Counts) {
         self.copy_trials += o.copy_trials;
         self.successes += o.successes;
         self.e3 += o.e3;
@@ -286,13 +278,13 @@ impl Counts {
 impl Table2 {
     /// `f` of behaviour `b`'s row in each condition FL FR BL BR (None where the row or
     /// its value is missing).
-    pub fn per_condition(&self, b: Behaviour, f: impl Fn(&Row) -> Option<f64>) -> [Option<f64>; 4] {
+    pub(crate) fn per_condition(&self, b: Behaviour, f: impl Fn(&Row) -> Option<f64>) -> [Option<f64>; 4] {
         crate::task::Condition::ALL
             .map(|c| self.rows.iter().find(|r| r.behaviour == b && r.condition == c).and_then(&f))
     }
 
     /// [`Table2::per_condition`] when all four are there.
-    pub fn four(&self, b: Behaviour, f: impl Fn(&Row) -> Option<f64>) -> Option<[f64; 4]> {
+    pub(crate) fn four(&self, b: Behaviour, f: impl Fn(&Row) -> Option<f64>) -> Option<[f64; 4]> {
         let v = self.per_condition(b, f);
         v.iter().all(Option::is_some).then(|| v.map(|x| x.unwrap_or_default()))
     }

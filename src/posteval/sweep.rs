@@ -21,11 +21,11 @@ use std::sync::atomic::AtomicBool;
 /// of the success interval (zero in sweeps written before intervals).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
-    pub copy_trials: u64,
-    pub successes: u64,
-    pub steps: u64,
-    pub forward: u64,
-    pub backward: u64,
+    pub(crate) copy_trials: u64,
+    pub(crate) successes: u64,
+    pub(crate) steps: u64,
+    pub(crate) forward: u64,
+    pub(crate) backward: u64,
     /// Repetitions counted.
     #[serde(default)]
     pub reps: u64,
@@ -50,7 +50,7 @@ pub struct Row {
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Sweep {
-    pub reps: u32,
+    pub(crate) reps: u32,
     pub seed: u64,
     pub max_len: u32,
     /// Per behaviour, per group FL FR BL BR, per L = 1..=max_len.
@@ -58,7 +58,7 @@ pub struct Sweep {
 }
 
 impl Counts {
-    pub fn add(&mut self, k: &Counts) {
+    pub(crate) fn add(&mut self, k: &Counts) {
         self.copy_trials += k.copy_trials;
         self.successes += k.successes;
         self.steps += k.steps;
@@ -129,7 +129,7 @@ pub fn count(
 
 /// [`count`] with demonstrator `who`.
 #[allow(clippy::too_many_arguments)] // the battery's inputs, as run and count take them, plus the demonstrator
-pub fn count_with(
+pub(crate) fn count_with(
     model: &Model,
     params: &CtrnnParams,
     opt: &Options,
@@ -213,7 +213,7 @@ pub fn lengths_in_lanes(model: &Model, params: &CtrnnParams, units: &[RepSource]
 }
 
 /// [`lengths_in_lanes`] with demonstrator `who` in every demo-trial.
-pub fn lengths_in_lanes_with(
+pub(crate) fn lengths_in_lanes_with(
     model: &Model,
     params: &CtrnnParams,
     units: &[RepSource],
@@ -242,7 +242,7 @@ pub fn lengths_in_lanes_with(
 }
 
 /// The sweep from its counts (as [`count`] gives them) over `reps` repetitions.
-pub fn table(reps: u32, seed: u64, max_len: u32, behaviours: &[Behaviour], counts: &[Vec<Counts>]) -> Sweep {
+pub(crate) fn table(reps: u32, seed: u64, max_len: u32, behaviours: &[Behaviour], counts: &[Vec<Counts>]) -> Sweep {
     let mut rows = vec![];
     let mut it = counts.iter();
     for &b in behaviours {

@@ -18,7 +18,7 @@ use std::path::Path;
 /// (`true`) with the phase-2 settings of the nearest enclosing replication (None if there
 /// is none). A file that is neither gets the genome file's error. `--genome` is resolved
 /// by `genome_source::GenomeSource::resolve`, which calls this for a path that is a file.
-pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>, bool)> {
+pub(crate) fn load(path: &Path) -> Result<(GenomeFile, Option<Config>, bool)> {
     crate::io::check_regular(path, "genome")?;
     let plain = match load_genome(path) {
         Ok(g) => return Ok((g, None, false)),
@@ -47,7 +47,7 @@ pub fn load(path: &Path) -> Result<(GenomeFile, Option<Config>, bool)> {
 
 /// The settings of `phase` of the nearest replication enclosing `path` (a replicate.ron
 /// among its four nearest ancestors), or None outside any replication.
-pub fn replication_config(path: &Path, phase: Phase) -> Result<Option<Config>> {
+pub(crate) fn replication_config(path: &Path, phase: Phase) -> Result<Option<Config>> {
     let plan = path.ancestors().skip(1).take(4).map(|d| d.join(PLAN_FILE)).find(|p| p.exists());
     match plan {
         Some(p) => Ok(Some(load_ron::<Plan>(&p, "replication plan")?.config_of(phase).clone())),

@@ -31,17 +31,17 @@ pub struct AgentResults {
 /// its CSV and text beside it), so results computed before it keep their bytes.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Decision {
-    pub rank: u32,
+    pub(crate) rank: u32,
     pub agent: Candidate,
     pub table: decision::DecisionTable,
 }
 
-pub fn decision_path(out: &Path, rank: u32) -> PathBuf {
+pub(crate) fn decision_path(out: &Path, rank: u32) -> PathBuf {
     out.join("batteries").join(format!("decision-agent-{rank}.ron"))
 }
 
 /// Rank `rank`'s decision table if it is of `agent`.
-pub fn load_decision(out: &Path, rank: u32, agent: &Candidate) -> Option<Decision> {
+pub(crate) fn load_decision(out: &Path, rank: u32, agent: &Candidate) -> Option<Decision> {
     load_ron::<Decision>(&decision_path(out, rank), "decision table").ok().filter(|d| &d.agent == agent)
 }
 
@@ -62,12 +62,12 @@ fn write_decision(
     save_ron(&decision_path(out, rank), &Decision { rank, agent: agent.clone(), table })
 }
 
-pub fn results_path(out: &Path, rank: u32) -> PathBuf {
+pub(crate) fn results_path(out: &Path, rank: u32) -> PathBuf {
     out.join("batteries").join(format!("agent-{rank}.ron"))
 }
 
 /// Phase-2 runs ordered by their agent's choice score, best first.
-pub fn ranking(out: &Path, plan: &Plan) -> Result<Vec<Candidate>> {
+pub(crate) fn ranking(out: &Path, plan: &Plan) -> Result<Vec<Candidate>> {
     let mut agents = vec![];
     for k in 0..plan.runs_2 {
         agents.push(
@@ -81,20 +81,20 @@ pub fn ranking(out: &Path, plan: &Plan) -> Result<Vec<Candidate>> {
     Ok(agents)
 }
 
-pub fn load_results(out: &Path, rank: u32) -> Result<AgentResults> {
+pub(crate) fn load_results(out: &Path, rank: u32) -> Result<AgentResults> {
     load_ron(&results_path(out, rank), "battery results")
 }
 
 /// The results of rank `rank` if they are of the agent now at that rank (not left over
 /// from before a grown phase 2 was chosen again), else None.
-pub fn current_results(out: &Path, plan: &Plan, rank: u32) -> Option<AgentResults> {
+pub(crate) fn current_results(out: &Path, plan: &Plan, rank: u32) -> Option<AgentResults> {
     let r = load_results(out, rank).ok()?;
     let now = ranking(out, plan).ok()?;
     (now.get(rank as usize) == Some(&r.agent)).then_some(r)
 }
 
 /// Runs the batteries of agent `rank` unless its results file exists.
-pub fn run(
+pub(crate) fn run(
     out: &Path,
     plan: &Plan,
     rank: u32,
@@ -148,7 +148,7 @@ pub fn run(
 }
 
 /// The three CSV tables of one agent's results, beside its RON.
-pub fn write_csvs(dir: &Path, r: &AgentResults) -> Result<()> {
+pub(crate) fn write_csvs(dir: &Path, r: &AgentResults) -> Result<()> {
     let rank = r.rank;
     write_atomic(&dir.join(format!("table1-agent-{rank}.csv")), individual::csv(&r.table1).as_bytes())?;
     write_atomic(&dir.join(format!("table2-agent-{rank}.csv")), social::csv(&r.table2).as_bytes())?;

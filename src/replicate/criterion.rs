@@ -11,62 +11,49 @@ use crate::posteval::interval::wilson;
 use serde::{Deserialize, Serialize};
 
 /// S − S_control at or above which a condition passes (both rules).
-pub const CONTROL_GAP: f64 = 0.8;
+pub(crate) const CONTROL_GAP: f64 = 0.8;
 /// S − S_still and S − S_moving at or above which a condition passes (the causal rule).
-pub const PROBE_GAP: f64 = 0.5;
+pub(crate) const PROBE_GAP: f64 = 0.5;
 
 /// One agent's antiphototaxis rates, FL FR BL BR: after the real demonstrator, a ghost,
 /// a still probe and the random-walk probe.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct AntiRates {
-    pub s: [f64; 4],
-    pub s_control: [f64; 4],
-    pub s_still: [f64; 4],
-    pub s_moving: [f64; 4],
+pub(crate) struct AntiRates {
+    pub(crate) s: [f64; 4],
+    pub(crate) s_control: [f64; 4],
+    pub(crate) s_still: [f64; 4],
+    pub(crate) s_moving: [f64; 4],
 }
 
 impl AntiRates {
     /// The old rule in condition `c`: S − S_control ≥ 0.8.
-    pub fn old_in(&self, c: usize) -> bool {
+    pub(crate) fn old_in(&self, c: usize) -> bool {
         self.s[c] - self.s_control[c] >= CONTROL_GAP
     }
 
     /// The causal rule in condition `c`: the old rule, S − S_still ≥ 0.5 and S − S_moving ≥ 0.5.
-    pub fn causal_in(&self, c: usize) -> bool {
+    pub(crate) fn causal_in(&self, c: usize) -> bool {
         self.old_in(c) && self.s[c] - self.s_still[c] >= PROBE_GAP && self.s[c] - self.s_moving[c] >= PROBE_GAP
     }
 
     /// The conditions (of 4) that pass the causal rule.
-    pub fn causal_conditions(&self) -> usize {
+    pub(crate) fn causal_conditions(&self) -> usize {
         (0..4).filter(|&c| self.causal_in(c)).count()
     }
 
     /// Imitates antiphototaxis: the causal rule in all four conditions.
-    pub fn imitates(&self) -> bool {
+    pub(crate) fn imitates(&self) -> bool {
         self.causal_conditions() == 4
     }
 
     /// The old rule in all four conditions.
-    pub fn imitates_old_rule(&self) -> bool {
+    pub(crate) fn imitates_old_rule(&self) -> bool {
         (0..4).all(|c| self.old_in(c))
-    }
-
-    /// The smallest margin by which it meets (≥ 0) or misses (< 0) the causal rule in
-    /// its worst condition: min over conditions of the three gaps less their thresholds.
-    pub fn worst_margin(&self) -> f64 {
-        (0..4)
-            .map(|c| {
-                let s = self.s[c];
-                (s - self.s_control[c] - CONTROL_GAP)
-                    .min(s - self.s_still[c] - PROBE_GAP)
-                    .min(s - self.s_moving[c] - PROBE_GAP)
-            })
-            .fold(f64::INFINITY, f64::min)
     }
 }
 
 /// A count of `k` of `n` runs with its Wilson 95 % interval, [lo, hi] (None for n = 0).
-pub fn count_ci(k: u32, n: u32) -> Option<[f64; 2]> {
+pub(crate) fn count_ci(k: u32, n: u32) -> Option<[f64; 2]> {
     (n > 0).then(|| {
         let (lo, hi) = wilson(k as f64 / n as f64, n as f64);
         [lo, hi]
@@ -94,13 +81,11 @@ mod tests {
         assert!(cue.imitates_old_rule());
         assert!(!cue.imitates());
         assert_eq!(cue.causal_conditions(), 0);
-        assert!(cue.worst_margin() < -0.4);
     }
 
     #[test]
     fn each_control_can_fail_a_condition() {
         assert!(rates(0.95, 0.1, 0.3, 0.4).imitates());
-        assert!((rates(0.95, 0.1, 0.3, 0.4).worst_margin() - 0.05).abs() < 1e-12);
         assert!(!rates(0.95, 0.2, 0.3, 0.4).imitates(), "ghost gap 0.75 < 0.8");
         assert!(!rates(0.95, 0.1, 0.5, 0.4).imitates(), "still gap 0.45 < 0.5");
         assert!(!rates(0.95, 0.1, 0.3, 0.46).imitates(), "moving gap 0.49 < 0.5");

@@ -16,18 +16,18 @@ use crate::task::Behaviour;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
-pub const EARLIER_DIR: &str = "earlier";
+pub(crate) const EARLIER_DIR: &str = "earlier";
 /// The plan a grow is moving to, written before anything is moved and removed when the
 /// grown plan is saved: an interrupted grow is finished by the next `Plan::open`.
 pub const GROWING_FILE: &str = "replicate.growing.ron";
 
 /// `earlier/generations-G1-G2` of a plan.
-pub fn dir_of(out: &Path, plan: &Plan) -> PathBuf {
+pub(crate) fn dir_of(out: &Path, plan: &Plan) -> PathBuf {
     out.join(EARLIER_DIR).join(format!("generations-{}-{}", plan.generations_1, plan.generations_2))
 }
 
 /// The plan of an interrupted grow, if there is one.
-pub fn pending(out: &Path) -> Result<Option<Plan>> {
+pub(crate) fn pending(out: &Path) -> Result<Option<Plan>> {
     let p = out.join(GROWING_FILE);
     if !p.exists() {
         return Ok(None);
@@ -38,7 +38,12 @@ pub fn pending(out: &Path) -> Result<Option<Plan>> {
 /// Replaces plan `old` of `out` by `next` (other generations), keeping what `old` chose
 /// and measured in `earlier/` (with the report `write_report` makes of `old`). Safe to
 /// repeat after an interruption at any point.
-pub fn grow(out: &Path, old: &Plan, next: &Plan, write_report: &dyn Fn(&Path, &Plan) -> Result<()>) -> Result<()> {
+pub(crate) fn grow(
+    out: &Path,
+    old: &Plan,
+    next: &Plan,
+    write_report: &dyn Fn(&Path, &Plan) -> Result<()>,
+) -> Result<()> {
     let marker = out.join(GROWING_FILE);
     save_ron(&marker, next)?;
     archive(out, old, write_report)?;
@@ -51,7 +56,7 @@ pub fn grow(out: &Path, old: &Plan, next: &Plan, write_report: &dyn Fn(&Path, &P
 /// left over from another plan stays, to be redone by its stage). First writes `old`
 /// itself, its configs, and its report (made again by `write_report`, so it is current)
 /// with the figures. Returns how many results were moved; none moved, nothing is written.
-pub fn archive(out: &Path, old: &Plan, write_report: &dyn Fn(&Path, &Plan) -> Result<()>) -> Result<usize> {
+pub(crate) fn archive(out: &Path, old: &Plan, write_report: &dyn Fn(&Path, &Plan) -> Result<()>) -> Result<usize> {
     let to = dir_of(out, old);
     let mut moves: Vec<(PathBuf, PathBuf)> = vec![];
     // The batteries first: whether they are `old`'s depends on the agent choices.
@@ -114,15 +119,15 @@ pub fn archive(out: &Path, old: &Plan, write_report: &dyn Fn(&Path, &Plan) -> Re
 
 /// One earlier setting: its plan and its best agent's battery results (if it had them).
 #[derive(Clone, Debug)]
-pub struct Earlier {
-    pub dir: PathBuf,
-    pub plan: Plan,
-    pub best: Option<AgentResults>,
+pub(crate) struct Earlier {
+    pub(crate) dir: PathBuf,
+    pub(crate) plan: Plan,
+    pub(crate) best: Option<AgentResults>,
 }
 
 /// Every earlier setting of `out`, in order of generations, and a line for each
 /// `earlier/` directory that cannot be read (the report names it and goes on).
-pub fn load_all(out: &Path) -> (Vec<Earlier>, Vec<String>) {
+pub(crate) fn load_all(out: &Path) -> (Vec<Earlier>, Vec<String>) {
     let Ok(entries) = std::fs::read_dir(out.join(EARLIER_DIR)) else { return (vec![], vec![]) };
     let (mut v, mut problems) = (vec![], vec![]);
     let mut dirs: Vec<PathBuf> = entries.filter_map(|e| e.ok()).map(|e| e.path()).filter(|p| p.is_dir()).collect();
@@ -160,7 +165,7 @@ fn agent_targets(r: &AgentResults) -> String {
 
 /// The report's section on earlier settings: one row per setting, the current one last
 /// (`now` is the current plan and its best agent). Empty if there were none.
-pub fn markdown(
+pub(crate) fn markdown(
     out: &Path,
     (earlier, problems): (&[Earlier], &[String]),
     now: &Plan,

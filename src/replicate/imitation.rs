@@ -1,9 +1,9 @@
 //! Stage "imitation": the count of imitating runs. Every phase-2 run's chosen agent gets
 //! the antiphototaxis Table 2 with both controls at the batteries' repetitions and seed
 //! (the best agents' batteries hold the same table; the other runs need it too, so that
-//! all of them are counted alike), and the [`Probes`]: the phototaxis Table 2 and the
+//! all of them are counted alike), and the `Probes`: the phototaxis Table 2 and the
 //! antiphototaxis Table 2 after the random-walk (held-out) and the circling probe. By
-//! the old rule a run imitates when its agent's S − S_control ≥ [`IMITATING`] in all
+//! the old rule a run imitates when its agent's S − S_control ≥ `IMITATING` in all
 //! four conditions FL FR BL BR; by the causal rule (`criterion`) also S − S_still and
 //! S − S_moving ≥ 0.5. The run's agent is also written as a genome file of its own,
 //! `agents/run-NN.ron`, which `--genome` takes (with the replication's phase-2 settings).
@@ -25,19 +25,19 @@ use std::sync::atomic::AtomicBool;
 /// S − S_control at or above which a run's chosen agent counts as imitating, in all four
 /// conditions (the shipping rule of docs/replication.md, written before the seed-7021
 /// result).
-pub const IMITATING: f64 = 0.8;
+pub(crate) const IMITATING: f64 = 0.8;
 
-pub const DIR: &str = "imitation";
+pub(crate) const DIR: &str = "imitation";
 
 /// One run's agent and its antiphototaxis Table 2 with both controls.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Imitation {
-    pub run: u32,
+    pub(crate) run: u32,
     pub agent: Candidate,
     pub table2: social::Table2,
     /// The probes' tables (absent in results measured before them; the stage adds them).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub probes: Option<Probes>,
+    pub(crate) probes: Option<Probes>,
 }
 
 /// The rest of an agent's decision: the phototaxis Table 2 (real demonstrator), and the
@@ -45,14 +45,19 @@ pub struct Imitation {
 /// `controls` fitness) and after the circling probe (S_circle, trained on there); the
 /// same repetitions, seed and model as `table2`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Probes {
-    pub photo: social::Table2,
-    pub walk: social::Table2,
-    pub circle: social::Table2,
+pub(crate) struct Probes {
+    pub(crate) photo: social::Table2,
+    pub(crate) walk: social::Table2,
+    pub(crate) circle: social::Table2,
 }
 
 /// The probes' tables of one agent (`plan`'s final repetitions and battery seed).
-pub fn probes(model: &Model, params: &crate::brain::CtrnnParams, opt: &Options, stop: &AtomicBool) -> Result<Probes> {
+pub(crate) fn probes(
+    model: &Model,
+    params: &crate::brain::CtrnnParams,
+    opt: &Options,
+    stop: &AtomicBool,
+) -> Result<Probes> {
     use crate::task::demo::Demonstrator;
     let anti = [Behaviour::Antiphototaxis];
     let table = |behaviours: &[Behaviour], demonstrator| {
@@ -67,13 +72,13 @@ pub fn probes(model: &Model, params: &crate::brain::CtrnnParams, opt: &Options, 
 }
 
 /// Where run `run`'s agent is written as a genome file of its own.
-pub fn agent_genome_path(out: &Path, run: u32) -> PathBuf {
+pub(crate) fn agent_genome_path(out: &Path, run: u32) -> PathBuf {
     out.join("agents").join(format!("run-{run:02}.ron"))
 }
 
 /// Writes `r`'s CSVs (run-NN.csv; with the probes run-NN-photo.csv, -walk.csv,
 /// -circle.csv), its result (run-NN.ron) and its agent's genome (agents/run-NN.ron).
-pub fn save(out: &Path, r: &Imitation) -> Result<()> {
+pub(crate) fn save(out: &Path, r: &Imitation) -> Result<()> {
     let dir = out.join(DIR);
     let run = r.run;
     write_atomic(&dir.join(format!("run-{run:02}.csv")), social::csv(&r.table2).as_bytes())?;
@@ -89,7 +94,7 @@ pub fn save(out: &Path, r: &Imitation) -> Result<()> {
 impl Imitation {
     /// The antiphototaxis rates the causal criterion reads (None without the still
     /// control or the probes).
-    pub fn rates(&self) -> Option<AntiRates> {
+    pub(crate) fn rates(&self) -> Option<AntiRates> {
         let anti = Behaviour::Antiphototaxis;
         let p = self.probes.as_ref()?;
         Some(AntiRates {
@@ -101,12 +106,12 @@ impl Imitation {
     }
 
     /// Phototaxis S (real demonstrator), FL FR BL BR.
-    pub fn photo_s(&self) -> Option<[f64; 4]> {
+    pub(crate) fn photo_s(&self) -> Option<[f64; 4]> {
         self.probes.as_ref()?.photo.four(Behaviour::Phototaxis, |r| Some(r.s))
     }
 
     /// Antiphototaxis S after the circling probe (the trained one), FL FR BL BR.
-    pub fn s_circle(&self) -> Option<[f64; 4]> {
+    pub(crate) fn s_circle(&self) -> Option<[f64; 4]> {
         self.probes.as_ref()?.circle.four(Behaviour::Antiphototaxis, |r| Some(r.s))
     }
 
@@ -117,7 +122,7 @@ impl Imitation {
 
     /// Antiphototaxis S − S_control per condition FL FR BL BR (None for a table without
     /// its control).
-    pub fn gaps(&self) -> Option<[f64; 4]> {
+    pub(crate) fn gaps(&self) -> Option<[f64; 4]> {
         self.table2.four(Behaviour::Antiphototaxis, |r| Some(r.s - r.s_control?))
     }
 
@@ -126,13 +131,13 @@ impl Imitation {
     }
 }
 
-pub fn path(out: &Path, run: u32) -> PathBuf {
+pub(crate) fn path(out: &Path, run: u32) -> PathBuf {
     out.join(DIR).join(format!("run-{run:02}.ron"))
 }
 
 /// Run `run`'s result if it is of the agent now chosen for that run (not left over from
 /// before a grown phase 2 was chosen again).
-pub fn current(out: &Path, run: u32) -> Option<Imitation> {
+pub(crate) fn current(out: &Path, run: u32) -> Option<Imitation> {
     let r: Imitation = load_ron(&path(out, run), "imitation result").ok()?;
     let now = load_agent(out, run).ok()?;
     (&r.agent == now.best()).then_some(r)
@@ -145,7 +150,7 @@ pub fn all_current(out: &Path, plan: &Plan) -> Vec<Option<Imitation>> {
 
 /// Measures run `run`'s chosen agent unless its current result exists (one without the
 /// probes gets them).
-pub fn run(
+pub(crate) fn run(
     out: &Path,
     plan: &Plan,
     run: u32,
@@ -211,7 +216,7 @@ pub fn add_probes_published(
 
 /// The report's table: one row per run, and the counts by both rules with their Wilson
 /// 95 % intervals.
-pub fn markdown(plan: &Plan, results: &[Option<Imitation>]) -> String {
+pub(crate) fn markdown(plan: &Plan, results: &[Option<Imitation>]) -> String {
     use std::fmt::Write;
     let mut md = format!(
         "\n## Imitating runs\n\nEvery phase-2 run's chosen agent, antiphototaxis Table 2 at {} reps, seed {}. The **old rule**: S − S_control ≥ {IMITATING} in all four conditions (a presence cue passes it: the ghost removes the robot as well as what it does). The **causal rule** (`replicate::criterion`): also S − S_still ≥ {p} and S − S_moving ≥ {p} (S_moving: the random-walk probe) in all four.\n\n| run | agent | S FL / FR / BL / BR | S_control | S_still | S_moving | old rule | causal rule (conditions) |\n|---|---|---|---|---|---|---|---|\n",

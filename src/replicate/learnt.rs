@@ -9,7 +9,7 @@ use crate::task::{Behaviour, Condition};
 use std::fmt::Write;
 
 /// Copy success at which the sweep counts the learner as decided.
-pub const DECIDED: f64 = 0.5;
+pub(crate) const DECIDED: f64 = 0.5;
 
 /// The first demo length L at which the copies of behaviour `b` in condition `c` succeed
 /// in at least half the copy-trials (`None`: at no L of the sweep).
@@ -28,7 +28,7 @@ fn show(v: &[Option<f64>]) -> String {
 }
 
 /// The section, for the agents whose batteries are done.
-pub fn markdown(agents: &[AgentResults], decisions: &[Option<super::batteries::Decision>]) -> String {
+pub(crate) fn markdown(agents: &[AgentResults], decisions: &[Option<super::batteries::Decision>]) -> String {
     let mut md = String::from(
         "## What the learners learnt\n\n\
          S_control: copies after a ghost demonstrator (no IR, no contact). S_still: copies after a still \

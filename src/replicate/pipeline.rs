@@ -21,7 +21,7 @@ pub enum Stage {
 }
 
 impl Stage {
-    pub const ALL: [Stage; 7] =
+    pub(crate) const ALL: [Stage; 7] =
         [Stage::Phase1, Stage::Select, Stage::Phase2, Stage::Choose, Stage::Batteries, Stage::Imitation, Stage::Report];
     pub fn parse(s: &str) -> Option<Stage> {
         Stage::ALL.into_iter().find(|st| st.name() == s)

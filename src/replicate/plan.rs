@@ -26,7 +26,7 @@ pub enum ChooseBy {
 pub struct Plan {
     pub format: u32,
     pub mimic_version: String,
-    /// Base seed; run k of phase p gets `run_seed(seed, (p − 1)·1000 + k)` ([`Plan::run_seed`]).
+    /// Base seed; run k of phase p gets `run_seed(seed, (p − 1)·1000 + k)` (`Plan::run_seed`).
     pub seed: u64,
     pub runs_1: u32,
     pub generations_1: u32,
@@ -69,18 +69,18 @@ pub struct Plan {
 
 impl Plan {
     /// Run k of phase `phase`: `phase1/run-KK` or `phase2/run-KK` under `out`.
-    pub fn dir(out: &Path, phase: Phase, k: u32) -> PathBuf {
+    pub(crate) fn dir(out: &Path, phase: Phase, k: u32) -> PathBuf {
         out.join(format!("phase{phase}")).join(format!("run-{k:02}"))
     }
     /// The number of runs of phase `phase` (`runs_1`, `runs_2`).
-    pub fn runs(&self, phase: Phase) -> u32 {
+    pub(crate) fn runs(&self, phase: Phase) -> u32 {
         match phase {
             Phase::One => self.runs_1,
             Phase::Two => self.runs_2,
         }
     }
     /// The generations of each run of phase `phase` (`generations_1`, `generations_2`).
-    pub fn generations(&self, phase: Phase) -> u32 {
+    pub(crate) fn generations(&self, phase: Phase) -> u32 {
         match phase {
             Phase::One => self.generations_1,
             Phase::Two => self.generations_2,
@@ -89,7 +89,7 @@ impl Plan {
     /// The directory a publication of this replication is given under saved/replications/:
     /// `seed-7021`, or `seed-7021-controls` when phase 2 does not use the paper's fitness
     /// (the report's reproduce commands name it).
-    pub fn published_name(&self) -> String {
+    pub(crate) fn published_name(&self) -> String {
         match self.config_of(Phase::Two).phase2_fitness {
             crate::config::Phase2Fitness::Paper => format!("seed-{}", self.seed),
             f => format!("seed-{}-{}", self.seed, f.name()),
@@ -104,7 +104,7 @@ impl Plan {
     }
     /// The seed of run k of phase `phase`: `run_seed(seed, k)` in phase 1,
     /// `run_seed(seed, 1000 + k)` in phase 2.
-    pub fn run_seed(&self, phase: Phase, k: u32) -> u64 {
+    pub(crate) fn run_seed(&self, phase: Phase, k: u32) -> u64 {
         let base = match phase {
             Phase::One => 0,
             Phase::Two => 1000,
@@ -114,7 +114,7 @@ impl Plan {
     /// The seed of the final batteries: not `seed`, which the seeding check and the agent
     /// choice use, so the reported tables are not scored on the trials the agents were
     /// chosen on (`mimic post-eval … --seed` with this value gives the same tables).
-    pub fn battery_seed(&self) -> u64 {
+    pub(crate) fn battery_seed(&self) -> u64 {
         self.seed.wrapping_add(1)
     }
 
@@ -184,7 +184,7 @@ impl Plan {
 
 /// The plan of the published replication `dir` (its replicate.ron) and the model of its
 /// phase 2, what `--add-probes` measures under.
-pub fn plan_and_phase2_model(dir: &Path) -> Result<(Plan, crate::model::Model)> {
+pub(crate) fn plan_and_phase2_model(dir: &Path) -> Result<(Plan, crate::model::Model)> {
     let plan: Plan = crate::io::load_ron(&dir.join(PLAN_FILE), "replication plan")?;
     let model = crate::model::Model::new(plan.config_of(Phase::Two).clone())?;
     Ok((plan, model))

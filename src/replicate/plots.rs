@@ -11,9 +11,9 @@ use std::path::Path;
 use std::sync::OnceLock;
 
 /// One named curve.
-pub struct Series {
-    pub name: String,
-    pub points: Vec<(f64, f64)>,
+pub(crate) struct Series {
+    pub(crate) name: String,
+    pub(crate) points: Vec<(f64, f64)>,
 }
 
 /// Twelve distinct colours (a replication has 12 runs per phase; none repeats).
@@ -33,7 +33,7 @@ const COLOURS: [RGBColor; 12] = [
 ];
 
 /// The figure size in pixels (SVG and PNG alike).
-pub const SIZE: (u32, u32) = (800, 500);
+pub(crate) const SIZE: (u32, u32) = (800, 500);
 
 /// DejaVu Sans (Bitstream Vera licence, `assets/fonts/LICENSE-DejaVu.txt`).
 static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
@@ -61,7 +61,7 @@ struct Chart<'a> {
 
 /// A line chart with an optional dashed reference line at `reference` (e.g. 0.9), written
 /// as `path` (an SVG) and as the same name with `.png` beside it.
-pub fn lines(
+pub(crate) fn lines(
     path: &Path,
     title: &str,
     x_label: &str,

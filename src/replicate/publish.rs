@@ -18,9 +18,9 @@ use std::path::Path;
 /// What was copied, for the closing line.
 #[derive(Debug, Default, PartialEq)]
 pub struct Published {
-    pub seeding: usize,
-    pub agents: usize,
-    pub report_files: usize,
+    pub(crate) seeding: usize,
+    pub(crate) agents: usize,
+    pub(crate) report_files: usize,
 }
 
 fn read(p: &Path) -> Result<Vec<u8>> {

@@ -376,7 +376,7 @@ fn compose(base: &Path, plan: &Plan, x: &Inputs) -> String {
     md
 }
 
-pub fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> Result<()> {
+pub(crate) fn write(out: &Path, plan: &Plan, report_events: &mut dyn FnMut(Event)) -> Result<()> {
     report_events(Event::Stage("report: tables, figures and histories in report/".into()));
     let dir = out.join("report");
     let h1 = histories(out, plan, Phase::One)?;

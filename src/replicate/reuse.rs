@@ -15,7 +15,7 @@ use crate::io::{load_ron, write_atomic};
 use std::path::{Path, PathBuf};
 
 /// Where the copied phase-1 histories go: `phase1-histories/phase1-run-KK.csv`.
-pub const HISTORIES: &str = "phase1-histories";
+pub(crate) const HISTORIES: &str = "phase1-histories";
 
 /// The plan of the published replication `from`, with `phase1_from` naming it.
 pub fn base_plan(from: &Path) -> Result<Plan> {

@@ -7,7 +7,7 @@ mod choose;
 mod seeding;
 
 pub use choose::{agent_path, choose, load_agent, score_agents, AgentChoice, AGENT_FILE};
-pub use seeding::{load_seeding, seeding, seeding_path, selection_is_current, Selection, SELECTION_FILE};
+pub(crate) use seeding::{load_seeding, seeding, seeding_path, selection_is_current, Selection, SELECTION_FILE};
 
 use super::plan::Plan;
 use crate::error::Result;

@@ -45,15 +45,15 @@ pub struct Job {
     /// Script file name in `DIR/slurm/`.
     pub file: String,
     /// Array tasks 0..n, or a single job.
-    pub tasks: Option<u32>,
+    pub(crate) tasks: Option<u32>,
     /// The dependency on the job before it: `afterok`, or `aftercorr` (task k waits only for
     /// task k of the previous array).
-    pub after: Option<&'static str>,
+    pub(crate) after: Option<&'static str>,
     pub script: String,
 }
 
 /// A string as one single-quoted shell word.
-pub fn quote(s: &str) -> String {
+pub(crate) fn quote(s: &str) -> String {
     format!("'{}'", s.replace('\'', r"'\''"))
 }
 

@@ -15,14 +15,14 @@ use std::sync::atomic::AtomicBool;
 /// The runs [`evolve_all`] evolves: phase 1's, from random genomes, or phase 2's, each
 /// seeded by one of the selection's genomes (`plan.runs_2 / plan.seeding` runs each).
 #[derive(Clone, Copy, Debug)]
-pub enum PhaseRuns<'a> {
+pub(crate) enum PhaseRuns<'a> {
     One,
     Two { seeding: &'a [GenomeFile] },
 }
 
 /// Creates the runs of one phase that do not exist yet, then advances all of them in turns
 /// of `plan.chunk` generations until each has `generations` generations.
-pub fn evolve_all(
+pub(crate) fn evolve_all(
     out: &Path,
     plan: &Plan,
     which: PhaseRuns,

@@ -9,70 +9,70 @@ use serde::Serialize;
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Summary {
-    pub seed: u64,
+    pub(crate) seed: u64,
     /// "paper" or "controls": what phase 2's fitness rewarded (`Config::phase2_fitness`).
-    pub phase2_fitness: &'static str,
-    pub phase1_runs: u32,
-    pub phase1_runs_over_0_8: u32,
+    pub(crate) phase2_fitness: &'static str,
+    pub(crate) phase1_runs: u32,
+    pub(crate) phase1_runs_over_0_8: u32,
     pub phase2_runs: u32,
     /// Phase-2 runs whose chosen agent has antiphototaxis S − S_control ≥ 0.8 in every
     /// condition (stage `imitation`: Table 2 with the controls at the batteries'
     /// repetitions, `phase2_imitating_reps`, and seed); None until every run is measured.
     pub phase2_runs_imitating: Option<u32>,
-    pub phase2_imitating_reps: u32,
+    pub(crate) phase2_imitating_reps: u32,
     /// The Wilson 95 % interval of `phase2_runs_imitating` / `phase2_runs`.
-    pub phase2_runs_imitating_ci: Option<[f64; 2]>,
+    pub(crate) phase2_runs_imitating_ci: Option<[f64; 2]>,
     /// Phase-2 runs whose agent imitates by the causal rule (`criterion`: also
     /// S − S_still ≥ 0.5 and S − S_moving ≥ 0.5) in every condition, and its interval;
     /// None until every run's probes are measured.
     pub phase2_runs_imitating_causal: Option<u32>,
-    pub phase2_runs_imitating_causal_ci: Option<[f64; 2]>,
+    pub(crate) phase2_runs_imitating_causal_ci: Option<[f64; 2]>,
     /// Every phase-2 run's agent, in run order (those measured so far).
-    pub runs: Vec<RunRates>,
-    pub best_agent: Option<BestAgent>,
+    pub(crate) runs: Vec<RunRates>,
+    pub(crate) best_agent: Option<BestAgent>,
 }
 
 /// One phase-2 run's agent, FL FR BL BR, at `phase2_imitating_reps`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct RunRates {
-    pub run: u32,
-    pub anti_s: [f64; 4],
-    pub s_control: [f64; 4],
-    pub s_still: [f64; 4],
+pub(crate) struct RunRates {
+    pub(crate) run: u32,
+    pub(crate) anti_s: [f64; 4],
+    pub(crate) s_control: [f64; 4],
+    pub(crate) s_still: [f64; 4],
     /// After the random-walk probe (held out of the `controls` fitness).
-    pub s_moving: [f64; 4],
+    pub(crate) s_moving: [f64; 4],
     /// After the circling probe (trained on under `controls`).
-    pub s_circle: [f64; 4],
-    pub photo_s: [f64; 4],
+    pub(crate) s_circle: [f64; 4],
+    pub(crate) photo_s: [f64; 4],
     /// The causal rule in all four conditions.
-    pub imitates_anti: bool,
+    pub(crate) imitates_anti: bool,
     /// The old rule (S − S_control ≥ 0.8) in all four conditions.
-    pub imitates_anti_old_rule: bool,
+    pub(crate) imitates_anti_old_rule: bool,
 }
 
 /// The best agent by the shipping rule ([`shipped_best`]), at the batteries'
 /// repetitions; conditions FL FR BL BR.
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct BestAgent {
+pub(crate) struct BestAgent {
     /// Its rank in the batteries (0: the pipeline's agent 0).
-    pub rank: u32,
+    pub(crate) rank: u32,
     /// Whether it passes the short-demo check (false only when no agent does and the
     /// rule falls back to agent 0).
-    pub short_demo_check: bool,
-    pub run: u32,
-    pub reps: u32,
-    pub table1_s: [f64; 2],
-    pub anti_s: [f64; 4],
-    pub photo_s: [f64; 4],
+    pub(crate) short_demo_check: bool,
+    pub(crate) run: u32,
+    pub(crate) reps: u32,
+    pub(crate) table1_s: [f64; 2],
+    pub(crate) anti_s: [f64; 4],
+    pub(crate) photo_s: [f64; 4],
     /// Antiphototaxis S_control (the ghost).
-    pub s_control: [f64; 4],
+    pub(crate) s_control: [f64; 4],
     /// Antiphototaxis S_still (None in batteries computed before the control existed).
-    pub s_still: Option<[f64; 4]>,
+    pub(crate) s_still: Option<[f64; 4]>,
     /// Antiphototaxis S after the random-walk probe, from its run's imitation result (the
     /// same reps, seed and model); None until measured.
-    pub s_moving: Option<[f64; 4]>,
+    pub(crate) s_moving: Option<[f64; 4]>,
     /// Antiphototaxis copy success after a 1- and a 2-step demo: the larger of the two.
-    pub anti_s_short_demo: [f64; 4],
+    pub(crate) anti_s_short_demo: [f64; 4],
 }
 
 /// Antiphototaxis after a 1–2-step demo at or below which an agent passes the short-demo
@@ -127,7 +127,7 @@ fn best_agent(r: &AgentResults, check: bool, imitation: &[Option<Imitation>]) ->
 }
 
 /// A run's rates, once its probes are measured.
-pub fn run_rates(m: &Imitation) -> Option<RunRates> {
+pub(crate) fn run_rates(m: &Imitation) -> Option<RunRates> {
     let r = m.rates()?;
     Some(RunRates {
         run: m.run,
@@ -145,7 +145,12 @@ pub fn run_rates(m: &Imitation) -> Option<RunRates> {
 /// The summary from what the report already read: each phase-1 run's best fitness, each
 /// phase-2 run's imitation result (None: not measured yet), and the battery agents'
 /// results in rank order.
-pub fn summary(plan: &Plan, phase1_best: &[f64], imitation: &[Option<Imitation>], agents: &[AgentResults]) -> Summary {
+pub(crate) fn summary(
+    plan: &Plan,
+    phase1_best: &[f64],
+    imitation: &[Option<Imitation>],
+    agents: &[AgentResults],
+) -> Summary {
     let all = imitation.len() == plan.runs_2 as usize && imitation.iter().all(Option::is_some);
     let old = all.then(|| imitation.iter().flatten().filter(|r| r.imitating()).count() as u32);
     let runs: Vec<RunRates> = imitation.iter().flatten().filter_map(run_rates).collect();
@@ -168,7 +173,7 @@ pub fn summary(plan: &Plan, phase1_best: &[f64], imitation: &[Option<Imitation>]
     }
 }
 
-pub fn json(s: &Summary) -> String {
+pub(crate) fn json(s: &Summary) -> String {
     let mut t = serde_json::to_string_pretty(s).expect("a summary serialises");
     t.push('\n');
     t

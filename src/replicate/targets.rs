@@ -7,7 +7,7 @@ use std::fmt::Write;
 
 /// How a measured number stands against its target.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Verdict {
+pub(crate) enum Verdict {
     Met,
     /// Missed by the point value, but the 95 % interval reaches the target.
     Within,
@@ -16,27 +16,27 @@ pub enum Verdict {
 
 /// One target: what it asks, what we have, and its verdict (None: not measured yet).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Check {
-    pub target: &'static str,
-    pub ours: String,
-    pub met: Option<Verdict>,
+pub(crate) struct Check {
+    pub(crate) target: &'static str,
+    pub(crate) ours: String,
+    pub(crate) met: Option<Verdict>,
 }
 
 /// A measured rate and its 95 % interval (None in tables written before intervals).
-pub type Cell = (f64, Option<(f64, f64)>);
+pub(crate) type Cell = (f64, Option<(f64, f64)>);
 
 /// A Table 2 row as the checks need it.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct T2Row {
-    pub behaviour: Behaviour,
-    pub condition: Condition,
-    pub s: Cell,
+pub(crate) struct T2Row {
+    pub(crate) behaviour: Behaviour,
+    pub(crate) condition: Condition,
+    pub(crate) s: Cell,
     /// The no-contact control's S, where it was run.
-    pub s_control: Option<Cell>,
+    pub(crate) s_control: Option<Cell>,
 }
 
 impl T2Row {
-    pub fn of(r: &social::Row) -> T2Row {
+    pub(crate) fn of(r: &social::Row) -> T2Row {
         let first = |c: &Option<social::Counts>| c.and_then(|c| c.intervals()).map(|c| c[0]);
         T2Row {
             behaviour: r.behaviour,
@@ -54,7 +54,7 @@ impl T2Row {
 }
 
 /// A Table 1 row's S (F, then B).
-pub fn table1_cells(t: &individual::Table1) -> [Cell; 2] {
+pub(crate) fn table1_cells(t: &individual::Table1) -> [Cell; 2] {
     let cell = |r: &individual::Row| (r.s, r.counts.intervals().map(|c| c[0]));
     [cell(&t.rows[0]), cell(&t.rows[1])]
 }
@@ -98,7 +98,7 @@ fn list(rows: &[T2Row], b: Behaviour, f: impl Fn(&T2Row) -> Option<Cell>) -> (St
 
 /// `phase1_best`: each phase-1 run's best fitness; `table1_s`: the best agent's S in F and
 /// B; `table2`: its Table 2 rows (both behaviours, with the no-contact control).
-pub fn checks(phase1_best: &[f64], table1_s: Option<[Cell; 2]>, table2: Option<&[T2Row]>) -> Vec<Check> {
+pub(crate) fn checks(phase1_best: &[f64], table1_s: Option<[Cell; 2]>, table2: Option<&[T2Row]>) -> Vec<Check> {
     let above = phase1_best.iter().filter(|&&f| f > 0.8).count();
     let mut v = vec![Check {
         target: "phase 1: best fitness > 0.8 in at least 3 runs",
@@ -139,7 +139,7 @@ pub fn checks(phase1_best: &[f64], table1_s: Option<[Cell; 2]>, table2: Option<&
 }
 
 /// The checks as a markdown table.
-pub fn markdown(checks: &[Check]) -> String {
+pub(crate) fn markdown(checks: &[Check]) -> String {
     let mut s = String::from("| target | ours [95 % interval] | met |\n|---|---|---|\n");
     for c in checks {
         let met = match c.met {

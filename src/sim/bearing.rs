@@ -11,11 +11,11 @@ pub(crate) const A: [f64; 5] = [0.9998660, -0.3302995, 0.1801410, -0.0851330, 0.
 
 /// Half-width of the bracket around `atan2_approx` that surely holds the exact bearing:
 /// about 9× the approximation's error.
-pub const BEARING_MARGIN: f64 = 1e-4;
+pub(crate) const BEARING_MARGIN: f64 = 1e-4;
 
 /// atan2(y, x) within 1.2e-5 rad, in [−π, π]; `None` at the origin (no bearing).
 #[inline(always)]
-pub fn atan2_approx(y: f64, x: f64) -> Option<f64> {
+pub(crate) fn atan2_approx(y: f64, x: f64) -> Option<f64> {
     let (ax, ay) = (x.abs(), y.abs());
     let (num, den) = if ay <= ax { (ay, ax) } else { (ax, ay) };
     if den == 0.0 || !den.is_finite() {

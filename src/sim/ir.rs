@@ -9,29 +9,29 @@ use std::f64::consts::PI;
 use std::sync::{Arc, OnceLock};
 
 /// Number of IR sensors.
-pub const IR_COUNT: usize = 8;
+pub(crate) const IR_COUNT: usize = 8;
 /// Sensor angles on the body, degrees (e-puck layout, from right-front clockwise).
-pub const IR_ANGLES_DEG: [f64; IR_COUNT] = [-17.0, -45.0, -90.0, -150.0, 150.0, 90.0, 45.0, 17.0];
+pub(crate) const IR_ANGLES_DEG: [f64; IR_COUNT] = [-17.0, -45.0, -90.0, -150.0, 150.0, 90.0, 45.0, 17.0];
 /// Where the generated table ends: 5 cm surface to surface (also the max ray length).
-pub const IR_RANGE_CM: f64 = 5.0;
+pub(crate) const IR_RANGE_CM: f64 = 5.0;
 const ENKI_X0: f64 = 0.3;
 const ENKI_C: f64 = 0.7;
 
 #[derive(Clone, Debug, PartialEq)]
-pub struct IrTable {
+pub(crate) struct IrTable {
     /// Number of gap rows.
-    pub gaps: usize,
+    pub(crate) gaps: usize,
     /// Number of bearing columns over a full turn.
-    pub bearings: usize,
+    pub(crate) bearings: usize,
     /// Gap of row 0 and the step between rows, cm.
-    pub gap0_cm: f64,
-    pub gap_step_cm: f64,
+    pub(crate) gap0_cm: f64,
+    pub(crate) gap_step_cm: f64,
     /// Row-major: `cells[gap * bearings + bearing]`.
-    pub cells: Vec<[f64; IR_COUNT]>,
+    pub(crate) cells: Vec<[f64; IR_COUNT]>,
 }
 
 /// Enki's e-puck IR response at `x` cm from the sensor.
-pub fn enki_response(x: f64) -> f64 {
+pub(crate) fn enki_response(x: f64) -> f64 {
     if x < ENKI_X0 {
         return 1.0;
     }
@@ -61,18 +61,18 @@ fn ray_disc(p: (f64, f64), u: (f64, f64), c: (f64, f64)) -> Option<f64> {
 
 impl IrTable {
     /// The largest gap the table covers, cm.
-    pub fn max_gap_cm(&self) -> f64 {
+    pub(crate) fn max_gap_cm(&self) -> f64 {
         self.gap0_cm + self.gap_step_cm * (self.gaps - 1) as f64
     }
 
     #[inline(always)]
-    pub fn cell(&self, gap: usize, bearing: usize) -> &[f64; IR_COUNT] {
+    pub(crate) fn cell(&self, gap: usize, bearing: usize) -> &[f64; IR_COUNT] {
         &self.cells[gap * self.bearings + bearing]
     }
 
     /// SPEC §3: 21 gaps (0..5 cm by 0.25) × 180 bearings (2°), three rays at −15°, 0°,
     /// +15° around each sensor axis, Enki's response, averaged.
-    pub fn generate() -> IrTable {
+    pub(crate) fn generate() -> IrTable {
         let (gaps, bearings) = (21usize, 180usize);
         let dr = PI / 180.0;
         let mut cells = Vec::with_capacity(gaps * bearings);
@@ -103,7 +103,7 @@ impl IrTable {
     }
 
     /// The generated table, built once per process and shared.
-    pub fn generated() -> Arc<IrTable> {
+    pub(crate) fn generated() -> Arc<IrTable> {
         static T: OnceLock<Arc<IrTable>> = OnceLock::new();
         T.get_or_init(|| Arc::new(IrTable::generate())).clone()
     }
@@ -112,7 +112,7 @@ impl IrTable {
     /// initdist interval` (distances in mm, as evorobot writes them), then one block per
     /// distance opened by a line starting with `TURN`, holding `nangles` lines of
     /// `nsensors` readings. Readings above 1 are raw 10-bit values and are scaled by 1/1023.
-    pub fn parse_sample(text: &str) -> crate::Result<IrTable> {
+    pub(crate) fn parse_sample(text: &str) -> crate::Result<IrTable> {
         let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
         let (hl, header) = lines.next().ok_or_else(|| crate::Error::input("empty file"))?;
         let h: Vec<f64> = header

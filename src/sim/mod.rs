@@ -6,6 +6,3 @@ pub mod robot;
 pub mod sensors;
 pub mod vmath;
 pub mod world;
-
-pub use robot::{Body, Pose};
-pub use world::World;

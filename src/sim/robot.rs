@@ -7,15 +7,15 @@ use std::f64::consts::PI;
 /// Body radius, cm.
 pub const BODY_RADIUS_CM: f64 = 3.5;
 /// Wheel radius, cm.
-pub const WHEEL_RADIUS_CM: f64 = 2.05;
+pub(crate) const WHEEL_RADIUS_CM: f64 = 2.05;
 /// Wheel-to-wheel distance, cm.
-pub const AXLE_CM: f64 = 5.3;
+pub(crate) const AXLE_CM: f64 = 5.3;
 /// cm travelled per motor step (1000 steps per wheel turn).
 pub const CM_PER_MOTOR_STEP: f64 = 2.0 * PI * WHEEL_RADIUS_CM / 1000.0;
 /// Motor commands lie in ±this, steps/s.
-pub const MOTOR_MAX: f64 = 1000.0;
+pub(crate) const MOTOR_MAX: f64 = 1000.0;
 /// Below this |ω| (rad/s) the robot moves on a straight line.
-pub const OMEGA_EPS: f64 = 1e-6;
+pub(crate) const OMEGA_EPS: f64 = 1e-6;
 
 /// Position (cm) and heading (rad, counter-clockwise, "forward").
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Default)]
@@ -31,15 +31,15 @@ pub struct Body {
     pub x: f64,
     pub y: f64,
     pub theta: f64,
-    pub sn: f64,
-    pub cs: f64,
+    pub(crate) sn: f64,
+    pub(crate) cs: f64,
     /// Wheel commands, steps/s.
     pub ml: f64,
     pub mr: f64,
 }
 
 #[inline(always)]
-pub fn sincos(x: f64) -> (f64, f64) {
+pub(crate) fn sincos(x: f64) -> (f64, f64) {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     {
         extern "C" {
@@ -68,14 +68,14 @@ impl Body {
 
     /// Wheel speeds (cm/s) of the current commands.
     #[inline(always)]
-    pub fn wheel_speeds(&self) -> (f64, f64) {
+    pub(crate) fn wheel_speeds(&self) -> (f64, f64) {
         (self.ml * CM_PER_MOTOR_STEP, self.mr * CM_PER_MOTOR_STEP)
     }
 
     /// Dudek & Jenkin: exact arc over `dt` (straight line when |ω| < OMEGA_EPS), with
     /// the `sincos` of `kernel`.
     #[inline(always)]
-    pub fn advance(&mut self, dt: f64, kernel: Kernel) {
+    pub(crate) fn advance(&mut self, dt: f64, kernel: Kernel) {
         let (vl, vr) = self.wheel_speeds();
         let v = 0.5 * (vl + vr);
         let om = (vr - vl) / AXLE_CM;

@@ -11,15 +11,15 @@ use std::f64::consts::PI;
 use std::sync::Arc;
 
 /// Number of sensory neurons.
-pub const SENSOR_COUNT: usize = 11;
+pub(crate) const SENSOR_COUNT: usize = 11;
 /// Uniform draws per robot-step, in this order: IR0..IR7 noise, AL distance, AL bearing.
-pub const DRAWS_PER_STEP: usize = 10;
+pub(crate) const DRAWS_PER_STEP: usize = 10;
 
 /// The sensor constants of a run, precomputed for the step loop. Cloned once per trial
 /// or lane set (the table is shared), never per step.
 #[derive(Clone, Debug)]
 pub struct SensorModel {
-    pub table: Arc<IrTable>,
+    pub(crate) table: Arc<IrTable>,
     pub(crate) ir_noise: f64,
     pub(crate) al_range: f64,
     pub(crate) al_half: f64,
@@ -30,11 +30,11 @@ pub struct SensorModel {
     inv_gap_step: f64,
     bearing_scale: f64,
     /// Which `atan2` (and, in `Body::advance`, which `sincos`) the step uses.
-    pub kernel: Kernel,
+    pub(crate) kernel: Kernel,
 }
 
 #[inline(always)]
-pub fn wrap_pi(a: f64) -> f64 {
+pub(crate) fn wrap_pi(a: f64) -> f64 {
     if a > PI {
         a - 2.0 * PI
     } else if a <= -PI {
@@ -45,7 +45,7 @@ pub fn wrap_pi(a: f64) -> f64 {
 }
 
 impl SensorModel {
-    pub fn new(cfg: &Config, table: Arc<IrTable>) -> SensorModel {
+    pub(crate) fn new(cfg: &Config, table: Arc<IrTable>) -> SensorModel {
         SensorModel {
             ir_noise: cfg.ir_noise,
             al_range: cfg.al_range_cm,
@@ -63,7 +63,7 @@ impl SensorModel {
     /// Adds the table values for another robot at (dx, dy) from `me` into `ir`.
     /// Returns false (and adds nothing) when it is out of range.
     #[inline(always)]
-    pub fn add_robot(&self, me: &Body, dx: f64, dy: f64, ir: &mut [f64; IR_COUNT]) -> bool {
+    pub(crate) fn add_robot(&self, me: &Body, dx: f64, dy: f64, ir: &mut [f64; IR_COUNT]) -> bool {
         let d2 = dx * dx + dy * dy;
         if d2 > self.ir_reach * self.ir_reach {
             return false;
@@ -77,13 +77,13 @@ impl SensorModel {
     /// Whether a robot at squared centre distance `d2` is within IR range.
     #[inline(always)]
     #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(a < b)` on purpose: true for NaN, where `a >= b` is not
-    pub fn in_ir_range(&self, d2: f64) -> bool {
+    pub(crate) fn in_ir_range(&self, d2: f64) -> bool {
         !(d2 > self.ir_reach * self.ir_reach)
     }
 
     /// atan2(y, x) of this model's kernel.
     #[inline(always)]
-    pub fn bearing(&self, y: f64, x: f64) -> f64 {
+    pub(crate) fn bearing(&self, y: f64, x: f64) -> f64 {
         match self.kernel {
             Kernel::Scalar => y.atan2(x),
             Kernel::Batched | Kernel::BatchedF32 => vmath::atan2(y, x),
@@ -93,7 +93,7 @@ impl SensorModel {
     /// Adds the table values for a robot in range at squared centre distance `d2` and
     /// bearing `bearing` (rad, relative to the heading) into `ir`.
     #[inline(always)]
-    pub fn add_table(&self, d2: f64, bearing: f64, ir: &mut [f64; IR_COUNT]) {
+    pub(crate) fn add_table(&self, d2: f64, bearing: f64, ir: &mut [f64; IR_COUNT]) {
         let t = &*self.table;
         let gap = (d2.sqrt() - 2.0 * BODY_RADIUS_CM).max(0.0);
         let mut fa = bearing * self.bearing_scale;
@@ -120,7 +120,7 @@ impl SensorModel {
 
     /// IR readings after the sum over robots: clamp to 1, add noise, clamp to \[0,1\].
     #[inline(always)]
-    pub fn finish_ir(&self, ir: &[f64; IR_COUNT], u: &[f64; DRAWS_PER_STEP], out: &mut [f64; SENSOR_COUNT]) {
+    pub(crate) fn finish_ir(&self, ir: &[f64; IR_COUNT], u: &[f64; DRAWS_PER_STEP], out: &mut [f64; SENSOR_COUNT]) {
         for s in 0..IR_COUNT {
             let mut v = if ir[s] < 1.0 { ir[s] } else { 1.0 };
             v += -self.ir_noise + (2.0 * self.ir_noise) * u[s];
@@ -137,7 +137,7 @@ impl SensorModel {
     /// `atan2` is called only when the two disagree (a few steps in 10⁴). The result is
     /// always what the exact bearing gives (`ambient_exact` in the tests).
     #[inline(always)]
-    pub fn ambient(&self, me: &Body, light: (f64, f64), u8: f64, u9: f64) -> (f64, f64) {
+    pub(crate) fn ambient(&self, me: &Body, light: (f64, f64), u8: f64, u9: f64) -> (f64, f64) {
         let (dx, dy) = (light.0 - me.x, light.1 - me.y);
         let lx = dx * me.cs + dy * me.sn;
         let ly = -dx * me.sn + dy * me.cs;
@@ -165,7 +165,7 @@ impl SensorModel {
     /// `ambient` as the SPEC words it, with libm's `atan2` every time: the reference the
     /// tests hold `ambient` to.
     #[cfg(test)]
-    pub fn ambient_exact(&self, me: &Body, light: (f64, f64), u8: f64, u9: f64) -> (f64, f64) {
+    pub(crate) fn ambient_exact(&self, me: &Body, light: (f64, f64), u8: f64, u9: f64) -> (f64, f64) {
         let (dx, dy) = (light.0 - me.x, light.1 - me.y);
         let lx = dx * me.cs + dy * me.sn;
         let ly = -dx * me.sn + dy * me.cs;

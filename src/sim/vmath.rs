@@ -47,7 +47,7 @@ fn poly6(z: f64, c: &[f64; 6]) -> f64 {
 
 /// (sin x, cos x).
 #[inline(always)]
-pub fn sincos(x: f64) -> (f64, f64) {
+pub(crate) fn sincos(x: f64) -> (f64, f64) {
     let t = x * (2.0 / PI);
     let qd = (t + ROUND) - ROUND;
     let q = (t + ROUND).to_bits();
@@ -83,7 +83,7 @@ const TAN_PI_8: f64 = 0.414_213_562_373_095_048_80;
 
 /// atan2(y, x) in [−π, π]; 0 at the origin.
 #[inline(always)]
-pub fn atan2(y: f64, x: f64) -> f64 {
+pub(crate) fn atan2(y: f64, x: f64) -> f64 {
     let (ax, ay) = (x.abs(), y.abs());
     let steep = ay > ax;
     let (num, den) = if steep { (ax, ay) } else { (ay, ax) };

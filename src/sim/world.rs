@@ -12,18 +12,18 @@ pub struct World {
     pub bodies: [Body; MAX_ROBOTS],
     pub n: usize,
     /// The light's position, cm.
-    pub light: nalgebra::Point2<f64>,
+    pub(crate) light: nalgebra::Point2<f64>,
     /// §9 no-contact control: robots neither sense each other (IR) nor touch.
-    pub ghost: bool,
+    pub(crate) ghost: bool,
     /// Robots whose motor commands are held (a probe demonstrator, `task::probe`: at
     /// zero for the still one): they sense, think and are pushed in contacts as usual,
     /// but their wheels follow these commands, not their controller.
-    pub held: [Option<(f64, f64)>; MAX_ROBOTS],
+    pub(crate) held: [Option<(f64, f64)>; MAX_ROBOTS],
     /// Pair collisions since the world was set up (one per overlapping pair per step).
     pub collisions: u64,
     /// (robot, other) pairs within IR range, summed over steps.
     pub ir_lookups: u64,
-    pub sensors: SensorModel,
+    pub(crate) sensors: SensorModel,
 }
 
 impl World {
@@ -44,14 +44,20 @@ impl World {
     }
 
     #[inline(always)]
-    pub fn light_xy(&self) -> (f64, f64) {
+    pub(crate) fn light_xy(&self) -> (f64, f64) {
         (self.light.x, self.light.y)
     }
 
     /// Sensory inputs of robot `i` from the current snapshot, written into `out`; `u` are
     /// its 10 draws.
     #[inline(always)]
-    pub fn sense_into(&mut self, i: usize, u: &[f64; DRAWS_PER_STEP], tone: bool, out: &mut [f64; SENSOR_COUNT]) {
+    pub(crate) fn sense_into(
+        &mut self,
+        i: usize,
+        u: &[f64; DRAWS_PER_STEP],
+        tone: bool,
+        out: &mut [f64; SENSOR_COUNT],
+    ) {
         let me = self.bodies[i];
         let mut ir = [0.0; IR_COUNT];
         if !self.ghost {
@@ -74,7 +80,7 @@ impl World {
 
     /// Moves every robot, then resolves contacts. Returns this step's pair collisions.
     #[inline(always)]
-    pub fn advance(&mut self, dt: f64) -> u32 {
+    pub(crate) fn advance(&mut self, dt: f64) -> u32 {
         let kernel = self.sensors.kernel;
         for b in &mut self.bodies[..self.n] {
             b.advance(dt, kernel);
@@ -88,7 +94,7 @@ impl World {
 
     /// C-1: one pass over pairs (0,1), (0,2), (1,2); an overlapping pair is pushed apart
     /// symmetrically along the line of centres (along x if coincident) and counts once.
-    pub fn collide(&mut self) -> u32 {
+    pub(crate) fn collide(&mut self) -> u32 {
         let dmin = 2.0 * BODY_RADIUS_CM;
         let mut count = 0;
         for i in 0..self.n {
@@ -118,13 +124,13 @@ impl World {
     }
 
     /// Body gap (surface to surface) between robots i and j, cm.
-    pub fn gap(&self, i: usize, j: usize) -> f64 {
+    pub(crate) fn gap(&self, i: usize, j: usize) -> f64 {
         let (a, b) = (&self.bodies[i], &self.bodies[j]);
         gap((a.x, a.y), (b.x, b.y))
     }
 
     /// The group's centroid, cm.
-    pub fn centroid(&self) -> (f64, f64) {
+    pub(crate) fn centroid(&self) -> (f64, f64) {
         let mut pos = [(0.0, 0.0); MAX_ROBOTS];
         for (p, b) in pos.iter_mut().zip(&self.bodies[..self.n]) {
             *p = (b.x, b.y);
@@ -140,13 +146,13 @@ impl World {
 
 /// Body gap (surface to surface) of robots centred at `a` and `b`, cm.
 #[inline(always)]
-pub fn gap(a: (f64, f64), b: (f64, f64)) -> f64 {
+pub(crate) fn gap(a: (f64, f64), b: (f64, f64)) -> f64 {
     ((b.0 - a.0).powi(2) + (b.1 - a.1).powi(2)).sqrt() - 2.0 * BODY_RADIUS_CM
 }
 
 /// The centroid of `pos`, cm (summed in order from 0).
 #[inline(always)]
-pub fn centroid(pos: &[(f64, f64)]) -> (f64, f64) {
+pub(crate) fn centroid(pos: &[(f64, f64)]) -> (f64, f64) {
     let n = pos.len() as f64;
     let (sx, sy) = pos.iter().fold((0.0, 0.0), |(x, y), p| (x + p.0, y + p.1));
     (sx / n, sy / n)
@@ -154,7 +160,7 @@ pub fn centroid(pos: &[(f64, f64)]) -> (f64, f64) {
 
 /// Distance from `light` to `p`, cm.
 #[inline(always)]
-pub fn distance(light: (f64, f64), p: (f64, f64)) -> f64 {
+pub(crate) fn distance(light: (f64, f64), p: (f64, f64)) -> f64 {
     ((light.0 - p.0).powi(2) + (light.1 - p.1).powi(2)).sqrt()
 }
 

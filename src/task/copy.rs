@@ -29,7 +29,7 @@ pub fn copy_setup(cfg: &Config, rng: &mut Rng) -> CopySetup {
     CopySetup { dll0, bearing: uniform(rng, 0.0, TAU) }
 }
 
-pub fn kind_of(b: Behaviour) -> TrialKind {
+pub(crate) fn kind_of(b: Behaviour) -> TrialKind {
     match b {
         Behaviour::Phototaxis => TrialKind::Phototaxis,
         Behaviour::Antiphototaxis => TrialKind::Antiphototaxis,
@@ -40,10 +40,10 @@ pub fn kind_of(b: Behaviour) -> TrialKind {
 pub struct CopyTrial {
     /// The learner alone, under the §7 rules of `behaviour`.
     pub inner: IndividualTrial,
-    pub behaviour: Behaviour,
+    pub(crate) behaviour: Behaviour,
     pub dll0: f64,
     pub min_dll: f64,
-    pub max_dll: f64,
+    pub(crate) max_dll: f64,
     /// Steps with vl + vr > 0 (forward) and < 0 (backward), for Fig. 7.
     pub forward_steps: u32,
     pub backward_steps: u32,
@@ -53,7 +53,7 @@ pub struct CopyTrial {
 
 impl CopyTrial {
     /// A copy-trial of `behaviour` for a learner at `pose` with neuron state `state` (as
-    /// [`DemoTrial::learner`] or [`CopyTrial::learner`] leave them).
+    /// [`DemoTrial::learner`] or `CopyTrial::learner` leave them).
     ///
     /// [`DemoTrial::learner`]: super::demo::DemoTrial::learner
     pub fn new(
@@ -93,7 +93,7 @@ impl CopyTrial {
     }
 
     /// One step; returns the end reason once the copy-trial is over.
-    pub fn step(&mut self) -> Option<EndReason> {
+    pub(crate) fn step(&mut self) -> Option<EndReason> {
         if self.inner.end.is_some() {
             return self.inner.end;
         }
@@ -108,7 +108,7 @@ impl CopyTrial {
     /// calls it; so do the lanes of `batch::episodes`.
     ///
     /// [`step`]: CopyTrial::step
-    pub fn track(&mut self, ml: f64, mr: f64) {
+    pub(crate) fn track(&mut self, ml: f64, mr: f64) {
         let v = ml + mr;
         if v > 0.0 {
             self.forward_steps += 1;
@@ -145,7 +145,7 @@ impl CopyTrial {
     }
 
     /// The learner's pose and neuron state, for the next copy-trial of a battery.
-    pub fn learner(&self) -> (Pose, CtrnnState) {
+    pub(crate) fn learner(&self) -> (Pose, CtrnnState) {
         (self.inner.trial.world.bodies[0].pose(), self.inner.trial.brains[0])
     }
 }

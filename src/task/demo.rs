@@ -25,7 +25,7 @@ pub const LEARNER: usize = 1;
 
 /// The demonstrator of a demo-trial: as trained, or a control or probe of the batteries
 /// (docs/model.md, "Controls" and "Probe demonstrators"). Every kind is placed and
-/// trained as usual; the probes' wheels follow a [`Script`].
+/// trained as usual; the probes' wheels follow a `Script`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Demonstrator {
     /// The trained demonstrator, driving. (Written "Moving" in files, its name before
@@ -43,9 +43,9 @@ pub enum Demonstrator {
     /// for the rest of the demo-trial. `StopsAfter(0)` is `Still`.
     StopsAfter(u32),
     /// A probe that moves without showing either behaviour: it drives a circle of a
-    /// random radius, speed and direction after a random delay ([`Script`]).
+    /// random radius, speed and direction after a random delay (`Script`).
     Circle,
-    /// A probe that moves without showing either behaviour: a random walk ([`Script`]).
+    /// A probe that moves without showing either behaviour: a random walk (`Script`).
     /// Never used in training (phase 2's `controls` fitness): the batteries' held-out probe.
     Walk,
 }
@@ -53,7 +53,7 @@ pub enum Demonstrator {
 impl Demonstrator {
     /// The steps it drives before its motors are held at zero (None: it never stops, or
     /// it is not its controller that drives).
-    pub fn stops_after(self) -> Option<u32> {
+    pub(crate) fn stops_after(self) -> Option<u32> {
         match self {
             Demonstrator::Still => Some(0),
             Demonstrator::StopsAfter(k) => Some(k),
@@ -76,7 +76,7 @@ impl Demonstrator {
 
     /// What drives its wheels (None: its own controller, all the way), drawing any
     /// randomness from the stream keyed `key` (`task::probe`).
-    pub fn script(self, key: u64) -> Option<Script> {
+    pub(crate) fn script(self, key: u64) -> Option<Script> {
         match self {
             Demonstrator::Real | Demonstrator::Ghost => None,
             Demonstrator::Still => Some(Script::stops_after(0)),
@@ -173,11 +173,11 @@ pub mod by_name {
     use super::Condition;
     use serde::{Deserialize, Deserializer, Serializer};
 
-    pub fn serialize<S: Serializer>(c: &Condition, s: S) -> Result<S::Ok, S::Error> {
+    pub(crate) fn serialize<S: Serializer>(c: &Condition, s: S) -> Result<S::Ok, S::Error> {
         s.serialize_str(c.name())
     }
 
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Condition, D::Error> {
+    pub(crate) fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Condition, D::Error> {
         let name = String::deserialize(d)?;
         name.parse().map_err(|_| serde::de::Error::custom(format!("no condition {name:?} (FL, FR, BL or BR)")))
     }
@@ -197,14 +197,14 @@ impl std::str::FromStr for Condition {
 /// The start of one demo-trial.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DemoSetup {
-    pub condition: Condition,
-    pub demonstrator: Pose,
-    pub learner: Pose,
-    pub light: (f64, f64),
+    pub(crate) condition: Condition,
+    pub(crate) demonstrator: Pose,
+    pub(crate) learner: Pose,
+    pub(crate) light: (f64, f64),
     /// Initial learner–light distance, cm.
-    pub dl0: f64,
+    pub(crate) dl0: f64,
     /// Steps the demo-trial lasts (C-14: `max_steps`; C-16: drawn).
-    pub length: u32,
+    pub(crate) length: u32,
 }
 
 /// Draws a demo-trial set-up. Geometry (a documented choice; SPEC §8 leaves it open):
@@ -260,17 +260,17 @@ pub enum DemoEnd {
 pub struct DemoTrial {
     pub trial: Trial,
     /// What the demonstrator was taught.
-    pub behaviour: Behaviour,
-    pub setup: DemoSetup,
+    pub(crate) behaviour: Behaviour,
+    pub(crate) setup: DemoSetup,
     /// Steps after which the trial ends (the set-up's length, or a sweep's cut).
-    pub length: u32,
+    pub(crate) length: u32,
     /// Stop on demonstrator failure (evolution, C-10). The batteries run the demo to
     /// its length whatever the demonstrator does and report E4 instead.
     pub stop_on_failure: bool,
     /// Initial demonstrator–light distance, cm.
     pub dd0: f64,
     /// Current demonstrator–light, learner–light, demonstrator–learner (centre) distances.
-    pub dd: f64,
+    pub(crate) dd: f64,
     pub dl: f64,
     pub ddl: f64,
     /// Largest demonstrator–learner centre distance so far (Eq. 5's ddl).
@@ -279,7 +279,7 @@ pub struct DemoTrial {
     pub demonstrator_reached_goal: bool,
     /// The learner reached its goal at some step (Eq. 5's k).
     pub learner_reached_goal: bool,
-    pub end: Option<DemoEnd>,
+    pub(crate) end: Option<DemoEnd>,
     best_dd: f64,
     streak: u32,
     centroid_d0: f64,
@@ -362,7 +362,7 @@ impl DemoTrial {
     }
 
     /// Mean collisions per robot so far.
-    pub fn collisions_per_robot(&self) -> f64 {
+    pub(crate) fn collisions_per_robot(&self) -> f64 {
         score::collisions_per_robot(self.trial.world.collisions, 2)
     }
 
@@ -392,7 +392,7 @@ impl DemoTrial {
     /// calls it on its own world; the lanes of `batch::episodes` call it on theirs.
     ///
     /// [`step`]: DemoTrial::step
-    pub fn after_step(
+    pub(crate) fn after_step(
         &mut self,
         done: u32,
         pos: [(f64, f64); 2],

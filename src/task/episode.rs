@@ -37,32 +37,32 @@ pub trait Source {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Rules {
     /// Demo-trial attempts (C-10; 1 in the batteries).
-    pub attempts: u32,
+    pub(crate) attempts: u32,
     /// Copy-trials after the demo (1 in phase 2, 8 in the batteries).
     pub copies: usize,
     /// The demo-trial stops on demonstrator failure (then, if attempts remain, the
     /// demonstrator is taught again and the demo rerun with the learner reset).
-    pub stop_on_failure: bool,
+    pub(crate) stop_on_failure: bool,
     /// Evolution: a demonstrator that cannot be taught, or that failed every attempt,
     /// ends the episode with both scores 0. The batteries run the copy-trials anyway
     /// (after the last attempt, with whatever state training left), so the failure
     /// shows as E4.
-    pub failures_end: bool,
+    pub(crate) failures_end: bool,
     /// The demonstrator as trained, or a control (a ghost, a still one).
-    pub demonstrator: Demonstrator,
+    pub(crate) demonstrator: Demonstrator,
     /// Cut the demo-trial after this many steps (the sweep).
-    pub demo_length: Option<u32>,
+    pub(crate) demo_length: Option<u32>,
     /// The behaviour the copy-trials are run and scored as, when it is not the one
     /// taught (phase 2's `controls` fitness: phototaxis after a probe).
-    pub copy_as: Option<Behaviour>,
+    pub(crate) copy_as: Option<Behaviour>,
     /// Copy-trials without the wrong-way end rule, so each ends at the light, past
     /// 1.5·d0, or neither (`TrialState::without_wrong_way`; the decision table).
-    pub neutral_copies: bool,
+    pub(crate) neutral_copies: bool,
 }
 
 impl Rules {
     /// Phase 2's pair.
-    pub fn phase2(cfg: &Config) -> Rules {
+    pub(crate) fn phase2(cfg: &Config) -> Rules {
         Rules {
             attempts: cfg.demo_attempts,
             copies: 1,
@@ -78,7 +78,7 @@ impl Rules {
     /// Phase 2's pair with `demonstrator` in its demo-trial: a probe (the `controls`
     /// fitness) is not a demonstration, so the learner's copy-trial is run and scored as
     /// what it should do when shown nothing, phototaxis, and a probe cannot fail C-10.
-    pub fn phase2_with(cfg: &Config, demonstrator: Demonstrator) -> Rules {
+    pub(crate) fn phase2_with(cfg: &Config, demonstrator: Demonstrator) -> Rules {
         let rules = Rules::phase2(cfg);
         if demonstrator == Demonstrator::Real {
             return rules;
@@ -87,7 +87,7 @@ impl Rules {
     }
 
     /// What a phase-2 copy-trial after `demonstrator`, taught `taught`, is run as.
-    pub fn phase2_with_behaviour(demonstrator: Demonstrator, taught: Behaviour) -> Behaviour {
+    pub(crate) fn phase2_with_behaviour(demonstrator: Demonstrator, taught: Behaviour) -> Behaviour {
         if demonstrator == Demonstrator::Real {
             taught
         } else {
@@ -177,7 +177,7 @@ pub struct DemoSummary {
 pub struct CopySummary {
     pub success: bool,
     /// Why it ended.
-    pub end: Option<EndReason>,
+    pub(crate) end: Option<EndReason>,
     pub steps: u32,
     pub forward: u32,
     pub backward: u32,
@@ -185,11 +185,11 @@ pub struct CopySummary {
 
 #[derive(Clone, Debug)]
 pub struct Episode<S: Source> {
-    pub model: Model,
-    pub params: CtrnnParams,
-    pub behaviour: Behaviour,
+    pub(crate) model: Model,
+    pub(crate) params: CtrnnParams,
+    pub(crate) behaviour: Behaviour,
     pub rules: Rules,
-    pub source: S,
+    pub(crate) source: S,
     pub stage: Stage,
     pub training: Training,
     /// Attempts begun (each: teach, then demo); the current attempt's index is
@@ -201,15 +201,21 @@ pub struct Episode<S: Source> {
     pub copy_scores: Vec<f64>,
     pub outcome: Option<Outcome>,
     /// The noise key of the running trial (what its stream was seeded with).
-    pub noise_key: u64,
+    pub(crate) noise_key: u64,
     /// The demonstrator as the first attempt's training left it (the batteries run
     /// their ghost control and the sweep's other lengths from it).
-    pub first_training: Option<Training>,
+    pub(crate) first_training: Option<Training>,
 }
 
 impl<S: Source> Episode<S> {
     /// An episode that starts by teaching the demonstrator.
-    pub fn new(model: &Model, params: &CtrnnParams, behaviour: Behaviour, rules: Rules, source: S) -> Episode<S> {
+    pub(crate) fn new(
+        model: &Model,
+        params: &CtrnnParams,
+        behaviour: Behaviour,
+        rules: Rules,
+        source: S,
+    ) -> Episode<S> {
         let training = Training::new(params, behaviour, model.cfg.train_tries);
         let mut e = Episode::bare(model, params, rules, source, training);
         e.next_training_trial();

@@ -105,7 +105,7 @@ pub enum TrialKind {
 
 impl TrialKind {
     /// "photo", "anti" or "tone" (segment names of a social run).
-    pub fn short_name(self) -> &'static str {
+    pub(crate) fn short_name(self) -> &'static str {
         match self {
             TrialKind::Phototaxis => "photo",
             TrialKind::Antiphototaxis => "anti",
@@ -152,7 +152,7 @@ pub struct TrialState {
 #[derive(Clone, Debug)]
 pub struct IndividualTrial {
     pub trial: Trial,
-    pub state: TrialState,
+    pub(crate) state: TrialState,
 }
 
 impl std::ops::Deref for IndividualTrial {
@@ -186,14 +186,14 @@ struct Rules {
 /// What the per-step reward depends on besides the trial: the rule (C-12), the goal
 /// radius and the antiphototaxis factor.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RewardSettings {
-    pub rule: crate::config::RewardRule,
-    pub goal: f64,
-    pub anti_factor: f64,
+pub(crate) struct RewardSettings {
+    pub(crate) rule: crate::config::RewardRule,
+    pub(crate) goal: f64,
+    pub(crate) anti_factor: f64,
 }
 
 impl RewardSettings {
-    pub fn of(cfg: &Config) -> RewardSettings {
+    pub(crate) fn of(cfg: &Config) -> RewardSettings {
         RewardSettings { rule: cfg.reward, goal: cfg.goal_cm, anti_factor: cfg.anti_goal_factor }
     }
 }
@@ -203,7 +203,7 @@ impl RewardSettings {
 /// far, previous distance, d0). Tone trials score nothing; what this gives them is not
 /// used. Branch-free in `kind`, so a loop over lanes vectorises.
 #[inline(always)]
-pub fn reward(s: RewardSettings, kind: TrialKind, (best, prev, d0): (f64, f64, f64), d: f64) -> f64 {
+pub(crate) fn reward(s: RewardSettings, kind: TrialKind, (best, prev, d0): (f64, f64, f64), d: f64) -> f64 {
     let photo = phototaxis_reward(s.rule, best, prev, d, d0, s.goal);
     let anti = antiphototaxis_reward(s.rule, best, prev, d, d0, s.anti_factor);
     if kind == TrialKind::Phototaxis {
@@ -214,7 +214,7 @@ pub fn reward(s: RewardSettings, kind: TrialKind, (best, prev, d0): (f64, f64, f
 }
 
 /// Builds the world of a set-up.
-pub fn world_of(setup: &TrialSetup, sensors: SensorModel) -> World {
+pub(crate) fn world_of(setup: &TrialSetup, sensors: SensorModel) -> World {
     let bodies: Vec<Body> = setup.poses().iter().map(|p| Body::new(*p)).collect();
     World::new(sensors, &bodies, setup.light)
 }
@@ -231,7 +231,7 @@ impl TrialState {
     /// No wrong-way end rule (C-8's streak) for this trial: it ends only at a goal
     /// (either: the light reached, or 1.5·d0 passed), on collisions or at `max_steps`, so
     /// where it ends tells which behaviour the robot did (the probes' decision table).
-    pub fn without_wrong_way(&mut self) {
+    pub(crate) fn without_wrong_way(&mut self) {
         self.cfg.wrong_way_steps = u32::MAX;
     }
 
@@ -242,7 +242,7 @@ impl TrialState {
 
     /// The rule state at the start of a trial whose robots (or centroid) start `d0` from
     /// the light.
-    pub fn new(cfg: &Config, setup: &TrialSetup, kind: TrialKind, d0: f64) -> TrialState {
+    pub(crate) fn new(cfg: &Config, setup: &TrialSetup, kind: TrialKind, d0: f64) -> TrialState {
         TrialState {
             kind,
             d0,
@@ -270,7 +270,7 @@ impl TrialState {
 
     /// Whether the tone sounds during the step that follows `steps` completed steps.
     #[inline(always)]
-    pub fn tone_at(&self, steps: u32) -> bool {
+    pub(crate) fn tone_at(&self, steps: u32) -> bool {
         match self.tone_onset {
             Some(o) => steps >= o && steps < o + self.tone_len,
             None => false,
@@ -280,7 +280,7 @@ impl TrialState {
     /// The rules after a world step: `done` steps are complete, the robots stand at `pos`
     /// (`pos.len()` robots), the light at `light`, and `collisions` pair collisions have
     /// happened since the start. Returns the end reason once the trial is over.
-    pub fn after_step(
+    pub(crate) fn after_step(
         &mut self,
         done: u32,
         pos: &[(f64, f64)],
@@ -293,14 +293,14 @@ impl TrialState {
     }
 
     /// The reward settings this trial's rules were made with.
-    pub fn reward_settings(&self) -> RewardSettings {
+    pub(crate) fn reward_settings(&self) -> RewardSettings {
         RewardSettings { rule: self.cfg.reward, goal: self.cfg.goal, anti_factor: self.cfg.anti_factor }
     }
 
     /// What [`reward`] needs of this trial besides the new distance: (best, previous
     /// distance, d0).
     #[inline(always)]
-    pub fn reward_inputs(&self) -> (f64, f64, f64) {
+    pub(crate) fn reward_inputs(&self) -> (f64, f64, f64) {
         (self.best, self.d, self.d0)
     }
 
@@ -308,7 +308,7 @@ impl TrialState {
     /// robots' centroid) and its [`reward`] `f`, worked out by the caller — the batched
     /// kernel does both for all its lanes at once, with the same operations.
     #[inline(always)]
-    pub fn after_step_at(
+    pub(crate) fn after_step_at(
         &mut self,
         done: u32,
         pos: &[(f64, f64)],
@@ -376,7 +376,7 @@ impl TrialState {
 
     /// Eq. 2: the trial's score F' (0 for tone trials), given its pair collisions and
     /// robot count.
-    pub fn score_with(&self, collisions: u64, robots: usize) -> f64 {
+    pub(crate) fn score_with(&self, collisions: u64, robots: usize) -> f64 {
         if self.kind == TrialKind::Tone {
             return 0.0;
         }
@@ -447,7 +447,7 @@ impl IndividualTrial {
     }
 
     /// The controller states, to carry into the next trial of the life.
-    pub fn brains(&self) -> [CtrnnState; MAX_ROBOTS] {
+    pub(crate) fn brains(&self) -> [CtrnnState; MAX_ROBOTS] {
         self.trial.brains
     }
 }

@@ -17,5 +17,4 @@ pub mod trial;
 pub use copy::{CopySetup, CopyTrial};
 pub use demo::{Condition, DemoEnd, DemoSetup, DemoTrial, DEMONSTRATOR, LEARNER};
 pub use individual::{Behaviour, EndReason, Facing, IndividualTrial, TrialKind};
-pub use training::Training;
 pub use trial::Trial;

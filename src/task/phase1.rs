@@ -7,11 +7,11 @@ use crate::brain::{CtrnnParams, CtrnnState, Genome};
 use crate::model::Model;
 use crate::rng::{stream, Purpose};
 
-pub const SET_SIZE: usize = 40;
-pub const LIFE: usize = 10;
+pub(crate) const SET_SIZE: usize = 40;
+pub(crate) const LIFE: usize = 10;
 /// Tone trials of a set, 0-based (the paper's 1, 15, 26, 40).
 pub const TONE_TRIALS: [usize; 4] = [0, 14, 25, 39];
-pub const TRIALS: usize = 3 * SET_SIZE;
+pub(crate) const TRIALS: usize = 3 * SET_SIZE;
 
 /// What trial `n` (0-based, within a set) asks for.
 pub fn kind_of(n: usize) -> TrialKind {

@@ -2,7 +2,7 @@
 //! (the gate), then 32 demo/copy pairs: each of the 8 combinations (behaviour taught ×
 //! light in front/behind × demonstrator left/right) 4 times, in a shuffled order. Under
 //! `Phase2Fitness::Controls` 8 of the 16 phototaxis pairs are probe pairs instead
-//! ([`Pair::of`]).
+//! (`Pair::of`).
 //!
 //! C-13: every set-up (the 32 individual trials, the pair order, every training trial,
 //! demo-trial and copy-trial) comes from a set-up stream keyed by (seed, generation,
@@ -24,14 +24,14 @@ use crate::rng::{int_incl, key, stream, Purpose, Rng};
 use serde::{Deserialize, Serialize};
 
 /// Individual trials (the gate), demo/copy pairs, and all trials.
-pub const INDIVIDUAL: usize = 32;
-pub const PAIRS: usize = 32;
-pub const TRIALS: usize = INDIVIDUAL + 2 * PAIRS;
+pub(crate) const INDIVIDUAL: usize = 32;
+pub(crate) const PAIRS: usize = 32;
+pub(crate) const TRIALS: usize = INDIVIDUAL + 2 * PAIRS;
 
 /// Parts of a genome's evaluation, the fourth key of its streams.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(u64)]
-pub enum Part {
+pub(crate) enum Part {
     Individual = 0,
     Order = 1,
     Training = 2,
@@ -75,7 +75,7 @@ impl Pair {
     /// each condition (m = k / 8 = 0..3), keeps m = 0, 1 as phototaxis pairs and gives
     /// m = 2 a still and m = 3 a circling probe (taught antiphototaxis; copied as
     /// phototaxis).
-    pub fn of(fitness: Phase2Fitness, k: usize) -> Pair {
+    pub(crate) fn of(fitness: Phase2Fitness, k: usize) -> Pair {
         let behaviour = if k.is_multiple_of(2) { Behaviour::Phototaxis } else { Behaviour::Antiphototaxis };
         let condition = Condition::ALL[(k / 2) % 4];
         match (fitness, k % 2, k / 8) {
@@ -122,7 +122,7 @@ impl Setups {
     /// These set-ups with demonstrator `d` in every pair's demo-trial (`mimic eval
     /// --demonstrator`): a probe or a ghost everywhere, after which each copy-trial is run
     /// and scored as phototaxis (`Rules::phase2_with`); `Real` leaves the schedule as it is.
-    pub fn with_demonstrator(mut self, d: Demonstrator) -> Setups {
+    pub(crate) fn with_demonstrator(mut self, d: Demonstrator) -> Setups {
         if d != Demonstrator::Real {
             for p in &mut self.pairs {
                 p.demonstrator = d;
@@ -132,23 +132,13 @@ impl Setups {
     }
 
     /// The set-up and noise source of pair `p` for genome `index`.
-    pub fn pair_source(&self, p: usize, index: u64) -> PairSource {
+    pub(crate) fn pair_source(&self, p: usize, index: u64) -> PairSource {
         PairSource { seed: self.seed, generation: self.generation, salt: self.salt, index, p, pair: self.pairs[p] }
-    }
-
-    /// Training trial `k` (0-based, the tone trial included) of pair `p`, attempt `a`.
-    pub fn training(&self, model: &Model, p: usize, a: u32, k: u32) -> TrialSetup {
-        self.pair_source(p, 0).training(&model.cfg, a, k).0
     }
 
     /// The demo-trial of pair `p`, attempt `a` (no heading noise in evolution).
     pub fn demo(&self, model: &Model, p: usize, a: u32) -> DemoSetup {
         self.pair_source(p, 0).demo(&model.cfg, a).0
-    }
-
-    /// The copy-trial of pair `p`.
-    pub fn copy(&self, model: &Model, p: usize) -> CopySetup {
-        self.pair_source(p, 0).copy(&model.cfg, 0).0
     }
 }
 
@@ -157,12 +147,12 @@ impl Setups {
 /// the pair alone.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PairSource {
-    pub seed: u64,
-    pub generation: u64,
-    pub salt: u64,
-    pub index: u64,
-    pub p: usize,
-    pub pair: Pair,
+    pub(crate) seed: u64,
+    pub(crate) generation: u64,
+    pub(crate) salt: u64,
+    pub(crate) index: u64,
+    pub(crate) p: usize,
+    pub(crate) pair: Pair,
 }
 
 impl PairSource {
@@ -196,7 +186,7 @@ impl Source for PairSource {
 
 /// The key of genome `index`'s sensor-noise stream for one trial of its evaluation
 /// (`rng::raw` of it is the stream).
-pub fn noise_key(seed: u64, generation: u64, index: u64, part: Part, keys: &[u64]) -> u64 {
+pub(crate) fn noise_key(seed: u64, generation: u64, index: u64, part: Part, keys: &[u64]) -> u64 {
     let mut k = vec![2, generation, index, part as u64];
     k.extend_from_slice(keys);
     key(seed, Purpose::SensorNoise, &k)
@@ -221,7 +211,7 @@ pub struct Evaluation {
     pub fitness: f64,
     /// Mean F' of the 32 individual trials and how many succeeded (of 29 scored).
     pub individual_mean: f64,
-    pub individual_successes: u32,
+    pub(crate) individual_successes: u32,
     pub gate_passed: bool,
     /// Empty when the gate stopped the evaluation.
     pub pairs: Vec<PairResult>,
@@ -316,7 +306,7 @@ pub fn finish(
 
 /// The evaluation after its 32 individual trials: their mean and successes, and whether
 /// they open the pairs (fitness 0 until [`close`]).
-pub fn gated(model: &Model, scores: &[f64], successes: u32) -> Evaluation {
+pub(crate) fn gated(model: &Model, scores: &[f64], successes: u32) -> Evaluation {
     let ind_sum: f64 = scores.iter().sum();
     let mean = ind_sum / INDIVIDUAL as f64;
     Evaluation {
@@ -329,7 +319,7 @@ pub fn gated(model: &Model, scores: &[f64], successes: u32) -> Evaluation {
 }
 
 /// A gated evaluation takes its 32 pair results (in pair order) and its fitness.
-pub fn close(model: &Model, ev: &mut Evaluation, scores: &[f64], pairs: Vec<PairResult>) {
+pub(crate) fn close(model: &Model, ev: &mut Evaluation, scores: &[f64], pairs: Vec<PairResult>) {
     debug_assert!(ev.gate_passed && pairs.len() == PAIRS);
     let ind_sum: f64 = scores.iter().sum();
     ev.pairs = pairs;

@@ -2,7 +2,7 @@
 //! demonstrator's wheels in a demo-trial when it is not its own controller. A probe is
 //! trained and placed as usual; its controller keeps running (so the learner meets the
 //! same body, sensed and pushed in contacts as usual), but its motor commands come from
-//! a [`Script`]:
+//! a `Script`:
 //!
 //! - **still**: held at zero for the whole demo-trial;
 //! - **stops after K**: its controller drives the first K steps, then it is still;
@@ -22,7 +22,7 @@ use crate::sim::robot::AXLE_CM;
 
 /// Motor commands (motor steps/s, left and right) of a scripted demonstrator.
 #[derive(Clone, Debug)]
-pub enum Script {
+pub(crate) enum Script {
     /// Its own controller drives steps 0..k, then it is held at zero.
     StopsAfter(u32),
     /// Still until `delay`, then constant wheel speeds (a circle).
@@ -32,24 +32,24 @@ pub enum Script {
 }
 
 /// Circle: the radius of the path of the body's centre, cm.
-pub const CIRCLE_RADIUS_CM: (f64, f64) = (4.0, 12.0);
+pub(crate) const CIRCLE_RADIUS_CM: (f64, f64) = (4.0, 12.0);
 /// Circle: the speed of the body's centre, motor steps/s.
-pub const CIRCLE_SPEED: (f64, f64) = (300.0, 600.0);
+pub(crate) const CIRCLE_SPEED: (f64, f64) = (300.0, 600.0);
 /// Circle: the steps it stays still first.
-pub const CIRCLE_DELAY: (u32, u32) = (0, 50);
+pub(crate) const CIRCLE_DELAY: (u32, u32) = (0, 50);
 /// Walk: segment length in steps, forward speed and turn (motor steps/s).
-pub const WALK_SEGMENT: (u32, u32) = (10, 40);
-pub const WALK_SPEED: (f64, f64) = (0.0, 600.0);
-pub const WALK_TURN: f64 = 400.0;
+pub(crate) const WALK_SEGMENT: (u32, u32) = (10, 40);
+pub(crate) const WALK_SPEED: (f64, f64) = (0.0, 600.0);
+pub(crate) const WALK_TURN: f64 = 400.0;
 
 impl Script {
     /// Still from step `k` on (its controller drives steps 0..k; `k` = 0: still throughout).
-    pub fn stops_after(k: u32) -> Script {
+    pub(crate) fn stops_after(k: u32) -> Script {
         Script::StopsAfter(k)
     }
 
     /// A circle drawn from the stream keyed `key`, in order: delay, radius, speed, direction.
-    pub fn circle(key: u64) -> Script {
+    pub(crate) fn circle(key: u64) -> Script {
         let mut r = raw(key);
         let delay = int_incl(&mut r, CIRCLE_DELAY.0, CIRCLE_DELAY.1);
         let radius = uniform(&mut r, CIRCLE_RADIUS_CM.0, CIRCLE_RADIUS_CM.1);
@@ -61,13 +61,13 @@ impl Script {
     }
 
     /// A random walk on the stream keyed `key` (each segment: length, speed, turn).
-    pub fn walk(key: u64) -> Script {
+    pub(crate) fn walk(key: u64) -> Script {
         Script::Walk { rng: raw(key), left: 0, ml: 0.0, mr: 0.0 }
     }
 
     /// The motor commands of step `step` (0-based: the step about to run); None: its
     /// controller's own. Called once per step, in order.
-    pub fn motors(&mut self, step: u32) -> Option<(f64, f64)> {
+    pub(crate) fn motors(&mut self, step: u32) -> Option<(f64, f64)> {
         match self {
             Script::StopsAfter(k) => (step >= *k).then_some((0.0, 0.0)),
             Script::Circle { delay, ml, mr } => Some(if step < *delay { (0.0, 0.0) } else { (*ml, *mr) }),

@@ -11,11 +11,11 @@ pub struct RobotRecord {
     pub x: f64,
     pub y: f64,
     pub theta: f64,
-    pub inputs: [f64; SENSOR_COUNT],
+    pub(crate) inputs: [f64; SENSOR_COUNT],
     pub y_state: [f64; NEURONS],
     pub rate: [f64; NEURONS],
-    pub ml: f64,
-    pub mr: f64,
+    pub(crate) ml: f64,
+    pub(crate) mr: f64,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

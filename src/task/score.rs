@@ -4,7 +4,7 @@ use crate::config::RewardRule;
 
 /// Eq. 3 (phototaxis) per-step reward. `best` = min_{τ<t} d_τ (C-12) or d_{t−1} (literal).
 #[inline(always)]
-pub fn phototaxis_reward(rule: RewardRule, best: f64, prev: f64, d: f64, d0: f64, goal: f64) -> f64 {
+pub(crate) fn phototaxis_reward(rule: RewardRule, best: f64, prev: f64, d: f64, d0: f64, goal: f64) -> f64 {
     match rule {
         RewardRule::NewBestDistance => (best - d.max(goal)).max(0.0) / (d0 - goal),
         RewardRule::Literal => (prev - d).max(0.0) / (d0 - goal),
@@ -13,7 +13,7 @@ pub fn phototaxis_reward(rule: RewardRule, best: f64, prev: f64, d: f64, d0: f64
 
 /// Eq. 4 (antiphototaxis) per-step reward. `best` = max_{τ<t} d_τ (C-12) or d_{t−1}.
 #[inline(always)]
-pub fn antiphototaxis_reward(rule: RewardRule, best: f64, prev: f64, d: f64, d0: f64, factor: f64) -> f64 {
+pub(crate) fn antiphototaxis_reward(rule: RewardRule, best: f64, prev: f64, d: f64, d0: f64, factor: f64) -> f64 {
     let dmax = factor * d0;
     match rule {
         RewardRule::NewBestDistance => (d.min(dmax) - best).max(0.0) / (dmax - d0),
@@ -25,7 +25,7 @@ pub fn antiphototaxis_reward(rule: RewardRule, best: f64, prev: f64, d: f64, d0:
 /// within IR range of another; two robots: gap − range; three: the longer of the two
 /// shortest gaps − range.
 #[inline(always)]
-pub fn dispersal(gaps: &[f64], range: f64) -> f64 {
+pub(crate) fn dispersal(gaps: &[f64], range: f64) -> f64 {
     match gaps.len() {
         0 => 0.0,
         1 => (gaps[0] - range).max(0.0),
@@ -39,24 +39,24 @@ pub fn dispersal(gaps: &[f64], range: f64) -> f64 {
 
 /// Mean collisions per robot: every pair collision counts for both robots.
 #[inline(always)]
-pub fn collisions_per_robot(pair_collisions: u64, robots: usize) -> f64 {
+pub(crate) fn collisions_per_robot(pair_collisions: u64, robots: usize) -> f64 {
     2.0 * pair_collisions as f64 / robots as f64
 }
 
 /// c_p = 1 − c/(2·c_max).
 #[inline(always)]
-pub fn collision_factor(c: f64, c_max: f64) -> f64 {
+pub(crate) fn collision_factor(c: f64, c_max: f64) -> f64 {
     1.0 - c / (2.0 * c_max)
 }
 
 /// Eq. 2: F' = c_p · Σ f_t (1 − tanh s_t), clamped to \[0,1\].
-pub fn trial_score(cp: f64, sum: f64) -> f64 {
+pub(crate) fn trial_score(cp: f64, sum: f64) -> f64 {
     (cp * sum).clamp(0.0, 1.0)
 }
 
 /// Eq. 5: F'' = c_p · (0.9 − min(ddl_max, cap)/cap + k), clamped to \[0,1\];
 /// k = 0.1 if the learner reached its goal.
-pub fn demo_score(cp: f64, ddl_max: f64, cap: f64, learner_reached_goal: bool) -> f64 {
+pub(crate) fn demo_score(cp: f64, ddl_max: f64, cap: f64, learner_reached_goal: bool) -> f64 {
     let k = if learner_reached_goal { 0.1 } else { 0.0 };
     (cp * (0.9 - ddl_max.min(cap) / cap + k)).clamp(0.0, 1.0)
 }

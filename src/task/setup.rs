@@ -20,7 +20,7 @@ pub struct TrialSetup {
 }
 
 impl TrialSetup {
-    pub fn poses(&self) -> &[Pose] {
+    pub(crate) fn poses(&self) -> &[Pose] {
         &self.poses[..self.n]
     }
 }

@@ -4,8 +4,8 @@
 //! `train_tries` tries. It enters the demo-trial with the neuron state at the end of
 //! the successful trial.
 //!
-//! Steppable: [`Training::next`] hands out the next [`IndividualTrial`] (the TUI steps
-//! it), [`Training::finish`] takes it back. [`train`] drives the loop.
+//! Steppable: `Training::next` hands out the next [`IndividualTrial`] (the TUI steps
+//! it), `Training::finish` takes it back. [`train`] drives the loop.
 
 use super::individual::{Behaviour, IndividualTrial, TrialKind};
 use super::setup::TrialSetup;
@@ -15,8 +15,8 @@ use crate::rng::Rng;
 
 #[derive(Clone, Debug)]
 pub struct Training {
-    pub behaviour: Behaviour,
-    pub max_tries: u32,
+    pub(crate) behaviour: Behaviour,
+    pub(crate) max_tries: u32,
     /// Tries (counted trials) run so far.
     pub tries: u32,
     /// Trials run so far, the tone trial included; the index of the next trial.
@@ -40,7 +40,7 @@ impl Training {
     }
 
     /// What the next trial asks for, or `None` once training is over.
-    pub fn next_kind(&self) -> Option<TrialKind> {
+    pub(crate) fn next_kind(&self) -> Option<TrialKind> {
         if self.outcome.is_some() {
             return None;
         }
@@ -52,13 +52,19 @@ impl Training {
     }
 
     /// The next training trial on `setup` (a one-robot set-up), or `None` when over.
-    pub fn next(&self, model: &Model, params: &CtrnnParams, setup: &TrialSetup, noise: Rng) -> Option<IndividualTrial> {
+    pub(crate) fn next(
+        &self,
+        model: &Model,
+        params: &CtrnnParams,
+        setup: &TrialSetup,
+        noise: Rng,
+    ) -> Option<IndividualTrial> {
         let kind = self.next_kind()?;
         Some(IndividualTrial::new(&model.cfg, model.sensors.clone(), setup, kind, [self.state; 3], params, noise))
     }
 
     /// Takes back a finished training trial.
-    pub fn finish(&mut self, t: &IndividualTrial) {
+    pub(crate) fn finish(&mut self, t: &IndividualTrial) {
         self.state = t.brains()[0];
         self.trials += 1;
         if t.kind == TrialKind::Tone {

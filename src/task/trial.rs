@@ -11,9 +11,9 @@ use crate::sim::world::{World, MAX_ROBOTS};
 pub struct Trial {
     pub world: World,
     pub brains: [CtrnnState; MAX_ROBOTS],
-    pub params: CtrnnParams,
+    pub(crate) params: CtrnnParams,
     pub noise: Rng,
-    pub dt: f64,
+    pub(crate) dt: f64,
     /// Whether the tone sounds during the next step.
     pub tone: bool,
     /// World steps taken.

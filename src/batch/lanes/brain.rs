@@ -9,12 +9,12 @@ use crate::brain::{CtrnnParams, Real, NEURONS};
 use crate::sim::sensors::SENSOR_COUNT;
 
 /// One f32 per lane (the `BatchedF32` kernel's controller).
-pub type F32 = [f32; LANES];
+pub(crate) type F32 = [f32; LANES];
 
 /// Every lane's controller parameters in one precision. `w_inter` holds the 3
 /// inter-neuron targets, then the 2 motor targets.
 #[derive(Clone, Debug)]
-pub struct Weights<T> {
+pub(crate) struct Weights<T> {
     rate: [[T; LANES]; NEURONS],
     bias: [[T; LANES]; NEURONS],
     gain: [T; LANES],
@@ -78,7 +78,7 @@ impl LaneParams {
 /// rates and `input`, then its motor commands `ml`, `mr` in f64.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // lane loops index several structure-of-arrays by one lane
-pub fn step<T: Real>(
+pub(crate) fn step<T: Real>(
     p: &Weights<T>,
     y: &mut [[T; LANES]; NEURONS],
     r: &mut [[T; LANES]; NEURONS],
@@ -135,7 +135,7 @@ pub fn step<T: Real>(
 
 /// σ on every lane with libm's `exp` (`ctrnn::sigma`).
 #[inline(always)]
-pub fn sigma_libm(x: &F) -> F {
+pub(crate) fn sigma_libm(x: &F) -> F {
     std::array::from_fn(|l| crate::brain::ctrnn::sigma(x[l]))
 }
 
@@ -152,7 +152,7 @@ pub fn sigma_libm(x: &F) -> F {
 /// `fastexp::usable()`.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-pub unsafe fn sigma_exp8(x: &F) -> F {
+pub(crate) unsafe fn sigma_exp8(x: &F) -> F {
     use std::arch::x86_64::*;
     let mut out = [0.0; LANES];
     // SAFETY: the caller has the CPU features; `x` and `out` hold 8 f64 each.
@@ -173,7 +173,7 @@ pub unsafe fn sigma_exp8(x: &F) -> F {
 /// Only inside a function with AVX2 and FMA enabled, and `fastexp::usable()`.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-pub unsafe fn sigma_exp4(x: &F) -> F {
+pub(crate) unsafe fn sigma_exp4(x: &F) -> F {
     use std::arch::x86_64::*;
     let mut out = [0.0; LANES];
     for c in (0..LANES).step_by(4) {
@@ -190,7 +190,7 @@ pub unsafe fn sigma_exp4(x: &F) -> F {
 
 /// `sigma32` on every lane, one at a time (the portable variant).
 #[inline(always)]
-pub fn sigma32_lanes(x: &F32) -> F32 {
+pub(crate) fn sigma32_lanes(x: &F32) -> F32 {
     x.map(crate::brain::sigma32::sigma32)
 }
 
@@ -200,7 +200,7 @@ pub fn sigma32_lanes(x: &F32) -> F32 {
 /// Only inside a function with AVX2 and FMA enabled.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-pub unsafe fn sigma32_avx2(x: &F32) -> F32 {
+pub(crate) unsafe fn sigma32_avx2(x: &F32) -> F32 {
     use std::arch::x86_64::*;
     let mut out = [0.0f32; LANES];
     // SAFETY: the caller has AVX2 and FMA; `x` and `out` hold LANES = 8 f32.

@@ -13,22 +13,22 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
-pub const SELECTION_FILE: &str = "selection.ron";
+pub(crate) const SELECTION_FILE: &str = "selection.ron";
 
 /// `selection.ron`: every phase-1 run's best genome, checked, and the seeding genomes chosen.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Selection {
+pub(crate) struct Selection {
     /// Phase-1 generations it was made from (a grown phase 1 makes it stale; 0 in old files).
     #[serde(default)]
-    pub generations_1: u32,
-    pub threshold: f64,
-    pub check_min_s: f64,
-    pub candidates: Vec<Candidate>,
+    pub(crate) generations_1: u32,
+    pub(crate) threshold: f64,
+    pub(crate) check_min_s: f64,
+    pub(crate) candidates: Vec<Candidate>,
     /// Indices into `candidates`, best first.
-    pub chosen: Vec<usize>,
+    pub(crate) chosen: Vec<usize>,
 }
 
-pub fn seeding_path(out: &Path, k: u32) -> PathBuf {
+pub(crate) fn seeding_path(out: &Path, k: u32) -> PathBuf {
     out.join("seeding").join(format!("seed-{k}.ron"))
 }
 
@@ -37,7 +37,7 @@ pub fn seeding_path(out: &Path, k: u32) -> PathBuf {
 /// its final elite; those with fitness ≥ `select_threshold` get the Table 1 check, and the
 /// run's candidate is the one that switches best. Seeding genomes are the best
 /// qualifying candidates (Table 1 S ≥ `check_min_s` in F and B), one per run.
-pub fn seeding(
+pub(crate) fn seeding(
     out: &Path,
     plan: &Plan,
     threads: usize,
@@ -147,11 +147,11 @@ pub fn seeding(
 
 /// `selection.ron` exists, reads, was made from the phase-1 generations now planned, and
 /// its seeding genome files are all there.
-pub fn selection_is_current(out: &Path, plan: &Plan) -> bool {
+pub(crate) fn selection_is_current(out: &Path, plan: &Plan) -> bool {
     load_ron::<Selection>(&out.join(SELECTION_FILE), "selection").is_ok_and(|s| s.generations_1 == plan.generations_1)
         && (0..plan.seeding).all(|k| seeding_path(out, k).exists())
 }
 
-pub fn load_seeding(out: &Path, plan: &Plan) -> Result<Vec<GenomeFile>> {
+pub(crate) fn load_seeding(out: &Path, plan: &Plan) -> Result<Vec<GenomeFile>> {
     (0..plan.seeding).map(|k| load_genome(&seeding_path(out, k))).collect()
 }
