@@ -21,26 +21,39 @@ use std::time::Instant;
 /// What a new run is.
 #[derive(Clone, Debug)]
 pub struct RunSpec {
+    /// The phase to evolve.
     pub phase: Phase,
+    /// The run's base seed: every stream of the run (set-ups, noise, breeding) derives from it.
     pub seed: u64,
+    /// Generations to evaluate in total.
     pub generations: u32,
+    /// The settings to evolve with (saved in run.ron).
     pub config: Config,
+    /// Phase 2: the genome whose mutants form generation 0 (none for phase 1).
     pub seed_genome: Option<GenomeFile>,
 }
 
 /// One generation's report.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Progress {
+    /// The generation just evaluated (0-based).
     pub generation: u32,
+    /// Generations the run evaluates in total.
     pub generations: u32,
+    /// The generation's best fitness.
     pub best: f64,
+    /// The generation's mean fitness.
     pub mean: f64,
+    /// The generation's worst fitness.
     pub worst: f64,
+    /// Wall-clock seconds the generation took.
     pub seconds: f64,
+    /// Estimated seconds to the run's end, at the pace of the last (up to) 10 generations.
     pub eta_seconds: f64,
 }
 
 impl Progress {
+    /// The report as one line of text (`gen 5/100 best … ETA 3m20s`), as `mimic evolve` prints it.
     pub fn line(&self) -> String {
         format!(
             "gen {:>5}/{:<5} best {:.4} mean {:.4} worst {:.4}  {:.2}s  ETA {}",
@@ -55,6 +68,7 @@ impl Progress {
     }
 }
 
+/// A duration of `s` seconds, rounded, as `1h05m` or `3m20s` (negative counts as 0).
 pub fn human_duration(s: f64) -> String {
     let s = s.max(0.0).round() as u64;
     if s >= 3600 {
@@ -264,6 +278,7 @@ pub(crate) fn evaluate_generation(
     })
 }
 
+/// A rayon pool of `threads` worker threads (named `mimic-eval-N`) for evaluating generations.
 pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)

@@ -24,22 +24,28 @@ use crate::phase::Phase;
 use std::path::{Path, PathBuf};
 use std::time::SystemTime;
 
+/// What a run is doing, judged from its files and its lock (the rules: the module's head).
 #[derive(Clone, Debug, PartialEq)]
 pub enum State {
+    /// Its lock is held and it wrote within the stall bound.
     Running,
     /// Its lock is held but nothing was written past the stall bound.
     Stalled,
     /// Not evolving this moment, but a live whole-pipeline `mimic replicate` holds the
     /// plan it belongs to and will evolve it in turn.
     Queued,
+    /// It was stopped cleanly before its last generation (it can be resumed).
     Stopped,
     /// Its process is gone without a clean stop, unfinished.
     Killed,
+    /// It has evaluated all its generations.
     Done,
+    /// Its files cannot be read or disagree; the text says why.
     Error(String),
 }
 
 impl State {
+    /// The state's name as the status table shows it (`running`, `stalled`, …).
     pub fn name(&self) -> &'static str {
         match self {
             State::Running => "running",
@@ -95,7 +101,9 @@ pub struct RunStatus {
     pub run: String,
     /// Phase, generation/target, best so far, last mean, recent s/gen.
     pub record: Record,
+    /// Estimated seconds to the run's end, while it is running or queued.
     pub eta_seconds: Option<f64>,
+    /// What it is doing.
     pub state: State,
     /// When the run last wrote any of its files (its lock's note included); for a `done`
     /// run, when it finished.
@@ -208,11 +216,15 @@ pub(crate) fn lock_holder(dir: &Path) -> Option<u32> {
 /// [`observe`] is cheap and asked every poll.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Record {
+    /// The phase the run evolves (none if run.ron cannot be read).
     pub phase: Option<Phase>,
     /// Generations done (the checkpoint's), and the run's target.
     pub generation: u32,
+    /// Generations the run evaluates in total.
     pub generations: u32,
+    /// The best fitness of any generation so far (none before the first).
     pub best: Option<f64>,
+    /// The last generation's mean fitness (none before the first).
     pub mean: Option<f64>,
     /// Mean seconds of the last (up to) 10 generations.
     pub seconds_per_generation: Option<f64>,

@@ -13,10 +13,17 @@ use std::path::{Path, PathBuf};
 
 /// Bumped whenever saved files or the model change meaning.
 pub const FORMAT_VERSION: u32 = 1;
+/// A run directory's description file ([`RunInfo`]), written once at its start.
 pub const RUN_FILE: &str = "run.ron";
+/// A run directory's state after its last completed generation ([`Checkpoint`]), rewritten each
+/// generation.
 pub const CHECKPOINT_FILE: &str = "checkpoint.ron";
+/// A run directory's per-generation log ([`HistoryRow`]s under [`HISTORY_HEADER`]).
 pub const HISTORY_FILE: &str = "history.csv";
+/// A run directory's best genome so far ([`GenomeFile`]), rewritten each generation.
 pub const BEST_FILE: &str = "best.ron";
+/// history.csv's header line: generation, best, mean and worst fitness, and the generation's
+/// seconds.
 pub const HISTORY_HEADER: &str = "generation,best,mean,worst,seconds";
 
 /// A saved genome (a champion, a run's best, a seeding genome). An unknown field is
@@ -24,13 +31,18 @@ pub const HISTORY_HEADER: &str = "generation,best,mean,worst,seconds";
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GenomeFile {
+    /// The 69 genes ([`Genome`]).
     pub genes: Genome,
+    /// Its fitness when it was saved (what the run scored it), if known.
     #[serde(default)]
     pub fitness: Option<f64>,
+    /// The generation it was found in (0-based), if known.
     #[serde(default)]
     pub generation: Option<u32>,
+    /// The phase it was evolved in, if known.
     #[serde(default)]
     pub phase: Option<Phase>,
+    /// Free text saying where it comes from (empty if nothing).
     #[serde(default)]
     pub note: String,
 }
@@ -40,12 +52,14 @@ pub struct GenomeFile {
 pub struct RunInfo {
     pub(crate) format: u32,
     pub(crate) mimic_version: String,
+    /// The phase the run evolves: 1 (individual learning) or 2 (social learning).
     pub phase: Phase,
     pub(crate) seed: u64,
     /// Generations to evaluate in total.
     pub generations: u32,
     /// Phase 2: the genome whose mutants form generation 0.
     pub(crate) seed_genome: Option<GenomeFile>,
+    /// The settings the run evolves with, as they were at its start.
     pub config: Config,
 }
 
@@ -57,9 +71,12 @@ pub struct Checkpoint {
     pub(crate) seed: u64,
     /// Generations evaluated so far; `population` is the one to evaluate next.
     pub generations_done: u32,
+    /// The genomes of the generation to evaluate next, in population order.
     pub population: Vec<Genome>,
     /// Fitness of the last evaluated generation, in population order.
     pub last_fitness: Vec<f64>,
+    /// The best genome found so far, with its fitness and generation (none before the first
+    /// generation).
     pub best: Option<GenomeFile>,
     /// What it was written with (`seal`), so a resume can tell an edited file from a
     /// build that evaluates differently; absent in checkpoints of older mimics.
@@ -122,12 +139,18 @@ impl Checkpoint {
     }
 }
 
+/// One line of history.csv: one evaluated generation's fitness summary and time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HistoryRow {
+    /// The generation (0-based).
     pub generation: u32,
+    /// Its best fitness.
     pub best: f64,
+    /// Its mean fitness.
     pub mean: f64,
+    /// Its worst fitness.
     pub worst: f64,
+    /// Wall-clock seconds its evaluation and breeding took.
     pub seconds: f64,
 }
 
@@ -265,14 +288,18 @@ fn bad_genome_in(p: &Path, text: &str) -> Option<Error> {
     Some(Error::from(e).context(format_args!("{}: genome {i}", p.display())))
 }
 
+/// A run's directory: where its run.ron, checkpoint.ron, history.csv and best.ron live.
 pub struct RunDir {
+    /// The directory.
     pub path: PathBuf,
 }
 
 impl RunDir {
+    /// The run directory at `path` (nothing is read or created).
     pub fn new(path: impl Into<PathBuf>) -> RunDir {
         RunDir { path: path.into() }
     }
+    /// The path of the file `name` in the run directory.
     pub fn file(&self, name: &str) -> PathBuf {
         self.path.join(name)
     }
@@ -334,6 +361,7 @@ impl RunDir {
         Ok(info)
     }
 
+    /// Reads checkpoint.ron and checks it against the run's `info` and its genomes.
     pub fn load_checkpoint(&self, info: &RunInfo) -> Result<Checkpoint> {
         let p = self.file(CHECKPOINT_FILE);
         let text = read_text(&p, "checkpoint")?;
@@ -441,6 +469,7 @@ impl RunDir {
         Ok(rows)
     }
 
+    /// Writes history.csv with `rows`, atomically (a temporary file renamed over it).
     pub fn save_history(&self, rows: &[HistoryRow]) -> Result<()> {
         write_atomic(&self.file(HISTORY_FILE), history_text(rows).as_bytes())
     }

@@ -34,34 +34,54 @@ pub enum Counts {
     /// demonstrator's per group (absent from partials written before that control, which
     /// `check` then refuses).
     Social {
+        /// The behaviours run, in order.
         behaviours: Vec<Behaviour>,
+        /// The ghost and still controls were run too.
         control: bool,
+        /// Per behaviour and group: the counts with the demonstrator as trained and with a ghost.
         counts: Vec<(social::Counts, social::Counts)>,
+        /// Per behaviour and group: the still demonstrator's counts (empty without `control`).
         #[serde(default)]
         still: Vec<social::Counts>,
     },
     /// Per behaviour, per group, per L.
-    Sweep { behaviours: Vec<Behaviour>, max_len: u32, counts: Vec<Vec<sweep::Counts>> },
+    Sweep {
+        /// The behaviours run, in order.
+        behaviours: Vec<Behaviour>,
+        /// The longest demo length L swept (L = 1..=max_len).
+        max_len: u32,
+        /// Per behaviour, per group FL FR BL BR, per L: the copy-trial counts.
+        counts: Vec<Vec<sweep::Counts>>,
+    },
 }
 
 /// One slice of a battery: a `--out-partial` file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Partial {
+    /// The saved-file format version it was written in
+    /// ([`FORMAT_VERSION`]).
     pub format: u32,
+    /// The mimic version that wrote it.
     pub mimic_version: String,
     /// The genome evaluated (informational: its file).
     pub genome_file: String,
     /// Its genes and the model settings: slices of different genomes or settings never merge.
     pub genes: Vec<f64>,
+    /// The model settings the battery ran with.
     pub config: Config,
+    /// The battery's seed.
     pub seed: u64,
     /// Repetitions of the whole battery.
     pub reps: u32,
     /// This is slice `chunk` of `chunks`: repetitions `first_rep..end_rep`.
     pub chunk: u32,
+    /// The number of slices the repetitions are cut into.
     pub chunks: u32,
+    /// The first repetition of this slice.
     pub first_rep: u32,
+    /// One past this slice's last repetition.
     pub end_rep: u32,
+    /// Which battery, with its settings, and this slice's counts.
     pub counts: Counts,
 }
 
@@ -231,8 +251,11 @@ impl Partial {
 
 /// A merged battery, as one machine would have produced it.
 pub enum Merged {
+    /// Table 1 (individual battery).
     Table1(individual::Table1),
+    /// Table 2 (social battery).
     Table2(social::Table2),
+    /// The demo-length sweep (Fig. 6 and 7).
     Sweep(sweep::Sweep),
 }
 

@@ -33,9 +33,13 @@ fn keys(b: Behaviour, c: Condition, rep: u32, part: u64, k: u64) -> [u64; 6] {
 /// Set-ups and noise of one repetition of one evaluation group.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct RepSource {
+    /// The battery's seed.
     pub seed: u64,
+    /// The behaviour the demonstrator is taught.
     pub behaviour: Behaviour,
+    /// The evaluation group: light in front or behind, demonstrator on the left or right.
     pub condition: Condition,
+    /// The repetition (0-based).
     pub rep: u32,
 }
 
@@ -92,32 +96,43 @@ pub fn training(model: &Model, params: &CtrnnParams, src: RepSource) -> Training
     )
 }
 
+/// One repetition's demo-trial, as the social battery saw it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct DemoOutcome {
+    /// The demonstrator's training succeeded.
     pub trained: bool,
+    /// The demonstrator reached its own goal at some step of the demo-trial.
     pub demonstrator_reached_goal: bool,
     /// Demonstrator–learner centre distance at the end of the demo-trial, cm.
     pub end_distance: f64,
+    /// Steps the demo-trial ran.
     pub steps: u32,
 }
 
+/// One copy-trial of a repetition.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct CopyOutcome {
+    /// It ended at the goal of the behaviour shown (§9).
     pub success: bool,
+    /// Steps it ran.
     pub steps: u32,
     pub(crate) forward: u32,
     pub(crate) backward: u32,
 }
 
+/// One repetition of one group: its demo-trial and its copy-trials.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct RepOutcome {
+    /// The demo-trial.
     pub demo: DemoOutcome,
+    /// The copy-trials, in order (the learner carried through all of them).
     pub copies: [CopyOutcome; COPIES],
 }
 
 /// A copy-trial's class in Table 2.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub enum Class {
+    /// The learner ended the copy-trial at the goal of the behaviour shown.
     Success,
     /// The learner did not follow (ended the demo more than `follow_cm` away).
     E3,
@@ -175,6 +190,7 @@ pub(crate) fn outcome_of(e: &Episode<RepSource>) -> RepOutcome {
 /// repetition with each control from the same taught demonstrator.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct RepOutcomes {
+    /// The repetition with the demonstrator as trained.
     pub real: RepOutcome,
     pub(crate) ghost: Option<RepOutcome>,
     pub(crate) still: Option<RepOutcome>,
@@ -194,6 +210,7 @@ pub(crate) fn rep_unit(seed: u64, behaviours: &[Behaviour], reps: &Range<u32>, i
 /// Whether a repetition also runs the ghost and the still controls.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Controls {
+    /// Only the demonstrator as trained.
     Without,
     /// Also the ghost and the still demonstrator, from the same taught one.
     GhostAndStill,

@@ -30,9 +30,12 @@ use std::sync::atomic::AtomicBool;
 /// (`interval`; zero in tables written before them).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
+    /// Copy-trials counted.
     pub copy_trials: u64,
+    /// Copy-trials the learner succeeded in.
     pub successes: u64,
     pub(crate) e3: u64,
+    /// Failed copy-trials classed E4: the demonstrator never reached its own goal in the demo.
     pub e4: u64,
     pub(crate) e5: u64,
     /// Repetitions counted.
@@ -77,23 +80,34 @@ impl Counts {
     }
 }
 
+/// One row of Table 2: one behaviour in one group, with its rates and counts.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
+    /// The behaviour demonstrated.
     pub behaviour: Behaviour,
     /// Written as its name, FL, FR, BL or BR.
     #[serde(with = "crate::task::demo::by_name")]
     pub condition: Condition,
+    /// S: the copy-trials' success rate, in [0, 1].
     pub s: f64,
+    /// E3: the rate of failures where the learner did not follow (ended the demo more than
+    /// `follow_cm` from the demonstrator).
     pub e3: f64,
+    /// E4: the rate of failures where the demonstrator never reached its own goal in the demo.
     pub e4: f64,
+    /// E5: the rate of the other failures (the demonstrator reached its goal and the learner
+    /// followed).
     pub e5: f64,
+    /// The counts the rates are of.
     pub counts: Counts,
     /// With the controls: the no-contact control's success rate and counts,
     pub s_control: Option<f64>,
+    /// the ghost control's counts,
     pub control: Option<Counts>,
     /// and the still demonstrator's (absent in tables written before it existed).
     #[serde(default)]
     pub s_still: Option<f64>,
+    /// and the still demonstrator's counts.
     #[serde(default)]
     pub still: Option<Counts>,
 }
@@ -107,9 +121,12 @@ pub struct GroupCounts {
     pub(crate) still: Counts,
 }
 
+/// Table 2 (SPEC §9), or its phototaxis twin: per behaviour asked and group FL, FR, BL, BR, the
+/// copy-trials' success and error rates (`mimic post-eval social`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Table2 {
     pub(crate) reps: u32,
+    /// The battery's seed.
     pub seed: u64,
     pub(crate) control: bool,
     /// The demonstrator of the demo-trials: as trained, or a probe (`--stop-after`).
@@ -273,8 +290,6 @@ impl Counts {
     }
 }
 
-/// CSV: `behaviour,condition,S,E3,E4,E5` (+ `,S_control,S_still`), then the 95 %
-/// intervals of S, E3, E4, E5 (+ S_control, S_still) as `_lo,_hi` pairs.
 impl Table2 {
     /// `f` of behaviour `b`'s row in each condition FL FR BL BR (None where the row or
     /// its value is missing).
@@ -290,6 +305,8 @@ impl Table2 {
     }
 }
 
+/// Table 2 as CSV: `behaviour,condition,S,E3,E4,E5` (+ `,S_control,S_still`), then the 95 %
+/// intervals of S, E3, E4, E5 (+ S_control, S_still) as `_lo,_hi` pairs.
 pub fn csv(t: &Table2) -> String {
     let mut s = String::from("behaviour,condition,S,E3,E4,E5");
     s.push_str(if t.control { ",S_control,S_still" } else { "" });

@@ -16,13 +16,19 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
+/// One best agent's full batteries (`batteries/agent-K.ron`): Table 1, Table 2 with the controls,
+/// and the demo-length sweep.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AgentResults {
     /// 0 = the best agent.
     pub rank: u32,
+    /// The agent, as its run's choice scored it.
     pub agent: Candidate,
+    /// Its Table 1.
     pub table1: individual::Table1,
+    /// Its Table 2.
     pub table2: social::Table2,
+    /// Its demo-length sweep (Figs. 6 and 7).
     pub sweep: sweep::Sweep,
 }
 
@@ -32,7 +38,9 @@ pub struct AgentResults {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Decision {
     pub(crate) rank: u32,
+    /// The agent, as its run's choice scored it.
     pub agent: Candidate,
+    /// Its decision table.
     pub table: decision::DecisionTable,
 }
 

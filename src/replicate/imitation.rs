@@ -33,7 +33,9 @@ pub(crate) const DIR: &str = "imitation";
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Imitation {
     pub(crate) run: u32,
+    /// The run's chosen agent.
     pub agent: Candidate,
+    /// Its antiphototaxis Table 2 with the ghost and still controls.
     pub table2: social::Table2,
     /// The probes' tables (absent in results measured before them; the stage adds them).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -126,6 +128,7 @@ impl Imitation {
         self.table2.four(Behaviour::Antiphototaxis, |r| Some(r.s - r.s_control?))
     }
 
+    /// It imitates: antiphototaxis S − S_control ≥ 0.8 in every condition.
     pub fn imitating(&self) -> bool {
         self.gaps().is_some_and(|g| g.iter().all(|&d| d >= IMITATING))
     }

@@ -9,23 +9,33 @@ use crate::error::{Error, Result};
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
+/// A stage of the replication pipeline, in the order they run (`mimic replicate --stage`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stage {
+    /// The phase-1 runs (individual learning).
     Phase1,
+    /// Choosing phase 2's seeding genomes from the phase-1 runs.
     Select,
+    /// The phase-2 runs (social learning), seeded with the selected genomes.
     Phase2,
+    /// Choosing each phase-2 run's best agent.
     Choose,
+    /// The full batteries (Table 1, Table 2, the sweep, the decision table) of the best agents.
     Batteries,
+    /// Measuring which phase-2 runs' agents imitate (Table 2 with both controls).
     Imitation,
+    /// Writing the report.
     Report,
 }
 
 impl Stage {
     pub(crate) const ALL: [Stage; 7] =
         [Stage::Phase1, Stage::Select, Stage::Phase2, Stage::Choose, Stage::Batteries, Stage::Imitation, Stage::Report];
+    /// The stage named `s` (as [`Stage::name`] writes it), if any.
     pub fn parse(s: &str) -> Option<Stage> {
         Stage::ALL.into_iter().find(|st| st.name() == s)
     }
+    /// The stage's name on the command line and in messages (`phase1`, `select`, …).
     pub fn name(self) -> &'static str {
         match self {
             Stage::Phase1 => "phase1",
@@ -53,6 +63,8 @@ pub fn run_all(
     Ok(())
 }
 
+/// Runs one stage of the plan in `out`, or with `task` only that task of it (one run, one agent: a
+/// Slurm array task); skips what is already done.
 pub fn run_stage(
     out: &Path,
     plan: &Plan,

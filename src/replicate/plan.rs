@@ -8,6 +8,7 @@ use crate::rng::run_seed;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
+/// The plan file in a replication's directory.
 pub const PLAN_FILE: &str = "replicate.ron";
 
 /// How a phase-2 run's agent is chosen among its best-fitness genome and final elite.
@@ -22,13 +23,19 @@ pub enum ChooseBy {
     Imitation,
 }
 
+/// `replicate.ron`: what a replication is — its runs, generations, selection and battery settings,
+/// and the model settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Plan {
+    /// The saved-file format version it was written in.
     pub format: u32,
+    /// The mimic version that wrote it.
     pub mimic_version: String,
     /// Base seed; run k of phase p gets `run_seed(seed, (p − 1)·1000 + k)` (`Plan::run_seed`).
     pub seed: u64,
+    /// Phase-1 runs (the paper: 20).
     pub runs_1: u32,
+    /// Generations of each phase-1 run.
     pub generations_1: u32,
     /// Number of seeding genomes taken from phase 1 (the paper: 3).
     pub seeding: u32,
@@ -38,7 +45,9 @@ pub struct Plan {
     pub check_reps: u32,
     /// A seeding candidate must reach this Table 1 S in both F and B (it switches on the tone).
     pub check_min_s: f64,
+    /// Phase-2 runs.
     pub runs_2: u32,
+    /// Generations of each phase-2 run.
     pub generations_2: u32,
     /// Social-battery repetitions used to choose each phase-2 run's best agent.
     pub choose_reps: u32,
@@ -55,6 +64,7 @@ pub struct Plan {
     pub sweep_reps: u32,
     /// Runs advance in turns of this many generations, so all progress evenly.
     pub chunk: u32,
+    /// The model settings (phase 1's, and phase 2's unless `config_2` says otherwise).
     pub config: Config,
     /// Phase-2 model settings when they differ from `config` (e.g. C-16 or C-15, which
     /// only phase 2 reads). May be set or changed on resume until phase 2 has begun.
@@ -118,6 +128,8 @@ impl Plan {
         self.seed.wrapping_add(1)
     }
 
+    /// Refuses a plan whose numbers cannot make a replication (zero runs, more seeding genomes than
+    /// runs, …).
     pub fn check(&self) -> Result<()> {
         let bad = |m: &str| Err(Error::input(m.to_string()));
         for (flag, n) in [("--runs", self.runs_1), ("--runs-2", self.runs_2)] {

@@ -21,17 +21,23 @@ use std::sync::atomic::AtomicBool;
 /// A genome and how it did in the check batteries.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Candidate {
+    /// The run it comes from (0-based, in its phase).
     pub run: u32,
     /// Where it came from: "best.ron" or "final elite k".
     pub label: String,
+    /// Its fitness in the run, if the file says.
     pub fitness: Option<f64>,
+    /// Table 1 S in conditions F and B.
     pub table1_s: [f64; 2],
     /// Table 2 S, photo FL FR BL BR then anti FL FR BL BR (empty for seeding candidates).
     pub table2_s: Vec<f64>,
     /// S_control of the same rows (the §9 no-contact control), when the choice used it.
     #[serde(default)]
     pub table2_s_control: Vec<f64>,
+    /// The score its choice ranks it by (higher is better; what it is: the plan's
+    /// [`ChooseBy`](super::plan::ChooseBy)).
     pub score: f64,
+    /// The genome.
     pub genome: GenomeFile,
 }
 

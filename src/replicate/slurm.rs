@@ -25,8 +25,11 @@ pub struct SlurmOptions {
     pub mimic: PathBuf,
     /// The replication's directory (absolute).
     pub out: PathBuf,
+    /// The Slurm partition to submit to (`--partition`), if not the site's default.
     pub partition: Option<String>,
+    /// The account to charge (`--account`), if not the user's default.
     pub account: Option<String>,
+    /// CPUs per task (`--cpus-per-task`).
     pub cpus_per_task: u32,
     /// Most array tasks running at once (`--array=0-N%K`).
     pub max_parallel: Option<u32>,
@@ -41,6 +44,7 @@ pub struct SlurmOptions {
 /// One batch job of the chain.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Job {
+    /// The stage the job runs.
     pub stage: Stage,
     /// Script file name in `DIR/slurm/`.
     pub file: String,
@@ -49,6 +53,7 @@ pub struct Job {
     /// The dependency on the job before it: `afterok`, or `aftercorr` (task k waits only for
     /// task k of the previous array).
     pub(crate) after: Option<&'static str>,
+    /// The batch script's text.
     pub script: String,
 }
 

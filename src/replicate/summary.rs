@@ -7,6 +7,7 @@ use super::plan::Plan;
 use crate::task::{Behaviour, Condition};
 use serde::Serialize;
 
+/// `report/summary.json`: a replication in the numbers a script compares across replications.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Summary {
     pub(crate) seed: u64,
@@ -14,6 +15,7 @@ pub struct Summary {
     pub(crate) phase2_fitness: &'static str,
     pub(crate) phase1_runs: u32,
     pub(crate) phase1_runs_over_0_8: u32,
+    /// Phase-2 runs in the plan.
     pub phase2_runs: u32,
     /// Phase-2 runs whose chosen agent has antiphototaxis S − S_control ≥ 0.8 in every
     /// condition (stage `imitation`: Table 2 with the controls at the batteries'

@@ -119,9 +119,13 @@ impl Rules {
 /// What is running now.
 #[derive(Clone, Debug)]
 pub enum Stage {
+    /// Teaching the demonstrator: one of its individual training trials.
     Training(IndividualTrial),
+    /// The demo-trial: the demonstrator (or a probe) shows the behaviour beside the learner.
     Demo(DemoTrial),
+    /// A copy-trial: the learner alone, scored on whether it copies the behaviour.
     Copy(CopyTrial),
+    /// The episode is over (see [`Episode::outcome`]).
     Done,
 }
 
@@ -149,6 +153,7 @@ impl Stage {
     }
 }
 
+/// How a social-learning episode ended (phase 2's [`PairOutcome`](super::phase2::PairOutcome)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Outcome {
     /// The demo and copy-trials ran.
@@ -166,39 +171,56 @@ pub struct DemoSummary {
     pub trained: bool,
     /// Eq. 5.
     pub score: f64,
+    /// The demonstrator reached its own goal at some step.
     pub demonstrator_reached_goal: bool,
+    /// The learner reached its goal at some step (Eq. 5's k).
     pub learner_reached_goal: bool,
     /// Demonstrator–learner centre distance at the end, cm.
     pub end_distance: f64,
+    /// Steps the demo-trial ran.
     pub steps: u32,
 }
 
+/// One copy-trial: the learner alone after the demo, and whether it copied the behaviour.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct CopySummary {
+    /// §9: the copy-trial ended at the goal of the behaviour shown.
     pub success: bool,
     /// Why it ended.
     pub(crate) end: Option<EndReason>,
+    /// Steps the copy-trial ran.
     pub steps: u32,
+    /// Steps with vl + vr > 0 (forward), for Fig. 7.
     pub forward: u32,
+    /// Steps with vl + vr < 0 (backward), for Fig. 7.
     pub backward: u32,
 }
 
+/// One social-learning episode, steppable a world step at a time: teach the demonstrator, run the
+/// demo-trial (retrying after a demonstrator failure), then the copy-trials. Phase 2, the social
+/// batteries, the sweep and the lab all run this type.
 #[derive(Clone, Debug)]
 pub struct Episode<S: Source> {
     pub(crate) model: Model,
     pub(crate) params: CtrnnParams,
     pub(crate) behaviour: Behaviour,
+    /// What the episode runs: demo attempts, copy-trials, the demonstrator, a demo cut.
     pub rules: Rules,
     pub(crate) source: S,
+    /// What is running now.
     pub stage: Stage,
+    /// The demonstrator's teaching (individual learning, C-9) of the current attempt.
     pub training: Training,
     /// Attempts begun (each: teach, then demo); the current attempt's index is
     /// `attempts − 1`.
     pub attempts: u32,
+    /// The demo-trial that counted (none before one has ended).
     pub demo: Option<DemoSummary>,
+    /// The copy-trials run so far, in order.
     pub copies: Vec<CopySummary>,
     /// Eq. 6 scores of the copy-trials.
     pub copy_scores: Vec<f64>,
+    /// How it ended (none while it runs).
     pub outcome: Option<Outcome>,
     /// The noise key of the running trial (what its stream was seeded with).
     pub(crate) noise_key: u64,

@@ -14,9 +14,12 @@ use crate::sim::sensors::SensorModel;
 use crate::sim::world::{centroid, distance, gap, World, MAX_ROBOTS};
 use serde::{Deserialize, Serialize};
 
+/// The behaviour a trial asks for or a demonstrator is taught: towards the light or away from it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Behaviour {
+    /// Towards the light.
     Phototaxis,
+    /// Away from the light.
     Antiphototaxis,
 }
 
@@ -50,7 +53,9 @@ impl std::str::FromStr for Behaviour {
 /// Table 1's two conditions: the light in front of the robot (F) or behind it (B).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Facing {
+    /// F: the light in front of the robot.
     Front,
+    /// B: the light behind the robot.
     Behind,
 }
 
@@ -97,7 +102,9 @@ impl<'de> Deserialize<'de> for Facing {
 /// What a trial asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum TrialKind {
+    /// Reach the light.
     Phototaxis,
+    /// Get away from the light.
     Antiphototaxis,
     /// The tone sounds once the robots are half-way to the light; scores 0.
     Tone,
@@ -114,6 +121,7 @@ impl TrialKind {
     }
 }
 
+/// Why an individual trial ended (§7's rules).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum EndReason {
     /// All `max_steps` steps ran.
@@ -135,7 +143,9 @@ pub enum EndReason {
 /// keeps one per lane, so both apply the rules with the same code and the same bits.
 #[derive(Clone, Debug)]
 pub struct TrialState {
+    /// What the trial asks for.
     pub kind: TrialKind,
+    /// The starting light distance d0 of the robot / centroid, cm.
     pub d0: f64,
     /// Light distance of the robot / centroid after the last step.
     pub d: f64,
@@ -143,14 +153,19 @@ pub struct TrialState {
     streak: u32,
     /// Σ f_t (1 − tanh s_t).
     sum: f64,
+    /// The step the tone starts at (a tone trial's; none otherwise).
     pub tone_onset: Option<u32>,
     tone_len: u32,
+    /// Why the trial ended (none while it runs).
     pub end: Option<EndReason>,
     cfg: Rules,
 }
 
+/// One individual trial (§7): a [`Trial`]'s world stepped under the rules of its [`TrialKind`],
+/// steppable one step at a time.
 #[derive(Clone, Debug)]
 pub struct IndividualTrial {
+    /// The world, the robots' brains and the sensor model it steps.
     pub trial: Trial,
     pub(crate) state: TrialState,
 }
@@ -395,6 +410,8 @@ impl TrialState {
 }
 
 impl IndividualTrial {
+    /// A trial of `kind` from `setup`: the robots driven by `params` from the neuron states
+    /// `brains`, sensing through `sensors`, with the sensor and motor noise drawn from `noise`.
     pub fn new(
         cfg: &Config,
         sensors: SensorModel,

@@ -46,6 +46,7 @@ pub(crate) enum Part {
 pub struct Pair {
     /// What the demonstrator is taught.
     pub behaviour: Behaviour,
+    /// Where the light is and which side the demonstrator starts on.
     pub condition: Condition,
     /// Who drives in the demo-trial: the taught demonstrator (always, under the paper's
     /// fitness) or a probe (`Phase2Fitness::Controls`).
@@ -93,6 +94,7 @@ impl Pair {
 /// The set-ups of one generation (shared by all genomes under C-13).
 #[derive(Clone, Debug)]
 pub struct Setups {
+    /// The 32 individual trials' set-ups, in order.
     pub individual: Vec<TrialSetup>,
     /// The 32 pairs in evaluation order.
     pub pairs: Vec<Pair>,
@@ -102,6 +104,8 @@ pub struct Setups {
 }
 
 impl Setups {
+    /// The set-ups of generation `generation` of the run seeded `seed`; `salt` keys a
+    /// re-evaluation's own set-ups apart from the run's.
     pub fn new(model: &Model, seed: u64, generation: u64, salt: u64) -> Setups {
         let individual = (0..INDIVIDUAL)
             .map(|t| {
@@ -195,23 +199,30 @@ pub(crate) fn noise_key(seed: u64, generation: u64, index: u64, part: Part, keys
 /// Scored, TrainingFailed (both trials 0) or DemonstratorFailed (both 0).
 pub use super::episode::Outcome as PairOutcome;
 
+/// One demo/copy pair of a phase-2 evaluation.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PairResult {
+    /// The pair's combination.
     pub pair: Pair,
+    /// How its episode ended.
     pub outcome: PairOutcome,
     /// Demo-trials run (1..=demo_attempts).
     pub attempts: u32,
     /// F'' of the last attempt, and F'''.
     pub demo: f64,
+    /// F''' (Eq. 6): the copy-trials' score.
     pub copy: f64,
 }
 
+/// A phase-2 genome's evaluation: its fitness and what it is made of.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Evaluation {
+    /// The fitness the GA ranks by (the configured `phase2_fitness`).
     pub fitness: f64,
     /// Mean F' of the 32 individual trials and how many succeeded (of 29 scored).
     pub individual_mean: f64,
     pub(crate) individual_successes: u32,
+    /// The genome passed the gate of individual trials, so its pairs were run.
     pub gate_passed: bool,
     /// Empty when the gate stopped the evaluation.
     pub pairs: Vec<PairResult>,

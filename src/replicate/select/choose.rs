@@ -16,30 +16,38 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
+/// A phase-2 run's agent choice file, in its run directory.
 pub const AGENT_FILE: &str = "agent.ron";
 
 /// `agent.ron` of a phase-2 run: its candidates and the chosen best agent.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AgentChoice {
+    /// The phase-2 run (0-based).
     pub run: u32,
     /// Phase-2 generations the run had (a grown phase 2 makes the choice stale; 0 in old files).
     #[serde(default)]
     pub generations: u32,
+    /// Social-battery repetitions the candidates were scored with.
     pub reps: u32,
+    /// The run's best-fitness genome and its final elite, each with its scores.
     pub candidates: Vec<Candidate>,
+    /// The index of the chosen agent in `candidates`.
     pub chosen: usize,
 }
 
 impl AgentChoice {
+    /// The chosen agent.
     pub fn best(&self) -> &Candidate {
         &self.candidates[self.chosen]
     }
 }
 
+/// The path of phase-2 run `run`'s agent.ron in the replication `out`.
 pub fn agent_path(out: &Path, run: u32) -> PathBuf {
     Plan::dir(out, Phase::Two, run).join(AGENT_FILE)
 }
 
+/// Reads phase-2 run `run`'s agent.ron in the replication `out`.
 pub fn load_agent(out: &Path, run: u32) -> Result<AgentChoice> {
     load_ron(&agent_path(out, run), "agent choice")
 }
