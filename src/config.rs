@@ -39,7 +39,12 @@ pub enum DemoLength {
     /// C-14 (default): always the full trial length, so its length carries no cue.
     Full,
     /// C-16: a length drawn from U{min..=max} steps per demo-trial.
-    Random { min: u32, max: u32 },
+    Random {
+        /// The shortest demo-trial, steps.
+        min: u32,
+        /// The longest demo-trial, steps.
+        max: u32,
+    },
     /// The paper's literal rules: ends on the goal rules and on `ddl > 100 cm`
     /// (lets a learner read the behaviour from the demo's length).
     PaperEarlyEnd,
@@ -167,6 +172,7 @@ pub struct Config {
     pub al_bearing_noise: f64,
     /// §7: initial light distance range, cm.
     pub d0_min_cm: f64,
+    /// The upper end of the initial light distance range, cm.
     pub d0_max_cm: f64,
     /// §7 [Eq. 3 d_min]: phototaxis goal distance, cm.
     pub goal_cm: f64,
@@ -180,6 +186,7 @@ pub struct Config {
     pub tone_latest_onset: u32,
     /// §7: tone length U{min..=max} steps (3–4 s).
     pub tone_len_min: u32,
+    /// The upper end of the tone length range, steps.
     pub tone_len_max: u32,
     /// §7 (C-12).
     pub reward: RewardRule,
@@ -213,6 +220,7 @@ pub struct Config {
     pub demo_attempts: u32,
     /// §8: demo-trial body gap U[min, max], cm.
     pub demo_gap_min_cm: f64,
+    /// The upper end of the demo-trial body gap range, cm.
     pub demo_gap_max_cm: f64,
     /// §8 [Eq. 5]: ddl cap, cm.
     pub ddl_cap_cm: f64,

@@ -20,6 +20,8 @@
 use std::fmt::Display;
 use std::path::Path;
 
+/// A failure of the library, of one of four kinds (the module's head): the kind gives the CLI its
+/// exit code.
 #[derive(thiserror::Error, Debug)]
 pub enum Error {
     /// Bad input, named in the message: the user's to fix (exit code 2).
@@ -30,21 +32,30 @@ pub enum Error {
     System(String),
     /// An I/O failure on a named file.
     #[error("{path}: {source}")]
-    Io { path: String, source: std::io::Error },
+    Io {
+        /// The file, as given.
+        path: String,
+        /// What failed.
+        source: std::io::Error,
+    },
     /// Stopped on request (signal, TUI quit) after a completed checkpoint.
     #[error("stopped")]
     Stopped,
 }
 
+/// The library's result type: its error is [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
 
 impl Error {
+    /// An `Input` error: bad input, the user's to fix.
     pub fn input(msg: impl Into<String>) -> Error {
         Error::Input(msg.into())
     }
+    /// A `System` error: not the user's to fix by changing the command or its files.
     pub fn system(msg: impl Into<String>) -> Error {
         Error::System(msg.into())
     }
+    /// An `Io` error: an I/O failure on the file at `path`.
     pub fn io(path: &Path, source: std::io::Error) -> Error {
         Error::Io { path: path.display().to_string(), source }
     }

@@ -22,7 +22,10 @@ pub enum GenomeSource {
     /// A genome file (with the settings of the run or replication it sits in, if any).
     File,
     /// A run directory of this phase: its best.ron.
-    RunDir { phase: Phase },
+    RunDir {
+        /// The phase whose run directory it is.
+        phase: Phase,
+    },
     /// A replication's agent file (inside a replication or not).
     Agent,
     /// A JSON export (`export::json`), with the settings it records.
@@ -45,8 +48,10 @@ impl GenomeSource {
 /// or agent file outside any run or replication), and its form.
 #[derive(Clone, Debug)]
 pub struct Resolved {
+    /// The genome, with what its file says of it.
     pub genome: GenomeFile,
     pub(crate) config: Option<Config>,
+    /// The form `--genome` named.
     pub source: GenomeSource,
 }
 

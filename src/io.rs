@@ -47,6 +47,7 @@ pub(crate) fn to_ron<T: Serialize>(v: &T) -> String {
     s
 }
 
+/// Writes `v` as RON to `path`, atomically (a temporary file renamed over it).
 pub fn save_ron<T: Serialize>(path: &Path, v: &T) -> Result<()> {
     write_atomic(path, to_ron(v).as_bytes())
 }

@@ -5,9 +5,13 @@ use crate::sim::ir::IrTable;
 use crate::sim::sensors::SensorModel;
 use std::sync::Arc;
 
+/// The configured model: the settings ([`Config`]) and the sensor model built from them (the IR
+/// table they name), what every trial, evaluation and battery runs. Build one with [`Model::new`].
 #[derive(Clone, Debug)]
 pub struct Model {
+    /// The settings.
     pub cfg: Config,
+    /// The sensors: the IR table, the light sensors and their noise, as the settings make them.
     pub sensors: SensorModel,
 }
 

@@ -48,9 +48,13 @@ pub struct Lanes<const N: usize> {
     /// The same under `BatchedF32`.
     ny32: [[F32; NEURONS]; N],
     nr32: [[F32; NEURONS]; N],
+    /// The light's x in each lane, cm.
     pub light_x: F,
+    /// The light's y in each lane, cm.
     pub light_y: F,
+    /// The controllers, lane by lane.
     pub params: LaneParams,
+    /// The sensor and motor noise streams, lane by lane.
     pub noise: LaneRng,
     /// 1.0 where the tone sounds during the next step.
     pub tone: F,
@@ -58,6 +62,7 @@ pub struct Lanes<const N: usize> {
     pub live: [bool; LANES],
     /// Pair collisions and IR look-ups since each lane's trial started.
     pub collisions: [u64; LANES],
+    /// IR look-ups since each lane's trial started.
     pub ir_lookups: [u64; LANES],
     /// §9 no-contact control on every lane.
     pub(crate) ghost: bool,
@@ -97,6 +102,8 @@ fn variant() -> Variant {
 }
 
 impl<const N: usize> Lanes<N> {
+    /// `LANES` empty worlds of `N` robots sensing through `sensors`, stepped `dt` seconds at a
+    /// time.
     pub fn new(sensors: SensorModel, dt: f64) -> Self {
         assert!((1..=crate::sim::world::MAX_ROBOTS).contains(&N));
         let z = [[0.0; LANES]; N];
@@ -158,6 +165,7 @@ impl<const N: usize> Lanes<N> {
         (self.ml[i][l], self.mr[i][l])
     }
 
+    /// Sets robot `i`'s neuron state in lane `l`.
     pub fn set_brain(&mut self, l: usize, i: usize, s: &CtrnnState) {
         for k in 0..NEURONS {
             self.ny[i][k][l] = s.y[k];
@@ -167,6 +175,7 @@ impl<const N: usize> Lanes<N> {
         }
     }
 
+    /// Robot `i`'s neuron state in lane `l`.
     pub fn brain(&self, l: usize, i: usize) -> CtrnnState {
         if self.sensors.kernel.f32_brain() {
             return CtrnnState {

@@ -22,16 +22,23 @@ use crate::task::{EndReason, TrialKind};
 /// (`rng::key(...)`, as `rng::stream` would seed it).
 #[derive(Clone, Copy, Debug)]
 pub struct TrialSpec {
+    /// Where the robot and the light start.
     pub setup: TrialSetup,
+    /// What the trial asks for.
     pub kind: TrialKind,
+    /// The key of the trial's noise stream (`rng::key(...)`).
     pub noise_seed: u64,
 }
 
 /// What the caller's lives are: how many, their controllers, and their trials.
 pub trait Lives: Sync {
+    /// How many lives there are.
     fn count(&self) -> usize;
+    /// The controller of life `life`.
     fn params(&self, life: usize) -> &CtrnnParams;
+    /// How many trials life `life` has.
     fn trials(&self, life: usize) -> usize;
+    /// Trial `k` of life `life`.
     fn trial(&self, life: usize, k: usize) -> TrialSpec;
 }
 
@@ -42,7 +49,9 @@ pub struct Outcome {
     /// F' (Eq. 2; 0 for tone trials).
     pub score: f64,
     pub(crate) success: bool,
+    /// Why the trial ended.
     pub end: EndReason,
+    /// Steps it ran.
     pub steps: u32,
     pub(crate) collisions: u64,
 }

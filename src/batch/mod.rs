@@ -23,9 +23,14 @@ pub(crate) type F = [f64; LANES];
 /// (the seed, generation and index `task::phase1::evaluate` / `task::phase2::evaluate`
 /// take).
 pub struct Job<'a, S: ?Sized> {
+    /// The genome's decoded controller.
     pub params: crate::brain::CtrnnParams,
+    /// The set-ups its trials run (shared by all genomes of a generation).
     pub setups: &'a S,
+    /// The run's seed: the noise streams' keys derive from it.
     pub seed: u64,
+    /// The generation (0-based), in the noise streams' keys.
     pub generation: u64,
+    /// The genome's index in its generation, in the noise streams' keys.
     pub index: u64,
 }

@@ -38,7 +38,9 @@ pub fn model(kernel: Kernel) -> Result<Model> {
 /// A workload's wall seconds, and the lane counts it ran.
 #[derive(Clone, Copy, Debug)]
 pub struct Timed {
+    /// Wall-clock seconds the workload took.
     pub seconds: f64,
+    /// The lane-steps, live lane-steps and robot-steps it ran.
     pub counts: Counts,
 }
 

@@ -16,12 +16,19 @@ pub(crate) const GENE_SEED: u64 = 1;
 pub(crate) const NOISE_SEED: u64 = 2;
 pub(crate) const STEPS: u32 = 600;
 
+/// W1's check sums, compared with the C reference's: over all trials, the robots' final poses
+/// summed, and the world's counters.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct CheckSums {
+    /// Σ of the robots' final x, cm.
     pub sum_x: f64,
+    /// Σ of the robots' final y, cm.
     pub sum_y: f64,
+    /// Σ of the robots' final headings, radians.
     pub sum_theta: f64,
+    /// Pair collisions, summed over trials.
     pub collisions: u64,
+    /// IR look-ups, summed over trials.
     pub ir_lookups: u64,
 }
 

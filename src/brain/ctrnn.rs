@@ -4,8 +4,11 @@
 use super::Real;
 use serde::{Deserialize, Serialize};
 
+/// Neurons in a CTRNN: 11 sensory, 3 inter, 2 motor.
 pub const NEURONS: usize = 16;
+/// Sensory neurons (0–10).
 pub const SENSORY: usize = 11;
+/// Interneurons (11–13).
 pub const INTER: usize = 3;
 pub(crate) const FIRST_INTER: usize = 11;
 pub(crate) const FIRST_MOTOR: usize = 14;
@@ -49,7 +52,9 @@ impl CtrnnParams {
 /// Cell potentials and the firing rates σ(y+β) of the current potentials.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CtrnnState {
+    /// Cell potentials y, one per neuron.
     pub y: [f64; NEURONS],
+    /// Firing rates σ(y + β), one per neuron.
     pub rate: [f64; NEURONS],
 }
 

@@ -4,6 +4,7 @@
 use super::ctrnn::{CtrnnParams, INTER, MOTOR_LANE, NEURONS, SENSORY};
 use serde::{Deserialize, Serialize};
 
+/// Genes in a genome (SPEC §5): 69 values in [0, 1].
 pub const GENES: usize = 69;
 /// First gene of each block (SPEC §5).
 pub(crate) const SENS_TO_INTER: usize = 0;
@@ -30,8 +31,10 @@ impl Serialize for Genome {
 /// error, exit code 2, once it reaches the library's `Error`).
 #[derive(thiserror::Error, Debug, Clone, PartialEq)]
 pub enum GenomeError {
+    /// The genome does not have 69 genes: how many it has.
     #[error("a genome has {GENES} genes, this one has {0}")]
     Length(usize),
+    /// A gene outside [0, 1]: its index and its value.
     #[error("gene {0} is {1}, outside [0,1]")]
     OutOfRange(usize, f64),
 }
@@ -61,6 +64,7 @@ impl Genome {
         Ok(())
     }
 
+    /// A genome of `genes`, checked: 69 values, each in [0, 1].
     pub fn new(genes: Vec<f64>) -> Result<Genome, GenomeError> {
         Genome::check(&genes)?;
         Ok(Genome(genes))

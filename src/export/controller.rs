@@ -21,6 +21,7 @@ pub enum Precision {
 }
 
 impl Precision {
+    /// The precision the controller runs in under `cfg`'s kernel.
     pub fn of(cfg: &Config) -> Precision {
         if cfg.kernel.f32_brain() {
             Precision::F32

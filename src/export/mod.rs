@@ -22,12 +22,16 @@ pub(crate) const FORMAT_VERSION: u32 = 1;
 /// What `mimic export --format` takes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
+    /// The controller as JSON (docs/export.md).
     Json,
+    /// The controller's arrays as a NumPy `.npz`.
     Npz,
+    /// The controller as C source (docs/export.md).
     C,
 }
 
 impl Format {
+    /// Every format, in `--format`'s order.
     pub const ALL: [Format; 3] = [Format::Json, Format::Npz, Format::C];
 
     /// The file extension (and the name `--format` takes).
@@ -53,9 +57,13 @@ impl std::str::FromStr for Format {
 /// A genome to export: the genome file, the settings it runs under, and where it came
 /// from (the path as given and its form, e.g. "agent file"), which the files record.
 pub struct Export<'a> {
+    /// The genome file to export.
     pub genome: &'a GenomeFile,
+    /// The settings it runs under.
     pub config: &'a Config,
+    /// Its path as given.
     pub path: &'a str,
+    /// Its form, e.g. "agent file".
     pub form: &'a str,
 }
 

@@ -127,6 +127,9 @@ pub(crate) struct Row {
     pub(crate) cell: Cell,
 }
 
+/// The decision table of one agent (`mimic post-eval decision`): per condition and kind of
+/// demonstration, the fractions of copy-trials that end in phototaxis, in antiphototaxis or
+/// neither.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DecisionTable {
     pub(crate) reps: u32,

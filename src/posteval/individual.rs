@@ -26,7 +26,9 @@ const BATTERY: u64 = 1;
 /// tables written before them).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
+    /// Trials scored (tone trials are not).
     pub scored: u64,
+    /// Trials that succeeded.
     pub successes: u64,
     /// Failed antiphototaxis trials (did phototaxis instead).
     pub(crate) e1: u64,
@@ -81,17 +83,24 @@ impl Counts {
 pub struct Row {
     /// F or B (written "F", "B").
     pub condition: Facing,
+    /// S: the scored trials' success rate, in [0, 1].
     pub s: f64,
+    /// E1: the rate of failed antiphototaxis trials (the robot did phototaxis instead).
     pub e1: f64,
+    /// E2: the rate of failed phototaxis trials.
     pub e2: f64,
+    /// The counts the rates are of.
     pub counts: Counts,
     /// The same counts per evaluation group (tone in trial 1…8).
     pub groups: Vec<Counts>,
 }
 
+/// Table 1 (SPEC §9): per condition F and B, the individual trials' success and error rates (`mimic
+/// post-eval individual`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Table1 {
     pub(crate) reps: u32,
+    /// The battery's seed.
     pub seed: u64,
     /// F then B.
     pub rows: Vec<Row>,

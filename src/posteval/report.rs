@@ -40,6 +40,7 @@ fn ci_note(cluster: &str) -> String {
     format!("95%: Wilson interval, design effect of {cluster}")
 }
 
+/// Table 1 as plain text, with the paper's numbers underneath.
 pub fn table1(t: &Table1) -> String {
     let mut s = String::new();
     let scored = t.rows.first().map(|r| r.counts.scored).unwrap_or(0);
@@ -70,6 +71,7 @@ pub fn table1(t: &Table1) -> String {
     s
 }
 
+/// Table 2 as plain text, with the paper's numbers underneath.
 pub fn table2(t: &Table2) -> String {
     let mut s = String::new();
     let behaviours: Vec<Behaviour> = t.rows.iter().map(|r| r.behaviour).fold(vec![], |mut v, b| {
@@ -153,6 +155,7 @@ pub fn table2(t: &Table2) -> String {
     s
 }
 
+/// The demo-length sweep as plain text, with the paper's numbers underneath.
 pub fn sweep(t: &Sweep) -> String {
     let mut s = String::new();
     let mut seen: Vec<Behaviour> = vec![];

@@ -34,24 +34,34 @@ pub struct Counts {
     pub sq_successes: u64,
 }
 
+/// One point of the sweep: one behaviour in one group at one demo length L.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
+    /// The behaviour demonstrated.
     pub behaviour: Behaviour,
     /// Written as its name, FL … BR.
     #[serde(with = "crate::task::demo::by_name")]
     pub condition: Condition,
     /// Demo length, steps.
     pub length: u32,
+    /// The copy-trials' success rate, in [0, 1] (Fig. 6).
     pub success: f64,
+    /// The fraction of copy-trial steps the learner moved forward (vl + vr > 0; Fig. 7).
     pub forward: f64,
+    /// The fraction of copy-trial steps the learner moved backward (vl + vr < 0; Fig. 7).
     pub backward: f64,
+    /// The counts the rates are of.
     pub counts: Counts,
 }
 
+/// The demo-length sweep (SPEC §9, Figs. 6 and 7): the social battery with the demo-trial cut after
+/// L = 1…max_len steps (`mimic post-eval sweep`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Sweep {
     pub(crate) reps: u32,
+    /// The battery's seed.
     pub seed: u64,
+    /// The longest demo length swept, steps.
     pub max_len: u32,
     /// Per behaviour, per group FL FR BL BR, per L = 1..=max_len.
     pub rows: Vec<Row>,

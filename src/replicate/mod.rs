@@ -31,7 +31,14 @@ pub enum Event {
     /// A stage started (its name and a one-line description).
     Stage(String),
     /// A generation of run `run` of phase `phase` finished.
-    Generation { phase: Phase, run: u32, progress: Progress },
+    Generation {
+        /// The phase of the run.
+        phase: Phase,
+        /// The run (0-based, in its phase).
+        run: u32,
+        /// The generation's report.
+        progress: Progress,
+    },
     /// A line worth showing the user.
     Note(String),
 }

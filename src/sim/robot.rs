@@ -20,21 +20,28 @@ pub(crate) const OMEGA_EPS: f64 = 1e-6;
 /// Position (cm) and heading (rad, counter-clockwise, "forward").
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Default)]
 pub struct Pose {
+    /// Centre x, cm.
     pub x: f64,
+    /// Centre y, cm.
     pub y: f64,
+    /// Heading, radians, counter-clockwise.
     pub theta: f64,
 }
 
 /// A moving body. `sn`/`cs` cache sin/cos of the heading (one `sincos` per step).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Body {
+    /// Centre x, cm.
     pub x: f64,
+    /// Centre y, cm.
     pub y: f64,
+    /// Heading, radians, counter-clockwise.
     pub theta: f64,
     pub(crate) sn: f64,
     pub(crate) cs: f64,
     /// Wheel commands, steps/s.
     pub ml: f64,
+    /// Right wheel command, steps/s (`ml` is the left's).
     pub mr: f64,
 }
 
@@ -57,11 +64,13 @@ pub(crate) fn sincos(x: f64) -> (f64, f64) {
 }
 
 impl Body {
+    /// A body at pose `p`, wheels at rest.
     pub fn new(p: Pose) -> Body {
         let (sn, cs) = (p.theta.sin(), p.theta.cos());
         Body { x: p.x, y: p.y, theta: p.theta, sn, cs, ml: 0.0, mr: 0.0 }
     }
 
+    /// Its position and heading.
     pub fn pose(&self) -> Pose {
         Pose { x: self.x, y: self.y, theta: self.theta }
     }

@@ -7,9 +7,12 @@ use super::sensors::{SensorModel, DRAWS_PER_STEP, SENSOR_COUNT};
 /// At most this many robots share a world.
 pub const MAX_ROBOTS: usize = 3;
 
+/// The arena: up to three robot bodies, the light, and the sensor model that reads them.
 #[derive(Clone, Debug)]
 pub struct World {
+    /// The robots' bodies (the first `n` are used).
     pub bodies: [Body; MAX_ROBOTS],
+    /// Robots in the world (1 to 3).
     pub n: usize,
     /// The light's position, cm.
     pub(crate) light: nalgebra::Point2<f64>,
@@ -27,6 +30,8 @@ pub struct World {
 }
 
 impl World {
+    /// A world of `bodies` (1 to 3) around the light at `light` (x, y, cm), sensing through
+    /// `sensors`.
     pub fn new(sensors: SensorModel, bodies: &[Body], light: (f64, f64)) -> World {
         assert!(!bodies.is_empty() && bodies.len() <= MAX_ROBOTS);
         let mut b = [Body::default(); MAX_ROBOTS];

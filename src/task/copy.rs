@@ -36,16 +36,21 @@ pub(crate) fn kind_of(b: Behaviour) -> TrialKind {
     }
 }
 
+/// One copy-trial (§9): the learner alone after the demo, asked for the behaviour it was shown,
+/// scored by Eq. 6.
 #[derive(Clone, Debug)]
 pub struct CopyTrial {
     /// The learner alone, under the §7 rules of `behaviour`.
     pub inner: IndividualTrial,
     pub(crate) behaviour: Behaviour,
+    /// The learner–light distance at the start, cm (Eq. 6's dll0).
     pub dll0: f64,
+    /// The smallest learner–light distance so far, cm.
     pub min_dll: f64,
     pub(crate) max_dll: f64,
     /// Steps with vl + vr > 0 (forward) and < 0 (backward), for Fig. 7.
     pub forward_steps: u32,
+    /// Steps with vl + vr < 0 (backward), for Fig. 7.
     pub backward_steps: u32,
     goal: f64,
     anti_factor: f64,
@@ -119,6 +124,7 @@ impl CopyTrial {
         self.max_dll = self.max_dll.max(self.inner.d);
     }
 
+    /// Steps the trial to its end and says why it ended.
     pub fn run(&mut self) -> EndReason {
         loop {
             if let Some(e) = self.step() {
@@ -140,6 +146,7 @@ impl CopyTrial {
         self.inner.success()
     }
 
+    /// Steps taken.
     pub fn steps(&self) -> u32 {
         self.inner.trial.steps
     }

@@ -144,6 +144,8 @@ impl Condition {
         Condition { front: false, demonstrator_left: false },
     ];
 
+    /// The condition's name: FL, FR, BL or BR (light in Front or Behind, demonstrator on the Left
+    /// or Right).
     pub fn name(&self) -> &'static str {
         match (self.front, self.demonstrator_left) {
             (true, true) => "FL",
@@ -256,8 +258,11 @@ pub enum DemoEnd {
     Apart,
 }
 
+/// One demo-trial (§8): the demonstrator shows the behaviour it was taught beside the learner,
+/// which watches and may follow; scored by Eq. 5.
 #[derive(Clone, Debug)]
 pub struct DemoTrial {
+    /// The world of the two robots, their brains and the sensor model it steps.
     pub trial: Trial,
     /// What the demonstrator was taught.
     pub(crate) behaviour: Behaviour,
@@ -271,7 +276,9 @@ pub struct DemoTrial {
     pub dd0: f64,
     /// Current demonstrator–light, learner–light, demonstrator–learner (centre) distances.
     pub(crate) dd: f64,
+    /// The learner–light distance, cm.
     pub dl: f64,
+    /// The demonstrator–learner distance, cm.
     pub ddl: f64,
     /// Largest demonstrator–learner centre distance so far (Eq. 5's ddl).
     pub ddl_max: f64,
@@ -304,9 +311,13 @@ struct Rules {
 /// the key of a probe's own stream (`Source::probe`).
 #[derive(Clone, Copy, Debug)]
 pub struct Pair {
+    /// The demonstrator's neuron state as its training left it.
     pub demonstrator: CtrnnState,
+    /// The learner's neuron state at the start.
     pub learner: CtrnnState,
+    /// What drives the demonstrator's body: as trained, or a control.
     pub who: Demonstrator,
+    /// The key of a probe's own stream (`Source::probe`).
     pub probe_key: u64,
 }
 

@@ -8,10 +8,14 @@ use crate::sim::world::MAX_ROBOTS;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
 
+/// Where a trial's robots and light start (SPEC §7), drawn from a set-up stream.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TrialSetup {
+    /// Robots in the trial (1 to 3).
     pub n: usize,
+    /// The robots' start poses (the first `n` are used).
     pub poses: [Pose; MAX_ROBOTS],
+    /// The light's position (x, y), cm.
     pub light: (f64, f64),
     /// Initial light distance of the robot (or group centroid), cm.
     pub d0: f64,

@@ -13,6 +13,8 @@ use crate::brain::{CtrnnParams, CtrnnState};
 use crate::model::Model;
 use crate::rng::Rng;
 
+/// Teaching the demonstrator (SPEC §8, C-9): single-robot trials of the behaviour until one
+/// succeeds or the tries run out.
 #[derive(Clone, Debug)]
 pub struct Training {
     pub(crate) behaviour: Behaviour,
@@ -28,6 +30,7 @@ pub struct Training {
 }
 
 impl Training {
+    /// The teaching of a reset clone of `params` to show `behaviour`, in at most `max_tries` tries.
     pub fn new(params: &CtrnnParams, behaviour: Behaviour, max_tries: u32) -> Training {
         Training {
             behaviour,

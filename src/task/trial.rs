@@ -7,11 +7,16 @@ use crate::rng::{u01, Rng};
 use crate::sim::sensors::{DRAWS_PER_STEP, SENSOR_COUNT};
 use crate::sim::world::{World, MAX_ROBOTS};
 
+/// A world of robots under their CTRNNs, stepped one world step at a time: the common core of every
+/// trial (individual, demo and copy).
 #[derive(Clone, Debug)]
 pub struct Trial {
+    /// The robots, the light and the sensor model.
     pub world: World,
+    /// Each robot's neuron state (the first `world.n` are used).
     pub brains: [CtrnnState; MAX_ROBOTS],
     pub(crate) params: CtrnnParams,
+    /// The sensor and motor noise stream.
     pub noise: Rng,
     pub(crate) dt: f64,
     /// Whether the tone sounds during the next step.
@@ -23,6 +28,8 @@ pub struct Trial {
 }
 
 impl Trial {
+    /// A trial of `world` with the robots' neuron states `brains`, the controller `params` (shared
+    /// by all robots), the noise stream `noise` and a step of `dt` seconds.
     pub fn new(world: World, brains: [CtrnnState; MAX_ROBOTS], params: CtrnnParams, noise: Rng, dt: f64) -> Trial {
         Trial { world, brains, params, noise, dt, tone: false, steps: 0, inputs: [[0.0; SENSOR_COUNT]; MAX_ROBOTS] }
     }
