@@ -9,10 +9,10 @@
 //! batteries).
 
 use mimic::genome_source::GenomeSource;
-use mimic::posteval::{report, social, Options};
+use mimic::posteval::{report, social};
 use mimic::task::demo::Demonstrator;
 use mimic::task::Behaviour;
-use mimic::Model;
+use mimic::{BatteryOptions, Model, SocialSpec};
 use std::path::PathBuf;
 use std::sync::atomic::AtomicBool;
 
@@ -30,13 +30,13 @@ fn main() -> mimic::Result<()> {
     let found = GenomeSource::resolve(&genome)?;
     let model = Model::new(found.settings(None, None)?)?;
     let params = found.genome.genes.decode(model.cfg.dt);
-    let spec = social::Spec {
+    let spec = SocialSpec {
         behaviours: &[Behaviour::Phototaxis, Behaviour::Antiphototaxis],
         demonstrator: Demonstrator::Real,
         control: true,
     };
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let opt = Options { reps, seed: 7022, threads };
+    let opt = BatteryOptions { reps, seed: 7022, threads };
     let table = social::run(&model, &params, &opt, spec, &AtomicBool::new(false), |_, _| {})?;
     println!("{}", genome.display());
     print!("{}", report::table2(&table));
