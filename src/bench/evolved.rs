@@ -13,8 +13,8 @@ use std::time::Instant;
 /// runs anywhere.
 const SEED0: &str = include_str!("../../saved/replications/seed-2026/champions/phase1/seed-0.ron");
 
-/// The evolved phase-1 genome `mimic bench` times (seed-0 of the shipped seed-2026 replication),
-/// embedded in the binary.
+/// The evolved phase-1 genome `mimic bench` times (the phase-1 champion seed-0 of the
+/// shipped seed-2026 replication), embedded in the binary.
 pub fn seed0() -> Genome {
     crate::evolve::store::parse_genome(SEED0).expect("the embedded seed-0 genome parses").genes
 }

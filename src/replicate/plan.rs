@@ -33,7 +33,7 @@ pub struct Plan {
     pub mimic_version: String,
     /// Base seed; run k of phase p gets `run_seed(seed, (p − 1)·1000 + k)` (`Plan::run_seed`).
     pub seed: u64,
-    /// Phase-1 runs (the paper: 20).
+    /// Phase-1 runs (the paper: 12).
     pub runs_1: u32,
     /// Generations of each phase-1 run.
     pub generations_1: u32,
@@ -45,7 +45,7 @@ pub struct Plan {
     pub check_reps: u32,
     /// A seeding candidate must reach this Table 1 S in both F and B (it switches on the tone).
     pub check_min_s: f64,
-    /// Phase-2 runs.
+    /// Phase-2 runs (the paper: 12, 4 per seeding genome).
     pub runs_2: u32,
     /// Generations of each phase-2 run.
     pub generations_2: u32,

@@ -30,7 +30,7 @@ pub struct World {
 }
 
 impl World {
-    /// A world of `bodies` (1 to 3) around the light at `light` (x, y, cm), sensing through
+    /// A world of `bodies` (1 to 3) and the light at `light` (x, y, cm), sensing through
     /// `sensors`.
     pub fn new(sensors: SensorModel, bodies: &[Body], light: (f64, f64)) -> World {
         assert!(!bodies.is_empty() && bodies.len() <= MAX_ROBOTS);

@@ -36,7 +36,7 @@ pub(crate) fn kind_of(b: Behaviour) -> TrialKind {
     }
 }
 
-/// One copy-trial (§9): the learner alone after the demo, asked for the behaviour it was shown,
+/// One copy-trial (SPEC §8): the learner alone after the demo, asked for the behaviour it was shown,
 /// scored by Eq. 6.
 #[derive(Clone, Debug)]
 pub struct CopyTrial {

@@ -258,7 +258,7 @@ pub enum DemoEnd {
     Apart,
 }
 
-/// One demo-trial (§8): the demonstrator shows the behaviour it was taught beside the learner,
+/// One demo-trial (SPEC §8): the demonstrator shows the behaviour it was taught beside the learner,
 /// which watches and may follow; scored by Eq. 5.
 #[derive(Clone, Debug)]
 pub struct DemoTrial {
