@@ -8,6 +8,8 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::fmt;
 use std::str::FromStr;
 
+/// A phase of the experiment: 1, individual learning, or 2, social learning (written and parsed as
+/// the number).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Phase {
     /// Phase 1: individual learning.
@@ -21,7 +23,7 @@ impl Phase {
     pub const ALL: [Phase; 2] = [Phase::One, Phase::Two];
 
     /// The phase's number, as files and messages write it.
-    pub fn number(self) -> u8 {
+    pub(crate) fn number(self) -> u8 {
         match self {
             Phase::One => 1,
             Phase::Two => 2,

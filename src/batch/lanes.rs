@@ -25,7 +25,7 @@ use crate::sim::bearing::{A, BEARING_MARGIN};
 use crate::sim::ir::IR_COUNT;
 use crate::sim::robot::{sincos, Body, AXLE_CM, BODY_RADIUS_CM, CM_PER_MOTOR_STEP, OMEGA_EPS};
 use crate::sim::sensors::{SensorModel, DRAWS_PER_STEP, SENSOR_COUNT};
-pub use brain::LaneParams;
+pub(crate) use brain::LaneParams;
 #[cfg(target_arch = "x86_64")]
 use brain::{sigma32_avx2, sigma_exp4, sigma_exp8};
 use brain::{sigma32_lanes, sigma_libm, F32};
@@ -34,9 +34,9 @@ use std::f64::consts::{FRAC_PI_2, PI};
 /// [`LANES`] worlds of `N` robots.
 #[derive(Clone, Debug)]
 pub struct Lanes<const N: usize> {
-    pub x: [F; N],
-    pub y: [F; N],
-    pub theta: [F; N],
+    pub(crate) x: [F; N],
+    pub(crate) y: [F; N],
+    pub(crate) theta: [F; N],
     sn: [F; N],
     cs: [F; N],
     ml: [F; N],
@@ -48,9 +48,13 @@ pub struct Lanes<const N: usize> {
     /// The same under `BatchedF32`.
     ny32: [[F32; NEURONS]; N],
     nr32: [[F32; NEURONS]; N],
+    /// The light's x in each lane, cm.
     pub light_x: F,
+    /// The light's y in each lane, cm.
     pub light_y: F,
+    /// The controllers, lane by lane.
     pub params: LaneParams,
+    /// The sensor and motor noise streams, lane by lane.
     pub noise: LaneRng,
     /// 1.0 where the tone sounds during the next step.
     pub tone: F,
@@ -58,14 +62,15 @@ pub struct Lanes<const N: usize> {
     pub live: [bool; LANES],
     /// Pair collisions and IR look-ups since each lane's trial started.
     pub collisions: [u64; LANES],
+    /// IR look-ups since each lane's trial started.
     pub ir_lookups: [u64; LANES],
     /// §9 no-contact control on every lane.
-    pub ghost: bool,
+    pub(crate) ghost: bool,
     /// Robots whose motor commands are held on each lane (`World::held`: a probe
     /// demonstrator), and the commands they are held at.
-    pub held: [[bool; LANES]; N],
-    pub held_ml: [[f64; LANES]; N],
-    pub held_mr: [[f64; LANES]; N],
+    pub(crate) held: [[bool; LANES]; N],
+    pub(crate) held_ml: [[f64; LANES]; N],
+    pub(crate) held_mr: [[f64; LANES]; N],
     sensors: SensorModel,
     dt: f64,
 }
@@ -97,6 +102,8 @@ fn variant() -> Variant {
 }
 
 impl<const N: usize> Lanes<N> {
+    /// `LANES` empty worlds of `N` robots sensing through `sensors`, stepped `dt` seconds at a
+    /// time.
     pub fn new(sensors: SensorModel, dt: f64) -> Self {
         assert!((1..=crate::sim::world::MAX_ROBOTS).contains(&N));
         let z = [[0.0; LANES]; N];
@@ -154,10 +161,11 @@ impl<const N: usize> Lanes<N> {
     }
 
     /// Lane `l`'s robot `i`'s motor commands of the last step.
-    pub fn motors(&self, l: usize, i: usize) -> (f64, f64) {
+    pub(crate) fn motors(&self, l: usize, i: usize) -> (f64, f64) {
         (self.ml[i][l], self.mr[i][l])
     }
 
+    /// Sets robot `i`'s neuron state in lane `l`.
     pub fn set_brain(&mut self, l: usize, i: usize, s: &CtrnnState) {
         for k in 0..NEURONS {
             self.ny[i][k][l] = s.y[k];
@@ -167,6 +175,7 @@ impl<const N: usize> Lanes<N> {
         }
     }
 
+    /// Robot `i`'s neuron state in lane `l`.
     pub fn brain(&self, l: usize, i: usize) -> CtrnnState {
         if self.sensors.kernel.f32_brain() {
             return CtrnnState {
@@ -180,7 +189,7 @@ impl<const N: usize> Lanes<N> {
     /// One world step on every lane (SPEC §2, as `Trial::step`). Adds each lane's pair
     /// collisions to `collisions`.
     #[inline]
-    pub fn step(&mut self) {
+    pub(crate) fn step(&mut self) {
         use std::sync::OnceLock;
         static V: OnceLock<Variant> = OnceLock::new();
         let v = *V.get_or_init(variant);
@@ -425,7 +434,7 @@ impl<const N: usize> Lanes<N> {
 
     /// Lane `l`'s robot `i` drives by `held` (None: by its controller).
     #[inline]
-    pub fn set_held(&mut self, l: usize, i: usize, held: Option<(f64, f64)>) {
+    pub(crate) fn set_held(&mut self, l: usize, i: usize, held: Option<(f64, f64)>) {
         self.held[i][l] = held.is_some();
         let (ml, mr) = held.unwrap_or((0.0, 0.0));
         self.held_ml[i][l] = ml;

@@ -22,29 +22,38 @@ use crate::task::{EndReason, TrialKind};
 /// (`rng::key(...)`, as `rng::stream` would seed it).
 #[derive(Clone, Copy, Debug)]
 pub struct TrialSpec {
+    /// Where the robot and the light start.
     pub setup: TrialSetup,
+    /// What the trial asks for.
     pub kind: TrialKind,
+    /// The key of the trial's noise stream (`rng::key(...)`).
     pub noise_seed: u64,
 }
 
 /// What the caller's lives are: how many, their controllers, and their trials.
 pub trait Lives: Sync {
+    /// How many lives there are.
     fn count(&self) -> usize;
+    /// The controller of life `life`.
     fn params(&self, life: usize) -> &CtrnnParams;
+    /// How many trials life `life` has.
     fn trials(&self, life: usize) -> usize;
+    /// Trial `k` of life `life`.
     fn trial(&self, life: usize, k: usize) -> TrialSpec;
 }
 
 /// How one trial ended.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outcome {
-    pub kind: TrialKind,
+    pub(crate) kind: TrialKind,
     /// F' (Eq. 2; 0 for tone trials).
     pub score: f64,
-    pub success: bool,
+    pub(crate) success: bool,
+    /// Why the trial ended.
     pub end: EndReason,
+    /// Steps it ran.
     pub steps: u32,
-    pub collisions: u64,
+    pub(crate) collisions: u64,
 }
 
 struct Slot {
@@ -70,7 +79,7 @@ pub fn run<const N: usize, L: Lives + ?Sized>(model: &Model, lives: &L) -> Vec<V
 /// of the whole batch (with the batch cut into a task per few genomes instead, a
 /// phase-1 generation's lanes were 90 % busy; with one queue 98 %). The same bits as
 /// [`run`]: a life's outcomes do not depend on its lane, its thread or its neighbours.
-pub fn run_shared<const N: usize, L: Lives + ?Sized>(model: &Model, lives: &L) -> Vec<Vec<Outcome>> {
+pub(crate) fn run_shared<const N: usize, L: Lives + ?Sized>(model: &Model, lives: &L) -> Vec<Vec<Outcome>> {
     use rayon::prelude::*;
     use std::sync::atomic::{AtomicUsize, Ordering};
     let threads = rayon::current_num_threads();

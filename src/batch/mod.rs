@@ -16,16 +16,21 @@ pub mod rng;
 pub const LANES: usize = 8;
 
 /// One f64 per lane.
-pub type F = [f64; LANES];
+pub(crate) type F = [f64; LANES];
 
 /// One genome to evaluate: its decoded controller, its generation's set-ups (`S`: phase
 /// 1's trial set-ups, phase 2's `task::phase2::Setups`) and the keys of its noise streams
 /// (the seed, generation and index `task::phase1::evaluate` / `task::phase2::evaluate`
 /// take).
 pub struct Job<'a, S: ?Sized> {
+    /// The genome's decoded controller.
     pub params: crate::brain::CtrnnParams,
+    /// The set-ups its trials run (shared by all genomes of a generation).
     pub setups: &'a S,
+    /// The run's seed: the noise streams' keys derive from it.
     pub seed: u64,
+    /// The generation (0-based), in the noise streams' keys.
     pub generation: u64,
+    /// The genome's index in its generation, in the noise streams' keys.
     pub index: u64,
 }

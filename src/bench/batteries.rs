@@ -25,7 +25,7 @@ const AGENT: &str = include_str!("../../saved/replications/seed-7021-controls/ch
 const CONFIG: &str = include_str!("../../saved/replications/seed-7021-controls/config-2.ron");
 
 /// The agent's genes.
-pub fn agent() -> Genome {
+pub(crate) fn agent() -> Genome {
     crate::evolve::store::parse_genome(AGENT).expect("the embedded agent parses").genes
 }
 
@@ -38,7 +38,9 @@ pub fn model(kernel: Kernel) -> Result<Model> {
 /// A workload's wall seconds, and the lane counts it ran.
 #[derive(Clone, Copy, Debug)]
 pub struct Timed {
+    /// Wall-clock seconds the workload took.
     pub seconds: f64,
+    /// The lane-steps, live lane-steps and robot-steps it ran.
     pub counts: Counts,
 }
 

@@ -13,6 +13,8 @@ use std::time::Instant;
 /// runs anywhere.
 const SEED0: &str = include_str!("../../saved/replications/seed-2026/champions/phase1/seed-0.ron");
 
+/// The evolved phase-1 genome `mimic bench` times (the phase-1 champion seed-0 of the
+/// shipped seed-2026 replication), embedded in the binary.
 pub fn seed0() -> Genome {
     crate::evolve::store::parse_genome(SEED0).expect("the embedded seed-0 genome parses").genes
 }
@@ -27,14 +29,14 @@ pub fn eval_seed0(model: &Model, evals: u32, threads: usize) -> crate::Result<f6
 }
 
 /// seed-0 and 79 of its mutants.
-pub fn population(model: &Model) -> Vec<Genome> {
+pub(crate) fn population(model: &Model) -> Vec<Genome> {
     let g = seed0();
     let mut pop = vec![g.clone()];
     pop.extend(ga::mutants(&model.cfg, &g, model.cfg.population - 1, &mut stream(1, Purpose::SeedMutants, &[])));
     pop
 }
 
-/// Seconds for one phase-1 generation of [`population`] at `threads` threads: the median
+/// Seconds for one phase-1 generation of `population` at `threads` threads: the median
 /// of `reps` runs.
 pub fn generation(model: &Model, threads: usize, reps: usize) -> crate::Result<f64> {
     super::generation::time_population(model, &population(model), threads, reps)

@@ -4,15 +4,16 @@
 use super::ctrnn::{CtrnnParams, INTER, MOTOR_LANE, NEURONS, SENSORY};
 use serde::{Deserialize, Serialize};
 
+/// Genes in a genome (SPEC §5): 69 values in [0, 1].
 pub const GENES: usize = 69;
 /// First gene of each block (SPEC §5).
-pub const SENS_TO_INTER: usize = 0;
-pub const INTER_TO_INTER: usize = 33;
-pub const INTER_TO_MOTOR: usize = 42;
-pub const TAU: usize = 48;
-pub const SENSORY_BIAS: usize = 64;
-pub const INTER_BIAS: usize = 65;
-pub const GAIN: usize = 68;
+pub(crate) const SENS_TO_INTER: usize = 0;
+pub(crate) const INTER_TO_INTER: usize = 33;
+pub(crate) const INTER_TO_MOTOR: usize = 42;
+pub(crate) const TAU: usize = 48;
+pub(crate) const SENSORY_BIAS: usize = 64;
+pub(crate) const INTER_BIAS: usize = 65;
+pub(crate) const GAIN: usize = 68;
 
 /// 69 genes, each in \[0,1\]: built only through [`Genome::new`]'s check (deserializing
 /// one runs it too), so every `Genome` decodes. On disk it is the bare list of genes.
@@ -30,8 +31,10 @@ impl Serialize for Genome {
 /// error, exit code 2, once it reaches the library's `Error`).
 #[derive(thiserror::Error, Debug, Clone, PartialEq)]
 pub enum GenomeError {
+    /// The genome does not have 69 genes: how many it has.
     #[error("a genome has {GENES} genes, this one has {0}")]
     Length(usize),
+    /// A gene outside [0, 1]: its index and its value.
     #[error("gene {0} is {1}, outside [0,1]")]
     OutOfRange(usize, f64),
 }
@@ -61,6 +64,7 @@ impl Genome {
         Ok(())
     }
 
+    /// A genome of `genes`, checked: 69 values, each in [0, 1].
     pub fn new(genes: Vec<f64>) -> Result<Genome, GenomeError> {
         Genome::check(&genes)?;
         Ok(Genome(genes))
@@ -105,7 +109,7 @@ impl Genome {
 }
 
 /// τ = 10^(−1 + 2.6x) ∈ [0.1, 10^1.6].
-pub fn tau(x: f64) -> f64 {
+pub(crate) fn tau(x: f64) -> f64 {
     10f64.powf(-1.0 + 2.6 * x)
 }
 

@@ -21,26 +21,39 @@ use std::time::Instant;
 /// What a new run is.
 #[derive(Clone, Debug)]
 pub struct RunSpec {
+    /// The phase to evolve.
     pub phase: Phase,
+    /// The run's base seed: every stream of the run (set-ups, noise, breeding) derives from it.
     pub seed: u64,
+    /// Generations to evaluate in total.
     pub generations: u32,
+    /// The settings to evolve with (saved in run.ron).
     pub config: Config,
+    /// Phase 2: the genome whose mutants form generation 0 (none for phase 1).
     pub seed_genome: Option<GenomeFile>,
 }
 
 /// One generation's report.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Progress {
+    /// The generation just evaluated (0-based).
     pub generation: u32,
+    /// Generations the run evaluates in total.
     pub generations: u32,
+    /// The generation's best fitness.
     pub best: f64,
+    /// The generation's mean fitness.
     pub mean: f64,
+    /// The generation's worst fitness.
     pub worst: f64,
+    /// Wall-clock seconds the generation took.
     pub seconds: f64,
+    /// Estimated seconds to the run's end, at the pace of the last (up to) 10 generations.
     pub eta_seconds: f64,
 }
 
 impl Progress {
+    /// The report as one line of text (`gen 5/100 best … ETA 3m20s`), as `mimic evolve` prints it.
     pub fn line(&self) -> String {
         format!(
             "gen {:>5}/{:<5} best {:.4} mean {:.4} worst {:.4}  {:.2}s  ETA {}",
@@ -55,6 +68,7 @@ impl Progress {
     }
 }
 
+/// A duration of `s` seconds, rounded, as `1h05m` or `3m20s` (negative counts as 0).
 pub fn human_duration(s: f64) -> String {
     let s = s.max(0.0).round() as u64;
     if s >= 3600 {
@@ -164,7 +178,7 @@ fn interrupted_creation(dir: &RunDir) -> bool {
 
 /// The fitness genome `index` of generation `generation` was given (the same as its entry
 /// in `evaluate_generation`).
-pub fn fitness_of(model: &Model, info: &RunInfo, genome: &Genome, generation: u32, index: usize) -> f64 {
+pub(crate) fn fitness_of(model: &Model, info: &RunInfo, genome: &Genome, generation: u32, index: usize) -> f64 {
     let (seed, g, i) = (info.seed, generation as u64, index as u64);
     let salt = if model.cfg.shared_setups { 0 } else { i + 1 };
     match info.phase {
@@ -175,14 +189,14 @@ pub fn fitness_of(model: &Model, info: &RunInfo, genome: &Genome, generation: u3
 
 /// The environment variable that lets a run resume although this build gives its last
 /// elite another fitness than the run recorded (see `check_same_bits`).
-pub const ALLOW_OTHER_BITS: &str = "MIMIC_ALLOW_OTHER_BITS";
+pub(crate) const ALLOW_OTHER_BITS: &str = "MIMIC_ALLOW_OTHER_BITS";
 
 /// Before a resume: the best genome of the last generation is carried unchanged into the
 /// checkpoint's population (the elite), so evaluating it again must give the fitness the
 /// run recorded for it, bit for bit. If it does not, this build (or this machine's libm)
 /// evaluates differently from the one that wrote the run, and going on would mix two
 /// models in one run — refused with a message naming the run, unless `ALLOW_OTHER_BITS=1`.
-pub fn check_same_bits(dir: &RunDir, model: &Model, info: &RunInfo, cp: &Checkpoint) -> Result<()> {
+pub(crate) fn check_same_bits(dir: &RunDir, model: &Model, info: &RunInfo, cp: &Checkpoint) -> Result<()> {
     if cp.generations_done == 0 || model.cfg.elite == 0 || cp.last_fitness.is_empty() || cp.population.is_empty() {
         return Ok(());
     }
@@ -204,7 +218,7 @@ pub fn check_same_bits(dir: &RunDir, model: &Model, info: &RunInfo, cp: &Checkpo
 
 /// Fitness of every genome of one generation, in population order. Streams are keyed
 /// by (seed, generation, genome index, trial), so the result is the same for any pool.
-pub fn evaluate_generation(
+pub(crate) fn evaluate_generation(
     model: &Model,
     info: &RunInfo,
     pop: &[Genome],
@@ -225,6 +239,7 @@ pub fn evaluate_generation(
     pool.install(|| jobs::fitnesses(model, info.phase, info.seed, &evals, Demonstrator::Real))
 }
 
+/// A rayon pool of `threads` worker threads (named `mimic-eval-N`) for evaluating generations.
 pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -247,7 +262,7 @@ pub fn run(
 
 /// As `run`, but also pauses (returns Ok) once `pause_at` generations are done, without
 /// changing the run's target: pipelines use it to advance many runs in turn.
-pub fn run_partial(
+pub(crate) fn run_partial(
     dir: &RunDir,
     threads: usize,
     until: Option<u32>,

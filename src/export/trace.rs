@@ -21,6 +21,7 @@ struct Row {
 }
 
 impl Trace {
+    /// An empty trace.
     pub fn new() -> Trace {
         Trace::default()
     }
@@ -29,14 +30,6 @@ impl Trace {
     pub fn push(&mut self, segment: &str, roles: &[&str], record: &StepRecord) {
         let roles = roles.iter().map(|r| r.to_string()).collect();
         self.rows.push(Row { segment: segment.to_string(), roles, record: record.clone() });
-    }
-
-    pub fn len(&self) -> usize {
-        self.rows.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.rows.is_empty()
     }
 
     /// The NPZ: the arrays of docs/export.md, `verdict` (what the trial ended with, as

@@ -23,7 +23,7 @@ use serde::Serialize;
 use std::ops::Range;
 
 /// Copy-trials after each demo-trial.
-pub const COPIES: usize = 8;
+pub(crate) const COPIES: usize = 8;
 const BATTERY: u64 = 2;
 
 fn keys(b: Behaviour, c: Condition, rep: u32, part: u64, k: u64) -> [u64; 6] {
@@ -33,9 +33,13 @@ fn keys(b: Behaviour, c: Condition, rep: u32, part: u64, k: u64) -> [u64; 6] {
 /// Set-ups and noise of one repetition of one evaluation group.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct RepSource {
+    /// The battery's seed.
     pub seed: u64,
+    /// The behaviour the demonstrator is taught.
     pub behaviour: Behaviour,
+    /// The evaluation group: light in front or behind, demonstrator on the left or right.
     pub condition: Condition,
+    /// The repetition (0-based).
     pub rep: u32,
 }
 
@@ -92,32 +96,43 @@ pub fn training(model: &Model, params: &CtrnnParams, src: RepSource) -> Training
     )
 }
 
+/// One repetition's demo-trial, as the social battery saw it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct DemoOutcome {
+    /// The demonstrator's training succeeded.
     pub trained: bool,
+    /// The demonstrator reached its own goal at some step of the demo-trial.
     pub demonstrator_reached_goal: bool,
     /// Demonstrator–learner centre distance at the end of the demo-trial, cm.
     pub end_distance: f64,
+    /// Steps the demo-trial ran.
     pub steps: u32,
 }
 
+/// One copy-trial of a repetition.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct CopyOutcome {
+    /// It ended at the goal of the behaviour shown (§9).
     pub success: bool,
+    /// Steps it ran.
     pub steps: u32,
-    pub forward: u32,
-    pub backward: u32,
+    pub(crate) forward: u32,
+    pub(crate) backward: u32,
 }
 
+/// One repetition of one group: its demo-trial and its copy-trials.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct RepOutcome {
+    /// The demo-trial.
     pub demo: DemoOutcome,
+    /// The copy-trials, in order (the learner carried through all of them).
     pub copies: [CopyOutcome; COPIES],
 }
 
 /// A copy-trial's class in Table 2.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub enum Class {
+    /// The learner ended the copy-trial at the goal of the behaviour shown.
     Success,
     /// The learner did not follow (ended the demo more than `follow_cm` away).
     E3,
@@ -156,7 +171,7 @@ pub fn demo_and_copies(
 }
 
 /// A finished battery episode's outcome.
-pub fn outcome_of(e: &Episode<RepSource>) -> RepOutcome {
+pub(crate) fn outcome_of(e: &Episode<RepSource>) -> RepOutcome {
     let d = e.demo.unwrap_or_default();
     let demo = DemoOutcome {
         trained: d.trained,
@@ -175,13 +190,14 @@ pub fn outcome_of(e: &Episode<RepSource>) -> RepOutcome {
 /// repetition with each control from the same taught demonstrator.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
 pub struct RepOutcomes {
+    /// The repetition with the demonstrator as trained.
     pub real: RepOutcome,
-    pub ghost: Option<RepOutcome>,
-    pub still: Option<RepOutcome>,
+    pub(crate) ghost: Option<RepOutcome>,
+    pub(crate) still: Option<RepOutcome>,
 }
 
 /// Work item `i` of a battery over `behaviours` × FL FR BL BR × `reps`, in that order.
-pub fn rep_unit(seed: u64, behaviours: &[Behaviour], reps: &Range<u32>, i: usize) -> RepSource {
+pub(crate) fn rep_unit(seed: u64, behaviours: &[Behaviour], reps: &Range<u32>, i: usize) -> RepSource {
     let n = reps.len();
     RepSource {
         seed,
@@ -194,6 +210,7 @@ pub fn rep_unit(seed: u64, behaviours: &[Behaviour], reps: &Range<u32>, i: usize
 /// Whether a repetition also runs the ghost and the still controls.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Controls {
+    /// Only the demonstrator as trained.
     Without,
     /// Also the ghost and the still demonstrator, from the same taught one.
     GhostAndStill,
@@ -201,7 +218,7 @@ pub enum Controls {
 
 impl Controls {
     /// As a `social::Spec`'s `control` asks.
-    pub fn of(control: bool) -> Controls {
+    pub(crate) fn of(control: bool) -> Controls {
         if control {
             Controls::GhostAndStill
         } else {
@@ -236,7 +253,7 @@ pub fn rep_outcomes(model: &Model, params: &CtrnnParams, units: &[RepSource], co
 
 /// [`rep_outcomes`] with demonstrator `who` in the first demo-trial of each repetition
 /// (its `real` outcome).
-pub fn rep_outcomes_with(
+pub(crate) fn rep_outcomes_with(
     model: &Model,
     params: &CtrnnParams,
     units: &[RepSource],

@@ -10,7 +10,7 @@ use crate::task::{Behaviour, Facing};
 use std::fmt::Write;
 
 /// Table 1 of the paper: S, E1, E2 in F then B, for I1–I4.
-pub const PAPER_TABLE1: [(&str, [f64; 6]); 4] = [
+pub(crate) const PAPER_TABLE1: [(&str, [f64; 6]); 4] = [
     ("I1", [1.00, 0.00, 0.00, 1.00, 0.00, 0.00]),
     ("I2", [0.965, 0.00, 0.035, 0.965, 0.00, 0.035]),
     ("I3", [1.00, 0.00, 0.00, 1.00, 0.00, 0.00]),
@@ -19,7 +19,7 @@ pub const PAPER_TABLE1: [(&str, [f64; 6]); 4] = [
 
 /// Table 2 of the paper (antiphototaxis): per learner, rows L then R, columns
 /// F (S E3 E4 E5) then B (S E3 E4 E5).
-pub const PAPER_TABLE2: [(&str, [[f64; 8]; 2]); 4] = [
+pub(crate) const PAPER_TABLE2: [(&str, [[f64; 8]; 2]); 4] = [
     ("I1", [[0.99, 0.01, 0.00, 0.00, 0.70, 0.30, 0.00, 0.00], [0.88, 0.12, 0.00, 0.00, 0.89, 0.11, 0.00, 0.00]]),
     ("I2", [[1.00, 0.00, 0.00, 0.00, 0.99, 0.01, 0.00, 0.00], [0.95, 0.05, 0.00, 0.00, 0.98, 0.02, 0.00, 0.00]]),
     ("I3", [[0.65, 0.35, 0.00, 0.00, 0.70, 0.30, 0.00, 0.00], [0.83, 0.17, 0.00, 0.00, 0.48, 0.52, 0.00, 0.00]]),
@@ -40,6 +40,7 @@ fn ci_note(cluster: &str) -> String {
     format!("95%: Wilson interval, design effect of {cluster}")
 }
 
+/// Table 1 as plain text, with the paper's numbers underneath.
 pub fn table1(t: &Table1) -> String {
     let mut s = String::new();
     let scored = t.rows.first().map(|r| r.counts.scored).unwrap_or(0);
@@ -70,6 +71,7 @@ pub fn table1(t: &Table1) -> String {
     s
 }
 
+/// Table 2 as plain text, with the paper's numbers underneath.
 pub fn table2(t: &Table2) -> String {
     let mut s = String::new();
     let behaviours: Vec<Behaviour> = t.rows.iter().map(|r| r.behaviour).fold(vec![], |mut v, b| {
@@ -153,6 +155,7 @@ pub fn table2(t: &Table2) -> String {
     s
 }
 
+/// The demo-length sweep as plain text, with the paper's numbers underneath.
 pub fn sweep(t: &Sweep) -> String {
     let mut s = String::new();
     let mut seen: Vec<Behaviour> = vec![];

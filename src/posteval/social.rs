@@ -30,11 +30,14 @@ use std::sync::atomic::AtomicBool;
 /// (`interval`; zero in tables written before them).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counts {
+    /// Copy-trials counted.
     pub copy_trials: u64,
+    /// Copy-trials the learner succeeded in.
     pub successes: u64,
-    pub e3: u64,
+    pub(crate) e3: u64,
+    /// Failed copy-trials classed E4: the demonstrator never reached its own goal in the demo.
     pub e4: u64,
-    pub e5: u64,
+    pub(crate) e5: u64,
     /// Repetitions counted.
     #[serde(default)]
     pub reps: u64,
@@ -45,7 +48,7 @@ pub struct Counts {
 
 impl Counts {
     /// Counts one repetition's copy-trials.
-    pub fn add(&mut self, r: &RepOutcome, follow_cm: f64) {
+    pub(crate) fn add(&mut self, r: &RepOutcome, follow_cm: f64) {
         let mut one = Counts { reps: 1, ..Counts::default() };
         for c in &r.copies {
             one.copy_trials += 1;
@@ -77,23 +80,34 @@ impl Counts {
     }
 }
 
+/// One row of Table 2: one behaviour in one group, with its rates and counts.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
+    /// The behaviour demonstrated.
     pub behaviour: Behaviour,
     /// Written as its name, FL, FR, BL or BR.
     #[serde(with = "crate::task::demo::by_name")]
     pub condition: Condition,
+    /// S: the copy-trials' success rate, in [0, 1].
     pub s: f64,
+    /// E3: the rate of failures where the learner did not follow (ended the demo more than
+    /// `follow_cm` from the demonstrator).
     pub e3: f64,
+    /// E4: the rate of failures where the demonstrator never reached its own goal in the demo.
     pub e4: f64,
+    /// E5: the rate of the other failures (the demonstrator reached its goal and the learner
+    /// followed).
     pub e5: f64,
+    /// The counts the rates are of.
     pub counts: Counts,
     /// With the controls: the no-contact control's success rate and counts,
     pub s_control: Option<f64>,
+    /// the ghost control's counts,
     pub control: Option<Counts>,
     /// and the still demonstrator's (absent in tables written before it existed).
     #[serde(default)]
     pub s_still: Option<f64>,
+    /// and the still demonstrator's counts.
     #[serde(default)]
     pub still: Option<Counts>,
 }
@@ -102,27 +116,22 @@ pub struct Row {
 /// with a ghost and with a still demonstrator (the last two zero without `control`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct GroupCounts {
-    pub real: Counts,
-    pub ghost: Counts,
-    pub still: Counts,
+    pub(crate) real: Counts,
+    pub(crate) ghost: Counts,
+    pub(crate) still: Counts,
 }
 
-impl GroupCounts {
-    pub fn merge(&mut self, o: &GroupCounts) {
-        self.real.merge(&o.real);
-        self.ghost.merge(&o.ghost);
-        self.still.merge(&o.still);
-    }
-}
-
+/// Table 2 (SPEC §9), or its phototaxis twin: per behaviour asked and group FL, FR, BL, BR, the
+/// copy-trials' success and error rates (`mimic post-eval social`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Table2 {
-    pub reps: u32,
+    pub(crate) reps: u32,
+    /// The battery's seed.
     pub seed: u64,
-    pub control: bool,
+    pub(crate) control: bool,
     /// The demonstrator of the demo-trials: as trained, or a probe (`--stop-after`).
     #[serde(default)]
-    pub demonstrator: Demonstrator,
+    pub(crate) demonstrator: Demonstrator,
     /// Per behaviour asked, FL FR BL BR.
     pub rows: Vec<Row>,
 }
@@ -152,7 +161,7 @@ pub fn run(
     run_with_outcomes(model, params, opt, spec, cancel, progress).map(|(t, _)| t)
 }
 
-/// [`run`], and beside the table the outcome of every repetition, in [`rep_unit`]'s
+/// [`run`], and beside the table the outcome of every repetition, in `rep_unit`'s
 /// order (what `mimic post-eval social --per-rep` writes: `posteval::per_rep`).
 pub fn run_with_outcomes(
     model: &Model,
@@ -185,7 +194,7 @@ pub fn count(
 
 /// The outcome of every repetition `reps` of what `spec` asks, in [`rep_unit`]'s order
 /// (behaviour, then group FL FR BL BR, then repetition): what [`count`] counts.
-pub fn outcomes(
+pub(crate) fn outcomes(
     model: &Model,
     params: &CtrnnParams,
     opt: &Options,
@@ -214,7 +223,7 @@ pub fn outcomes(
 
 /// The counts per behaviour and group of `out` ([`outcomes`] of `behaviours` behaviours
 /// × 4 groups × `n` repetitions), each copy-trial classed with `follow_cm` (C-11).
-pub fn tally(out: &[RepOutcomes], behaviours: usize, n: usize, follow_cm: f64) -> Vec<GroupCounts> {
+pub(crate) fn tally(out: &[RepOutcomes], behaviours: usize, n: usize, follow_cm: f64) -> Vec<GroupCounts> {
     let mut counts = vec![];
     for bi in 0..behaviours {
         for ci in 0..Condition::ALL.len() {
@@ -240,7 +249,7 @@ pub fn tally(out: &[RepOutcomes], behaviours: usize, n: usize, follow_cm: f64) -
 const REP_BATCH: usize = 96;
 
 /// Table 2 of `spec` from its counts (as [`count`] gives them) over `reps` repetitions.
-pub fn table(reps: u32, seed: u64, spec: Spec, counts: &[GroupCounts]) -> Table2 {
+pub(crate) fn table(reps: u32, seed: u64, spec: Spec, counts: &[GroupCounts]) -> Table2 {
     let Spec { behaviours, demonstrator, control } = spec;
     let mut rows = vec![];
     let mut it = counts.iter();
@@ -268,7 +277,7 @@ pub fn table(reps: u32, seed: u64, spec: Spec, counts: &[GroupCounts]) -> Table2
 
 /// Adds `o` into `self` (merging slices of a battery).
 impl Counts {
-    pub fn merge(&mut self, o: &Counts) {
+    pub(crate) fn merge(&mut self, o: &Counts) {
         self.copy_trials += o.copy_trials;
         self.successes += o.successes;
         self.e3 += o.e3;
@@ -281,23 +290,23 @@ impl Counts {
     }
 }
 
-/// CSV: `behaviour,condition,S,E3,E4,E5` (+ `,S_control,S_still`), then the 95 %
-/// intervals of S, E3, E4, E5 (+ S_control, S_still) as `_lo,_hi` pairs.
 impl Table2 {
     /// `f` of behaviour `b`'s row in each condition FL FR BL BR (None where the row or
     /// its value is missing).
-    pub fn per_condition(&self, b: Behaviour, f: impl Fn(&Row) -> Option<f64>) -> [Option<f64>; 4] {
+    pub(crate) fn per_condition(&self, b: Behaviour, f: impl Fn(&Row) -> Option<f64>) -> [Option<f64>; 4] {
         crate::task::Condition::ALL
             .map(|c| self.rows.iter().find(|r| r.behaviour == b && r.condition == c).and_then(&f))
     }
 
     /// [`Table2::per_condition`] when all four are there.
-    pub fn four(&self, b: Behaviour, f: impl Fn(&Row) -> Option<f64>) -> Option<[f64; 4]> {
+    pub(crate) fn four(&self, b: Behaviour, f: impl Fn(&Row) -> Option<f64>) -> Option<[f64; 4]> {
         let v = self.per_condition(b, f);
         v.iter().all(Option::is_some).then(|| v.map(|x| x.unwrap_or_default()))
     }
 }
 
+/// Table 2 as CSV: `behaviour,condition,S,E3,E4,E5` (+ `,S_control,S_still`), then the 95 %
+/// intervals of S, E3, E4, E5 (+ S_control, S_still) as `_lo,_hi` pairs.
 pub fn csv(t: &Table2) -> String {
     let mut s = String::from("behaviour,condition,S,E3,E4,E5");
     s.push_str(if t.control { ",S_control,S_still" } else { "" });

@@ -8,6 +8,7 @@ use crate::rng::run_seed;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
+/// The plan file in a replication's directory.
 pub const PLAN_FILE: &str = "replicate.ron";
 
 /// How a phase-2 run's agent is chosen among its best-fitness genome and final elite.
@@ -22,13 +23,19 @@ pub enum ChooseBy {
     Imitation,
 }
 
+/// `replicate.ron`: what a replication is — its runs, generations, selection and battery settings,
+/// and the model settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Plan {
+    /// The saved-file format version it was written in.
     pub format: u32,
+    /// The mimic version that wrote it.
     pub mimic_version: String,
-    /// Base seed; run k of phase p gets `run_seed(seed, (p − 1)·1000 + k)` ([`Plan::run_seed`]).
+    /// Base seed; run k of phase p gets `run_seed(seed, (p − 1)·1000 + k)` (`Plan::run_seed`).
     pub seed: u64,
+    /// Phase-1 runs (the paper: 12).
     pub runs_1: u32,
+    /// Generations of each phase-1 run.
     pub generations_1: u32,
     /// Number of seeding genomes taken from phase 1 (the paper: 3).
     pub seeding: u32,
@@ -38,7 +45,9 @@ pub struct Plan {
     pub check_reps: u32,
     /// A seeding candidate must reach this Table 1 S in both F and B (it switches on the tone).
     pub check_min_s: f64,
+    /// Phase-2 runs (the paper: 12, 4 per seeding genome).
     pub runs_2: u32,
+    /// Generations of each phase-2 run.
     pub generations_2: u32,
     /// Social-battery repetitions used to choose each phase-2 run's best agent.
     pub choose_reps: u32,
@@ -55,6 +64,7 @@ pub struct Plan {
     pub sweep_reps: u32,
     /// Runs advance in turns of this many generations, so all progress evenly.
     pub chunk: u32,
+    /// The model settings (phase 1's, and phase 2's unless `config_2` says otherwise).
     pub config: Config,
     /// Phase-2 model settings when they differ from `config` (e.g. C-16 or C-15, which
     /// only phase 2 reads). May be set or changed on resume until phase 2 has begun.
@@ -69,18 +79,18 @@ pub struct Plan {
 
 impl Plan {
     /// Run k of phase `phase`: `phase1/run-KK` or `phase2/run-KK` under `out`.
-    pub fn dir(out: &Path, phase: Phase, k: u32) -> PathBuf {
+    pub(crate) fn dir(out: &Path, phase: Phase, k: u32) -> PathBuf {
         out.join(format!("phase{phase}")).join(format!("run-{k:02}"))
     }
     /// The number of runs of phase `phase` (`runs_1`, `runs_2`).
-    pub fn runs(&self, phase: Phase) -> u32 {
+    pub(crate) fn runs(&self, phase: Phase) -> u32 {
         match phase {
             Phase::One => self.runs_1,
             Phase::Two => self.runs_2,
         }
     }
     /// The generations of each run of phase `phase` (`generations_1`, `generations_2`).
-    pub fn generations(&self, phase: Phase) -> u32 {
+    pub(crate) fn generations(&self, phase: Phase) -> u32 {
         match phase {
             Phase::One => self.generations_1,
             Phase::Two => self.generations_2,
@@ -89,7 +99,7 @@ impl Plan {
     /// The directory a publication of this replication is given under saved/replications/:
     /// `seed-7021`, or `seed-7021-controls` when phase 2 does not use the paper's fitness
     /// (the report's reproduce commands name it).
-    pub fn published_name(&self) -> String {
+    pub(crate) fn published_name(&self) -> String {
         match self.config_of(Phase::Two).phase2_fitness {
             crate::config::Phase2Fitness::Paper => format!("seed-{}", self.seed),
             f => format!("seed-{}-{}", self.seed, f.name()),
@@ -104,7 +114,7 @@ impl Plan {
     }
     /// The seed of run k of phase `phase`: `run_seed(seed, k)` in phase 1,
     /// `run_seed(seed, 1000 + k)` in phase 2.
-    pub fn run_seed(&self, phase: Phase, k: u32) -> u64 {
+    pub(crate) fn run_seed(&self, phase: Phase, k: u32) -> u64 {
         let base = match phase {
             Phase::One => 0,
             Phase::Two => 1000,
@@ -114,10 +124,12 @@ impl Plan {
     /// The seed of the final batteries: not `seed`, which the seeding check and the agent
     /// choice use, so the reported tables are not scored on the trials the agents were
     /// chosen on (`mimic post-eval … --seed` with this value gives the same tables).
-    pub fn battery_seed(&self) -> u64 {
+    pub(crate) fn battery_seed(&self) -> u64 {
         self.seed.wrapping_add(1)
     }
 
+    /// Refuses a plan whose numbers cannot make a replication (zero runs, more seeding genomes than
+    /// runs, …).
     pub fn check(&self) -> Result<()> {
         let bad = |m: &str| Err(Error::input(m.to_string()));
         for (flag, n) in [("--runs", self.runs_1), ("--runs-2", self.runs_2)] {
@@ -184,7 +196,7 @@ impl Plan {
 
 /// The plan of the published replication `dir` (its replicate.ron) and the model of its
 /// phase 2, what `--add-probes` measures under.
-pub fn plan_and_phase2_model(dir: &Path) -> Result<(Plan, crate::model::Model)> {
+pub(crate) fn plan_and_phase2_model(dir: &Path) -> Result<(Plan, crate::model::Model)> {
     let plan: Plan = crate::io::load_ron(&dir.join(PLAN_FILE), "replication plan")?;
     let model = crate::model::Model::new(plan.config_of(Phase::Two).clone())?;
     Ok((plan, model))

@@ -37,32 +37,32 @@ pub trait Source {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Rules {
     /// Demo-trial attempts (C-10; 1 in the batteries).
-    pub attempts: u32,
+    pub(crate) attempts: u32,
     /// Copy-trials after the demo (1 in phase 2, 8 in the batteries).
     pub copies: usize,
     /// The demo-trial stops on demonstrator failure (then, if attempts remain, the
     /// demonstrator is taught again and the demo rerun with the learner reset).
-    pub stop_on_failure: bool,
+    pub(crate) stop_on_failure: bool,
     /// Evolution: a demonstrator that cannot be taught, or that failed every attempt,
     /// ends the episode with both scores 0. The batteries run the copy-trials anyway
     /// (after the last attempt, with whatever state training left), so the failure
     /// shows as E4.
-    pub failures_end: bool,
+    pub(crate) failures_end: bool,
     /// The demonstrator as trained, or a control (a ghost, a still one).
-    pub demonstrator: Demonstrator,
+    pub(crate) demonstrator: Demonstrator,
     /// Cut the demo-trial after this many steps (the sweep).
-    pub demo_length: Option<u32>,
+    pub(crate) demo_length: Option<u32>,
     /// The behaviour the copy-trials are run and scored as, when it is not the one
     /// taught (phase 2's `controls` fitness: phototaxis after a probe).
-    pub copy_as: Option<Behaviour>,
+    pub(crate) copy_as: Option<Behaviour>,
     /// Copy-trials without the wrong-way end rule, so each ends at the light, past
     /// 1.5·d0, or neither (`TrialState::without_wrong_way`; the decision table).
-    pub neutral_copies: bool,
+    pub(crate) neutral_copies: bool,
 }
 
 impl Rules {
     /// Phase 2's pair.
-    pub fn phase2(cfg: &Config) -> Rules {
+    pub(crate) fn phase2(cfg: &Config) -> Rules {
         Rules {
             attempts: cfg.demo_attempts,
             copies: 1,
@@ -78,7 +78,7 @@ impl Rules {
     /// Phase 2's pair with `demonstrator` in its demo-trial: a probe (the `controls`
     /// fitness) is not a demonstration, so the learner's copy-trial is run and scored as
     /// what it should do when shown nothing, phototaxis, and a probe cannot fail C-10.
-    pub fn phase2_with(cfg: &Config, demonstrator: Demonstrator) -> Rules {
+    pub(crate) fn phase2_with(cfg: &Config, demonstrator: Demonstrator) -> Rules {
         let rules = Rules::phase2(cfg);
         if demonstrator == Demonstrator::Real {
             return rules;
@@ -87,7 +87,7 @@ impl Rules {
     }
 
     /// What a phase-2 copy-trial after `demonstrator`, taught `taught`, is run as.
-    pub fn phase2_with_behaviour(demonstrator: Demonstrator, taught: Behaviour) -> Behaviour {
+    pub(crate) fn phase2_with_behaviour(demonstrator: Demonstrator, taught: Behaviour) -> Behaviour {
         if demonstrator == Demonstrator::Real {
             taught
         } else {
@@ -119,9 +119,13 @@ impl Rules {
 /// What is running now.
 #[derive(Clone, Debug)]
 pub enum Stage {
+    /// Teaching the demonstrator: one of its individual training trials.
     Training(IndividualTrial),
+    /// The demo-trial: the demonstrator (or a probe) shows the behaviour beside the learner.
     Demo(DemoTrial),
+    /// A copy-trial: the learner alone, scored on whether it copies the behaviour.
     Copy(CopyTrial),
+    /// The episode is over (see [`Episode::outcome`]).
     Done,
 }
 
@@ -149,6 +153,7 @@ impl Stage {
     }
 }
 
+/// How a social-learning episode ended (phase 2's [`PairOutcome`](super::phase2::PairOutcome)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Outcome {
     /// The demo and copy-trials ran.
@@ -166,50 +171,73 @@ pub struct DemoSummary {
     pub trained: bool,
     /// Eq. 5.
     pub score: f64,
+    /// The demonstrator reached its own goal at some step.
     pub demonstrator_reached_goal: bool,
+    /// The learner reached its goal at some step (Eq. 5's k).
     pub learner_reached_goal: bool,
     /// Demonstrator–learner centre distance at the end, cm.
     pub end_distance: f64,
+    /// Steps the demo-trial ran.
     pub steps: u32,
 }
 
+/// One copy-trial: the learner alone after the demo, and whether it copied the behaviour.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct CopySummary {
+    /// §9: the copy-trial ended at the goal of the behaviour shown.
     pub success: bool,
     /// Why it ended.
-    pub end: Option<EndReason>,
+    pub(crate) end: Option<EndReason>,
+    /// Steps the copy-trial ran.
     pub steps: u32,
+    /// Steps with vl + vr > 0 (forward), for Fig. 7.
     pub forward: u32,
+    /// Steps with vl + vr < 0 (backward), for Fig. 7.
     pub backward: u32,
 }
 
+/// One social-learning episode, steppable a world step at a time: teach the demonstrator, run the
+/// demo-trial (retrying after a demonstrator failure), then the copy-trials. Phase 2, the social
+/// batteries, the sweep and the lab all run this type.
 #[derive(Clone, Debug)]
 pub struct Episode<S: Source> {
-    pub model: Model,
-    pub params: CtrnnParams,
-    pub behaviour: Behaviour,
+    pub(crate) model: Model,
+    pub(crate) params: CtrnnParams,
+    pub(crate) behaviour: Behaviour,
+    /// What the episode runs: demo attempts, copy-trials, the demonstrator, a demo cut.
     pub rules: Rules,
-    pub source: S,
+    pub(crate) source: S,
+    /// What is running now.
     pub stage: Stage,
+    /// The demonstrator's teaching (individual learning, C-9) of the current attempt.
     pub training: Training,
     /// Attempts begun (each: teach, then demo); the current attempt's index is
     /// `attempts − 1`.
     pub attempts: u32,
+    /// The demo-trial that counted (none before one has ended).
     pub demo: Option<DemoSummary>,
+    /// The copy-trials run so far, in order.
     pub copies: Vec<CopySummary>,
     /// Eq. 6 scores of the copy-trials.
     pub copy_scores: Vec<f64>,
+    /// How it ended (none while it runs).
     pub outcome: Option<Outcome>,
     /// The noise key of the running trial (what its stream was seeded with).
-    pub noise_key: u64,
+    pub(crate) noise_key: u64,
     /// The demonstrator as the first attempt's training left it (the batteries run
     /// their ghost control and the sweep's other lengths from it).
-    pub first_training: Option<Training>,
+    pub(crate) first_training: Option<Training>,
 }
 
 impl<S: Source> Episode<S> {
     /// An episode that starts by teaching the demonstrator.
-    pub fn new(model: &Model, params: &CtrnnParams, behaviour: Behaviour, rules: Rules, source: S) -> Episode<S> {
+    pub(crate) fn new(
+        model: &Model,
+        params: &CtrnnParams,
+        behaviour: Behaviour,
+        rules: Rules,
+        source: S,
+    ) -> Episode<S> {
         let training = Training::new(params, behaviour, model.cfg.train_tries);
         let mut e = Episode::bare(model, params, rules, source, training);
         e.next_training_trial();

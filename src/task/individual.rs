@@ -14,9 +14,12 @@ use crate::sim::sensors::SensorModel;
 use crate::sim::world::{centroid, distance, gap, World, MAX_ROBOTS};
 use serde::{Deserialize, Serialize};
 
+/// The behaviour a trial asks for or a demonstrator is taught: towards the light or away from it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Behaviour {
+    /// Towards the light.
     Phototaxis,
+    /// Away from the light.
     Antiphototaxis,
 }
 
@@ -50,7 +53,9 @@ impl std::str::FromStr for Behaviour {
 /// Table 1's two conditions: the light in front of the robot (F) or behind it (B).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Facing {
+    /// F: the light in front of the robot.
     Front,
+    /// B: the light behind the robot.
     Behind,
 }
 
@@ -97,7 +102,9 @@ impl<'de> Deserialize<'de> for Facing {
 /// What a trial asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum TrialKind {
+    /// Reach the light.
     Phototaxis,
+    /// Get away from the light.
     Antiphototaxis,
     /// The tone sounds once the robots are half-way to the light; scores 0.
     Tone,
@@ -105,7 +112,7 @@ pub enum TrialKind {
 
 impl TrialKind {
     /// "photo", "anti" or "tone" (segment names of a social run).
-    pub fn short_name(self) -> &'static str {
+    pub(crate) fn short_name(self) -> &'static str {
         match self {
             TrialKind::Phototaxis => "photo",
             TrialKind::Antiphototaxis => "anti",
@@ -114,6 +121,7 @@ impl TrialKind {
     }
 }
 
+/// Why an individual trial ended (§7's rules).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum EndReason {
     /// All `max_steps` steps ran.
@@ -135,7 +143,9 @@ pub enum EndReason {
 /// keeps one per lane, so both apply the rules with the same code and the same bits.
 #[derive(Clone, Debug)]
 pub struct TrialState {
+    /// What the trial asks for.
     pub kind: TrialKind,
+    /// The starting light distance d0 of the robot / centroid, cm.
     pub d0: f64,
     /// Light distance of the robot / centroid after the last step.
     pub d: f64,
@@ -143,16 +153,21 @@ pub struct TrialState {
     streak: u32,
     /// Σ f_t (1 − tanh s_t).
     sum: f64,
+    /// The step the tone starts at (a tone trial's; none otherwise).
     pub tone_onset: Option<u32>,
     tone_len: u32,
+    /// Why the trial ended (none while it runs).
     pub end: Option<EndReason>,
     cfg: Rules,
 }
 
+/// One individual trial (§7): a [`Trial`]'s world stepped under the rules of its [`TrialKind`],
+/// steppable one step at a time.
 #[derive(Clone, Debug)]
 pub struct IndividualTrial {
+    /// The world, the robots' brains and the sensor model it steps.
     pub trial: Trial,
-    pub state: TrialState,
+    pub(crate) state: TrialState,
 }
 
 impl std::ops::Deref for IndividualTrial {
@@ -186,14 +201,14 @@ struct Rules {
 /// What the per-step reward depends on besides the trial: the rule (C-12), the goal
 /// radius and the antiphototaxis factor.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RewardSettings {
-    pub rule: crate::config::RewardRule,
-    pub goal: f64,
-    pub anti_factor: f64,
+pub(crate) struct RewardSettings {
+    pub(crate) rule: crate::config::RewardRule,
+    pub(crate) goal: f64,
+    pub(crate) anti_factor: f64,
 }
 
 impl RewardSettings {
-    pub fn of(cfg: &Config) -> RewardSettings {
+    pub(crate) fn of(cfg: &Config) -> RewardSettings {
         RewardSettings { rule: cfg.reward, goal: cfg.goal_cm, anti_factor: cfg.anti_goal_factor }
     }
 }
@@ -203,7 +218,7 @@ impl RewardSettings {
 /// far, previous distance, d0). Tone trials score nothing; what this gives them is not
 /// used. Branch-free in `kind`, so a loop over lanes vectorises.
 #[inline(always)]
-pub fn reward(s: RewardSettings, kind: TrialKind, (best, prev, d0): (f64, f64, f64), d: f64) -> f64 {
+pub(crate) fn reward(s: RewardSettings, kind: TrialKind, (best, prev, d0): (f64, f64, f64), d: f64) -> f64 {
     let photo = phototaxis_reward(s.rule, best, prev, d, d0, s.goal);
     let anti = antiphototaxis_reward(s.rule, best, prev, d, d0, s.anti_factor);
     if kind == TrialKind::Phototaxis {
@@ -214,7 +229,7 @@ pub fn reward(s: RewardSettings, kind: TrialKind, (best, prev, d0): (f64, f64, f
 }
 
 /// Builds the world of a set-up.
-pub fn world_of(setup: &TrialSetup, sensors: SensorModel) -> World {
+pub(crate) fn world_of(setup: &TrialSetup, sensors: SensorModel) -> World {
     let bodies: Vec<Body> = setup.poses().iter().map(|p| Body::new(*p)).collect();
     World::new(sensors, &bodies, setup.light)
 }
@@ -231,7 +246,7 @@ impl TrialState {
     /// No wrong-way end rule (C-8's streak) for this trial: it ends only at a goal
     /// (either: the light reached, or 1.5·d0 passed), on collisions or at `max_steps`, so
     /// where it ends tells which behaviour the robot did (the probes' decision table).
-    pub fn without_wrong_way(&mut self) {
+    pub(crate) fn without_wrong_way(&mut self) {
         self.cfg.wrong_way_steps = u32::MAX;
     }
 
@@ -242,7 +257,7 @@ impl TrialState {
 
     /// The rule state at the start of a trial whose robots (or centroid) start `d0` from
     /// the light.
-    pub fn new(cfg: &Config, setup: &TrialSetup, kind: TrialKind, d0: f64) -> TrialState {
+    pub(crate) fn new(cfg: &Config, setup: &TrialSetup, kind: TrialKind, d0: f64) -> TrialState {
         TrialState {
             kind,
             d0,
@@ -270,7 +285,7 @@ impl TrialState {
 
     /// Whether the tone sounds during the step that follows `steps` completed steps.
     #[inline(always)]
-    pub fn tone_at(&self, steps: u32) -> bool {
+    pub(crate) fn tone_at(&self, steps: u32) -> bool {
         match self.tone_onset {
             Some(o) => steps >= o && steps < o + self.tone_len,
             None => false,
@@ -280,7 +295,7 @@ impl TrialState {
     /// The rules after a world step: `done` steps are complete, the robots stand at `pos`
     /// (`pos.len()` robots), the light at `light`, and `collisions` pair collisions have
     /// happened since the start. Returns the end reason once the trial is over.
-    pub fn after_step(
+    pub(crate) fn after_step(
         &mut self,
         done: u32,
         pos: &[(f64, f64)],
@@ -293,14 +308,14 @@ impl TrialState {
     }
 
     /// The reward settings this trial's rules were made with.
-    pub fn reward_settings(&self) -> RewardSettings {
+    pub(crate) fn reward_settings(&self) -> RewardSettings {
         RewardSettings { rule: self.cfg.reward, goal: self.cfg.goal, anti_factor: self.cfg.anti_factor }
     }
 
     /// What [`reward`] needs of this trial besides the new distance: (best, previous
     /// distance, d0).
     #[inline(always)]
-    pub fn reward_inputs(&self) -> (f64, f64, f64) {
+    pub(crate) fn reward_inputs(&self) -> (f64, f64, f64) {
         (self.best, self.d, self.d0)
     }
 
@@ -308,7 +323,7 @@ impl TrialState {
     /// robots' centroid) and its [`reward`] `f`, worked out by the caller — the batched
     /// kernel does both for all its lanes at once, with the same operations.
     #[inline(always)]
-    pub fn after_step_at(
+    pub(crate) fn after_step_at(
         &mut self,
         done: u32,
         pos: &[(f64, f64)],
@@ -376,7 +391,7 @@ impl TrialState {
 
     /// Eq. 2: the trial's score F' (0 for tone trials), given its pair collisions and
     /// robot count.
-    pub fn score_with(&self, collisions: u64, robots: usize) -> f64 {
+    pub(crate) fn score_with(&self, collisions: u64, robots: usize) -> f64 {
         if self.kind == TrialKind::Tone {
             return 0.0;
         }
@@ -395,6 +410,8 @@ impl TrialState {
 }
 
 impl IndividualTrial {
+    /// A trial of `kind` from `setup`: the robots driven by `params` from the neuron states
+    /// `brains`, sensing through `sensors`, with the sensor and motor noise drawn from `noise`.
     pub fn new(
         cfg: &Config,
         sensors: SensorModel,
@@ -447,7 +464,7 @@ impl IndividualTrial {
     }
 
     /// The controller states, to carry into the next trial of the life.
-    pub fn brains(&self) -> [CtrnnState; MAX_ROBOTS] {
+    pub(crate) fn brains(&self) -> [CtrnnState; MAX_ROBOTS] {
         self.trial.brains
     }
 }
