@@ -104,8 +104,9 @@ pub struct Setups {
 }
 
 impl Setups {
-    /// The set-ups of generation `generation` of the run seeded `seed`; `salt` keys a
-    /// re-evaluation's own set-ups apart from the run's.
+    /// The set-ups of generation `generation` of the run seeded `seed`: salt 0 for the set-ups
+    /// the generation's genomes share (C-13), salt i + 1 for genome i's own when they are
+    /// not shared.
     pub fn new(model: &Model, seed: u64, generation: u64, salt: u64) -> Setups {
         let individual = (0..INDIVIDUAL)
             .map(|t| {
