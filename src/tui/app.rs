@@ -15,7 +15,7 @@ use super::shipped::NamedGenome;
 use super::stepper::{self, Stepper, TrialSpec};
 use super::theme::Theme;
 use super::trial_run::TrialInfo;
-use super::views::{ArenaView, FitnessView, NeuronView, RunsView, TablesView};
+use super::views::{ArenaView, FitnessView, Layouts, NeuronView, RunsView, TablesView};
 use super::watch::{HistoryUpdate, StatusUpdate};
 use crossterm::event::{KeyCode, KeyEvent};
 use mimic::evolve::run::Progress;
@@ -88,9 +88,8 @@ pub struct App {
     /// The Tables pane (or pop-up): the tables and which is shown.
     pub tables: TablesView,
     pub job: Option<JobProgress>,
-    pub layouts: Vec<PaneLayout>,
-    pub layout: usize,
-    pub focus: usize,
+    /// The layouts, the one shown, and its focused pane.
+    pub layouts: Layouts,
     pub dialog: Option<Dialog>,
     /// How far the open Note is scrolled.
     pub note: NoteScroll,
@@ -135,9 +134,7 @@ impl App {
             runs: vec![],
             tables: TablesView::new(),
             job: None,
-            layouts,
-            layout: 0,
-            focus: 0,
+            layouts: Layouts::new(layouts),
             dialog: None,
             help: false,
             frozen: None,
@@ -200,25 +197,19 @@ impl App {
         }
     }
 
+    /// The layout shown.
     pub fn current_layout(&self) -> &PaneLayout {
-        &self.layouts[self.layout]
+        self.layouts.current()
     }
 
+    /// The focused pane.
     pub fn focused(&self) -> PaneKind {
-        let p = self.current_layout().panes();
-        p[self.focus.min(p.len() - 1)]
+        self.layouts.focused()
     }
 
     /// Selects a layout by name; false if there is none.
     pub fn set_layout(&mut self, name: &str) -> bool {
-        match self.layouts.iter().position(|l| l.name == name) {
-            Some(i) => {
-                self.layout = i;
-                self.focus = 0;
-                true
-            }
-            None => false,
-        }
+        self.layouts.select(name)
     }
 
     /// Steps the playing trial; returns whether anything visible changed.

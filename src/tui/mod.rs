@@ -120,8 +120,8 @@ pub fn build_app(opts: &Options) -> Result<App> {
             let name = file.file_stem().and_then(|s| s.to_str()).unwrap_or(l).to_string();
             let parsed = layout::PaneLayout::parse(&name, &text)
                 .map_err(|e| Error::input(format!("--layout {l}: does not parse ({e})")))?;
-            app.layouts.retain(|x| x.name != name);
-            app.layouts.push(parsed);
+            app.layouts.all.retain(|x| x.name != name);
+            app.layouts.all.push(parsed);
             app.set_layout(&name);
         } else if !app.set_layout(l) {
             // A user layout file of that name that is there but cannot be used: say why.
@@ -132,15 +132,13 @@ pub fn build_app(opts: &Options) -> Result<App> {
                 let why = why.trim_end_matches("; using the shipped layouts").trim_start_matches(": ");
                 return Err(Error::input(format!("--layout {l}: {at} does not parse ({why})")));
             }
-            let names: Vec<_> = app.layouts.iter().map(|l| l.name.as_str()).collect();
+            let names: Vec<_> = app.layouts.all.iter().map(|l| l.name.as_str()).collect();
             return Err(Error::input(format!("no layout named {l:?}; there are: {}", names.join(", "))));
         }
     }
     // Attached runs: their table is the first thing shown.
     if !opts.attach.is_empty() {
-        if let Some(i) = app.current_layout().panes().iter().position(|&p| p == layout::PaneKind::Runs) {
-            app.focus = i;
-        }
+        app.layouts.focus_pane(layout::PaneKind::Runs);
     }
     if !errors.is_empty() {
         app.dialog = Some(Dialog::Message(errors.join("\n")));

@@ -43,7 +43,7 @@ fn draw_all(app: &App, area: Rect, buf: &mut Buffer) {
     let main = Rect { height: area.height - 1, ..area };
     let status = Rect { y: area.y + area.height - 1, height: 1, ..area };
     let view = app.view();
-    let focus = app.focus.min(app.current_layout().panes().len() - 1);
+    let focus = app.layouts.focus.min(app.current_layout().panes().len() - 1);
     for (i, (kind, r)) in app.current_layout().split(main).into_iter().enumerate() {
         panes::draw(kind, app, &view, r, buf, i == focus && !app.tables.popup);
     }

@@ -197,7 +197,7 @@ impl App {
                 let Some(a) = self.keys.in_pane(k, p) else { return false };
                 if a == Action::Filter {
                     // The filter takes the keys typed next, in its own pane.
-                    self.focus = panes.iter().position(|&x| x == p).unwrap_or(self.focus);
+                    self.layouts.focus_pane(p);
                 }
                 return self.pane_action(p, a);
             }
@@ -250,7 +250,7 @@ impl App {
         let (kind, r) = panes[i];
         match m.kind {
             MouseEventKind::Down(MouseButton::Left) => {
-                self.focus = i;
+                self.layouts.focus = i;
                 self.notice = None;
                 if kind == PaneKind::Runs {
                     let shown = crate::tui::views::runs::order(&self.runs, &self.runs_view);
@@ -360,11 +360,7 @@ impl App {
     /// Enter on a run: the Fitness pane gets the focus (in a layout that has one), its
     /// curve highlighted.
     fn open_run_curves(&mut self) {
-        if !self.current_layout().panes().contains(&PaneKind::Fitness) {
-            let Some(l) = self.layouts.iter().position(|l| l.panes().contains(&PaneKind::Fitness)) else { return };
-            self.layout = l;
-        }
-        self.focus = self.current_layout().panes().iter().position(|&p| p == PaneKind::Fitness).unwrap_or(0);
+        self.layouts.show_pane(PaneKind::Fitness);
     }
 
     /// The select keys as the notices name them (`j/k`).
@@ -375,12 +371,11 @@ impl App {
     /// Does `a` (a key's, or the menu's) with the focused pane's actions in the focused
     /// pane; returns whether it did anything.
     pub fn act(&mut self, a: Action) -> bool {
-        let n = self.current_layout().panes().len();
         match a {
             Action::Quit => self.ask_quit(),
             Action::Help => self.help = true,
-            Action::FocusNext => self.focus = (self.focus + 1) % n,
-            Action::FocusPrev => self.focus = (self.focus + n - 1) % n,
+            Action::FocusNext => self.layouts.move_focus(1),
+            Action::FocusPrev => self.layouts.move_focus(-1),
             // Close only closes things (a frozen view here); a running battery is
             // cancelled with C, which asks first.
             Action::Close => {
@@ -399,14 +394,14 @@ impl App {
                 None => self.notice = Some("no battery is running".into()),
             },
             Action::Menu => self.dialog = Some(Dialog::Menu(Menu::main(&self.keys))),
-            Action::Tables => match self.current_layout().panes().iter().position(|&p| p == PaneKind::Tables) {
-                Some(i) => self.focus = i,
-                None => self.tables.popup = true,
-            },
+            Action::Tables => {
+                if !self.layouts.focus_pane(PaneKind::Tables) {
+                    self.tables.popup = true;
+                }
+            }
             Action::Aggregate => self.fitness.toggle_aggregate(&self.runs, &self.runs_view),
             Action::NextLayout => {
-                self.layout = (self.layout + 1) % self.layouts.len();
-                self.focus = 0;
+                self.layouts.next();
                 self.notice = Some(format!("layout: {}", self.current_layout().name));
             }
             Action::Freeze => self.toggle_freeze(),

@@ -15,7 +15,7 @@ fn state(a: &App) -> String {
     format!(
         "{:?}",
         (
-            (a.help, &a.dialog, a.focus, a.layout, a.quit, a.detach, &a.notice, &a.requests),
+            (a.help, &a.dialog, a.layouts.focus, a.layouts.at, a.quit, a.detach, &a.notice, &a.requests),
             (a.stepper.cursor, a.stepper.playing, a.stepper.speed, &a.stepper.spec, a.stepper.records.len()),
             (&a.arena, &a.neurons, &a.runs_view, a.fitness.dots, a.fitness.aggregate, a.runs_view.sel),
             (a.tables.sel, a.tables.scroll, a.frozen.is_some(), a.tables.popup, a.note.at),
@@ -27,9 +27,9 @@ fn state(a: &App) -> String {
 /// something to do.
 fn lab_for(a: Action, pane: PaneKind) -> App {
     let mut app = lab(false);
-    let l = app.layouts.iter().position(|l| l.panes().contains(&pane)).expect("a layout shows every pane");
-    app.layout = l;
-    app.focus = app.current_layout().panes().iter().position(|&p| p == pane).unwrap();
+    let l = app.layouts.all.iter().position(|l| l.panes().contains(&pane)).expect("a layout shows every pane");
+    app.layouts.at = l;
+    app.layouts.focus = app.current_layout().panes().iter().position(|&p| p == pane).unwrap();
     match a {
         Action::Close => {
             app.act(Action::Freeze);
@@ -83,9 +83,9 @@ fn lab_in_dialog(kind: DialogKind) -> App {
         DialogKind::Help => app.act(Action::Help),
         // A filter being typed in the Runs pane (focused).
         DialogKind::Filter => {
-            let l = app.layouts.iter().position(|l| l.panes().contains(&PaneKind::Runs)).unwrap();
-            app.layout = l;
-            app.focus = app.current_layout().panes().iter().position(|&p| p == PaneKind::Runs).unwrap();
+            let l = app.layouts.all.iter().position(|l| l.panes().contains(&PaneKind::Runs)).unwrap();
+            app.layouts.at = l;
+            app.layouts.focus = app.current_layout().panes().iter().position(|&p| p == PaneKind::Runs).unwrap();
             app.act(Action::Filter);
             app.runs_view.filter = "zz".into();
             true
@@ -295,9 +295,9 @@ fn help_close_and_filter_cancel_are_rebindable() {
     a.key(code(KeyCode::Esc));
     assert!(!a.help);
 
-    let runs = a.layouts.iter().position(|l| l.panes().contains(&PaneKind::Runs)).unwrap();
-    a.layout = runs;
-    a.focus = a.current_layout().panes().iter().position(|&p| p == PaneKind::Runs).unwrap();
+    let runs = a.layouts.all.iter().position(|l| l.panes().contains(&PaneKind::Runs)).unwrap();
+    a.layouts.at = runs;
+    a.layouts.focus = a.current_layout().panes().iter().position(|&p| p == PaneKind::Runs).unwrap();
     a.key(k('/'));
     for c in "zz".chars() {
         a.key(k(c));
@@ -311,8 +311,8 @@ fn help_close_and_filter_cancel_are_rebindable() {
     let p2 = d2.path().join("keys.ron");
     std::fs::write(&p2, r#"(bindings: { "filter_cancel": ["x"] })"#).unwrap();
     let mut c = crate::tui::build_app(&crate::tui::Options { keys: Some(p2), ..Default::default() }).unwrap();
-    c.layout = runs;
-    c.focus = a.focus;
+    c.layouts.at = runs;
+    c.layouts.focus = a.layouts.focus;
     c.key(k('/'));
     c.key(k('x'));
     assert!(c.runs_view.typing && c.runs_view.filter == "x");
@@ -322,8 +322,8 @@ fn help_close_and_filter_cancel_are_rebindable() {
     let p3 = d2.path().join("keys3.ron");
     std::fs::write(&p3, r#"(bindings: { "dialog_ok": ["f5"] })"#).unwrap();
     let mut e = crate::tui::build_app(&crate::tui::Options { keys: Some(p3), ..Default::default() }).unwrap();
-    e.layout = runs;
-    e.focus = a.focus;
+    e.layouts.at = runs;
+    e.layouts.focus = a.layouts.focus;
     e.key(k('/'));
     e.key(k('y'));
     e.key(code(KeyCode::Enter));

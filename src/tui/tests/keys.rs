@@ -47,7 +47,7 @@ fn tab_cycles_focus_and_l_cycles_layouts() {
     a.key(code(KeyCode::BackTab));
     a.key(code(KeyCode::BackTab));
     assert_eq!(a.focused(), PaneKind::Fitness);
-    let n = a.layouts.len();
+    let n = a.layouts.all.len();
     for _ in 0..n {
         a.key(k('l'));
     }

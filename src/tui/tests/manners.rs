@@ -342,7 +342,7 @@ fn ascii_mode_is_pure_ascii_everywhere() {
     a.key(k('?'));
     check(&a, "help");
     a.key(code(KeyCode::Esc));
-    for _ in 0..a.layouts.len() {
+    for _ in 0..a.layouts.all.len() {
         a.key(k('l'));
         check(&a, "layout");
     }

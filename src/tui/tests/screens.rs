@@ -29,7 +29,7 @@ fn every_pane_at_both_sizes() {
 #[test]
 fn every_shipped_layout_at_both_sizes() {
     let mut app = lab(false);
-    let names: Vec<String> = app.layouts.iter().map(|l| l.name.clone()).collect();
+    let names: Vec<String> = app.layouts.all.iter().map(|l| l.name.clone()).collect();
     for n in names {
         assert!(app.set_layout(&n));
         for (w, h) in SIZES {

@@ -4,12 +4,14 @@
 
 pub mod arena;
 pub mod fitness;
+pub mod layouts;
 pub mod neurons;
 pub mod runs;
 pub mod table;
 
 pub use arena::ArenaView;
 pub use fitness::FitnessView;
+pub use layouts::Layouts;
 pub use neurons::NeuronView;
 pub use runs::RunsView;
 pub use table::TablesView;
