@@ -2,7 +2,7 @@
 //! view (`views/`: `TablesView`, `RunsView`, `FitnessView`, `NeuronView`, `ArenaView`),
 //! with the keys that only change it; `App` holds them beside what several panes share
 //! (the stepped trial, the watched runs, the battery's progress, the open dialog), and
-//! routes keys to them (`app/input.rs`). Side effects the session must carry out (start a
+//! routes keys to them (`app/input.rs`) by the layout shown and its focus (`Layouts`). Side effects the session must carry out (start a
 //! run, attach, launch a battery) are queued in `requests`, so every key can be tested on
 //! an `App` without a terminal.
 
