@@ -13,7 +13,8 @@
 //! whose bracket straddles a field edge — is called per lane, for the lanes that need it.
 //! The controller's step and σ are in `lanes/brain.rs`, one generic step for f64 and,
 //! under `Kernel::BatchedF32`, f32 (the operations of `CtrnnState::step_f32`, σ by
-//! `brain::sigma32`: eight lanes per AVX2 register).
+//! `brain::sigma32`: eight lanes per AVX2 register, or two neurons' sixteen per AVX-512
+//! register).
 
 mod brain;
 
@@ -27,7 +28,7 @@ use crate::sim::robot::{sincos, Body, AXLE_CM, BODY_RADIUS_CM, CM_PER_MOTOR_STEP
 use crate::sim::sensors::{SensorModel, DRAWS_PER_STEP, SENSOR_COUNT};
 pub use brain::LaneParams;
 #[cfg(target_arch = "x86_64")]
-use brain::{sigma32_avx2, sigma_exp4, sigma_exp8};
+use brain::{each, sigma32_avx2, sigma32_avx512, sigma_exp4, sigma_exp8};
 use brain::{sigma32_lanes, sigma_libm, F32};
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -214,8 +215,8 @@ impl<const N: usize> Lanes<N> {
     #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
     unsafe fn step_avx512<const VM: bool, const B32: bool>(&mut self) {
         self.step_with::<VM, B32>(
-            |x| unsafe { sigma_exp8(x) },
-            |x| unsafe { sigma32_avx2(x) },
+            each(|x| unsafe { sigma_exp8(x) }),
+            |x| unsafe { sigma32_avx512(x) },
             |r| unsafe { r.u01_avx2() },
         )
     }
@@ -224,14 +225,14 @@ impl<const N: usize> Lanes<N> {
     #[target_feature(enable = "avx2,fma")]
     unsafe fn step_avx2_fma<const VM: bool, const B32: bool>(&mut self) {
         self.step_with::<VM, B32>(
-            |x| unsafe { sigma_exp4(x) },
-            |x| unsafe { sigma32_avx2(x) },
+            each(|x| unsafe { sigma_exp4(x) }),
+            each(|x| unsafe { sigma32_avx2(x) }),
             |r| unsafe { r.u01_avx2() },
         )
     }
 
     fn step_portable<const VM: bool, const B32: bool>(&mut self) {
-        self.step_with::<VM, B32>(sigma_libm, sigma32_lanes, LaneRng::u01)
+        self.step_with::<VM, B32>(each(sigma_libm), each(sigma32_lanes), LaneRng::u01)
     }
 
     /// The compiled variants, for tests: 0 portable, 1 AVX2+FMA, 2 AVX-512 (each where
@@ -254,8 +255,8 @@ impl<const N: usize> Lanes<N> {
     #[inline(always)]
     fn step_with<const VM: bool, const B32: bool>(
         &mut self,
-        sigma: impl Fn(&F) -> F,
-        sigma32: impl Fn(&F32) -> F32,
+        sigma: impl Fn(&[F; 2]) -> [F; 2],
+        sigma32: impl Fn(&[F32; 2]) -> [F32; 2],
         draw: impl Fn(&mut LaneRng) -> F,
     ) {
         let mut inputs = [[[0.0; LANES]; SENSOR_COUNT]; N];

@@ -68,6 +68,39 @@ pub unsafe fn sigma32x8(x: std::arch::x86_64::__m256) -> std::arch::x86_64::__m2
     }
 }
 
+/// [`sigma32`] on sixteen lanes: [`sigma32x8`]'s operations, each in its AVX-512 form,
+/// so every lane gets the same bits (`roundscale` with no fraction bits kept and
+/// round-to-nearest is `round_ps`' round-half-even; `max`/`min` pass the second operand
+/// on NaN as AVX2's do).
+///
+/// # Safety
+/// Only inside a function with AVX-512F enabled.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub unsafe fn sigma32x16(x: std::arch::x86_64::__m512) -> std::arch::x86_64::__m512 {
+    use std::arch::x86_64::*;
+    // SAFETY: the caller has AVX-512F.
+    unsafe {
+        let z = _mm512_sub_ps(_mm512_setzero_ps(), x);
+        let z = _mm512_max_ps(z, _mm512_set1_ps(LO));
+        let z = _mm512_min_ps(z, _mm512_set1_ps(HI));
+        let n = _mm512_roundscale_ps::<{ _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC }>(_mm512_mul_ps(
+            z,
+            _mm512_set1_ps(LOG2E),
+        ));
+        let f = _mm512_fnmadd_ps(n, _mm512_set1_ps(LN2_HI), z);
+        let f = _mm512_fnmadd_ps(n, _mm512_set1_ps(LN2_LO), f);
+        let mut q = _mm512_set1_ps(C[0]);
+        for &c in &C[1..] {
+            q = _mm512_fmadd_ps(q, f, _mm512_set1_ps(c));
+        }
+        let scale = _mm512_slli_epi32::<23>(_mm512_cvtps_epi32(n));
+        let e = _mm512_castsi512_ps(_mm512_add_epi32(_mm512_castps_si512(q), scale));
+        let one = _mm512_set1_ps(1.0);
+        _mm512_div_ps(one, _mm512_add_ps(one, e))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -117,6 +150,35 @@ mod tests {
                 assert_eq!(got[l].to_bits(), sigma32(x[l]).to_bits(), "x = {:e} ({:#x})", x[l], x[l].to_bits());
             }
             bits += 8 * step;
+        }
+    }
+
+    /// The sixteen-lane σ is the one-value σ, bit for bit, on the same bit patterns.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn sigma32x16_is_sigma32() {
+        use std::arch::x86_64::*;
+        if !is_x86_feature_detected!("avx512f") {
+            eprintln!("skipped: no AVX-512F");
+            return;
+        }
+        #[target_feature(enable = "avx512f")]
+        unsafe fn lanes(x: &[f32; 16]) -> [f32; 16] {
+            let mut out = [0.0f32; 16];
+            // SAFETY: AVX-512F is enabled; both arrays hold 16 f32.
+            unsafe { _mm512_storeu_ps(out.as_mut_ptr(), sigma32x16(_mm512_loadu_ps(x.as_ptr()))) };
+            out
+        }
+        let step = if cfg!(debug_assertions) { 9_973 } else { 97 };
+        let mut bits = 0u64;
+        while bits < 1 << 32 {
+            let x: [f32; 16] = std::array::from_fn(|l| f32::from_bits((bits + l as u64 * step) as u32));
+            // SAFETY: the CPU has AVX-512F (checked above).
+            let got = unsafe { lanes(&x) };
+            for l in 0..16 {
+                assert_eq!(got[l].to_bits(), sigma32(x[l]).to_bits(), "x = {:e} ({:#x})", x[l], x[l].to_bits());
+            }
+            bits += 16 * step;
         }
     }
 }

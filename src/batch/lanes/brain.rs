@@ -83,7 +83,7 @@ pub fn step<T: Real>(
     y: &mut [[T; LANES]; NEURONS],
     r: &mut [[T; LANES]; NEURONS],
     input: &[F; SENSOR_COUNT],
-    sigma: &impl Fn(&[T; LANES]) -> [T; LANES],
+    sigma: &impl Fn(&[[T; LANES]; 2]) -> [[T; LANES]; 2],
     (ml, mr): (&mut F, &mut F),
 ) {
     let z = T::default();
@@ -119,12 +119,15 @@ pub fn step<T: Real>(
             y[n][l] += p.rate[n][l] * (d - y[n][l]);
         }
     }
-    for n in 0..NEURONS {
-        let mut x = [z; LANES];
-        for l in 0..LANES {
-            x[l] = y[n][l] + p.bias[n][l];
+    // σ two neurons at a time (sixteen f32 lanes fill an AVX-512 register).
+    for n in (0..NEURONS).step_by(2) {
+        let mut x = [[z; LANES]; 2];
+        for (h, xh) in x.iter_mut().enumerate() {
+            for l in 0..LANES {
+                xh[l] = y[n + h][l] + p.bias[n + h][l];
+            }
         }
-        r[n] = sigma(&x);
+        [r[n], r[n + 1]] = sigma(&x);
     }
     // In f64 from the f64 value of the rate, as `CtrnnState::motors`.
     for l in 0..LANES {
@@ -185,6 +188,30 @@ pub unsafe fn sigma_exp4(x: &F) -> F {
             _mm256_storeu_pd(out[c..].as_mut_ptr(), _mm256_div_pd(one, _mm256_add_pd(one, e)));
         }
     }
+    out
+}
+
+/// σ of two neurons by `sigma`, one neuron after the other.
+#[inline(always)]
+pub fn each<T>(sigma: impl Fn(&[T; LANES]) -> [T; LANES]) -> impl Fn(&[[T; LANES]; 2]) -> [[T; LANES]; 2] {
+    move |x| [sigma(&x[0]), sigma(&x[1])]
+}
+
+/// `sigma32` on every lane of two neurons with `sigma32x16` (sixteen lanes a register):
+/// the same bits.
+///
+/// # Safety
+/// Only inside a function with AVX-512F enabled.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+pub unsafe fn sigma32_avx512(x: &[F32; 2]) -> [F32; 2] {
+    use std::arch::x86_64::*;
+    const { assert!(2 * LANES == 16) };
+    let mut out = [[0.0f32; LANES]; 2];
+    // SAFETY: the caller has AVX-512F; `x` and `out` hold 2 × 8 = 16 contiguous f32.
+    unsafe {
+        _mm512_storeu_ps(out.as_mut_ptr().cast(), crate::brain::sigma32::sigma32x16(_mm512_loadu_ps(x.as_ptr().cast())))
+    };
     out
 }
 
