@@ -14,13 +14,13 @@
 //! `Episode::run` would have left — the same bits, whatever lane or neighbours.
 
 use super::lanes::Lanes;
+use super::lives::light_and_reward;
 use super::rng::seed_state;
 use super::LANES;
 use crate::model::Model;
-use crate::sim::world::{centroid, distance};
 use crate::task::demo::Demonstrator;
 use crate::task::episode::{Episode, Source, Stage};
-use crate::task::individual::{reward, RewardSettings, TrialKind};
+use crate::task::individual::RewardSettings;
 use crate::task::trial::Trial;
 use std::collections::VecDeque;
 
@@ -238,31 +238,15 @@ fn step_ones<S: Source>(pool: &mut Pool<1>, episodes: &mut [&mut Episode<S>], ne
         }
     }
     pool.lanes.step();
-    // Each lane's light distance and reward for all lanes at once, as in
-    // `batch::lives::drive`; the rest of the rules per lane (`after_step_at`).
-    let mut inputs = [(0.0, 0.0, 0.0); LANES];
-    let mut kind = [TrialKind::Tone; LANES];
-    for l in 0..LANES {
-        if let Some(s) = pool.slots[l] {
-            let state = match &episodes[s.episode].stage {
-                Stage::Training(t) => &t.state,
-                Stage::Copy(c) => &c.inner.state,
-                _ => unreachable!("a one-robot lane runs training or copy-trials"),
-            };
-            debug_assert_eq!(state.reward_settings(), pool.reward);
-            inputs[l] = state.reward_inputs();
-            kind[l] = state.kind;
-        }
-    }
-    let lanes = &pool.lanes;
-    let mut d = [0.0; LANES];
-    for l in 0..LANES {
-        d[l] = distance((lanes.light_x[l], lanes.light_y[l]), centroid(&[(lanes.x[0][l], lanes.y[0][l])]));
-    }
-    let mut f = [0.0; LANES];
-    for l in 0..LANES {
-        f[l] = reward(pool.reward, kind[l], inputs[l], d[l]);
-    }
+    // Each lane's light distance and reward for all lanes at once (`batch::lives`); the
+    // rest of the rules per lane (`after_step_at`).
+    let (d, f) = light_and_reward(&pool.lanes, pool.reward, |l| {
+        pool.slots[l].map(|s| match &episodes[s.episode].stage {
+            Stage::Training(t) => &t.state,
+            Stage::Copy(c) => &c.inner.state,
+            _ => unreachable!("a one-robot lane runs training or copy-trials"),
+        })
+    });
     for l in 0..LANES {
         let Some(s) = pool.slots[l].as_mut() else { continue };
         s.steps += 1;

@@ -144,27 +144,7 @@ fn drive<const N: usize, L: Lives + ?Sized>(
             }
         }
         lanes.step();
-        // The rules' arithmetic — each lane's light distance and reward, as
-        // `TrialState::after_step` works them out — for all lanes at once, in loops that
-        // vectorise; the rest of the rules runs per lane (`after_step_at`).
-        let mut inputs = [(0.0, 0.0, 0.0); LANES];
-        let mut kind = [TrialKind::Tone; LANES];
-        for (l, slot) in slots.iter().enumerate() {
-            if let Some(s) = slot {
-                debug_assert_eq!(s.state.reward_settings(), settings);
-                inputs[l] = s.state.reward_inputs();
-                kind[l] = s.state.kind;
-            }
-        }
-        let mut d = [0.0; LANES];
-        for l in 0..LANES {
-            let pos: [(f64, f64); N] = std::array::from_fn(|i| (lanes.x[i][l], lanes.y[i][l]));
-            d[l] = distance((lanes.light_x[l], lanes.light_y[l]), centroid(&pos));
-        }
-        let mut f = [0.0; LANES];
-        for l in 0..LANES {
-            f[l] = reward(settings, kind[l], inputs[l], d[l]);
-        }
+        let (d, f) = light_and_reward(&lanes, settings, |l| slots[l].as_ref().map(|s| &s.state));
         for l in 0..LANES {
             let Some(s) = slots[l].as_mut() else { continue };
             s.steps += 1;
@@ -191,6 +171,40 @@ fn drive<const N: usize, L: Lives + ?Sized>(
         }
     }
     counts.publish();
+}
+
+/// The rules' arithmetic after a step, for every lane at once, in loops that vectorise:
+/// each lane's light distance `d` (of its robots' centroid) and reward `f`, as
+/// `TrialState::after_step` works them out, from the trial `state` gives for the lane
+/// (None: an idle lane, whose values are not used). The rest of the rules runs per lane
+/// (`TrialState::after_step_at`). The one pass of both lane engines: [`drive`] here and
+/// `batch::episodes`' one-robot lanes.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // lane loops index several structure-of-arrays by one lane
+pub(super) fn light_and_reward<'a, const N: usize>(
+    lanes: &Lanes<N>,
+    settings: RewardSettings,
+    state: impl Fn(usize) -> Option<&'a TrialState>,
+) -> ([f64; LANES], [f64; LANES]) {
+    let mut inputs = [(0.0, 0.0, 0.0); LANES];
+    let mut kind = [TrialKind::Tone; LANES];
+    for l in 0..LANES {
+        if let Some(s) = state(l) {
+            debug_assert_eq!(s.reward_settings(), settings);
+            inputs[l] = s.reward_inputs();
+            kind[l] = s.kind;
+        }
+    }
+    let mut d = [0.0; LANES];
+    for l in 0..LANES {
+        let pos: [(f64, f64); N] = std::array::from_fn(|i| (lanes.x[i][l], lanes.y[i][l]));
+        d[l] = distance((lanes.light_x[l], lanes.light_y[l]), centroid(&pos));
+    }
+    let mut f = [0.0; LANES];
+    for l in 0..LANES {
+        f[l] = reward(settings, kind[l], inputs[l], d[l]);
+    }
+    (d, f)
 }
 
 /// Lane `l` starts trial `k` of `life` (bodies, light, noise, rules; the brains stay).
