@@ -77,7 +77,7 @@ pub(crate) unsafe fn sigma32x8(x: std::arch::x86_64::__m256) -> std::arch::x86_6
 /// Only inside a function with AVX-512F enabled.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-pub unsafe fn sigma32x16(x: std::arch::x86_64::__m512) -> std::arch::x86_64::__m512 {
+pub(crate) unsafe fn sigma32x16(x: std::arch::x86_64::__m512) -> std::arch::x86_64::__m512 {
     use std::arch::x86_64::*;
     // SAFETY: the caller has AVX-512F.
     unsafe {
