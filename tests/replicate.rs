@@ -133,7 +133,7 @@ fn a_replication_in_pieces_equals_one_in_one_go() {
         assert!(o.status.success(), "trial --genome {f}: {}", String::from_utf8_lossy(&o.stderr));
     }
     // The default choice is imitation-aware: each antiphototaxis S counts as S − S_control.
-    let choice: mimic::replicate::select::AgentChoice =
+    let choice: mimic::replicate::select::choose::AgentChoice =
         mimic::io::load_ron(&a.join("phase2/run-01/agent.ron"), "agent").unwrap();
     for c in &choice.candidates {
         assert_eq!((c.table2_s.len(), c.table2_s_control.len()), (8, 8));
@@ -361,7 +361,7 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
     let at = longer.iter().position(|&x| x == "--generations-2").unwrap();
     longer[at + 1] = "3";
     replicate(&a, &[]);
-    let before: mimic::replicate::select::AgentChoice =
+    let before: mimic::replicate::select::choose::AgentChoice =
         mimic::io::load_ron(&a.join("phase2/run-00/agent.ron"), "agent").unwrap();
     assert_eq!(before.generations, 2);
     let old_table1 = std::fs::read(a.join("batteries/table1-agent-0.csv")).unwrap();
@@ -375,12 +375,12 @@ fn growing_phase_2_after_the_end_equals_planning_it_that_long() {
     assert!(!a.join(mimic::replicate::earlier::GROWING_FILE).exists());
     replicate_with(&a, &longer, &[]); // the grown plan's flags now agree with the directory
     replicate_with(&c, &longer, &[]);
-    let after: mimic::replicate::select::AgentChoice =
+    let after: mimic::replicate::select::choose::AgentChoice =
         mimic::io::load_ron(&a.join("phase2/run-00/agent.ron"), "agent").unwrap();
     assert_eq!(after.generations, 3);
     // What the 2-generation plan chose and measured is kept, with that plan, not redone over.
     let earlier = a.join("earlier/generations-3-2");
-    let kept: mimic::replicate::select::AgentChoice =
+    let kept: mimic::replicate::select::choose::AgentChoice =
         mimic::io::load_ron(&earlier.join("agents/run-00.ron"), "agent").unwrap();
     assert_eq!(kept, before);
     let old_plan: mimic::replicate::plan::Plan = mimic::io::load_ron(&earlier.join("replicate.ron"), "plan").unwrap();
@@ -482,7 +482,7 @@ fn choose_on_a_run_directory_is_the_pipelines_choice() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(std::fs::read(&mine).unwrap(), std::fs::read(dir.join("agent.ron")).unwrap());
     let table = String::from_utf8_lossy(&o.stdout).into_owned();
-    let choice: mimic::replicate::select::AgentChoice = mimic::io::load_ron(&mine, "choice").unwrap();
+    let choice: mimic::replicate::select::choose::AgentChoice = mimic::io::load_ron(&mine, "choice").unwrap();
     assert_eq!(table.lines().filter(|l| l.starts_with("* ")).count(), 1, "{table}");
     assert!(table.contains(&format!("* {:<15}", choice.best().label)), "{table}");
     assert_eq!(table.lines().count(), 2 + choice.candidates.len(), "{table}");

@@ -6,7 +6,7 @@
 
 use super::batteries::AgentResults;
 use super::plan::{Plan, PLAN_FILE};
-use super::select::AgentChoice;
+use super::select::choose::AgentChoice;
 use crate::config::Config;
 use crate::error::{Error, Result};
 use crate::evolve::store::{load_genome, GenomeFile};

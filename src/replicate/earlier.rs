@@ -7,7 +7,7 @@
 
 use super::batteries::{current_results, AgentResults};
 use super::plan::{Plan, PLAN_FILE};
-use super::select::{load_agent, AGENT_FILE};
+use super::select::choose::{load_agent, AGENT_FILE};
 use super::targets::{self, T2Row};
 use crate::error::{Error, Result};
 use crate::io::{load_ron, save_ron, write_atomic};

@@ -10,7 +10,8 @@
 
 use super::criterion::AntiRates;
 use super::plan::Plan;
-use super::select::{load_agent, Candidate};
+use super::select::choose::load_agent;
+use super::select::Candidate;
 use super::Event;
 use crate::error::{Error, Result};
 use crate::io::{load_ron, save_ron, write_atomic};

@@ -85,11 +85,11 @@ pub fn run_stage(
     };
     match stage {
         Stage::Phase1 | Stage::Select if plan.phase1_from.is_some() => {
-            if stage == Stage::Select && !select::selection_is_current(out, plan) {
+            if stage == Stage::Select && !select::seeding::selection_is_current(out, plan) {
                 return Err(Error::input(format!(
                     "select: this replication reuses the phase 1 of {} but holds no {} and seeding genomes from it",
                     plan.phase1_from.as_deref().unwrap_or("?"),
-                    select::SELECTION_FILE
+                    select::seeding::SELECTION_FILE
                 )));
             }
             report(Event::Note(format!(
@@ -100,16 +100,16 @@ pub fn run_stage(
             Ok(())
         }
         Stage::Phase1 => stages::evolve_all(out, plan, PhaseRuns::One, task, threads, stop, report),
-        Stage::Select => select::seeding(out, plan, threads, stop, report),
+        Stage::Select => select::seeding::seeding(out, plan, threads, stop, report),
         Stage::Phase2 => {
-            if !select::selection_is_current(out, plan) {
+            if !select::seeding::selection_is_current(out, plan) {
                 return Err(Error::input(format!(
                     "phase2: run stage select first (no {} made from {} phase-1 generations)",
-                    select::SELECTION_FILE,
+                    select::seeding::SELECTION_FILE,
                     plan.generations_1
                 )));
             }
-            let seeding = select::load_seeding(out, plan)
+            let seeding = select::seeding::load_seeding(out, plan)
                 .map_err(|e| Error::input(format!("phase2: run stage select first ({e})")))?;
             stages::evolve_all(out, plan, PhaseRuns::Two { seeding: &seeding }, task, threads, stop, report)
         }
@@ -119,7 +119,7 @@ pub fn run_stage(
                 "choose: each phase-2 run's best agent by post-evaluation ({} reps)",
                 plan.choose_reps
             )));
-            each(plan.runs_2).into_iter().try_for_each(|k| select::choose(out, plan, k, threads, stop, report))
+            each(plan.runs_2).into_iter().try_for_each(|k| select::choose::choose(out, plan, k, threads, stop, report))
         }
         Stage::Batteries => {
             check(plan.best_agents)?;

@@ -8,7 +8,7 @@
 
 use super::batteries::{current_results, write_csvs};
 use super::plan::{Plan, PLAN_FILE};
-use super::select::{load_seeding, SELECTION_FILE};
+use super::select::seeding::{load_seeding, SELECTION_FILE};
 use super::Event;
 use crate::error::{Error, Result};
 use crate::io::{save_ron, write_atomic};

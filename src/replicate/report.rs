@@ -5,7 +5,9 @@
 use super::batteries::current_results;
 use super::plan::Plan;
 use super::plots::{lines, Series};
-use super::select::{four_cells, load_agent, Candidate, Selection, SELECTION_FILE};
+use super::select::choose::load_agent;
+use super::select::seeding::{Selection, SELECTION_FILE};
+use super::select::{four_cells, Candidate};
 use super::Event;
 use crate::error::Result;
 use crate::evolve::store::{HistoryRow, RunDir};

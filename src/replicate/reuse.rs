@@ -8,7 +8,7 @@
 //! phase-1 histories (`histories/phase1-run-KK.csv`, for the report).
 
 use super::plan::{Plan, PLAN_FILE};
-use super::select::{seeding_path, SELECTION_FILE};
+use super::select::seeding::{seeding_path, SELECTION_FILE};
 use crate::error::{Error, Result};
 use crate::evolve::store::load_genome;
 use crate::io::{load_ron, write_atomic};

@@ -3,11 +3,8 @@
 //! and a Table 1 check that they switch on the tone, from different runs), and `choose`,
 //! the best agent of each phase-2 run. Here: what both score genomes with.
 
-mod choose;
-mod seeding;
-
-pub use choose::{agent_path, choose, load_agent, score_agents, AgentChoice, AGENT_FILE};
-pub(crate) use seeding::{load_seeding, seeding, seeding_path, selection_is_current, Selection, SELECTION_FILE};
+pub mod choose;
+pub(crate) mod seeding;
 
 use super::plan::Plan;
 use crate::error::Result;
