@@ -140,8 +140,9 @@ for v in sorted(uses):
         visit(v)
 for comp in cycles:
     print("module cycle:", " ".join(comp))
+    edges = uses if comp[0].startswith("all of ") else file_uses
     for a in comp:
-        for b, line in sorted(uses[a].items()):
+        for b, line in sorted(edges[a].items()):
             if b in comp:
                 print(f"    {a} -> {b}: {line[:100]}")
 if cycles:
