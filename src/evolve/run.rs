@@ -105,6 +105,11 @@ pub fn create(dir: &RunDir, spec: &RunSpec) -> Result<()> {
         (Phase::One, Some(_)) => {
             return Err(Error::input("--seed-genome is for phase 2; phase 1 starts from random genomes"))
         }
+        (Phase::Two, Some(g)) if g.phase == Some(Phase::Two) => {
+            return Err(Error::input(
+                "the seed genome is a phase-2 genome; phase 2 starts from mutants of a phase-1 genome",
+            ))
+        }
         _ => {}
     }
     let model = Model::new(spec.config.clone())?;
@@ -375,4 +380,32 @@ fn evolve(
         });
     }
     Ok(cp)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::evolve::ga;
+
+    /// Phase 2 starts from mutants of a phase-1 genome (docs/model.md, "Start"): a
+    /// phase-2 genome is refused before anything is written, whichever face asks.
+    #[test]
+    fn a_phase_2_run_is_not_seeded_with_a_phase_2_genome() {
+        let t = tempfile::tempdir().unwrap();
+        let genome = |phase| GenomeFile {
+            genes: ga::random_genome(&mut stream(3, Purpose::InitialPopulation, &[0])),
+            fitness: None,
+            generation: None,
+            phase,
+            note: String::new(),
+        };
+        let spec =
+            |g| RunSpec { phase: Phase::Two, seed: 1, generations: 1, config: Config::default(), seed_genome: Some(g) };
+        let dir = RunDir::new(t.path().join("p2"));
+        let e = create(&dir, &spec(genome(Some(Phase::Two)))).unwrap_err().to_string();
+        assert!(e.contains("phase-2 genome") && e.contains("phase-1"), "{e}");
+        assert!(!dir.path.exists());
+        create(&dir, &spec(genome(Some(Phase::One)))).unwrap();
+        assert!(dir.file(RUN_FILE).exists());
+    }
 }

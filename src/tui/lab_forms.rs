@@ -210,15 +210,17 @@ impl App {
             }
             FormKind::Evolve => {
                 self.refresh_genomes();
-                let names = self.genome_names();
+                let seeds: Vec<&str> =
+                    self.seeding_genomes().into_iter().map(|i| self.genomes[i].name.as_str()).collect();
                 let cores = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
                 let fields = vec![
                     Field::pick(EvolveField::Phase, Phase::One),
                     Field::number(EvolveField::Seed, 1, 0, u64::MAX / 16),
                     Field::number(EvolveField::Generations, 100, 1, 1_000_000),
                     Field::number(EvolveField::Threads, 1, 1, cores.max(1)),
-                    // Phase 2 starts from a phase-1 champion: the first shipped seeding genome.
-                    Field::list(EvolveField::SeedGenome, &names, seeding_default(&names)),
+                    // Phase 2 starts from a phase-1 genome: only those are offered, the first
+                    // shipped seeding genome first.
+                    Field::list(EvolveField::SeedGenome, &seeds, 0),
                 ];
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Evolve, "New evolution run", fields)));
             }
@@ -248,6 +250,17 @@ impl App {
                 self.dialog = Some(Dialog::Form(Form::new(FormKind::Battery, "Post-evaluation battery", fields)));
             }
         }
+    }
+
+    /// The genomes a phase-2 run can be seeded from, as indices into `genomes`: every one
+    /// not evolved in phase 2 (the shipped phase-1 champions come first; the lab's own
+    /// phase-1 runs' best genomes follow once attached).
+    fn seeding_genomes(&self) -> Vec<usize> {
+        let phase1 = |i: &usize| self.genomes[*i].file.phase == Some(Phase::One);
+        let (mut first, rest): (Vec<usize>, Vec<usize>) =
+            (0..self.genomes.len()).filter(|&i| self.genomes[i].file.phase != Some(Phase::Two)).partition(phase1);
+        first.extend(rest);
+        first
     }
 
     fn genome_names(&self) -> Vec<&str> {
@@ -318,7 +331,10 @@ impl App {
                     threads: f.number(EvolveField::Threads) as usize,
                     seed_genome: match phase {
                         Phase::One => None,
-                        Phase::Two => Some(f.index(EvolveField::SeedGenome).unwrap_or(0)),
+                        Phase::Two => {
+                            let seeds = self.seeding_genomes();
+                            seeds.get(f.index(EvolveField::SeedGenome).unwrap_or(0)).copied()
+                        }
                     },
                 });
             }
@@ -367,12 +383,6 @@ fn shellexpand_home(p: &str) -> String {
         (Some(rest), Ok(h)) => format!("{h}/{rest}"),
         _ => p.to_string(),
     }
-}
-
-/// The genome a new phase-2 run is seeded from by default: the first shipped phase-1
-/// seeding genome (the lab itself opens on the best phase-2 agent), else the first.
-fn seeding_default(names: &[&str]) -> usize {
-    names.iter().position(|n| n.starts_with("shipped/phase1/")).unwrap_or(0)
 }
 
 #[cfg(test)]

@@ -170,6 +170,29 @@ fn social_and_bad_answers_are_refused_in_the_form() {
     }
 }
 
+/// A phase-2 run from the lab starts from a phase-1 genome: the form offers no phase-2
+/// agent (the lab opens on one), and its default is a shipped phase-1 champion.
+#[test]
+fn a_phase_2_run_is_seeded_with_a_phase_1_genome() {
+    let mut a = lab(false);
+    a.key(k('e'));
+    let Some(Dialog::Form(f)) = &a.dialog else { panic!("no form") };
+    let Some(crate::tui::dialog::Value::Choice { options, sel, .. }) =
+        f.fields.iter().find(|x| x.label() == "phase-2 seed genome").map(|x| x.value.clone())
+    else {
+        panic!("no seed genome field")
+    };
+    assert!(options.iter().all(|n| !n.contains("agent")), "a phase-2 agent is offered: {options:?}");
+    assert_eq!(options[sel], "shipped/2026/seed-0");
+    a.key(code(KeyCode::Right)); // phase 2
+    a.key(code(KeyCode::Enter));
+    let Some(Request::StartRun { phase: mimic::Phase::Two, seed_genome: Some(i), .. }) = a.requests.pop() else {
+        panic!("no phase-2 run requested")
+    };
+    assert_eq!(a.genomes[i].name, "shipped/2026/seed-0");
+    assert_eq!(a.genomes[i].file.phase, Some(mimic::Phase::One));
+}
+
 #[test]
 fn evolve_and_battery_forms_queue_requests() {
     let mut a = lab(false);
