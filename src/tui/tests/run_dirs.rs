@@ -25,7 +25,10 @@ pub fn make_run(dir: &Path, phase: u8, done: u32, generations: u32, seconds: f64
     let phase = mimic::Phase::try_from(phase).unwrap();
     let seed_genome = match phase {
         mimic::Phase::One => None,
-        mimic::Phase::Two => Some(crate::tui::shipped::genomes()[0].file.clone()),
+        mimic::Phase::Two => {
+            let g = crate::tui::shipped::genomes().into_iter().find(|g| g.name == "shipped/2026/seed-0").unwrap();
+            Some(g.file)
+        }
     };
     std::fs::create_dir_all(dir.parent().unwrap()).unwrap();
     create(&RunDir::new(dir), &RunSpec { phase, seed: 7, generations, config, seed_genome }).unwrap();
