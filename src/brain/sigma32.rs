@@ -123,6 +123,21 @@ mod tests {
         assert!(sigma32(f32::NEG_INFINITY) < 1e-37);
     }
 
+    /// Every 97th f32 bit pattern (every 9,973rd in a debug build), `N` at a time, through
+    /// `lanes`: each lane must be `sigma32` of its value, bit for bit.
+    fn sweep<const N: usize>(lanes: impl Fn(&[f32; N]) -> [f32; N]) {
+        let step = if cfg!(debug_assertions) { 9_973 } else { 97 };
+        let mut bits = 0u64;
+        while bits < 1 << 32 {
+            let x: [f32; N] = std::array::from_fn(|l| f32::from_bits((bits + l as u64 * step) as u32));
+            let got = lanes(&x);
+            for l in 0..N {
+                assert_eq!(got[l].to_bits(), sigma32(x[l]).to_bits(), "x = {:e} ({:#x})", x[l], x[l].to_bits());
+            }
+            bits += N as u64 * step;
+        }
+    }
+
     /// The eight-lane σ is the one-value σ, bit for bit: every 97th f32 bit pattern
     /// (44 million values, all exponents, both signs, NaN and infinities among them).
     #[cfg(target_arch = "x86_64")]
@@ -140,17 +155,8 @@ mod tests {
             unsafe { _mm256_storeu_ps(out.as_mut_ptr(), sigma32x8(_mm256_loadu_ps(x.as_ptr()))) };
             out
         }
-        let step = if cfg!(debug_assertions) { 9_973 } else { 97 };
-        let mut bits = 0u64;
-        while bits < 1 << 32 {
-            let x: [f32; 8] = std::array::from_fn(|l| f32::from_bits((bits + l as u64 * step) as u32));
-            // SAFETY: the CPU has AVX2 and FMA (checked above).
-            let got = unsafe { lanes(&x) };
-            for l in 0..8 {
-                assert_eq!(got[l].to_bits(), sigma32(x[l]).to_bits(), "x = {:e} ({:#x})", x[l], x[l].to_bits());
-            }
-            bits += 8 * step;
-        }
+        // SAFETY: the CPU has AVX2 and FMA (checked above).
+        sweep(|x| unsafe { lanes(x) });
     }
 
     /// The sixteen-lane σ is the one-value σ, bit for bit, on the same bit patterns.
@@ -169,16 +175,7 @@ mod tests {
             unsafe { _mm512_storeu_ps(out.as_mut_ptr(), sigma32x16(_mm512_loadu_ps(x.as_ptr()))) };
             out
         }
-        let step = if cfg!(debug_assertions) { 9_973 } else { 97 };
-        let mut bits = 0u64;
-        while bits < 1 << 32 {
-            let x: [f32; 16] = std::array::from_fn(|l| f32::from_bits((bits + l as u64 * step) as u32));
-            // SAFETY: the CPU has AVX-512F (checked above).
-            let got = unsafe { lanes(&x) };
-            for l in 0..16 {
-                assert_eq!(got[l].to_bits(), sigma32(x[l]).to_bits(), "x = {:e} ({:#x})", x[l], x[l].to_bits());
-            }
-            bits += 16 * step;
-        }
+        // SAFETY: the CPU has AVX-512F (checked above).
+        sweep(|x| unsafe { lanes(x) });
     }
 }
