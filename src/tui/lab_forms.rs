@@ -256,11 +256,10 @@ impl App {
     /// not evolved in phase 2 (the shipped phase-1 champions come first; the lab's own
     /// phase-1 runs' best genomes follow once attached).
     fn seeding_genomes(&self) -> Vec<usize> {
-        let phase1 = |i: &usize| self.genomes[*i].file.phase == Some(Phase::One);
-        let (mut first, rest): (Vec<usize>, Vec<usize>) =
-            (0..self.genomes.len()).filter(|&i| self.genomes[i].file.phase != Some(Phase::Two)).partition(phase1);
-        first.extend(rest);
-        first
+        let phase = |i: usize| self.genomes[i].file.phase;
+        let mut v: Vec<usize> = (0..self.genomes.len()).filter(|&i| phase(i) != Some(Phase::Two)).collect();
+        v.sort_by_key(|&i| phase(i) != Some(Phase::One)); // stable: phase 1 first, each in order
+        v
     }
 
     fn genome_names(&self) -> Vec<&str> {
