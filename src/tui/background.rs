@@ -69,23 +69,11 @@ pub fn write(base: &Path, h: &Handoff) -> Result<PathBuf> {
 /// so neither the lab's exit nor the terminal's hangup reaches it), stdin from
 /// /dev/null, stdout and stderr to FILE's `.log`. Returns its pid and the log's path.
 pub fn spawn(file: &Path) -> Result<(u32, PathBuf)> {
-    use std::os::unix::process::CommandExt;
-    use std::process::{Command, Stdio};
-    let exe = std::env::current_exe().map_err(|e| Error::system(format!("cannot find the mimic executable: {e}")))?;
     let log_path = file.with_extension("log");
     let log = std::fs::File::create(&log_path).map_err(|e| Error::io(&log_path, e))?;
-    let err = log.try_clone().map_err(|e| Error::io(&log_path, e))?;
-    let child = Command::new(exe)
-        .arg("tui")
-        .arg("--finish-battery")
-        .arg(file)
-        .stdin(Stdio::null())
-        .stdout(log)
-        .stderr(err)
-        .process_group(0)
-        .spawn()
-        .map_err(|e| Error::system(format!("cannot start mimic tui --finish-battery {}: {e}", file.display())))?;
-    Ok((child.id(), log_path))
+    let args = ["tui".as_ref(), "--finish-battery".as_ref(), file.as_os_str()];
+    let what = format!("mimic tui --finish-battery {}", file.display());
+    Ok((super::detached::spawn(&args, log, &log_path, &what)?, log_path))
 }
 
 /// Runs the battery `file` asks for (`mimic tui --finish-battery FILE`) and saves its table

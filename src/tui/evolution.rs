@@ -145,25 +145,17 @@ impl OwnRun {
 /// (`stopped_at_checkpoint`): the new process takes it, and `mimic status` and the next
 /// lab see the run as `running`. Returns the process id.
 pub fn detach(dir: &Path, threads: usize) -> mimic::Result<u32> {
-    use std::os::unix::process::CommandExt;
-    use std::process::{Command, Stdio};
-    let exe = std::env::current_exe().map_err(|e| Error::system(format!("cannot find the mimic executable: {e}")))?;
     let log_path = dir.join("evolve.log");
     let log =
         std::fs::OpenOptions::new().create(true).append(true).open(&log_path).map_err(|e| Error::io(&log_path, e))?;
-    let err = log.try_clone().map_err(|e| Error::io(&log_path, e))?;
-    let child = Command::new(exe)
-        .arg("evolve")
-        .arg("--resume")
-        .arg(dir)
-        .arg("--threads")
-        .arg(threads.to_string())
-        .arg("--quiet")
-        .stdin(Stdio::null())
-        .stdout(log)
-        .stderr(err)
-        .process_group(0)
-        .spawn()
-        .map_err(|e| Error::system(format!("cannot start mimic evolve --resume {}: {e}", dir.display())))?;
-    Ok(child.id())
+    let threads = threads.to_string();
+    let args = [
+        "evolve".as_ref(),
+        "--resume".as_ref(),
+        dir.as_os_str(),
+        "--threads".as_ref(),
+        threads.as_ref(),
+        "--quiet".as_ref(),
+    ];
+    super::detached::spawn(&args, log, &log_path, &format!("mimic evolve --resume {}", dir.display()))
 }

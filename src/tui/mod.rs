@@ -18,6 +18,7 @@
 pub mod app;
 pub mod background;
 pub mod batteries;
+pub mod detached;
 pub mod dialog;
 pub mod event;
 pub mod evolution;
