@@ -50,17 +50,7 @@ pub(crate) fn fitnesses(model: &Model, phase: Phase, seed: u64, evals: &[Evaluat
             // All genomes go to the batched kernel at once; every thread's lanes take lives
             // from one queue. Each genome's fitness is its own bits, whatever the lane or
             // thread its lives ran in.
-            let jobs: Vec<batch::phase1::Job> = evals
-                .iter()
-                .zip(&which)
-                .map(|(e, &k)| batch::phase1::Job {
-                    params: e.genome.decode(model.cfg.dt),
-                    setups: &setups[k],
-                    seed,
-                    generation: e.generation,
-                    index: e.index,
-                })
-                .collect();
+            let jobs = jobs(model, seed, evals, &which, |k| setups[k].as_slice());
             batch::phase1::evaluate(model, &jobs)
         }
         Phase::Two => {
@@ -68,19 +58,31 @@ pub(crate) fn fitnesses(model: &Model, phase: Phase, seed: u64, evals: &[Evaluat
                 .par_iter()
                 .map(|&(g, salt)| phase2::Setups::new(model, seed, g, salt).with_demonstrator(who))
                 .collect();
-            let jobs: Vec<batch::phase2::Job> = evals
-                .iter()
-                .zip(&which)
-                .map(|(e, &k)| batch::phase2::Job {
-                    params: e.genome.decode(model.cfg.dt),
-                    setups: &setups[k],
-                    seed,
-                    generation: e.generation,
-                    index: e.index,
-                })
-                .collect();
+            let jobs = jobs(model, seed, evals, &which, |k| &setups[k]);
             // The gates in lanes, then the demo/copy pairs of the genomes that passed.
             batch::phase2::evaluate(model, &jobs).iter().map(|e| e.fitness).collect()
         }
     }
+}
+
+/// Each of `evals` as a job of the batched kernel, on the set-ups `setups` gives for its
+/// key (`which`).
+fn jobs<'s, S: ?Sized>(
+    model: &Model,
+    seed: u64,
+    evals: &[Evaluation],
+    which: &[usize],
+    setups: impl Fn(usize) -> &'s S,
+) -> Vec<batch::Job<'s, S>> {
+    evals
+        .iter()
+        .zip(which)
+        .map(|(e, &k)| batch::Job {
+            params: e.genome.decode(model.cfg.dt),
+            setups: setups(k),
+            seed,
+            generation: e.generation,
+            index: e.index,
+        })
+        .collect()
 }
